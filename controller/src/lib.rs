@@ -1,1 +1,39 @@
-//! placeholder
+//! The controller of "Learning Robot Gait Stability using Neural Networks as Sensory Feedback
+//! Function for Central Pattern Generators" (paper Section II), in pure Rust: no FFI, no I/O,
+//! no global state.
+//!
+//! - [`gait`]: the open-loop gait parameters, the paper's preset and the inter-limb patterns.
+//! - [`oscillator`]: the pure functions of the unit oscillators, Eq. (3) and (6)-(9).
+//! - [`cpg`]: the coupled oscillators of the 4 legs with feedback inside, Eq. (10)-(18).
+//! - [`network`]: the fully connected feedback network mapping sensors to 28 feedback terms.
+//! - [`params`]: the learned parameter vector `[W, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]`
+//!   with names and bounds.
+//! - [`config`]: the serializable controller configuration (the FMU's parameter file).
+//! - [`controller`]: network + CPG, stepped with sensor values; what a master drives.
+//!
+//! Joint targets are ordered leg-major ([`Leg::ALL`]), each leg `[hip, knee, abduction]`:
+//! hip in rad (positive = protraction), knee a unitless flexion command (0 = extended,
+//! 1 = full flexion), abduction in rad (positive = outward).
+
+pub mod config;
+pub mod controller;
+pub mod cpg;
+pub mod error;
+pub mod gait;
+pub mod network;
+pub mod oscillator;
+pub mod params;
+
+pub use config::{ControllerConfig, NetworkConfig};
+pub use controller::Controller;
+pub use cpg::{Cpg, CpgState, Feedback, FEEDBACK_LEN, STATE_LEN};
+pub use error::{ConfigError, StepError};
+pub use gait::{GaitParams, GaitPattern, Leg};
+pub use network::{FeedbackNetwork, InputSet};
+pub use params::{Gains, ParamSpec};
+
+/// Number of joint targets: 4 legs x (hip, knee, abduction).
+pub const JOINTS: usize = 12;
+
+/// Joint targets, leg-major: index `3 * leg + joint`, joint 0 = hip, 1 = knee, 2 = abduction.
+pub type JointTargets = [f64; JOINTS];

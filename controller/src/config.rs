@@ -1,0 +1,245 @@
+//! The controller configuration: gait, gains, network shape and weights. Serialized as JSON it
+//! is the FMU's parameter file and the orchestrator's `best_params.json`.
+
+use crate::cpg::{FEEDBACK_NAMES, FEEDBACK_PER_LEG};
+use crate::error::ConfigError;
+use crate::gait::{GaitParams, Leg};
+use crate::network::{FeedbackNetwork, InputSet};
+use crate::params::{Gains, ParamSpec, WEIGHT_BOUNDS, WEIGHT_INIT_RANGE};
+use serde::{Deserialize, Serialize};
+
+/// Shape of the feedback network.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetworkConfig {
+    /// Sensors feeding the network.
+    pub inputs: InputSet,
+    /// Hidden neurons. Default 12: with the 3 gyro inputs this gives the paper's 378 parameters.
+    pub hidden: usize,
+}
+
+impl Default for NetworkConfig {
+    fn default() -> Self {
+        NetworkConfig {
+            inputs: InputSet::GYRO,
+            hidden: 12,
+        }
+    }
+}
+
+/// Everything that defines a controller.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// The open-loop gait.
+    pub gait: GaitParams,
+    /// CPG gains and neuron slope (learned with the weights).
+    pub gains: Gains,
+    /// Network shape.
+    pub network: NetworkConfig,
+    /// Network weights, `W1` (hidden x inputs) then `W2` (28 x hidden), row-major. An empty list
+    /// means all zeros (the open loop).
+    #[serde(default)]
+    pub weights: Vec<f64>,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        Self::paper_open_loop()
+    }
+}
+
+fn check_finite(field: &str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ConfigError::NotFinite {
+            field: field.to_string(),
+            value,
+        })
+    }
+}
+
+fn check_range(
+    field: &str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<(), ConfigError> {
+    check_finite(field, value)?;
+    if ok {
+        Ok(())
+    } else {
+        Err(ConfigError::OutOfRange {
+            field: field.to_string(),
+            value,
+            expected,
+        })
+    }
+}
+
+impl ControllerConfig {
+    /// The paper's open-loop gait with a gyro-input network of 12 hidden neurons and all-zero
+    /// weights (so the feedback is zero).
+    pub fn paper_open_loop() -> Self {
+        ControllerConfig {
+            gait: GaitParams::paper(),
+            gains: Gains::DEFAULT,
+            network: NetworkConfig::default(),
+            weights: Vec::new(),
+        }
+    }
+
+    /// Number of network weights for this shape.
+    pub fn weight_count(&self) -> usize {
+        FeedbackNetwork::weight_count(self.network.inputs.len(), self.network.hidden)
+    }
+
+    /// Length of the learned parameter vector: weights + 6 gains.
+    pub fn param_count(&self) -> usize {
+        self.weight_count() + Gains::NAMES.len()
+    }
+
+    /// The weights, with an empty list expanded to zeros.
+    pub fn effective_weights(&self) -> Vec<f64> {
+        if self.weights.is_empty() {
+            vec![0.0; self.weight_count()]
+        } else {
+            self.weights.clone()
+        }
+    }
+
+    /// Check every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let g = &self.gait;
+        check_range(
+            "gait.frequency_hz",
+            g.frequency_hz,
+            g.frequency_hz > 0.0 && g.frequency_hz <= 50.0,
+            "a frequency in (0, 50] Hz",
+        )?;
+        check_range(
+            "gait.duty",
+            g.duty,
+            g.duty > 0.0 && g.duty < 1.0,
+            "a duty factor strictly between 0 and 1",
+        )?;
+        for (name, v) in [
+            ("gait.hip_amplitude", g.hip_amplitude),
+            ("gait.knee_stance_amplitude", g.knee_stance_amplitude),
+            ("gait.knee_swing_amplitude", g.knee_swing_amplitude),
+        ] {
+            check_range(name, v, v >= 0.0, "an amplitude >= 0")?;
+        }
+        for leg in Leg::ALL {
+            check_finite(
+                &format!("gait.hip_offset[{}]", leg.index()),
+                g.hip_offset[leg.index()],
+            )?;
+            check_finite(
+                &format!("gait.knee_offset[{}]", leg.index()),
+                g.knee_offset[leg.index()],
+            )?;
+        }
+        check_finite("gait.psi_hk", g.psi_hk)?;
+        for (name, v) in Gains::NAMES.iter().zip(self.gains.to_array()) {
+            check_range(
+                &format!("gains.{name}"),
+                v,
+                v >= 0.0,
+                "a gain >= 0 (the paper's gains are positive)",
+            )?;
+        }
+        if self.network.inputs.is_empty() {
+            return Err(ConfigError::EmptyNetwork { what: "inputs" });
+        }
+        if self.network.hidden == 0 {
+            return Err(ConfigError::EmptyNetwork { what: "hidden" });
+        }
+        if !self.weights.is_empty() && self.weights.len() != self.weight_count() {
+            return Err(ConfigError::WeightCount {
+                inputs: self.network.inputs.len(),
+                hidden: self.network.hidden,
+                expected: self.weight_count(),
+                found: self.weights.len(),
+            });
+        }
+        for (k, &w) in self.weights.iter().enumerate() {
+            check_finite(&format!("weights[{k}]"), w)?;
+        }
+        Ok(())
+    }
+
+    /// The learned parameter vector `[W, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]`.
+    pub fn param_vector(&self) -> Vec<f64> {
+        let mut v = self.effective_weights();
+        v.extend(self.gains.to_array());
+        v
+    }
+
+    /// A copy with the learned parameters replaced by `v` (see [`Self::param_vector`]).
+    pub fn with_param_vector(&self, v: &[f64]) -> Result<Self, ConfigError> {
+        if v.len() != self.param_count() {
+            return Err(ConfigError::ParamVectorLength {
+                expected: self.param_count(),
+                found: v.len(),
+            });
+        }
+        let (w, g) = v.split_at(self.weight_count());
+        let mut out = self.clone();
+        out.weights = w.to_vec();
+        out.gains = Gains::from_array(g.try_into().expect("six gains"));
+        out.validate()?;
+        Ok(out)
+    }
+
+    /// Name, description and bounds of every entry of the parameter vector, in order.
+    pub fn param_specs(&self) -> Vec<ParamSpec> {
+        let inputs = self.network.inputs.names();
+        let hidden = self.network.hidden;
+        let mut specs = Vec::with_capacity(self.param_count());
+        let weight = |name: String, description: String| ParamSpec {
+            name,
+            description,
+            lower: WEIGHT_BOUNDS.0,
+            upper: WEIGHT_BOUNDS.1,
+            init_range: WEIGHT_INIT_RANGE,
+        };
+        for h in 1..=hidden {
+            for (i, input) in inputs.iter().enumerate() {
+                specs.push(weight(
+                    format!("nn.W1[{h},{}]", i + 1),
+                    format!("weight from input {input} to hidden neuron {h}"),
+                ));
+            }
+        }
+        for o in 0..crate::cpg::FEEDBACK_LEN {
+            let leg = Leg::ALL[o / FEEDBACK_PER_LEG].name();
+            let what = FEEDBACK_NAMES[o % FEEDBACK_PER_LEG];
+            for h in 1..=hidden {
+                specs.push(weight(
+                    format!("nn.W2[{},{h}]", o + 1),
+                    format!("weight from hidden neuron {h} to feedback {leg}.{what}"),
+                ));
+            }
+        }
+        let descriptions = [
+            "convergence gain of the oscillator radii (Eq. 1)",
+            "phase coupling strength between hips (Eq. 10)",
+            "scale of the radius feedback (Eq. 11)",
+            "scale of the phase feedback (Eq. 12)",
+            "scale of the offset feedback (Eq. 13)",
+            "slope of the neuron sigmoid",
+        ];
+        for ((name, desc), (lo, hi)) in Gains::NAMES.iter().zip(descriptions).zip(Gains::BOUNDS) {
+            specs.push(ParamSpec {
+                name: name.to_string(),
+                description: desc.to_string(),
+                lower: lo,
+                upper: hi,
+                init_range: (lo, hi),
+            });
+        }
+        specs
+    }
+}
