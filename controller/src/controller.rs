@@ -15,6 +15,8 @@ pub struct Controller {
     input_names: Vec<String>,
     time: f64,
     feedback: Feedback,
+    /// Targets of the current state, kept so that reading them costs nothing.
+    targets: JointTargets,
 }
 
 impl Controller {
@@ -26,8 +28,10 @@ impl Controller {
             config.network.hidden,
             config.effective_weights(),
         );
+        let cpg = Cpg::new(&config.gait, config.gains);
         Ok(Controller {
-            cpg: Cpg::new(&config.gait, config.gains),
+            targets: cpg.outputs(),
+            cpg,
             network,
             input_names: config.network.inputs.names(),
             time: 0.0,
@@ -44,6 +48,7 @@ impl Controller {
     /// Back to time 0 and the initial state.
     pub fn reset(&mut self) {
         self.cpg = Cpg::new(&self.config.gait, self.config.gains);
+        self.targets = self.cpg.outputs();
         self.time = 0.0;
         self.feedback = [0.0; FEEDBACK_LEN];
     }
@@ -65,7 +70,7 @@ impl Controller {
 
     /// The joint targets at the current time.
     pub fn targets(&self) -> JointTargets {
-        self.cpg.outputs()
+        self.targets
     }
 
     /// Hip phases in `[0, 2 pi)`.
@@ -86,6 +91,7 @@ impl Controller {
     /// Restore a saved dynamic state: CPG state, time and the feedback of the last step.
     pub fn restore(&mut self, state: CpgState, time: f64, feedback: Feedback) {
         self.cpg.set_state(state);
+        self.targets = self.cpg.outputs();
         self.time = time;
         self.feedback = feedback;
     }
@@ -139,6 +145,7 @@ impl Controller {
         self.cpg.step(dt, feedback).map_err(StepError::Diverged)?;
         self.feedback = *feedback;
         self.time += dt;
-        Ok(self.cpg.outputs())
+        self.targets = self.cpg.outputs();
+        Ok(self.targets)
     }
 }

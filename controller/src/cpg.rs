@@ -72,18 +72,21 @@ pub struct Cpg {
     mu_k1: f64,
     mu_k2: f64,
     psi_hk: f64,
-    /// `psi[i][j]`: desired `phi_j - phi_i` (Eq. 10).
-    psi: [[f64; 4]; 4],
+    /// Phase of each leg in the gait pattern; the desired `psi_ij` of Eq. (10) is
+    /// `pattern[j] - pattern[i]`.
+    pattern: [f64; 4],
     gains: Gains,
     state: CpgState,
 }
 
 impl Cpg {
-    /// Largest internal integration step, in seconds. At 1 ms the fastest linearized rate of the
+    /// Largest internal integration step, in seconds. At 2 ms the fastest linearized rate of the
     /// radius dynamics within the gain bounds (`2 gamma (mu + kappa_r)` ~ 300/s) times the step is
-    /// 0.3, far inside RK4's stability region (2.78), and the phase error over a 30 s run is below
-    /// 1e-9 rad.
-    pub const MAX_INTERNAL_STEP: f64 = 1e-3;
+    /// 0.6, well inside RK4's stability region (2.78); the open-loop phase is integrated exactly
+    /// (constant rate) and the trajectories of 6 ms and 5 ms communication steps agree to 1e-6
+    /// (test `communication_step_size_...`). 2 ms rather than 1 ms halves the cost of a step
+    /// (see `fmu/examples/bench_step.rs`); a 6 ms control step is 3 internal steps.
+    pub const MAX_INTERNAL_STEP: f64 = 2e-3;
 
     /// A CPG on its open-loop limit cycle: radii at `sqrt(mu)`, phases at the pattern's offsets,
     /// offsets at the gait's values. The caller validates the parameters
@@ -91,12 +94,6 @@ impl Cpg {
     pub fn new(gait: &GaitParams, gains: Gains) -> Self {
         let (mu_h, mu_k1, mu_k2) = gait.mu();
         let offsets = gait.pattern.phase_offsets();
-        let mut psi = [[0.0; 4]; 4];
-        for (i, row) in psi.iter_mut().enumerate() {
-            for (j, p) in row.iter_mut().enumerate() {
-                *p = offsets[j] - offsets[i];
-            }
-        }
         let mut state = [0.0; STATE_LEN];
         for leg in 0..4 {
             let s = &mut state[leg * STATE_PER_LEG..(leg + 1) * STATE_PER_LEG];
@@ -118,7 +115,7 @@ impl Cpg {
             mu_k1,
             mu_k2,
             psi_hk: gait.psi_hk,
-            psi,
+            pattern: offsets,
             gains,
             state,
         }
@@ -177,6 +174,11 @@ impl Cpg {
     /// Time derivative of the state under feedback `fb` (Eq. 11-18).
     fn derivative(&self, s: &CpgState, fb: &Feedback, ds: &mut CpgState) {
         let g = &self.gains;
+        let mut sin_theta = [0.0; 4];
+        let mut cos_theta = [0.0; 4];
+        for j in 0..4 {
+            (sin_theta[j], cos_theta[j]) = (s[j * STATE_PER_LEG + PHI] - self.pattern[j]).sin_cos();
+        }
         for i in 0..4 {
             let x = &s[i * STATE_PER_LEG..(i + 1) * STATE_PER_LEG];
             let f = &fb[i * FEEDBACK_PER_LEG..(i + 1) * FEEDBACK_PER_LEG];
@@ -184,12 +186,15 @@ impl Cpg {
 
             // Eq. (11)
             d[R_H] = g.gamma * (self.mu_h + g.kappa_r * f[F_HR] - x[R_H] * x[R_H]) * x[R_H];
-            // Eq. (12): coupling to every other hip with one gain w.
+            // Eq. (12): coupling to every other hip with one gain w. With
+            // psi_ij = pattern_j - pattern_i and theta = phi - pattern, the term
+            // sin(phi_j - phi_i - psi_ij) = sin(theta_j - theta_i)
+            //                             = sin(theta_j) cos(theta_i) - cos(theta_j) sin(theta_i),
+            // so four sin/cos pairs serve all twelve pairs.
             let mut coupling = 0.0;
             for j in 0..4 {
                 if j != i {
-                    let phi_j = s[j * STATE_PER_LEG + PHI];
-                    coupling += (phi_j - x[PHI] - self.psi[i][j]).sin();
+                    coupling += sin_theta[j] * cos_theta[i] - cos_theta[j] * sin_theta[i];
                 }
             }
             d[PHI] = self.omega + g.coupling * coupling + g.kappa_phi * f[F_HPHI];
@@ -214,7 +219,7 @@ impl Cpg {
         }
     }
 
-    /// Advance the state by `dt` seconds under constant feedback `fb`, in `ceil(dt / 1 ms)` equal
+    /// Advance the state by `dt` seconds under constant feedback `fb`, in `ceil(dt / 2 ms)` equal
     /// RK4 steps. Returns the index of the first non-finite state value if the integration
     /// diverged (the state is then left unchanged).
     pub fn step(&mut self, dt: f64, fb: &Feedback) -> Result<(), usize> {

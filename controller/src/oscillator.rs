@@ -4,6 +4,15 @@ use std::f64::consts::{PI, TAU};
 
 /// `phi mod 2 pi`, in `[0, 2 pi)`.
 pub fn wrap_phase(phi: f64) -> f64 {
+    // Phases stay within one period of [0, 2 pi) between wraps; the subtraction is then exact
+    // (Sterbenz) and gives what `rem_euclid` would, without a call to fmod (which the cdylib links
+    // from a slow software implementation).
+    if (0.0..TAU).contains(&phi) {
+        return phi;
+    }
+    if (TAU..2.0 * TAU).contains(&phi) {
+        return phi - TAU;
+    }
     let w = phi.rem_euclid(TAU);
     // rem_euclid can return exactly TAU for tiny negative inputs.
     if w >= TAU {
@@ -31,7 +40,8 @@ pub fn phase_filter(phi: f64, duty: f64) -> f64 {
 /// `[0, 1)`; it runs through `[0, 1)` once in each half of the knee cycle.
 pub fn knee_half_phase(phi_k: f64) -> f64 {
     let cycles = wrap_phase(phi_k) / TAU;
-    2.0 * (cycles % 0.5)
+    // cycles is in [0, 1): `cycles mod 0.5`, exactly.
+    2.0 * if cycles >= 0.5 { cycles - 0.5 } else { cycles }
 }
 
 /// Whether the knee phase is in its first half (Eq. 7: `phi_2pi < pi`), where the stance radius

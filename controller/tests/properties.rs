@@ -320,13 +320,25 @@ fn communication_step_size_does_not_change_the_trajectory_beyond_integration_err
     let cfg = ControllerConfig::paper_open_loop();
     let mut a = Controller::new(&cfg).unwrap();
     let mut b = Controller::new(&cfg).unwrap();
-    for _ in 0..1000 {
-        a.step(0.006, &[], false).unwrap();
+    // perturbed radii, so that the integration error of the radius dynamics shows
+    let mut s = *a.cpg().state();
+    for leg in 0..4 {
+        s[leg * STATE_PER_LEG] *= 0.5;
+        s[leg * STATE_PER_LEG + 4] *= 1.5;
     }
-    for _ in 0..3000 {
-        b.step(0.002, &[], false).unwrap();
+    a.restore(s, 0.0, ZERO);
+    b.restore(s, 0.0, ZERO);
+    let mut worst: f64 = 0.0;
+    for _ in 0..200 {
+        for _ in 0..5 {
+            a.step(0.006, &[], false).unwrap();
+        }
+        for _ in 0..6 {
+            b.step(0.005, &[], false).unwrap();
+        }
+        for (x, y) in a.targets().iter().zip(b.targets()) {
+            worst = worst.max((x - y).abs());
+        }
     }
-    for (x, y) in a.targets().iter().zip(b.targets()) {
-        assert!((x - y).abs() < 1e-9, "{x} vs {y}");
-    }
+    assert!(worst < 1e-6, "6 ms and 5 ms steps differ by {worst}");
 }

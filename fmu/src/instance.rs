@@ -110,16 +110,17 @@ impl Logger {
         }
         if let Some(cb) = self.callback {
             let cat = to_cstring(LOG_CATEGORIES[category as usize].0);
-            let msg = to_cstring(message);
-            // The message goes through "%s" so that a '%' in it is never read as a format.
+            // The logger's message is a printf format. The text is passed as the format with '%'
+            // doubled, rather than through "%s", because masters that cannot read C varargs
+            // (Python's ctypes: fmpy) print the format string as it is.
+            let msg = to_cstring(&message.replace('%', "%%"));
             unsafe {
                 cb(
                     self.environment,
                     self.instance_name.as_ptr(),
                     status,
                     cat.as_ptr(),
-                    c"%s".as_ptr() as *const c_char,
-                    msg.as_ptr(),
+                    msg.as_ptr() as *const c_char,
                 )
             };
         }

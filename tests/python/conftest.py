@@ -1,0 +1,117 @@
+"""Shared fixtures: the packaged FMU, fmpy slaves with a capturing logger, the Rust helpers."""
+
+import pathlib
+import shutil
+import subprocess
+import tempfile
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy import calloc, free
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2StepFinishedTYPE,
+)
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU = ROOT / "target" / "fmu" / "CpgFeedbackController.fmu"
+RELEASE = ROOT / "target" / "release"
+
+
+def need(path: pathlib.Path, how: str) -> pathlib.Path:
+    if not path.exists():
+        pytest.fail(f"{path.relative_to(ROOT)} is missing; {how}")
+    return path
+
+
+@pytest.fixture(scope="session")
+def fmu_path() -> pathlib.Path:
+    return need(FMU, "run `make fmu` (make test does it) to package the FMU")
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    return read_model_description(str(fmu_path))
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path):
+    d = extract(str(fmu_path))
+    yield d
+    shutil.rmtree(d, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def vr(model_description):
+    """Variable name -> value reference."""
+    return {v.name: v.valueReference for v in model_description.modelVariables}
+
+
+@pytest.fixture()
+def tmp(tmp_path):
+    return tmp_path
+
+
+def rust_example(name: str) -> pathlib.Path:
+    return need(RELEASE / "examples" / name, "run `make fmu` (it builds the Rust examples the tests use)")
+
+
+class Log:
+    """Captures the FMU's log messages: list of (instance, status, category, message)."""
+
+    def __init__(self):
+        self.messages = []
+
+        def logger(env, instance, status, category, message):
+            self.messages.append(
+                (
+                    (instance or b"").decode(),
+                    status,
+                    (category or b"").decode(),
+                    (message or b"").decode(),
+                )
+            )
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        self.callbacks.stepFinished = fmi2StepFinishedTYPE()
+        self.callbacks.componentEnvironment = None
+
+    def errors(self):
+        return [m for m in self.messages if m[2] == "logStatusError"]
+
+    def last_error(self):
+        errs = self.errors()
+        return errs[-1][3] if errs else ""
+
+
+def make_slave(model_description, unzipdir, name="ctl", guid=None):
+    return FMU2Slave(
+        guid=model_description.guid if guid is None else guid,
+        unzipDirectory=unzipdir,
+        modelIdentifier=model_description.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+
+
+@pytest.fixture()
+def slave(model_description, unzipdir):
+    """An instantiated slave with logging on and a capturing logger: (slave, log)."""
+    log = Log()
+    s = make_slave(model_description, unzipdir)
+    s.instantiate(loggingOn=True, callbacks=log.callbacks)
+    yield s, log
+    s.freeInstance()
+
+
+def initialized(s, start=0.0, stop=None):
+    s.setupExperiment(startTime=start, stopTime=stop)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    return s
