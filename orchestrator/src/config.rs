@@ -1,0 +1,653 @@
+//! The run configuration: experiment presets, a TOML file over them, command-line flags over
+//! that. The resolved configuration is written to the run directory as `config.toml`, and a
+//! resumed run reads it back from there.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::fitness::FitnessWeights;
+use crate::world::World;
+
+/// The paper's experiments (Section III).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Experiment {
+    /// Flat ground, fitness with the angle terms (III-B).
+    Flat,
+    /// Three descending slopes, 0.3/0.4/0.5 rad, distance only (III-C).
+    Slope,
+    /// Three random height maps of 4/5/6 cm (III-D).
+    #[value(name = "heightmap")]
+    #[serde(rename = "heightmap")]
+    HeightMap,
+}
+
+/// The network's sensory input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Sensor {
+    /// The gyroscope's 3 body rates, every control step.
+    Gyro,
+    /// Optical flow averaged over K image regions (2K values), every camera frame.
+    Camera,
+    /// Both, fused by concatenation.
+    Both,
+}
+
+impl Sensor {
+    /// Network inputs for `flow_regions` camera regions.
+    pub fn inputs(self, flow_regions: usize) -> usize {
+        match self {
+            Sensor::Gyro => 3,
+            Sensor::Camera => 2 * flow_regions,
+            Sensor::Both => 3 + 2 * flow_regions,
+        }
+    }
+}
+
+/// Network outputs: per leg hip {F^r, F^phi, F^o}, knee {F^r, F^o}, abduction {F^r, F^o}.
+pub const FEEDBACK_OUTPUTS: usize = 28;
+/// The gains learned with the weights: gamma, w, kappa_r, kappa_phi, kappa_o, lambda.
+pub const LEARNED_GAINS: usize = 6;
+
+/// Length of the parameter vector `[W^D, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]` of a
+/// network without biases: `inputs x hidden + hidden x 28 + 6` (3 gyro inputs, 12 hidden: 378,
+/// the paper's count).
+pub fn parameter_count(inputs: usize, hidden: usize) -> usize {
+    inputs * hidden + hidden * FEEDBACK_OUTPUTS + LEARNED_GAINS
+}
+
+/// PSO settings (the anchor's defaults; see the `pso` crate).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PsoSettings {
+    /// Swarm size (paper: 100).
+    pub particles: usize,
+    /// Iterations, the initial swarm included (paper: 300).
+    pub iterations: usize,
+    /// Worker threads (never changes the result).
+    pub workers: usize,
+    /// Run seed.
+    pub seed: u64,
+    /// Constriction factor.
+    pub chi: f64,
+    /// Cognitive coefficient.
+    pub c1: f64,
+    /// Social coefficient.
+    pub c2: f64,
+    /// `global` or `ring`.
+    pub topology: TopologyName,
+    /// Neighbours on each side for `ring`.
+    pub ring_radius: usize,
+    /// `reflect` or `periodic`.
+    pub boundary: pso::Boundary,
+}
+
+/// The topology's name in the config file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TopologyName {
+    /// Global best.
+    Global,
+    /// Ring of `ring_radius` neighbours on each side.
+    Ring,
+}
+
+/// The network's shape.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetworkSettings {
+    /// Hidden neurons (paper: 12, which gives its 378 parameters with the gyro).
+    pub hidden: usize,
+    /// Camera image regions K the flow is averaged over (paper: 4 quarters, 8 values).
+    pub flow_regions: usize,
+}
+
+/// One episode's timing.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EpisodeSettings {
+    /// Simulated time, s (tau of Eq. 20-21 unless the robot falls first).
+    pub duration_s: f64,
+    /// Control step, s (paper: 6 ms, 167 Hz; the gyro is read every step).
+    pub control_step_s: f64,
+    /// Camera frame period, s (paper: 50 Hz).
+    pub camera_period_s: f64,
+    /// The start position is drawn uniformly within +- this many m along the course (paper's
+    /// generalization tests: 0.1; training: 0).
+    pub start_offset_m: f64,
+}
+
+/// The whole configuration of a training run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    /// The experiment preset the rest started from.
+    pub experiment: Experiment,
+    /// The network's input.
+    pub sensor: Sensor,
+    /// PSO settings.
+    pub pso: PsoSettings,
+    /// Network shape.
+    pub network: NetworkSettings,
+    /// Episode timing.
+    pub episode: EpisodeSettings,
+    /// Eq. (20)-(21) exponents.
+    pub fitness: FitnessWeights,
+    /// Each particle is evaluated in every one of these worlds; its fitness is the mean.
+    pub worlds: Vec<World>,
+}
+
+impl RunConfig {
+    /// The preset of an experiment with a sensor.
+    ///
+    /// Choices the paper leaves open, stated here: beta = 1 for flat and height map (the paper
+    /// uses Eq. 19 with its angle terms there, with no value; beta = 1 makes a mean tilt of
+    /// 0.1 rad cost 9% per angle); episode lengths 10 s (flat, height map: 2 m at the gait's
+    /// 0.4 m/s takes 5 s) and 20 s (slope: 3.9 m, slower downhill); height-map seeds 1, 2, 3.
+    pub fn preset(experiment: Experiment, sensor: Sensor) -> Self {
+        let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let (beta, duration_s, worlds) = match experiment {
+            Experiment::Flat => (1.0, 10.0, vec![World::Flat { course_m: None }]),
+            Experiment::Slope => (
+                0.0,
+                20.0,
+                [0.3, 0.4, 0.5]
+                    .map(|angle_rad| World::Slope {
+                        angle_rad,
+                        course_m: 3.9,
+                    })
+                    .to_vec(),
+            ),
+            Experiment::HeightMap => (
+                1.0,
+                10.0,
+                [(0.04, 1), (0.05, 2), (0.06, 3)]
+                    .map(|(h_max_m, seed)| World::HeightMap {
+                        h_max_m,
+                        seed,
+                        course_m: 2.0,
+                    })
+                    .to_vec(),
+            ),
+        };
+        RunConfig {
+            experiment,
+            sensor,
+            pso: PsoSettings {
+                particles: 100,
+                iterations: 300,
+                workers,
+                seed: 0,
+                chi: 0.729,
+                c1: 2.05,
+                c2: 2.05,
+                topology: TopologyName::Global,
+                ring_radius: 1,
+                boundary: pso::Boundary::Reflect,
+            },
+            network: NetworkSettings {
+                hidden: 12,
+                flow_regions: 4,
+            },
+            episode: EpisodeSettings {
+                duration_s,
+                control_step_s: 0.006,
+                camera_period_s: 0.02,
+                start_offset_m: 0.0,
+            },
+            fitness: FitnessWeights {
+                beta_pitch: beta,
+                beta_roll: beta,
+            },
+            worlds,
+        }
+    }
+
+    /// Number of network inputs.
+    pub fn inputs(&self) -> usize {
+        self.sensor.inputs(self.network.flow_regions)
+    }
+
+    /// Length of the parameter vector.
+    pub fn parameter_count(&self) -> usize {
+        parameter_count(self.inputs(), self.network.hidden)
+    }
+
+    /// The `pso` crate's configuration.
+    pub fn pso_config(&self) -> pso::PsoConfig {
+        let p = &self.pso;
+        pso::PsoConfig {
+            particles: p.particles,
+            iterations: p.iterations,
+            chi: p.chi,
+            c1: p.c1,
+            c2: p.c2,
+            topology: match p.topology {
+                TopologyName::Global => pso::Topology::Global,
+                TopologyName::Ring => pso::Topology::Ring {
+                    radius: p.ring_radius,
+                },
+            },
+            boundary: p.boundary,
+            direction: pso::Direction::Maximize,
+            seed: p.seed,
+            workers: p.workers,
+        }
+    }
+
+    /// What makes two runs evaluate the same problem (experiment, sensor, network, episode,
+    /// fitness, worlds), as a string for the checkpoint fingerprint.
+    pub fn problem_tag(&self) -> String {
+        #[derive(Serialize)]
+        struct Tag<'a> {
+            experiment: Experiment,
+            sensor: Sensor,
+            network: &'a NetworkSettings,
+            episode: &'a EpisodeSettings,
+            fitness: &'a FitnessWeights,
+            worlds: &'a [World],
+        }
+        serde_json::to_string(&Tag {
+            experiment: self.experiment,
+            sensor: self.sensor,
+            network: &self.network,
+            episode: &self.episode,
+            fitness: &self.fitness,
+            worlds: &self.worlds,
+        })
+        .expect("plain data serializes")
+    }
+
+    /// Checks every value; the error names the key and the fix.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let invalid = |key: &str, message: String| {
+            Err(ConfigError::Invalid {
+                key: key.to_string(),
+                message,
+            })
+        };
+        let p = &self.pso;
+        for (key, v, min) in [
+            ("pso.particles", p.particles, 1),
+            ("pso.iterations", p.iterations, 1),
+            ("pso.workers", p.workers, 1),
+            ("network.hidden", self.network.hidden, 1),
+        ] {
+            if v < min {
+                return invalid(key, format!("is {v}; it must be at least {min}"));
+            }
+        }
+        if self.sensor != Sensor::Gyro && self.network.flow_regions == 0 {
+            return invalid(
+                "network.flow_regions",
+                "is 0; the camera needs at least 1 region (paper: 4)".into(),
+            );
+        }
+        if p.seed > i64::MAX as u64 {
+            return invalid(
+                "pso.seed",
+                format!(
+                    "is {}; TOML integers stop at {} — use a smaller seed",
+                    p.seed,
+                    i64::MAX
+                ),
+            );
+        }
+        for (key, v) in [("pso.chi", p.chi), ("pso.c1", p.c1), ("pso.c2", p.c2)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return invalid(key, format!("is {v}; it must be a finite number >= 0 (anchor: chi 0.729, c1 = c2 = 2.05)"));
+            }
+        }
+        if p.topology == TopologyName::Ring && p.ring_radius == 0 {
+            return invalid(
+                "pso.ring_radius",
+                "is 0; a ring needs at least 1 neighbour per side".into(),
+            );
+        }
+        let e = &self.episode;
+        for (key, v) in [
+            ("episode.duration_s", e.duration_s),
+            ("episode.control_step_s", e.control_step_s),
+            ("episode.camera_period_s", e.camera_period_s),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return invalid(key, format!("is {v}; it must be a number of seconds > 0"));
+            }
+        }
+        if e.control_step_s > e.duration_s {
+            return invalid(
+                "episode.control_step_s",
+                format!("is {} s, longer than the episode", e.control_step_s),
+            );
+        }
+        if !(e.start_offset_m.is_finite() && e.start_offset_m >= 0.0) {
+            return invalid(
+                "episode.start_offset_m",
+                format!("is {}; it must be >= 0 m", e.start_offset_m),
+            );
+        }
+        for (key, v) in [
+            ("fitness.beta_pitch", self.fitness.beta_pitch),
+            ("fitness.beta_roll", self.fitness.beta_roll),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return invalid(
+                    key,
+                    format!("is {v}; it must be >= 0 (0 ignores the angle)"),
+                );
+            }
+        }
+        if self.worlds.is_empty() {
+            return invalid(
+                "worlds",
+                "is empty; give at least one [[worlds]] table".into(),
+            );
+        }
+        for (i, w) in self.worlds.iter().enumerate() {
+            if let Err(m) = w.validate() {
+                return invalid(&format!("worlds[{i}]"), m);
+            }
+        }
+        Ok(())
+    }
+
+    /// The configuration as TOML.
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).expect("a validated config serializes")
+    }
+
+    /// Reads a complete configuration (a run directory's resolved `config.toml`).
+    pub fn from_resolved_file(path: &Path) -> Result<Self, ConfigError> {
+        let text = read(path)?;
+        let cfg: RunConfig = toml::from_str(&text).map_err(|e| ConfigError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// The preset of `experiment`/`sensor` (or the file's own `experiment`/`sensor` keys when
+    /// the caller gives none; else slope and gyro), with the file's values over it. Keys the file
+    /// leaves out keep the preset's value; a `worlds` list replaces the preset's list whole.
+    /// Not validated yet: apply command-line overrides first, then call [`RunConfig::validate`].
+    pub fn from_file_over_preset(
+        path: &Path,
+        experiment: Option<Experiment>,
+        sensor: Option<Sensor>,
+    ) -> Result<Self, ConfigError> {
+        let text = read(path)?;
+        let file: ConfigFile = toml::from_str(&text).map_err(|e| ConfigError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let experiment = experiment.or(file.experiment).unwrap_or(Experiment::Slope);
+        let sensor = sensor.or(file.sensor).unwrap_or(Sensor::Gyro);
+        let mut cfg = RunConfig::preset(experiment, sensor);
+        file.apply(&mut cfg);
+        Ok(cfg)
+    }
+}
+
+fn read(path: &Path) -> Result<String, ConfigError> {
+    std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// Why a configuration was refused.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("cannot read config file {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML for a run configuration (the message has the line, the key
+    /// and what was expected).
+    #[error("config file {} is invalid: {message}\n(see `orchestrate config` for a complete example)", path.display())]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// TOML's message.
+        message: String,
+    },
+    /// A value is out of its domain.
+    #[error("config key `{key}` {message}")]
+    Invalid {
+        /// Dotted key, e.g. `pso.particles`.
+        key: String,
+        /// The value and the fix.
+        message: String,
+    },
+}
+
+/// A config file: every key optional, unknown keys refused (typos are errors, not silence).
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ConfigFile {
+    experiment: Option<Experiment>,
+    sensor: Option<Sensor>,
+    #[serde(default)]
+    pso: PsoFile,
+    #[serde(default)]
+    network: NetworkFile,
+    #[serde(default)]
+    episode: EpisodeFile,
+    #[serde(default)]
+    fitness: FitnessFile,
+    worlds: Option<Vec<World>>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PsoFile {
+    particles: Option<usize>,
+    iterations: Option<usize>,
+    workers: Option<usize>,
+    seed: Option<u64>,
+    chi: Option<f64>,
+    c1: Option<f64>,
+    c2: Option<f64>,
+    topology: Option<TopologyName>,
+    ring_radius: Option<usize>,
+    boundary: Option<pso::Boundary>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NetworkFile {
+    hidden: Option<usize>,
+    flow_regions: Option<usize>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EpisodeFile {
+    duration_s: Option<f64>,
+    control_step_s: Option<f64>,
+    camera_period_s: Option<f64>,
+    start_offset_m: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FitnessFile {
+    beta_pitch: Option<f64>,
+    beta_roll: Option<f64>,
+    /// Sets both (the paper uses beta_P = beta_R).
+    beta: Option<f64>,
+}
+
+fn set<T>(slot: &mut T, value: Option<T>) {
+    if let Some(v) = value {
+        *slot = v;
+    }
+}
+
+impl ConfigFile {
+    fn apply(self, c: &mut RunConfig) {
+        let (p, f) = (&mut c.pso, self.pso);
+        set(&mut p.particles, f.particles);
+        set(&mut p.iterations, f.iterations);
+        set(&mut p.workers, f.workers);
+        set(&mut p.seed, f.seed);
+        set(&mut p.chi, f.chi);
+        set(&mut p.c1, f.c1);
+        set(&mut p.c2, f.c2);
+        set(&mut p.topology, f.topology);
+        set(&mut p.ring_radius, f.ring_radius);
+        set(&mut p.boundary, f.boundary);
+        set(&mut c.network.hidden, self.network.hidden);
+        set(&mut c.network.flow_regions, self.network.flow_regions);
+        let (e, f) = (&mut c.episode, self.episode);
+        set(&mut e.duration_s, f.duration_s);
+        set(&mut e.control_step_s, f.control_step_s);
+        set(&mut e.camera_period_s, f.camera_period_s);
+        set(&mut e.start_offset_m, f.start_offset_m);
+        set(&mut c.fitness.beta_pitch, self.fitness.beta);
+        set(&mut c.fitness.beta_roll, self.fitness.beta);
+        set(&mut c.fitness.beta_pitch, self.fitness.beta_pitch);
+        set(&mut c.fitness.beta_roll, self.fitness.beta_roll);
+        set(&mut c.worlds, self.worlds);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(name: &str, text: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("orchestrator-config-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    #[test]
+    fn the_gyro_preset_has_the_papers_378_parameters() {
+        let c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        assert_eq!(c.parameter_count(), 378);
+        assert_eq!((c.pso.particles, c.pso.iterations), (100, 300));
+        assert_eq!(c.fitness.beta_pitch, 0.0);
+        assert_eq!(c.worlds.len(), 3);
+        assert_eq!(
+            c.worlds[2],
+            World::Slope {
+                angle_rad: 0.5,
+                course_m: 3.9
+            }
+        );
+        // Camera: 8 flow values.
+        assert_eq!(
+            RunConfig::preset(Experiment::Slope, Sensor::Camera).inputs(),
+            8
+        );
+        assert_eq!(
+            RunConfig::preset(Experiment::Flat, Sensor::Both).inputs(),
+            11
+        );
+        for e in [Experiment::Flat, Experiment::Slope, Experiment::HeightMap] {
+            RunConfig::preset(e, Sensor::Both).validate().unwrap();
+        }
+    }
+
+    #[test]
+    fn resolved_config_round_trips_through_toml() {
+        let c = RunConfig::preset(Experiment::HeightMap, Sensor::Camera);
+        let path = write("resolved.toml", &c.to_toml());
+        assert_eq!(RunConfig::from_resolved_file(&path).unwrap(), c);
+    }
+
+    #[test]
+    fn a_file_overrides_the_preset_key_by_key() {
+        let path = write(
+            "partial.toml",
+            r#"
+experiment = "heightmap"
+[pso]
+particles = 20
+boundary = "periodic"
+[fitness]
+beta = 0.5
+[[worlds]]
+kind = "heightmap"
+h_max_m = 0.05
+seed = 9
+course_m = 2.0
+"#,
+        );
+        let c = RunConfig::from_file_over_preset(&path, None, Some(Sensor::Camera)).unwrap();
+        assert_eq!(c.experiment, Experiment::HeightMap);
+        assert_eq!(c.sensor, Sensor::Camera);
+        assert_eq!(c.pso.particles, 20);
+        assert_eq!(c.pso.iterations, 300, "untouched keys keep the preset");
+        assert_eq!(c.pso.boundary, pso::Boundary::Periodic);
+        assert_eq!((c.fitness.beta_pitch, c.fitness.beta_roll), (0.5, 0.5));
+        assert_eq!(
+            c.worlds,
+            vec![World::HeightMap {
+                h_max_m: 0.05,
+                seed: 9,
+                course_m: 2.0
+            }]
+        );
+    }
+
+    #[test]
+    fn malformed_files_name_the_key_and_the_line() {
+        let path = write("typo.toml", "[pso]\npartcles = 20\n");
+        let e = RunConfig::from_file_over_preset(&path, None, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("partcles") && e.contains("particles") && e.contains("typo.toml"),
+            "{e}"
+        );
+        let path = write("type.toml", "[pso]\nparticles = \"many\"\n");
+        let e = RunConfig::from_file_over_preset(&path, None, None)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 2") && e.contains("particles"), "{e}");
+        let path = write("world.toml", "[[worlds]]\nkind = \"hill\"\n");
+        let e = RunConfig::from_file_over_preset(&path, None, None)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("hill") && e.contains("slope"), "{e}");
+        let e = RunConfig::from_file_over_preset(Path::new("/nonexistent/x.toml"), None, None)
+            .unwrap_err();
+        assert!(e.to_string().contains("cannot read config file"));
+    }
+
+    #[test]
+    fn bad_values_name_the_key() {
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.pso.particles = 0;
+        assert!(c
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("config key `pso.particles` is 0"));
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.worlds[1] = World::Slope {
+            angle_rad: 23.0,
+            course_m: 3.9,
+        };
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("`worlds[1]`") && e.contains("radians"), "{e}");
+        let mut c = RunConfig::preset(Experiment::Flat, Sensor::Gyro);
+        c.episode.duration_s = -1.0;
+        assert!(c
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("episode.duration_s"));
+    }
+}

@@ -1,0 +1,142 @@
+//! The seam between the optimizer and the simulation: the co-simulation master (the controller
+//! FMU with the plant) implements [`Backend`] and [`EpisodeRunner`]; everything else in this
+//! crate only sees these traits.
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::{RunConfig, Sensor};
+use crate::fitness::EpisodeRecorder;
+use crate::world::World;
+
+/// What one episode is asked to be.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeSpec {
+    /// The only source of the episode's randomness (sensor noise, start offset, ...): a hash of
+    /// (run seed, iteration, particle, world), so it does not depend on the worker.
+    pub seed: u64,
+    /// Simulated time, s.
+    pub duration_s: f64,
+    /// Control step, s.
+    pub control_step_s: f64,
+    /// Camera frame period, s.
+    pub camera_period_s: f64,
+    /// Start position drawn within +- this many m along the course.
+    pub start_offset_m: f64,
+    /// The network's input.
+    pub sensor: Sensor,
+    /// Hidden neurons.
+    pub hidden: usize,
+    /// Camera regions.
+    pub flow_regions: usize,
+}
+
+impl EpisodeSpec {
+    /// The spec of an episode of `config` with randomness `seed`.
+    pub fn from_config(config: &RunConfig, seed: u64) -> Self {
+        EpisodeSpec {
+            seed,
+            duration_s: config.episode.duration_s,
+            control_step_s: config.episode.control_step_s,
+            camera_period_s: config.episode.camera_period_s,
+            start_offset_m: config.episode.start_offset_m,
+            sensor: config.sensor,
+            hidden: config.network.hidden,
+            flow_regions: config.network.flow_regions,
+        }
+    }
+}
+
+/// What an episode produced.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeOutcome {
+    /// The samples the fitness is computed from (up to the fall, if any).
+    pub recording: EpisodeRecorder,
+    /// The robot fell (or the simulation blew up) and the episode ended early.
+    pub fallen: bool,
+    /// Why it fell, for the log (e.g. "trunk touched the ground at t = 3.2 s").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+/// Runs episodes; one per worker thread, created on that thread and kept for the whole run (so
+/// it may hold an FMU instance and a physics world, and need not be `Send`).
+pub trait EpisodeRunner {
+    /// Runs parameter vector `params` in `world`.
+    ///
+    /// A robot that falls or a simulation that turns non-finite is an outcome (`fallen: true`,
+    /// with the samples up to then), not an error. `Err` means this runner is broken (the FMU
+    /// refused a call, a file is missing) and stops the training run with that error.
+    fn run(
+        &mut self,
+        params: &[f64],
+        world: &World,
+        spec: &EpisodeSpec,
+    ) -> anyhow::Result<EpisodeOutcome>;
+}
+
+/// Provides what the optimizer needs from the simulation side.
+pub trait Backend: Sync {
+    /// The per-thread episode runner; it may borrow the backend (e.g. a loaded FMU library).
+    type Runner<'a>: EpisodeRunner
+    where
+        Self: 'a;
+
+    /// The search space for `config`: one dimension per parameter, with bounds and initial
+    /// ranges (network weights start near 0). Its layout is the controller's.
+    fn search_space(&self, config: &RunConfig) -> anyhow::Result<pso::SearchSpace>;
+
+    /// Creates the runner of worker thread `worker`.
+    fn make_runner(&self, worker: usize, config: &RunConfig) -> anyhow::Result<Self::Runner<'_>>;
+
+    /// The open-loop parameter vector of `config` (all network weights 0, default gains): the
+    /// baseline `generalize` compares a learned vector with.
+    fn open_loop_params(&self, config: &RunConfig) -> Vec<f64>;
+
+    /// The document written as `best_params.json` (default: fitness and the raw vector).
+    fn best_params_document(
+        &self,
+        config: &RunConfig,
+        params: &[f64],
+        fitness: f64,
+    ) -> serde_json::Value {
+        serde_json::json!({
+            "experiment": config.experiment,
+            "sensor": config.sensor,
+            "hidden": config.network.hidden,
+            "fitness": fitness,
+            "params": params,
+        })
+    }
+}
+
+/// The backend of the binary until the co-simulation master is wired in. It has no values:
+/// [`unwired`] is the only way to "get" one, and it returns an error.
+#[derive(Debug, Clone, Copy)]
+pub enum Unwired {}
+
+/// The error of every command that needs a simulation, until the master is wired in.
+pub fn unwired() -> anyhow::Result<Unwired> {
+    anyhow::bail!(
+        "the co-simulation master (controller FMU + ODE plant) is not wired into `orchestrate` yet; \
+         only `orchestrate config` works in this build"
+    )
+}
+
+impl EpisodeRunner for Unwired {
+    fn run(&mut self, _: &[f64], _: &World, _: &EpisodeSpec) -> anyhow::Result<EpisodeOutcome> {
+        match *self {}
+    }
+}
+
+impl Backend for Unwired {
+    type Runner<'a> = Unwired;
+    fn search_space(&self, _: &RunConfig) -> anyhow::Result<pso::SearchSpace> {
+        match *self {}
+    }
+    fn make_runner(&self, _: usize, _: &RunConfig) -> anyhow::Result<Unwired> {
+        match *self {}
+    }
+    fn open_loop_params(&self, _: &RunConfig) -> Vec<f64> {
+        match *self {}
+    }
+}

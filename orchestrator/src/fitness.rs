@@ -1,0 +1,261 @@
+//! The fitness of paper Eq. (19)-(21):
+//!
+//! `F = rho * Theta_P * Theta_R`, `Theta_X = (1 / (1 + (1/tau) * integral_0^tau |theta_X(t)| dt))^beta_X`
+//!
+//! with `rho` the travelled distance in m (capped at the world's finish line), `tau` the
+//! episode's duration in s, `theta_P`/`theta_R` the trunk's pitch and roll **in radians**, and
+//! `beta_P`, `beta_R` the weights of the angle terms (`beta = 0` ignores the angles: the slope
+//! experiment's fitness is the distance alone). A particle's fitness is the mean of `F` over
+//! the worlds it is evaluated in.
+
+use serde::{Deserialize, Serialize};
+
+/// Accumulates an episode's samples: the master calls [`EpisodeRecorder::record`] once per
+/// control step.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeRecorder {
+    /// Simulated time recorded, s (tau).
+    pub duration_s: f64,
+    /// Forward distance from the start at the last sample, m.
+    pub distance_m: f64,
+    /// Integral of |pitch| over time, rad s.
+    pub pitch_integral: f64,
+    /// Integral of |roll| over time, rad s.
+    pub roll_integral: f64,
+    /// Samples taken in.
+    pub samples: u64,
+    /// A non-finite sample arrived (an exploding simulation): it and everything after it were
+    /// ignored, and the episode is to be scored as fallen at that point.
+    pub diverged: bool,
+}
+
+impl EpisodeRecorder {
+    /// An empty recorder.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Takes in one control step of length `dt` s, ending with the trunk `forward_m` m ahead of
+    /// its start (along the course) at `pitch_rad`, `roll_rad`. The integrals use the rectangle
+    /// rule on the step's end values, exact enough at the 6 ms control step.
+    pub fn record(&mut self, dt: f64, forward_m: f64, pitch_rad: f64, roll_rad: f64) {
+        if self.diverged {
+            return;
+        }
+        if ![dt, forward_m, pitch_rad, roll_rad]
+            .iter()
+            .all(|v| v.is_finite())
+            || dt < 0.0
+        {
+            log::warn!(
+                "non-finite episode sample (dt {dt}, forward {forward_m}, pitch {pitch_rad}, roll {roll_rad}); scoring the episode as fallen here"
+            );
+            self.diverged = true;
+            return;
+        }
+        self.duration_s += dt;
+        self.distance_m = forward_m;
+        self.pitch_integral += pitch_rad.abs() * dt;
+        self.roll_integral += roll_rad.abs() * dt;
+        self.samples += 1;
+    }
+
+    /// Mean |pitch| over the episode, rad (0 for an empty episode).
+    pub fn mean_abs_pitch(&self) -> f64 {
+        mean(self.pitch_integral, self.duration_s)
+    }
+
+    /// Mean |roll| over the episode, rad (0 for an empty episode).
+    pub fn mean_abs_roll(&self) -> f64 {
+        mean(self.roll_integral, self.duration_s)
+    }
+}
+
+fn mean(integral: f64, duration: f64) -> f64 {
+    if duration > 0.0 {
+        integral / duration
+    } else {
+        0.0
+    }
+}
+
+/// The exponents of Eq. (20)-(21).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitnessWeights {
+    /// `beta_P`.
+    pub beta_pitch: f64,
+    /// `beta_R`.
+    pub beta_roll: f64,
+}
+
+/// One episode's fitness and its factors.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeScore {
+    /// `rho`: forward distance, clamped to `[0, finish]`, m.
+    pub rho: f64,
+    /// `Theta_P`, Eq. (20).
+    pub theta_pitch: f64,
+    /// `Theta_R`, Eq. (21).
+    pub theta_roll: f64,
+    /// `F`, Eq. (19).
+    pub fitness: f64,
+    /// Mean |pitch|, rad.
+    pub mean_abs_pitch: f64,
+    /// Mean |roll|, rad.
+    pub mean_abs_roll: f64,
+    /// `tau`, s.
+    pub duration_s: f64,
+    /// The finish line was reached.
+    pub finished: bool,
+}
+
+/// `Theta = (1 / (1 + mean |angle|))^beta`, Eq. (20)/(21), where `mean |angle|` is
+/// `(1/tau) * integral |angle| dt` in rad.
+pub fn theta(mean_abs_angle_rad: f64, beta: f64) -> f64 {
+    (1.0 / (1.0 + mean_abs_angle_rad)).powf(beta)
+}
+
+/// Scores one episode in a world with finish line `finish_m` (none = no cap).
+///
+/// A distance below 0 (walking backwards) counts as 0: Eq. (19) is meant for forward progress,
+/// and a negative `rho` would turn the angle terms' reward upside down.
+pub fn score(
+    recording: &EpisodeRecorder,
+    finish_m: Option<f64>,
+    weights: FitnessWeights,
+) -> EpisodeScore {
+    let mut rho = recording.distance_m.max(0.0);
+    let mut finished = false;
+    if let Some(finish) = finish_m {
+        if rho >= finish {
+            rho = finish;
+            finished = true;
+        }
+    }
+    let (mp, mr) = (recording.mean_abs_pitch(), recording.mean_abs_roll());
+    let theta_pitch = theta(mp, weights.beta_pitch);
+    let theta_roll = theta(mr, weights.beta_roll);
+    EpisodeScore {
+        rho,
+        theta_pitch,
+        theta_roll,
+        fitness: rho * theta_pitch * theta_roll,
+        mean_abs_pitch: mp,
+        mean_abs_roll: mr,
+        duration_s: recording.duration_s,
+        finished,
+    }
+}
+
+/// A particle's fitness: the mean of its episodes' `F` (0 for no episode).
+pub fn mean_fitness(scores: &[EpisodeScore]) -> f64 {
+    if scores.is_empty() {
+        0.0
+    } else {
+        scores.iter().map(|s| s.fitness).sum::<f64>() / scores.len() as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BETA1: FitnessWeights = FitnessWeights {
+        beta_pitch: 1.0,
+        beta_roll: 1.0,
+    };
+    const BETA0: FitnessWeights = FitnessWeights {
+        beta_pitch: 0.0,
+        beta_roll: 0.0,
+    };
+
+    /// 2 s at constant pitch 0.1 rad and roll -0.25 rad, 1.5 m travelled.
+    fn constant_episode() -> EpisodeRecorder {
+        let mut r = EpisodeRecorder::new();
+        for k in 1..=400 {
+            r.record(0.005, 1.5 * k as f64 / 400.0, 0.1, -0.25);
+        }
+        r
+    }
+
+    #[test]
+    fn constant_angles_give_hand_computed_thetas() {
+        let r = constant_episode();
+        assert!((r.duration_s - 2.0).abs() < 1e-12);
+        assert!((r.pitch_integral - 0.2).abs() < 1e-12);
+        let s = score(&r, None, BETA1);
+        // Theta_P = 1 / (1 + 0.2 / 2) = 1/1.1; Theta_R = 1 / 1.25 = 0.8.
+        assert!((s.theta_pitch - 1.0 / 1.1).abs() < 1e-12);
+        assert!((s.theta_roll - 0.8).abs() < 1e-12);
+        assert!((s.fitness - 1.5 / 1.1 * 0.8).abs() < 1e-12);
+        assert!(!s.finished);
+    }
+
+    #[test]
+    fn beta_scales_the_angle_terms() {
+        let r = constant_episode();
+        let s = score(&r, None, BETA0);
+        assert_eq!((s.theta_pitch, s.theta_roll), (1.0, 1.0));
+        assert!((s.fitness - 1.5).abs() < 1e-12);
+        let s2 = score(
+            &r,
+            None,
+            FitnessWeights {
+                beta_pitch: 2.0,
+                beta_roll: 2.0,
+            },
+        );
+        assert!((s2.theta_roll - 0.64).abs() < 1e-12);
+    }
+
+    #[test]
+    fn integral_of_a_varying_angle() {
+        // |pitch| = t on [0, 1]: integral 1/2, mean 1/2 -> Theta = 2/3 (rectangle rule error ~dt).
+        let mut r = EpisodeRecorder::new();
+        let dt = 1e-4;
+        for k in 1..=10_000 {
+            r.record(dt, 0.0, -(k as f64) * dt, 0.0);
+        }
+        assert!((theta(r.mean_abs_pitch(), 1.0) - 2.0 / 3.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn rho_is_capped_at_the_finish_and_never_negative() {
+        let mut r = EpisodeRecorder::new();
+        r.record(1.0, 4.2, 0.0, 0.0);
+        let s = score(&r, Some(3.9), BETA0);
+        assert_eq!(s.rho, 3.9);
+        assert!(s.finished);
+        let mut back = EpisodeRecorder::new();
+        back.record(1.0, -0.3, 0.0, 0.0);
+        assert_eq!(score(&back, Some(3.9), BETA1).fitness, 0.0);
+    }
+
+    #[test]
+    fn mean_over_worlds() {
+        let mut a = EpisodeRecorder::new();
+        a.record(1.0, 3.9, 0.0, 0.0);
+        let mut b = EpisodeRecorder::new();
+        b.record(1.0, 1.0, 0.0, 0.0);
+        let c = EpisodeRecorder::new();
+        let scores: Vec<_> = [a, b, c]
+            .iter()
+            .map(|r| score(r, Some(3.9), BETA0))
+            .collect();
+        // Paper Fig. 7: all three slopes crossed gives 3.9; here (3.9 + 1 + 0) / 3.
+        assert!((mean_fitness(&scores) - 4.9 / 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_non_finite_sample_freezes_the_episode() {
+        let mut r = EpisodeRecorder::new();
+        r.record(0.006, 0.5, 0.1, 0.1);
+        r.record(0.006, f64::NAN, 0.1, 0.1);
+        r.record(0.006, 9.0, 0.1, 0.1);
+        assert!(r.diverged);
+        assert_eq!(r.samples, 1);
+        assert_eq!(r.distance_m, 0.5);
+        assert!(score(&r, None, BETA1).fitness.is_finite());
+    }
+}

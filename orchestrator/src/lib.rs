@@ -1,0 +1,26 @@
+//! The orchestrator of the paper's learning framework: PSO over the controller's parameters,
+//! with the fitness of Eq. (19)-(21) averaged over a list of worlds, run directories with
+//! checkpoints, history, plots and summaries. The `orchestrate` binary is its command line.
+//!
+//! The simulation itself (controller FMU + ODE plant) sits behind [`episode::Backend`] and
+//! [`episode::EpisodeRunner`]; nothing else here knows about FMI or physics.
+//!
+//! - [`config`] — the run configuration: presets flat | slope | heightmap, TOML, validation;
+//! - [`world`] — the worlds (flat, slope, height map) and their finish lines;
+//! - [`fitness`] — Eq. (19)-(21) and the per-episode [`fitness::EpisodeRecorder`];
+//! - [`episode`] — the seam to the co-simulation master;
+//! - [`training`] — the PSO problem, the training run, evaluation and generalization helpers;
+//! - [`rundir`] — the run directory layout and atomic writes;
+//! - [`report`] — `history.csv`, `fitness.svg`, `summary.txt`;
+//! - [`progress`] — progress bar or log lines.
+
+#![warn(missing_docs)]
+
+pub mod config;
+pub mod episode;
+pub mod fitness;
+pub mod progress;
+pub mod report;
+pub mod rundir;
+pub mod training;
+pub mod world;

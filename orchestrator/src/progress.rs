@@ -1,0 +1,145 @@
+//! Progress of a training run: an indicatif bar on a terminal (iteration, evaluations/s, best
+//! and mean fitness, ETA), plain log lines otherwise (CI, `nohup`, a pipe).
+
+use std::io::IsTerminal;
+use std::sync::Mutex;
+use std::time::Duration;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use pso::{BoxError, Observer, Progress, RunResult, RunStart};
+
+/// The bar being drawn, if any, so that log lines are printed above it instead of through it.
+static ACTIVE_BAR: Mutex<Option<ProgressBar>> = Mutex::new(None);
+
+/// Runs `print` with the progress bar (if one is drawn) hidden, so output does not tear it.
+pub fn suspend_bar<R>(print: impl FnOnce() -> R) -> R {
+    let bar = ACTIVE_BAR.lock().ok().and_then(|b| b.clone());
+    match bar {
+        Some(bar) => bar.suspend(print),
+        None => print(),
+    }
+}
+
+/// The progress observer.
+pub struct ProgressReporter {
+    particles: usize,
+    bar: Option<ProgressBar>,
+    /// Log one line every this many iterations when there is no bar.
+    log_every: usize,
+}
+
+impl ProgressReporter {
+    /// A bar if stderr is a terminal, log lines otherwise.
+    pub fn auto(particles: usize) -> Self {
+        Self::new(particles, std::io::stderr().is_terminal())
+    }
+
+    /// A bar (`bar = true`) or log lines.
+    pub fn new(particles: usize, bar: bool) -> Self {
+        let bar = bar.then(|| {
+            let b = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
+            b.set_style(
+                ProgressStyle::with_template(
+                    "{elapsed_precise} [{bar:30.cyan/blue}] {pos}/{len} it  {msg}  ETA {eta_precise}",
+                )
+                .expect("a valid template")
+                .progress_chars("=> "),
+            );
+            b
+        });
+        ProgressReporter {
+            particles,
+            bar,
+            log_every: 1,
+        }
+    }
+}
+
+fn message(p: &Progress<'_>, particles: usize) -> String {
+    format!(
+        "best {:.4}  mean {:.4}  {:.1} eval/s",
+        p.stats.best_so_far,
+        p.stats.mean,
+        p.evaluations_per_second(particles)
+    )
+}
+
+impl Observer for ProgressReporter {
+    fn on_start(&mut self, start: &RunStart<'_>) -> Result<(), BoxError> {
+        if let Some(bar) = &self.bar {
+            bar.set_length(start.config.iterations as u64);
+            bar.set_position(start.start_iteration as u64);
+            // The ETA is estimated from this session's rate only.
+            bar.reset_eta();
+            bar.enable_steady_tick(Duration::from_millis(500));
+            if let Ok(mut active) = ACTIVE_BAR.lock() {
+                *active = Some(bar.clone());
+            }
+        } else {
+            log::info!(
+                "PSO: {} particles, iterations {}..{} of {}",
+                start.config.particles,
+                start.start_iteration,
+                start.config.iterations,
+                start.config.iterations
+            );
+        }
+        Ok(())
+    }
+
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        match &self.bar {
+            Some(bar) => {
+                bar.set_position(p.stats.iteration as u64 + 1);
+                bar.set_message(message(p, self.particles));
+            }
+            None => {
+                if p.stats.iteration % self.log_every == 0
+                    || p.stats.iteration + 1 == p.total_iterations
+                {
+                    let done = p.stats.iteration + 1 - p.start_iteration;
+                    let left = p.total_iterations - p.stats.iteration - 1;
+                    let eta = p.elapsed.as_secs_f64() / done as f64 * left as f64;
+                    log::info!(
+                        "iteration {}/{}: {} (max {:.4}, min {:.4}), ETA {:.0} s",
+                        p.stats.iteration + 1,
+                        p.total_iterations,
+                        message(p, self.particles),
+                        p.stats.max,
+                        p.stats.min,
+                        eta
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn on_finish(&mut self, result: &RunResult) -> Result<(), BoxError> {
+        if let Some(bar) = &self.bar {
+            match result.status {
+                // `finish` would draw the bar full: leave it where the run stopped.
+                pso::RunStatus::Stopped { .. } => bar.abandon(),
+                pso::RunStatus::Finished => bar.finish(),
+            }
+            if let Ok(mut active) = ACTIVE_BAR.lock() {
+                *active = None;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Drop for ProgressReporter {
+    fn drop(&mut self) {
+        // Also on an error path: leave the terminal clean and stop routing logs through the bar.
+        if let Some(bar) = self.bar.take() {
+            if !bar.is_finished() {
+                bar.abandon();
+            }
+            if let Ok(mut active) = ACTIVE_BAR.lock() {
+                *active = None;
+            }
+        }
+    }
+}

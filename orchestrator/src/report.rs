@@ -1,0 +1,369 @@
+//! What a run reports: `history.csv`, `fitness.svg` (observers of the PSO) and `summary.txt`.
+
+use std::fs::OpenOptions;
+use std::io::Write;
+use std::path::PathBuf;
+
+use pso::{BoxError, IterationStats, Observer, Progress, RunStart};
+
+use crate::rundir::write_atomic;
+
+/// The CSV header of `history.csv`.
+pub const HISTORY_HEADER: &str = "iteration,min,mean,max,best_so_far,evaluations";
+
+fn csv_row(s: &IterationStats) -> String {
+    // `{}` prints the shortest text that reads back as the same f64.
+    format!(
+        "{},{},{},{},{},{}\n",
+        s.iteration, s.min, s.mean, s.max, s.best_so_far, s.evaluations
+    )
+}
+
+/// The whole `history.csv` text for a history.
+pub fn history_csv(history: &[IterationStats]) -> String {
+    let mut out = format!("{HISTORY_HEADER}\n");
+    for s in history {
+        out.push_str(&csv_row(s));
+    }
+    out
+}
+
+/// Keeps `history.csv` in step with the run: rewritten whole at the start (so a resumed run's
+/// file holds the checkpoint's history even if the last row was lost), one row appended per
+/// iteration.
+pub struct HistoryCsv {
+    path: PathBuf,
+}
+
+impl HistoryCsv {
+    /// Writes to `path`.
+    pub fn new(path: PathBuf) -> Self {
+        HistoryCsv { path }
+    }
+}
+
+impl Observer for HistoryCsv {
+    fn on_start(&mut self, start: &RunStart<'_>) -> Result<(), BoxError> {
+        write_atomic(&self.path, history_csv(start.history).as_bytes())
+            .map_err(|e| format!("cannot write {}: {e}", self.path.display()))?;
+        Ok(())
+    }
+
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        let mut f = OpenOptions::new()
+            .append(true)
+            .open(&self.path)
+            .map_err(|e| format!("cannot append to {}: {e}", self.path.display()))?;
+        f.write_all(csv_row(p.stats).as_bytes())?;
+        Ok(())
+    }
+}
+
+/// Redraws `fitness.svg` after every iteration (cheap next to an iteration of episodes), so a
+/// running optimization can be watched.
+pub struct FitnessPlot {
+    path: PathBuf,
+    title: String,
+    history: Vec<IterationStats>,
+}
+
+impl FitnessPlot {
+    /// Draws to `path` with `title`.
+    pub fn new(path: PathBuf, title: String) -> Self {
+        FitnessPlot {
+            path,
+            title,
+            history: Vec::new(),
+        }
+    }
+}
+
+impl Observer for FitnessPlot {
+    fn on_start(&mut self, start: &RunStart<'_>) -> Result<(), BoxError> {
+        self.history = start.history.to_vec();
+        Ok(())
+    }
+
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        self.history.push(p.stats.clone());
+        write_atomic(
+            &self.path,
+            fitness_svg(&self.history, &self.title).as_bytes(),
+        )
+        .map_err(|e| format!("cannot write {}: {e}", self.path.display()))?;
+        Ok(())
+    }
+}
+
+/// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `target` ticks over `span`.
+fn tick_step(span: f64, target: f64) -> f64 {
+    let raw = (span / target).max(f64::MIN_POSITIVE);
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let r = raw / magnitude;
+    let nice = if r <= 1.0 {
+        1.0
+    } else if r <= 2.0 {
+        2.0
+    } else if r <= 5.0 {
+        5.0
+    } else {
+        10.0
+    };
+    nice * magnitude
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// An SVG line chart of min, mean and max fitness per iteration, and the best so far (the
+/// paper's Fig. 7 and 11). Hand-written: four polylines and two axes do not need a plotting
+/// library. Non-finite values are left out of the lines.
+pub fn fitness_svg(history: &[IterationStats], title: &str) -> String {
+    const W: f64 = 760.0;
+    const H: f64 = 440.0;
+    const LEFT: f64 = 70.0;
+    const RIGHT: f64 = 150.0;
+    const TOP: f64 = 40.0;
+    const BOTTOM: f64 = 50.0;
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let finite = history
+        .iter()
+        .flat_map(|s| [s.min, s.mean, s.max, s.best_so_far])
+        .filter(|v| v.is_finite());
+    let (mut y0, mut y1) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    if !y0.is_finite() {
+        (y0, y1) = (0.0, 1.0);
+    }
+    if y1 - y0 < 1e-12 {
+        (y0, y1) = (y0 - 0.5, y1 + 0.5);
+    }
+    let ystep = tick_step(y1 - y0, 6.0);
+    let (y0, y1) = ((y0 / ystep).floor() * ystep, (y1 / ystep).ceil() * ystep);
+    let x1 = history.last().map_or(1.0, |s| s.iteration.max(1) as f64);
+    let xstep = tick_step(x1, 8.0).max(1.0);
+    let px = |x: f64| LEFT + x / x1 * pw;
+    let py = |y: f64| TOP + (1.0 - (y - y0) / (y1 - y0)) * ph;
+
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
+         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
+         <text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
+        LEFT + pw / 2.0,
+        escape(title)
+    );
+    // Grid and ticks.
+    let mut y = y0;
+    while y <= y1 + ystep * 1e-9 {
+        let yy = py(y);
+        svg += &format!(
+            "<line x1=\"{LEFT}\" y1=\"{yy:.1}\" x2=\"{:.1}\" y2=\"{yy:.1}\" stroke=\"#ddd\"/>\
+             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
+            LEFT + pw,
+            LEFT - 6.0,
+            yy + 4.0,
+            format_tick(y, ystep)
+        );
+        y += ystep;
+    }
+    let mut x = 0.0;
+    while x <= x1 + 1e-9 {
+        let xx = px(x);
+        svg += &format!(
+            "<line x1=\"{xx:.1}\" y1=\"{:.1}\" x2=\"{xx:.1}\" y2=\"{:.1}\" stroke=\"#333\"/>\
+             <text x=\"{xx:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{x}</text>\n",
+            TOP + ph,
+            TOP + ph + 5.0,
+            TOP + ph + 19.0
+        );
+        x += xstep;
+    }
+    svg += &format!(
+        "<rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#333\"/>\n\
+         <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">iteration</text>\n\
+         <text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">fitness</text>\n",
+        LEFT + pw / 2.0,
+        H - 12.0,
+        TOP + ph / 2.0
+    );
+    type Series = (
+        &'static str,
+        &'static str,
+        &'static str,
+        fn(&IterationStats) -> f64,
+    );
+    let series: [Series; 4] = [
+        ("max", "#2a9d3f", "", |s| s.max),
+        ("mean", "#1f5fbf", "", |s| s.mean),
+        ("min", "#c83232", "", |s| s.min),
+        ("best so far", "#000", " stroke-dasharray=\"5 3\"", |s| {
+            s.best_so_far
+        }),
+    ];
+    for (k, (name, color, dash, get)) in series.iter().enumerate() {
+        let points: Vec<String> = history
+            .iter()
+            .filter(|s| get(s).is_finite())
+            .map(|s| format!("{:.1},{:.1}", px(s.iteration as f64), py(get(s))))
+            .collect();
+        svg += &format!(
+            "<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"1.5\"{dash} points=\"{}\"/>\n",
+            points.join(" ")
+        );
+        let ly = TOP + 14.0 + 20.0 * k as f64;
+        svg += &format!(
+            "<line x1=\"{:.1}\" y1=\"{ly:.1}\" x2=\"{:.1}\" y2=\"{ly:.1}\" stroke=\"{color}\" stroke-width=\"2\"{dash}/>\
+             <text x=\"{:.1}\" y=\"{:.1}\">{name}</text>\n",
+            LEFT + pw + 14.0,
+            LEFT + pw + 40.0,
+            LEFT + pw + 46.0,
+            ly + 4.0
+        );
+    }
+    svg += "</svg>\n";
+    svg
+}
+
+fn format_tick(v: f64, step: f64) -> String {
+    let decimals = if step >= 1.0 {
+        0
+    } else {
+        (-step.log10().floor()) as usize
+    };
+    format!("{v:.decimals$}")
+}
+
+/// The facts `summary.txt` is made of.
+#[derive(Debug, Clone)]
+pub struct Summary {
+    /// "finished" or "stopped at iteration N (resume with ...)".
+    pub status: String,
+    /// Experiment and sensor, e.g. "slope / gyro".
+    pub experiment: String,
+    /// The worlds, one per line.
+    pub worlds: Vec<String>,
+    /// Particles x iterations done / configured.
+    pub particles: usize,
+    /// Iterations done.
+    pub iterations_done: usize,
+    /// Iterations configured.
+    pub iterations: usize,
+    /// Parameter vector length.
+    pub dimension: usize,
+    /// Best fitness.
+    pub best_fitness: f64,
+    /// First iteration that reached it.
+    pub best_iteration: Option<usize>,
+    /// Evaluations (particles x iterations done).
+    pub evaluations: u64,
+    /// Wall-clock time of this session, s.
+    pub elapsed_s: f64,
+    /// Run seed.
+    pub seed: u64,
+}
+
+impl Summary {
+    /// The text of `summary.txt`.
+    pub fn text(&self) -> String {
+        let mut s = String::new();
+        s += &format!("status:        {}\n", self.status);
+        s += &format!("experiment:    {}\n", self.experiment);
+        s += &format!("worlds:        {}\n", self.worlds.join("; "));
+        s += &format!(
+            "swarm:         {} particles x {}/{} iterations, {} parameters, seed {}\n",
+            self.particles, self.iterations_done, self.iterations, self.dimension, self.seed
+        );
+        s += &format!("best fitness:  {}\n", self.best_fitness);
+        if let Some(i) = self.best_iteration {
+            s += &format!("first reached: iteration {i}\n");
+        }
+        s += &format!(
+            "evaluations:   {} ({:.1} s this session)\n",
+            self.evaluations, self.elapsed_s
+        );
+        s
+    }
+}
+
+/// The first iteration whose best-so-far equals the final best.
+pub fn best_iteration(history: &[IterationStats]) -> Option<usize> {
+    let last = history.last()?.best_so_far;
+    history
+        .iter()
+        .find(|s| s.best_so_far == last)
+        .map(|s| s.iteration)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stats(i: usize, min: f64, mean: f64, max: f64, best: f64) -> IterationStats {
+        IterationStats {
+            iteration: i,
+            min,
+            mean,
+            max,
+            best_so_far: best,
+            evaluations: (i as u64 + 1) * 10,
+        }
+    }
+
+    #[test]
+    fn csv_has_a_header_and_one_exact_row_per_iteration() {
+        let h = vec![
+            stats(0, 0.1, 0.2, 0.3, 0.3),
+            stats(1, 0.0, 1.0 / 3.0, 2.5, 2.5),
+        ];
+        let csv = history_csv(&h);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines[0], HISTORY_HEADER);
+        assert_eq!(lines.len(), 3);
+        let mean: f64 = lines[2].split(',').nth(2).unwrap().parse().unwrap();
+        assert_eq!(mean, 1.0 / 3.0);
+        assert_eq!(best_iteration(&h), Some(1));
+    }
+
+    #[test]
+    fn svg_draws_four_series_inside_the_plot_area() {
+        let h: Vec<_> = (0..50)
+            .map(|i| {
+                let b = 3.9 * (1.0 - (-(i as f64) / 10.0).exp());
+                stats(i, 0.0, b / 2.0, b, b)
+            })
+            .collect();
+        let svg = fitness_svg(&h, "slope / gyro <test>");
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+        assert_eq!(svg.matches("<polyline").count(), 4);
+        assert!(svg.contains("&lt;test&gt;"));
+        // Every plotted point lies in the plot rectangle.
+        for poly in svg.split("points=\"").skip(1) {
+            let pts = poly.split('"').next().unwrap();
+            assert_eq!(pts.split(' ').count(), 50);
+            for p in pts.split(' ') {
+                let (x, y) = p.split_once(',').unwrap();
+                let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+                assert!(
+                    (70.0..=610.1).contains(&x) && (40.0..=390.1).contains(&y),
+                    "{p}"
+                );
+            }
+        }
+        // Degenerate inputs still give a valid picture.
+        assert!(fitness_svg(&[], "empty").contains("</svg>"));
+        assert!(
+            fitness_svg(&[stats(0, f64::NEG_INFINITY, 1.0, 1.0, 1.0)], "one").contains("</svg>")
+        );
+    }
+
+    #[test]
+    fn ticks_are_nice() {
+        assert_eq!(tick_step(3.9, 6.0), 1.0);
+        assert_eq!(tick_step(300.0, 8.0), 50.0);
+        assert!((tick_step(0.07, 6.0) - 0.02).abs() < 1e-15);
+    }
+}

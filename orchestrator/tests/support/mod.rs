@@ -1,0 +1,99 @@
+//! A test double of the simulation: no FMU, no physics, a closed-form "episode". Used only by
+//! this crate's tests; the binary never sees it.
+
+#![allow(dead_code)]
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use orchestrator::config::RunConfig;
+use orchestrator::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
+use orchestrator::fitness::EpisodeRecorder;
+use orchestrator::world::World;
+
+/// A fake simulation: the robot walks `distance = 3 - mean((params - 0.3)^2) - slope penalty` metres,
+/// with pitch and roll growing with the parameters and a little seeded "sensor noise". It falls
+/// (halfway) when `params[0] > 0.8`. It fails (returns `Err`) on call number `fail_on_call`.
+pub struct FakeSimulation {
+    pub dimension: usize,
+    pub fail_on_call: Option<usize>,
+    pub calls: AtomicUsize,
+}
+
+impl FakeSimulation {
+    pub fn new(config: &RunConfig) -> Self {
+        FakeSimulation {
+            dimension: config.parameter_count(),
+            fail_on_call: None,
+            calls: AtomicUsize::new(0),
+        }
+    }
+}
+
+pub struct FakeRunner<'a> {
+    sim: &'a FakeSimulation,
+    /// Per-thread state that must not influence results.
+    episodes_run: u64,
+}
+
+impl EpisodeRunner for FakeRunner<'_> {
+    fn run(
+        &mut self,
+        params: &[f64],
+        world: &World,
+        spec: &EpisodeSpec,
+    ) -> anyhow::Result<EpisodeOutcome> {
+        self.episodes_run += 1;
+        let call = self.sim.calls.fetch_add(1, Ordering::SeqCst);
+        if Some(call) == self.sim.fail_on_call {
+            anyhow::bail!("FMU instance refused fmi2DoStep (fake)");
+        }
+        let d2: f64 =
+            params.iter().map(|p| (p - 0.3) * (p - 0.3)).sum::<f64>() / params.len() as f64;
+        let penalty = match world {
+            World::Slope { angle_rad, .. } => angle_rad,
+            World::HeightMap { h_max_m, .. } => &(h_max_m * 10.0),
+            World::Flat { .. } => &0.0,
+        };
+        let noise = (pso::seed::mix(&[spec.seed]) >> 11) as f64 / (1u64 << 53) as f64;
+        let distance = 3.0 - d2 - penalty + 0.01 * noise;
+        let fallen = params[0] > 0.8;
+        let steps = (spec.duration_s / spec.control_step_s).round() as usize;
+        // A fall ends the episode halfway.
+        let last = if fallen { steps / 2 } else { steps };
+        let mut recording = EpisodeRecorder::new();
+        for k in 1..=last {
+            let t = k as f64 / steps as f64;
+            recording.record(
+                spec.control_step_s,
+                distance * t,
+                0.05 + params[1].abs() * 0.1,
+                0.02 * noise,
+            );
+        }
+        Ok(EpisodeOutcome {
+            recording,
+            fallen,
+            note: fallen.then(|| "fell (fake)".to_string()),
+        })
+    }
+}
+
+impl Backend for FakeSimulation {
+    type Runner<'a>
+        = FakeRunner<'a>
+    where
+        Self: 'a;
+    fn search_space(&self, _config: &RunConfig) -> anyhow::Result<pso::SearchSpace> {
+        Ok(pso::SearchSpace::uniform(self.dimension, -1.0, 1.0)?
+            .with_init_range(vec![-0.05; self.dimension], vec![0.05; self.dimension])?)
+    }
+    fn make_runner(&self, _worker: usize, _config: &RunConfig) -> anyhow::Result<FakeRunner<'_>> {
+        Ok(FakeRunner {
+            sim: self,
+            episodes_run: 0,
+        })
+    }
+    fn open_loop_params(&self, _config: &RunConfig) -> Vec<f64> {
+        vec![0.0; self.dimension]
+    }
+}

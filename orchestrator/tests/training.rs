@@ -1,0 +1,293 @@
+//! Training runs end to end on a fake simulation: the run directory, determinism across
+//! workers, stop and resume, errors.
+
+mod support;
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
+
+use orchestrator::config::{Experiment, RunConfig, Sensor};
+use orchestrator::rundir::RunDir;
+use orchestrator::training::{self, Start};
+use orchestrator::world::World;
+use pso::RunStatus;
+use support::FakeSimulation;
+
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> Self {
+        static N: AtomicUsize = AtomicUsize::new(0);
+        let dir = std::env::temp_dir().join(format!(
+            "orchestrator-test-{}-{name}-{}",
+            std::process::id(),
+            N.fetch_add(1, Ordering::SeqCst)
+        ));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+    fn join(&self, p: &str) -> PathBuf {
+        self.0.join(p)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// A small slope run: 3 gyro inputs, 2 hidden neurons -> 3*2 + 2*28 + 6 = 68 parameters.
+fn small_config(workers: usize) -> RunConfig {
+    let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    c.network.hidden = 2;
+    c.pso.particles = 8;
+    c.pso.iterations = 6;
+    c.pso.workers = workers;
+    c.pso.seed = 11;
+    c.episode.duration_s = 0.6;
+    c.fitness.beta_pitch = 1.0;
+    c.fitness.beta_roll = 1.0;
+    c
+}
+
+fn run(config: &RunConfig, dir: &Path, start: Start, stop: bool) -> training::TrainingReport {
+    let sim = FakeSimulation::new(config);
+    let rd = match start {
+        Start::Fresh => RunDir::create(dir).unwrap(),
+        Start::Resume => RunDir::open_for_resume(dir).unwrap().0,
+    };
+    training::train(
+        &sim,
+        config,
+        &rd,
+        start,
+        Arc::new(AtomicBool::new(stop)),
+        Some(false),
+    )
+    .unwrap()
+}
+
+fn read(dir: &Path, name: &str) -> String {
+    std::fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+#[test]
+fn a_run_fills_its_directory() {
+    let tmp = TempDir::new("fills");
+    let dir = tmp.join("run");
+    let cfg = small_config(2);
+    assert_eq!(cfg.parameter_count(), 68);
+    let report = run(&cfg, &dir, Start::Fresh, false);
+    assert_eq!(report.status, RunStatus::Finished);
+
+    let resolved = RunConfig::from_resolved_file(&dir.join(RunDir::CONFIG)).unwrap();
+    assert_eq!(resolved, cfg);
+
+    let csv = read(&dir, RunDir::HISTORY);
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows[0], "iteration,min,mean,max,best_so_far,evaluations");
+    assert_eq!(rows.len(), 7);
+    let last: Vec<f64> = rows[6].split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(last[0], 5.0);
+    assert_eq!(last[4], report.best_fitness);
+    assert_eq!(last[5], 48.0);
+    // The fake robot walks about 3 m minus the slope angle, tilted by > 0.05 rad: the fitness of
+    // a near-zero vector is (3 - 0.4 - ...) * Theta_P * Theta_R, well inside (1.5, 3).
+    assert!(
+        report.best_fitness > 1.5 && report.best_fitness < 3.0,
+        "{}",
+        report.best_fitness
+    );
+
+    let best: serde_json::Value = serde_json::from_str(&read(&dir, RunDir::BEST_PARAMS)).unwrap();
+    assert_eq!(best["params"].as_array().unwrap().len(), 68);
+    assert_eq!(best["fitness"].as_f64().unwrap(), report.best_fitness);
+    assert_eq!(
+        training::load_params(&dir.join(RunDir::BEST_PARAMS)).unwrap(),
+        report.best_params
+    );
+
+    let svg = read(&dir, RunDir::PLOT);
+    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4);
+    let summary = read(&dir, RunDir::SUMMARY);
+    assert!(
+        summary.contains("status:        finished") && summary.contains("slope / gyro"),
+        "{summary}"
+    );
+    assert!(pso::Checkpoint::load(&dir.join(RunDir::CHECKPOINT)).is_ok());
+    // Nothing half-written is left.
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn one_and_two_workers_write_identical_results() {
+    let tmp = TempDir::new("workers");
+    let (a, b) = (tmp.join("one"), tmp.join("two"));
+    run(&small_config(1), &a, Start::Fresh, false);
+    run(&small_config(2), &b, Start::Fresh, false);
+    for f in [RunDir::HISTORY, RunDir::BEST_PARAMS, RunDir::PLOT] {
+        assert_eq!(read(&a, f), read(&b, f), "{f} differs");
+    }
+}
+
+#[test]
+fn stop_then_resume_equals_the_uninterrupted_run() {
+    let tmp = TempDir::new("resume");
+    let (full, cut) = (tmp.join("full"), tmp.join("cut"));
+    run(&small_config(2), &full, Start::Fresh, false);
+    // The stop flag is already up: the run stops after iteration 0's checkpoint.
+    let stopped = run(&small_config(2), &cut, Start::Fresh, true);
+    assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 1 });
+    assert_eq!(read(&cut, RunDir::HISTORY).lines().count(), 2);
+    assert!(read(&cut, RunDir::SUMMARY).contains("--resume"));
+    // Resume as the binary does: the config comes from the run directory; fewer workers.
+    let (_, mut cfg) = RunDir::open_for_resume(&cut).unwrap();
+    cfg.pso.workers = 1;
+    run(&cfg, &cut, Start::Resume, false);
+    for f in [
+        RunDir::HISTORY,
+        RunDir::BEST_PARAMS,
+        RunDir::CHECKPOINT,
+        RunDir::PLOT,
+    ] {
+        assert_eq!(read(&full, f), read(&cut, f), "{f} differs");
+    }
+}
+
+#[test]
+fn resuming_with_another_problem_is_refused() {
+    let tmp = TempDir::new("mismatch");
+    let dir = tmp.join("run");
+    run(&small_config(1), &dir, Start::Fresh, true);
+    let mut cfg = small_config(1);
+    cfg.worlds.pop();
+    let sim = FakeSimulation::new(&cfg);
+    let rd = RunDir::open_for_resume(&dir).unwrap().0;
+    let err = training::train(
+        &sim,
+        &cfg,
+        &rd,
+        Start::Resume,
+        Arc::new(AtomicBool::new(false)),
+        Some(false),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("different run")
+            && err.contains("`problem`")
+            && err.contains("checkpoint.json"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_broken_runner_stops_the_run_with_its_message_and_a_fall_does_not() {
+    let tmp = TempDir::new("broken");
+    let cfg = small_config(2);
+    let mut sim = FakeSimulation::new(&cfg);
+    sim.fail_on_call = Some(30);
+    let rd = RunDir::create(&tmp.join("run")).unwrap();
+    let err = training::train(
+        &sim,
+        &cfg,
+        &rd,
+        Start::Fresh,
+        Arc::new(AtomicBool::new(false)),
+        Some(false),
+    )
+    .unwrap_err();
+    let msg = format!("{err:#}");
+    assert!(
+        msg.contains("refused fmi2DoStep") && msg.contains("episode in world"),
+        "{msg}"
+    );
+    assert!(msg.contains("evaluation of particle"), "{msg}");
+
+    // A robot that falls is scored (about half the distance), not an error.
+    let sim = FakeSimulation::new(&cfg);
+    let mut params = vec![0.0; cfg.parameter_count()];
+    params[0] = 0.9;
+    let worlds = [World::Slope {
+        angle_rad: 0.4,
+        course_m: 3.9,
+    }];
+    let fell = training::evaluate_in_worlds(&sim, &cfg, &params, &worlds, 0).unwrap();
+    params[0] = 0.0;
+    let walked = training::evaluate_in_worlds(&sim, &cfg, &params, &worlds, 0).unwrap();
+    assert!(fell[0].fallen && !walked[0].fallen);
+    assert!(
+        fell[0].score.rho < 0.6 * walked[0].score.rho,
+        "{:?} vs {:?}",
+        fell[0].score,
+        walked[0].score
+    );
+}
+
+#[test]
+fn a_directory_with_a_run_is_not_overwritten() {
+    let tmp = TempDir::new("exists");
+    let dir = tmp.join("run");
+    run(&small_config(1), &dir, Start::Fresh, true);
+    let err = RunDir::create(&dir).unwrap_err().to_string();
+    assert!(
+        err.contains("already holds a run") && err.contains("--resume"),
+        "{err}"
+    );
+    std::fs::write(tmp.join("file"), "x").unwrap();
+    let err = RunDir::open_for_resume(&tmp.join("nothing-here"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("not a run directory") && err.contains("config.toml"),
+        "{err}"
+    );
+}
+
+#[test]
+fn generalization_draws_the_papers_worlds_and_compares_with_the_open_loop() {
+    let worlds = training::random_worlds(Experiment::Slope, 50, 3);
+    assert_eq!(worlds, training::random_worlds(Experiment::Slope, 50, 3));
+    assert_ne!(worlds, training::random_worlds(Experiment::Slope, 50, 4));
+    for w in &worlds {
+        let World::Slope {
+            angle_rad,
+            course_m,
+        } = *w
+        else {
+            panic!("{w:?}")
+        };
+        assert!((0.3..=0.5).contains(&angle_rad) && course_m == 5.0);
+    }
+    for w in training::random_worlds(Experiment::HeightMap, 50, 3) {
+        let World::HeightMap {
+            h_max_m, course_m, ..
+        } = w
+        else {
+            panic!()
+        };
+        assert!((0.04..=0.06).contains(&h_max_m) && course_m == 2.0);
+    }
+    let mut cfg = small_config(1);
+    cfg.worlds = vec![World::Flat { course_m: None }];
+    let sim = FakeSimulation::new(&cfg);
+    // A vector at the fake optimum (0.3 everywhere, but params[1] tilts the trunk).
+    let mut good = vec![0.3; cfg.parameter_count()];
+    good[1] = 0.0;
+    let g = training::generalize(&sim, &cfg, &good, 10, 1).unwrap();
+    assert_eq!(g.closed_loop.len(), 10);
+    assert_eq!(g.closed_at_least_open(), 1.0);
+    assert!(g
+        .closed_loop
+        .iter()
+        .zip(&g.open_loop)
+        .all(|(c, o)| c.seed == o.seed));
+}

@@ -1,0 +1,158 @@
+//! Runs the PSO on a benchmark function for several seeds and prints one JSON object with the
+//! final best values (the pyswarms comparison in `tests/python/test_pso_benchmarks.py` reads it).
+//!
+//! ```text
+//! cargo run --release -p pso --example benchmark -- \
+//!     --function rastrigin --dim 30 --particles 50 --iterations 1000 --seeds 10
+//! ```
+//!
+//! Options: `--function sphere|rastrigin|rosenbrock|ackley`, `--dim N`, `--particles N`,
+//! `--iterations N`, `--seeds N` (seeds 0..N), `--workers N`, `--ring RADIUS` (ring topology
+//! instead of global best), `--boundary reflect|periodic` (default reflect), `--lower X --upper X` (override the function's usual box).
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use pso::{benchmarks, Boundary, FnProblem, PsoConfig, SearchSpace, Solver, Topology};
+
+struct Args {
+    function: String,
+    dim: usize,
+    particles: usize,
+    iterations: usize,
+    seeds: u64,
+    workers: usize,
+    ring: Option<usize>,
+    periodic: bool,
+    lower: Option<f64>,
+    upper: Option<f64>,
+}
+
+fn parse() -> Result<Args, String> {
+    let mut a = Args {
+        function: "sphere".into(),
+        dim: 30,
+        particles: 50,
+        iterations: 1000,
+        seeds: 10,
+        workers: 1,
+        ring: None,
+        periodic: false,
+        lower: None,
+        upper: None,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
+        fn num<T: std::str::FromStr>(flag: &str, v: String) -> Result<T, String> {
+            v.parse()
+                .map_err(|_| format!("{flag}: `{v}` is not a valid number"))
+        }
+        match flag.as_str() {
+            "--function" => a.function = value()?,
+            "--dim" => a.dim = num(&flag, value()?)?,
+            "--particles" => a.particles = num(&flag, value()?)?,
+            "--iterations" => a.iterations = num(&flag, value()?)?,
+            "--seeds" => a.seeds = num(&flag, value()?)?,
+            "--workers" => a.workers = num(&flag, value()?)?,
+            "--ring" => a.ring = Some(num(&flag, value()?)?),
+            "--boundary" => {
+                a.periodic = match value()?.as_str() {
+                    "reflect" => false,
+                    "periodic" => true,
+                    other => {
+                        return Err(format!(
+                            "--boundary: `{other}` is not one of reflect, periodic"
+                        ))
+                    }
+                }
+            }
+            "--lower" => a.lower = Some(num(&flag, value()?)?),
+            "--upper" => a.upper = Some(num(&flag, value()?)?),
+            "--help" | "-h" => {
+                return Err("see the doc comment of pso/examples/benchmark.rs".into())
+            }
+            other => return Err(format!("unknown option `{other}` (try --help)")),
+        }
+    }
+    Ok(a)
+}
+
+fn main() -> ExitCode {
+    let args = match parse() {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("benchmark: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let Some(bench) = benchmarks::by_name(&args.function) else {
+        let names: Vec<_> = benchmarks::ALL.iter().map(|b| b.name).collect();
+        eprintln!(
+            "benchmark: unknown function `{}`; one of {names:?}",
+            args.function
+        );
+        return ExitCode::FAILURE;
+    };
+    let (lower, upper) = (
+        args.lower.unwrap_or(bench.lower),
+        args.upper.unwrap_or(bench.upper),
+    );
+    let started = Instant::now();
+    let mut best = Vec::new();
+    for seed in 0..args.seeds {
+        let config = PsoConfig {
+            particles: args.particles,
+            iterations: args.iterations,
+            seed,
+            workers: args.workers,
+            topology: args
+                .ring
+                .map_or(Topology::Global, |radius| Topology::Ring { radius }),
+            boundary: if args.periodic {
+                Boundary::Periodic
+            } else {
+                Boundary::Reflect
+            },
+            ..PsoConfig::default()
+        };
+        let run = SearchSpace::uniform(args.dim, lower, upper)
+            .and_then(|space| Solver::new(config, space))
+            .and_then(|mut solver| solver.run(&FnProblem::new(bench.f)));
+        match run {
+            Ok(r) => best.push(r.best_fitness),
+            Err(e) => {
+                eprintln!("benchmark: {e}");
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let mut sorted = best.clone();
+    sorted.sort_by(f64::total_cmp);
+    let median = if sorted.is_empty() {
+        f64::NAN
+    } else if sorted.len() % 2 == 1 {
+        sorted[sorted.len() / 2]
+    } else {
+        0.5 * (sorted[sorted.len() / 2 - 1] + sorted[sorted.len() / 2])
+    };
+    let out = serde_json::json!({
+        "function": bench.name,
+        "dim": args.dim,
+        "particles": args.particles,
+        "iterations": args.iterations,
+        "lower": lower,
+        "upper": upper,
+        "boundary": if args.periodic { "periodic" } else { "reflect" },
+        "topology": if args.ring.is_some() { "ring" } else { "global" },
+        "chi": PsoConfig::default().chi,
+        "c1": PsoConfig::default().c1,
+        "c2": PsoConfig::default().c2,
+        "seeds": (0..args.seeds).collect::<Vec<_>>(),
+        "best": best,
+        "median": median,
+        "seconds": started.elapsed().as_secs_f64(),
+    });
+    println!("{out}");
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,216 @@
+//! Checkpoints: the full state of a run after an iteration, as JSON, written atomically and
+//! checked on load against the run that wants to resume from it.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::{Boundary, Direction, PsoConfig, SearchSpace, Topology};
+use crate::error::PsoError;
+use crate::swarm::SwarmState;
+
+/// The `format` field of every checkpoint.
+pub const FORMAT: &str = "pso-checkpoint";
+/// The layout version; bumped whenever a field changes meaning.
+pub const VERSION: u32 = 1;
+
+/// Everything that makes two runs the same run. `iterations` and `workers` are left out on
+/// purpose: more iterations continue a run, and the thread count never changes a result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunFingerprint {
+    /// Swarm size.
+    pub particles: usize,
+    /// Search-space dimension.
+    pub dimension: usize,
+    /// Constriction factor.
+    pub chi: f64,
+    /// Cognitive coefficient.
+    pub c1: f64,
+    /// Social coefficient.
+    pub c2: f64,
+    /// Topology.
+    pub topology: Topology,
+    /// Boundary handling.
+    pub boundary: Boundary,
+    /// Direction.
+    pub direction: Direction,
+    /// Run seed.
+    pub seed: u64,
+    /// Search space (bounds and init range).
+    pub space: SearchSpace,
+    /// The caller's description of its problem (e.g. experiment and sensor), compared verbatim;
+    /// see [`crate::Solver::with_problem_tag`].
+    pub problem: String,
+}
+
+impl RunFingerprint {
+    /// The fingerprint of a run.
+    pub fn new(config: &PsoConfig, space: &SearchSpace, problem: &str) -> Self {
+        RunFingerprint {
+            particles: config.particles,
+            dimension: space.dimension(),
+            chi: config.chi,
+            c1: config.c1,
+            c2: config.c2,
+            topology: config.topology,
+            boundary: config.boundary,
+            direction: config.direction,
+            seed: config.seed,
+            space: space.clone(),
+            problem: problem.to_string(),
+        }
+    }
+
+    /// The first setting that differs, as "`name` is A in the checkpoint but B now".
+    pub fn difference(&self, now: &RunFingerprint) -> Option<String> {
+        fn show<T: std::fmt::Debug + PartialEq>(name: &str, a: &T, b: &T) -> Option<String> {
+            (a != b).then(|| format!("`{name}` is {a:?} in the checkpoint but {b:?} in this run"))
+        }
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let space_diff = |name: &str, a: &[f64], b: &[f64]| {
+            (bits(a) != bits(b))
+                .then(|| format!("`{name}` differs between the checkpoint and this run"))
+        };
+        show("dimension", &self.dimension, &now.dimension)
+            .or_else(|| show("particles", &self.particles, &now.particles))
+            .or_else(|| show("seed", &self.seed, &now.seed))
+            .or_else(|| show("direction", &self.direction, &now.direction))
+            .or_else(|| show("topology", &self.topology, &now.topology))
+            .or_else(|| show("boundary", &self.boundary, &now.boundary))
+            .or_else(|| float_diff("chi", self.chi, now.chi))
+            .or_else(|| float_diff("c1", self.c1, now.c1))
+            .or_else(|| float_diff("c2", self.c2, now.c2))
+            .or_else(|| space_diff("lower bounds", self.space.lower(), now.space.lower()))
+            .or_else(|| space_diff("upper bounds", self.space.upper(), now.space.upper()))
+            .or_else(|| {
+                space_diff(
+                    "init range (lower)",
+                    self.space.init_lower(),
+                    now.space.init_lower(),
+                )
+            })
+            .or_else(|| {
+                space_diff(
+                    "init range (upper)",
+                    self.space.init_upper(),
+                    now.space.init_upper(),
+                )
+            })
+            .or_else(|| show("problem", &self.problem, &now.problem))
+    }
+}
+
+/// Floats are compared bit for bit: a checkpoint reads back exactly what was written.
+fn float_diff(name: &str, a: f64, b: f64) -> Option<String> {
+    (a.to_bits() != b.to_bits())
+        .then(|| format!("`{name}` is {a} in the checkpoint but {b} in this run"))
+}
+
+/// A run's state after an iteration, with the fingerprint of the run that wrote it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// Always [`FORMAT`].
+    pub format: String,
+    /// Always [`VERSION`] for files this version writes.
+    pub version: u32,
+    /// The run that wrote it.
+    pub fingerprint: RunFingerprint,
+    /// The swarm.
+    pub state: SwarmState,
+}
+
+impl Checkpoint {
+    /// Wraps a state.
+    pub fn new(fingerprint: RunFingerprint, state: SwarmState) -> Self {
+        Checkpoint {
+            format: FORMAT.to_string(),
+            version: VERSION,
+            fingerprint,
+            state,
+        }
+    }
+
+    /// Writes the checkpoint to `path` atomically: to `<path>.tmp` in the same directory,
+    /// flushed to disk, then renamed over `path`. A crash at any moment leaves either the old
+    /// or the new checkpoint, never half of one.
+    pub fn save(&self, path: &Path) -> Result<(), PsoError> {
+        let write_err = |source| PsoError::CheckpointWrite {
+            path: path.to_path_buf(),
+            source,
+        };
+        let json = serde_json::to_vec(self).map_err(|e| write_err(std::io::Error::other(e)))?;
+        let tmp = temp_path(path);
+        let mut file = fs::File::create(&tmp).map_err(write_err)?;
+        file.write_all(&json).map_err(write_err)?;
+        file.sync_all().map_err(write_err)?;
+        drop(file);
+        fs::rename(&tmp, path).map_err(write_err)?;
+        Ok(())
+    }
+
+    /// Reads and checks a checkpoint (format, version, shape of the state); a problem names the
+    /// file and the fix.
+    pub fn load(path: &Path) -> Result<Self, PsoError> {
+        let bytes = fs::read(path).map_err(|source| PsoError::CheckpointRead {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let corrupt = |reason: String| PsoError::CheckpointCorrupt {
+            path: path.to_path_buf(),
+            reason,
+        };
+        // Read the header first, so that a file of another kind or version says so instead of
+        // failing on some missing field.
+        #[derive(Deserialize)]
+        struct Header {
+            format: Option<String>,
+            version: Option<u32>,
+        }
+        let header: Header =
+            serde_json::from_slice(&bytes).map_err(|e| corrupt(format!("invalid JSON ({e})")))?;
+        if header.format.as_deref() != Some(FORMAT) {
+            return Err(corrupt(format!(
+                "its `format` is {:?}, expected \"{FORMAT}\"",
+                header.format
+            )));
+        }
+        if header.version != Some(VERSION) {
+            return Err(corrupt(format!(
+                "its `version` is {:?}; this program reads version {VERSION}",
+                header.version
+            )));
+        }
+        let cp: Checkpoint = serde_json::from_slice(&bytes).map_err(|e| corrupt(format!("{e}")))?;
+        if cp.fingerprint.dimension != cp.fingerprint.space.dimension() {
+            return Err(corrupt(
+                "its dimension disagrees with its search space".into(),
+            ));
+        }
+        cp.state
+            .check_shape(cp.fingerprint.particles, &cp.fingerprint.space)
+            .map_err(corrupt)?;
+        Ok(cp)
+    }
+
+    /// Checks that this checkpoint was written by the run `now` describes.
+    pub fn check_matches(&self, path: &Path, now: &RunFingerprint) -> Result<(), PsoError> {
+        match self.fingerprint.difference(now) {
+            None => Ok(()),
+            Some(difference) => Err(PsoError::CheckpointMismatch {
+                path: path.to_path_buf(),
+                difference,
+            }),
+        }
+    }
+}
+
+fn temp_path(path: &Path) -> PathBuf {
+    let mut name = path
+        .file_name()
+        .map(|n| n.to_os_string())
+        .unwrap_or_else(|| "checkpoint".into());
+    name.push(".tmp");
+    path.with_file_name(name)
+}

@@ -1,0 +1,131 @@
+//! Watching a run: per-iteration statistics and the [`Observer`] trait (progress bars, CSV
+//! writers, loggers plug in here).
+
+use std::time::Duration;
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::{PsoConfig, SearchSpace};
+use crate::error::BoxError;
+use crate::solver::RunResult;
+
+/// The statistics of one iteration. Deterministic (no wall-clock time), so it is part of the
+/// checkpointed history and of the bit-identity guarantees.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct IterationStats {
+    /// Iteration (0 = the initial swarm).
+    pub iteration: usize,
+    /// Smallest fitness of this iteration's particles.
+    #[serde(with = "crate::json_f64")]
+    pub min: f64,
+    /// Mean fitness of this iteration's particles (summed in particle order).
+    #[serde(with = "crate::json_f64")]
+    pub mean: f64,
+    /// Largest fitness of this iteration's particles.
+    #[serde(with = "crate::json_f64")]
+    pub max: f64,
+    /// Best fitness found up to and including this iteration (in the run's direction).
+    #[serde(with = "crate::json_f64")]
+    pub best_so_far: f64,
+    /// Evaluations done up to and including this iteration.
+    pub evaluations: u64,
+}
+
+/// What an observer learns when a run (or a resumed run) starts.
+#[derive(Debug)]
+pub struct RunStart<'a> {
+    /// The run's settings.
+    pub config: &'a PsoConfig,
+    /// The search space.
+    pub space: &'a SearchSpace,
+    /// The first iteration this session evaluates (0, or the checkpoint's next iteration).
+    pub start_iteration: usize,
+    /// The history restored from the checkpoint (empty for a fresh run), so that a CSV writer
+    /// can rewrite its file whole and never miss a row.
+    pub history: &'a [IterationStats],
+}
+
+/// What an observer learns after each iteration (after its checkpoint was written).
+#[derive(Debug)]
+pub struct Progress<'a> {
+    /// This iteration's statistics.
+    pub stats: &'a IterationStats,
+    /// The run's total number of iterations.
+    pub total_iterations: usize,
+    /// The first iteration evaluated by this session (for rates and ETAs after a resume).
+    pub start_iteration: usize,
+    /// Wall-clock time since this session started.
+    pub elapsed: Duration,
+    /// The best position found so far.
+    pub best_position: &'a [f64],
+}
+
+impl Progress<'_> {
+    /// Evaluations per second in this session.
+    pub fn evaluations_per_second(&self, particles: usize) -> f64 {
+        let done = (self.stats.iteration + 1 - self.start_iteration) * particles;
+        done as f64 / self.elapsed.as_secs_f64().max(1e-9)
+    }
+}
+
+/// Called by the solver around a run. Every method may fail; the error stops the run with
+/// [`crate::PsoError::Observer`] (the checkpoint of the iteration is already on disk).
+pub trait Observer {
+    /// Before the first iteration of this session.
+    fn on_start(&mut self, _start: &RunStart<'_>) -> Result<(), BoxError> {
+        Ok(())
+    }
+    /// After each iteration and its checkpoint.
+    fn on_iteration(&mut self, progress: &Progress<'_>) -> Result<(), BoxError>;
+    /// After the last iteration of this session (finished or stopped).
+    fn on_finish(&mut self, _result: &RunResult) -> Result<(), BoxError> {
+        Ok(())
+    }
+}
+
+impl<T: Observer + ?Sized> Observer for &mut T {
+    fn on_start(&mut self, start: &RunStart<'_>) -> Result<(), BoxError> {
+        (**self).on_start(start)
+    }
+    fn on_iteration(&mut self, progress: &Progress<'_>) -> Result<(), BoxError> {
+        (**self).on_iteration(progress)
+    }
+    fn on_finish(&mut self, result: &RunResult) -> Result<(), BoxError> {
+        (**self).on_finish(result)
+    }
+}
+
+/// Logs one `info` line every `every` iterations (and at the last one) through the `log` crate.
+#[derive(Debug, Clone)]
+pub struct LogObserver {
+    every: usize,
+}
+
+impl LogObserver {
+    /// Logs every `every` iterations (at least 1).
+    pub fn every(every: usize) -> Self {
+        LogObserver {
+            every: every.max(1),
+        }
+    }
+}
+
+impl Observer for LogObserver {
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        let s = p.stats;
+        if s.iteration % self.every == 0 || s.iteration + 1 == p.total_iterations {
+            log::info!(
+                "iteration {}/{}: min {:.6e} mean {:.6e} max {:.6e} best {:.6e} ({} evaluations, {:.1?})",
+                s.iteration + 1,
+                p.total_iterations,
+                s.min,
+                s.mean,
+                s.max,
+                s.best_so_far,
+                s.evaluations,
+                p.elapsed
+            );
+        }
+        Ok(())
+    }
+}

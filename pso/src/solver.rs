@@ -1,0 +1,223 @@
+//! The solver: runs a [`Problem`] on a swarm, with checkpoints, a stop flag and observers.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+use crate::checkpoint::{Checkpoint, RunFingerprint};
+use crate::config::{PsoConfig, SearchSpace};
+use crate::error::PsoError;
+use crate::observer::{IterationStats, Observer, Progress, RunStart};
+use crate::pool;
+use crate::problem::Problem;
+use crate::swarm::SwarmState;
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunStatus {
+    /// All configured iterations are done.
+    Finished,
+    /// The stop flag was raised; the checkpoint holds everything needed to resume.
+    Stopped {
+        /// The iteration a resume starts with.
+        next_iteration: usize,
+    },
+}
+
+/// The outcome of [`Solver::run`] or [`Solver::resume`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunResult {
+    /// Finished or stopped.
+    pub status: RunStatus,
+    /// The best position found.
+    pub best_position: Vec<f64>,
+    /// Its fitness.
+    pub best_fitness: f64,
+    /// One record per iteration, from iteration 0 (including iterations restored from a
+    /// checkpoint).
+    pub history: Vec<IterationStats>,
+    /// Evaluations done in all (including those before a resume).
+    pub evaluations: u64,
+    /// The final swarm (what the last checkpoint holds).
+    pub state: SwarmState,
+}
+
+/// Runs the constriction PSO; see the crate documentation.
+///
+/// ```
+/// use pso::{benchmarks, FnProblem, PsoConfig, SearchSpace, Solver};
+/// let config = PsoConfig { particles: 20, iterations: 100, ..PsoConfig::default() };
+/// let space = SearchSpace::uniform(5, -5.12, 5.12).unwrap();
+/// let result = Solver::new(config, space).unwrap().run(&FnProblem::new(benchmarks::sphere)).unwrap();
+/// assert!(result.best_fitness < 1e-6);
+/// ```
+pub struct Solver<'o> {
+    config: PsoConfig,
+    space: SearchSpace,
+    problem_tag: String,
+    checkpoint: Option<PathBuf>,
+    stop: Option<Arc<AtomicBool>>,
+    observers: Vec<Box<dyn Observer + 'o>>,
+}
+
+impl<'o> Solver<'o> {
+    /// A solver for `config` on `space`; both are validated here.
+    pub fn new(config: PsoConfig, space: SearchSpace) -> Result<Self, PsoError> {
+        config.validate()?;
+        Ok(Solver {
+            config,
+            space,
+            problem_tag: String::new(),
+            checkpoint: None,
+            stop: None,
+            observers: Vec::new(),
+        })
+    }
+
+    /// Writes a checkpoint to `path` after every iteration.
+    pub fn with_checkpoint(mut self, path: impl Into<PathBuf>) -> Self {
+        self.checkpoint = Some(path.into());
+        self
+    }
+
+    /// Stops after the iteration during which `flag` becomes true (after its checkpoint).
+    pub fn with_stop_flag(mut self, flag: Arc<AtomicBool>) -> Self {
+        self.stop = Some(flag);
+        self
+    }
+
+    /// Adds an observer (pass `&mut obs` to keep ownership).
+    pub fn with_observer(mut self, observer: impl Observer + 'o) -> Self {
+        self.observers.push(Box::new(observer));
+        self
+    }
+
+    /// Describes the problem in the checkpoint fingerprint, so that resuming a run with another
+    /// problem (another experiment, sensor, world list) is refused.
+    pub fn with_problem_tag(mut self, tag: impl Into<String>) -> Self {
+        self.problem_tag = tag.into();
+        self
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &PsoConfig {
+        &self.config
+    }
+
+    /// The fingerprint this solver writes into its checkpoints.
+    pub fn fingerprint(&self) -> RunFingerprint {
+        RunFingerprint::new(&self.config, &self.space, &self.problem_tag)
+    }
+
+    /// Runs from a fresh swarm.
+    pub fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, PsoError> {
+        let state = SwarmState::initial(&self.config, &self.space);
+        self.drive(problem, state)
+    }
+
+    /// Continues the run saved in `checkpoint` (which must match this solver's settings; only
+    /// `iterations` and `workers` may differ). With a checkpoint path set, new checkpoints go
+    /// there; without one, they go back to `checkpoint`.
+    pub fn resume<P: Problem>(
+        &mut self,
+        problem: &P,
+        checkpoint: &Path,
+    ) -> Result<RunResult, PsoError> {
+        let saved = Checkpoint::load(checkpoint)?;
+        saved.check_matches(checkpoint, &self.fingerprint())?;
+        if self.checkpoint.is_none() {
+            self.checkpoint = Some(checkpoint.to_path_buf());
+        }
+        log::info!(
+            "resuming from {} at iteration {} of {}",
+            checkpoint.display(),
+            saved.state.next_iteration,
+            self.config.iterations
+        );
+        self.drive(problem, saved.state)
+    }
+
+    fn drive<P: Problem>(
+        &mut self,
+        problem: &P,
+        mut state: SwarmState,
+    ) -> Result<RunResult, PsoError> {
+        let started = Instant::now();
+        let start_iteration = state.next_iteration;
+        let start = RunStart {
+            config: &self.config,
+            space: &self.space,
+            start_iteration,
+            history: &state.history,
+        };
+        for o in &mut self.observers {
+            o.on_start(&start).map_err(|source| PsoError::Observer {
+                iteration: None,
+                source,
+            })?;
+        }
+        let fingerprint = self.fingerprint();
+        let (config, space, observers) = (&self.config, &self.space, &mut self.observers);
+        let (checkpoint, stop) = (self.checkpoint.as_deref(), self.stop.as_deref());
+        let mut status = RunStatus::Finished;
+        if state.next_iteration < config.iterations {
+            let workers = config.workers.min(config.particles);
+            status = pool::with_workers(problem, workers, config.seed, |evaluator| {
+                while state.next_iteration < config.iterations {
+                    let fitness = evaluator.evaluate(state.next_iteration, &state.positions)?;
+                    let stats = state.absorb(&fitness, config.direction)?.clone();
+                    // Moving right away (also after the last iteration) makes the checkpoint a
+                    // state that starts with an evaluation, and lets a run be extended.
+                    state.advance(config, space);
+                    if let Some(path) = checkpoint {
+                        // Cloning the state to write it keeps the borrow simple; a checkpoint is
+                        // rare next to the evaluations it protects.
+                        Checkpoint::new(fingerprint.clone(), state.clone()).save(path)?;
+                    }
+                    let progress = Progress {
+                        stats: &stats,
+                        total_iterations: config.iterations,
+                        start_iteration,
+                        elapsed: started.elapsed(),
+                        best_position: state.best_position(),
+                    };
+                    for o in observers.iter_mut() {
+                        o.on_iteration(&progress)
+                            .map_err(|source| PsoError::Observer {
+                                iteration: Some(stats.iteration),
+                                source,
+                            })?;
+                    }
+                    if stop.is_some_and(|f| f.load(Ordering::SeqCst))
+                        && state.next_iteration < config.iterations
+                    {
+                        log::info!(
+                            "stop requested: stopping after iteration {}",
+                            stats.iteration
+                        );
+                        return Ok(RunStatus::Stopped {
+                            next_iteration: state.next_iteration,
+                        });
+                    }
+                }
+                Ok(RunStatus::Finished)
+            })?;
+        }
+        let result = RunResult {
+            status,
+            best_position: state.best_position().to_vec(),
+            best_fitness: state.best_fitness(),
+            history: state.history.clone(),
+            evaluations: state.evaluations,
+            state,
+        };
+        for o in &mut self.observers {
+            o.on_finish(&result).map_err(|source| PsoError::Observer {
+                iteration: None,
+                source,
+            })?;
+        }
+        Ok(result)
+    }
+}

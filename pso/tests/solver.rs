@@ -1,0 +1,656 @@
+//! Behaviour of the solver as a user sees it: convergence, determinism across worker counts,
+//! checkpoint and resume, bounds, errors.
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+use pso::benchmarks::{rastrigin, sphere};
+use pso::{
+    Boundary, BoxError, Checkpoint, Direction, EvalContext, FnProblem, IterationStats, Observer,
+    Problem, Progress, PsoConfig, PsoError, RunResult, RunStart, RunStatus, SearchSpace, Solver,
+    Topology,
+};
+use rand_chacha::rand_core::RngCore;
+
+/// A fresh directory under the system temp dir, removed on drop.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> Self {
+        static COUNTER: AtomicUsize = AtomicUsize::new(0);
+        let n = COUNTER.fetch_add(1, Ordering::SeqCst);
+        let dir = std::env::temp_dir().join(format!("pso-test-{}-{name}-{n}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+    fn path(&self, file: &str) -> PathBuf {
+        self.0.join(file)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// A noisy Rastrigin whose noise comes from the evaluation context, with a worker that keeps
+/// state (its own evaluation count) which must NOT leak into the result, and sleeps a little
+/// unevenly so that threads interleave differently from run to run.
+struct NoisyProblem;
+
+impl Problem for NoisyProblem {
+    type Worker = u64;
+    type Error = std::convert::Infallible;
+    fn make_worker(&self, _index: usize) -> Result<u64, Self::Error> {
+        Ok(0)
+    }
+    fn evaluate(&self, worker: &mut u64, x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
+        *worker += 1;
+        if *worker % 7 == 0 {
+            std::thread::sleep(std::time::Duration::from_micros(200));
+        }
+        let noise = (ctx.rng(0).next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        Ok(rastrigin(x) + 0.1 * noise)
+    }
+}
+
+fn config(particles: usize, iterations: usize, seed: u64) -> PsoConfig {
+    PsoConfig {
+        particles,
+        iterations,
+        seed,
+        ..PsoConfig::default()
+    }
+}
+
+fn bits(values: &[f64]) -> Vec<u64> {
+    values.iter().map(|v| v.to_bits()).collect()
+}
+
+fn history_bits(h: &[IterationStats]) -> Vec<[u64; 5]> {
+    h.iter()
+        .map(|s| {
+            [
+                s.iteration as u64,
+                s.min.to_bits(),
+                s.mean.to_bits(),
+                s.max.to_bits(),
+                s.best_so_far.to_bits(),
+            ]
+        })
+        .collect()
+}
+
+/// Two results are the same run, bit for bit.
+fn assert_identical(a: &RunResult, b: &RunResult) {
+    assert_eq!(history_bits(&a.history), history_bits(&b.history));
+    assert_eq!(bits(&a.best_position), bits(&b.best_position));
+    assert_eq!(a.best_fitness.to_bits(), b.best_fitness.to_bits());
+    assert_eq!(a.evaluations, b.evaluations);
+    for (x, y) in a.state.positions.iter().zip(&b.state.positions) {
+        assert_eq!(bits(x), bits(y));
+    }
+    for (x, y) in a.state.velocities.iter().zip(&b.state.velocities) {
+        assert_eq!(bits(x), bits(y));
+    }
+}
+
+#[test]
+fn converges_on_sphere_and_improves_monotonically() {
+    let space = SearchSpace::uniform(10, -5.12, 5.12).unwrap();
+    let result = Solver::new(config(30, 200, 1), space)
+        .unwrap()
+        .run(&FnProblem::new(sphere))
+        .unwrap();
+    assert_eq!(result.status, RunStatus::Finished);
+    assert!(result.best_fitness < 1e-6, "best {}", result.best_fitness);
+    assert!((result.best_fitness - sphere(&result.best_position)).abs() < 1e-15);
+    assert_eq!(result.history.len(), 200);
+    assert_eq!(result.evaluations, 30 * 200);
+    assert!(result
+        .history
+        .windows(2)
+        .all(|w| w[1].best_so_far <= w[0].best_so_far));
+    for s in &result.history {
+        assert!(s.min <= s.mean && s.mean <= s.max && s.best_so_far <= s.min);
+    }
+    // The initial swarm (uniform in the box) is far from the optimum: the search did the work.
+    assert!(result.history[0].min > 1.0);
+}
+
+#[test]
+fn ring_topology_converges_too() {
+    let cfg = PsoConfig {
+        topology: Topology::Ring { radius: 1 },
+        ..config(30, 300, 2)
+    };
+    let space = SearchSpace::uniform(10, -5.12, 5.12).unwrap();
+    let ring = Solver::new(cfg, space.clone())
+        .unwrap()
+        .run(&FnProblem::new(sphere))
+        .unwrap();
+    assert!(ring.best_fitness < 1e-6, "best {}", ring.best_fitness);
+    let global = Solver::new(config(30, 300, 2), space)
+        .unwrap()
+        .run(&FnProblem::new(sphere))
+        .unwrap();
+    assert_ne!(
+        bits(&ring.best_position),
+        bits(&global.best_position),
+        "topology has no effect"
+    );
+}
+
+#[test]
+fn one_and_three_workers_give_bit_identical_runs() {
+    let space = SearchSpace::uniform(8, -5.12, 5.12).unwrap();
+    let run = |workers| {
+        let cfg = PsoConfig {
+            workers,
+            ..config(23, 40, 7)
+        };
+        Solver::new(cfg, space.clone())
+            .unwrap()
+            .run(&NoisyProblem)
+            .unwrap()
+    };
+    let one = run(1);
+    let three = run(3);
+    assert_identical(&one, &three);
+    // And the seed matters.
+    let other = Solver::new(config(23, 40, 8), space.clone())
+        .unwrap()
+        .run(&NoisyProblem)
+        .unwrap();
+    assert_ne!(history_bits(&one.history), history_bits(&other.history));
+}
+
+/// Raises the stop flag once iteration `at` has been observed.
+struct StopAt {
+    at: usize,
+    flag: Arc<AtomicBool>,
+}
+
+impl Observer for StopAt {
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        if p.stats.iteration == self.at {
+            self.flag.store(true, Ordering::SeqCst);
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn resume_from_an_iteration_k_checkpoint_equals_the_uninterrupted_run() {
+    let dir = TempDir::new("resume");
+    let space = SearchSpace::uniform(6, -5.12, 5.12).unwrap();
+    let full_path = dir.path("full.json");
+    let full = Solver::new(config(15, 30, 3), space.clone())
+        .unwrap()
+        .with_checkpoint(&full_path)
+        .run(&NoisyProblem)
+        .unwrap();
+
+    let cut_path = dir.path("cut.json");
+    let flag = Arc::new(AtomicBool::new(false));
+    let stopped = Solver::new(config(15, 30, 3), space.clone())
+        .unwrap()
+        .with_checkpoint(&cut_path)
+        .with_stop_flag(flag.clone())
+        .with_observer(StopAt {
+            at: 11,
+            flag: flag.clone(),
+        })
+        .run(&NoisyProblem)
+        .unwrap();
+    assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 12 });
+    assert_eq!(stopped.history.len(), 12);
+    let saved = Checkpoint::load(&cut_path).unwrap();
+    assert_eq!(saved.state.next_iteration, 12);
+    assert!(!dir.path("cut.json.tmp").exists(), "temp file left behind");
+
+    // Resume with another worker count: still the same run.
+    let resumed = Solver::new(
+        PsoConfig {
+            workers: 2,
+            ..config(15, 30, 3)
+        },
+        space,
+    )
+    .unwrap()
+    .resume(&NoisyProblem, &cut_path)
+    .unwrap();
+    assert_eq!(resumed.status, RunStatus::Finished);
+    assert_identical(&full, &resumed);
+    // The final checkpoints agree too.
+    assert_eq!(
+        Checkpoint::load(&full_path).unwrap(),
+        Checkpoint::load(&cut_path).unwrap()
+    );
+}
+
+#[test]
+fn resuming_with_more_iterations_extends_the_run_exactly() {
+    let dir = TempDir::new("extend");
+    let space = SearchSpace::uniform(4, -5.12, 5.12).unwrap();
+    let path = dir.path("cp.json");
+    Solver::new(config(10, 15, 4), space.clone())
+        .unwrap()
+        .with_checkpoint(&path)
+        .run(&NoisyProblem)
+        .unwrap();
+    let extended = Solver::new(config(10, 25, 4), space.clone())
+        .unwrap()
+        .resume(&NoisyProblem, &path)
+        .unwrap();
+    let long = Solver::new(config(10, 25, 4), space)
+        .unwrap()
+        .run(&NoisyProblem)
+        .unwrap();
+    assert_identical(&long, &extended);
+}
+
+/// Records every evaluated position.
+struct Recording<F> {
+    f: F,
+    seen: Mutex<Vec<Vec<f64>>>,
+}
+
+impl<F: Fn(&[f64]) -> f64 + Sync> Problem for Recording<F> {
+    type Worker = ();
+    type Error = std::convert::Infallible;
+    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn evaluate(&self, _: &mut (), x: &[f64], _: EvalContext) -> Result<f64, Self::Error> {
+        self.seen.lock().unwrap().push(x.to_vec());
+        Ok((self.f)(x))
+    }
+}
+
+#[test]
+fn bounds_keep_every_evaluated_particle_inside() {
+    // The optimum of this function lies far outside the box, so the swarm presses against the
+    // upper bounds all run long; large coefficients make it overshoot often.
+    let lower = vec![-1.0, 0.0, 10.0];
+    let upper = vec![1.0, 0.5, 10.001];
+    for boundary in [Boundary::Reflect, Boundary::Periodic] {
+        let problem = Recording {
+            f: |x: &[f64]| -x.iter().sum::<f64>(),
+            seen: Mutex::new(Vec::new()),
+        };
+        let cfg = PsoConfig {
+            boundary,
+            chi: 1.0,
+            c1: 2.5,
+            c2: 2.5,
+            ..config(20, 60, 5)
+        };
+        let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
+        let result = Solver::new(cfg, space).unwrap().run(&problem).unwrap();
+        let seen = problem.seen.into_inner().unwrap();
+        assert_eq!(seen.len(), 20 * 60);
+        for x in &seen {
+            for d in 0..3 {
+                assert!(
+                    (lower[d]..=upper[d]).contains(&x[d]),
+                    "{boundary:?}: {x:?} left the box"
+                );
+            }
+        }
+        // The swarm did try to leave: without the boundary, many positions would be outside.
+        assert!(result
+            .state
+            .velocities
+            .iter()
+            .flatten()
+            .any(|v| v.abs() > 1.0));
+    }
+    // With the anchor's coefficients, reflection lets the swarm settle against the bound.
+    let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
+    let r = Solver::new(config(20, 100, 5), space)
+        .unwrap()
+        .run(&FnProblem::new(|x: &[f64]| -x.iter().sum::<f64>()))
+        .unwrap();
+    assert!(
+        r.best_position[0] > 0.999 && r.best_position[1] > 0.499,
+        "{:?}",
+        r.best_position
+    );
+}
+
+#[test]
+fn maximize_mirrors_minimize_exactly() {
+    let space = SearchSpace::uniform(5, -5.12, 5.12).unwrap();
+    let min = Solver::new(config(12, 50, 9), space.clone())
+        .unwrap()
+        .run(&FnProblem::new(rastrigin))
+        .unwrap();
+    let cfg = PsoConfig {
+        direction: Direction::Maximize,
+        ..config(12, 50, 9)
+    };
+    let max = Solver::new(cfg, space)
+        .unwrap()
+        .run(&FnProblem::new(|x: &[f64]| -rastrigin(x)))
+        .unwrap();
+    // Same decisions step by step: the same positions, with the fitness negated.
+    assert_eq!(bits(&min.best_position), bits(&max.best_position));
+    assert_eq!(min.best_fitness, -max.best_fitness);
+    for (a, b) in min.history.iter().zip(&max.history) {
+        assert_eq!(a.min, -b.max);
+        assert_eq!(a.best_so_far, -b.best_so_far);
+    }
+    assert!(max
+        .history
+        .windows(2)
+        .all(|w| w[1].best_so_far >= w[0].best_so_far));
+}
+
+#[test]
+fn maximize_finds_a_maximum() {
+    let space = SearchSpace::uniform(3, -2.0, 2.0).unwrap();
+    let cfg = PsoConfig {
+        direction: Direction::Maximize,
+        ..config(20, 100, 10)
+    };
+    let r = Solver::new(cfg, space)
+        .unwrap()
+        .run(&FnProblem::new(|x: &[f64]| 5.0 - sphere(x)))
+        .unwrap();
+    assert!((r.best_fitness - 5.0).abs() < 1e-8, "{}", r.best_fitness);
+}
+
+#[test]
+fn corrupt_checkpoints_are_refused_with_the_file_named() {
+    let dir = TempDir::new("corrupt");
+    let space = SearchSpace::uniform(3, -1.0, 1.0).unwrap();
+    let path = dir.path("checkpoint.json");
+    Solver::new(config(5, 3, 0), space.clone())
+        .unwrap()
+        .with_checkpoint(&path)
+        .run(&FnProblem::new(sphere))
+        .unwrap();
+    let good = std::fs::read_to_string(&path).unwrap();
+    let solver = || Solver::new(config(5, 6, 0), space.clone()).unwrap();
+
+    // Truncated.
+    std::fs::write(&path, &good[..good.len() / 2]).unwrap();
+    let err = solver().resume(&FnProblem::new(sphere), &path).unwrap_err();
+    assert!(matches!(err, PsoError::CheckpointCorrupt { .. }), "{err}");
+    let msg = err.to_string();
+    assert!(
+        msg.contains("checkpoint.json") && msg.contains("start a new run"),
+        "{msg}"
+    );
+
+    // Valid JSON of another kind.
+    std::fs::write(&path, r#"{"hello": 1}"#).unwrap();
+    let err = solver().resume(&FnProblem::new(sphere), &path).unwrap_err();
+    assert!(err.to_string().contains("`format`"), "{err}");
+
+    // Right format, inconsistent content.
+    let mut v: serde_json::Value = serde_json::from_str(&good).unwrap();
+    v["state"]["positions"][0] = serde_json::json!([0.0]);
+    std::fs::write(&path, v.to_string()).unwrap();
+    let err = solver().resume(&FnProblem::new(sphere), &path).unwrap_err();
+    assert!(err.to_string().contains("`positions` row 0"), "{err}");
+
+    // Missing file.
+    let err = solver()
+        .resume(&FnProblem::new(sphere), &dir.path("nope.json"))
+        .unwrap_err();
+    assert!(
+        matches!(err, PsoError::CheckpointRead { .. }) && err.to_string().contains("nope.json")
+    );
+}
+
+#[test]
+fn mismatched_checkpoints_name_the_differing_setting() {
+    let dir = TempDir::new("mismatch");
+    let path = dir.path("checkpoint.json");
+    let space = SearchSpace::uniform(3, -1.0, 1.0).unwrap();
+    Solver::new(config(5, 3, 0), space.clone())
+        .unwrap()
+        .with_problem_tag("slope/gyro")
+        .with_checkpoint(&path)
+        .run(&FnProblem::new(sphere))
+        .unwrap();
+    let try_resume = |cfg: PsoConfig, space: SearchSpace, tag: &str| {
+        Solver::new(cfg, space)
+            .unwrap()
+            .with_problem_tag(tag)
+            .resume(&FnProblem::new(sphere), &path)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = try_resume(
+        config(5, 6, 0),
+        SearchSpace::uniform(4, -1.0, 1.0).unwrap(),
+        "slope/gyro",
+    );
+    assert!(
+        e.contains("`dimension` is 3 in the checkpoint but 4"),
+        "{e}"
+    );
+    let e = try_resume(config(6, 6, 0), space.clone(), "slope/gyro");
+    assert!(e.contains("`particles`"), "{e}");
+    let e = try_resume(config(5, 6, 1), space.clone(), "slope/gyro");
+    assert!(e.contains("`seed`"), "{e}");
+    let e = try_resume(
+        PsoConfig {
+            chi: 0.7,
+            ..config(5, 6, 0)
+        },
+        space.clone(),
+        "slope/gyro",
+    );
+    assert!(
+        e.contains("`chi` is 0.729 in the checkpoint but 0.7"),
+        "{e}"
+    );
+    let e = try_resume(
+        config(5, 6, 0),
+        SearchSpace::uniform(3, -2.0, 1.0).unwrap(),
+        "slope/gyro",
+    );
+    assert!(e.contains("lower bounds"), "{e}");
+    let e = try_resume(config(5, 6, 0), space.clone(), "heightmap/gyro");
+    assert!(
+        e.contains("`problem`") && e.contains("checkpoint.json"),
+        "{e}"
+    );
+    // Only iterations and workers differ: accepted.
+    let ok = Solver::new(
+        PsoConfig {
+            workers: 2,
+            ..config(5, 6, 0)
+        },
+        space,
+    )
+    .unwrap()
+    .with_problem_tag("slope/gyro")
+    .resume(&FnProblem::new(sphere), &path)
+    .unwrap();
+    assert_eq!(ok.history.len(), 6);
+}
+
+/// Fails in a chosen way at (iteration 2, particle 3).
+struct Failing {
+    mode: &'static str,
+}
+
+#[derive(Debug, thiserror::Error)]
+#[error("simulator crashed")]
+struct Crash;
+
+impl Problem for Failing {
+    type Worker = ();
+    type Error = Crash;
+    fn make_worker(&self, index: usize) -> Result<(), Crash> {
+        match (self.mode, index) {
+            ("start", 1) => Err(Crash),
+            ("start-panic", 0) => panic!("no licence"),
+            _ => Ok(()),
+        }
+    }
+    fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Crash> {
+        if (ctx.iteration, ctx.particle) != (2, 3) {
+            return Ok(sphere(x));
+        }
+        match self.mode {
+            "error" => Err(Crash),
+            "panic" => panic!("index out of range"),
+            "nan" => Ok(f64::NAN),
+            _ => Ok(sphere(x)),
+        }
+    }
+}
+
+#[test]
+fn broken_workers_stop_the_run_with_a_clear_error() {
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    let run = |mode| {
+        let cfg = PsoConfig {
+            workers: 2,
+            ..config(6, 5, 0)
+        };
+        Solver::new(cfg, space.clone())
+            .unwrap()
+            .run(&Failing { mode })
+            .unwrap_err()
+            .to_string()
+    };
+    let e = run("error");
+    assert!(
+        e.contains("particle 3 at iteration 2") && e.contains("simulator crashed"),
+        "{e}"
+    );
+    let e = run("panic");
+    assert!(
+        e.contains("panicked evaluating particle 3 at iteration 2")
+            && e.contains("index out of range"),
+        "{e}"
+    );
+    let e = run("nan");
+    assert!(e.contains("NaN for particle 3 at iteration 2"), "{e}");
+    let e = run("start");
+    assert!(
+        e.contains("could not create evaluation worker 1: simulator crashed"),
+        "{e}"
+    );
+    let e = run("start-panic");
+    assert!(
+        e.contains("worker 0 panicked while creating its worker: no licence"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_failed_episode_scored_by_the_problem_does_not_stop_the_run() {
+    // Maximizing a distance: the problem scores a "fall" (here: x0 > 0.5) as 0.
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    let cfg = PsoConfig {
+        direction: Direction::Maximize,
+        ..config(10, 30, 0)
+    };
+    let r = Solver::new(cfg, space)
+        .unwrap()
+        .run(&FnProblem::new(
+            |x: &[f64]| if x[0] > 0.5 { 0.0 } else { 2.0 + x[0] },
+        ))
+        .unwrap();
+    assert_eq!(r.status, RunStatus::Finished);
+    assert!(
+        r.best_fitness > 2.49 && r.best_fitness <= 2.5,
+        "{}",
+        r.best_fitness
+    );
+}
+
+/// Collects what the observer sees.
+#[derive(Default)]
+struct Collect {
+    starts: Vec<(usize, usize)>,
+    iterations: Vec<IterationStats>,
+    finished: usize,
+}
+
+impl Observer for Collect {
+    fn on_start(&mut self, s: &RunStart<'_>) -> Result<(), BoxError> {
+        self.starts.push((s.start_iteration, s.history.len()));
+        Ok(())
+    }
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        assert_eq!(p.total_iterations, 8);
+        self.iterations.push(p.stats.clone());
+        Ok(())
+    }
+    fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
+        self.finished += 1;
+        Ok(())
+    }
+}
+
+#[test]
+fn observers_see_every_iteration_and_the_restored_history() {
+    let dir = TempDir::new("observer");
+    let path = dir.path("cp.json");
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    let flag = Arc::new(AtomicBool::new(false));
+    let mut seen = Collect::default();
+    let first = Solver::new(config(4, 8, 0), space.clone())
+        .unwrap()
+        .with_checkpoint(&path)
+        .with_stop_flag(flag.clone())
+        .with_observer(&mut seen)
+        .with_observer(StopAt { at: 2, flag })
+        .run(&FnProblem::new(sphere))
+        .unwrap();
+    assert_eq!(first.status, RunStatus::Stopped { next_iteration: 3 });
+    let second = Solver::new(config(4, 8, 0), space)
+        .unwrap()
+        .with_observer(&mut seen)
+        .resume(&FnProblem::new(sphere), &path)
+        .unwrap();
+    assert_eq!(seen.starts, vec![(0, 0), (3, 3)]);
+    assert_eq!(seen.finished, 2);
+    assert_eq!(
+        seen.iterations
+            .iter()
+            .map(|s| s.iteration)
+            .collect::<Vec<_>>(),
+        (0..8).collect::<Vec<_>>()
+    );
+    assert_eq!(seen.iterations, second.history);
+}
+
+/// An observer that fails (e.g. a full disk under its CSV file).
+struct Broken;
+
+impl Observer for Broken {
+    fn on_iteration(&mut self, _: &Progress<'_>) -> Result<(), BoxError> {
+        Err("disk full".into())
+    }
+}
+
+#[test]
+fn a_failing_observer_stops_the_run_after_the_checkpoint() {
+    let dir = TempDir::new("broken-observer");
+    let path = dir.path("cp.json");
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    let err = Solver::new(config(4, 8, 0), space)
+        .unwrap()
+        .with_checkpoint(&path)
+        .with_observer(Broken)
+        .run(&FnProblem::new(sphere))
+        .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "observer failed after iteration 0: disk full"
+    );
+    assert_eq!(Checkpoint::load(&path).unwrap().state.next_iteration, 1);
+}
