@@ -106,9 +106,15 @@ impl GaitParams {
             hip_amplitude: 15f64.to_radians(),
             knee_stance_amplitude: 0.05,
             knee_swing_amplitude: 0.5,
+            // Tuned on physics-ode's Oncilla model (physics-ode/README.md, "Gait tuning"):
+            // a scan of psi_hk over [-1.5, 3] rad with zero offsets, then random searches over
+            // per-pair hip offsets (+-0.2 rad), knee offsets (0-0.15) and psi_hk in
+            // [-1.6, -0.4], scored by flat-ground speed and straightness and by open-loop
+            // success on 0.25-0.35 rad slopes. No offset beat zero; psi_hk = -1.0 (the knee
+            // starts flexing late in stance) gives 0.52 m/s, |pitch| 1.5 deg, |roll| 1.1 deg.
             hip_offset: [0.0, 0.0, 0.0, 0.0],
-            knee_offset: [0.1, 0.1, 0.1, 0.1],
-            psi_hk: 0.0,
+            knee_offset: [0.0, 0.0, 0.0, 0.0],
+            psi_hk: -1.0,
             pattern: GaitPattern::Trot,
         }
     }

@@ -1,1 +1,32 @@
-//! placeholder
+//! The plant of the project: the Oncilla quadruped in an ODE 0.16 world.
+//!
+//! Table of contents:
+//! - [`plant`]: the [`Plant`] API (build from a [`RobotSpec`] and a [`TerrainSpec`], set 12
+//!   joint targets, step, observe), fall and explosion detection, [`PlantConfig`].
+//! - [`model`]: the Oncilla model and its numbers ([`RobotSpec`], table in README.md).
+//! - [`terrain`]: flat, slope and height-map worlds as exact, ODE-free geometry.
+//! - [`episode`]: running a policy for N seconds, summary figures, trajectory CSV.
+//! - `ode` (private): the thin RAII layer over the bindings; `sys`: the raw bindgen output.
+//! - [`math`]: the `static inline` helpers of ODE's odemath.h, rewritten in Rust.
+//! - [`rng`]: a per-thread replacement for ODE's random generator (reproducible QuickStep).
+//!
+//! Joint targets are ordered leg-major (LF, RF, LH, RH), each `[hip, knee, abduction]`:
+//! hip in rad (positive = protraction, foot forward), knee a flexion command u in [0, 1]
+//! (0 = extended), abduction in rad (positive = outward on both sides). The robot starts at
+//! x = 0 heading +x; +y is left, +z up.
+
+#![warn(missing_docs)]
+
+pub mod episode;
+pub mod math;
+pub mod model;
+mod ode;
+pub mod plant;
+pub mod rng;
+pub mod sys;
+pub mod terrain;
+
+pub use episode::{run_episode, EpisodeStats, TrajectoryWriter};
+pub use model::RobotSpec;
+pub use plant::{FallReason, Observation, Plant, PlantConfig, PlantError, Status};
+pub use terrain::{HeightGrid, Terrain, TerrainError, TerrainSpec};
