@@ -136,19 +136,19 @@
       <Real unit="rad" start="0"/>
     </ScalarVariable>
     <!-- index 41 --><ScalarVariable name="gait.knee_offset[1]" valueReference="40" description="knee offset o_k of LF (unitless flexion)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 42 --><ScalarVariable name="gait.knee_offset[2]" valueReference="41" description="knee offset o_k of RF (unitless flexion)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 43 --><ScalarVariable name="gait.knee_offset[3]" valueReference="42" description="knee offset o_k of LH (unitless flexion)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 44 --><ScalarVariable name="gait.knee_offset[4]" valueReference="43" description="knee offset o_k of RH (unitless flexion)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1"/>
+      <Real start="0"/>
     </ScalarVariable>
     <!-- index 45 --><ScalarVariable name="gait.psi_hk" valueReference="44" description="phase shift between hip and knee: phi_k = phi_L + psi_hk" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0"/>
+      <Real unit="rad" start="-1"/>
     </ScalarVariable>
     <!-- index 46 --><ScalarVariable name="gains.gamma" valueReference="45" description="convergence gain gamma of the oscillator radii (Eq. 1, 11)" causality="parameter" variability="fixed" initial="exact">
       <Real start="100"/>
