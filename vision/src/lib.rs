@@ -1,1 +1,58 @@
-//! placeholder
+//! The Oncilla's trunk camera (paper Section II-C): it images the textured
+//! terrain, computes dense optical flow between consecutive frames and
+//! averages it over K image parts into the 2K values the feedback network
+//! reads.
+//!
+//! Pure Rust, no ODE: the plant hands over the trunk pose and a [`Surface`]
+//! that matches its ODE geometry exactly; this crate does the rest.
+//!
+//! Table of contents:
+//! - [`pose`] — frames, the trunk pose handed over by the plant, 3-vector helpers.
+//! - [`surface`] — the [`Surface`] trait and the plant's terrains —
+//!   [`FlatGround`], [`Profile`] (flat and slope worlds), [`HeightGrid`] (the
+//!   random height map, exact 2D-DDA ray casting over its triangles).
+//! - [`texture`] — the seeded procedural ground albedo, band-limited per pixel.
+//! - [`camera`] — [`CameraSpec`] (serde, with defaults) and the ray-casting
+//!   renderer [`Camera`].
+//! - [`image`] — [`Image`] and [`FlowField`] buffers.
+//! - [`flow`] — [`DenseFlow`], pyramidal iterative Lucas-Kanade.
+//! - [`sensor`] — [`FlowSensor`], the sensor as sampled at 50 Hz, and the
+//!   [`Parts`] grid; the output layout and units are documented there.
+//! - [`dump`] — PNG frames and flow visualisations for people ([`dump::FrameDumper`]
+//!   backs a `--dump-frames DIR` option).
+//! - [`demo`] — a walking trunk trajectory and a demo height map for examples.
+//! - [`error`] — [`VisionError`].
+//!
+//! Quick use:
+//! ```
+//! use vision::{CameraSpec, FlatGround, FlowSensor, Texture, TextureSpec, TrunkPose};
+//! let mut sensor = FlowSensor::new(CameraSpec::default(), 1).unwrap();
+//! let texture = Texture::new(TextureSpec::default()).unwrap();
+//! let ground = FlatGround::default();
+//! let first = sensor.sample(&ground, &texture, &TrunkPose::at([0.0, 0.0, 0.17])).unwrap();
+//! assert_eq!(first, &[0.0; 8]);
+//! let values = sensor.sample(&ground, &texture, &TrunkPose::at([0.007, 0.0, 0.17])).unwrap();
+//! assert!(values[3] > 0.0); // top-left part: ground moves down the image
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod camera;
+pub mod demo;
+pub mod dump;
+pub mod error;
+pub mod flow;
+pub mod image;
+pub mod pose;
+pub mod sensor;
+pub mod surface;
+pub mod texture;
+
+pub use camera::{Camera, CameraSpec};
+pub use error::VisionError;
+pub use flow::{DenseFlow, FlowParams};
+pub use image::{FlowField, Image};
+pub use pose::TrunkPose;
+pub use sensor::{FlowSensor, Parts};
+pub use surface::{FlatGround, HeightGrid, Profile, RayHit, Surface};
+pub use texture::{Texture, TextureSpec};

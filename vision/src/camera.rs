@@ -1,0 +1,461 @@
+//! The trunk camera: its spec (mount, optics, rate, flow settings) and the
+//! ray-casting renderer.
+//!
+//! Camera model: an ideal pinhole with square pixels. Image x runs to the
+//! right, image y down, pixel (i, j) covers `[i, i+1] x [j, j+1]` and is
+//! sampled at its centre `(i + 0.5, j + 0.5)`; the principal point is the
+//! image centre `(W/2, H/2)`. In the trunk frame the unpitched camera looks
+//! along +x with image-right = -y and image-down = -z; the mount turns it
+//! nose-down by `mount_pitch_deg` about the trunk's y axis and puts its
+//! centre at `mount_offset`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::flow::FlowParams;
+use crate::image::Image;
+use crate::pose::{
+    add_scaled, dot, mat_t_vec, mat_vec, normalize, rot_y, sub, Mat3, TrunkPose, Vec3,
+};
+use crate::surface::Surface;
+use crate::texture::Texture;
+use crate::VisionError;
+
+/// Smallest accepted image side: the flow pyramid needs 8 pixels at its
+/// coarsest level and each part needs room for a window.
+pub const MIN_SIDE: u32 = 16;
+/// Largest accepted image side: far beyond what the sensor needs, it catches
+/// unit mistakes before they cost seconds per frame.
+pub const MAX_SIDE: u32 = 1024;
+/// Smallest part side in pixels for the K-part averaging.
+pub const MIN_PART_SIDE: u32 = 4;
+
+/// Everything that defines the camera sensor (serializable; every field has
+/// a default, so a config may give only the fields it changes).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CameraSpec {
+    /// Image width, pixels.
+    pub width: u32,
+    /// Image height, pixels.
+    pub height: u32,
+    /// Horizontal field of view, degrees (the vertical one follows from the
+    /// aspect ratio with square pixels).
+    pub hfov_deg: f64,
+    /// Camera centre in the trunk frame (x forward, y left, z up), metres.
+    pub mount_offset: [f64; 3],
+    /// Downward pitch of the optical axis relative to the trunk's x axis,
+    /// degrees.
+    pub mount_pitch_deg: f64,
+    /// Frame rate in simulated time, Hz.
+    pub rate_hz: f64,
+    /// Number of image parts K (a perfect square: 1, 4, 9, ...) over which
+    /// the flow is averaged; the sensor gives 2K values.
+    pub parts: u32,
+    /// Standard deviation of the Gaussian noise added to each of the 2K
+    /// values, pixels per frame.
+    pub flow_noise_std: f64,
+    /// Weight of the Lambert term in [0, 1]: 0 = albedo only; flat ground
+    /// keeps its albedo either way, tilted facets get darker or brighter.
+    pub shading: f64,
+    /// Rays longer than this (metres) see the sky.
+    pub max_range: f64,
+    /// Intensity of the sky (a ray that hits nothing).
+    pub sky: f32,
+    /// Flow estimator settings.
+    pub flow: FlowParams,
+}
+
+impl Default for CameraSpec {
+    fn default() -> Self {
+        Self {
+            width: 64,
+            height: 48,
+            hfov_deg: 60.0,
+            // Front of a ~0.3 m trunk, a little above its centre.
+            mount_offset: [0.15, 0.0, 0.03],
+            // With a 47 deg vertical FOV the image spans 12..58 deg below the
+            // trunk's horizon: ground from ~0.15 m to ~1 m ahead at the
+            // Oncilla's ~0.2 m camera height, never the sky on flat ground.
+            mount_pitch_deg: 35.0,
+            rate_hz: 50.0,
+            parts: 4,
+            flow_noise_std: 0.0,
+            shading: 0.5,
+            max_range: 20.0,
+            sky: 0.9,
+            flow: FlowParams::default(),
+        }
+    }
+}
+
+impl CameraSpec {
+    /// Checks every field; the error names the field and its valid range.
+    pub fn validate(&self) -> Result<(), VisionError> {
+        let side_ok = |s: u32| (MIN_SIDE..=MAX_SIDE).contains(&s);
+        if !side_ok(self.width) || !side_ok(self.height) {
+            return Err(VisionError::InvalidResolution {
+                width: self.width,
+                height: self.height,
+                min: MIN_SIDE,
+                max: MAX_SIDE,
+            });
+        }
+        parts_side(self.parts, self.width, self.height)?;
+        let param = |field, value: f64, ok: bool, expected| {
+            if ok && value.is_finite() {
+                Ok(())
+            } else {
+                Err(VisionError::InvalidParameter {
+                    field,
+                    value,
+                    expected,
+                })
+            }
+        };
+        param(
+            "hfov_deg",
+            self.hfov_deg,
+            self.hfov_deg >= 1.0 && self.hfov_deg <= 170.0,
+            "a horizontal field of view in 1..=170 degrees (default 60)",
+        )?;
+        param(
+            "mount_pitch_deg",
+            self.mount_pitch_deg,
+            self.mount_pitch_deg.abs() <= 90.0,
+            "a downward pitch in -90..=90 degrees (default 35)",
+        )?;
+        for &c in &self.mount_offset {
+            param("mount_offset", c, true, "finite coordinates in metres")?;
+        }
+        param(
+            "rate_hz",
+            self.rate_hz,
+            self.rate_hz > 0.0 && self.rate_hz <= 10_000.0,
+            "a frame rate in (0, 10000] Hz (default 50)",
+        )?;
+        param(
+            "flow_noise_std",
+            self.flow_noise_std,
+            self.flow_noise_std >= 0.0,
+            "a non-negative standard deviation in pixels per frame (default 0)",
+        )?;
+        param(
+            "shading",
+            self.shading,
+            (0.0..=1.0).contains(&self.shading),
+            "a weight in [0, 1] (default 0.5)",
+        )?;
+        param(
+            "max_range",
+            self.max_range,
+            self.max_range > 0.0,
+            "a positive distance in metres (default 20)",
+        )?;
+        param(
+            "sky",
+            f64::from(self.sky),
+            (0.0..=1.0).contains(&self.sky),
+            "an intensity in [0, 1] (default 0.9)",
+        )?;
+        self.flow.validate()
+    }
+
+    /// Focal length in pixels.
+    pub fn focal_px(&self) -> f64 {
+        0.5 * f64::from(self.width) / (0.5 * self.hfov_deg.to_radians()).tan()
+    }
+
+    /// Time between frames, seconds.
+    pub fn period(&self) -> f64 {
+        1.0 / self.rate_hz
+    }
+}
+
+/// n with n * n = K, if K is a valid part count for the image.
+pub(crate) fn parts_side(parts: u32, width: u32, height: u32) -> Result<u32, VisionError> {
+    let max_side = (width.min(height) / MIN_PART_SIDE).max(1);
+    let n = (f64::from(parts)).sqrt().round() as u32;
+    if parts == 0 || n * n != parts || n > max_side {
+        return Err(VisionError::InvalidParts {
+            parts,
+            max_side,
+            width,
+            height,
+            min_part: MIN_PART_SIDE,
+        });
+    }
+    Ok(n)
+}
+
+/// Direction of the light for the Lambert term (world frame, unit; from
+/// above, a little behind and to the left), fixed so that it does not move
+/// with the camera.
+const LIGHT: Vec3 = [-0.371_390_676, 0.278_543_007, 0.885_831_5];
+
+/// A validated camera with its per-pixel ray directions precomputed.
+#[derive(Debug, Clone)]
+pub struct Camera {
+    spec: CameraSpec,
+    width: usize,
+    height: usize,
+    focal: f64,
+    /// Mount rotation (camera-to-trunk): `rot_y(pitch)`.
+    mount: Mat3,
+    /// Unit ray direction of each pixel in the trunk frame.
+    rays: Vec<Vec3>,
+    /// Angular size of each pixel, radians (1/f scaled by the off-axis
+    /// cosine), for the texture's footprint filter.
+    pixel_angle: Vec<f64>,
+}
+
+impl Camera {
+    /// Validates `spec` and precomputes the pixel rays.
+    pub fn new(spec: CameraSpec) -> Result<Self, VisionError> {
+        spec.validate()?;
+        let (width, height) = (spec.width as usize, spec.height as usize);
+        let focal = spec.focal_px();
+        let mount = rot_y(spec.mount_pitch_deg.to_radians());
+        let (cx, cy) = (0.5 * width as f64, 0.5 * height as f64);
+        let mut rays = Vec::with_capacity(width * height);
+        let mut pixel_angle = Vec::with_capacity(width * height);
+        for j in 0..height {
+            for i in 0..width {
+                let xr = (i as f64 + 0.5 - cx) / focal;
+                let yd = (j as f64 + 0.5 - cy) / focal;
+                let cam = normalize([1.0, -xr, -yd]);
+                rays.push(mat_vec(&mount, cam));
+                pixel_angle.push(cam[0] / focal);
+            }
+        }
+        Ok(Self {
+            spec,
+            width,
+            height,
+            focal,
+            mount,
+            rays,
+            pixel_angle,
+        })
+    }
+
+    /// The spec.
+    pub fn spec(&self) -> &CameraSpec {
+        &self.spec
+    }
+
+    /// Image width, pixels.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Image height, pixels.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Focal length, pixels.
+    pub fn focal_px(&self) -> f64 {
+        self.focal
+    }
+
+    /// World position of the camera centre for a trunk pose.
+    pub fn center(&self, pose: &TrunkPose) -> Vec3 {
+        let o = mat_vec(&pose.rotation, self.spec.mount_offset);
+        [
+            pose.position[0] + o[0],
+            pose.position[1] + o[1],
+            pose.position[2] + o[2],
+        ]
+    }
+
+    /// Camera-to-world rotation: columns are the optical axis, image-left
+    /// and image-up directions (the camera's own x forward, y left, z up).
+    pub fn orientation(&self, pose: &TrunkPose) -> Mat3 {
+        crate::pose::mat_mul(&pose.rotation, &self.mount)
+    }
+
+    /// World ray (origin, unit direction) through the continuous image point
+    /// (px, py) (pixel centres at i + 0.5).
+    pub fn ray(&self, pose: &TrunkPose, px: f64, py: f64) -> (Vec3, Vec3) {
+        let xr = (px - 0.5 * self.width as f64) / self.focal;
+        let yd = (py - 0.5 * self.height as f64) / self.focal;
+        let d = mat_vec(&self.orientation(pose), normalize([1.0, -xr, -yd]));
+        (self.center(pose), d)
+    }
+
+    /// Image coordinates (x right, y down, continuous) of a world point, or
+    /// None if it is behind the camera. The inverse of [`Self::ray`]; used to
+    /// compute geometric ground-truth flow.
+    pub fn project(&self, pose: &TrunkPose, point: Vec3) -> Option<[f64; 2]> {
+        let rel = sub(point, self.center(pose));
+        let c = mat_t_vec(&self.orientation(pose), rel);
+        if c[0] <= 1e-9 {
+            return None;
+        }
+        Some([
+            0.5 * self.width as f64 - self.focal * c[1] / c[0],
+            0.5 * self.height as f64 - self.focal * c[2] / c[0],
+        ])
+    }
+
+    /// The unit world direction of every pixel's ray (row-major) for a
+    /// trunk pose; all rays start at [`Self::center`].
+    pub fn world_rays(&self, pose: &TrunkPose, out: &mut Vec<Vec3>) {
+        out.clear();
+        out.extend(self.rays.iter().map(|r| mat_vec(&pose.rotation, *r)));
+    }
+
+    /// Renders the terrain seen from `pose`; errors if the pose is invalid or
+    /// the camera centre is at or below the ground.
+    pub fn render<S: Surface + ?Sized>(
+        &self,
+        surface: &S,
+        texture: &Texture,
+        pose: &TrunkPose,
+    ) -> Result<Image, VisionError> {
+        let mut img = Image::new(self.width, self.height);
+        self.render_into(surface, texture, pose, &mut img)?;
+        Ok(img)
+    }
+
+    /// As [`Self::render`], into an existing image of the camera's size (no
+    /// allocation).
+    pub fn render_into<S: Surface + ?Sized>(
+        &self,
+        surface: &S,
+        texture: &Texture,
+        pose: &TrunkPose,
+        out: &mut Image,
+    ) -> Result<(), VisionError> {
+        pose.validate()?;
+        out.check_same_size(self.width, self.height)?;
+        let origin = self.center(pose);
+        let ground = surface.height_at(origin[0], origin[1]);
+        if origin[2] <= ground {
+            return Err(VisionError::CameraBelowTerrain {
+                x: origin[0],
+                y: origin[1],
+                camera_z: origin[2],
+                ground_z: ground,
+            });
+        }
+        let k = self.spec.shading;
+        let (max_t, sky) = (self.spec.max_range, self.spec.sky);
+        for ((px, ray), ang) in out.data.iter_mut().zip(&self.rays).zip(&self.pixel_angle) {
+            let d = mat_vec(&pose.rotation, *ray);
+            *px = match surface.raycast(origin, d, max_t) {
+                None => sky,
+                Some(hit) => {
+                    let cos_inc = (-dot(hit.normal, d)).max(0.05);
+                    // Geometric mean of the pixel's footprint across and
+                    // along the viewing direction.
+                    let footprint = hit.t * ang / cos_inc.sqrt();
+                    let p = add_scaled(origin, hit.t, d);
+                    let albedo = texture.albedo(p[0], p[1], footprint);
+                    let lambert = dot(hit.normal, LIGHT).max(0.0) / LIGHT[2];
+                    let shade = (1.0 - k) + k * lambert;
+                    (albedo * shade as f32).clamp(0.0, 1.0)
+                }
+            };
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::FlatGround;
+    use crate::texture::TextureSpec;
+
+    #[test]
+    fn default_spec_is_valid_and_round_trips_ray_project() {
+        let cam = Camera::new(CameraSpec::default()).unwrap();
+        let pose = TrunkPose::from_rpy([0.3, -0.1, 0.17], 0.05, -0.04, 0.3);
+        for &(px, py) in &[(0.5, 0.5), (32.0, 24.0), (63.5, 47.5), (10.2, 40.7)] {
+            let (o, d) = cam.ray(&pose, px, py);
+            let q = cam.project(&pose, add_scaled(o, 0.7, d)).unwrap();
+            assert!((q[0] - px).abs() < 1e-9 && (q[1] - py).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn default_camera_sees_ground_from_about_15cm_to_1m() {
+        let cam = Camera::new(CameraSpec::default()).unwrap();
+        let pose = TrunkPose::at([0.0, 0.0, 0.17]);
+        let g = FlatGround::default();
+        let dist = |py: f64| {
+            let (o, d) = cam.ray(&pose, 32.0, py);
+            g.raycast(o, d, 100.0).unwrap().point[0]
+        };
+        let (near, far) = (dist(48.0), dist(0.0));
+        assert!(near > 0.2 && near < 0.35, "near edge {near}");
+        assert!(far > 0.9 && far < 1.3, "far edge {far}");
+        let img = cam
+            .render(&g, &Texture::new(TextureSpec::default()).unwrap(), &pose)
+            .unwrap();
+        assert!(
+            img.data.iter().all(|&v| v != cam.spec().sky),
+            "no sky on flat ground"
+        );
+    }
+
+    #[test]
+    fn bad_specs_give_clear_errors() {
+        let with = |f: &dyn Fn(&mut CameraSpec)| {
+            let mut s = CameraSpec::default();
+            f(&mut s);
+            Camera::new(s).unwrap_err()
+        };
+        assert!(matches!(
+            with(&|s| s.width = 0),
+            VisionError::InvalidResolution { .. }
+        ));
+        assert!(matches!(
+            with(&|s| s.height = 100_000),
+            VisionError::InvalidResolution { .. }
+        ));
+        for k in [0, 2, 3, 5, 8, 169] {
+            let e = with(&|s| s.parts = k);
+            assert!(
+                matches!(e, VisionError::InvalidParts { .. }),
+                "K = {k}: {e}"
+            );
+            assert!(e.to_string().contains("perfect square"));
+        }
+        for k in [1, 4, 9, 16] {
+            let s = CameraSpec {
+                parts: k,
+                ..CameraSpec::default()
+            };
+            assert!(Camera::new(s).is_ok(), "K = {k}");
+        }
+        assert!(matches!(
+            with(&|s| s.hfov_deg = f64::NAN),
+            VisionError::InvalidParameter {
+                field: "hfov_deg",
+                ..
+            }
+        ));
+        assert!(matches!(
+            with(&|s| s.flow_noise_std = -1.0),
+            VisionError::InvalidParameter { .. }
+        ));
+        assert!(matches!(
+            with(&|s| s.rate_hz = 0.0),
+            VisionError::InvalidParameter { .. }
+        ));
+    }
+
+    #[test]
+    fn camera_below_terrain_is_an_error() {
+        let cam = Camera::new(CameraSpec::default()).unwrap();
+        let tex = Texture::new(TextureSpec::default()).unwrap();
+        let g = FlatGround { z: 0.5 };
+        let e = cam
+            .render(&g, &tex, &TrunkPose::at([0.0, 0.0, 0.2]))
+            .unwrap_err();
+        assert!(matches!(e, VisionError::CameraBelowTerrain { .. }));
+        assert!(e.to_string().contains("below the terrain"));
+    }
+}

@@ -1,0 +1,631 @@
+//! Dense optical flow: pyramidal, iterative Lucas-Kanade with a Gaussian
+//! window, evaluated at every pixel.
+//!
+//! Why Lucas-Kanade and not Horn-Schunck: the sensor only needs the mean
+//! flow over K large image parts. LK's per-pixel least-squares estimate is
+//! unbiased wherever the texture is rich (and the ground texture is made
+//! rich on purpose), whereas Horn-Schunck's global smoothness term shrinks
+//! the flow's magnitude and needs on the order of a hundred sweeps to
+//! converge. LK is local, cheap (a handful of separable blurs per
+//! iteration) and, run coarse-to-fine over a 3-level pyramid with warping,
+//! recovers displacements of several pixels to a few hundredths of a pixel.
+//!
+//! Per pyramid level (coarsest first, each initialised with the doubled
+//! flow of the level above) and per iteration, with `I1` the earlier frame,
+//! `I2` the later one, `g = grad I1` and `w` the current flow:
+//!
+//! ```text
+//! It(y) = I2(y + w(y)) - I1(y)                 bilinear warp, 0 off-frame
+//! r(y)  = It(y) - g(y) . w(y)                  residual, linearised about w(y)
+//! S(x)  = G * (g g^T)                          window sums, G: Gaussian window
+//! (S(x) + l I) w_new(x) = -G * (g r) + l w(x)  per pixel 2x2 solve
+//! ```
+//!
+//! The window equation of pixel x combines its neighbours' residuals, each
+//! re-expressed about x's own flow to first order; without that term the
+//! dense variant diverges where the flow varies. `S` comes from `I1` alone,
+//! so its (damped) inverse is computed once per level (Gauss-Newton with a
+//! fixed Hessian). The damping `l` (1% of the mean gradient energy) pulls
+//! towards the current estimate, not towards zero: textured pixels converge
+//! to the LK solution, untextured ones (a uniform sky) keep the coarse
+//! flow. Steps are clamped to 1 pixel per iteration.
+//!
+//! Frames are pre-smoothed (Gaussian, sigma 1 px) because central
+//! differences and bilinear warping are only accurate for content well below
+//! the sampling frequency, and a rendered frame has texture up to it.
+
+use serde::{Deserialize, Serialize};
+
+use crate::image::{FlowField, Image};
+use crate::VisionError;
+
+/// Tuning of the flow estimator (serializable, with defaults).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct FlowParams {
+    /// Pyramid levels including full resolution (fewer are used if the image
+    /// is too small: the coarsest level keeps at least 8 pixels per side).
+    /// Each level doubles the largest displacement that converges; 3 levels
+    /// cover about 8 pixels per frame.
+    pub levels: u32,
+    /// Gauss-Newton iterations per level.
+    pub iterations: u32,
+    /// Standard deviation of the Gaussian LK window, pixels.
+    pub window_sigma: f64,
+    /// Standard deviation of the Gaussian pre-smoothing of both frames,
+    /// pixels (0 = none). Derivatives and bilinear warping are only accurate
+    /// for content well below the sampling frequency; a rendered frame has
+    /// texture up to it.
+    pub presmooth_sigma: f64,
+    /// Finest pyramid level that is solved (0 = full resolution, the
+    /// default). Above 0, the flow of that level is interpolated up to full
+    /// resolution: each level skipped divides the estimator's cost by about
+    /// four, at some accuracy (on the walking benchmark, level 1 gives an rms
+    /// error of the quadrant means of 0.055 px instead of 0.038 px, in 3x
+    /// less time; see the `flow_tuning` example).
+    pub finest_level: u32,
+}
+
+impl Default for FlowParams {
+    fn default() -> Self {
+        Self {
+            levels: 3,
+            iterations: 3,
+            window_sigma: 1.5,
+            presmooth_sigma: 1.0,
+            finest_level: 0,
+        }
+    }
+}
+
+impl FlowParams {
+    /// Checks the ranges (levels 1..=8, iterations 1..=50, sigma 0.5..=10).
+    pub fn validate(&self) -> Result<(), VisionError> {
+        if !(1..=8).contains(&self.levels) {
+            return Err(VisionError::InvalidParameter {
+                field: "flow.levels",
+                value: self.levels as f64,
+                expected: "an integer in 1..=8 (default 3)",
+            });
+        }
+        if !(1..=50).contains(&self.iterations) {
+            return Err(VisionError::InvalidParameter {
+                field: "flow.iterations",
+                value: self.iterations as f64,
+                expected: "an integer in 1..=50 (default 3)",
+            });
+        }
+        if !(self.window_sigma.is_finite() && (0.5..=10.0).contains(&self.window_sigma)) {
+            return Err(VisionError::InvalidParameter {
+                field: "flow.window_sigma",
+                value: self.window_sigma,
+                expected: "a window size in pixels in 0.5..=10 (default 1.5)",
+            });
+        }
+        if !(self.presmooth_sigma.is_finite() && (0.0..=5.0).contains(&self.presmooth_sigma)) {
+            return Err(VisionError::InvalidParameter {
+                field: "flow.presmooth_sigma",
+                value: self.presmooth_sigma,
+                expected: "a blur in pixels in 0..=5 (default 1)",
+            });
+        }
+        if self.finest_level >= self.levels {
+            return Err(VisionError::InvalidParameter {
+                field: "flow.finest_level",
+                value: self.finest_level as f64,
+                expected: "a level below flow.levels (0 = full resolution, the default)",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Buffers of one pyramid level.
+#[derive(Debug, Clone)]
+struct Level {
+    w: usize,
+    h: usize,
+    i1: Vec<f32>,
+    i2: Vec<f32>,
+    gx: Vec<f32>,
+    gy: Vec<f32>,
+    sxx: Vec<f32>,
+    sxy: Vec<f32>,
+    syy: Vec<f32>,
+    sxt: Vec<f32>,
+    syt: Vec<f32>,
+    /// Per-pixel products before window summing.
+    px: Vec<f32>,
+    py: Vec<f32>,
+    u: Vec<f32>,
+    v: Vec<f32>,
+    tmp: Vec<f32>,
+}
+
+impl Level {
+    fn new(w: usize, h: usize) -> Self {
+        let z = || vec![0.0f32; w * h];
+        Self {
+            w,
+            h,
+            i1: z(),
+            i2: z(),
+            gx: z(),
+            gy: z(),
+            sxx: z(),
+            sxy: z(),
+            syy: z(),
+            sxt: z(),
+            syt: z(),
+            px: z(),
+            py: z(),
+            u: z(),
+            v: z(),
+            tmp: z(),
+        }
+    }
+}
+
+/// A reusable dense-flow estimator for images of one size. All buffers are
+/// allocated once, so a call costs no allocation.
+#[derive(Debug, Clone)]
+pub struct DenseFlow {
+    params: FlowParams,
+    width: usize,
+    height: usize,
+    kernel: Vec<f32>,
+    presmooth: Option<Vec<f32>>,
+    levels: Vec<Level>,
+    pad: Vec<f32>,
+    out: FlowField,
+    /// Whether the `i2` pyramids hold a frame pushed by [`Self::push`].
+    has_frame: bool,
+}
+
+/// Normalized Gaussian taps of standard deviation `sigma`, truncated at
+/// 2 sigma (7 taps for the default window): a window, not a precise
+/// Gaussian, is what LK needs, and each tap costs a pass over the image.
+fn gaussian_kernel(sigma: f64) -> Vec<f32> {
+    let r = (2.0 * sigma).ceil() as i64;
+    let taps: Vec<f64> = (-r..=r)
+        .map(|i| (-(i * i) as f64 / (2.0 * sigma * sigma)).exp())
+        .collect();
+    let s: f64 = taps.iter().sum();
+    taps.iter().map(|t| (t / s) as f32).collect()
+}
+
+/// Lanes per block in the convolution loops: the accumulators of a block
+/// stay in registers across all taps (two SSE registers on baseline x86-64).
+const LANES: usize = 8;
+
+/// Horizontal pass on one row: `out[x] = sum_j k[j] * p[x + j]`, `p` being
+/// the row padded by the kernel radius on both sides.
+#[inline]
+fn convolve_row(out: &mut [f32], p: &[f32], k: &[f32]) {
+    let n = out.len();
+    let mut x = 0;
+    while x + LANES <= n {
+        let mut acc = [0.0f32; LANES];
+        for (j, &kj) in k.iter().enumerate() {
+            let s = &p[x + j..x + j + LANES];
+            for l in 0..LANES {
+                acc[l] += kj * s[l];
+            }
+        }
+        out[x..x + LANES].copy_from_slice(&acc);
+        x += LANES;
+    }
+    for (xi, o) in out.iter_mut().enumerate().skip(x) {
+        *o = k.iter().enumerate().map(|(j, &kj)| kj * p[xi + j]).sum();
+    }
+}
+
+/// Vertical pass for one output row: `out[x] = sum_j k[j] * rows[j][x]`.
+#[inline]
+fn convolve_rows(out: &mut [f32], src: &[f32], starts: &[usize], k: &[f32]) {
+    let n = out.len();
+    let mut x = 0;
+    while x + LANES <= n {
+        let mut acc = [0.0f32; LANES];
+        for (&kj, &st) in k.iter().zip(starts) {
+            let s = &src[st + x..st + x + LANES];
+            for l in 0..LANES {
+                acc[l] += kj * s[l];
+            }
+        }
+        out[x..x + LANES].copy_from_slice(&acc);
+        x += LANES;
+    }
+    for (xi, o) in out.iter_mut().enumerate().skip(x) {
+        *o = k
+            .iter()
+            .zip(starts)
+            .map(|(&kj, &st)| kj * src[st + xi])
+            .sum();
+    }
+}
+
+/// Separable convolution with replicated borders. `pad` is scratch of at
+/// least `max(w, h) + kernel.len()`.
+fn blur(
+    src: &[f32],
+    dst: &mut [f32],
+    tmp: &mut [f32],
+    pad: &mut [f32],
+    w: usize,
+    h: usize,
+    k: &[f32],
+) {
+    let r = k.len() / 2;
+    // Horizontal pass into tmp, from a border-padded copy of each row.
+    for y in 0..h {
+        let row = &src[y * w..(y + 1) * w];
+        let p = &mut pad[..w + 2 * r];
+        p[..r].fill(row[0]);
+        p[r..r + w].copy_from_slice(row);
+        p[r + w..].fill(row[w - 1]);
+        convolve_row(&mut tmp[y * w..(y + 1) * w], p, k);
+    }
+    // Vertical pass into dst: tap j of output row y reads row y + j - r.
+    let mut starts = [0usize; 64];
+    let starts = &mut starts[..k.len()];
+    for y in 0..h {
+        for (j, s) in starts.iter_mut().enumerate() {
+            *s = (y + j).saturating_sub(r).min(h - 1) * w;
+        }
+        convolve_rows(&mut dst[y * w..(y + 1) * w], tmp, starts, k);
+    }
+}
+
+/// Halves an image: binomial blur, then the mean of each 2x2 block, so the
+/// coarse pixel i is centred on fine coordinate 2i + 0.5.
+fn downsample(
+    src: &[f32],
+    w: usize,
+    h: usize,
+    dst: &mut [f32],
+    scratch: &mut [f32],
+    tmp: &mut [f32],
+    pad: &mut [f32],
+) {
+    const BINOMIAL: [f32; 5] = [1.0 / 16.0, 4.0 / 16.0, 6.0 / 16.0, 4.0 / 16.0, 1.0 / 16.0];
+    blur(src, scratch, tmp, pad, w, h, &BINOMIAL);
+    let (cw, ch) = (w / 2, h / 2);
+    for y in 0..ch {
+        for x in 0..cw {
+            let a = (2 * y) * w + 2 * x;
+            dst[y * cw + x] =
+                0.25 * (scratch[a] + scratch[a + 1] + scratch[a + w] + scratch[a + w + 1]);
+        }
+    }
+}
+
+/// Bilinear sample with coordinates clamped to the image.
+#[inline]
+fn sample(img: &[f32], w: usize, h: usize, x: f32, y: f32) -> f32 {
+    let x = x.clamp(0.0, (w - 1) as f32);
+    let y = y.clamp(0.0, (h - 1) as f32);
+    let x0 = (x as usize).min(w.saturating_sub(2));
+    let y0 = (y as usize).min(h.saturating_sub(2));
+    let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+    let i = y0 * w + x0;
+    let top = img[i] + fx * (img[i + 1] - img[i]);
+    let bot = img[i + w] + fx * (img[i + w + 1] - img[i + w]);
+    top + fy * (bot - top)
+}
+
+/// Bilinear sample at a point known to lie inside the image.
+#[inline]
+fn sample_inside(img: &[f32], w: usize, h: usize, x: f32, y: f32) -> f32 {
+    let x0 = (x as usize).min(w - 2);
+    let y0 = (y as usize).min(h - 2);
+    let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+    let i = y0 * w + x0;
+    let (a, b) = (img[i], img[i + 1]);
+    let (c, d) = (img[i + w], img[i + w + 1]);
+    let top = a + fx * (b - a);
+    top + fy * (c + fx * (d - c) - top)
+}
+
+impl DenseFlow {
+    /// An estimator for `width x height` images (each side at least 8).
+    pub fn new(width: usize, height: usize, params: FlowParams) -> Result<Self, VisionError> {
+        params.validate()?;
+        if width < 8 || height < 8 {
+            return Err(VisionError::InvalidResolution {
+                width: width as u32,
+                height: height as u32,
+                min: 8,
+                max: u32::MAX,
+            });
+        }
+        let mut levels = vec![Level::new(width, height)];
+        while levels.len() < params.levels as usize {
+            let last = levels.last().expect("level 0 exists");
+            let (w, h) = (last.w / 2, last.h / 2);
+            if w < 8 || h < 8 {
+                break;
+            }
+            levels.push(Level::new(w, h));
+        }
+        let kernel = gaussian_kernel(params.window_sigma);
+        let presmooth =
+            (params.presmooth_sigma > 0.0).then(|| gaussian_kernel(params.presmooth_sigma));
+        let longest = kernel
+            .len()
+            .max(presmooth.as_ref().map_or(0, Vec::len))
+            .max(5);
+        let pad = vec![0.0; width.max(height) + longest + 1];
+        Ok(Self {
+            params,
+            width,
+            height,
+            kernel,
+            presmooth,
+            levels,
+            pad,
+            out: FlowField::zeros(width, height),
+            has_frame: false,
+        })
+    }
+
+    /// The parameters in use.
+    pub fn params(&self) -> &FlowParams {
+        &self.params
+    }
+
+    /// The field computed by the last call of [`Self::compute`] (zeros
+    /// before the first).
+    pub fn last(&self) -> &FlowField {
+        &self.out
+    }
+
+    /// Number of pyramid levels actually used.
+    pub fn level_count(&self) -> usize {
+        self.levels.len()
+    }
+
+    /// Dense flow from `prev` to `next` (pixels; u to the right, v down).
+    pub fn compute(&mut self, prev: &Image, next: &Image) -> Result<&FlowField, VisionError> {
+        prev.check_same_size(self.width, self.height)?;
+        next.check_same_size(self.width, self.height)?;
+        self.load_frame(prev);
+        self.swap_frames();
+        self.load_frame(next);
+        self.has_frame = true;
+        Ok(self.solve())
+    }
+
+    /// Streaming use: feeds the next frame of a sequence and returns the
+    /// flow from the previously pushed frame to it (None for the first
+    /// frame). Cheaper than [`Self::compute`]: the previous frame's pyramid
+    /// is reused.
+    pub fn push(&mut self, next: &Image) -> Result<Option<&FlowField>, VisionError> {
+        next.check_same_size(self.width, self.height)?;
+        self.swap_frames();
+        self.load_frame(next);
+        if !std::mem::replace(&mut self.has_frame, true) {
+            return Ok(None);
+        }
+        Ok(Some(self.solve()))
+    }
+
+    /// Forgets the frame kept by [`Self::push`].
+    pub fn reset(&mut self) {
+        self.has_frame = false;
+    }
+
+    fn solve(&mut self) -> &FlowField {
+        let n = self.levels.len();
+        let finest = (self.params.finest_level as usize).min(n - 1);
+        for l in (0..n).rev() {
+            if l + 1 < n {
+                let (fine, coarse) = self.levels.split_at_mut(l + 1);
+                upsample_flow(&coarse[0], &mut fine[l]);
+            } else {
+                let lv = &mut self.levels[l];
+                lv.u.fill(0.0);
+                lv.v.fill(0.0);
+            }
+            if l >= finest {
+                self.refine_level(l);
+            }
+        }
+        let l0 = &self.levels[0];
+        self.out.u.copy_from_slice(&l0.u);
+        self.out.v.copy_from_slice(&l0.v);
+        &self.out
+    }
+
+    /// The later frame's pyramid becomes the earlier one's.
+    fn swap_frames(&mut self) {
+        for lv in &mut self.levels {
+            std::mem::swap(&mut lv.i1, &mut lv.i2);
+        }
+    }
+
+    /// Builds the pyramid of `img` (pre-smoothed) into the `i2` buffers.
+    fn load_frame(&mut self, img: &Image) {
+        let l0 = &mut self.levels[0];
+        match &self.presmooth {
+            Some(k) => {
+                let (w, h) = (l0.w, l0.h);
+                blur(&img.data, &mut l0.i2, &mut l0.tmp, &mut self.pad, w, h, k);
+            }
+            None => l0.i2.copy_from_slice(&img.data),
+        }
+        for l in 1..self.levels.len() {
+            let (fine, coarse) = self.levels.split_at_mut(l);
+            let (f, c) = (&mut fine[l - 1], &mut coarse[0]);
+            downsample(
+                &f.i2,
+                f.w,
+                f.h,
+                &mut c.i2,
+                &mut f.gx,
+                &mut f.gy,
+                &mut self.pad,
+            );
+        }
+    }
+
+    fn refine_level(&mut self, l: usize) {
+        let k = &self.kernel;
+        let pad = &mut self.pad;
+        let lv = &mut self.levels[l];
+        let (w, h) = (lv.w, lv.h);
+        // Central-difference gradients of I1 (one-sided at the border). A
+        // 5-point stencil was tried: no more accurate here, and dearer.
+        for y in 0..h {
+            let (ym, yp) = (y.saturating_sub(1), (y + 1).min(h - 1));
+            let sy = 1.0 / (yp - ym) as f32;
+            for x in 0..w {
+                let (xm, xp) = (x.saturating_sub(1), (x + 1).min(w - 1));
+                let i = y * w + x;
+                lv.gx[i] = (lv.i1[y * w + xp] - lv.i1[y * w + xm]) / (xp - xm) as f32;
+                lv.gy[i] = (lv.i1[yp * w + x] - lv.i1[ym * w + x]) * sy;
+            }
+        }
+        // Window sums of the structure tensor, fixed for the level.
+        for (p, &a) in lv.px.iter_mut().zip(&lv.gx) {
+            *p = a * a;
+        }
+        blur(&lv.px, &mut lv.sxx, &mut lv.tmp, pad, w, h, k);
+        for (p, (&a, &b)) in lv.px.iter_mut().zip(lv.gx.iter().zip(&lv.gy)) {
+            *p = a * b;
+        }
+        blur(&lv.px, &mut lv.sxy, &mut lv.tmp, pad, w, h, k);
+        for (p, &b) in lv.px.iter_mut().zip(&lv.gy) {
+            *p = b * b;
+        }
+        blur(&lv.px, &mut lv.syy, &mut lv.tmp, pad, w, h, k);
+        // Tikhonov weight: 1% of the mean gradient energy, so a pixel whose
+        // window has far less texture than average gets a damped (not a
+        // wild) increment; at convergence the increment is zero anyway.
+        let mean_energy =
+            lv.sxx.iter().zip(&lv.syy).map(|(a, b)| a + b).sum::<f32>() / (w * h) as f32;
+        let reg = 0.01 * mean_energy + 1e-9;
+        // The damped 2x2 matrix is fixed for the level: invert it once.
+        for i in 0..w * h {
+            let (a, b, c) = (lv.sxx[i] + reg, lv.sxy[i], lv.syy[i] + reg);
+            let inv_det = 1.0 / (a * c - b * b);
+            lv.sxx[i] = c * inv_det;
+            lv.sxy[i] = -b * inv_det;
+            lv.syy[i] = a * inv_det;
+        }
+        for _ in 0..self.params.iterations {
+            // Residual of the linearised brightness constancy about each
+            // pixel's own flow, r = It - grad I . w; with it the window
+            // equations of pixel x read S(x) w_new(x) = -G * (grad I r),
+            // i.e. every neighbour's residual is re-expressed about x's
+            // flow (first order), which is what makes the dense variant a
+            // real Lucas-Kanade step.
+            let (xmax, ymax) = ((w - 1) as f32, (h - 1) as f32);
+            for y in 0..h {
+                let row = y * w..(y + 1) * w;
+                let (us, vs) = (&lv.u[row.clone()], &lv.v[row.clone()]);
+                let (gxs, gys, i1s) = (
+                    &lv.gx[row.clone()],
+                    &lv.gy[row.clone()],
+                    &lv.i1[row.clone()],
+                );
+                let (pxs, pys) = (&mut lv.px[row.clone()], &mut lv.py[row]);
+                for x in 0..w {
+                    let (u, v) = (us[x], vs[x]);
+                    let (xs, ys) = (x as f32 + u, y as f32 + v);
+                    // A sample outside the frame carries no information:
+                    // It = 0 makes the pixel merely agree with its own flow.
+                    let it = if xs >= 0.0 && ys >= 0.0 && xs <= xmax && ys <= ymax {
+                        sample_inside(&lv.i2, w, h, xs, ys) - i1s[x]
+                    } else {
+                        0.0
+                    };
+                    let r = it - gxs[x] * u - gys[x] * v;
+                    pxs[x] = gxs[x] * r;
+                    pys[x] = gys[x] * r;
+                }
+            }
+            blur(&lv.px, &mut lv.sxt, &mut lv.tmp, pad, w, h, k);
+            blur(&lv.py, &mut lv.syt, &mut lv.tmp, pad, w, h, k);
+            // Levenberg damping towards the current estimate: untextured
+            // pixels keep their (coarse-level) flow, textured ones are
+            // unaffected at the fixed point. At most one pixel of change per
+            // iteration: a larger step is beyond the linearisation's range.
+            for i in 0..w * h {
+                let (u0, v0) = (lv.u[i], lv.v[i]);
+                let (rx, ry) = (reg * u0 - lv.sxt[i], reg * v0 - lv.syt[i]);
+                let un = lv.sxx[i] * rx + lv.sxy[i] * ry;
+                let vn = lv.sxy[i] * rx + lv.syy[i] * ry;
+                lv.u[i] = u0 + (un - u0).clamp(-1.0, 1.0);
+                lv.v[i] = v0 + (vn - v0).clamp(-1.0, 1.0);
+            }
+        }
+    }
+}
+
+/// Initializes a level's flow from the next coarser one: bilinear
+/// interpolation at the matching coordinates, doubled.
+fn upsample_flow(coarse: &Level, fine: &mut Level) {
+    let (cw, ch) = (coarse.w, coarse.h);
+    for y in 0..fine.h {
+        let cy = (y as f32 - 0.5) * 0.5;
+        for x in 0..fine.w {
+            let cx = (x as f32 - 0.5) * 0.5;
+            let i = y * fine.w + x;
+            fine.u[i] = 2.0 * sample(&coarse.u, cw, ch, cx, cy);
+            fine.v[i] = 2.0 * sample(&coarse.v, cw, ch, cx, cy);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kernel_is_normalized_and_symmetric() {
+        let k = gaussian_kernel(1.5);
+        assert_eq!(k.len(), 7);
+        assert!((k.iter().sum::<f32>() - 1.0).abs() < 1e-6);
+        assert!((k[0] - k[6]).abs() < 1e-9);
+    }
+
+    #[test]
+    fn blur_keeps_constants_and_matches_direct_convolution() {
+        let (w, h) = (21, 10);
+        let src = vec![0.3f32; w * h];
+        let mut dst = vec![0.0; w * h];
+        let mut tmp = vec![0.0; w * h];
+        let mut pad = vec![0.0; 64];
+        let k = gaussian_kernel(2.0);
+        blur(&src, &mut dst, &mut tmp, &mut pad, w, h, &k);
+        assert!(dst.iter().all(|v| (v - 0.3).abs() < 1e-6));
+        // An impulse spreads into the separable kernel (rows 0..h, no border).
+        let mut src = vec![0.0f32; w * h];
+        src[5 * w + 10] = 1.0;
+        blur(&src, &mut dst, &mut tmp, &mut pad, w, h, &k);
+        let r = k.len() / 2;
+        for y in 0..h {
+            for x in 0..w {
+                let (dy, dx) = (y as i64 - 5 + r as i64, x as i64 - 10 + r as i64);
+                let want = if (0..k.len() as i64).contains(&dy) && (0..k.len() as i64).contains(&dx)
+                {
+                    k[dy as usize] * k[dx as usize]
+                } else {
+                    0.0
+                };
+                assert!((dst[y * w + x] - want).abs() < 1e-7, "({x}, {y})");
+            }
+        }
+    }
+
+    #[test]
+    fn bad_params_rejected() {
+        let p = FlowParams {
+            levels: 0,
+            ..FlowParams::default()
+        };
+        assert!(DenseFlow::new(64, 48, p).is_err());
+        assert!(DenseFlow::new(4, 48, FlowParams::default()).is_err());
+    }
+}
