@@ -2,7 +2,9 @@
 //! dlopen) against the same step called in Rust directly. Prints microseconds per step and the ABI
 //! overhead, measured in the same run.
 //!
-//! Usage: `bench_step [STEPS]` (after `cargo build --release -p fmu`).
+//! Usage: `bench_step [STEPS]` (after `cargo build --release -p fmu`). Both loops run 5 times,
+//! interleaved, and the best round of each is reported, so that load from other processes on a
+//! shared machine disturbs the ratio as little as possible.
 
 use controller::{Controller, ControllerConfig};
 use cpg_feedback_controller::fmi2::*;
@@ -55,51 +57,59 @@ fn main() -> anyhow::Result<()> {
     let target_vrs: Vec<u32> = (0..12).collect();
     let mut out = [0.0; 12];
     let h = 0.006;
-    let abi_us = unsafe {
-        let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate")?;
-        let setup: Symbol<Setup> = lib.get(b"fmi2SetupExperiment")?;
-        let enter: Symbol<Simple> = lib.get(b"fmi2EnterInitializationMode")?;
-        let exit: Symbol<Simple> = lib.get(b"fmi2ExitInitializationMode")?;
-        let do_step: Symbol<DoStep> = lib.get(b"fmi2DoStep")?;
-        let set_real: Symbol<SetReal> = lib.get(b"fmi2SetReal")?;
-        let get_real: Symbol<GetReal> = lib.get(b"fmi2GetReal")?;
-        let free: Symbol<unsafe extern "C" fn(Fmi2Component)> = lib.get(b"fmi2FreeInstance")?;
-        let c = instantiate(
-            name.as_ptr(),
-            FMI2_CO_SIMULATION,
-            g.as_ptr(),
-            std::ptr::null(),
-            &callbacks,
-            0,
-            0,
-        );
-        anyhow::ensure!(!c.is_null(), "fmi2Instantiate failed");
-        setup(c, 0, 0.0, 0.0, 0, 0.0);
-        enter(c);
-        exit(c);
+    let mut ctl = Controller::new(&cfg)?;
+    let mut best_abi = f64::INFINITY;
+    let mut best_native = f64::INFINITY;
+    for _round in 0..5 {
+        let abi_us = unsafe {
+            let instantiate: Symbol<Instantiate> = lib.get(b"fmi2Instantiate")?;
+            let setup: Symbol<Setup> = lib.get(b"fmi2SetupExperiment")?;
+            let enter: Symbol<Simple> = lib.get(b"fmi2EnterInitializationMode")?;
+            let exit: Symbol<Simple> = lib.get(b"fmi2ExitInitializationMode")?;
+            let do_step: Symbol<DoStep> = lib.get(b"fmi2DoStep")?;
+            let set_real: Symbol<SetReal> = lib.get(b"fmi2SetReal")?;
+            let get_real: Symbol<GetReal> = lib.get(b"fmi2GetReal")?;
+            let free: Symbol<unsafe extern "C" fn(Fmi2Component)> = lib.get(b"fmi2FreeInstance")?;
+            let c = instantiate(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                g.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                0,
+                0,
+            );
+            anyhow::ensure!(!c.is_null(), "fmi2Instantiate failed");
+            setup(c, 0, 0.0, 0.0, 0, 0.0);
+            enter(c);
+            exit(c);
+            let start = Instant::now();
+            let mut t = 0.0;
+            for k in 0..steps {
+                let gyro = [0.01 * (k % 7) as f64, 0.0, 0.0];
+                set_real(c, gyro_vrs.as_ptr(), 3, gyro.as_ptr());
+                let s = do_step(c, t, h, 1);
+                debug_assert_eq!(s, Fmi2Status::Ok);
+                t += h;
+                get_real(c, target_vrs.as_ptr(), 12, out.as_mut_ptr());
+                black_box(&out);
+            }
+            let us = start.elapsed().as_secs_f64() * 1e6 / steps as f64;
+            free(c);
+            us
+        };
+        ctl.reset();
         let start = Instant::now();
-        let mut t = 0.0;
         for k in 0..steps {
             let gyro = [0.01 * (k % 7) as f64, 0.0, 0.0];
-            set_real(c, gyro_vrs.as_ptr(), 3, gyro.as_ptr());
-            let s = do_step(c, t, h, 1);
-            debug_assert_eq!(s, Fmi2Status::Ok);
-            t += h;
-            get_real(c, target_vrs.as_ptr(), 12, out.as_mut_ptr());
+            out = ctl.step(h, black_box(&gyro), true)?;
             black_box(&out);
         }
-        let us = start.elapsed().as_secs_f64() * 1e6 / steps as f64;
-        free(c);
-        us
-    };
-    let mut ctl = Controller::new(&cfg)?;
-    let start = Instant::now();
-    for k in 0..steps {
-        let gyro = [0.01 * (k % 7) as f64, 0.0, 0.0];
-        out = ctl.step(h, black_box(&gyro), true)?;
-        black_box(&out);
+        let native_us = start.elapsed().as_secs_f64() * 1e6 / steps as f64;
+        best_abi = best_abi.min(abi_us);
+        best_native = best_native.min(native_us);
     }
-    let native_us = start.elapsed().as_secs_f64() * 1e6 / steps as f64;
+    let (abi_us, native_us) = (best_abi, best_native);
     println!("steps: {steps} of {h} s (feedback on, 3 gyro inputs, 12 hidden neurons)");
     println!("fmi2SetReal + fmi2DoStep + fmi2GetReal through the C ABI: {abi_us:.3} us/step");
     println!("Controller::step in Rust:                              {native_us:.3} us/step");
