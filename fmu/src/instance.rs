@@ -363,13 +363,20 @@ impl Instance {
     /// `fmi2GetReal`.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         self.require("fmi2GetReal", GETTABLE)?;
+        // Outputs are read from the controller once per call, not once per value reference, and
+        // only if asked for (reading a parameter must work while the parameters are invalid).
+        let mut outputs: Option<([f64; 12], [f64; 4])> = None;
         for (k, &vr) in vrs.iter().enumerate() {
             let slot = self.variable(vr, Kind::Real, "fmi2GetReal")?.slot;
-            out[k] = match slot {
-                Slot::Target(i) => self.controller()?.targets()[i],
-                Slot::Phase(i) => self.controller()?.phases()[i],
-                Slot::Input(i) => self.inputs[i],
-                Slot::RealParam(i) => self.params.reals[i],
+            if matches!(slot, Slot::Target(_) | Slot::Phase(_)) && outputs.is_none() {
+                let c = self.controller()?;
+                outputs = Some((c.targets(), c.phases()));
+            }
+            out[k] = match (slot, &outputs) {
+                (Slot::Target(i), Some((targets, _))) => targets[i],
+                (Slot::Phase(i), Some((_, phases))) => phases[i],
+                (Slot::Input(i), _) => self.inputs[i],
+                (Slot::RealParam(i), _) => self.params.reals[i],
                 _ => unreachable!("only Real slots have Kind::Real"),
             };
         }
