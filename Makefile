@@ -35,7 +35,7 @@ fmu: system-deps
 	$(CARGO) build --release -p fmu --lib --bins --examples
 	./target/release/package --out $(FMU)
 
-rust-test: system-deps
+rust-test: system-deps fmu
 	$(CARGO) test --workspace
 
 python-test: venv fmu
@@ -47,12 +47,27 @@ lint: system-deps
 
 test: deps lint rust-test python-test
 
+## Speed: the FMU's step (fmu crate), then the co-simulation (episodes/s, simulated s per wall s,
+## 1 and 2 workers, FMU vs native controller).
 bench: fmu
 	./target/release/examples/bench_step
+	$(CARGO) build --release -p orchestrator
+	./target/release/orchestrate bench --episodes 16 --seconds 5 --rounds 3
 
-## The main job: package the FMU and simulate it in fmpy for 10 s.
-run: venv fmu
-	$(PY) tests/python/run_fmu.py $(FMU) runs/fmu-demo
+## The main job: a small training of the paper's slope experiment (PSO over the controller FMU
+## in the ODE plant: 20 particles x 30 iterations, 3 slopes, about 2-4 minutes on 2 cores), then
+## its generalization test on 20 random 5 m slopes against the open loop; prints where the
+## results are. Bigger: make run RUN_PARTICLES=100 RUN_ITERATIONS=300 (the paper's scale);
+## RUN_ARGS adds other training flags, e.g. RUN_ARGS="--controller native".
+RUN_PARTICLES ?= 20
+RUN_ITERATIONS ?= 30
+RUN_ARGS ?=
+run: system-deps fmu
+	$(CARGO) build --release -p orchestrator
+	@dir=runs/make-run-$$(date -u +%Y%m%d-%H%M%S); \
+	./target/release/orchestrate --pso --experiment slope --sensor gyro --particles $(RUN_PARTICLES) --iterations $(RUN_ITERATIONS) --seed 1 --fmu $(FMU) --out $$dir $(RUN_ARGS) && \
+	./target/release/orchestrate generalize $$dir/best_params.json --experiment slope --worlds 20 --fmu $(FMU) --out $$dir/generalize && \
+	echo && echo "results in $$dir: summary.txt, history.csv, fitness.svg, best_params.json (package it: ./target/release/package --params $$dir/best_params.json --out X.fmu), generalize/"
 
 clean:
 	$(CARGO) clean

@@ -117,6 +117,18 @@ pub struct EpisodeSettings {
     /// The start position is drawn uniformly within +- this many m along the course (paper's
     /// generalization tests: 0.1; training: 0).
     pub start_offset_m: f64,
+    /// White Gaussian noise on each gyro axis, standard deviation in rad/s (the paper gives
+    /// none; default 0). Drawn from the episode's seed.
+    #[serde(default)]
+    pub gyro_noise_rad_s: f64,
+    /// Draw the simulator's own randomness (the order in which ODE's QuickStep visits the
+    /// constraints, the plant's sensor noise and camera texture) anew for every evaluation.
+    /// Default false: it is fixed by the run seed, so that
+    /// with no start offset and no noise a parameter vector's fitness is a deterministic function
+    /// of the vector, as in the paper's simulations, and the reported best fitness is reproduced
+    /// by `orchestrate evaluate`. True gives a noisier fitness that rewards robustness.
+    #[serde(default)]
+    pub resample_solver: bool,
 }
 
 /// The whole configuration of a training run.
@@ -196,6 +208,8 @@ impl RunConfig {
                 control_step_s: 0.006,
                 camera_period_s: 0.02,
                 start_offset_m: 0.0,
+                gyro_noise_rad_s: 0.0,
+                resample_solver: false,
             },
             fitness: FitnessWeights {
                 beta_pitch: beta,
@@ -320,6 +334,12 @@ impl RunConfig {
             return invalid(
                 "episode.control_step_s",
                 format!("is {} s, longer than the episode", e.control_step_s),
+            );
+        }
+        if !(e.gyro_noise_rad_s.is_finite() && e.gyro_noise_rad_s >= 0.0) {
+            return invalid(
+                "episode.gyro_noise_rad_s",
+                format!("is {}; it must be >= 0 rad/s", e.gyro_noise_rad_s),
             );
         }
         if !(e.start_offset_m.is_finite() && e.start_offset_m >= 0.0) {
@@ -474,6 +494,8 @@ struct EpisodeFile {
     control_step_s: Option<f64>,
     camera_period_s: Option<f64>,
     start_offset_m: Option<f64>,
+    gyro_noise_rad_s: Option<f64>,
+    resample_solver: Option<bool>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -511,6 +533,8 @@ impl ConfigFile {
         set(&mut e.control_step_s, f.control_step_s);
         set(&mut e.camera_period_s, f.camera_period_s);
         set(&mut e.start_offset_m, f.start_offset_m);
+        set(&mut e.gyro_noise_rad_s, f.gyro_noise_rad_s);
+        set(&mut e.resample_solver, f.resample_solver);
         set(&mut c.fitness.beta_pitch, self.fitness.beta);
         set(&mut c.fitness.beta_roll, self.fitness.beta);
         set(&mut c.fitness.beta_pitch, self.fitness.beta_pitch);

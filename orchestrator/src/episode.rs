@@ -8,12 +8,18 @@ use crate::config::{RunConfig, Sensor};
 use crate::fitness::EpisodeRecorder;
 use crate::world::World;
 
+/// Purpose tag of the plant's seed (ASCII "ep.plant").
+const PLANT_TAG: u64 = u64::from_be_bytes(*b"ep.plant");
+
 /// What one episode is asked to be.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EpisodeSpec {
     /// The only source of the episode's randomness (sensor noise, start offset, ...): a hash of
     /// (run seed, iteration, particle, world), so it does not depend on the worker.
     pub seed: u64,
+    /// Seed of the simulator itself (solver order, plant sensor noise): per evaluation from
+    /// `seed` if `episode.resample_solver`, else from the run seed alone.
+    pub plant_seed: u64,
     /// Simulated time, s.
     pub duration_s: f64,
     /// Control step, s.
@@ -22,6 +28,9 @@ pub struct EpisodeSpec {
     pub camera_period_s: f64,
     /// Start position drawn within +- this many m along the course.
     pub start_offset_m: f64,
+    /// Gyro noise, standard deviation per axis, rad/s.
+    #[serde(default)]
+    pub gyro_noise_rad_s: f64,
     /// The network's input.
     pub sensor: Sensor,
     /// Hidden neurons.
@@ -33,12 +42,19 @@ pub struct EpisodeSpec {
 impl EpisodeSpec {
     /// The spec of an episode of `config` with randomness `seed`.
     pub fn from_config(config: &RunConfig, seed: u64) -> Self {
+        let plant_seed = if config.episode.resample_solver {
+            pso::seed::mix(&[seed, PLANT_TAG])
+        } else {
+            pso::seed::mix(&[config.pso.seed, PLANT_TAG])
+        };
         EpisodeSpec {
             seed,
+            plant_seed,
             duration_s: config.episode.duration_s,
             control_step_s: config.episode.control_step_s,
             camera_period_s: config.episode.camera_period_s,
             start_offset_m: config.episode.start_offset_m,
+            gyro_noise_rad_s: config.episode.gyro_noise_rad_s,
             sensor: config.sensor,
             hidden: config.network.hidden,
             flow_regions: config.network.flow_regions,
@@ -106,37 +122,5 @@ pub trait Backend: Sync {
             "fitness": fitness,
             "params": params,
         })
-    }
-}
-
-/// The backend of the binary until the co-simulation master is wired in. It has no values:
-/// [`unwired`] is the only way to "get" one, and it returns an error.
-#[derive(Debug, Clone, Copy)]
-pub enum Unwired {}
-
-/// The error of every command that needs a simulation, until the master is wired in.
-pub fn unwired() -> anyhow::Result<Unwired> {
-    anyhow::bail!(
-        "the co-simulation master (controller FMU + ODE plant) is not wired into `orchestrate` yet; \
-         only `orchestrate config` works in this build"
-    )
-}
-
-impl EpisodeRunner for Unwired {
-    fn run(&mut self, _: &[f64], _: &World, _: &EpisodeSpec) -> anyhow::Result<EpisodeOutcome> {
-        match *self {}
-    }
-}
-
-impl Backend for Unwired {
-    type Runner<'a> = Unwired;
-    fn search_space(&self, _: &RunConfig) -> anyhow::Result<pso::SearchSpace> {
-        match *self {}
-    }
-    fn make_runner(&self, _: usize, _: &RunConfig) -> anyhow::Result<Unwired> {
-        match *self {}
-    }
-    fn open_loop_params(&self, _: &RunConfig) -> Vec<f64> {
-        match *self {}
     }
 }

@@ -3,20 +3,24 @@
 //! checkpoints, history, plots and summaries. The `orchestrate` binary is its command line.
 //!
 //! The simulation itself (controller FMU + ODE plant) sits behind [`episode::Backend`] and
-//! [`episode::EpisodeRunner`]; nothing else here knows about FMI or physics.
+//! [`episode::EpisodeRunner`]; only [`cosim`] knows about FMI and physics.
 //!
 //! - [`config`] — the run configuration: presets flat | slope | heightmap, TOML, validation;
 //! - [`world`] — the worlds (flat, slope, height map) and their finish lines;
 //! - [`fitness`] — Eq. (19)-(21) and the per-episode [`fitness::EpisodeRecorder`];
 //! - [`episode`] — the seam to the co-simulation master;
+//! - [`cosim`] — the co-simulation master: controller FMU (or native controller) + ODE plant;
 //! - [`training`] — the PSO problem, the training run, evaluation and generalization helpers;
 //! - [`rundir`] — the run directory layout and atomic writes;
 //! - [`report`] — `history.csv`, `fitness.svg`, `summary.txt`;
-//! - [`progress`] — progress bar or log lines.
+//! - [`progress`] — progress bar or log lines;
+//! - [`bench`] — episodes/s and simulated s per wall s, for N workers.
 
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod config;
+pub mod cosim;
 pub mod episode;
 pub mod fitness;
 pub mod progress;

@@ -8,8 +8,11 @@ use std::sync::Arc;
 use anyhow::{bail, Context};
 use clap::{Args, Parser, Subcommand};
 use orchestrator::config::{Experiment, RunConfig, Sensor};
-use orchestrator::episode::{unwired, Backend};
-use orchestrator::rundir::RunDir;
+use orchestrator::cosim::{ControllerKind, CosimBackend, DEFAULT_FMU_PATH};
+use orchestrator::episode::EpisodeSpec;
+use orchestrator::fitness::score;
+use orchestrator::report::{generalization_csv, generalization_svg};
+use orchestrator::rundir::{serde_name, utc_stamp, write_atomic, RunDir};
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 use pso::RunStatus;
@@ -29,6 +32,28 @@ struct Cli {
     verbose: u8,
     #[command(subcommand)]
     command: Option<Command>,
+}
+
+/// Which controller runs in the co-simulation.
+#[derive(Args, Debug, Clone, Default)]
+struct SimArgs {
+    /// The controller: the packaged FMU (loaded with an FMI 2.0 importer) or the same
+    /// controller in-process; both give bit-identical results [default: fmu].
+    #[arg(long, value_enum)]
+    controller: Option<ControllerKind>,
+    /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu, built by `make fmu`].
+    #[arg(long, value_name = "FMU")]
+    fmu: Option<PathBuf>,
+}
+
+impl SimArgs {
+    /// The simulation backend: loads and checks the FMU (unless native).
+    fn backend(&self) -> anyhow::Result<CosimBackend> {
+        let kind = self.controller.unwrap_or(ControllerKind::Fmu);
+        let backend = CosimBackend::new(kind, self.fmu.as_deref())?;
+        log::debug!("simulating with the {}", backend.describe());
+        Ok(backend)
+    }
 }
 
 #[derive(Args, Debug, Default)]
@@ -60,15 +85,18 @@ struct TrainArgs {
     /// Continue the run in RUN_DIR from its checkpoint (only --iterations and --workers may change).
     #[arg(long, value_name = "RUN_DIR")]
     resume: Option<PathBuf>,
+    #[command(flatten)]
+    sim: SimArgs,
 }
 
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Print the resolved configuration of a preset (and a file over it) as TOML.
     Config(PresetArgs),
-    /// Run one parameter vector in one world and print the episode's fitness.
+    /// Run one parameter vector in one world and print the episode's figures.
     Evaluate {
-        /// Parameter file: a JSON array, or an object with a `params` array (best_params.json).
+        /// Parameter file: best_params.json (a controller configuration), a JSON array, or an
+        /// object with a `params` array.
         params: PathBuf,
         #[arg(
             long,
@@ -78,8 +106,16 @@ enum Command {
         /// Episode seed (sensor noise, start offset).
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// Write the trajectory (pose, joints, targets, contacts per control step) as CSV here.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Print the result as JSON instead of text.
+        #[arg(long)]
+        json: bool,
         #[command(flatten)]
         preset: PresetArgs,
+        #[command(flatten)]
+        sim: SimArgs,
     },
     /// Run a parameter vector and the open loop in N random worlds (paper Fig. 10 / 12).
     Generalize {
@@ -91,8 +127,36 @@ enum Command {
         /// Seed of the worlds and episodes.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// Random start position within +- this many m (paper: 0.1).
+        #[arg(long, default_value_t = 0.1)]
+        start_offset: f64,
+        /// Directory for generalization.csv and generalization.svg
+        /// [default: runs/generalize-EXPERIMENT-SENSOR-sSEED-TIMESTAMP].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
         #[command(flatten)]
         preset: PresetArgs,
+        #[command(flatten)]
+        sim: SimArgs,
+    },
+    /// Measure the co-simulation's speed: episodes/s and simulated s per wall s, for 1 and 2
+    /// workers, FMU and native controller.
+    Bench {
+        /// Episodes per case.
+        #[arg(long, default_value_t = 8)]
+        episodes: usize,
+        /// Simulated seconds per episode.
+        #[arg(long, default_value_t = 5.0)]
+        seconds: f64,
+        /// The world.
+        #[arg(long, default_value = "flat")]
+        world: World,
+        /// Repetitions of every case (the fastest counts: the machine may be shared).
+        #[arg(long, default_value_t = 2)]
+        rounds: usize,
+        /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu].
+        #[arg(long, value_name = "FMU")]
+        fmu: Option<PathBuf>,
     },
 }
 
@@ -128,11 +192,6 @@ fn resolve(
         ),
     };
     Ok(cfg)
-}
-
-/// The simulation backend of this build. The co-simulation master replaces [`unwired`] here.
-fn backend() -> anyhow::Result<impl Backend> {
-    unwired()
 }
 
 /// Exit code of a run stopped by Ctrl-C (after its checkpoint was written), as shells expect.
@@ -180,8 +239,8 @@ fn train(args: TrainArgs) -> anyhow::Result<ExitCode> {
                 config.pso.seed = s;
             }
             config.validate()?;
-            // Fail on an unwired build before creating anything on disk.
-            backend()?;
+            // Fail on a missing FMU or an unsupported sensor before creating anything on disk.
+            args.sim.backend()?.check(&config)?;
             let out = args
                 .out
                 .clone()
@@ -189,7 +248,8 @@ fn train(args: TrainArgs) -> anyhow::Result<ExitCode> {
             (RunDir::create(&out)?, config, Start::Fresh)
         }
     };
-    let backend = backend()?;
+    let backend = args.sim.backend()?;
+    backend.check(&config)?;
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     ctrlc::set_handler(move || {
@@ -201,15 +261,17 @@ fn train(args: TrainArgs) -> anyhow::Result<ExitCode> {
     })
     .context("installing the Ctrl-C handler")?;
     log::info!(
-        "run directory {}: {} parameters, {} particles x {} iterations, {} workers",
+        "run directory {}: {} parameters, {} particles x {} iterations, {} workers, {}",
         dir.path().display(),
         config.parameter_count(),
         config.pso.particles,
         config.pso.iterations,
-        config.pso.workers
+        config.pso.workers,
+        backend.describe()
     );
     let report = training::train(&backend, &config, &dir, start, stop, None)?;
     print!("{}", report.summary.text());
+    println!("results in {}", dir.path().display());
     Ok(match report.status {
         RunStatus::Finished => ExitCode::SUCCESS,
         RunStatus::Stopped { .. } => ExitCode::from(EXIT_INTERRUPTED),
@@ -224,42 +286,327 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             print!("{}", cfg.to_toml());
             Ok(ExitCode::SUCCESS)
         }
-        Some(Command::Evaluate { params, world, seed, preset }) => {
-            let cfg = preset.resolve()?;
-            cfg.validate()?;
-            let params = training::load_params(&params)?;
-            let results = training::evaluate_in_worlds(&backend()?, &cfg, &params, &[world], seed)?;
-            println!("{}", serde_json::to_string_pretty(&results)?);
-            Ok(ExitCode::SUCCESS)
-        }
-        Some(Command::Generalize { params, worlds, seed, preset }) => {
-            let cfg = preset.resolve()?;
-            cfg.validate()?;
-            let params = training::load_params(&params)?;
-            let g = training::generalize(&backend()?, &cfg, &params, worlds, seed)?;
-            let (closed, open) = g.success_rates();
-            eprintln!(
-                "success: closed loop {:.0}%, open loop {:.0}%; closed >= open in {:.0}% of worlds",
-                100.0 * closed,
-                100.0 * open,
-                100.0 * g.closed_at_least_open()
-            );
-            println!("{}", serde_json::to_string_pretty(&g)?);
-            Ok(ExitCode::SUCCESS)
-        }
+        Some(Command::Evaluate {
+            params,
+            world,
+            seed,
+            csv,
+            json,
+            preset,
+            sim,
+        }) => evaluate(&params, &world, seed, csv.as_deref(), json, &preset, &sim),
+        Some(Command::Generalize {
+            params,
+            worlds,
+            seed,
+            start_offset,
+            out,
+            preset,
+            sim,
+        }) => generalize(&params, worlds, seed, start_offset, out, &preset, &sim),
+        Some(Command::Bench {
+            episodes,
+            seconds,
+            world,
+            rounds,
+            fmu,
+        }) => bench(episodes, seconds, &world, rounds, fmu),
         None if cli.pso => train(cli.train),
-        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, generalize); see --help"),
+        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, generalize, bench); see --help"),
     }
+}
+
+/// Reads a parameter file for `cfg`, checking that its network is the one `cfg` trains.
+fn load_params_for(path: &Path, cfg: &RunConfig) -> anyhow::Result<Vec<f64>> {
+    let file = training::load_param_file(path)?;
+    let expected = CosimBackend::base_controller(cfg);
+    if let Some(c) = &file.controller {
+        if c.network != expected.network {
+            bail!(
+                "{} holds a controller whose network reads {} input(s) through {} hidden neuron(s), but --sensor {} with network.hidden = {} reads {} through {}; give the matching --sensor (and --config with [network] hidden)",
+                path.display(),
+                c.network.inputs.len(),
+                c.network.hidden,
+                serde_name(&cfg.sensor),
+                cfg.network.hidden,
+                expected.network.inputs.len(),
+                expected.network.hidden
+            );
+        }
+        if c.gait != expected.gait {
+            log::warn!(
+                "{}: its gait differs from the paper's open-loop gait; only its learned vector (weights and gains) is used",
+                path.display()
+            );
+        }
+    }
+    if file.params.len() != cfg.parameter_count() {
+        bail!(
+            "{} has {} parameters, but --sensor {} with {} hidden neurons needs {}; give the run's --sensor and --config",
+            path.display(),
+            file.params.len(),
+            serde_name(&cfg.sensor),
+            cfg.network.hidden,
+            cfg.parameter_count()
+        );
+    }
+    Ok(file.params)
+}
+
+fn evaluate(
+    params: &Path,
+    world: &World,
+    seed: u64,
+    csv: Option<&Path>,
+    json: bool,
+    preset: &PresetArgs,
+    sim: &SimArgs,
+) -> anyhow::Result<ExitCode> {
+    let cfg = preset.resolve()?;
+    cfg.validate()?;
+    let params = load_params_for(params, &cfg)?;
+    let backend = sim.backend()?;
+    let mut runner = backend.runner(0, &cfg)?;
+    let spec = EpisodeSpec::from_config(&cfg, seed);
+    let mut writer = match csv {
+        Some(p) => Some(
+            physics_ode::TrajectoryWriter::new(std::io::BufWriter::new(
+                std::fs::File::create(p)
+                    .with_context(|| format!("cannot create {}", p.display()))?,
+            ))
+            .with_context(|| format!("cannot write {}", p.display()))?,
+        ),
+        None => None,
+    };
+    let mut write_error = None;
+    let started = std::time::Instant::now();
+    let outcome = runner.run_observed(&params, world, &spec, &mut |o| {
+        if let Some(w) = writer.as_mut() {
+            if let Err(e) = w.write(o) {
+                write_error.get_or_insert(e);
+            }
+        }
+    })?;
+    let wall = started.elapsed().as_secs_f64();
+    if let (Some(w), Some(p)) = (writer, csv) {
+        if let Some(e) = write_error {
+            return Err(e).with_context(|| format!("cannot write {}", p.display()));
+        }
+        w.finish()
+            .with_context(|| format!("cannot write {}", p.display()))?;
+    }
+    let s = score(&outcome.recording, world.finish_m(), cfg.fitness);
+    if json {
+        let result = training::WorldResult {
+            world: world.clone(),
+            seed,
+            fallen: outcome.fallen,
+            score: s,
+        };
+        println!("{}", serde_json::to_string_pretty(&result)?);
+        return Ok(ExitCode::SUCCESS);
+    }
+    let end = if outcome.fallen {
+        format!("fell: {}", outcome.note.as_deref().unwrap_or("?"))
+    } else if s.finished {
+        "reached the finish line".to_string()
+    } else {
+        "time limit".to_string()
+    };
+    println!("world          {world}");
+    println!("controller     {}", backend.describe());
+    println!("ended          {end}");
+    println!("duration       {:.3} s (tau)", s.duration_s);
+    println!("distance       {:.3} m (rho, capped at the finish)", s.rho);
+    println!(
+        "speed          {:.3} m/s",
+        if s.duration_s > 0.0 {
+            outcome.recording.distance_m / s.duration_s
+        } else {
+            0.0
+        }
+    );
+    println!(
+        "mean |pitch|   {:.4} rad ({:.2} deg) -> Theta_P {:.4} (beta_P {})",
+        s.mean_abs_pitch,
+        s.mean_abs_pitch.to_degrees(),
+        s.theta_pitch,
+        cfg.fitness.beta_pitch
+    );
+    println!(
+        "mean |roll|    {:.4} rad ({:.2} deg) -> Theta_R {:.4} (beta_R {})",
+        s.mean_abs_roll,
+        s.mean_abs_roll.to_degrees(),
+        s.theta_roll,
+        cfg.fitness.beta_roll
+    );
+    println!("fitness        {} (Eq. 19)", s.fitness);
+    println!(
+        "wall time      {wall:.2} s ({:.0}x real time)",
+        s.duration_s / wall.max(1e-9)
+    );
+    if let Some(p) = csv {
+        println!("trajectory     {}", p.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn generalize(
+    params: &Path,
+    worlds: usize,
+    seed: u64,
+    start_offset: f64,
+    out: Option<PathBuf>,
+    preset: &PresetArgs,
+    sim: &SimArgs,
+) -> anyhow::Result<ExitCode> {
+    let mut cfg = preset.resolve()?;
+    cfg.episode.start_offset_m = start_offset;
+    cfg.validate()?;
+    if worlds == 0 {
+        bail!("--worlds is 0; give at least 1");
+    }
+    let params = load_params_for(params, &cfg)?;
+    let backend = sim.backend()?;
+    backend.check(&cfg)?;
+    let out = out.unwrap_or_else(|| {
+        PathBuf::from("runs").join(format!(
+            "generalize-{}-{}-s{seed}-{}",
+            serde_name(&cfg.experiment),
+            serde_name(&cfg.sensor),
+            utc_stamp(std::time::SystemTime::now())
+        ))
+    });
+    std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+    log::info!(
+        "{worlds} random {} worlds, closed and open loop, with the {}",
+        serde_name(&cfg.experiment),
+        backend.describe()
+    );
+    let g = training::generalize(&backend, &cfg, &params, worlds, seed)?;
+    let (closed, open) = g.success_rates();
+    let mean = |r: &[training::WorldResult]| {
+        r.iter().map(|w| w.score.rho).sum::<f64>() / r.len().max(1) as f64
+    };
+    let (dc, dopen) = (mean(&g.closed_loop), mean(&g.open_loop));
+    let csv = out.join("generalization.csv");
+    let svg = out.join("generalization.svg");
+    let json = out.join("generalization.json");
+    write_atomic(&csv, generalization_csv(&g).as_bytes())
+        .with_context(|| format!("cannot write {}", csv.display()))?;
+    let title = format!(
+        "{} / {}: {} random worlds, closed vs open loop",
+        serde_name(&cfg.experiment),
+        serde_name(&cfg.sensor),
+        worlds
+    );
+    write_atomic(&svg, generalization_svg(&g, &title).as_bytes())
+        .with_context(|| format!("cannot write {}", svg.display()))?;
+    write_atomic(&json, serde_json::to_string_pretty(&g)?.as_bytes())
+        .with_context(|| format!("cannot write {}", json.display()))?;
+    println!(
+        "success:  closed loop {:.0}%, open loop {:.0}% ({} worlds)",
+        100.0 * closed,
+        100.0 * open,
+        worlds
+    );
+    println!(
+        "distance: closed loop {dc:.3} m, open loop {dopen:.3} m on average ({:+.0}%)",
+        if dopen > 0.0 {
+            100.0 * (dc / dopen - 1.0)
+        } else {
+            0.0
+        }
+    );
+    println!(
+        "closed loop >= open loop in {:.0}% of the worlds",
+        100.0 * g.closed_at_least_open()
+    );
+    println!(
+        "results in {} (generalization.csv, .svg, .json)",
+        out.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn bench(
+    episodes: usize,
+    seconds: f64,
+    world: &World,
+    rounds: usize,
+    fmu: Option<PathBuf>,
+) -> anyhow::Result<ExitCode> {
+    use orchestrator::bench::{bench_params, run, BenchResult};
+    let mut cfg = RunConfig::preset(Experiment::Flat, Sensor::Gyro);
+    cfg.episode.duration_s = seconds;
+    cfg.validate()?;
+    let native = CosimBackend::native();
+    let default = PathBuf::from(DEFAULT_FMU_PATH);
+    let fmu_backend = CosimBackend::with_fmu(fmu.as_deref().unwrap_or(&default))?;
+    let params = bench_params(&native, &cfg);
+    let cases: [(&str, &CosimBackend, usize); 4] = [
+        ("native", &native, 1),
+        ("fmu", &fmu_backend, 1),
+        ("native", &native, 2),
+        ("fmu", &fmu_backend, 2),
+    ];
+    println!(
+        "{episodes} episodes of {seconds} s in {world} per case, fastest of {} round(s); {} cores",
+        rounds.max(1),
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    let mut best: Vec<Option<BenchResult>> = vec![None; cases.len()];
+    // Rounds interleave the cases, so a burst of load on the shared machine hits all alike.
+    for _ in 0..rounds.max(1) {
+        for (k, (_, backend, workers)) in cases.iter().enumerate() {
+            let r = run(*backend, &cfg, &params, world, episodes, *workers)?;
+            if best[k].as_ref().map_or(true, |b| r.wall_s < b.wall_s) {
+                best[k] = Some(r);
+            }
+        }
+    }
+    let best: Vec<BenchResult> = best
+        .into_iter()
+        .map(|b| b.expect("one round at least"))
+        .collect();
+    println!("controller  workers  episodes/s  simulated s / wall s");
+    for ((name, _, workers), r) in cases.iter().zip(&best) {
+        println!(
+            "{name:<10}  {workers:>7}  {:>10.2}  {:>20.1}",
+            r.episodes_per_s(),
+            r.realtime_factor()
+        );
+    }
+    let overhead = |fmu: &BenchResult, nat: &BenchResult| 100.0 * (fmu.wall_s / nat.wall_s - 1.0);
+    println!(
+        "FMU overhead over native: {:+.1}% (1 worker), {:+.1}% (2 workers)   [target <= 5%]",
+        overhead(&best[1], &best[0]),
+        overhead(&best[3], &best[2])
+    );
+    println!(
+        "2 workers / 1 worker:     {:.2}x (native), {:.2}x (FMU)           [target >= 1.8x]",
+        best[2].episodes_per_s() / best[0].episodes_per_s(),
+        best[3].episodes_per_s() / best[1].episodes_per_s()
+    );
+    Ok(ExitCode::SUCCESS)
 }
 
 /// Log lines on stderr, printed above the progress bar when one is drawn.
 struct StderrLogger {
     level: log::LevelFilter,
+    /// Level for the plant's messages: it reports every fall at `info`, one line per fallen
+    /// episode, which would bury a training run's progress; shown from `-v` on.
+    plant_level: log::LevelFilter,
 }
 
 impl log::Log for StderrLogger {
     fn enabled(&self, m: &log::Metadata) -> bool {
-        m.level() <= self.level
+        let level = if m.target().starts_with("physics_ode") {
+            self.plant_level
+        } else {
+            self.level
+        };
+        m.level() <= level
     }
     fn log(&self, r: &log::Record) {
         if self.enabled(r.metadata()) {
@@ -279,7 +626,12 @@ fn init_logging(verbose: u8) {
         1 => log::LevelFilter::Debug,
         _ => log::LevelFilter::Trace,
     };
-    let logger = Box::leak(Box::new(StderrLogger { level }));
+    let plant_level = if level >= log::LevelFilter::Debug {
+        level
+    } else {
+        level.min(log::LevelFilter::Warn)
+    };
+    let logger = Box::leak(Box::new(StderrLogger { level, plant_level }));
     if log::set_logger(logger).is_ok() {
         log::set_max_level(level);
     }

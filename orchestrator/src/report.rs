@@ -298,6 +298,183 @@ pub fn best_iteration(history: &[IterationStats]) -> Option<usize> {
         .map(|s| s.iteration)
 }
 
+/// The x value of a generalization world in its plot and CSV, and the axis label: the slope
+/// angle in degrees, the height map's largest height in cm, or the world's index on flat ground.
+fn world_x(world: &crate::world::World, index: usize) -> (f64, &'static str) {
+    match *world {
+        crate::world::World::Slope { angle_rad, .. } => {
+            (angle_rad.to_degrees(), "slope angle (deg)")
+        }
+        crate::world::World::HeightMap { h_max_m, .. } => {
+            (100.0 * h_max_m, "largest height of the map (cm)")
+        }
+        crate::world::World::Flat { .. } => (index as f64, "world"),
+    }
+}
+
+/// The header of `generalization.csv`.
+pub const GENERALIZATION_HEADER: &str = "world_index,world,x,seed,closed_distance_m,closed_finished,closed_fallen,closed_fitness,open_distance_m,open_finished,open_fallen,open_fitness";
+
+/// `generalization.csv`: one row per world, closed and open loop side by side.
+pub fn generalization_csv(g: &crate::training::Generalization) -> String {
+    let mut out = format!("{GENERALIZATION_HEADER}\n");
+    for (i, (c, o)) in g.closed_loop.iter().zip(&g.open_loop).enumerate() {
+        let (x, _) = world_x(&c.world, i);
+        out += &format!(
+            "{i},{},{x},{},{},{},{},{},{},{},{},{}\n",
+            c.world,
+            c.seed,
+            c.score.rho,
+            u8::from(c.score.finished),
+            u8::from(c.fallen),
+            c.score.fitness,
+            o.score.rho,
+            u8::from(o.score.finished),
+            u8::from(o.fallen),
+            o.score.fitness
+        );
+    }
+    out
+}
+
+/// A scatter plot of the travelled distance in each random world, closed loop (blue dots)
+/// against open loop (red crosses), over the slope angle or the map height, with the success
+/// distance dashed (the paper's Fig. 10 and 12).
+pub fn generalization_svg(g: &crate::training::Generalization, title: &str) -> String {
+    const W: f64 = 760.0;
+    const H: f64 = 440.0;
+    const LEFT: f64 = 70.0;
+    const RIGHT: f64 = 150.0;
+    const TOP: f64 = 40.0;
+    const BOTTOM: f64 = 50.0;
+    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let xs: Vec<f64> = g
+        .closed_loop
+        .iter()
+        .enumerate()
+        .map(|(i, r)| world_x(&r.world, i).0)
+        .collect();
+    let label = g
+        .closed_loop
+        .first()
+        .map_or("world", |r| world_x(&r.world, 0).1);
+    let (mut x0, mut x1) = xs
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    if !x0.is_finite() {
+        (x0, x1) = (0.0, 1.0);
+    } else if x1 <= x0 {
+        (x0, x1) = (x0 - 1.0, x1 + 1.0);
+    }
+    let finish = g.closed_loop.first().and_then(|r| r.world.finish_m());
+    let dmax = g
+        .closed_loop
+        .iter()
+        .chain(&g.open_loop)
+        .map(|r| r.score.rho)
+        .filter(|v| v.is_finite())
+        .fold(finish.unwrap_or(0.0), f64::max)
+        .max(0.5);
+    let ystep = tick_step(dmax, 6.0);
+    // 5% headroom, so points on the finish line do not sit on the frame.
+    let y1 = (1.05 * dmax / ystep).ceil() * ystep;
+    let xstep = tick_step(x1 - x0, 8.0);
+    let (x0, x1) = ((x0 / xstep).floor() * xstep, (x1 / xstep).ceil() * xstep);
+    let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
+    let py = |y: f64| TOP + (1.0 - y / y1) * ph;
+    let (closed, open) = g.success_rates();
+    let mut svg = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
+         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
+         <text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
+        LEFT + pw / 2.0,
+        escape(title)
+    );
+    let mut y = 0.0;
+    while y <= y1 + ystep * 1e-9 {
+        let yy = py(y);
+        svg += &format!(
+            "<line x1=\"{LEFT}\" y1=\"{yy:.1}\" x2=\"{:.1}\" y2=\"{yy:.1}\" stroke=\"#ddd\"/>\
+             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
+            LEFT + pw,
+            LEFT - 6.0,
+            yy + 4.0,
+            format_tick(y, ystep)
+        );
+        y += ystep;
+    }
+    let mut x = x0;
+    while x <= x1 + xstep * 1e-9 {
+        let xx = px(x);
+        svg += &format!(
+            "<line x1=\"{xx:.1}\" y1=\"{:.1}\" x2=\"{xx:.1}\" y2=\"{:.1}\" stroke=\"#333\"/>\
+             <text x=\"{xx:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n",
+            TOP + ph,
+            TOP + ph + 5.0,
+            TOP + ph + 19.0,
+            format_tick(x, xstep)
+        );
+        x += xstep;
+    }
+    svg += &format!(
+        "<rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#333\"/>\n\
+         <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n\
+         <text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">distance travelled (m)</text>\n",
+        LEFT + pw / 2.0,
+        H - 12.0,
+        escape(label),
+        TOP + ph / 2.0
+    );
+    if let Some(f) = finish {
+        svg += &format!(
+            "<line x1=\"{LEFT}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#000\" stroke-dasharray=\"5 3\"/>\n",
+            py(f),
+            LEFT + pw,
+            py(f)
+        );
+    }
+    for (x, r) in xs.iter().zip(&g.open_loop) {
+        let (cx, cy) = (px(*x), py(r.score.rho.max(0.0)));
+        svg += &format!(
+            "<path d=\"M{:.1},{:.1}l8,8m0,-8l-8,8\" stroke=\"#c83232\" stroke-width=\"1.5\"/>\n",
+            cx - 4.0,
+            cy - 4.0
+        );
+    }
+    for (x, r) in xs.iter().zip(&g.closed_loop) {
+        svg += &format!(
+            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3.5\" fill=\"#1f5fbf\" fill-opacity=\"0.8\"/>\n",
+            px(*x),
+            py(r.score.rho.max(0.0))
+        );
+    }
+    let lx = LEFT + pw + 14.0;
+    svg += &format!(
+        "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3.5\" fill=\"#1f5fbf\"/><text x=\"{:.1}\" y=\"{:.1}\">closed loop</text>\n\
+         <text x=\"{:.1}\" y=\"{:.1}\">success {:.0}%</text>\n\
+         <path d=\"M{:.1},{:.1}l8,8m0,-8l-8,8\" stroke=\"#c83232\" stroke-width=\"1.5\"/><text x=\"{:.1}\" y=\"{:.1}\">open loop</text>\n\
+         <text x=\"{:.1}\" y=\"{:.1}\">success {:.0}%</text>\n",
+        lx + 4.0,
+        TOP + 14.0,
+        lx + 16.0,
+        TOP + 18.0,
+        lx + 16.0,
+        TOP + 34.0,
+        100.0 * closed,
+        lx,
+        TOP + 56.0,
+        lx + 16.0,
+        TOP + 64.0,
+        lx + 16.0,
+        TOP + 80.0,
+        100.0 * open
+    );
+    svg += "</svg>\n";
+    svg
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -365,5 +542,47 @@ mod tests {
         assert_eq!(tick_step(3.9, 6.0), 1.0);
         assert_eq!(tick_step(300.0, 8.0), 50.0);
         assert!((tick_step(0.07, 6.0) - 0.02).abs() < 1e-15);
+    }
+
+    fn world_result(angle: f64, rho: f64) -> crate::training::WorldResult {
+        crate::training::WorldResult {
+            world: crate::world::World::Slope {
+                angle_rad: angle,
+                course_m: 5.0,
+            },
+            seed: 1,
+            fallen: rho < 5.0,
+            score: crate::fitness::EpisodeScore {
+                rho,
+                theta_pitch: 1.0,
+                theta_roll: 1.0,
+                fitness: rho,
+                mean_abs_pitch: 0.0,
+                mean_abs_roll: 0.0,
+                duration_s: 10.0,
+                finished: rho >= 5.0,
+            },
+        }
+    }
+
+    #[test]
+    fn generalization_csv_and_plot_show_every_world() {
+        let g = crate::training::Generalization {
+            closed_loop: vec![world_result(0.3, 5.0), world_result(0.5, 2.0)],
+            open_loop: vec![world_result(0.3, 1.0), world_result(0.5, 0.5)],
+        };
+        let csv = generalization_csv(&g);
+        let rows: Vec<&str> = csv.lines().collect();
+        assert_eq!(rows[0], GENERALIZATION_HEADER);
+        assert_eq!(rows.len(), 3);
+        let cols: Vec<&str> = rows[1].split(',').collect();
+        assert_eq!(cols.len(), GENERALIZATION_HEADER.split(',').count());
+        // x is the angle in degrees; closed 5 m finished, open 1 m not.
+        assert!((cols[2].parse::<f64>().unwrap() - 0.3f64.to_degrees()).abs() < 1e-12);
+        assert_eq!((cols[4], cols[5], cols[8], cols[9]), ("5", "1", "1", "0"));
+        let svg = generalization_svg(&g, "slope");
+        assert_eq!(svg.matches("<circle").count(), 2 + 1, "two worlds + legend");
+        assert!(svg.contains("success 50%") && svg.contains("success 0%"));
+        assert!(svg.contains("slope angle (deg)"));
     }
 }

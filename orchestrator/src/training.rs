@@ -255,31 +255,61 @@ pub fn random_worlds(experiment: Experiment, n: usize, seed: u64) -> Vec<World> 
         .collect()
 }
 
-/// Reads a parameter vector: a JSON array of numbers, or an object with a `params` array (as
-/// the default `best_params.json` has).
+/// A parameter file as [`load_params`] read it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamFile {
+    /// The learned vector `[weights, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]`.
+    pub params: Vec<f64>,
+    /// The whole controller configuration, when the file is one (`best_params.json`, the FMU's
+    /// parameter file).
+    pub controller: Option<controller::ControllerConfig>,
+}
+
+/// Reads a parameter vector: a `controller::ControllerConfig` (what `best_params.json` holds,
+/// the FMU's parameter file), a JSON array of numbers, or an object with a `params` array.
 pub fn load_params(path: &std::path::Path) -> anyhow::Result<Vec<f64>> {
+    Ok(load_param_file(path)?.params)
+}
+
+/// [`load_params`], keeping the controller configuration when the file is one.
+pub fn load_param_file(path: &std::path::Path) -> anyhow::Result<ParamFile> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("cannot read parameter file {}", path.display()))?;
     let value: serde_json::Value = serde_json::from_str(&text)
         .with_context(|| format!("parameter file {} is not valid JSON", path.display()))?;
     let array = match &value {
         serde_json::Value::Array(_) => &value,
-        serde_json::Value::Object(o) => o.get("params").with_context(|| {
-            format!(
-                "parameter file {} has no `params` array (expected [..] or {{\"params\": [..]}})",
-                path.display()
-            )
-        })?,
+        serde_json::Value::Object(o) if o.contains_key("params") => &o["params"],
+        serde_json::Value::Object(o) if o.contains_key("gains") || o.contains_key("gait") => {
+            let cfg: controller::ControllerConfig = serde_json::from_value(value.clone())
+                .with_context(|| {
+                    format!(
+                        "parameter file {} is not a valid controller configuration",
+                        path.display()
+                    )
+                })?;
+            cfg.validate().with_context(|| {
+                format!("parameter file {}: invalid controller configuration", path.display())
+            })?;
+            return Ok(ParamFile {
+                params: cfg.param_vector(),
+                controller: Some(cfg),
+            });
+        }
         _ => anyhow::bail!(
-            "parameter file {} must hold [..] or {{\"params\": [..]}}",
+            "parameter file {} must hold a controller configuration (best_params.json), [..] or {{\"params\": [..]}}",
             path.display()
         ),
     };
-    serde_json::from_value::<Vec<f64>>(array.clone()).with_context(|| {
+    let params = serde_json::from_value::<Vec<f64>>(array.clone()).with_context(|| {
         format!(
             "the `params` of {} must be an array of numbers",
             path.display()
         )
+    })?;
+    Ok(ParamFile {
+        params,
+        controller: None,
     })
 }
 

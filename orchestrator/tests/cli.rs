@@ -61,11 +61,146 @@ fn bad_input_gets_a_clear_error() {
 }
 
 #[test]
-fn an_unwired_build_says_so_and_leaves_nothing_behind() {
-    let dir = tempdir("unwired");
-    let (code, _, err) = orchestrate(&["--pso", "--experiment", "flat", "--particles", "4"], &dir);
+fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
+    let dir = tempdir("missing-fmu");
+    let (code, _, err) = orchestrate(
+        &[
+            "--pso",
+            "--experiment",
+            "flat",
+            "--particles",
+            "4",
+            "--fmu",
+            "nowhere/Controller.fmu",
+        ],
+        &dir,
+    );
     assert_eq!(code, 1);
-    assert!(err.contains("not wired"), "{err}");
+    assert!(
+        err.contains("nowhere/Controller.fmu") && err.contains("make fmu"),
+        "{err}"
+    );
     assert!(!dir.join("runs").exists());
+    // The camera is refused before anything runs, whatever the controller.
+    let (code, _, err) = orchestrate(
+        &[
+            "--pso",
+            "--experiment",
+            "flat",
+            "--sensor",
+            "camera",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 1);
+    assert!(err.contains("not wired into the plant yet"), "{err}");
+    assert!(!dir.join("runs").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn evaluate_and_generalize_run_the_real_plant() {
+    let dir = tempdir("evaluate");
+    let open = serde_json::to_string(&controller::ControllerConfig::paper_open_loop()).unwrap();
+    std::fs::write(dir.join("open.json"), open).unwrap();
+    std::fs::write(dir.join("short.toml"), "[episode]\nduration_s = 2.0\n").unwrap();
+    let (code, out, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            "flat:0.3",
+            "--controller",
+            "native",
+            "--csv",
+            "traj.csv",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("reached the finish line"), "{out}");
+    let csv = std::fs::read_to_string(dir.join("traj.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert!(rows[0].starts_with("time,x,y,z,roll,pitch,yaw"));
+    // The start and one row per 6 ms control step until 0.3 m were walked.
+    let last_x: f64 = rows
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        last_x >= 0.3 && rows.len() > 20,
+        "{} rows, x {last_x}",
+        rows.len()
+    );
+
+    let (code, out, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            "slope:0.4",
+            "--json",
+            "--config",
+            "short.toml",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let r: orchestrator::training::WorldResult = serde_json::from_str(&out).unwrap();
+    assert!(
+        r.score.duration_s <= 2.0 + 1e-9 && r.score.rho > 0.2,
+        "{r:?}"
+    );
+
+    let (code, out, err) = orchestrate(
+        &[
+            "generalize",
+            "open.json",
+            "--worlds",
+            "2",
+            "--config",
+            "short.toml",
+            "--out",
+            "gen",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("success:") && out.contains("gen"), "{out}");
+    let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3);
+    assert!(std::fs::read_to_string(dir.join("gen/generalization.svg"))
+        .unwrap()
+        .contains("</svg>"));
+
+    // A parameter file of another network shape is refused with the fix.
+    let (code, _, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            "flat",
+            "--sensor",
+            "both",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("open.json") && err.contains("--sensor"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
