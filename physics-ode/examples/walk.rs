@@ -4,14 +4,21 @@
 //! ```text
 //! cargo run --release -p physics-ode --example walk -- --world flat --seconds 30 [--csv traj.csv]
 //!     [--start-x 0.0] [--seed 0] [--set field=value]... [--hip-offset a[,b,c,d]] [--knee-offset ..] [--psi-hk x]
+//!     [--camera] [--camera-spec JSON] [--dump-frames DIR]
 //! ```
 //! Worlds: `flat`, `slope:ANGLE` (training, finish 3.9 m), `slope:ANGLE:test` (5 m),
 //! `heightmap:HMAX:SEED`.
+//!
+//! `--camera` mounts the trunk camera (default spec; `--camera-spec JSON` overrides fields,
+//! e.g. `'{"parts": 9}'`) and prints the mean optical flow. `--dump-frames DIR` (implies
+//! `--camera`) writes every camera frame as it is taken: `frame_NNNNN.png` (native 64x48),
+//! `view_NNNNN.png` (4x enlarged) and `flow_NNNNN.png` (colour-coded dense flow, hue =
+//! direction, saturation = speed, with each part's mean as an arrow), see `vision::dump`.
 
 mod common;
 
 use common::*;
-use physics_ode::{run_episode, Plant, PlantConfig, TrajectoryWriter};
+use physics_ode::{run_episode_with, Plant, PlantConfig, TrajectoryWriter};
 use std::fs::File;
 use std::io::BufWriter;
 
@@ -45,6 +52,20 @@ fn run() -> Result<(), String> {
     if let Some(s) = arg(&args, "--seed") {
         pc.seed = s.parse().map_err(|e| format!("--seed: {e}"))?;
     }
+    if let Some(j) = arg(&args, "--camera-spec") {
+        pc.camera = Some(serde_json::from_str(&j).map_err(|e| format!("--camera-spec: {e}"))?);
+    }
+    let dump_dir = arg(&args, "--dump-frames");
+    if pc.camera.is_none() && (flag(&args, "--camera") || dump_dir.is_some()) {
+        pc.camera = Some(physics_ode::CameraSpec::default());
+    }
+    let mut dumper = match &dump_dir {
+        Some(d) => Some(
+            physics_ode::vision::dump::FrameDumper::new(std::path::Path::new(d))
+                .map_err(|e| e.to_string())?,
+        ),
+        None => None,
+    };
     let spec = robot_spec(&args)?;
     let ccfg = controller_config(&args)?;
     let mut plant = Plant::new(&spec, &world, &pc).map_err(|e| e.to_string())?;
@@ -58,14 +79,44 @@ fn run() -> Result<(), String> {
         None => None,
     };
     let t0 = std::time::Instant::now();
-    let stats = run_episode(&mut plant, seconds, CONTROL_DT, open_loop(&ccfg), |o| {
-        if let Some(w) = csv.as_mut() {
-            w.write(o).expect("write CSV");
-        }
-    });
+    // The observer runs at every control step (6 ms), so it sees every camera frame (one per
+    // 20 ms) while it is the newest; `dumped` counts the frames already written.
+    let mut dumped = 0;
+    let (mut flow_sum, mut flow_n) = (Vec::new(), 0usize);
+    let mut dump_err = None;
+    let stats = run_episode_with(
+        &mut plant,
+        seconds,
+        CONTROL_DT,
+        open_loop(&ccfg),
+        |plant, o| {
+            if let Some(w) = csv.as_mut() {
+                w.write(o).expect("write CSV");
+            }
+            let Some(cam) = plant.camera() else { return };
+            if cam.frames() > dumped {
+                dumped = cam.frames();
+                if cam.frames() > 1 {
+                    flow_sum.resize(cam.flow().len(), 0.0);
+                    for (s, v) in flow_sum.iter_mut().zip(cam.flow()) {
+                        *s += v;
+                    }
+                    flow_n += 1;
+                }
+                if let Some(d) = dumper.as_mut() {
+                    if let Err(e) = d.write(cam.sensor()) {
+                        dump_err.get_or_insert(e);
+                    }
+                }
+            }
+        },
+    );
     let wall = t0.elapsed().as_secs_f64();
     if let Some(w) = csv {
         w.finish().map_err(|e| e.to_string())?;
+    }
+    if let Some(e) = dump_err {
+        return Err(format!("--dump-frames: {e}"));
     }
     println!("world        {world:?}");
     println!("status       {:?}", stats.status);
@@ -82,6 +133,19 @@ fn run() -> Result<(), String> {
         stats.travel_heading.to_degrees(),
         stats.final_yaw.to_degrees()
     );
+    if flow_n > 0 {
+        let mean: Vec<String> = flow_sum
+            .iter()
+            .map(|s| format!("{:+.3}", s / flow_n as f64))
+            .collect();
+        println!(
+            "camera       {dumped} frames; mean flow (px/frame, parts x,y from the top left) [{}]",
+            mean.join(", ")
+        );
+    }
+    if let (Some(d), Some(dir)) = (&dumper, &dump_dir) {
+        println!("frames       {} written to {dir}", d.count());
+    }
     println!(
         "wall time    {:.2} s ({:.0}x real time)",
         wall,

@@ -33,8 +33,20 @@ pub fn run_episode(
     plant: &mut Plant,
     seconds: f64,
     control_dt: f64,
-    mut policy: impl FnMut(&Observation) -> [f64; 12],
+    policy: impl FnMut(&Observation) -> [f64; 12],
     mut on_obs: impl FnMut(&Observation),
+) -> EpisodeStats {
+    run_episode_with(plant, seconds, control_dt, policy, |_, o| on_obs(o))
+}
+
+/// As [`run_episode`], but the observer also sees the plant (e.g. its camera, to dump the
+/// frames of a walk).
+pub fn run_episode_with(
+    plant: &mut Plant,
+    seconds: f64,
+    control_dt: f64,
+    mut policy: impl FnMut(&Observation) -> [f64; 12],
+    mut on_obs: impl FnMut(&Plant, &Observation),
 ) -> EpisodeStats {
     let n = (seconds / control_dt).round() as usize;
     let first = plant.observe();
@@ -50,7 +62,7 @@ pub fn run_episode(
         sp += obs.rpy[1].abs();
         sr += obs.rpy[0].abs();
         k += 1;
-        on_obs(&obs);
+        on_obs(plant, &obs);
         let targets = policy(&obs);
         plant.set_targets(&targets);
         plant.advance(control_dt);
@@ -61,7 +73,7 @@ pub fn run_episode(
     }
     let end = plant.observe();
     if end.time > last.time {
-        on_obs(&end);
+        on_obs(plant, &end);
     }
     let distance = end.position[0] - x0;
     let duration = end.time;

@@ -5,6 +5,8 @@
 //!   joint targets, step, observe), fall and explosion detection, [`PlantConfig`].
 //! - [`model`]: the Oncilla model and its numbers ([`RobotSpec`], table in README.md).
 //! - [`terrain`]: flat, slope and height-map worlds as exact, ODE-free geometry.
+//! - [`camera`]: the trunk camera (crate `vision`) as a plant sensor: the terrain as a ray-cast
+//!   surface, frames every camera period, 2K optical-flow values ([`Plant::flow`]).
 //! - [`episode`]: running a policy for N seconds, summary figures, trajectory CSV.
 //! - `ode` (private): the thin RAII layer over the bindings; `sys`: the raw bindgen output.
 //! - [`math`]: the `static inline` helpers of ODE's odemath.h, rewritten in Rust.
@@ -17,6 +19,7 @@
 
 #![warn(missing_docs)]
 
+pub mod camera;
 pub mod episode;
 pub mod math;
 pub mod model;
@@ -26,7 +29,12 @@ pub mod rng;
 pub mod sys;
 pub mod terrain;
 
-pub use episode::{run_episode, EpisodeStats, TrajectoryWriter};
+pub use camera::{CameraSensor, TerrainSurface};
+pub use episode::{run_episode, run_episode_with, EpisodeStats, TrajectoryWriter};
 pub use model::RobotSpec;
 pub use plant::{FallReason, Observation, Plant, PlantConfig, PlantError, Status};
 pub use terrain::{HeightGrid, Terrain, TerrainError, TerrainSpec};
+/// The camera crate itself (dumps, flow fields, images).
+pub use vision;
+/// The camera's spec and texture types, so users of the plant need not depend on `vision`.
+pub use vision::{CameraSpec, TextureSpec};

@@ -20,6 +20,7 @@
 //! generator that is per thread (see `rng.rs`) and whose state each plant saves and restores
 //! around its own steps (so even plants interleaved on one thread do not disturb each other).
 
+use crate::camera::{self, CameraSensor};
 use crate::math::{dot, mat_t_vec, mat_vec, norm, rpy, Vec3};
 use crate::model::{self, knee_sign, RobotParts, RobotSpec, HIP_SIGN};
 use crate::ode::{self, Geom, JointGroup, JointKind, TriMesh, World};
@@ -30,6 +31,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
+use vision::{CameraSpec, TextureSpec, TrunkPose};
 
 /// Most contact points kept per (robot geom, ground geom) pair.
 const CONTACTS_PER_PAIR: usize = 4;
@@ -72,6 +74,14 @@ pub struct PlantConfig {
     pub max_speed: f64,
     /// Angular speed (rad/s) beyond which a body is exploding.
     pub max_angular_speed: f64,
+    /// The trunk camera (optical flow, paper Section II-C); `None` (the default) for no camera,
+    /// which then costs nothing. Frames are taken at the first physics step at or after each
+    /// multiple of its period; [`Plant::flow`] holds the latest values in between. A camera
+    /// centre at or below the ground ends the episode ([`FallReason::CameraBelowTerrain`]).
+    pub camera: Option<CameraSpec>,
+    /// The camera's ground texture. Its seed is mixed with `seed` (see
+    /// [`camera::texture_seed`]), so every episode seed sees its own ground pattern.
+    pub camera_texture: TextureSpec,
 }
 
 impl Default for PlantConfig {
@@ -91,6 +101,8 @@ impl Default for PlantConfig {
             fall_tilt: 1.0,
             max_speed: 20.0,
             max_angular_speed: 200.0,
+            camera: None,
+            camera_texture: TextureSpec::default(),
         }
     }
 }
@@ -110,6 +122,16 @@ pub enum FallReason {
     Exploded(f64),
     /// The trunk went more than 0.5 m below the ground.
     FellThroughGround,
+    /// The camera centre went to or below the ground under it (the trunk's front sank into
+    /// the terrain): no image can be rendered.
+    CameraBelowTerrain {
+        /// Height of the camera centre (m).
+        camera_z: f64,
+        /// Height of the ground under it (m).
+        ground_z: f64,
+    },
+    /// The camera could not render a frame for another reason (the message says which).
+    Camera(String),
 }
 
 impl std::fmt::Display for FallReason {
@@ -127,6 +149,12 @@ impl std::fmt::Display for FallReason {
             }
             FallReason::Exploded(v) => write!(f, "a body exploded (speed {v:.1})"),
             FallReason::FellThroughGround => write!(f, "the trunk fell through the ground"),
+            FallReason::CameraBelowTerrain { camera_z, ground_z } => write!(
+                f,
+                "the camera went below the terrain (camera at z = {camera_z:.3} m, ground at \
+                 {ground_z:.3} m)"
+            ),
+            FallReason::Camera(m) => write!(f, "the camera failed: {m}"),
         }
     }
 }
@@ -181,6 +209,9 @@ pub enum PlantError {
     /// Bad plant config (field named).
     #[error("invalid plant config: {0}")]
     Config(String),
+    /// Bad camera spec or camera texture (field named).
+    #[error("invalid plant config: camera: {0}")]
+    Camera(#[from] vision::VisionError),
 }
 
 static INTERPOSITION_CHECKED: AtomicBool = AtomicBool::new(false);
@@ -211,6 +242,7 @@ pub struct Plant {
     ode_seed: u32,
     noise: ChaCha8Rng,
     start_x: f64,
+    camera: Option<CameraSensor>,
 }
 
 impl Plant {
@@ -252,6 +284,18 @@ impl Plant {
         let ground_mesh = terrain.mesh().map(|(v, t)| TriMesh::new(v, t));
         let ground_plane = terrain.is_plane().then(Geom::plane_z0);
 
+        let camera = match &cfg.camera {
+            None => None,
+            Some(cs) => Some(CameraSensor::new(
+                &terrain,
+                cs.clone(),
+                TextureSpec {
+                    seed: camera::texture_seed(cfg.seed, cfg.camera_texture.seed),
+                    ..cfg.camera_texture.clone()
+                },
+                camera::flow_noise_seed(cfg.seed),
+            )?),
+        };
         let cable = [spec.knee_min; 4];
         let mut plant = Plant {
             robot,
@@ -277,8 +321,11 @@ impl Plant {
             ode_seed: (cfg.seed ^ (cfg.seed >> 32)) as u32 ^ 0x9E37_79B9,
             noise: ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x6779_726f_6e6f_6973),
             start_x: cfg.start_x,
+            camera,
         };
         plant.init_joints();
+        // Frame 0 at t = 0 (its flow is zero: no previous frame).
+        plant.sample_camera();
         Ok(plant)
     }
 
@@ -474,6 +521,40 @@ impl Plant {
         self.time = (self.steps + 1) as f64 * self.cfg.dt;
         self.steps += 1;
         self.check();
+        if self.camera.as_ref().is_some_and(|c| c.is_due(self.time)) {
+            self.sample_camera();
+        }
+    }
+
+    /// Takes a camera frame now (if there is a camera and the episode is running); a camera
+    /// that cannot render ends the episode as fallen.
+    fn sample_camera(&mut self) {
+        if self.status != Status::Running {
+            return;
+        }
+        let Some(cam) = self.camera.as_mut() else {
+            return;
+        };
+        let pose = TrunkPose::from_ode(&self.robot.trunk.position(), &self.robot.trunk.rotation());
+        match cam.sample(self.time, &pose) {
+            Ok(_) => {}
+            Err(vision::VisionError::CameraBelowTerrain {
+                camera_z, ground_z, ..
+            }) => self.fall(FallReason::CameraBelowTerrain { camera_z, ground_z }),
+            Err(e) => self.fall(FallReason::Camera(e.to_string())),
+        }
+    }
+
+    /// The camera's latest 2K optical-flow values (see [`crate::camera`]: part-major x, y,
+    /// pixels per camera period), held between frames; zeros until the second frame (at
+    /// t >= one period). `None` without a camera ([`PlantConfig::camera`]).
+    pub fn flow(&self) -> Option<&[f64]> {
+        self.camera.as_ref().map(CameraSensor::flow)
+    }
+
+    /// The camera sensor, if configured (frame count, last image and dense flow for dumps).
+    pub fn camera(&self) -> Option<&CameraSensor> {
+        self.camera.as_ref()
     }
 
     /// For benchmarks: one collision + QuickStep with the motor settings left as they are

@@ -1,7 +1,7 @@
 //! Cost of the camera sensor: one render + one flow computation per frame,
 //! and per simulated second at the spec's frame rate, on the three terrains.
 //!
-//! `cargo run --release -p vision --example camera_bench -- [--frames N] [--repeats R] [--physics-ms P] [--only flat|slope|grid]
+//! `cargo run --release -p vision --example camera_bench -- [--frames N] [--repeats R] [--physics-ms P] [--only flat|slope|grid|grid0]
 //!     [--spec JSON]`
 //!
 //! `--spec` overrides fields of the default camera spec, e.g.
@@ -11,14 +11,21 @@
 //! processes on the machine only ever make a run slower).
 //!
 //! `--physics-ms` is the physics' cost per simulated second to compare with
-//! (default 33 ms: ~30k ODE steps/s of 1 ms on the height-map trimesh, as
-//! measured for the plant); the printed ratio estimates episode cost with
-//! camera / with gyro only, assuming the gyro is free.
+//! (default 17 ms: the plant at its 1.5 ms step, 16-18 ms per simulated
+//! second on flat ground and height maps); the printed ratio estimates
+//! episode cost with camera / with gyro only, assuming the gyro is free. The
+//! measured ratio on real plant episodes is physics-ode's
+//! `camera_episode_bench` (it also pays the texture baking of a faster walk
+//! and the physics' cache misses after each frame). Timing uses the thread's
+//! schedstat clock, which advances in scheduler ticks (4 ms here): use
+//! enough frames (`--frames 1500`) for the per-frame figures to mean
+//! something. `grid0` is the height grid with its border at 0, as the plant
+//! builds it, which the camera rasterizes.
 
 use std::hint::black_box;
 use std::time::Instant;
 
-use vision::demo::{demo_height_grid, WalkingPath};
+use vision::demo::{demo_height_grid, plant_like_height_grid, WalkingPath};
 use vision::{
     Camera, CameraSpec, DenseFlow, FlatGround, Image, Profile, Surface, Texture, TextureSpec,
 };
@@ -36,7 +43,7 @@ fn cpu_seconds(wall0: Instant) -> f64 {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let wall0 = Instant::now();
     let mut frames = 500usize;
-    let mut physics_ms = 33.0f64;
+    let mut physics_ms = 17.0f64;
     let mut repeats = 3usize;
     let mut only: Option<String> = None;
     let mut spec = CameraSpec::default();
@@ -44,7 +51,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     while let Some(a) = args.next() {
         match a.as_str() {
             "--frames" => frames = args.next().ok_or("--frames needs a value")?.parse()?,
-            "--only" => only = Some(args.next().ok_or("--only needs flat, slope or grid")?),
+            "--only" => {
+                only = Some(args.next().ok_or("--only needs flat, slope, grid or grid0")?)
+            }
             "--spec" => spec = serde_json::from_str(&args.next().ok_or("--spec needs a JSON object")?)?,
             "--repeats" => repeats = args.next().ok_or("--repeats needs a value")?.parse()?,
             "--physics-ms" => {
@@ -52,7 +61,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             _ => {
                 return Err(format!(
-                    "unknown argument {a}; use --frames N --repeats R --physics-ms P --only flat|slope|grid --spec JSON"
+                    "unknown argument {a}; use --frames N --repeats R --physics-ms P --only flat|slope|grid|grid0 --spec JSON"
                 )
                 .into())
             }
@@ -63,11 +72,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let tex = Texture::new(TextureSpec::default())?;
     let path = WalkingPath::default();
     let grid = demo_height_grid(0.06, 3)?;
+    let grid0 = plant_like_height_grid(0.06, 3)?;
     let slope = Profile::descending_slope(0.6, 0.5, 2.0)?;
-    let terrains: [(&str, &str, &dyn Surface); 3] = [
+    let terrains: [(&str, &str, &dyn Surface); 4] = [
         ("flat", "flat", &FlatGround::default()),
         ("slope", "slope 0.5 rad", &slope),
         ("grid", "height grid 60x20, 6 cm", &grid),
+        ("grid0", "same, border at 0 (raster)", &grid0),
     ];
     println!(
         "camera {}x{}, K = {}, {} Hz, {} frames along a 0.35 m/s walk",

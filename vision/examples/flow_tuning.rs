@@ -87,6 +87,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (3, 3, 1.5, 2.0, 1),
         (3, 3, 1.0, 2.0, 1),
         (3, 3, 1.5, 0.0, 1),
+        (3, 2, 1.5, 0.0, 1),
+        (3, 4, 1.5, 0.0, 1),
+        (3, 3, 1.0, 0.0, 1),
+        (2, 3, 1.5, 0.0, 1),
     ];
     for (levels, iterations, window_sigma, presmooth_sigma, finest_level) in settings {
         let p = FlowParams {

@@ -17,7 +17,7 @@ use crate::pose::{
     add_scaled, dot, mat_t_vec, mat_vec, normalize, rot_y, sub, Mat3, TrunkPose, Vec3,
 };
 use crate::surface::Surface;
-use crate::texture::Texture;
+use crate::texture::{approx_log2, Texture};
 use crate::VisionError;
 
 /// Smallest accepted image side: the flow pyramid needs 8 pixels at its
@@ -191,6 +191,9 @@ pub(crate) fn parts_side(parts: u32, width: u32, height: u32) -> Result<u32, Vis
 /// above, a little behind and to the left), fixed so that it does not move
 /// with the camera.
 const LIGHT: Vec3 = [-0.371_390_676, 0.278_543_007, 0.885_831_5];
+/// `1 / LIGHT[2]`: flat ground gets its plain albedo (a multiply; a division per pixel is
+/// not free).
+const INV_LIGHT_Z: f64 = 1.0 / LIGHT[2];
 
 /// A validated camera with its per-pixel ray directions precomputed.
 #[derive(Debug, Clone)]
@@ -319,7 +322,11 @@ impl Camera {
     }
 
     /// As [`Self::render`], into an existing image of the camera's size (no
-    /// allocation).
+    /// allocation once warm: the world rays and the rasterizer's buffers are
+    /// kept per thread). Surfaces that are a [`crate::HeightGrid`] without
+    /// walls ([`Surface::as_height_grid`]) are rasterized, everything else is
+    /// ray cast per pixel; the texture is read from its baked pyramid
+    /// ([`Texture::baked`]).
     pub fn render_into<S: Surface + ?Sized>(
         &self,
         surface: &S,
@@ -341,25 +348,103 @@ impl Camera {
         }
         let k = self.spec.shading;
         let (max_t, sky) = (self.spec.max_range, self.spec.sky);
-        for ((px, ray), ang) in out.data.iter_mut().zip(&self.rays).zip(&self.pixel_angle) {
-            let d = mat_vec(&pose.rotation, *ray);
-            *px = match surface.raycast(origin, d, max_t) {
-                None => sky,
-                Some(hit) => {
-                    let cos_inc = (-dot(hit.normal, d)).max(0.05);
-                    // Geometric mean of the pixel's footprint across and
-                    // along the viewing direction.
-                    let footprint = hit.t * ang / cos_inc.sqrt();
-                    let p = add_scaled(origin, hit.t, d);
-                    let albedo = texture.albedo(p[0], p[1], footprint);
-                    let lambert = dot(hit.normal, LIGHT).max(0.0) / LIGHT[2];
-                    let shade = (1.0 - k) + k * lambert;
-                    (albedo * shade as f32).clamp(0.0, 1.0)
+        let mut baked = texture.baked();
+        let mut shade = |t: f64, normal: Vec3, d: Vec3, ang: f64| -> f32 {
+            shade_pixel(&mut baked, origin, k, t, normal, d, ang)
+        };
+        SCRATCH.with(|cell| {
+            let mut scratch = cell.borrow_mut();
+            let RenderScratch { rays, raster } = &mut *scratch;
+            rays.clear();
+            rays.extend(self.rays.iter().map(|r| mat_vec(&pose.rotation, *r)));
+            let grid = surface.as_height_grid();
+            let rastered = grid.is_some_and(|g| {
+                let (w, h) = (self.width as f64, self.height as f64);
+                let corners =
+                    [(0.0, 0.0), (w, 0.0), (0.0, h), (w, h)].map(|(x, y)| self.ray(pose, x, y).1);
+                crate::raster::grid_hits(
+                    g,
+                    origin,
+                    &self.orientation(pose),
+                    self.focal,
+                    self.width,
+                    self.height,
+                    rays,
+                    &corners,
+                    raster,
+                )
+            });
+            match grid {
+                Some(g) if rastered => {
+                    let cells_x = g.nx() - 1;
+                    for (i, px) in out.data.iter_mut().enumerate() {
+                        let (d, ang) = (rays[i], self.pixel_angle[i]);
+                        let t = raster.t[i];
+                        *px = if t <= max_t {
+                            let id = raster.tri[i] as usize;
+                            let cell = id / 2;
+                            let normal = g.triangle_normal(cell % cells_x, cell / cells_x, id % 2);
+                            shade(t, normal, d, ang)
+                        } else {
+                            // No triangle (or beyond range): the plane around the grid, the sky.
+                            match surface.raycast(origin, d, max_t) {
+                                None => sky,
+                                Some(hit) => shade(hit.t, hit.normal, d, ang),
+                            }
+                        };
+                    }
                 }
-            };
-        }
+                _ => {
+                    for ((px, d), ang) in
+                        out.data.iter_mut().zip(rays.iter()).zip(&self.pixel_angle)
+                    {
+                        *px = match surface.raycast(origin, *d, max_t) {
+                            None => sky,
+                            Some(hit) => shade(hit.t, hit.normal, *d, *ang),
+                        };
+                    }
+                }
+            }
+        });
         Ok(())
     }
+}
+
+/// Intensity of a pixel whose ray (unit `d`, angular size `ang`) hits the ground at
+/// parameter `t` with unit `normal`: band-limited albedo times the Lambert shading of
+/// weight `k`. Inlined into the pixel loops (a call per pixel costs more than its body).
+#[inline(always)]
+fn shade_pixel(
+    baked: &mut crate::texture::BakedTexture<'_>,
+    origin: Vec3,
+    k: f64,
+    t: f64,
+    normal: Vec3,
+    d: Vec3,
+    ang: f64,
+) -> f32 {
+    let cos_inc = (-dot(normal, d)).max(0.05);
+    // The pixel's footprint is the geometric mean of its extent across and along the viewing
+    // direction, t * ang / sqrt(cos_inc); the texture only needs its log2 (to pick mip
+    // levels), taken without the square root and the division.
+    let log2_fp = approx_log2(t * ang) - 0.5 * approx_log2(cos_inc);
+    let p = add_scaled(origin, t, d);
+    let albedo = baked.albedo_log2(p[0], p[1], log2_fp);
+    let lambert = dot(normal, LIGHT).max(0.0) * INV_LIGHT_Z;
+    let shade = (1.0 - k) + k * lambert;
+    (albedo * shade as f32).clamp(0.0, 1.0)
+}
+
+/// Per-thread buffers of [`Camera::render_into`] (world rays, the rasterizer's z-buffer),
+/// kept between frames so that rendering does not allocate.
+#[derive(Debug, Default)]
+struct RenderScratch {
+    rays: Vec<Vec3>,
+    raster: crate::raster::RasterScratch,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<RenderScratch> = std::cell::RefCell::new(RenderScratch::default());
 }
 
 #[cfg(test)]

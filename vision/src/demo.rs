@@ -67,3 +67,25 @@ impl WalkingPath {
 pub fn demo_height_grid(max_height: f64, seed: u64) -> Result<HeightGrid, VisionError> {
     HeightGrid::random_uniform((-0.5, -1.0), 0.1, 61, 21, max_height, seed)
 }
+
+/// As [`demo_height_grid`] but with the border nodes at 0, as the plant builds its height
+/// maps: the grid meets the plane around it without walls, so the camera rasterizes it.
+pub fn plant_like_height_grid(max_height: f64, seed: u64) -> Result<HeightGrid, VisionError> {
+    let g = demo_height_grid(max_height, seed)?;
+    let (nx, ny) = (g.nx(), g.ny());
+    let heights = g
+        .heights()
+        .iter()
+        .enumerate()
+        .map(|(i, &h)| {
+            let (ix, iy) = (i % nx, i / nx);
+            let border = ix == 0 || iy == 0 || ix == nx - 1 || iy == ny - 1;
+            if border {
+                0.0
+            } else {
+                h
+            }
+        })
+        .collect();
+    HeightGrid::new(g.origin(), g.spacing(), nx, ny, heights)
+}

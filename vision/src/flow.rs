@@ -1,5 +1,6 @@
 //! Dense optical flow: pyramidal, iterative Lucas-Kanade with a Gaussian
-//! window, evaluated at every pixel.
+//! window, evaluated at every pixel of the finest level solved (by default
+//! half resolution, interpolated up to full: [`FlowParams::finest_level`]).
 //!
 //! Why Lucas-Kanade and not Horn-Schunck: the sensor only needs the mean
 //! flow over K large image parts. LK's per-pixel least-squares estimate is
@@ -53,16 +54,23 @@ pub struct FlowParams {
     /// Standard deviation of the Gaussian LK window, pixels.
     pub window_sigma: f64,
     /// Standard deviation of the Gaussian pre-smoothing of both frames,
-    /// pixels (0 = none). Derivatives and bilinear warping are only accurate
-    /// for content well below the sampling frequency; a rendered frame has
-    /// texture up to it.
+    /// pixels (0 = none, the default). Derivatives and bilinear warping are
+    /// only accurate for content well below the sampling frequency, and a
+    /// rendered frame has texture up to it: solving at full resolution
+    /// (`finest_level` 0) needs 1 (rms quadrant error 0.038 px on the
+    /// `flow_tuning` walk, 0.05 without). At the default half resolution the
+    /// pyramid's own binomial blur already does this job: pre-smoothing then
+    /// only costs time and accuracy (0.057 px with 1, 0.053 px with 0).
     pub presmooth_sigma: f64,
-    /// Finest pyramid level that is solved (0 = full resolution, the
-    /// default). Above 0, the flow of that level is interpolated up to full
-    /// resolution: each level skipped divides the estimator's cost by about
-    /// four, at some accuracy (on the walking benchmark, level 1 gives an rms
-    /// error of the quadrant means of 0.055 px instead of 0.038 px, in 3x
-    /// less time; see the `flow_tuning` example).
+    /// Finest pyramid level that is solved (0 = full resolution; the
+    /// default is 1, half resolution). Above 0, the flow of that level is
+    /// interpolated up to full resolution: each level skipped divides the
+    /// estimator's cost by about four, at some accuracy. On the walking
+    /// benchmark (`flow_tuning` example) level 1 (without pre-smoothing)
+    /// gives an rms error of the quadrant means of 0.053 px instead of
+    /// 0.038 px at level 0 (with pre-smoothing 1), in about 5x less time; 1 is
+    /// the default because the camera has to cost well under the physics of
+    /// an episode (see physics-ode's `camera_episode_bench`).
     pub finest_level: u32,
 }
 
@@ -72,8 +80,8 @@ impl Default for FlowParams {
             levels: 3,
             iterations: 3,
             window_sigma: 1.5,
-            presmooth_sigma: 1.0,
-            finest_level: 0,
+            presmooth_sigma: 0.0,
+            finest_level: 1,
         }
     }
 }
@@ -106,14 +114,15 @@ impl FlowParams {
             return Err(VisionError::InvalidParameter {
                 field: "flow.presmooth_sigma",
                 value: self.presmooth_sigma,
-                expected: "a blur in pixels in 0..=5 (default 1)",
+                expected: "a blur in pixels in 0..=5 (default 0; 1 with finest_level 0)",
             });
         }
         if self.finest_level >= self.levels {
             return Err(VisionError::InvalidParameter {
                 field: "flow.finest_level",
                 value: self.finest_level as f64,
-                expected: "a level below flow.levels (0 = full resolution, the default)",
+                expected:
+                    "a level below flow.levels (0 = full resolution; default 1, half resolution)",
             });
         }
         Ok(())
@@ -300,8 +309,9 @@ fn downsample(
     }
 }
 
-/// Bilinear sample with coordinates clamped to the image.
-#[inline]
+/// Bilinear sample with coordinates clamped to the image (the reference for
+/// the upsampler's test).
+#[cfg(test)]
 fn sample(img: &[f32], w: usize, h: usize, x: f32, y: f32) -> f32 {
     let x = x.clamp(0.0, (w - 1) as f32);
     let y = y.clamp(0.0, (h - 1) as f32);
@@ -564,16 +574,58 @@ impl DenseFlow {
 }
 
 /// Initializes a level's flow from the next coarser one: bilinear
-/// interpolation at the matching coordinates, doubled.
+/// interpolation at the matching coordinates (fine pixel x sits at coarse
+/// `(x - 0.5) / 2`, clamped to the coarse image), doubled.
+///
+/// The coarse coordinate of an even fine pixel 2i is i - 1/4 and of an odd
+/// one 2i + 1 is i + 1/4, so the weights are fixed (3/4, 1/4): the
+/// interpolation is done separably, a row pair at a time, which costs a few
+/// operations per pixel instead of a general bilinear sample (it matters at
+/// full resolution, 3072 pixels, when the finest level solved is 1).
 fn upsample_flow(coarse: &Level, fine: &mut Level) {
     let (cw, ch) = (coarse.w, coarse.h);
+    // Coarse index pairs and the weight of the second, per fine coordinate.
+    let taps = |f: usize, c: usize| -> (usize, usize, f32) {
+        let i = f / 2;
+        if i >= c {
+            // Beyond the coarse image (odd fine sizes): clamped to its last pixel.
+            (c - 1, c - 1, 0.0)
+        } else if f % 2 == 0 {
+            (i, i.saturating_sub(1), 0.25)
+        } else {
+            (i, (i + 1).min(c - 1), 0.25)
+        }
+    };
+    // The fine level's scratch holds the two interpolated coarse rows (no allocation).
+    let (row_u, rest) = fine.tmp.split_at_mut(cw);
+    let row_v = &mut rest[..cw];
+    let fw = fine.w;
     for y in 0..fine.h {
-        let cy = (y as f32 - 0.5) * 0.5;
-        for x in 0..fine.w {
-            let cx = (x as f32 - 0.5) * 0.5;
-            let i = y * fine.w + x;
-            fine.u[i] = 2.0 * sample(&coarse.u, cw, ch, cx, cy);
-            fine.v[i] = 2.0 * sample(&coarse.v, cw, ch, cx, cy);
+        let (ya, yb, wy) = taps(y, ch);
+        let (ra, rb) = (ya * cw, yb * cw);
+        for cx in 0..cw {
+            row_u[cx] = coarse.u[ra + cx] + wy * (coarse.u[rb + cx] - coarse.u[ra + cx]);
+            row_v[cx] = coarse.v[ra + cx] + wy * (coarse.v[rb + cx] - coarse.v[ra + cx]);
+        }
+        let (fu, fv) = (
+            &mut fine.u[y * fw..(y + 1) * fw],
+            &mut fine.v[y * fw..(y + 1) * fw],
+        );
+        // Fine pixels 2i and 2i + 1 blend coarse pixel i with its left and right
+        // neighbour (clamped); straight-line code over pairs, which the compiler
+        // vectorizes, instead of a per-pixel tap lookup.
+        let pairs = (fw / 2).min(cw);
+        for (row, out) in [(&*row_u, &mut *fu), (&*row_v, &mut *fv)] {
+            for i in 0..pairs {
+                let (l, c, r) = (row[i.saturating_sub(1)], row[i], row[(i + 1).min(cw - 1)]);
+                out[2 * i] = 2.0 * (c + 0.25 * (l - c));
+                out[2 * i + 1] = 2.0 * (c + 0.25 * (r - c));
+            }
+            // Odd fine widths and fine pixels beyond the coarse image: clamped.
+            for (x, o) in out.iter_mut().enumerate().skip(2 * pairs) {
+                let (xa, xb, wx) = taps(x, cw);
+                *o = 2.0 * (row[xa] + wx * (row[xb] - row[xa]));
+            }
         }
     }
 }
@@ -615,6 +667,27 @@ mod tests {
                     0.0
                 };
                 assert!((dst[y * w + x] - want).abs() < 1e-7, "({x}, {y})");
+            }
+        }
+    }
+
+    #[test]
+    fn upsampler_matches_general_bilinear_sampling() {
+        for (fw, fh) in [(64, 48), (33, 17)] {
+            let mut coarse = Level::new(fw / 2, fh / 2);
+            for (i, (u, v)) in coarse.u.iter_mut().zip(&mut coarse.v).enumerate() {
+                (*u, *v) = ((i as f32 * 0.37).sin(), (i as f32 * 0.11).cos());
+            }
+            let mut fine = Level::new(fw, fh);
+            upsample_flow(&coarse, &mut fine);
+            for y in 0..fh {
+                for x in 0..fw {
+                    let (cx, cy) = ((x as f32 - 0.5) * 0.5, (y as f32 - 0.5) * 0.5);
+                    let u = 2.0 * sample(&coarse.u, coarse.w, coarse.h, cx, cy);
+                    let v = 2.0 * sample(&coarse.v, coarse.w, coarse.h, cx, cy);
+                    let i = y * fw + x;
+                    assert!((fine.u[i] - u).abs() < 1e-5 && (fine.v[i] - v).abs() < 1e-5);
+                }
             }
         }
     }

@@ -11,9 +11,12 @@
 //! - [`surface`] — the [`Surface`] trait and the plant's terrains —
 //!   [`FlatGround`], [`Profile`] (flat and slope worlds), [`HeightGrid`] (the
 //!   random height map, exact 2D-DDA ray casting over its triangles).
-//! - [`texture`] — the seeded procedural ground albedo, band-limited per pixel.
+//! - [`texture`] — the seeded procedural ground albedo, band-limited per pixel, and its
+//!   lazily baked mip pyramid the renderer reads.
 //! - [`camera`] — [`CameraSpec`] (serde, with defaults) and the ray-casting
-//!   renderer [`Camera`].
+//!   renderer [`Camera`]; a [`HeightGrid`] without walls (border nodes at 0, as
+//!   the plant builds them) is rasterized instead (module `raster`): the same
+//!   hits, several times cheaper.
 //! - [`image`] — [`Image`] and [`FlowField`] buffers.
 //! - [`flow`] — [`DenseFlow`], pyramidal iterative Lucas-Kanade.
 //! - [`sensor`] — [`FlowSensor`], the sensor as sampled at 50 Hz, and the
@@ -35,6 +38,15 @@
 //! assert!(values[3] > 0.0); // top-left part: ground moves down the image
 //! ```
 
+//! Cost per 64x48 frame with the default spec (`camera_bench --frames 1500`, this
+//! shared 2-core machine): render 0.16 ms on flat ground (about half of it the
+//! baked-texture lookups, the rest rays and shading), 0.17 ms on a rasterized height
+//! grid (0.22 ms ray cast), flow 0.07 ms (half-resolution solve). On real plant
+//! episodes (physics-ode's `camera_episode_bench`) the camera costs 0.24-0.30 ms a
+//! frame, 12-15 ms per simulated second against 16-17 ms of physics. Before the speed
+//! work (procedural octaves per pixel, ray cast per pixel, full-resolution flow):
+//! 0.46 ms (flat) and 0.68 ms (grid) a frame.
+
 #![warn(missing_docs)]
 
 pub mod camera;
@@ -44,6 +56,7 @@ pub mod error;
 pub mod flow;
 pub mod image;
 pub mod pose;
+mod raster;
 pub mod sensor;
 pub mod surface;
 pub mod texture;
@@ -55,4 +68,4 @@ pub use image::{FlowField, Image};
 pub use pose::TrunkPose;
 pub use sensor::{FlowSensor, Parts};
 pub use surface::{FlatGround, HeightGrid, Profile, RayHit, Surface};
-pub use texture::{Texture, TextureSpec};
+pub use texture::{BakedTexture, Texture, TextureSpec};

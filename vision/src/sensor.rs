@@ -191,6 +191,11 @@ impl FlowSensor {
         Ok(&self.values)
     }
 
+    /// Number of frames sampled (or pushed) since the last reset.
+    pub fn frames(&self) -> u64 {
+        self.frames
+    }
+
     /// The last 2K values (zeros before the second frame).
     pub fn values(&self) -> &[f64] {
         &self.values

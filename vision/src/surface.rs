@@ -33,6 +33,13 @@ pub trait Surface: Send + Sync {
     /// with the ground, entering it from above. `dir` need not be unit
     /// length. A ray that starts inside the ground hits at `t = 0`.
     fn raycast(&self, origin: Vec3, dir: Vec3, max_t: f64) -> Option<RayHit>;
+
+    /// The surface as a [`HeightGrid`], if it is one. The camera then rasterizes the grid's
+    /// triangles instead of casting one ray per pixel (the same hits, several times
+    /// cheaper); surfaces that wrap a grid should forward it. Default: `None`.
+    fn as_height_grid(&self) -> Option<&HeightGrid> {
+        None
+    }
 }
 
 impl<S: Surface + ?Sized> Surface for &S {
@@ -42,6 +49,9 @@ impl<S: Surface + ?Sized> Surface for &S {
     fn raycast(&self, origin: Vec3, dir: Vec3, max_t: f64) -> Option<RayHit> {
         (**self).raycast(origin, dir, max_t)
     }
+    fn as_height_grid(&self) -> Option<&HeightGrid> {
+        (**self).as_height_grid()
+    }
 }
 
 impl<S: Surface + ?Sized> Surface for Box<S> {
@@ -50,6 +60,9 @@ impl<S: Surface + ?Sized> Surface for Box<S> {
     }
     fn raycast(&self, origin: Vec3, dir: Vec3, max_t: f64) -> Option<RayHit> {
         (**self).raycast(origin, dir, max_t)
+    }
+    fn as_height_grid(&self) -> Option<&HeightGrid> {
+        (**self).as_height_grid()
     }
 }
 
@@ -241,6 +254,9 @@ pub struct HeightGrid {
     cell_max: Vec<f64>,
     max_height: f64,
     inv_spacing: f64,
+    /// No node below 0 and every border node at 0: the surface is the triangles plus the
+    /// plane z = 0 outside, with no walls (what the rasterizing renderer handles).
+    flat_border: bool,
 }
 
 /// Largest accepted number of nodes, to catch unit mistakes (a 1 mm grid of
@@ -296,6 +312,14 @@ impl HeightGrid {
             }
         }
         let max_height = heights.iter().copied().fold(0.0, f64::max);
+        let border = |i: usize| {
+            let (ix, iy) = (i % nx, i / nx);
+            ix == 0 || iy == 0 || ix == nx - 1 || iy == ny - 1
+        };
+        let flat_border = heights
+            .iter()
+            .enumerate()
+            .all(|(i, &h)| h >= 0.0 && (h == 0.0 || !border(i)));
         Ok(Self {
             origin,
             spacing,
@@ -305,6 +329,7 @@ impl HeightGrid {
             cell_max,
             max_height,
             inv_spacing: 1.0 / spacing,
+            flat_border,
         })
     }
 
@@ -346,8 +371,32 @@ impl HeightGrid {
         &self.heights
     }
 
-    fn h(&self, ix: usize, iy: usize) -> f64 {
+    pub(crate) fn h(&self, ix: usize, iy: usize) -> f64 {
         self.heights[iy * self.nx + ix]
+    }
+
+    /// Highest node, metres (at least 0, the surrounding plane).
+    pub fn max_height(&self) -> f64 {
+        self.max_height
+    }
+
+    /// Whether no node is below 0 and every border node is 0 (then the border has no walls).
+    pub fn has_flat_border(&self) -> bool {
+        self.flat_border
+    }
+
+    /// Unit upward normal of triangle `k` (0: below the diagonal, 1: above) of cell
+    /// (ix, iy), computed as the ray caster computes it.
+    pub(crate) fn triangle_normal(&self, ix: usize, iy: usize, k: usize) -> Vec3 {
+        let (h00, h10) = (self.h(ix, iy), self.h(ix + 1, iy));
+        let (h01, h11) = (self.h(ix, iy + 1), self.h(ix + 1, iy + 1));
+        let (a, b) = if k == 0 {
+            (h10 - h00, h11 - h10)
+        } else {
+            (h11 - h01, h01 - h00)
+        };
+        let s = self.spacing;
+        normalize([-a / s, -b / s, 1.0])
     }
 
     fn x_max(&self) -> f64 {
@@ -377,6 +426,10 @@ impl HeightGrid {
 }
 
 impl Surface for HeightGrid {
+    fn as_height_grid(&self) -> Option<&HeightGrid> {
+        Some(self)
+    }
+
     fn height_at(&self, x: f64, y: f64) -> f64 {
         if !self.inside(x, y) {
             return 0.0;

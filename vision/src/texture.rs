@@ -9,6 +9,17 @@
 //! each octave fades out once its lattice spacing falls below about two pixel
 //! footprints, and is replaced by its mean — the analytic equivalent of
 //! mip-mapping, at no extra cost.
+//!
+//! Rendering does not evaluate the octaves per pixel: it reads a mip pyramid of the texture
+//! baked in world coordinates ([`Texture::baked`]). Level L holds [`Texture::albedo`] with the
+//! footprints `s_L = 6 mm * 2^L` and `2 s_L`, sampled on a grid of spacing `s_L`; a pixel of
+//! footprint `fp` in `[s_L, 2 s_L)` blends the bilinear lookups of the two, linearly in
+//! `log2(fp / s_L)` (trilinear mip-mapping), so the band-limiting above is kept and varies
+//! smoothly with the footprint (no flicker as the camera moves). The pyramid is baked lazily, in chunks of 32 x 32 texels, as
+//! the camera first sees them: an episode pays only for the ground it looks at.
+
+use std::collections::HashMap;
+use std::sync::{Mutex, MutexGuard};
 
 use rand::Rng;
 use rand_chacha::rand_core::SeedableRng;
@@ -58,7 +69,7 @@ struct Octave {
 }
 
 /// A ready-to-sample ground texture.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Texture {
     spec: TextureSpec,
     octaves: Vec<Octave>,
@@ -66,6 +77,237 @@ pub struct Texture {
     table: Vec<f32>,
     /// Scale mapping the octave sum's deviation onto `contrast`.
     gain: f32,
+    /// The lazily baked mip pyramid (see the module doc). A mutex, not a `RefCell`, so that a
+    /// texture can be shared between threads; the renderer locks it once per frame.
+    bake: Mutex<Bake>,
+}
+
+impl Clone for Texture {
+    /// A texture with the same spec (the copy bakes its own pyramid).
+    fn clone(&self) -> Self {
+        Self {
+            spec: self.spec.clone(),
+            octaves: self.octaves.clone(),
+            table: self.table.clone(),
+            gain: self.gain,
+            bake: Mutex::new(Bake::new()),
+        }
+    }
+}
+
+/// Texel spacing of the finest baked level, metres. The nearest pixels of the default camera
+/// cover ~4 mm of ground; 6 mm texels (3.3 per lattice cell of the finest default octave,
+/// 2 cm) give the same flow accuracy as 4 mm ones on the `flow_tuning` walk (rms quadrant
+/// error 0.0567 px either way; 8 mm: 0.0585 px) at 2.25x less baking.
+pub const BAKE_TEXEL: f64 = 0.006;
+/// `approx_log2(BAKE_TEXEL)`: 0.006 = 1.536 * 2^-8 (the level selection uses the same
+/// approximation of log2 for the footprint, so the two stay consistent).
+const LOG2_BAKE_TEXEL: f64 = -8.0 + (1.536 - 1.0);
+/// Number of baked levels: 6 mm to 0.77 m texels; beyond that every default octave is faded
+/// out (a pixel seeing more than ~1.5 m of ground gets the coarsest level).
+const BAKE_LEVELS: usize = 8;
+/// log2 of the chunk side in texels.
+const CHUNK_BITS: u32 = 5;
+/// Chunk side in texels; a chunk stores one more row and column (its neighbours' first),
+/// so that every bilinear lookup reads a single chunk.
+const CHUNK: usize = 1 << CHUNK_BITS;
+const CHUNK_STRIDE: usize = CHUNK + 1;
+/// Most chunks kept per level (~8.7 KB each) before the level is dropped and rebaked: caps
+/// the memory of very long walks at ~18 MB per level (a 30 s walk uses well under 1 MB).
+const MAX_CHUNKS: usize = 2048;
+/// 1.5 * 2^52: adding it to a double of magnitude below 2^51 rounds it to an integer held
+/// in the low mantissa bits (see [`split`]).
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+
+/// `(i, f)` with `x = i + f`, `i` an integer and `f` in `[0, 1]`, for `|x| < 2^50`: `i` is
+/// `x - 1/2` rounded to nearest (so `f = 1` can occur where floor would give `f = 0` and
+/// `i + 1`; interpolating between `i` and `i + 1` gives the same value either way). Rust's
+/// float-to-int `as` saturates and costs several instructions, and `floor` is a libm call on
+/// baseline x86-64; this is two additions and a subtraction of bit patterns, in the hottest
+/// loop of the renderer.
+#[inline(always)]
+fn split(x: f64) -> (i64, f64) {
+    let r = (x - 0.5) + ROUNDER;
+    let i = r.to_bits() as i64 - ROUNDER.to_bits() as i64;
+    (i, x - i as f64)
+}
+
+/// The texels of one chunk, row-major with stride `CHUNK_STRIDE`; each texel holds the
+/// albedo filtered for its own level's footprint and for the next coarser level's, so that a
+/// trilinear lookup reads one chunk of one level (half the work of two bilinear lookups).
+type Chunk = [[f32; 2]; CHUNK_STRIDE * CHUNK_STRIDE];
+
+/// One level of the baked pyramid.
+#[derive(Debug)]
+struct BakeLevel {
+    texel: f64,
+    inv_texel: f64,
+    index: HashMap<(i64, i64), u32>,
+    chunks: Vec<Box<Chunk>>,
+    /// The last chunk used (consecutive pixels mostly read the same one).
+    last: Option<((i64, i64), u32)>,
+}
+
+#[derive(Debug)]
+struct Bake {
+    levels: Vec<BakeLevel>,
+    /// Texels baked so far (statistics).
+    texels: u64,
+}
+
+impl Bake {
+    fn new() -> Self {
+        Self {
+            levels: (0..BAKE_LEVELS)
+                .map(|l| {
+                    let texel = BAKE_TEXEL * f64::from(1u32 << l);
+                    BakeLevel {
+                        texel,
+                        inv_texel: 1.0 / texel,
+                        index: HashMap::new(),
+                        chunks: Vec::new(),
+                        last: None,
+                    }
+                })
+                .collect(),
+            texels: 0,
+        }
+    }
+}
+
+/// A locked view of a texture's baked pyramid, for rendering a frame (see [`Texture::baked`]).
+pub struct BakedTexture<'a> {
+    texture: &'a Texture,
+    bake: MutexGuard<'a, Bake>,
+}
+
+/// Fast, monotone, continuous approximation of log2 for positive normal numbers: exponent
+/// plus mantissa - 1 (error < 0.09), enough to pick and blend mip levels.
+#[inline]
+pub(crate) fn approx_log2(x: f64) -> f64 {
+    let bits = x.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let mant = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    exp as f64 + (mant - 1.0)
+}
+
+impl BakedTexture<'_> {
+    /// The band-limited albedo at world (x, y) for a pixel footprint (metres): trilinear
+    /// lookup in the baked pyramid; agrees with [`Texture::albedo`] up to the interpolation
+    /// error (see the tests) and bakes the chunks it needs on first use.
+    #[inline]
+    pub fn albedo(&mut self, x: f64, y: f64, footprint: f64) -> f32 {
+        self.albedo_log2(x, y, approx_log2(footprint.max(1e-300)))
+    }
+
+    /// As [`Self::albedo`], given (an approximation of) `log2(footprint in metres)`: the
+    /// renderer computes it without a square root or a division.
+    #[inline(always)]
+    pub fn albedo_log2(&mut self, x: f64, y: f64, log2_footprint: f64) -> f32 {
+        // Level l holds the footprints s_l and s_(l+1) = 2 s_l: beyond the last level's
+        // coarser footprint the albedo stays at that footprint's value.
+        let lv = (log2_footprint - LOG2_BAKE_TEXEL).clamp(0.0, BAKE_LEVELS as f64 - 1e-9);
+        let (l0, frac) = split(lv);
+        // split rounds lv - 1/2: an integer lv may come back as (lv - 1, 1), the same blend;
+        // only lv = 0 could give level -1, which the clamp keeps at 0.
+        let (l0, frac) = if l0 < 0 {
+            (0, 0.0)
+        } else {
+            (l0 as usize, frac as f32)
+        };
+        let [a, b] = self.lookup(l0, x, y);
+        a + (b - a) * frac
+    }
+
+    /// Texels baked so far (all levels).
+    pub fn texels_baked(&self) -> u64 {
+        self.bake.texels
+    }
+
+    /// Bilinear lookup in level `l` of both of its footprints.
+    #[inline(always)]
+    fn lookup(&mut self, l: usize, x: f64, y: f64) -> [f32; 2] {
+        let bake = &mut *self.bake;
+        let level = &mut bake.levels[l];
+        let (ix, fx) = split(x * level.inv_texel);
+        let (iy, fy) = split(y * level.inv_texel);
+        let (fx, fy) = (fx as f32, fy as f32);
+        let key = (ix >> CHUNK_BITS, iy >> CHUNK_BITS);
+        let idx = match level.last {
+            Some((k, i)) if k == key => i,
+            _ => {
+                let i = match level.index.get(&key) {
+                    Some(&i) => i,
+                    None => {
+                        if level.chunks.len() >= MAX_CHUNKS {
+                            level.index.clear();
+                            level.chunks.clear();
+                        }
+                        let chunk = bake_chunk(self.texture, level.texel, key);
+                        bake.texels += chunk.len() as u64;
+                        let i = level.chunks.len() as u32;
+                        level.chunks.push(chunk);
+                        level.index.insert(key, i);
+                        i
+                    }
+                };
+                level.last = Some((key, i));
+                i
+            }
+        };
+        let c: &Chunk = &level.chunks[idx as usize];
+        let m = (CHUNK - 1) as i64;
+        let o = (iy & m) as usize * CHUNK_STRIDE + (ix & m) as usize;
+        let (a, b) = (c[o], c[o + 1]);
+        let (d, e) = (c[o + CHUNK_STRIDE], c[o + CHUNK_STRIDE + 1]);
+        std::array::from_fn(|k| {
+            let top = a[k] + (b[k] - a[k]) * fx;
+            let bot = d[k] + (e[k] - d[k]) * fx;
+            top + (bot - top) * fy
+        })
+    }
+}
+
+/// The `(CHUNK + 1)^2` texels of chunk `key` of the level with spacing `texel`: the
+/// texture filtered for a footprint of one texel at the texel nodes, and the next coarser
+/// level's values (footprint of two texels, at every other node) bilinearly interpolated to
+/// these nodes. The second value is therefore exactly the coarser level's own bilinear
+/// lookup (a bilinear function per coarse cell is reproduced by bilinear interpolation on
+/// the finer grid), so the trilinear blend is continuous where one level hands over to the
+/// next: a pixel whose footprint crosses a level boundary between frames does not see the
+/// texture jump (false flow).
+fn bake_chunk(texture: &Texture, texel: f64, key: (i64, i64)) -> Box<Chunk> {
+    const HALF: usize = CHUNK / 2 + 1;
+    let (x0, y0) = (key.0 * CHUNK as i64, key.1 * CHUNK as i64);
+    let node = |i: usize, j: usize| {
+        (
+            (x0 + i as i64) as f64 * texel,
+            (y0 + j as i64) as f64 * texel,
+        )
+    };
+    // Chunks start at an even texel index, so the coarse nodes are the even fine ones.
+    let mut coarse = [0.0f32; HALF * HALF];
+    for j in 0..HALF {
+        for i in 0..HALF {
+            let (x, y) = node(2 * i, 2 * j);
+            coarse[j * HALF + i] = texture.albedo(x, y, 2.0 * texel);
+        }
+    }
+    let mut out = Box::new([[0.0f32; 2]; CHUNK_STRIDE * CHUNK_STRIDE]);
+    for j in 0..CHUNK_STRIDE {
+        let (cj, fy) = (j / 2, if j % 2 == 1 { 0.5f32 } else { 0.0 });
+        for i in 0..CHUNK_STRIDE {
+            let (x, y) = node(i, j);
+            let (ci, fx) = (i / 2, if i % 2 == 1 { 0.5f32 } else { 0.0 });
+            let at = |di: usize, dj: usize| {
+                coarse[((cj + dj).min(HALF - 1)) * HALF + (ci + di).min(HALF - 1)]
+            };
+            let top = at(0, 0) + (at(1, 0) - at(0, 0)) * fx;
+            let bot = at(0, 1) + (at(1, 1) - at(0, 1)) * fx;
+            out[j * CHUNK_STRIDE + i] = [texture.albedo(x, y, texel), top + (bot - top) * fy];
+        }
+    }
+    out
 }
 
 /// Side of the periodic lattice table. Each octave indexes it with its own
@@ -145,7 +387,18 @@ impl Texture {
             octaves,
             table,
             gain,
+            bake: Mutex::new(Bake::new()),
         })
+    }
+
+    /// The baked pyramid, locked for a frame's lookups (see the module doc).
+    pub fn baked(&self) -> BakedTexture<'_> {
+        BakedTexture {
+            texture: self,
+            // A panic while baking leaves at worst a missing chunk, never a torn one (chunks
+            // are pushed whole): the pyramid stays usable after a poisoned lock.
+            bake: self.bake.lock().unwrap_or_else(|e| e.into_inner()),
+        }
     }
 
     /// The spec this texture was built from.
@@ -191,6 +444,7 @@ impl Texture {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::Rng;
 
     #[test]
     fn same_seed_same_texture_and_seeds_differ() {
@@ -234,6 +488,42 @@ mod tests {
             sd_far < sd0 && sd_far > 0.02,
             "filtered sd {sd_far} vs {sd0}"
         );
+    }
+
+    #[test]
+    fn baked_pyramid_approximates_the_procedural_texture() {
+        let t = Texture::new(TextureSpec {
+            seed: 3,
+            ..TextureSpec::default()
+        })
+        .unwrap();
+        let mut baked = t.baked();
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let (mut sum, mut n, mut worst) = (0.0f64, 0.0, 0.0f32);
+        for _ in 0..20_000 {
+            let (x, y) = (rng.gen_range(-3.0..8.0), rng.gen_range(-2.0..2.0));
+            // Footprints of the default camera's pixels: 4 mm to 10 cm.
+            let fp = 0.004 * 25f64.powf(rng.gen::<f64>());
+            let (a, b) = (t.albedo(x, y, fp), baked.albedo(x, y, fp));
+            sum += f64::from((a - b).abs());
+            n += 1.0;
+            worst = worst.max((a - b).abs());
+        }
+        let mean = sum / n;
+        println!(
+            "baked vs procedural: mean |difference| {mean:.4}, worst {worst:.4} (albedo sd 0.2)"
+        );
+        assert!(mean < 0.02, "mean difference {mean}");
+        assert!(worst < 0.15, "worst difference {worst}");
+        assert!(baked.texels_baked() > 0);
+        // The lookup is continuous in the footprint (no popping between mip levels).
+        let (x, y) = (1.234, -0.567);
+        let mut prev = baked.albedo(x, y, 0.006);
+        for k in 1..=400 {
+            let v = baked.albedo(x, y, 0.006 * (1.0 + k as f64 * 0.01));
+            assert!((v - prev).abs() < 0.02, "jump at step {k}: {prev} -> {v}");
+            prev = v;
+        }
     }
 
     #[test]

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use vision::demo::{demo_height_grid, WalkingPath};
+use vision::demo::{demo_height_grid, plant_like_height_grid, WalkingPath};
 use vision::sensor::Parts;
 use vision::{
     Camera, CameraSpec, DenseFlow, FlatGround, FlowParams, Image, Texture, TextureSpec, TrunkPose,
@@ -74,8 +74,13 @@ fn shift_errors(params: FlowParams) -> (f64, f64) {
 }
 
 #[test]
-fn synthetic_shifts_are_recovered_to_sub_pixel_accuracy() {
-    let (interior, part) = shift_errors(FlowParams::default());
+fn full_resolution_solve_recovers_shifts_to_sub_pixel_accuracy() {
+    // The full-resolution configuration: level 0 needs the pre-smoothing.
+    let (interior, part) = shift_errors(FlowParams {
+        finest_level: 0,
+        presmooth_sigma: 1.0,
+        ..FlowParams::default()
+    });
     assert!(interior < 0.03, "interior mean error {interior} px");
     assert!(
         part < 1.0,
@@ -212,18 +217,29 @@ fn trunk_yaw_gives_same_signed_horizontal_flow_everywhere() {
 
 #[test]
 fn walking_over_a_height_map_tracks_geometric_truth() {
+    walk_tracks_truth(&demo_height_grid(0.06, 2).unwrap());
+}
+
+/// The plant's kind of grid (border at 0): rendered by rasterizing its triangles.
+#[test]
+fn walking_over_a_rasterized_height_map_tracks_geometric_truth() {
+    let grid = plant_like_height_grid(0.06, 2).unwrap();
+    assert!(grid.has_flat_border());
+    walk_tracks_truth(&grid);
+}
+
+fn walk_tracks_truth(grid: &vision::HeightGrid) {
     let (cam, tex, parts) = setup();
-    let grid = demo_height_grid(0.06, 2).unwrap();
     let path = WalkingPath::default();
     let dt = cam.spec().period();
     let mut flow = DenseFlow::new(cam.width(), cam.height(), cam.spec().flow.clone()).unwrap();
     let (mut ms, mut ts) = (vec![Vec::new(); 8], vec![Vec::new(); 8]);
-    let mut prev = cam.render(&grid, &tex, &path.pose(0.0)).unwrap();
+    let mut prev = cam.render(grid, &tex, &path.pose(0.0)).unwrap();
     for i in 1..=50 {
         let (a, b) = (path.pose((i - 1) as f64 * dt), path.pose(i as f64 * dt));
-        let img = cam.render(&grid, &tex, &b).unwrap();
+        let img = cam.render(grid, &tex, &b).unwrap();
         let m = part_means(&parts, flow.compute(&prev, &img).unwrap());
-        let t = part_means(&parts, &true_flow(&cam, &grid, &a, &b));
+        let t = part_means(&parts, &true_flow(&cam, grid, &a, &b));
         for c in 0..8 {
             ms[c].push(m[c]);
             ts[c].push(t[c]);
