@@ -81,7 +81,8 @@ fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
         "{err}"
     );
     assert!(!dir.join("runs").exists());
-    // The camera is refused before anything runs, whatever the controller.
+    // A camera that cannot be built is refused before anything runs, whatever the controller.
+    std::fs::write(dir.join("k3.toml"), "[network]\nflow_regions = 3\n").unwrap();
     let (code, _, err) = orchestrate(
         &[
             "--pso",
@@ -91,11 +92,16 @@ fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
             "camera",
             "--controller",
             "native",
+            "--config",
+            "k3.toml",
         ],
         &dir,
     );
     assert_eq!(code, 1);
-    assert!(err.contains("not wired into the plant yet"), "{err}");
+    assert!(
+        err.contains("flow_regions") || err.contains("camera"),
+        "{err}"
+    );
     assert!(!dir.join("runs").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -465,3 +465,31 @@ fn fitness_is_a_function_of_the_parameters_unless_the_solver_is_resampled() {
         "resampled solver seeds gave identical episodes"
     );
 }
+
+/// The plant's camera flow reaches the network: FMU and native agree bit for bit, and the
+/// flow-fed network walks differently from the open loop.
+#[test]
+fn camera_flow_feeds_the_network_through_fmu_and_native_alike() {
+    let fmu = CosimBackend::with_fmu(&packaged_fmu()).unwrap();
+    let native = CosimBackend::native();
+    let mut cfg = RunConfig::preset(Experiment::HeightMap, Sensor::Camera);
+    cfg.network.hidden = 4;
+    cfg.episode.duration_s = 1.5;
+    let spec = EpisodeSpec::from_config(&cfg, 11);
+    let world = World::HeightMap {
+        h_max_m: 0.04,
+        seed: 1,
+        course_m: 2.0,
+    };
+    let params = random_params(&cfg, 1.0, 2);
+    let (a, ta) = trajectory(&mut fmu.runner(0, &cfg).unwrap(), &params, &world, &spec);
+    let (b, tb) = trajectory(&mut native.runner(0, &cfg).unwrap(), &params, &world, &spec);
+    assert_eq!(a, b);
+    assert_eq!(ta, tb, "FMU and native trajectories differ with the camera");
+    let open = native.open_loop_params(&cfg);
+    let (_, to) = trajectory(&mut native.runner(0, &cfg).unwrap(), &open, &world, &spec);
+    assert_ne!(
+        ta, to,
+        "the flow-fed network walked exactly like the open loop"
+    );
+}

@@ -18,9 +18,9 @@
 //! values at `t_k`, as an FMI master does with two slaves; the sensor value therefore acts on the
 //! joints one control step later, like on the robot's 167 Hz controller.
 //!
-//! Randomness of an episode (the plant's solver shuffle and gyro noise, the start offset) derives
-//! from [`EpisodeSpec::seed`] only, never from the worker, so results do not depend on the number
-//! of workers. The FMU and the native controller give bit-identical episodes (the FMU embeds
+//! Randomness of an episode derives from the spec only, never from the worker, so results do not
+//! depend on the number of workers: the start offset from [`EpisodeSpec::seed`], the plant's own
+//! (solver shuffle, sensor noise, camera texture) from [`EpisodeSpec::plant_seed`]. The FMU and the native controller give bit-identical episodes (the FMU embeds
 //! smaller networks with zero weights, which adds exactly nothing).
 
 pub mod fmu;
@@ -30,7 +30,7 @@ use std::path::{Path, PathBuf};
 
 use controller::{Controller, ControllerConfig, InputSet, NetworkConfig};
 use cpg_feedback_controller::variables::FMU_INPUTS;
-use physics_ode::{Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec};
+use physics_ode::{CameraSpec, Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{RunConfig, Sensor};
@@ -58,9 +58,9 @@ pub enum ControllerKind {
 /// The co-simulation's errors that are not an FMU's.
 #[derive(Debug, thiserror::Error)]
 pub enum CosimError {
-    /// The camera is not wired into the plant yet.
-    #[error("the camera sensor is not wired into the plant yet (sensor `{0}` needs optical flow); use --sensor gyro")]
-    CameraNotWired(&'static str),
+    /// The camera settings are invalid.
+    #[error("camera: {0}")]
+    Camera(physics_ode::vision::VisionError),
     /// The plant refused the world or its settings.
     #[error("cannot build the plant for world {world}: {cause}")]
     Plant {
@@ -144,35 +144,26 @@ impl CosimController for NativeController {
     }
 }
 
-/// The camera's optical flow, sampled every camera period and held in between.
+/// The plant's camera for `sensor`: none for the gyro, else the default trunk camera (64x48,
+/// see `vision::CameraSpec`) at `camera_period_s`, its flow averaged over `flow_regions` parts.
 ///
-/// Uninhabited until the camera (crate `vision`) is wired into the plant: [`open_camera`] is
-/// the one place that refuses the camera sensors and the one place to construct it.
-#[derive(Debug)]
-pub enum FlowCamera {}
-
-impl FlowCamera {
-    /// The mean flow (x, y) of the 4 image quadrants between the previous frame and now.
-    fn frame(&mut self, _plant: &Plant) -> [f64; 8] {
-        match *self {}
-    }
-}
-
-/// The camera of an episode on `terrain` for `sensor` (none for the gyro).
-///
-/// To wire the camera: build it here from the terrain (the `vision` crate ray-casts the same
-/// geometry) and return `Some`; the loop already samples it every `camera_period_s` and holds
-/// the flow between frames.
-pub fn open_camera(
+/// The plant renders a frame every camera period of simulated time and holds the flow in
+/// between; the loop reads the held values every control step (zero-order hold).
+pub fn camera_for(
     sensor: Sensor,
-    _terrain: &TerrainSpec,
-    _camera_period_s: f64,
-) -> Result<Option<FlowCamera>, CosimError> {
-    match sensor {
-        Sensor::Gyro => Ok(None),
-        Sensor::Camera => Err(CosimError::CameraNotWired("camera")),
-        Sensor::Both => Err(CosimError::CameraNotWired("both")),
+    camera_period_s: f64,
+    flow_regions: usize,
+) -> Result<Option<CameraSpec>, CosimError> {
+    if sensor == Sensor::Gyro {
+        return Ok(None);
     }
+    let spec = CameraSpec {
+        rate_hz: 1.0 / camera_period_s,
+        parts: u32::try_from(flow_regions).unwrap_or(u32::MAX),
+        ..CameraSpec::default()
+    };
+    spec.validate().map_err(CosimError::Camera)?;
+    Ok(Some(spec))
 }
 
 /// Where the controller comes from.
@@ -255,13 +246,13 @@ impl CosimBackend {
             .map_err(CosimError::Params)
     }
 
-    /// Checks, before anything runs, that `config` can be simulated (camera wired, network fits
-    /// the FMU).
+    /// Checks, before anything runs, that `config` can be simulated (camera settings valid,
+    /// network fits the FMU).
     pub fn check(&self, config: &RunConfig) -> anyhow::Result<()> {
-        open_camera(
+        camera_for(
             config.sensor,
-            &TerrainSpec::Flat,
             config.episode.camera_period_s,
+            config.network.flow_regions,
         )?;
         if config.sensor != Sensor::Gyro && config.network.flow_regions != 4 {
             // The loop's input vector is the FMU's: gyro 3 + the flow of 4 image quadrants.
@@ -375,6 +366,7 @@ impl<'a> CosimRunner<'a> {
             0.0
         };
         let pc = PlantConfig {
+            camera: camera_for(spec.sensor, spec.camera_period_s, spec.flow_regions)?,
             seed: spec.plant_seed,
             gyro_noise: spec.gyro_noise_rad_s,
             start_x,
@@ -386,7 +378,6 @@ impl<'a> CosimRunner<'a> {
                 world: world.to_string(),
                 cause,
             })?;
-        let mut camera = open_camera(spec.sensor, &terrain, spec.camera_period_s)?;
         self.controller.start(&cfg)?;
 
         let h = spec.control_step_s;
@@ -397,20 +388,13 @@ impl<'a> CosimRunner<'a> {
         let x0 = obs.position[0];
         let mut recording = EpisodeRecorder::new();
         let mut inputs = [0.0; FMU_INPUTS];
-        let mut next_frame = 0.0;
         let mut note = None;
         for k in 0..steps {
             let t = k as f64 * h;
             inputs[..3].copy_from_slice(&obs.gyro);
-            if let Some(cam) = camera.as_mut() {
-                // A frame at every multiple of the camera period (first control step at or
-                // after it); the flow is held until the next one.
-                if t + 1e-9 >= next_frame {
-                    inputs[3..].copy_from_slice(&cam.frame(&plant));
-                    while next_frame <= t + 1e-9 {
-                        next_frame += spec.camera_period_s;
-                    }
-                }
+            if let Some(flow) = plant.flow() {
+                // the plant's latest frame, held between frames
+                inputs[3..3 + flow.len()].copy_from_slice(flow);
             }
             let targets = self.controller.targets()?;
             match self.controller.step(t, h, &inputs) {
@@ -573,11 +557,11 @@ mod tests {
     }
 
     #[test]
-    fn the_camera_is_refused_in_one_clear_message() {
-        let e = open_camera(Sensor::Both, &TerrainSpec::Flat, 0.02).unwrap_err();
-        assert!(e.to_string().contains("not wired into the plant yet"));
-        assert!(open_camera(Sensor::Gyro, &TerrainSpec::Flat, 0.02)
-            .unwrap()
-            .is_none());
+    fn the_camera_follows_the_sensor_and_bad_settings_are_named() {
+        assert!(camera_for(Sensor::Gyro, 0.02, 4).unwrap().is_none());
+        let spec = camera_for(Sensor::Both, 0.02, 4).unwrap().unwrap();
+        assert_eq!((spec.parts, spec.rate_hz), (4, 50.0));
+        let e = camera_for(Sensor::Camera, 0.02, 3).unwrap_err();
+        assert!(e.to_string().contains("camera"), "{e}");
     }
 }
