@@ -8,7 +8,7 @@ CARGO ?= cargo
 DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential
 FMU := target/fmu/CpgFeedbackController.fmu
 
-.PHONY: run test deps system-deps venv fmu rust-test python-test lint bench clean
+.PHONY: run test deps system-deps venv fmu fmu-demo rust-test python-test lint bench clean
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -68,6 +68,10 @@ run: system-deps fmu
 	./target/release/orchestrate --pso --experiment slope --sensor gyro --particles $(RUN_PARTICLES) --iterations $(RUN_ITERATIONS) --seed 1 --fmu $(FMU) --out $$dir $(RUN_ARGS) && \
 	./target/release/orchestrate generalize $$dir/best_params.json --experiment slope --worlds 20 --fmu $(FMU) --out $$dir/generalize && \
 	echo && echo "results in $$dir: summary.txt, history.csv, fitness.svg, best_params.json (package it: ./target/release/package --params $$dir/best_params.json --out X.fmu), generalize/"
+
+## The controller FMU alone in fmpy for 10 s (CSV and plot of its outputs).
+fmu-demo: venv fmu
+	$(PY) tests/python/run_fmu.py $(FMU) runs/fmu-demo
 
 clean:
 	$(CARGO) clean
