@@ -118,17 +118,89 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
+// Geometry shared by the charts, in pixels: the canvas, its margins and the plot area.
+const W: f64 = 760.0;
+const H: f64 = 440.0;
+const LEFT: f64 = 70.0;
+const RIGHT: f64 = 150.0;
+const TOP: f64 = 40.0;
+const BOTTOM: f64 = 50.0;
+const PLOT_W: f64 = W - LEFT - RIGHT;
+const PLOT_H: f64 = H - TOP - BOTTOM;
+
+/// The axes of a chart: data ranges and tick steps.
+struct Axes {
+    x0: f64,
+    x1: f64,
+    xstep: f64,
+    y0: f64,
+    y1: f64,
+    ystep: f64,
+}
+
+impl Axes {
+    fn px(&self, x: f64) -> f64 {
+        LEFT + (x - self.x0) / (self.x1 - self.x0) * PLOT_W
+    }
+
+    fn py(&self, y: f64) -> f64 {
+        TOP + (1.0 - (y - self.y0) / (self.y1 - self.y0)) * PLOT_H
+    }
+
+    /// The opening of the SVG: title, horizontal grid with y ticks, x ticks, frame and labels.
+    fn open_svg(&self, title: &str, xlabel: &str, ylabel: &str) -> String {
+        let mut svg = format!(
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
+             <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
+             <text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
+            LEFT + PLOT_W / 2.0,
+            escape(title)
+        );
+        let mut y = self.y0;
+        while y <= self.y1 + self.ystep * 1e-9 {
+            let yy = self.py(y);
+            svg += &format!(
+                "<line x1=\"{LEFT}\" y1=\"{yy:.1}\" x2=\"{:.1}\" y2=\"{yy:.1}\" stroke=\"#ddd\"/>\
+                 <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
+                LEFT + PLOT_W,
+                LEFT - 6.0,
+                yy + 4.0,
+                format_tick(y, self.ystep)
+            );
+            y += self.ystep;
+        }
+        let mut x = self.x0;
+        while x <= self.x1 + self.xstep * 1e-9 {
+            let xx = self.px(x);
+            svg += &format!(
+                "<line x1=\"{xx:.1}\" y1=\"{:.1}\" x2=\"{xx:.1}\" y2=\"{:.1}\" stroke=\"#333\"/>\
+                 <text x=\"{xx:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n",
+                TOP + PLOT_H,
+                TOP + PLOT_H + 5.0,
+                TOP + PLOT_H + 19.0,
+                format_tick(x, self.xstep)
+            );
+            x += self.xstep;
+        }
+        svg += &format!(
+            "<rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{PLOT_W}\" height=\"{PLOT_H}\" fill=\"none\" stroke=\"#333\"/>\n\
+             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n\
+             <text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
+            LEFT + PLOT_W / 2.0,
+            H - 12.0,
+            escape(xlabel),
+            TOP + PLOT_H / 2.0,
+            escape(ylabel)
+        );
+        svg
+    }
+}
+
 /// An SVG line chart of min, mean and max fitness per iteration, and the best so far (the
 /// paper's Fig. 7 and 11). Hand-written: four polylines and two axes do not need a plotting
 /// library. Non-finite values are left out of the lines.
 pub fn fitness_svg(history: &[IterationStats], title: &str) -> String {
-    const W: f64 = 760.0;
-    const H: f64 = 440.0;
-    const LEFT: f64 = 70.0;
-    const RIGHT: f64 = 150.0;
-    const TOP: f64 = 40.0;
-    const BOTTOM: f64 = 50.0;
-    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let pw = PLOT_W;
     let finite = history
         .iter()
         .flat_map(|s| [s.min, s.mean, s.max, s.best_so_far])
@@ -146,50 +218,17 @@ pub fn fitness_svg(history: &[IterationStats], title: &str) -> String {
     let (y0, y1) = ((y0 / ystep).floor() * ystep, (y1 / ystep).ceil() * ystep);
     let x1 = history.last().map_or(1.0, |s| s.iteration.max(1) as f64);
     let xstep = tick_step(x1, 8.0).max(1.0);
-    let px = |x: f64| LEFT + x / x1 * pw;
-    let py = |y: f64| TOP + (1.0 - (y - y0) / (y1 - y0)) * ph;
-
-    let mut svg = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
-         <text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
-        LEFT + pw / 2.0,
-        escape(title)
-    );
-    // Grid and ticks.
-    let mut y = y0;
-    while y <= y1 + ystep * 1e-9 {
-        let yy = py(y);
-        svg += &format!(
-            "<line x1=\"{LEFT}\" y1=\"{yy:.1}\" x2=\"{:.1}\" y2=\"{yy:.1}\" stroke=\"#ddd\"/>\
-             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
-            LEFT + pw,
-            LEFT - 6.0,
-            yy + 4.0,
-            format_tick(y, ystep)
-        );
-        y += ystep;
-    }
-    let mut x = 0.0;
-    while x <= x1 + 1e-9 {
-        let xx = px(x);
-        svg += &format!(
-            "<line x1=\"{xx:.1}\" y1=\"{:.1}\" x2=\"{xx:.1}\" y2=\"{:.1}\" stroke=\"#333\"/>\
-             <text x=\"{xx:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{x}</text>\n",
-            TOP + ph,
-            TOP + ph + 5.0,
-            TOP + ph + 19.0
-        );
-        x += xstep;
-    }
-    svg += &format!(
-        "<rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#333\"/>\n\
-         <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">iteration</text>\n\
-         <text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">fitness</text>\n",
-        LEFT + pw / 2.0,
-        H - 12.0,
-        TOP + ph / 2.0
-    );
+    let axes = Axes {
+        x0: 0.0,
+        x1,
+        xstep,
+        y0,
+        y1,
+        ystep,
+    };
+    let px = |x: f64| axes.px(x);
+    let py = |y: f64| axes.py(y);
+    let mut svg = axes.open_svg(title, "iteration", "fitness");
     type Series = (
         &'static str,
         &'static str,
@@ -341,13 +380,7 @@ pub fn generalization_csv(g: &crate::training::Generalization) -> String {
 /// against open loop (red crosses), over the slope angle or the map height, with the success
 /// distance dashed (the paper's Fig. 10 and 12).
 pub fn generalization_svg(g: &crate::training::Generalization, title: &str) -> String {
-    const W: f64 = 760.0;
-    const H: f64 = 440.0;
-    const LEFT: f64 = 70.0;
-    const RIGHT: f64 = 150.0;
-    const TOP: f64 = 40.0;
-    const BOTTOM: f64 = 50.0;
-    let (pw, ph) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    let pw = PLOT_W;
     let xs: Vec<f64> = g
         .closed_loop
         .iter()
@@ -382,51 +415,18 @@ pub fn generalization_svg(g: &crate::training::Generalization, title: &str) -> S
     let y1 = (1.05 * dmax / ystep).ceil() * ystep;
     let xstep = tick_step(x1 - x0, 8.0);
     let (x0, x1) = ((x0 / xstep).floor() * xstep, (x1 / xstep).ceil() * xstep);
-    let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
-    let py = |y: f64| TOP + (1.0 - y / y1) * ph;
+    let axes = Axes {
+        x0,
+        x1,
+        xstep,
+        y0: 0.0,
+        y1,
+        ystep,
+    };
+    let px = |x: f64| axes.px(x);
+    let py = |y: f64| axes.py(y);
     let (closed, open) = g.success_rates();
-    let mut svg = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
-         <text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">{}</text>\n",
-        LEFT + pw / 2.0,
-        escape(title)
-    );
-    let mut y = 0.0;
-    while y <= y1 + ystep * 1e-9 {
-        let yy = py(y);
-        svg += &format!(
-            "<line x1=\"{LEFT}\" y1=\"{yy:.1}\" x2=\"{:.1}\" y2=\"{yy:.1}\" stroke=\"#ddd\"/>\
-             <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
-            LEFT + pw,
-            LEFT - 6.0,
-            yy + 4.0,
-            format_tick(y, ystep)
-        );
-        y += ystep;
-    }
-    let mut x = x0;
-    while x <= x1 + xstep * 1e-9 {
-        let xx = px(x);
-        svg += &format!(
-            "<line x1=\"{xx:.1}\" y1=\"{:.1}\" x2=\"{xx:.1}\" y2=\"{:.1}\" stroke=\"#333\"/>\
-             <text x=\"{xx:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n",
-            TOP + ph,
-            TOP + ph + 5.0,
-            TOP + ph + 19.0,
-            format_tick(x, xstep)
-        );
-        x += xstep;
-    }
-    svg += &format!(
-        "<rect x=\"{LEFT}\" y=\"{TOP}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#333\"/>\n\
-         <text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n\
-         <text transform=\"translate(18 {:.1}) rotate(-90)\" text-anchor=\"middle\">distance travelled (m)</text>\n",
-        LEFT + pw / 2.0,
-        H - 12.0,
-        escape(label),
-        TOP + ph / 2.0
-    );
+    let mut svg = axes.open_svg(title, label, "distance travelled (m)");
     if let Some(f) = finish {
         svg += &format!(
             "<line x1=\"{LEFT}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#000\" stroke-dasharray=\"5 3\"/>\n",

@@ -1,9 +1,11 @@
 //! The co-simulation master with the real plant: FMU against native controller, determinism
 //! across workers and resume, falls, broken controllers, and FMUs that must be refused.
 
+mod support;
+
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use controller::ControllerConfig;
@@ -16,6 +18,7 @@ use orchestrator::rundir::RunDir;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 use pso::RunStatus;
+use support::TempDir;
 
 /// The FMU `make fmu` packages, found from this crate's directory (the workspace's target/).
 fn packaged_fmu() -> PathBuf {
@@ -29,31 +32,6 @@ fn packaged_fmu() -> PathBuf {
         path.display()
     );
     path
-}
-
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(name: &str) -> Self {
-        static N: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!(
-            "orchestrator-cosim-{}-{name}-{}",
-            std::process::id(),
-            N.fetch_add(1, Ordering::SeqCst)
-        ));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
-    }
-    fn join(&self, p: &str) -> PathBuf {
-        self.0.join(p)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
 }
 
 /// A gyro network of 4 hidden neurons, short episodes, noise and a random start.

@@ -3,8 +3,8 @@
 
 mod support;
 
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use orchestrator::config::{Experiment, RunConfig, Sensor};
@@ -12,32 +12,7 @@ use orchestrator::rundir::RunDir;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 use pso::RunStatus;
-use support::FakeSimulation;
-
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(name: &str) -> Self {
-        static N: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!(
-            "orchestrator-test-{}-{name}-{}",
-            std::process::id(),
-            N.fetch_add(1, Ordering::SeqCst)
-        ));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
-    }
-    fn join(&self, p: &str) -> PathBuf {
-        self.0.join(p)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
+use support::{FakeSimulation, TempDir};
 
 /// A small slope run: 3 gyro inputs, 2 hidden neurons -> 3*2 + 2*28 + 6 = 68 parameters.
 fn small_config(workers: usize) -> RunConfig {

@@ -1,14 +1,44 @@
-//! A test double of the simulation: no FMU, no physics, a closed-form "episode". Used only by
-//! this crate's tests; the binary never sees it.
+//! Shared by this crate's tests: a temporary directory, and a test double of the simulation (no
+//! FMU, no physics, a closed-form "episode"); the binary never sees them.
 
 #![allow(dead_code)]
 
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use orchestrator::config::RunConfig;
 use orchestrator::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
 use orchestrator::fitness::EpisodeRecorder;
 use orchestrator::world::World;
+
+/// A directory under the system's temp dir, removed on drop.
+pub struct TempDir(PathBuf);
+
+impl TempDir {
+    /// A new empty directory named after the test, the process and a counter.
+    pub fn new(name: &str) -> Self {
+        static N: AtomicUsize = AtomicUsize::new(0);
+        let dir = std::env::temp_dir().join(format!(
+            "orchestrator-test-{}-{name}-{}",
+            std::process::id(),
+            N.fetch_add(1, Ordering::SeqCst)
+        ));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+
+    /// A path inside the directory.
+    pub fn join(&self, p: &str) -> PathBuf {
+        self.0.join(p)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
 
 /// A fake simulation: the robot walks `distance = 3 - mean((params - 0.3)^2) - slope penalty` metres,
 /// with pitch and roll growing with the parameters and a little seeded "sensor noise". It falls
