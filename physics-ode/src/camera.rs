@@ -86,6 +86,13 @@ impl Surface for TerrainSurface {
             _ => None,
         }
     }
+
+    fn as_flat(&self) -> Option<f64> {
+        match self {
+            TerrainSurface::Flat(s) => s.as_flat(),
+            _ => None,
+        }
+    }
 }
 
 /// Seed of the ground texture for a plant seed: the texture spec's own seed mixed with the

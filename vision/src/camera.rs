@@ -194,6 +194,8 @@ const LIGHT: Vec3 = [-0.371_390_676, 0.278_543_007, 0.885_831_5];
 /// `1 / LIGHT[2]`: flat ground gets its plain albedo (a multiply; a division per pixel is
 /// not free).
 const INV_LIGHT_Z: f64 = 1.0 / LIGHT[2];
+/// The normal of horizontal ground.
+const UP: Vec3 = [0.0, 0.0, 1.0];
 
 /// A validated camera with its per-pixel ray directions precomputed.
 #[derive(Debug, Clone)]
@@ -323,10 +325,11 @@ impl Camera {
 
     /// As [`Self::render`], into an existing image of the camera's size (no
     /// allocation once warm: the world rays and the rasterizer's buffers are
-    /// kept per thread). Surfaces that are a [`crate::HeightGrid`] without
-    /// walls ([`Surface::as_height_grid`]) are rasterized, everything else is
-    /// ray cast per pixel; the texture is read from its baked pyramid
-    /// ([`Texture::baked`]).
+    /// kept per thread). A horizontal plane ([`Surface::as_flat`]) is
+    /// intersected with each pixel ray directly, a [`crate::HeightGrid`]
+    /// without walls ([`Surface::as_height_grid`]) is rasterized, everything
+    /// else is ray cast per pixel ([`Surface::raycast`]); the texture is read
+    /// from its baked pyramid ([`Texture::baked`]).
     pub fn render_into<S: Surface + ?Sized>(
         &self,
         surface: &S,
@@ -349,9 +352,29 @@ impl Camera {
         let k = self.spec.shading;
         let (max_t, sky) = (self.spec.max_range, self.spec.sky);
         let mut baked = texture.baked();
-        let mut shade = |t: f64, normal: Vec3, d: Vec3, ang: f64| -> f32 {
-            shade_pixel(&mut baked, origin, k, t, normal, d, ang)
-        };
+        if let Some(z0) = surface.as_flat() {
+            // A horizontal plane: each pixel ray is intersected with it directly (the hit
+            // `plane_hit` would give; the camera is above the plane, checked above), and its
+            // normal is up, so the Lambert term is the same for every pixel.
+            let shade_flat = lambert_shade(k, UP);
+            let dz = z0 - origin[2];
+            let rot = &pose.rotation;
+            for ((px, r), &ang) in out.data.iter_mut().zip(&self.rays).zip(&self.pixel_angle) {
+                let d = mat_vec(rot, *r);
+                *px = sky;
+                if d[2] < 0.0 {
+                    let t = dz / d[2];
+                    if t <= max_t {
+                        let cos_inc = (-d[2]).max(0.05);
+                        let log2_fp = approx_log2(t * ang) - 0.5 * approx_log2(cos_inc);
+                        let p = add_scaled(origin, t, d);
+                        let albedo = baked.albedo_log2(p[0], p[1], log2_fp);
+                        *px = (albedo * shade_flat).clamp(0.0, 1.0);
+                    }
+                }
+            }
+            return Ok(());
+        }
         SCRATCH.with(|cell| {
             let mut scratch = cell.borrow_mut();
             let RenderScratch { rays, raster } = &mut *scratch;
@@ -371,36 +394,60 @@ impl Camera {
                     self.height,
                     rays,
                     &corners,
+                    max_t,
                     raster,
                 )
             });
             match grid {
                 Some(g) if rastered => {
                     let cells_x = g.nx() - 1;
+                    // Neighbouring pixels mostly see the same triangle: its normal and
+                    // shading are computed once per run of pixels, not per pixel.
+                    let (mut last_id, mut normal, mut shade) = (u32::MAX, UP, 1.0f32);
+                    let shade_up = lambert_shade(k, UP);
                     for (i, px) in out.data.iter_mut().enumerate() {
                         let (d, ang) = (rays[i], self.pixel_angle[i]);
                         let t = raster.t[i];
                         *px = if t <= max_t {
-                            let id = raster.tri[i] as usize;
-                            let cell = id / 2;
-                            let normal = g.triangle_normal(cell % cells_x, cell / cells_x, id % 2);
-                            shade(t, normal, d, ang)
+                            let id = raster.tri[i];
+                            if id != last_id {
+                                let (cell, half) = (id as usize / 2, id as usize % 2);
+                                normal = g.triangle_normal(cell % cells_x, cell / cells_x, half);
+                                shade = lambert_shade(k, normal);
+                                last_id = id;
+                            }
+                            shade_pixel(&mut baked, origin, shade, t, normal, d, ang)
                         } else {
-                            // No triangle (or beyond range): the plane around the grid, the sky.
-                            match surface.raycast(origin, d, max_t) {
-                                None => sky,
-                                Some(hit) => shade(hit.t, hit.normal, d, ang),
+                            // No triangle (or one beyond range): the plane z = 0 around the
+                            // grid, or the sky. A descending ray that misses every triangle
+                            // cannot meet z = 0 inside the grid (its nodes are at or above 0),
+                            // one whose triangle hit is beyond range reaches z = 0 even later,
+                            // and a rising one (only if the camera is above every node, see
+                            // `grid_hits`) meets nothing: what the ray caster would find.
+                            let t = -origin[2] / d[2];
+                            if d[2] < 0.0 && t <= max_t {
+                                shade_pixel(&mut baked, origin, shade_up, t, UP, d, ang)
+                            } else {
+                                sky
                             }
                         };
                     }
                 }
                 _ => {
-                    for ((px, d), ang) in
+                    for ((px, d), &ang) in
                         out.data.iter_mut().zip(rays.iter()).zip(&self.pixel_angle)
                     {
                         *px = match surface.raycast(origin, *d, max_t) {
                             None => sky,
-                            Some(hit) => shade(hit.t, hit.normal, *d, *ang),
+                            Some(hit) => shade_pixel(
+                                &mut baked,
+                                origin,
+                                lambert_shade(k, hit.normal),
+                                hit.t,
+                                hit.normal,
+                                *d,
+                                ang,
+                            ),
                         };
                     }
                 }
@@ -410,14 +457,22 @@ impl Camera {
     }
 }
 
+/// Lambert shading factor of weight `k` for a unit surface normal: 1 on flat ground.
+#[inline(always)]
+fn lambert_shade(k: f64, normal: Vec3) -> f32 {
+    let lambert = dot(normal, LIGHT).max(0.0) * INV_LIGHT_Z;
+    ((1.0 - k) + k * lambert) as f32
+}
+
 /// Intensity of a pixel whose ray (unit `d`, angular size `ang`) hits the ground at
-/// parameter `t` with unit `normal`: band-limited albedo times the Lambert shading of
-/// weight `k`. Inlined into the pixel loops (a call per pixel costs more than its body).
+/// parameter `t` with unit `normal` of Lambert factor `shade` ([`lambert_shade`]):
+/// band-limited albedo times the shading. Inlined into the pixel loops (a call per pixel
+/// costs more than its body).
 #[inline(always)]
 fn shade_pixel(
     baked: &mut crate::texture::BakedTexture<'_>,
     origin: Vec3,
-    k: f64,
+    shade: f32,
     t: f64,
     normal: Vec3,
     d: Vec3,
@@ -430,9 +485,7 @@ fn shade_pixel(
     let log2_fp = approx_log2(t * ang) - 0.5 * approx_log2(cos_inc);
     let p = add_scaled(origin, t, d);
     let albedo = baked.albedo_log2(p[0], p[1], log2_fp);
-    let lambert = dot(normal, LIGHT).max(0.0) * INV_LIGHT_Z;
-    let shade = (1.0 - k) + k * lambert;
-    (albedo * shade as f32).clamp(0.0, 1.0)
+    (albedo * shade).clamp(0.0, 1.0)
 }
 
 /// Per-thread buffers of [`Camera::render_into`] (world rays, the rasterizer's z-buffer),
@@ -530,6 +583,51 @@ mod tests {
             with(&|s| s.rate_hz = 0.0),
             VisionError::InvalidParameter { .. }
         ));
+    }
+
+    /// A surface seen only through `raycast` (no plane or grid shortcut).
+    struct RaycastOnly<'a>(&'a dyn Surface);
+
+    impl Surface for RaycastOnly<'_> {
+        fn height_at(&self, x: f64, y: f64) -> f64 {
+            self.0.height_at(x, y)
+        }
+        fn raycast(&self, origin: Vec3, dir: Vec3, max_t: f64) -> Option<crate::RayHit> {
+            self.0.raycast(origin, dir, max_t)
+        }
+    }
+
+    #[test]
+    fn plane_and_raster_shortcuts_render_what_ray_casting_renders() {
+        let cam = Camera::new(CameraSpec::default()).unwrap();
+        let tex = Texture::new(TextureSpec::default()).unwrap();
+        let flat = FlatGround::default();
+        let grid = crate::demo::plant_like_height_grid(0.06, 3).unwrap();
+        assert!(grid.has_flat_border());
+        let walk = crate::demo::WalkingPath::default();
+        let (mut worst, mut sky_frames) = (0.0f32, 0);
+        for i in 0..40 {
+            // Walking poses, and some pitched up so that the top of the image sees the sky,
+            // yawed, or near the grid's edge (the plane around it in view).
+            let mut pose = walk.pose(i as f64 * 0.05);
+            if i % 4 == 1 {
+                pose = TrunkPose::from_rpy(pose.position, 0.1, -0.45, 0.3);
+            } else if i % 4 == 2 {
+                pose = TrunkPose::from_rpy([3.5, 0.6, 0.2], -0.1, 0.1, 1.2);
+            }
+            let a = cam.render(&flat, &tex, &pose).unwrap();
+            let b = cam.render(&RaycastOnly(&flat), &tex, &pose).unwrap();
+            assert_eq!(a.data, b.data, "flat pose {i}");
+            let a = cam.render(&grid, &tex, &pose).unwrap();
+            let b = cam.render(&RaycastOnly(&grid), &tex, &pose).unwrap();
+            for (p, q) in a.data.iter().zip(&b.data) {
+                worst = worst.max((p - q).abs());
+            }
+            sky_frames += usize::from(a.data.contains(&cam.spec().sky));
+        }
+        assert!(sky_frames >= 5, "{sky_frames} frames see the sky");
+        // The rasterizer's hits are the ray caster's up to rounding.
+        assert!(worst < 1e-5, "worst pixel difference {worst}");
     }
 
     #[test]

@@ -208,9 +208,21 @@ fn gaussian_kernel(sigma: f64) -> Vec<f32> {
 const LANES: usize = 8;
 
 /// Horizontal pass on one row: `out[x] = sum_j k[j] * p[x + j]`, `p` being
-/// the row padded by the kernel radius on both sides.
+/// the row padded by the kernel radius on both sides. The default window's 7 taps get
+/// a copy of the loop with the tap count known at compile time (fully unrolled).
 #[inline]
 fn convolve_row(out: &mut [f32], p: &[f32], k: &[f32]) {
+    match k.len() {
+        7 => {
+            let k7: &[f32; 7] = k.try_into().expect("7 taps");
+            convolve_row_impl(out, p, k7)
+        }
+        _ => convolve_row_impl(out, p, k),
+    }
+}
+
+#[inline(always)]
+fn convolve_row_impl(out: &mut [f32], p: &[f32], k: &[f32]) {
     let n = out.len();
     let mut x = 0;
     while x + LANES <= n {
@@ -229,9 +241,27 @@ fn convolve_row(out: &mut [f32], p: &[f32], k: &[f32]) {
     }
 }
 
-/// Vertical pass for one output row: `out[x] = sum_j k[j] * rows[j][x]`.
+/// Vertical pass for one output row: `out[x] = sum_j k[j] * rows[j][x]` (as
+/// [`convolve_row`], with copies for 7 taps and for the 6 of [`downsample`]).
 #[inline]
 fn convolve_rows(out: &mut [f32], src: &[f32], starts: &[usize], k: &[f32]) {
+    match k.len() {
+        7 => {
+            let k7: &[f32; 7] = k.try_into().expect("7 taps");
+            let s7: &[usize; 7] = starts.try_into().expect("7 rows");
+            convolve_rows_impl(out, src, s7, k7)
+        }
+        6 => {
+            let k6: &[f32; 6] = k.try_into().expect("6 taps");
+            let s6: &[usize; 6] = starts.try_into().expect("6 rows");
+            convolve_rows_impl(out, src, s6, k6)
+        }
+        _ => convolve_rows_impl(out, src, starts, k),
+    }
+}
+
+#[inline(always)]
+fn convolve_rows_impl(out: &mut [f32], src: &[f32], starts: &[usize], k: &[f32]) {
     let n = out.len();
     let mut x = 0;
     while x + LANES <= n {
@@ -288,23 +318,44 @@ fn blur(
 
 /// Halves an image: binomial blur, then the mean of each 2x2 block, so the
 /// coarse pixel i is centred on fine coordinate 2i + 0.5.
-fn downsample(
-    src: &[f32],
-    w: usize,
-    h: usize,
-    dst: &mut [f32],
-    scratch: &mut [f32],
-    tmp: &mut [f32],
-    pad: &mut [f32],
-) {
-    const BINOMIAL: [f32; 5] = [1.0 / 16.0, 4.0 / 16.0, 6.0 / 16.0, 4.0 / 16.0, 1.0 / 16.0];
-    blur(src, scratch, tmp, pad, w, h, &BINOMIAL);
+///
+/// The blur (taps 1 4 6 4 1 / 16, replicated borders) and the 2x2 mean are one separable
+/// filter with taps 1 5 10 10 5 1 / 32 evaluated at every other pixel, so it is computed that
+/// way: a vertical pass at the coarse rows only, then a horizontal one at the coarse columns
+/// (a third of the work of blurring at full resolution).
+fn downsample(src: &[f32], w: usize, h: usize, dst: &mut [f32], scratch: &mut [f32]) {
+    const TAPS: [f32; 6] = [
+        1.0 / 32.0,
+        5.0 / 32.0,
+        10.0 / 32.0,
+        10.0 / 32.0,
+        5.0 / 32.0,
+        1.0 / 32.0,
+    ];
     let (cw, ch) = (w / 2, h / 2);
+    let clamp = |i: isize, n: usize| i.clamp(0, n as isize - 1) as usize;
+    // Vertical: coarse row y of `scratch` (full width) from fine rows 2y - 2 ..= 2y + 3.
+    let mut starts = [0usize; 6];
     for y in 0..ch {
-        for x in 0..cw {
-            let a = (2 * y) * w + 2 * x;
-            dst[y * cw + x] =
-                0.25 * (scratch[a] + scratch[a + 1] + scratch[a + w] + scratch[a + w + 1]);
+        for (m, st) in starts.iter_mut().enumerate() {
+            *st = clamp(2 * y as isize + m as isize - 2, h) * w;
+        }
+        convolve_rows(&mut scratch[y * w..(y + 1) * w], src, &starts, &TAPS);
+    }
+    // Horizontal: coarse column x from fine columns 2x - 2 ..= 2x + 3.
+    for y in 0..ch {
+        let row = &scratch[y * w..(y + 1) * w];
+        let out = &mut dst[y * cw..(y + 1) * cw];
+        for (x, o) in out.iter_mut().enumerate() {
+            let c = 2 * x as isize - 2;
+            *o = if c >= 0 && (c as usize) + 5 < w {
+                let p = &row[c as usize..c as usize + 6];
+                TAPS.iter().zip(p).map(|(k, v)| k * v).sum()
+            } else {
+                (0..6)
+                    .map(|m| TAPS[m] * row[clamp(c + m as isize, w)])
+                    .sum()
+            };
         }
     }
 }
@@ -467,15 +518,7 @@ impl DenseFlow {
         for l in 1..self.levels.len() {
             let (fine, coarse) = self.levels.split_at_mut(l);
             let (f, c) = (&mut fine[l - 1], &mut coarse[0]);
-            downsample(
-                &f.i2,
-                f.w,
-                f.h,
-                &mut c.i2,
-                &mut f.gx,
-                &mut f.gy,
-                &mut self.pad,
-            );
+            downsample(&f.i2, f.w, f.h, &mut c.i2, &mut f.gx);
         }
     }
 
@@ -486,14 +529,23 @@ impl DenseFlow {
         let (w, h) = (lv.w, lv.h);
         // Central-difference gradients of I1 (one-sided at the border). A
         // 5-point stencil was tried: no more accurate here, and dearer.
+        // (The spans are 1 or 2 pixels: multiplying by 1 or 0.5 is exactly the division.)
         for y in 0..h {
             let (ym, yp) = (y.saturating_sub(1), (y + 1).min(h - 1));
             let sy = 1.0 / (yp - ym) as f32;
+            let row = &lv.i1[y * w..(y + 1) * w];
+            let (up, down) = (&lv.i1[ym * w..(ym + 1) * w], &lv.i1[yp * w..(yp + 1) * w]);
+            let (gx, gy) = (
+                &mut lv.gx[y * w..(y + 1) * w],
+                &mut lv.gy[y * w..(y + 1) * w],
+            );
+            gx[0] = row[1] - row[0];
+            for x in 1..w - 1 {
+                gx[x] = (row[x + 1] - row[x - 1]) * 0.5;
+            }
+            gx[w - 1] = row[w - 1] - row[w - 2];
             for x in 0..w {
-                let (xm, xp) = (x.saturating_sub(1), (x + 1).min(w - 1));
-                let i = y * w + x;
-                lv.gx[i] = (lv.i1[y * w + xp] - lv.i1[y * w + xm]) / (xp - xm) as f32;
-                lv.gy[i] = (lv.i1[yp * w + x] - lv.i1[ym * w + x]) * sy;
+                gy[x] = (down[x] - up[x]) * sy;
             }
         }
         // Window sums of the structure tensor, fixed for the level.

@@ -16,7 +16,8 @@
 //! - [`camera`] — [`CameraSpec`] (serde, with defaults) and the ray-casting
 //!   renderer [`Camera`]; a [`HeightGrid`] without walls (border nodes at 0, as
 //!   the plant builds them) is rasterized instead (module `raster`): the same
-//!   hits, several times cheaper.
+//!   hits, several times cheaper; flat ground ([`Surface::as_flat`]) is
+//!   intersected directly, without a `raycast` call per pixel.
 //! - [`image`] — [`Image`] and [`FlowField`] buffers.
 //! - [`flow`] — [`DenseFlow`], pyramidal iterative Lucas-Kanade.
 //! - [`sensor`] — [`FlowSensor`], the sensor as sampled at 50 Hz, and the
@@ -39,13 +40,19 @@
 //! ```
 
 //! Cost per 64x48 frame with the default spec (`camera_bench --frames 1500`, this
-//! shared 2-core machine): render 0.16 ms on flat ground (about half of it the
-//! baked-texture lookups, the rest rays and shading), 0.17 ms on a rasterized height
-//! grid (0.22 ms ray cast), flow 0.07 ms (half-resolution solve). On real plant
-//! episodes (physics-ode's `camera_episode_bench`) the camera costs 0.24-0.30 ms a
-//! frame, 12-15 ms per simulated second against 16-17 ms of physics. Before the speed
-//! work (procedural octaves per pixel, ray cast per pixel, full-resolution flow):
-//! 0.46 ms (flat) and 0.68 ms (grid) a frame.
+//! shared 2-core machine): render 0.06-0.07 ms on flat ground (the plane is intersected
+//! directly; most of it the baked-texture lookups), 0.09 ms on a rasterized height grid
+//! (0.18 ms ray cast), flow 0.06 ms (half-resolution solve). On real plant episodes
+//! (physics-ode's `camera_episode_bench`) the camera costs 0.15 ms a frame on flat ground
+//! (7.4 ms per simulated second against 16 ms of physics: 1.47-1.48x the gyro-only
+//! episode) and 0.22-0.23 ms on the height map (11.2-11.4 ms against 17.4 ms:
+//! 1.62-1.66x); an episode's frames cost more than the benchmark's (texture baking of the
+//! walk, caches after the physics). Before the speed work (procedural octaves per pixel,
+//! ray cast per pixel, full-resolution flow): 0.46 ms (flat) and 0.68 ms (grid) a frame;
+//! before the second round (a `raycast` call per flat pixel, a ray cast for every pixel
+//! outside the grid's triangles and for whole frames whose top corners see the sky, a
+//! full-resolution blur per pyramid level): 0.22 ms (flat) and 0.23 ms (rasterized grid)
+//! in `camera_bench`.
 
 #![warn(missing_docs)]
 

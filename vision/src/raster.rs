@@ -11,11 +11,16 @@
 //!
 //! Conditions (otherwise [`grid_hits`] returns `false` and the caller casts rays):
 //! - the grid has no walls ([`HeightGrid::has_flat_border`]): outside it is the plane z = 0,
-//!   and every pixel whose ray misses all triangles is ray cast (the plane, the sky);
-//! - all four image-corner rays point down, so the visible ground is bounded by their hits
-//!   on z = 0 and on the highest node;
-//! - no triangle in that region straddles the camera's image plane (it would need clipping;
-//!   such a triangle lies right under the camera, outside the usual view).
+//!   and a pixel whose ray misses all triangles sees that plane or the sky (the renderer
+//!   intersects it with z = 0 directly);
+//! - the camera is above the highest node, or all four image-corner rays point down. Above
+//!   the nodes, the visible ground within range is bounded by the hits on z = 0 and on the
+//!   highest node of the rays along the image border that descend steeply enough to reach
+//!   it within range (see [`grid_hits`]); the others, and all rising rays, see the sky or the
+//!   plane beyond range. Otherwise the corner rays' hits on both planes bound it.
+//!
+//! Triangles that straddle the camera's image plane (right beside or under the camera) are
+//! clipped to their part in front of it before projection.
 //!
 //! Why a descending ray that hits a triangle cannot hit the outer plane z = 0 first: after
 //! reaching z = 0 it stays below 0, and every node is at or above 0.
@@ -38,6 +43,11 @@ pub(crate) struct RasterScratch {
 /// front: their projection would be numerically wild.
 const NEAR: f64 = 1e-4;
 
+/// Widening of a triangle's per-row span of pixel centres (pixels) before the exact
+/// per-pixel test: far beyond the rounding error of the span's bounds (relative ~1e-15 of
+/// coordinates that stay below ~1e6 pixels).
+const SPAN_MARGIN: f64 = 1e-3;
+
 /// Fills `scratch.t` / `scratch.tri` with the nearest triangle hit of every pixel ray, or
 /// returns `false` if the frame must be ray cast (see the module doc).
 ///
@@ -53,31 +63,77 @@ pub(crate) fn grid_hits(
     height: usize,
     rays: &[Vec3],
     corner_rays: &[Vec3; 4],
+    max_range: f64,
     scratch: &mut RasterScratch,
 ) -> bool {
-    if !grid.has_flat_border() || corner_rays.iter().any(|d| d[2] >= -1e-9) {
+    if !grid.has_flat_border() {
         return false;
     }
-    // The visible ground between z = 0 and the highest node: the hull of the camera centre
-    // (if it is inside that slab) and the corner rays' hits on both planes.
     let z_top = grid.max_height();
-    let (mut x_lo, mut x_hi, mut y_lo, mut y_hi) = if origin[2] <= z_top {
-        (origin[0], origin[0], origin[1], origin[1])
-    } else {
-        (
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        )
+    let (mut x_lo, mut x_hi, mut y_lo, mut y_hi) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    let mut include = |p: Vec3| {
+        (x_lo, x_hi) = (x_lo.min(p[0]), x_hi.max(p[0]));
+        (y_lo, y_hi) = (y_lo.min(p[1]), y_hi.max(p[1]));
     };
-    for d in corner_rays {
-        for z in [0.0, z_top] {
-            let t = (z - origin[2]) / d[2];
-            if t > 0.0 {
-                let p = add_scaled(origin, t, *d);
-                (x_lo, x_hi) = (x_lo.min(p[0]), x_hi.max(p[0]));
-                (y_lo, y_hi) = (y_lo.min(p[1]), y_hi.max(p[1]));
+    if origin[2] <= z_top {
+        // The camera inside the slab of the nodes: the visible ground is the hull of the
+        // camera centre and the corner rays' hits on both planes, if all of them point down.
+        if corner_rays.iter().any(|d| d[2] >= -1e-9) {
+            return false;
+        }
+        include(origin);
+        for d in corner_rays {
+            for z in [0.0, z_top] {
+                let t = (z - origin[2]) / d[2];
+                if t > 0.0 {
+                    include(add_scaled(origin, t, *d));
+                }
+            }
+        }
+    } else {
+        // Above every node: a ray can only meet a triangle within range if it descends by at
+        // least `delta` per metre (it has to come down to z_top within max_range); the others
+        // see the sky or ground beyond range, which the renderer gets from the plane z = 0.
+        // Directions linearly interpolated between the (unit) corner rays, as across the
+        // image, are at least `cos_a` long (the distance of their rectangle from the centre),
+        // so every pixel that can see a triangle lies where the interpolated direction w has
+        // -w_z >= delta * cos_a: the image rectangle clipped by that line, a convex polygon
+        // whose vertices' hits on z = 0 and z = z_top bound the visible ground.
+        let delta = (origin[2] - z_top) / max_range;
+        let axis = [cam[0][0], cam[1][0], cam[2][0]];
+        let cos_a = corner_rays
+            .iter()
+            .map(|d| dot(*d, axis))
+            .fold(f64::INFINITY, f64::min)
+            .clamp(0.0, 1.0);
+        let bound = (delta * cos_a).max(1e-12);
+        // Corners in cyclic order around the image.
+        let quad = [
+            corner_rays[0],
+            corner_rays[1],
+            corner_rays[3],
+            corner_rays[2],
+        ];
+        let g = |w: &Vec3| -w[2] - bound;
+        for v in 0..4 {
+            let (a, b) = (quad[v], quad[(v + 1) % 4]);
+            let (ga, gb) = (g(&a), g(&b));
+            let mut vertex = |w: Vec3| {
+                for z in [0.0, z_top] {
+                    include(add_scaled(origin, (z - origin[2]) / w[2], w));
+                }
+            };
+            if ga > 0.0 {
+                vertex(a);
+            }
+            if (ga > 0.0) != (gb > 0.0) {
+                let f = ga / (ga - gb);
+                vertex(std::array::from_fn(|k| a[k] + f * (b[k] - a[k])));
             }
         }
     }
@@ -130,6 +186,23 @@ pub(crate) fn grid_hits(
         for ix in ix0..=ix1 {
             let node = |dx: usize, dy: usize| nodes[(iy - iy0 + dy) * cnx + (ix - ix0 + dx)];
             let (n00, n10, n01, n11) = (node(0, 0), node(1, 0), node(0, 1), node(1, 1));
+            // Most cells of the range project outside the image: if all four nodes are in
+            // front and their bounding box holds no pixel centre, neither triangle covers one.
+            let ns = [n00, n10, n01, n11];
+            if ns.iter().all(|n| n.2) {
+                let (mut xmin, mut xmax, mut ymin, mut ymax) = (ns[0].0, ns[0].0, ns[0].1, ns[0].1);
+                for n in &ns[1..] {
+                    (xmin, xmax) = (xmin.min(n.0), xmax.max(n.0));
+                    (ymin, ymax) = (ymin.min(n.1), ymax.max(n.1));
+                }
+                if xmax < 0.5 - 1e-6
+                    || ymax < 0.5 - 1e-6
+                    || xmin > width as f64 - 0.5 + 1e-6
+                    || ymin > height as f64 - 0.5 + 1e-6
+                {
+                    continue;
+                }
+            }
             let world = |dx: usize, dy: usize| {
                 [
                     gx0 + (ix + dx) as f64 * s,
@@ -146,34 +219,67 @@ pub(crate) fn grid_hits(
                 if front == 0 {
                     continue; // entirely behind the camera: no pixel ray reaches it
                 }
-                if front < 3 {
-                    return false; // straddles the image plane: needs clipping
-                }
-                let v2 = [
-                    (verts[0].0, verts[0].1),
-                    (verts[1].0, verts[1].1),
-                    (verts[2].0, verts[2].1),
-                ];
-                // Most triangles of the range project outside the image: reject them before
-                // any 3D work.
-                let Some(tri2d) = Triangle2d::new(v2, width, height) else {
-                    continue;
+                // The projected triangle, or for one that straddles the image plane, the
+                // projection of its part in front of the camera (clipped at `NEAR`: a pixel
+                // ray cannot meet it closer), a triangle or a quadrilateral split in two.
+                let mut parts = [[(0.0, 0.0); 3]; 2];
+                let n_parts = if front == 3 {
+                    parts[0] = [
+                        (verts[0].0, verts[0].1),
+                        (verts[1].0, verts[1].1),
+                        (verts[2].0, verts[2].1),
+                    ];
+                    1
+                } else {
+                    let (cx, cy) = (0.5 * width as f64, 0.5 * height as f64);
+                    let project = |c: Vec3| (cx - focal * c[1] / c[0], cy - focal * c[2] / c[0]);
+                    let cc: [Vec3; 3] = std::array::from_fn(|v| {
+                        mat_t_vec(cam, sub(world(offs[v].0, offs[v].1), origin))
+                    });
+                    let (mut poly, mut n) = ([(0.0, 0.0); 4], 0);
+                    for v in 0..3 {
+                        let (a, b) = (cc[v], cc[(v + 1) % 3]);
+                        if verts[v].2 {
+                            poly[n] = (verts[v].0, verts[v].1);
+                            n += 1;
+                        }
+                        if verts[v].2 != verts[(v + 1) % 3].2 {
+                            let f = (NEAR - a[0]) / (b[0] - a[0]);
+                            let q = [NEAR, a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
+                            poly[n] = project(q);
+                            n += 1;
+                        }
+                    }
+                    for m in 0..n - 2 {
+                        parts[m] = [poly[0], poly[m + 1], poly[m + 2]];
+                    }
+                    n - 2
                 };
                 let id = (2 * ((iy * (nx - 1)) + ix) + k) as u32;
-                let p: [Vec3; 3] = std::array::from_fn(|v| world(offs[v].0, offs[v].1));
-                let normal = crate::pose::cross(sub(p[1], p[0]), sub(p[2], p[0]));
-                let plane_d = dot(normal, sub(p[0], origin));
-                tri2d.for_each_pixel(width, |pix| {
-                    let denom = dot(normal, rays[pix]);
-                    if denom == 0.0 {
-                        return;
-                    }
-                    let t = plane_d / denom;
-                    if t > 0.0 && t < best[pix] {
-                        best[pix] = t;
-                        tri[pix] = id;
-                    }
-                });
+                let mut plane: Option<(Vec3, f64)> = None;
+                for v2 in &parts[..n_parts] {
+                    // Most triangles of the range project outside the image: reject them
+                    // before any 3D work.
+                    let Some(tri2d) = Triangle2d::new(*v2, width, height) else {
+                        continue;
+                    };
+                    let (normal, plane_d) = *plane.get_or_insert_with(|| {
+                        let p: [Vec3; 3] = std::array::from_fn(|v| world(offs[v].0, offs[v].1));
+                        let normal = crate::pose::cross(sub(p[1], p[0]), sub(p[2], p[0]));
+                        (normal, dot(normal, sub(p[0], origin)))
+                    });
+                    tri2d.for_each_pixel(width, |pix| {
+                        let denom = dot(normal, rays[pix]);
+                        if denom == 0.0 {
+                            return;
+                        }
+                        let t = plane_d / denom;
+                        if t > 0.0 && t < best[pix] {
+                            best[pix] = t;
+                            tri[pix] = id;
+                        }
+                    });
+                }
             }
         }
     }
@@ -213,8 +319,28 @@ impl Triangle2d {
             v[0].1.max(v[1].1).max(v[2].1),
         );
         // Pixel centres i + 0.5 within [min, max] (a hair wider for the tolerance).
-        let first = |lo: f64| (lo - 0.5 - 1e-6).ceil().max(0.0);
-        let last = |hi: f64, n: usize| (hi - 0.5 + 1e-6).floor().min(n as f64 - 1.0);
+        // ceil and floor by truncation (a libm call each on baseline x86-64).
+        let first = |lo: f64| {
+            let x = lo - 0.5 - 1e-6;
+            if x > 0.0 {
+                let t = x as i64 as f64;
+                if t < x {
+                    t + 1.0
+                } else {
+                    t
+                }
+            } else {
+                0.0
+            }
+        };
+        let last = |hi: f64, n: usize| {
+            let x = hi - 0.5 + 1e-6;
+            if x >= 0.0 {
+                (x as i64 as f64).min(n as f64 - 1.0)
+            } else {
+                -1.0
+            }
+        };
         let (i0, i1) = (first(xmin), last(xmax, width));
         let (j0, j1) = (first(ymin), last(ymax, height));
         if i0 > i1 || j0 > j1 {
@@ -245,12 +371,42 @@ impl Triangle2d {
     }
 
     /// Calls `visit(pixel index)` for every pixel whose centre lies in the triangle.
+    ///
+    /// Per row, the span of pixel centres inside is bounded first (each edge function is
+    /// linear in i), widened by [`SPAN_MARGIN`] for rounding, and only that span is tested
+    /// pixel by pixel: most of a triangle's bounding box lies outside it.
     fn for_each_pixel(&self, width: usize, mut visit: impl FnMut(usize)) {
         let (a, b, c, tol) = (self.a, self.b, self.c, -self.tol);
+        // Edge k bounds i from below (a[k] > 0) or above (a[k] < 0) at
+        // i = (tol - c[k] - b[k] j) / a[k]; an edge with a[k] = 0 bounds nothing in i (the
+        // per-pixel test handles it). Bounds that do not apply are infinite.
+        let (mut lo_p, mut lo_q) = ([f64::NEG_INFINITY; 3], [0.0; 3]);
+        let (mut hi_p, mut hi_q) = ([f64::INFINITY; 3], [0.0; 3]);
+        for k in 0..3 {
+            if a[k] > 0.0 {
+                (lo_p[k], lo_q[k]) = ((tol - c[k]) / a[k] - SPAN_MARGIN, -b[k] / a[k]);
+            } else if a[k] < 0.0 {
+                (hi_p[k], hi_q[k]) = ((tol - c[k]) / a[k] + SPAN_MARGIN, -b[k] / a[k]);
+            }
+        }
+        let (i0f, i1f) = (self.i0 as f64, self.i1 as f64);
         for j in self.j0..=self.j1 {
-            let (jf, i0f) = (j as f64, self.i0 as f64);
-            let mut e: [f64; 3] = std::array::from_fn(|k| a[k] * i0f + b[k] * jf + c[k]);
-            for i in self.i0..=self.i1 {
+            let jf = j as f64;
+            let lo = (0..3).fold(i0f, |m, k| m.max(lo_p[k] + lo_q[k] * jf));
+            let hi = (0..3).fold(i1f, |m, k| m.min(hi_p[k] + hi_q[k] * jf));
+            if lo > hi {
+                continue;
+            }
+            // lo >= i0 >= 0: truncation is floor (ceil if it was not integral).
+            let s0 = {
+                let t = lo as usize;
+                t + usize::from((t as f64) < lo)
+            };
+            let s1 = hi as usize;
+            let s0f = s0 as f64;
+            // Edge k at pixel i: a[k] i + b[k] j + c[k] >= tol.
+            let mut e: [f64; 3] = std::array::from_fn(|k| a[k] * s0f + (b[k] * jf + c[k]));
+            for i in s0..=s1 {
                 if e[0] >= tol && e[1] >= tol && e[2] >= tol {
                     visit(j * width + i);
                 }
@@ -329,6 +485,7 @@ mod tests {
                 cam.height(),
                 &rays,
                 &corners,
+                20.0,
                 &mut scratch,
             );
             if !ok {
@@ -437,6 +594,7 @@ mod tests {
             48,
             &rays,
             &corners,
+            20.0,
             &mut scratch
         ));
     }

@@ -40,6 +40,14 @@ pub trait Surface: Send + Sync {
     fn as_height_grid(&self) -> Option<&HeightGrid> {
         None
     }
+
+    /// The height `z` if the surface is the horizontal plane `z = const` everywhere. The
+    /// camera then intersects the pixel rays with it directly instead of calling
+    /// [`Self::raycast`] per pixel (the same hits); surfaces that wrap a plane should forward
+    /// it. Default: `None`.
+    fn as_flat(&self) -> Option<f64> {
+        None
+    }
 }
 
 impl<S: Surface + ?Sized> Surface for &S {
@@ -52,6 +60,9 @@ impl<S: Surface + ?Sized> Surface for &S {
     fn as_height_grid(&self) -> Option<&HeightGrid> {
         (**self).as_height_grid()
     }
+    fn as_flat(&self) -> Option<f64> {
+        (**self).as_flat()
+    }
 }
 
 impl<S: Surface + ?Sized> Surface for Box<S> {
@@ -63,6 +74,9 @@ impl<S: Surface + ?Sized> Surface for Box<S> {
     }
     fn as_height_grid(&self) -> Option<&HeightGrid> {
         (**self).as_height_grid()
+    }
+    fn as_flat(&self) -> Option<f64> {
+        (**self).as_flat()
     }
 }
 
@@ -103,6 +117,9 @@ impl Surface for FlatGround {
     }
     fn raycast(&self, origin: Vec3, dir: Vec3, max_t: f64) -> Option<RayHit> {
         plane_hit(origin, dir, self.z, 0.0, max_t)
+    }
+    fn as_flat(&self) -> Option<f64> {
+        Some(self.z)
     }
 }
 

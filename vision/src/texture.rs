@@ -74,7 +74,7 @@ pub struct Texture {
     spec: TextureSpec,
     octaves: Vec<Octave>,
     /// Lattice values in [-0.5, 0.5), `TABLE x TABLE`, row-major.
-    table: Vec<f32>,
+    table: Box<[f32; TABLE * TABLE]>,
     /// Scale mapping the octave sum's deviation onto `contrast`.
     gain: f32,
     /// The lazily baked mip pyramid (see the module doc). A mutex, not a `RefCell`, so that a
@@ -380,7 +380,10 @@ impl Texture {
                 offset: (rng.gen_range(1.0e6..1.001e6), rng.gen_range(1.0e6..1.001e6)),
             });
         }
-        let table = (0..TABLE * TABLE).map(|_| rng.gen::<f32>() - 0.5).collect();
+        let mut table = Box::new([0.0f32; TABLE * TABLE]);
+        for v in table.iter_mut() {
+            *v = rng.gen::<f32>() - 0.5;
+        }
         let gain = (spec.contrast / var.sqrt()) as f32;
         Ok(Self {
             spec,
@@ -431,8 +434,10 @@ impl Texture {
             let m = TABLE - 1;
             let (i0, i1) = (i as usize & m, (i as usize + 1) & m);
             let (r0, r1) = ((j as usize & m) * TABLE, ((j as usize + 1) & m) * TABLE);
-            let (a, b) = (self.table[r0 + i0], self.table[r0 + i1]);
-            let (c, d) = (self.table[r1 + i0], self.table[r1 + i1]);
+            // The masks keep every index in the table (no bounds checks in this loop).
+            let at = |k: usize| self.table[k & (TABLE * TABLE - 1)];
+            let (a, b) = (at(r0 + i0), at(r0 + i1));
+            let (c, d) = (at(r1 + i0), at(r1 + i1));
             let top = a + (b - a) * tu;
             let bot = c + (d - c) * tu;
             sum += w * o.amp * (top + (bot - top) * tv);
