@@ -60,16 +60,16 @@ mod tests {
     #[test]
     fn accepts_the_usual_forms() {
         for uri in [
-            "file:///tmp/x%20y/resources",
-            "file:/tmp/x%20y/resources",
-            "file:////tmp/x%20y/resources",
-            "file://localhost/tmp/x%20y/resources",
-            "file:///tmp/x%20y/resources/",
+            "file:///models/x%20y/resources",
+            "file:/models/x%20y/resources",
+            "file:////models/x%20y/resources",
+            "file://localhost/models/x%20y/resources",
+            "file:///models/x%20y/resources/",
         ] {
             let p = uri_to_path(uri).unwrap();
             assert_eq!(
                 p.components().collect::<Vec<_>>(),
-                PathBuf::from("/tmp/x y/resources")
+                PathBuf::from("/models/x y/resources")
                     .components()
                     .collect::<Vec<_>>(),
                 "{uri}"
