@@ -399,20 +399,24 @@ impl Camera {
                 )
             });
             match grid {
-                Some(g) if rastered => {
-                    let cells_x = g.nx() - 1;
-                    // Neighbouring pixels mostly see the same triangle: its normal and
-                    // shading are computed once per run of pixels, not per pixel.
+                Some(_) if rastered => {
+                    // Neighbouring pixels mostly see the same triangle: its shading is
+                    // computed once per run of pixels, from the normal the rasterizer keeps
+                    // per triangle (no integer division or square root per run).
                     let (mut last_id, mut normal, mut shade) = (u32::MAX, UP, 1.0f32);
                     let shade_up = lambert_shade(k, UP);
-                    for (i, px) in out.data.iter_mut().enumerate() {
-                        let (d, ang) = (rays[i], self.pixel_angle[i]);
-                        let t = raster.t[i];
+                    let n = out.data.len();
+                    let pixels = out
+                        .data
+                        .iter_mut()
+                        .zip(&rays[..n])
+                        .zip(&self.pixel_angle[..n]);
+                    for (((px, &d), &ang), (&t, &id)) in
+                        pixels.zip(raster.t[..n].iter().zip(&raster.tri[..n]))
+                    {
                         *px = if t <= max_t {
-                            let id = raster.tri[i];
                             if id != last_id {
-                                let (cell, half) = (id as usize / 2, id as usize % 2);
-                                normal = g.triangle_normal(cell % cells_x, cell / cells_x, half);
+                                normal = raster.normals[id as usize];
                                 shade = lambert_shade(k, normal);
                                 last_id = id;
                             }

@@ -378,8 +378,10 @@ fn sample(img: &[f32], w: usize, h: usize, x: f32, y: f32) -> f32 {
 /// Bilinear sample at a point known to lie inside the image.
 #[inline]
 fn sample_inside(img: &[f32], w: usize, h: usize, x: f32, y: f32) -> f32 {
-    let x0 = (x as usize).min(w - 2);
-    let y0 = (y as usize).min(h - 2);
+    // 0 <= x, y < 2^31: truncation through i32 is floor, and cheaper than the saturating
+    // conversion to usize.
+    let x0 = (x as i32 as usize).min(w - 2);
+    let y0 = (y as i32 as usize).min(h - 2);
     let (fx, fy) = (x - x0 as f32, y - y0 as f32);
     let i = y0 * w + x0;
     let (a, b) = (img[i], img[i + 1]);
@@ -492,9 +494,11 @@ impl DenseFlow {
                 self.refine_level(l);
             }
         }
-        let l0 = &self.levels[0];
-        self.out.u.copy_from_slice(&l0.u);
-        self.out.v.copy_from_slice(&l0.v);
+        // Swapped, not copied: the next solve overwrites every pixel of level 0's flow (the
+        // upsampling, or zeros for a single level) before reading it.
+        let l0 = &mut self.levels[0];
+        std::mem::swap(&mut self.out.u, &mut l0.u);
+        std::mem::swap(&mut self.out.v, &mut l0.v);
         &self.out
     }
 
@@ -568,12 +572,18 @@ impl DenseFlow {
             lv.sxx.iter().zip(&lv.syy).map(|(a, b)| a + b).sum::<f32>() / (w * h) as f32;
         let reg = 0.01 * mean_energy + 1e-9;
         // The damped 2x2 matrix is fixed for the level: invert it once.
-        for i in 0..w * h {
-            let (a, b, c) = (lv.sxx[i] + reg, lv.sxy[i], lv.syy[i] + reg);
+        // (Zipped slices, not indices: no bounds checks, so these loops vectorize.)
+        for ((sxx, sxy), syy) in lv
+            .sxx
+            .iter_mut()
+            .zip(lv.sxy.iter_mut())
+            .zip(lv.syy.iter_mut())
+        {
+            let (a, b, c) = (*sxx + reg, *sxy, *syy + reg);
             let inv_det = 1.0 / (a * c - b * b);
-            lv.sxx[i] = c * inv_det;
-            lv.sxy[i] = -b * inv_det;
-            lv.syy[i] = a * inv_det;
+            *sxx = c * inv_det;
+            *sxy = -b * inv_det;
+            *syy = a * inv_det;
         }
         for _ in 0..self.params.iterations {
             // Residual of the linearised brightness constancy about each
@@ -613,13 +623,17 @@ impl DenseFlow {
             // pixels keep their (coarse-level) flow, textured ones are
             // unaffected at the fixed point. At most one pixel of change per
             // iteration: a larger step is beyond the linearisation's range.
-            for i in 0..w * h {
-                let (u0, v0) = (lv.u[i], lv.v[i]);
-                let (rx, ry) = (reg * u0 - lv.sxt[i], reg * v0 - lv.syt[i]);
-                let un = lv.sxx[i] * rx + lv.sxy[i] * ry;
-                let vn = lv.sxy[i] * rx + lv.syy[i] * ry;
-                lv.u[i] = u0 + (un - u0).clamp(-1.0, 1.0);
-                lv.v[i] = v0 + (vn - v0).clamp(-1.0, 1.0);
+            let n = w * h;
+            let tensor = lv.sxx[..n].iter().zip(&lv.sxy[..n]).zip(&lv.syy[..n]);
+            let rhs = lv.sxt[..n].iter().zip(&lv.syt[..n]);
+            let flow = lv.u[..n].iter_mut().zip(lv.v[..n].iter_mut());
+            for ((((&gxx, &gxy), &gyy), (&sxt, &syt)), (u, v)) in tensor.zip(rhs).zip(flow) {
+                let (u0, v0) = (*u, *v);
+                let (rx, ry) = (reg * u0 - sxt, reg * v0 - syt);
+                let un = gxx * rx + gxy * ry;
+                let vn = gxy * rx + gyy * ry;
+                *u = u0 + (un - u0).clamp(-1.0, 1.0);
+                *v = v0 + (vn - v0).clamp(-1.0, 1.0);
             }
         }
     }
@@ -668,10 +682,29 @@ fn upsample_flow(coarse: &Level, fine: &mut Level) {
         // vectorizes, instead of a per-pixel tap lookup.
         let pairs = (fw / 2).min(cw);
         for (row, out) in [(&*row_u, &mut *fu), (&*row_v, &mut *fv)] {
-            for i in 0..pairs {
-                let (l, c, r) = (row[i.saturating_sub(1)], row[i], row[(i + 1).min(cw - 1)]);
+            let pair = |out: &mut [f32], i: usize, l: f32, c: f32, r: f32| {
                 out[2 * i] = 2.0 * (c + 0.25 * (l - c));
                 out[2 * i + 1] = 2.0 * (c + 0.25 * (r - c));
+            };
+            if pairs > 0 {
+                // The first and last pairs clamp; the interior reads three neighbours.
+                pair(out, 0, row[0], row[0], row[1.min(cw - 1)]);
+                if pairs > 1 {
+                    let last = pairs - 1;
+                    pair(
+                        out,
+                        last,
+                        row[last - 1],
+                        row[last],
+                        row[(last + 1).min(cw - 1)],
+                    );
+                }
+                let interior = &mut out[2..2 * pairs.max(2) - 2];
+                for (o, w3) in interior.chunks_exact_mut(2).zip(row.windows(3)) {
+                    let (l, c, r) = (w3[0], w3[1], w3[2]);
+                    o[0] = 2.0 * (c + 0.25 * (l - c));
+                    o[1] = 2.0 * (c + 0.25 * (r - c));
+                }
             }
             // Odd fine widths and fine pixels beyond the coarse image: clamped.
             for (x, o) in out.iter_mut().enumerate().skip(2 * pairs) {

@@ -40,19 +40,22 @@
 //! ```
 
 //! Cost per 64x48 frame with the default spec (`camera_bench --frames 1500`, this
-//! shared 2-core machine): render 0.06-0.07 ms on flat ground (the plane is intersected
-//! directly; most of it the baked-texture lookups), 0.09 ms on a rasterized height grid
-//! (0.18 ms ray cast), flow 0.06 ms (half-resolution solve). On real plant episodes
-//! (physics-ode's `camera_episode_bench`) the camera costs 0.15 ms a frame on flat ground
-//! (7.4 ms per simulated second against 16 ms of physics: 1.47-1.48x the gyro-only
-//! episode) and 0.22-0.23 ms on the height map (11.2-11.4 ms against 17.4 ms:
-//! 1.62-1.66x); an episode's frames cost more than the benchmark's (texture baking of the
-//! walk, caches after the physics). Before the speed work (procedural octaves per pixel,
-//! ray cast per pixel, full-resolution flow): 0.46 ms (flat) and 0.68 ms (grid) a frame;
-//! before the second round (a `raycast` call per flat pixel, a ray cast for every pixel
-//! outside the grid's triangles and for whole frames whose top corners see the sky, a
-//! full-resolution blur per pyramid level): 0.22 ms (flat) and 0.23 ms (rasterized grid)
-//! in `camera_bench`.
+//! shared 2-core machine): render 0.06 ms on flat ground (the plane is intersected
+//! directly; most of it the baked-texture lookups), 0.075-0.08 ms on a rasterized height grid
+//! (0.18 ms ray cast; 0.125 ms on a 0.5 rad slope, ray cast), flow 0.043 ms (half-resolution
+//! solve). On real plant episodes (physics-ode's `camera_episode_bench`) the camera costs
+//! 0.13 ms a frame on flat ground (1.37-1.41x the gyro-only episode) and 0.18-0.19 ms on the
+//! height map (1.51-1.55x; the previous version's 1.62-1.66x measured 1.73-1.79x beside it,
+//! the machine being slower that day); an episode's frames cost more than the benchmark's
+//! (texture baking of the walk, caches after the physics). Under callgrind a height-map frame
+//! of an episode is 2.19M instructions (render 1.42M: rasterization 0.57M, baking 0.23M;
+//! flow 0.76M), 2.78M before the third speed round (which changed no output bit: see
+//! physics-ode's README). Before the speed work (procedural octaves per pixel, ray cast per
+//! pixel, full-resolution flow): 0.46 ms (flat) and 0.68 ms (grid) a frame; before the second
+//! round (a `raycast` call per flat pixel, a ray cast for every pixel outside the grid's
+//! triangles and for whole frames whose top corners see the sky, a full-resolution blur per
+//! pyramid level): 0.22 ms (flat) and 0.23 ms (rasterized grid) in `camera_bench`; before the
+//! third 0.064 ms (flat), 0.088 ms (rasterized grid), flow 0.059 ms.
 
 #![warn(missing_docs)]
 

@@ -33,10 +33,16 @@ use crate::surface::HeightGrid;
 pub(crate) struct RasterScratch {
     /// Nearest hit parameter per pixel (infinity: no triangle).
     pub t: Vec<f64>,
-    /// Triangle of that hit: `2 * (iy * (nx - 1) + ix) + k`.
+    /// Triangle of that hit: an index into `ids` and `normals`.
     pub tri: Vec<u32>,
-    /// Projected node positions (pixel x, pixel y) and whether the node is in front.
-    nodes: Vec<(f64, f64, bool)>,
+    /// The frame's rasterized triangles: `2 * (iy * (nx - 1) + ix) + k` ...
+    pub ids: Vec<u32>,
+    /// ... and their unit normals ([`HeightGrid::triangle_normal`], computed once per
+    /// triangle here rather than per run of pixels by the renderer).
+    pub normals: Vec<Vec3>,
+    /// Projected node positions (pixel x, pixel y), whether the node is in front, and its
+    /// out-code (see [`out_code`]).
+    nodes: Vec<(f64, f64, bool, u8)>,
 }
 
 /// Nodes closer to the image plane than this (metres along the optical axis) count as not in
@@ -47,6 +53,18 @@ const NEAR: f64 = 1e-4;
 /// per-pixel test: far beyond the rounding error of the span's bounds (relative ~1e-15 of
 /// coordinates that stay below ~1e6 pixels).
 const SPAN_MARGIN: f64 = 1e-3;
+
+/// Out-code of a projected node in front of the camera: bit 0 / 1 / 2 / 3 set if it lies left
+/// of / above / right of / below every pixel centre (by more than 1e-6 px). A cell or triangle
+/// whose nodes are all in front and share a bit covers no pixel centre: its bounding box misses
+/// them all (the test of [`Triangle2d::new`], done once per node instead of once per cell).
+#[inline]
+fn out_code(x: f64, y: f64, width: usize, height: usize) -> u8 {
+    u8::from(x < 0.5 - 1e-6)
+        | u8::from(y < 0.5 - 1e-6) << 1
+        | u8::from(x > width as f64 - 0.5 + 1e-6) << 2
+        | u8::from(y > height as f64 - 0.5 + 1e-6) << 3
+}
 
 /// Fills `scratch.t` / `scratch.tri` with the nearest triangle hit of every pixel ray, or
 /// returns `false` if the frame must be ray cast (see the module doc).
@@ -153,6 +171,8 @@ pub(crate) fn grid_hits(
     scratch.t.resize(n_pix, f64::INFINITY);
     scratch.tri.clear();
     scratch.tri.resize(n_pix, u32::MAX);
+    scratch.ids.clear();
+    scratch.normals.clear();
     let (Some((ix0, ix1)), Some((iy0, iy1))) = (
         cell_range(x_lo, x_hi, gx0, nx),
         cell_range(y_lo, y_hi, gy0, ny),
@@ -169,17 +189,21 @@ pub(crate) fn grid_hits(
             let p = [gx0 + ix as f64 * s, gy0 + iy as f64 * s, grid.h(ix, iy)];
             let c = mat_t_vec(cam, sub(p, origin));
             if c[0] > NEAR {
+                let (x, y) = (cx - focal * c[1] / c[0], cy - focal * c[2] / c[0]);
                 scratch
                     .nodes
-                    .push((cx - focal * c[1] / c[0], cy - focal * c[2] / c[0], true));
+                    .push((x, y, true, out_code(x, y, width, height)));
             } else {
-                scratch.nodes.push((0.0, 0.0, false));
+                // Out-code 0: a cell with a node behind the camera is never culled by codes.
+                scratch.nodes.push((0.0, 0.0, false, 0));
             }
         }
     }
     let RasterScratch {
         t: best,
         tri,
+        ids,
+        normals,
         nodes,
     } = scratch;
     for iy in iy0..=iy1 {
@@ -187,21 +211,10 @@ pub(crate) fn grid_hits(
             let node = |dx: usize, dy: usize| nodes[(iy - iy0 + dy) * cnx + (ix - ix0 + dx)];
             let (n00, n10, n01, n11) = (node(0, 0), node(1, 0), node(0, 1), node(1, 1));
             // Most cells of the range project outside the image: if all four nodes are in
-            // front and their bounding box holds no pixel centre, neither triangle covers one.
-            let ns = [n00, n10, n01, n11];
-            if ns.iter().all(|n| n.2) {
-                let (mut xmin, mut xmax, mut ymin, mut ymax) = (ns[0].0, ns[0].0, ns[0].1, ns[0].1);
-                for n in &ns[1..] {
-                    (xmin, xmax) = (xmin.min(n.0), xmax.max(n.0));
-                    (ymin, ymax) = (ymin.min(n.1), ymax.max(n.1));
-                }
-                if xmax < 0.5 - 1e-6
-                    || ymax < 0.5 - 1e-6
-                    || xmin > width as f64 - 0.5 + 1e-6
-                    || ymin > height as f64 - 0.5 + 1e-6
-                {
-                    continue;
-                }
+            // front and their bounding box holds no pixel centre, neither triangle covers one
+            // (a common out-code bit; nodes not in front have code 0).
+            if n00.3 & n10.3 & n01.3 & n11.3 != 0 {
+                continue;
             }
             let world = |dx: usize, dy: usize| {
                 [
@@ -218,6 +231,9 @@ pub(crate) fn grid_hits(
                 let front = verts.iter().filter(|v| v.2).count();
                 if front == 0 {
                     continue; // entirely behind the camera: no pixel ray reaches it
+                }
+                if verts[0].3 & verts[1].3 & verts[2].3 != 0 {
+                    continue; // in front, and its bounding box misses every pixel centre
                 }
                 // The projected triangle, or for one that straddles the image plane, the
                 // projection of its part in front of the camera (clipped at `NEAR`: a pixel
@@ -256,17 +272,19 @@ pub(crate) fn grid_hits(
                     n - 2
                 };
                 let id = (2 * ((iy * (nx - 1)) + ix) + k) as u32;
-                let mut plane: Option<(Vec3, f64)> = None;
+                let mut plane: Option<(Vec3, f64, u32)> = None;
                 for v2 in &parts[..n_parts] {
                     // Most triangles of the range project outside the image: reject them
                     // before any 3D work.
                     let Some(tri2d) = Triangle2d::new(*v2, width, height) else {
                         continue;
                     };
-                    let (normal, plane_d) = *plane.get_or_insert_with(|| {
+                    let (normal, plane_d, local) = *plane.get_or_insert_with(|| {
                         let p: [Vec3; 3] = std::array::from_fn(|v| world(offs[v].0, offs[v].1));
                         let normal = crate::pose::cross(sub(p[1], p[0]), sub(p[2], p[0]));
-                        (normal, dot(normal, sub(p[0], origin)))
+                        ids.push(id);
+                        normals.push(grid.triangle_normal(ix, iy, k));
+                        (normal, dot(normal, sub(p[0], origin)), ids.len() as u32 - 1)
                     });
                     tri2d.for_each_pixel(width, |pix| {
                         let denom = dot(normal, rays[pix]);
@@ -276,7 +294,7 @@ pub(crate) fn grid_hits(
                         let t = plane_d / denom;
                         if t > 0.0 && t < best[pix] {
                             best[pix] = t;
-                            tri[pix] = id;
+                            tri[pix] = local;
                         }
                     });
                 }
@@ -382,11 +400,17 @@ impl Triangle2d {
         // per-pixel test handles it). Bounds that do not apply are infinite.
         let (mut lo_p, mut lo_q) = ([f64::NEG_INFINITY; 3], [0.0; 3]);
         let (mut hi_p, mut hi_q) = ([f64::INFINITY; 3], [0.0; 3]);
+        // (One division per edge: the bounds are widened by SPAN_MARGIN anyway, and the
+        // per-pixel test below is exact.)
         for k in 0..3 {
-            if a[k] > 0.0 {
-                (lo_p[k], lo_q[k]) = ((tol - c[k]) / a[k] - SPAN_MARGIN, -b[k] / a[k]);
-            } else if a[k] < 0.0 {
-                (hi_p[k], hi_q[k]) = ((tol - c[k]) / a[k] + SPAN_MARGIN, -b[k] / a[k]);
+            if a[k] != 0.0 {
+                let inv = 1.0 / a[k];
+                let (p, q) = ((tol - c[k]) * inv, -b[k] * inv);
+                if a[k] > 0.0 {
+                    (lo_p[k], lo_q[k]) = (p - SPAN_MARGIN, q);
+                } else {
+                    (hi_p[k], hi_q[k]) = (p + SPAN_MARGIN, q);
+                }
             }
         }
         let (i0f, i1f) = (self.i0 as f64, self.i1 as f64);
@@ -397,12 +421,13 @@ impl Triangle2d {
             if lo > hi {
                 continue;
             }
-            // lo >= i0 >= 0: truncation is floor (ceil if it was not integral).
+            // 0 <= i0 <= lo <= hi <= i1 < width: truncation (through i32, cheaper than the
+            // saturating conversion to usize) is floor (ceil if it was not integral).
             let s0 = {
-                let t = lo as usize;
+                let t = lo as i32 as usize;
                 t + usize::from((t as f64) < lo)
             };
-            let s1 = hi as usize;
+            let s1 = hi as i32 as usize;
             let s0f = s0 as f64;
             // Edge k at pixel i: a[k] i + b[k] j + c[k] >= tol.
             let mut e: [f64; 3] = std::array::from_fn(|k| a[k] * s0f + (b[k] * jf + c[k]));
@@ -504,7 +529,14 @@ mod tests {
                         "pose {k} pixel {i}: t {t} vs {}",
                         c.t
                     );
-                    let id = scratch.tri[i] as usize;
+                    let id = scratch.ids[scratch.tri[i] as usize] as usize;
+                    assert_eq!(scratch.normals[scratch.tri[i] as usize], {
+                        grid.triangle_normal(
+                            (id / 2) % (grid.nx() - 1),
+                            (id / 2) / (grid.nx() - 1),
+                            id % 2,
+                        )
+                    });
                     let n = grid.triangle_normal(
                         (id / 2) % (grid.nx() - 1),
                         (id / 2) / (grid.nx() - 1),

@@ -15,10 +15,11 @@
 //! footprints `s_L = 6 mm * 2^L` and `2 s_L`, sampled on a grid of spacing `s_L`; a pixel of
 //! footprint `fp` in `[s_L, 2 s_L)` blends the bilinear lookups of the two, linearly in
 //! `log2(fp / s_L)` (trilinear mip-mapping), so the band-limiting above is kept and varies
-//! smoothly with the footprint (no flicker as the camera moves). The pyramid is baked lazily, in chunks of 32 x 32 texels, as
+//! smoothly with the footprint (no flicker as the camera moves). The pyramid is baked lazily, in chunks of 16 x 16 texels, as
 //! the camera first sees them: an episode pays only for the ground it looks at.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 use std::sync::{Mutex, MutexGuard};
 
 use rand::Rng;
@@ -106,15 +107,19 @@ const LOG2_BAKE_TEXEL: f64 = -8.0 + (1.536 - 1.0);
 /// Number of baked levels: 6 mm to 0.77 m texels; beyond that every default octave is faded
 /// out (a pixel seeing more than ~1.5 m of ground gets the coarsest level).
 const BAKE_LEVELS: usize = 8;
-/// log2 of the chunk side in texels.
-const CHUNK_BITS: u32 = 5;
+/// log2 of the chunk side in texels. 16 texels (10 cm at the finest level): the walk keeps
+/// bringing new ground into view (a chunk every few frames, not churn: chunks are never evicted
+/// on a walk), and smaller chunks bake less ground the camera does not look at (32 texels:
+/// 23% more baking on the plant's height-map episodes; 8: 6% less baking, but no fewer
+/// instructions overall: more chunk switches).
+const CHUNK_BITS: u32 = 4;
 /// Chunk side in texels; a chunk stores one more row and column (its neighbours' first),
 /// so that every bilinear lookup reads a single chunk.
 const CHUNK: usize = 1 << CHUNK_BITS;
 const CHUNK_STRIDE: usize = CHUNK + 1;
-/// Most chunks kept per level (~8.7 KB each) before the level is dropped and rebaked: caps
-/// the memory of very long walks at ~18 MB per level (a 30 s walk uses well under 1 MB).
-const MAX_CHUNKS: usize = 2048;
+/// Most chunks kept per level (~2.3 KB each) before the level is dropped and rebaked: caps
+/// the memory of very long walks at ~19 MB per level (a 30 s walk uses well under 1 MB).
+const MAX_CHUNKS: usize = 8192;
 /// 1.5 * 2^52: adding it to a double of magnitude below 2^51 rounds it to an integer held
 /// in the low mantissa bits (see [`split`]).
 const ROUNDER: f64 = 6_755_399_441_055_744.0;
@@ -137,12 +142,40 @@ fn split(x: f64) -> (i64, f64) {
 /// trilinear lookup reads one chunk of one level (half the work of two bilinear lookups).
 type Chunk = [[f32; 2]; CHUNK_STRIDE * CHUNK_STRIDE];
 
+/// Hasher of chunk keys (two small integers): a multiply-rotate mix (as FxHash), far cheaper
+/// than the default SipHash on the renderer's chunk-change path; the keys are not adversarial.
+#[derive(Default)]
+struct ChunkHasher(u64);
+
+impl Hasher for ChunkHasher {
+    #[inline]
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    #[inline]
+    fn write_i64(&mut self, i: i64) {
+        self.write_u64(i as u64);
+    }
+    #[inline]
+    fn write_u64(&mut self, i: u64) {
+        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+    #[inline]
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 /// One level of the baked pyramid.
 #[derive(Debug)]
 struct BakeLevel {
     texel: f64,
     inv_texel: f64,
-    index: HashMap<(i64, i64), u32>,
+    index: HashMap<(i64, i64), u32, BuildHasherDefault<ChunkHasher>>,
+    /// Boxed: growing the list moves pointers, not the chunks' texels.
+    #[allow(clippy::vec_box)]
     chunks: Vec<Box<Chunk>>,
     /// The last chunk used (consecutive pixels mostly read the same one).
     last: Option<((i64, i64), u32)>,
@@ -164,7 +197,7 @@ impl Bake {
                     BakeLevel {
                         texel,
                         inv_texel: 1.0 / texel,
-                        index: HashMap::new(),
+                        index: HashMap::default(),
                         chunks: Vec::new(),
                         last: None,
                     }
@@ -228,7 +261,8 @@ impl BakedTexture<'_> {
     #[inline(always)]
     fn lookup(&mut self, l: usize, x: f64, y: f64) -> [f32; 2] {
         let bake = &mut *self.bake;
-        let level = &mut bake.levels[l];
+        let (levels, coarser) = bake.levels.split_at_mut(l + 1);
+        let level = &mut levels[l];
         let (ix, fx) = split(x * level.inv_texel);
         let (iy, fy) = split(y * level.inv_texel);
         let (fx, fy) = (fx as f32, fy as f32);
@@ -243,7 +277,17 @@ impl BakedTexture<'_> {
                             level.index.clear();
                             level.chunks.clear();
                         }
-                        let chunk = bake_chunk(self.texture, level.texel, key);
+                        // The coarser level's chunk holding this one's coarse nodes, if baked.
+                        let parent = coarser.first().and_then(|c| {
+                            let pk = (key.0 >> 1, key.1 >> 1);
+                            let i = *c.index.get(&pk)?;
+                            let off = (
+                                (key.0 & 1) as usize * CHUNK / 2,
+                                (key.1 & 1) as usize * CHUNK / 2,
+                            );
+                            Some((&*c.chunks[i as usize], off))
+                        });
+                        let chunk = bake_chunk(self.texture, level.texel, key, parent);
                         bake.texels += chunk.len() as u64;
                         let i = level.chunks.len() as u32;
                         level.chunks.push(chunk);
@@ -276,7 +320,16 @@ impl BakedTexture<'_> {
 /// the finer grid), so the trilinear blend is continuous where one level hands over to the
 /// next: a pixel whose footprint crosses a level boundary between frames does not see the
 /// texture jump (false flow).
-fn bake_chunk(texture: &Texture, texel: f64, key: (i64, i64)) -> Box<Chunk> {
+///
+/// `parent`: the next coarser level's chunk that holds this chunk's coarse nodes and their
+/// offset in it, if that chunk is baked: its fine values are those nodes' values, bit for bit
+/// (the same node positions and footprint: scaling by 2 is exact), so they are copied.
+fn bake_chunk(
+    texture: &Texture,
+    texel: f64,
+    key: (i64, i64),
+    parent: Option<(&Chunk, (usize, usize))>,
+) -> Box<Chunk> {
     const HALF: usize = CHUNK / 2 + 1;
     let (x0, y0) = (key.0 * CHUNK as i64, key.1 * CHUNK as i64);
     let node = |i: usize, j: usize| {
@@ -289,8 +342,13 @@ fn bake_chunk(texture: &Texture, texel: f64, key: (i64, i64)) -> Box<Chunk> {
     let mut coarse = [0.0f32; HALF * HALF];
     for j in 0..HALF {
         for i in 0..HALF {
-            let (x, y) = node(2 * i, 2 * j);
-            coarse[j * HALF + i] = texture.albedo(x, y, 2.0 * texel);
+            coarse[j * HALF + i] = match parent {
+                Some((c, (pi, pj))) => c[(pj + j) * CHUNK_STRIDE + pi + i][0],
+                None => {
+                    let (x, y) = node(2 * i, 2 * j);
+                    texture.albedo(x, y, 2.0 * texel)
+                }
+            };
         }
     }
     let mut out = Box::new([[0.0f32; 2]; CHUNK_STRIDE * CHUNK_STRIDE]);
