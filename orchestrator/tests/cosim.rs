@@ -5,8 +5,6 @@ mod support;
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
 
 use controller::ControllerConfig;
 use cpg_feedback_controller::variables::FMU_INPUTS;
@@ -18,7 +16,7 @@ use orchestrator::rundir::RunDir;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 use pso::RunStatus;
-use support::TempDir;
+use support::{read, train_in, TempDir};
 
 /// The FMU `make fmu` packages, found from this crate's directory (the workspace's target/).
 fn packaged_fmu() -> PathBuf {
@@ -118,39 +116,13 @@ fn fmu_and_native_controller_give_bit_identical_episodes() {
     }
 }
 
-fn train(
-    backend: &CosimBackend,
-    config: &RunConfig,
-    dir: &Path,
-    start: Start,
-    stop: bool,
-) -> training::TrainingReport {
-    let rd = match start {
-        Start::Fresh => RunDir::create(dir).unwrap(),
-        Start::Resume => RunDir::open_for_resume(dir).unwrap().0,
-    };
-    training::train(
-        backend,
-        config,
-        &rd,
-        start,
-        Arc::new(AtomicBool::new(stop)),
-        Some(false),
-    )
-    .unwrap()
-}
-
-fn read(dir: &Path, name: &str) -> String {
-    std::fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
 #[test]
 fn training_with_the_real_plant_is_identical_for_1_and_2_workers_and_after_resume() {
     let backend = CosimBackend::native();
     let tmp = TempDir::new("determinism");
     let (one, two, cut) = (tmp.join("one"), tmp.join("two"), tmp.join("cut"));
-    let a = train(&backend, &small_config(1), &one, Start::Fresh, false);
-    train(&backend, &small_config(2), &two, Start::Fresh, false);
+    let a = train_in(&backend, &small_config(1), &one, Start::Fresh, false);
+    train_in(&backend, &small_config(2), &two, Start::Fresh, false);
     for f in [RunDir::HISTORY, RunDir::BEST_PARAMS, RunDir::CHECKPOINT] {
         assert_eq!(
             read(&one, f),
@@ -159,11 +131,11 @@ fn training_with_the_real_plant_is_identical_for_1_and_2_workers_and_after_resum
         );
     }
     // Stopped after iteration 0, resumed with the other worker count.
-    let stopped = train(&backend, &small_config(2), &cut, Start::Fresh, true);
+    let stopped = train_in(&backend, &small_config(2), &cut, Start::Fresh, true);
     assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 1 });
     let (_, mut cfg) = RunDir::open_for_resume(&cut).unwrap();
     cfg.pso.workers = 1;
-    train(&backend, &cfg, &cut, Start::Resume, false);
+    train_in(&backend, &cfg, &cut, Start::Resume, false);
     for f in [RunDir::HISTORY, RunDir::BEST_PARAMS, RunDir::CHECKPOINT] {
         assert_eq!(read(&one, f), read(&cut, f), "{f} differs after resume");
     }

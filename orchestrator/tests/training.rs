@@ -12,7 +12,7 @@ use orchestrator::rundir::RunDir;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 use pso::RunStatus;
-use support::{FakeSimulation, TempDir};
+use support::{read, train_in, FakeSimulation, TempDir};
 
 /// A small slope run: 3 gyro inputs, 2 hidden neurons -> 3*2 + 2*28 + 6 = 68 parameters.
 fn small_config(workers: usize) -> RunConfig {
@@ -29,24 +29,7 @@ fn small_config(workers: usize) -> RunConfig {
 }
 
 fn run(config: &RunConfig, dir: &Path, start: Start, stop: bool) -> training::TrainingReport {
-    let sim = FakeSimulation::new(config);
-    let rd = match start {
-        Start::Fresh => RunDir::create(dir).unwrap(),
-        Start::Resume => RunDir::open_for_resume(dir).unwrap().0,
-    };
-    training::train(
-        &sim,
-        config,
-        &rd,
-        start,
-        Arc::new(AtomicBool::new(stop)),
-        Some(false),
-    )
-    .unwrap()
-}
-
-fn read(dir: &Path, name: &str) -> String {
-    std::fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+    train_in(&FakeSimulation::new(config), config, dir, start, stop)
 }
 
 #[test]

@@ -3,12 +3,15 @@
 
 #![allow(dead_code)]
 
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
 
 use orchestrator::config::RunConfig;
 use orchestrator::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
 use orchestrator::fitness::EpisodeRecorder;
+use orchestrator::rundir::RunDir;
+use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 
 /// A directory under the system's temp dir, removed on drop.
@@ -38,6 +41,35 @@ impl Drop for TempDir {
     fn drop(&mut self) {
         let _ = std::fs::remove_dir_all(&self.0);
     }
+}
+
+/// Trains `config` with `backend` in run directory `dir` (created, or resumed), without a
+/// progress bar; with `stop` the run stops after its first iteration's checkpoint.
+pub fn train_in<B: Backend>(
+    backend: &B,
+    config: &RunConfig,
+    dir: &Path,
+    start: Start,
+    stop: bool,
+) -> training::TrainingReport {
+    let rd = match start {
+        Start::Fresh => RunDir::create(dir).unwrap(),
+        Start::Resume => RunDir::open_for_resume(dir).unwrap().0,
+    };
+    training::train(
+        backend,
+        config,
+        &rd,
+        start,
+        Arc::new(AtomicBool::new(stop)),
+        Some(false),
+    )
+    .unwrap()
+}
+
+/// A file of a run directory, as text.
+pub fn read(dir: &Path, name: &str) -> String {
+    std::fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 /// A fake simulation: the robot walks `distance = 3 - mean((params - 0.3)^2) - slope penalty` metres,
