@@ -150,6 +150,18 @@ fn sine_targets(t: f64) -> [f64; 12] {
     q
 }
 
+/// Appends the bits of an observation's pose, rates and joints (what determinism compares).
+fn push_bits(bits: &mut Vec<u64>, o: &physics_ode::Observation) {
+    bits.extend(
+        o.position
+            .iter()
+            .chain(&o.rpy)
+            .chain(&o.gyro)
+            .chain(&o.joints)
+            .map(|x| x.to_bits()),
+    );
+}
+
 fn trajectory(terrain: &TerrainSpec, seed: u64) -> Vec<u64> {
     let cfg = PlantConfig {
         seed,
@@ -160,14 +172,7 @@ fn trajectory(terrain: &TerrainSpec, seed: u64) -> Vec<u64> {
     let mut bits = Vec::new();
     for k in 0..300 {
         let o = p.observe();
-        bits.extend(
-            o.position
-                .iter()
-                .chain(&o.rpy)
-                .chain(&o.gyro)
-                .chain(&o.joints)
-                .map(|x| x.to_bits()),
-        );
+        push_bits(&mut bits, &o);
         p.set_targets(&sine_targets(k as f64 * 0.006));
         p.advance(0.006);
     }
@@ -215,14 +220,7 @@ fn interleaved_plants_on_one_thread_do_not_disturb_each_other() {
     let mut bits = Vec::new();
     for k in 0..300 {
         let o = a.observe();
-        bits.extend(
-            o.position
-                .iter()
-                .chain(&o.rpy)
-                .chain(&o.gyro)
-                .chain(&o.joints)
-                .map(|x| x.to_bits()),
-        );
+        push_bits(&mut bits, &o);
         a.set_targets(&sine_targets(k as f64 * 0.006));
         b.set_targets(&sine_targets(k as f64 * 0.004));
         a.advance(0.006);
