@@ -8,7 +8,7 @@ CARGO ?= cargo
 DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential
 FMU := target/fmu/CpgFeedbackController.fmu
 
-.PHONY: run test deps system-deps venv fmu fmu-demo rust-test python-test lint bench clean
+.PHONY: run test deps system-deps venv fmu fmu-demo rust-test python-test lint bench clean reproduce
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -54,20 +54,32 @@ bench: fmu
 	$(CARGO) build --release -p orchestrator
 	./target/release/orchestrate bench --episodes 16 --seconds 5 --rounds 3
 
-## The main job: a small training of the paper's slope experiment (PSO over the controller FMU
-## in the ODE plant: 20 particles x 30 iterations, 3 slopes, about 2-4 minutes on 2 cores), then
-## its generalization test on 20 random 5 m slopes against the open loop; prints where the
-## results are. Bigger: make run RUN_PARTICLES=100 RUN_ITERATIONS=300 (the paper's scale);
-## RUN_ARGS adds other training flags, e.g. RUN_ARGS="--controller native".
+## The main job: a small training of the paper's slope experiment (noise-resistant PSO over the
+## controller FMU in the ODE plant: 20 particles x 16 iterations, 4 new random slopes per
+## iteration, about 4 minutes on 2 cores), then its held-out test on 100 new 5 m slopes against
+## the open loop; prints where the results are. Bigger: make run RUN_PARTICLES=100
+## RUN_ITERATIONS=300 (the paper's scale); RUN_ARGS adds other training flags, e.g.
+## RUN_ARGS="--controller native".
 RUN_PARTICLES ?= 20
-RUN_ITERATIONS ?= 30
+RUN_ITERATIONS ?= 16
 RUN_ARGS ?=
 run: system-deps fmu
 	$(CARGO) build --release -p orchestrator
 	@dir=runs/make-run-$$(date -u +%Y%m%d-%H%M%S); \
 	./target/release/orchestrate --pso --experiment slope --sensor gyro --particles $(RUN_PARTICLES) --iterations $(RUN_ITERATIONS) --seed 1 --fmu $(FMU) --out $$dir $(RUN_ARGS) && \
-	./target/release/orchestrate generalize $$dir/best_params.json --experiment slope --worlds 20 --fmu $(FMU) --out $$dir/generalize && \
+	./target/release/orchestrate generalize $$dir/best_params.json --experiment slope --fmu $(FMU) --out $$dir/generalize && \
 	echo && echo "results in $$dir: summary.txt, history.csv, fitness.svg, best_params.json (package it: ./target/release/package --params $$dir/best_params.json --out X.fmu), generalize/"
+
+## The paper's experiments as one campaign (campaigns/small.toml: every terrain, sensor and
+## figure at a small scale, under 30 minutes on 2 cores), with REPORT.md and its figures.
+## CAMPAIGN=campaigns/reference.toml is the checked-in report's; a stopped campaign continues
+## with ./target/release/orchestrate reproduce --resume DIR.
+CAMPAIGN ?= campaigns/small.toml
+reproduce: system-deps fmu
+	$(CARGO) build --release -p orchestrator
+	@dir=runs/reproduce-$$(basename $(CAMPAIGN) .toml)-$$(date -u +%Y%m%d-%H%M%S); \
+	./target/release/orchestrate reproduce --campaign $(CAMPAIGN) --fmu $(FMU) --out $$dir && \
+	echo "report: $$dir/REPORT.md"
 
 ## The controller FMU alone in fmpy for 10 s (CSV and plot of its outputs).
 fmu-demo: venv fmu

@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::fitness::FitnessWeights;
-use crate::world::World;
+use crate::fitness::{AngleUnit, FitnessWeights};
+use crate::world::{World, WorldDistribution};
 
 /// The paper's experiments (Section III).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
@@ -46,6 +46,13 @@ impl Sensor {
     }
 }
 
+/// The slopes on which this plant's open loop crosses about as often as the paper's did on its
+/// test (26 %): measured with `orchestrate generalize` of the open loop (README, calibration).
+pub const CALIBRATED_SLOPE_RAD: [f64; 2] = [0.25, 0.45];
+/// The height maps on which this plant's open loop reaches 2 m about as often as the paper's
+/// did (25 %), measured likewise.
+pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
+
 /// Network outputs: per leg hip {F^r, F^phi, F^o}, knee {F^r, F^o}, abduction {F^r, F^o}.
 pub const FEEDBACK_OUTPUTS: usize = 28;
 /// The gains learned with the weights: gamma, w, kappa_r, kappa_phi, kappa_o, lambda.
@@ -82,6 +89,11 @@ pub struct PsoSettings {
     pub ring_radius: usize,
     /// `reflect` or `periodic`.
     pub boundary: pso::Boundary,
+    /// Re-evaluate every personal best each iteration and score it by the mean of its
+    /// evaluations (noise-resistant PSO, Pugh et al. 2005; see the `pso` crate). Doubles the
+    /// cost of an iteration.
+    #[serde(default)]
+    pub reevaluate_bests: bool,
 }
 
 /// The topology's name in the config file.
@@ -131,6 +143,53 @@ pub struct EpisodeSettings {
     pub resample_solver: bool,
 }
 
+/// Worlds drawn anew for every iteration from a distribution (the same worlds for every
+/// particle of an iteration, so particles are compared on equal terms, and different ones at
+/// every iteration, so no vector can learn a fixed set by heart).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorldDraw {
+    /// What the worlds are drawn from.
+    pub distribution: WorldDistribution,
+    /// Worlds per evaluation (0: none drawn, only the fixed `worlds`).
+    pub per_evaluation: usize,
+}
+
+/// How the final controller is chosen once the swarm is done.
+///
+/// The PSO's best-so-far is the best of thousands of noisy scores, so partly a lucky draw;
+/// with `worlds > 0` the last `candidates` distinct best-so-far vectors and the best personal
+/// bests are scored again on `worlds` validation worlds (a stream of their own, disjoint from
+/// training and test) and the best of them there becomes `best_params.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ValidationSettings {
+    /// Validation worlds (0: keep the PSO's best-so-far, the paper's way).
+    pub worlds: usize,
+    /// Candidates scored on them.
+    pub candidates: usize,
+}
+
+/// The held-out test of a trained controller (`generalize`, the report): worlds from the test
+/// stream, never seen in training or validation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TestSettings {
+    /// The paper's test distribution (slopes 0.3-0.5 rad, 5 m; height maps 4-6 cm).
+    pub distribution: WorldDistribution,
+    /// A distribution on which this plant's open loop succeeds about as often as the paper's
+    /// did on its own test (26 % on slopes, 25 % on height maps): the like-for-like comparison.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub calibrated: Option<WorldDistribution>,
+    /// Worlds per test (paper: 100).
+    pub worlds: usize,
+    /// Start position within +- this many m (paper: 0.1).
+    pub start_offset_m: f64,
+    /// Success distances, m (height maps: the paper's 2, 2.6 and 2.9; else the finish line).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub success_m: Vec<f64>,
+}
+
 /// The whole configuration of a training run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -147,41 +206,97 @@ pub struct RunConfig {
     pub episode: EpisodeSettings,
     /// Eq. (20)-(21) exponents.
     pub fitness: FitnessWeights,
-    /// Each particle is evaluated in every one of these worlds; its fitness is the mean.
+    /// Fixed worlds every evaluation runs in (the paper's three); a particle's fitness is the
+    /// mean over these and the drawn ones.
+    #[serde(default)]
     pub worlds: Vec<World>,
+    /// Worlds drawn anew every iteration, on top of `worlds`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub draw: Option<WorldDraw>,
+    /// How the final controller is chosen.
+    pub validation: ValidationSettings,
+    /// The held-out test.
+    pub test: TestSettings,
 }
 
 impl RunConfig {
-    /// The preset of an experiment with a sensor.
+    /// The preset of an experiment with a sensor: the paper's protocol, posed so that the
+    /// feedback has something to learn that carries over to worlds it has not seen (README,
+    /// "How the experiments are posed").
     ///
-    /// Choices the paper leaves open, stated here: beta = 1 for flat and height map (the paper
-    /// uses Eq. 19 with its angle terms there, with no value; beta = 1 makes a mean tilt of
-    /// 0.1 rad cost 9% per angle); episode lengths 10 s (flat, height map: 2 m at the gait's
-    /// 0.4 m/s takes 5 s) and 20 s (slope: 3.9 m, slower downhill); height-map seeds 1, 2, 3.
+    /// Choices the paper leaves open, stated here:
+    /// - slope: slopes of 0.3-0.5 rad and 1.5-3 m (courses 3.9-5.4 m) drawn anew for every
+    ///   iteration, 4 per evaluation, start within +-0.1 m, the solver's randomness drawn per
+    ///   episode; distance only (beta = 0, as in the paper); 25 s episodes;
+    /// - height map: maps of 4-7 cm drawn anew for every iteration, 6 per evaluation (the
+    ///   paper's 4-6 cm maps are crossed by this plant's open loop more often than by the
+    ///   paper's, so harder maps are mixed in; a map's outcome is much more a matter of chance
+    ///   than a slope's, so more of them), Eq. 19 with beta = 1 in radians; 12 s;
+    /// - flat: Eq. 19 with the angles in degrees (in radians, angles near 0.025 move the fitness
+    ///   by 2.5 %, so distance alone decides; in degrees a 1.5 deg mean pitch halves Theta_P)
+    ///   and beta = 1; 2 episodes per evaluation with random start offsets; 10 s;
+    /// - every experiment: noise-resistant PSO (every personal best re-evaluated each
+    ///   iteration, scored by the mean of its evaluations), and the final controller is the
+    ///   best of 8 candidates on 20 validation worlds (flat: 4).
     pub fn preset(experiment: Experiment, sensor: Sensor) -> Self {
         let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let (beta, duration_s, worlds) = match experiment {
-            Experiment::Flat => (1.0, 10.0, vec![World::Flat { course_m: None }]),
+        let slope = |angle_rad, course_m| WorldDistribution::Slope {
+            angle_rad,
+            course_m,
+        };
+        let maps = |h_max_m, course_m| WorldDistribution::HeightMap { h_max_m, course_m };
+        let flat = WorldDistribution::Flat { course_m: None };
+        let (beta, unit, duration_s, draw, validation_worlds, test) = match experiment {
+            Experiment::Flat => (
+                1.0,
+                AngleUnit::Deg,
+                10.0,
+                WorldDraw {
+                    distribution: flat.clone(),
+                    per_evaluation: 2,
+                },
+                4,
+                TestSettings {
+                    distribution: flat,
+                    calibrated: None,
+                    worlds: 20,
+                    start_offset_m: 0.1,
+                    success_m: Vec::new(),
+                },
+            ),
             Experiment::Slope => (
                 0.0,
-                20.0,
-                [0.3, 0.4, 0.5]
-                    .map(|angle_rad| World::Slope {
-                        angle_rad,
-                        course_m: 3.9,
-                    })
-                    .to_vec(),
+                AngleUnit::Rad,
+                25.0,
+                WorldDraw {
+                    distribution: slope([0.3, 0.5], [3.9, 5.4]),
+                    per_evaluation: 4,
+                },
+                20,
+                TestSettings {
+                    distribution: slope([0.3, 0.5], [5.0, 5.0]),
+                    calibrated: Some(slope(CALIBRATED_SLOPE_RAD, [5.0, 5.0])),
+                    worlds: 100,
+                    start_offset_m: 0.1,
+                    success_m: Vec::new(),
+                },
             ),
             Experiment::HeightMap => (
                 1.0,
-                10.0,
-                [(0.04, 1), (0.05, 2), (0.06, 3)]
-                    .map(|(h_max_m, seed)| World::HeightMap {
-                        h_max_m,
-                        seed,
-                        course_m: 2.0,
-                    })
-                    .to_vec(),
+                AngleUnit::Rad,
+                12.0,
+                WorldDraw {
+                    distribution: maps([0.04, 0.07], 2.0),
+                    per_evaluation: 6,
+                },
+                20,
+                TestSettings {
+                    distribution: maps([0.04, 0.06], 2.9),
+                    calibrated: Some(maps(CALIBRATED_MAP_M, 2.9)),
+                    worlds: 100,
+                    start_offset_m: 0.1,
+                    success_m: vec![2.0, 2.6, 2.9],
+                },
             ),
         };
         RunConfig {
@@ -198,6 +313,7 @@ impl RunConfig {
                 topology: TopologyName::Global,
                 ring_radius: 1,
                 boundary: pso::Boundary::Reflect,
+                reevaluate_bests: true,
             },
             network: NetworkSettings {
                 hidden: 12,
@@ -207,16 +323,75 @@ impl RunConfig {
                 duration_s,
                 control_step_s: 0.006,
                 camera_period_s: 0.02,
-                start_offset_m: 0.0,
+                start_offset_m: 0.1,
                 gyro_noise_rad_s: 0.0,
-                resample_solver: false,
+                resample_solver: true,
             },
             fitness: FitnessWeights {
                 beta_pitch: beta,
                 beta_roll: beta,
+                angle_unit: unit,
             },
-            worlds,
+            worlds: Vec::new(),
+            draw: Some(draw),
+            validation: ValidationSettings {
+                worlds: validation_worlds,
+                candidates: 8,
+            },
+            test,
         }
+    }
+
+    /// The paper's own training worlds for `experiment` (slopes of 0.3, 0.4 and 0.5 rad with a
+    /// 3.9 m course; height maps of 4, 5 and 6 cm, seeds 1-3; flat ground), for configurations
+    /// that reproduce its protocol to the letter (`worlds = [...]`, `draw.per_evaluation = 0`).
+    pub fn paper_worlds(experiment: Experiment) -> Vec<World> {
+        match experiment {
+            Experiment::Flat => vec![World::Flat { course_m: None }],
+            Experiment::Slope => [0.3, 0.4, 0.5]
+                .map(|angle_rad| World::Slope {
+                    angle_rad,
+                    course_m: 3.9,
+                })
+                .to_vec(),
+            Experiment::HeightMap => [(0.04, 1), (0.05, 2), (0.06, 3)]
+                .map(|(h_max_m, seed)| World::HeightMap {
+                    h_max_m,
+                    seed,
+                    course_m: 2.0,
+                })
+                .to_vec(),
+        }
+    }
+
+    /// The worlds of iteration `iteration`'s evaluations: the fixed ones, then the drawn ones.
+    pub fn training_worlds(&self, iteration: usize) -> Vec<World> {
+        let mut worlds = self.worlds.clone();
+        if let Some(d) = &self.draw {
+            worlds.extend(d.distribution.draw(
+                crate::world::WorldStream::Training,
+                self.pso.seed,
+                iteration as u64,
+                d.per_evaluation,
+            ));
+        }
+        worlds
+    }
+
+    /// The validation worlds: drawn from the training distribution (else the test's) on the
+    /// validation stream.
+    pub fn validation_worlds(&self) -> Vec<World> {
+        let distribution = self
+            .draw
+            .as_ref()
+            .filter(|d| d.per_evaluation > 0)
+            .map_or(&self.test.distribution, |d| &d.distribution);
+        distribution.draw(
+            crate::world::WorldStream::Validation,
+            self.pso.seed,
+            0,
+            self.validation.worlds,
+        )
     }
 
     /// Number of network inputs.
@@ -248,6 +423,7 @@ impl RunConfig {
             direction: pso::Direction::Maximize,
             seed: p.seed,
             workers: p.workers,
+            reevaluate_bests: p.reevaluate_bests,
         }
     }
 
@@ -262,6 +438,7 @@ impl RunConfig {
             episode: &'a EpisodeSettings,
             fitness: &'a FitnessWeights,
             worlds: &'a [World],
+            draw: &'a Option<WorldDraw>,
         }
         serde_json::to_string(&Tag {
             experiment: self.experiment,
@@ -270,6 +447,7 @@ impl RunConfig {
             episode: &self.episode,
             fitness: &self.fitness,
             worlds: &self.worlds,
+            draw: &self.draw,
         })
         .expect("plain data serializes")
     }
@@ -359,10 +537,37 @@ impl RunConfig {
                 );
             }
         }
-        if self.worlds.is_empty() {
+        let drawn = self.draw.as_ref().map_or(0, |d| d.per_evaluation);
+        if self.worlds.is_empty() && drawn == 0 {
             return invalid(
                 "worlds",
-                "is empty; give at least one [[worlds]] table".into(),
+                "is empty and no worlds are drawn; give at least one [[worlds]] table or set draw.per_evaluation > 0".into(),
+            );
+        }
+        if let Some(d) = &self.draw {
+            if let Err(m) = d.distribution.validate() {
+                return invalid("draw.distribution", m);
+            }
+        }
+        if let Err(m) = self.test.distribution.validate() {
+            return invalid("test.distribution", m);
+        }
+        if let Some(Err(m)) = self.test.calibrated.as_ref().map(|d| d.validate()) {
+            return invalid("test.calibrated", m);
+        }
+        if self.test.worlds == 0 {
+            return invalid("test.worlds", "is 0; give at least 1 (paper: 100)".into());
+        }
+        if !(self.test.start_offset_m.is_finite() && self.test.start_offset_m >= 0.0) {
+            return invalid(
+                "test.start_offset_m",
+                format!("is {}; it must be >= 0 m", self.test.start_offset_m),
+            );
+        }
+        if self.validation.worlds > 0 && self.validation.candidates == 0 {
+            return invalid(
+                "validation.candidates",
+                "is 0; give at least 1, or set validation.worlds = 0 to keep the PSO's best".into(),
             );
         }
         for (i, w) in self.worlds.iter().enumerate() {
@@ -463,6 +668,28 @@ struct ConfigFile {
     #[serde(default)]
     fitness: FitnessFile,
     worlds: Option<Vec<World>>,
+    draw: Option<WorldDraw>,
+    #[serde(default)]
+    validation: ValidationFile,
+    #[serde(default)]
+    test: TestFile,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ValidationFile {
+    worlds: Option<usize>,
+    candidates: Option<usize>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TestFile {
+    distribution: Option<WorldDistribution>,
+    calibrated: Option<WorldDistribution>,
+    worlds: Option<usize>,
+    start_offset_m: Option<f64>,
+    success_m: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -478,6 +705,7 @@ struct PsoFile {
     topology: Option<TopologyName>,
     ring_radius: Option<usize>,
     boundary: Option<pso::Boundary>,
+    reevaluate_bests: Option<bool>,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -505,6 +733,7 @@ struct FitnessFile {
     beta_roll: Option<f64>,
     /// Sets both (the paper uses beta_P = beta_R).
     beta: Option<f64>,
+    angle_unit: Option<AngleUnit>,
 }
 
 fn set<T>(slot: &mut T, value: Option<T>) {
@@ -526,6 +755,7 @@ impl ConfigFile {
         set(&mut p.topology, f.topology);
         set(&mut p.ring_radius, f.ring_radius);
         set(&mut p.boundary, f.boundary);
+        set(&mut p.reevaluate_bests, f.reevaluate_bests);
         set(&mut c.network.hidden, self.network.hidden);
         set(&mut c.network.flow_regions, self.network.flow_regions);
         let (e, f) = (&mut c.episode, self.episode);
@@ -539,7 +769,21 @@ impl ConfigFile {
         set(&mut c.fitness.beta_roll, self.fitness.beta);
         set(&mut c.fitness.beta_pitch, self.fitness.beta_pitch);
         set(&mut c.fitness.beta_roll, self.fitness.beta_roll);
+        set(&mut c.fitness.angle_unit, self.fitness.angle_unit);
         set(&mut c.worlds, self.worlds);
+        if self.draw.is_some() {
+            c.draw = self.draw;
+        }
+        set(&mut c.validation.worlds, self.validation.worlds);
+        set(&mut c.validation.candidates, self.validation.candidates);
+        let (t, f) = (&mut c.test, self.test);
+        set(&mut t.distribution, f.distribution);
+        if f.calibrated.is_some() {
+            t.calibrated = f.calibrated;
+        }
+        set(&mut t.worlds, f.worlds);
+        set(&mut t.start_offset_m, f.start_offset_m);
+        set(&mut t.success_m, f.success_m);
     }
 }
 
@@ -561,9 +805,24 @@ mod tests {
         assert_eq!(c.parameter_count(), 378);
         assert_eq!((c.pso.particles, c.pso.iterations), (100, 300));
         assert_eq!(c.fitness.beta_pitch, 0.0);
-        assert_eq!(c.worlds.len(), 3);
+        // Four slopes of the paper's range per evaluation, different at every iteration.
+        let (w0, w1) = (c.training_worlds(0), c.training_worlds(1));
+        assert_eq!((w0.len(), w1.len()), (4, 4));
+        assert_ne!(w0, w1);
+        for w in w0.iter().chain(&w1) {
+            let World::Slope {
+                angle_rad,
+                course_m,
+            } = *w
+            else {
+                panic!("{w}")
+            };
+            assert!((0.3..=0.5).contains(&angle_rad) && (3.9..=5.4).contains(&course_m));
+        }
+        assert_eq!(c.validation_worlds().len(), 20);
+        // The paper's own worlds stay available for its protocol to the letter.
         assert_eq!(
-            c.worlds[2],
+            RunConfig::paper_worlds(Experiment::Slope)[2],
             World::Slope {
                 angle_rad: 0.5,
                 course_m: 3.9
@@ -660,6 +919,7 @@ course_m = 2.0
             .to_string()
             .starts_with("config key `pso.particles` is 0"));
         let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.worlds = RunConfig::paper_worlds(Experiment::Slope);
         c.worlds[1] = World::Slope {
             angle_rad: 23.0,
             course_m: 3.9,
@@ -673,5 +933,22 @@ course_m = 2.0
             .unwrap_err()
             .to_string()
             .contains("episode.duration_s"));
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.draw = None;
+        let e = c.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("`worlds`") && e.contains("draw.per_evaluation"),
+            "{e}"
+        );
+        let mut c = RunConfig::preset(Experiment::HeightMap, Sensor::Gyro);
+        c.test.distribution = WorldDistribution::HeightMap {
+            h_max_m: [0.06, 0.04],
+            course_m: 2.0,
+        };
+        let e = c.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("test.distribution") && e.contains("low <= high"),
+            "{e}"
+        );
     }
 }

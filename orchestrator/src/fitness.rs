@@ -79,7 +79,30 @@ fn mean(integral: f64, duration: f64) -> f64 {
     }
 }
 
-/// The exponents of Eq. (20)-(21).
+/// The unit the angles of Eq. (20)-(21) are measured in. The paper does not say; it matters,
+/// since `1 / (1 + mean |angle|)` is nearly 1 for a mean of 0.025 rad but 0.41 for the same
+/// 1.4 degrees.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AngleUnit {
+    /// Radians (the default).
+    #[default]
+    Rad,
+    /// Degrees (the paper's figures show degrees).
+    Deg,
+}
+
+impl AngleUnit {
+    /// `angle_rad` in this unit.
+    pub fn of(self, angle_rad: f64) -> f64 {
+        match self {
+            AngleUnit::Rad => angle_rad,
+            AngleUnit::Deg => angle_rad.to_degrees(),
+        }
+    }
+}
+
+/// The exponents of Eq. (20)-(21) and the unit of their angles.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FitnessWeights {
@@ -87,6 +110,9 @@ pub struct FitnessWeights {
     pub beta_pitch: f64,
     /// `beta_R`.
     pub beta_roll: f64,
+    /// The angles' unit in Eq. (20)-(21).
+    #[serde(default)]
+    pub angle_unit: AngleUnit,
 }
 
 /// One episode's fitness and its factors.
@@ -100,7 +126,7 @@ pub struct EpisodeScore {
     pub theta_roll: f64,
     /// `F`, Eq. (19).
     pub fitness: f64,
-    /// Mean |pitch|, rad.
+    /// Mean |pitch|, rad (whatever the fitness's unit).
     pub mean_abs_pitch: f64,
     /// Mean |roll|, rad.
     pub mean_abs_roll: f64,
@@ -134,8 +160,8 @@ pub fn score(
         }
     }
     let (mp, mr) = (recording.mean_abs_pitch(), recording.mean_abs_roll());
-    let theta_pitch = theta(mp, weights.beta_pitch);
-    let theta_roll = theta(mr, weights.beta_roll);
+    let theta_pitch = theta(weights.angle_unit.of(mp), weights.beta_pitch);
+    let theta_roll = theta(weights.angle_unit.of(mr), weights.beta_roll);
     EpisodeScore {
         rho,
         theta_pitch,
@@ -164,11 +190,26 @@ mod tests {
     const BETA1: FitnessWeights = FitnessWeights {
         beta_pitch: 1.0,
         beta_roll: 1.0,
+        angle_unit: AngleUnit::Rad,
     };
     const BETA0: FitnessWeights = FitnessWeights {
         beta_pitch: 0.0,
         beta_roll: 0.0,
+        angle_unit: AngleUnit::Rad,
     };
+
+    #[test]
+    fn degrees_make_small_angles_count() {
+        let r = constant_episode();
+        let deg = FitnessWeights {
+            angle_unit: AngleUnit::Deg,
+            ..BETA1
+        };
+        let s = score(&r, None, deg);
+        // mean |pitch| 0.1 rad = 5.73 deg: Theta_P = 1 / 6.73.
+        assert!((s.theta_pitch - 1.0 / (1.0 + 0.1f64.to_degrees())).abs() < 1e-12);
+        assert!((s.mean_abs_pitch - 0.1).abs() < 1e-12, "reported in rad");
+    }
 
     /// 2 s at constant pitch 0.1 rad and roll -0.25 rad, 1.5 m travelled.
     fn constant_episode() -> EpisodeRecorder {
@@ -204,6 +245,7 @@ mod tests {
             FitnessWeights {
                 beta_pitch: 2.0,
                 beta_roll: 2.0,
+                angle_unit: AngleUnit::Rad,
             },
         );
         assert!((s2.theta_roll - 0.64).abs() < 1e-12);

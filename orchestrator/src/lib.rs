@@ -10,21 +10,31 @@
 //! - [`fitness`] — Eq. (19)-(21) and the per-episode [`fitness::EpisodeRecorder`];
 //! - [`episode`] — the seam to the co-simulation master;
 //! - [`cosim`] — the co-simulation master: controller FMU (or native controller) + ODE plant;
-//! - [`training`] — the PSO problem, the training run, evaluation and generalization helpers;
+//! - [`training`] — the PSO problem, the training run, validation, held-out tests;
+//! - [`parallel`] — many single episodes on worker threads (tests, validation);
+//! - [`figures`] — SVG charts (plotters) for the report;
 //! - [`rundir`] — the run directory layout and atomic writes;
 //! - [`report`] — `history.csv`, `fitness.svg`, `summary.txt`;
 //! - [`progress`] — progress bar or log lines;
+//! - [`campaign`] — `orchestrate reproduce`: experiments x sensors x repetitions, resumable;
+//! - [`reproduction`] — the campaign's REPORT.md and figures;
+//! - [`probe`] — the in-air probe of the paper's Fig. 8;
 //! - [`bench`] — episodes/s and simulated s per wall s, for N workers.
 
 #![warn(missing_docs)]
 
 pub mod bench;
+pub mod campaign;
 pub mod config;
 pub mod cosim;
 pub mod episode;
+pub mod figures;
 pub mod fitness;
+pub mod parallel;
+pub mod probe;
 pub mod progress;
 pub mod report;
+pub mod reproduction;
 pub mod rundir;
 pub mod training;
 pub mod world;

@@ -117,25 +117,50 @@ enum Command {
         #[command(flatten)]
         sim: SimArgs,
     },
-    /// Run a parameter vector and the open loop in N random worlds (paper Fig. 10 / 12).
+    /// Run a parameter vector and the open loop in N held-out worlds (paper Fig. 10 / 12).
     Generalize {
         /// Parameter file, as for `evaluate`.
         params: PathBuf,
-        /// Number of random worlds.
-        #[arg(long, default_value_t = 100)]
-        worlds: usize,
-        /// Seed of the worlds and episodes.
+        /// Number of held-out worlds [default: the configuration's test.worlds, 100].
+        #[arg(long)]
+        worlds: Option<usize>,
+        /// Seed of the worlds and episodes (the test stream: never a training world).
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Random start position within +- this many m (paper: 0.1).
-        #[arg(long, default_value_t = 0.1)]
-        start_offset: f64,
+        /// Random start position within +- this many m [default: test.start_offset_m, 0.1].
+        #[arg(long)]
+        start_offset: Option<f64>,
+        /// Which test distribution: the paper's, or the one calibrated to the paper's
+        /// open-loop success rate (see the README).
+        #[arg(long, value_enum, default_value_t = TestSet::Paper)]
+        set: TestSet,
         /// Directory for generalization.csv and generalization.svg
         /// [default: runs/generalize-EXPERIMENT-SENSOR-sSEED-TIMESTAMP].
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         #[command(flatten)]
         preset: PresetArgs,
+        #[command(flatten)]
+        sim: SimArgs,
+    },
+    /// Run the paper's experiments as one campaign (a checked-in TOML: experiments x sensors x
+    /// repetitions at a scale) and write REPORT.md with its figures; resumable.
+    Reproduce {
+        /// The campaign file (e.g. campaigns/small.toml).
+        #[arg(long, value_name = "FILE", required_unless_present = "resume")]
+        campaign: Option<PathBuf>,
+        /// Campaign directory to create [default: runs/reproduce-SCALE-TIMESTAMP].
+        #[arg(long, value_name = "DIR", conflicts_with = "resume")]
+        out: Option<PathBuf>,
+        /// Continue the campaign in DIR (after Ctrl-C or a crash): nothing done is redone.
+        #[arg(long, value_name = "DIR")]
+        resume: Option<PathBuf>,
+        /// Worker threads [default: all cores]; never changes a result.
+        #[arg(long)]
+        workers: Option<usize>,
+        /// Only rewrite REPORT.md and the figures from what the directory holds.
+        #[arg(long)]
+        report_only: bool,
         #[command(flatten)]
         sim: SimArgs,
     },
@@ -158,6 +183,15 @@ enum Command {
         #[arg(long, value_name = "FMU")]
         fmu: Option<PathBuf>,
     },
+}
+
+/// The held-out test distributions of a configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum TestSet {
+    /// `test.distribution`: the paper's test worlds.
+    Paper,
+    /// `test.calibrated`: worlds where this plant's open loop succeeds as often as the paper's.
+    Calibrated,
 }
 
 #[derive(Args, Debug)]
@@ -250,16 +284,7 @@ fn train(args: TrainArgs) -> anyhow::Result<ExitCode> {
     };
     let backend = args.sim.backend()?;
     backend.check(&config)?;
-    let stop = Arc::new(AtomicBool::new(false));
-    let flag = stop.clone();
-    ctrlc::set_handler(move || {
-        if flag.swap(true, Ordering::SeqCst) {
-            eprintln!("\nsecond Ctrl-C: exiting now (the last finished iteration's checkpoint is on disk)");
-            std::process::exit(i32::from(EXIT_INTERRUPTED));
-        }
-        eprintln!("\nCtrl-C: stopping after this iteration's checkpoint (Ctrl-C again to quit at once)");
-    })
-    .context("installing the Ctrl-C handler")?;
+    let stop = install_stop_handler()?;
     log::info!(
         "run directory {}: {} parameters, {} particles x {} iterations, {} workers, {}",
         dir.path().display(),
@@ -300,10 +325,30 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             worlds,
             seed,
             start_offset,
+            set,
             out,
             preset,
             sim,
-        }) => generalize(&params, worlds, seed, start_offset, out, &preset, &sim),
+        }) => generalize(
+            &params,
+            GeneralizeArgs {
+                worlds,
+                seed,
+                start_offset,
+                set,
+            },
+            out,
+            &preset,
+            &sim,
+        ),
+        Some(Command::Reproduce {
+            campaign,
+            out,
+            resume,
+            workers,
+            report_only,
+            sim,
+        }) => reproduce(campaign, out, resume, workers, report_only, &sim),
         Some(Command::Bench {
             episodes,
             seconds,
@@ -312,7 +357,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             fmu,
         }) => bench(episodes, seconds, &world, rounds, fmu),
         None if cli.pso => train(cli.train),
-        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, generalize, bench); see --help"),
+        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, generalize, reproduce, bench); see --help"),
     }
 }
 
@@ -451,24 +496,41 @@ fn evaluate(
     Ok(ExitCode::SUCCESS)
 }
 
+/// What `generalize` tests.
+struct GeneralizeArgs {
+    worlds: Option<usize>,
+    seed: u64,
+    start_offset: Option<f64>,
+    set: TestSet,
+}
+
 fn generalize(
     params: &Path,
-    worlds: usize,
-    seed: u64,
-    start_offset: f64,
+    args: GeneralizeArgs,
     out: Option<PathBuf>,
     preset: &PresetArgs,
     sim: &SimArgs,
 ) -> anyhow::Result<ExitCode> {
     let mut cfg = preset.resolve()?;
-    cfg.episode.start_offset_m = start_offset;
-    cfg.validate()?;
-    if worlds == 0 {
-        bail!("--worlds is 0; give at least 1");
+    if let Some(n) = args.worlds {
+        cfg.test.worlds = n;
     }
+    if let Some(o) = args.start_offset {
+        cfg.test.start_offset_m = o;
+    }
+    if args.set == TestSet::Calibrated {
+        cfg.test.distribution = cfg.test.calibrated.clone().with_context(|| {
+            format!(
+                "the {} configuration has no test.calibrated distribution",
+                serde_name(&cfg.experiment)
+            )
+        })?;
+    }
+    cfg.validate()?;
     let params = load_params_for(params, &cfg)?;
     let backend = sim.backend()?;
     backend.check(&cfg)?;
+    let seed = args.seed;
     let out = out.unwrap_or_else(|| {
         PathBuf::from("runs").join(format!(
             "generalize-{}-{}-s{seed}-{}",
@@ -479,54 +541,99 @@ fn generalize(
     });
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
     log::info!(
-        "{worlds} random {} worlds, closed and open loop, with the {}",
-        serde_name(&cfg.experiment),
+        "{} held-out worlds ({}), closed and open loop, with the {}",
+        cfg.test.worlds,
+        cfg.test.distribution,
         backend.describe()
     );
-    let g = training::generalize(&backend, &cfg, &params, worlds, seed)?;
-    let (closed, open) = g.success_rates();
-    let mean = |r: &[training::WorldResult]| {
-        r.iter().map(|w| w.score.rho).sum::<f64>() / r.len().max(1) as f64
-    };
-    let (dc, dopen) = (mean(&g.closed_loop), mean(&g.open_loop));
+    let g = training::generalize(&backend, &cfg, &params, cfg.test.worlds, seed)?;
+    let figures = g.figures(&cfg.test.success_m);
     let csv = out.join("generalization.csv");
     let svg = out.join("generalization.svg");
     let json = out.join("generalization.json");
     write_atomic(&csv, generalization_csv(&g).as_bytes())
         .with_context(|| format!("cannot write {}", csv.display()))?;
     let title = format!(
-        "{} / {}: {} random worlds, closed vs open loop",
+        "{} / {}: {} held-out worlds ({}), closed vs open loop",
         serde_name(&cfg.experiment),
         serde_name(&cfg.sensor),
-        worlds
+        cfg.test.worlds,
+        cfg.test.distribution
     );
     write_atomic(&svg, generalization_svg(&g, &title).as_bytes())
         .with_context(|| format!("cannot write {}", svg.display()))?;
     write_atomic(&json, serde_json::to_string_pretty(&g)?.as_bytes())
         .with_context(|| format!("cannot write {}", json.display()))?;
-    println!(
-        "success:  closed loop {:.0}%, open loop {:.0}% ({} worlds)",
-        100.0 * closed,
-        100.0 * open,
-        worlds
-    );
-    println!(
-        "distance: closed loop {dc:.3} m, open loop {dopen:.3} m on average ({:+.0}%)",
-        if dopen > 0.0 {
-            100.0 * (dc / dopen - 1.0)
-        } else {
-            0.0
-        }
-    );
-    println!(
-        "closed loop >= open loop in {:.0}% of the worlds",
-        100.0 * g.closed_at_least_open()
-    );
+    print!("{}", orchestrator::report::test_figures_text(&figures));
     println!(
         "results in {} (generalization.csv, .svg, .json)",
         out.display()
     );
     Ok(ExitCode::SUCCESS)
+}
+
+fn reproduce(
+    campaign: Option<PathBuf>,
+    out: Option<PathBuf>,
+    resume: Option<PathBuf>,
+    workers: Option<usize>,
+    report_only: bool,
+    sim: &SimArgs,
+) -> anyhow::Result<ExitCode> {
+    use orchestrator::campaign::{CampaignDir, CampaignRunner, CampaignSpec, CampaignStatus};
+    let (cdir, spec) = match (resume, campaign) {
+        (Some(dir), _) => CampaignDir::open(&dir)?,
+        (None, Some(file)) => {
+            let spec = CampaignSpec::load(&file)?;
+            let dir = out.unwrap_or_else(|| {
+                PathBuf::from("runs").join(format!(
+                    "reproduce-{}-{}",
+                    spec.scale,
+                    utc_stamp(std::time::SystemTime::now())
+                ))
+            });
+            (CampaignDir::create(&dir, &spec)?, spec)
+        }
+        (None, None) => bail!("give --campaign FILE or --resume DIR"),
+    };
+    let dir = cdir.path().to_path_buf();
+    if report_only {
+        orchestrator::reproduction::write_report(&spec, &cdir, CampaignStatus::Stopped)?;
+        println!("report in {}", dir.join("REPORT.md").display());
+        return Ok(ExitCode::SUCCESS);
+    }
+    let backend = sim.backend()?;
+    let stop = install_stop_handler()?;
+    let mut runner = CampaignRunner::new(&spec, cdir, &backend, stop);
+    runner.workers = workers;
+    let status = runner.run()?;
+    println!("report in {}", dir.join("REPORT.md").display());
+    Ok(match status {
+        CampaignStatus::Finished => ExitCode::SUCCESS,
+        CampaignStatus::Stopped => {
+            println!(
+                "stopped: continue with `orchestrate reproduce --resume {}`",
+                dir.display()
+            );
+            ExitCode::from(EXIT_INTERRUPTED)
+        }
+    })
+}
+
+/// Ctrl-C and SIGTERM set the returned flag (the run stops after its current iteration's
+/// checkpoint); a second one exits at once.
+fn install_stop_handler() -> anyhow::Result<Arc<AtomicBool>> {
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = stop.clone();
+    ctrlc::set_handler(move || {
+        if flag.swap(true, Ordering::SeqCst) {
+            eprintln!("\nsecond Ctrl-C: exiting now (the last finished iteration's checkpoint is on disk)");
+            std::process::exit(i32::from(EXIT_INTERRUPTED));
+        }
+        eprintln!("\nCtrl-C: stopping after this iteration's checkpoint (Ctrl-C again to quit at once)");
+    })
+    .context("installing the Ctrl-C handler")?;
+    Ok(stop)
 }
 
 fn bench(

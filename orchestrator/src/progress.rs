@@ -23,6 +23,11 @@ pub fn suspend_bar<R>(print: impl FnOnce() -> R) -> R {
 /// The progress observer.
 pub struct ProgressReporter {
     particles: usize,
+    /// Evaluations per iteration after the first (twice the particles when the personal bests
+    /// are re-evaluated), so that the ETA counts evaluations, not iterations.
+    per_iteration: u64,
+    /// Evaluations done before this session.
+    evaluations_before: u64,
     bar: Option<ProgressBar>,
     /// Log one line every this many iterations when there is no bar.
     log_every: usize,
@@ -40,7 +45,7 @@ impl ProgressReporter {
             let b = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
             b.set_style(
                 ProgressStyle::with_template(
-                    "{elapsed_precise} [{bar:30.cyan/blue}] {pos}/{len} it  {msg}  ETA {eta_precise}",
+                    "{elapsed_precise} [{bar:30.cyan/blue}] {msg}  ETA {eta_precise}",
                 )
                 .expect("a valid template")
                 .progress_chars("=> "),
@@ -49,26 +54,39 @@ impl ProgressReporter {
         });
         ProgressReporter {
             particles,
+            per_iteration: particles as u64,
+            evaluations_before: 0,
             bar,
             log_every: 1,
         }
     }
-}
 
-fn message(p: &Progress<'_>, particles: usize) -> String {
-    format!(
-        "best {:.4}  mean {:.4}  {:.1} eval/s",
-        p.stats.best_so_far,
-        p.stats.mean,
-        p.evaluations_per_second(particles)
-    )
+    /// Evaluations of a whole run of `iterations`.
+    fn total_evaluations(&self, iterations: usize) -> u64 {
+        self.particles as u64 + self.per_iteration * iterations.saturating_sub(1) as u64
+    }
+
+    fn message(&self, p: &Progress<'_>) -> String {
+        let done = p.stats.evaluations - self.evaluations_before;
+        format!(
+            "it {}/{}  best {:.4}  mean {:.4}  {:.1} eval/s",
+            p.stats.iteration + 1,
+            p.total_iterations,
+            p.stats.best_so_far,
+            p.stats.mean,
+            done as f64 / p.elapsed.as_secs_f64().max(1e-9)
+        )
+    }
 }
 
 impl Observer for ProgressReporter {
     fn on_start(&mut self, start: &RunStart<'_>) -> Result<(), BoxError> {
+        self.per_iteration =
+            self.particles as u64 * if start.config.reevaluate_bests { 2 } else { 1 };
+        self.evaluations_before = start.history.last().map_or(0, |s| s.evaluations);
         if let Some(bar) = &self.bar {
-            bar.set_length(start.config.iterations as u64);
-            bar.set_position(start.start_iteration as u64);
+            bar.set_length(self.total_evaluations(start.config.iterations));
+            bar.set_position(self.evaluations_before);
             // The ETA is estimated from this session's rate only.
             bar.reset_eta();
             bar.enable_steady_tick(Duration::from_millis(500));
@@ -90,21 +108,21 @@ impl Observer for ProgressReporter {
     fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
         match &self.bar {
             Some(bar) => {
-                bar.set_position(p.stats.iteration as u64 + 1);
-                bar.set_message(message(p, self.particles));
+                bar.set_position(p.stats.evaluations);
+                bar.set_message(self.message(p));
             }
             None => {
                 if p.stats.iteration % self.log_every == 0
                     || p.stats.iteration + 1 == p.total_iterations
                 {
-                    let done = p.stats.iteration + 1 - p.start_iteration;
-                    let left = p.total_iterations - p.stats.iteration - 1;
-                    let eta = p.elapsed.as_secs_f64() / done as f64 * left as f64;
+                    let done = p.stats.evaluations - self.evaluations_before;
+                    let left = self
+                        .total_evaluations(p.total_iterations)
+                        .saturating_sub(p.stats.evaluations);
+                    let eta = p.elapsed.as_secs_f64() / done.max(1) as f64 * left as f64;
                     log::info!(
-                        "iteration {}/{}: {} (max {:.4}, min {:.4}), ETA {:.0} s",
-                        p.stats.iteration + 1,
-                        p.total_iterations,
-                        message(p, self.particles),
+                        "{} (max {:.4}, min {:.4}), ETA {:.0} s",
+                        self.message(p),
                         p.stats.max,
                         p.stats.min,
                         eta

@@ -8,15 +8,26 @@ use pso::{BoxError, IterationStats, Observer, Progress, RunStart};
 
 use crate::rundir::write_atomic;
 
-/// The CSV header of `history.csv`.
-pub const HISTORY_HEADER: &str = "iteration,min,mean,max,best_so_far,evaluations";
+/// The CSV header of `history.csv`: the PSO's figures, then the particles' means of each
+/// evaluation's figures (`crate::training::EvaluationFigures`: mean |pitch| and |roll| in rad,
+/// share of episodes finished, distance in m; paper Fig. 11 right).
+pub const HISTORY_HEADER: &str =
+    "iteration,min,mean,max,best_so_far,evaluations,mean_abs_pitch,mean_abs_roll,success,distance";
 
 fn csv_row(s: &IterationStats) -> String {
     // `{}` prints the shortest text that reads back as the same f64.
-    format!(
-        "{},{},{},{},{},{}\n",
+    let mut row = format!(
+        "{},{},{},{},{},{}",
         s.iteration, s.min, s.mean, s.max, s.best_so_far, s.evaluations
-    )
+    );
+    let columns = crate::training::EvaluationFigures::NAMES.len();
+    for k in 0..columns {
+        match s.aux_mean.get(k) {
+            Some(v) => row += &format!(",{v}"),
+            None => row += ",",
+        }
+    }
+    row + "\n"
 }
 
 /// The whole `history.csv` text for a history.
@@ -285,6 +296,8 @@ pub struct Summary {
     pub experiment: String,
     /// The worlds, one per line.
     pub worlds: Vec<String>,
+    /// The chosen controller and its validation score (none: the PSO's best, unvalidated).
+    pub validation: Option<String>,
     /// Particles x iterations done / configured.
     pub particles: usize,
     /// Iterations done.
@@ -320,12 +333,56 @@ impl Summary {
         if let Some(i) = self.best_iteration {
             s += &format!("first reached: iteration {i}\n");
         }
+        match &self.validation {
+            Some(v) => s += &format!("chosen:        {v}\n"),
+            None => s += "chosen:        the PSO's best (not validated)\n",
+        }
         s += &format!(
             "evaluations:   {} ({:.1} s this session)\n",
             self.evaluations, self.elapsed_s
         );
         s
     }
+}
+
+/// A held-out test's figures as lines of text (what `generalize` prints).
+pub fn test_figures_text(f: &crate::training::TestFigures) -> String {
+    use crate::training::relative_change as change;
+    let mut s = String::new();
+    for (d, c, o) in &f.success {
+        s += &format!(
+            "success at {d} m: closed loop {:.0} %, open loop {:.0} % ({} worlds)\n",
+            100.0 * c,
+            100.0 * o,
+            f.worlds
+        );
+    }
+    s += &format!(
+        "closed loop >= open loop in {:.0} % of the worlds, better in {:.0} %\n",
+        100.0 * f.closed_at_least_open,
+        100.0 * f.closed_better
+    );
+    let (dc, dopen) = f.distance_m;
+    s += &format!(
+        "distance: closed loop {dc:.3} m, open loop {dopen:.3} m on average ({:+.0} %)\n",
+        100.0 * change(dc, dopen)
+    );
+    let line = |name: &str, (c, o): (f64, f64)| {
+        format!(
+            "mean |{name}|: closed loop {:.4} rad, open loop {:.4} rad ({:+.0} %)\n",
+            c,
+            o,
+            100.0 * change(c, o)
+        )
+    };
+    s += &line("pitch", f.mean_abs_pitch);
+    s += &line("roll", f.mean_abs_roll);
+    let (vc, vo) = f.speed_m_s;
+    s += &format!(
+        "speed: closed loop {vc:.3} m/s, open loop {vo:.3} m/s ({:+.1} %)\n",
+        100.0 * change(vc, vo)
+    );
+    s
 }
 
 /// The first iteration whose best-so-far equals the final best.
@@ -487,6 +544,7 @@ mod tests {
             max,
             best_so_far: best,
             evaluations: (i as u64 + 1) * 10,
+            aux_mean: vec![0.01 * i as f64, 0.02, 0.5, 1.5],
         }
     }
 
@@ -502,6 +560,9 @@ mod tests {
         assert_eq!(lines.len(), 3);
         let mean: f64 = lines[2].split(',').nth(2).unwrap().parse().unwrap();
         assert_eq!(mean, 1.0 / 3.0);
+        // The evaluation figures (paper Fig. 11 right) follow, in the header's order.
+        let row: Vec<f64> = lines[2].split(',').map(|c| c.parse().unwrap()).collect();
+        assert_eq!(row[6..], [0.01, 0.02, 0.5, 1.5]);
         assert_eq!(best_iteration(&h), Some(1));
     }
 

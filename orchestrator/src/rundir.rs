@@ -4,8 +4,12 @@
 //! RUN_DIR/
 //!   config.toml       the resolved configuration (what `--resume RUN_DIR` reads back)
 //!   checkpoint.json   the swarm after the last finished iteration (`pso` crate format)
-//!   history.csv       iteration,min,mean,max,best_so_far,evaluations
-//!   best_params.json  the best parameter vector (content defined by the backend)
+//!   history.csv       iteration,min,mean,max,best_so_far,evaluations, then the particles'
+//!                     mean |pitch|, |roll|, success share and distance
+//!   best_history.json the global best after every iteration where it changed
+//!   best_params.json  the chosen controller: the best validation candidate (or the PSO's best)
+//!   pso_best_params.json the PSO's best-so-far, before validation
+//!   validation.csv    the candidates and their validation scores
 //!   fitness.svg       min/mean/max fitness per iteration (paper Fig. 7 / 11)
 //!   summary.txt       a short human-readable summary
 //! ```
@@ -74,6 +78,12 @@ impl RunDir {
     pub const PLOT: &'static str = "fitness.svg";
     /// The summary.
     pub const SUMMARY: &'static str = "summary.txt";
+    /// The global best after every iteration where it changed (`training::BestArchive`).
+    pub const BEST_HISTORY: &'static str = "best_history.json";
+    /// The PSO's own best (before validation).
+    pub const PSO_BEST_PARAMS: &'static str = "pso_best_params.json";
+    /// The validation step's candidates and scores.
+    pub const VALIDATION: &'static str = "validation.csv";
 
     /// Creates the directory of a new run (it may exist if empty).
     pub fn create(path: &Path) -> Result<Self, RunDirError> {

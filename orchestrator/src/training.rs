@@ -7,16 +7,16 @@ use std::time::Instant;
 
 use anyhow::Context;
 use pso::{EvalContext, Problem, RunStatus, Solver};
-use rand_chacha::rand_core::RngCore;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Experiment, RunConfig};
+use crate::config::RunConfig;
 use crate::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
 use crate::fitness::{mean_fitness, score, EpisodeScore};
+use crate::parallel::{run_jobs, Job};
 use crate::progress::ProgressReporter;
 use crate::report::{best_iteration, FitnessPlot, HistoryCsv, Summary};
 use crate::rundir::{serde_name, RunDir};
-use crate::world::World;
+use crate::world::{World, WorldStream};
 
 /// An episode runner failed (wraps its `anyhow` error for the `pso` crate).
 #[derive(Debug, thiserror::Error)]
@@ -80,12 +80,66 @@ impl<'a, B: Backend> Problem for TrainingProblem<'a, B> {
         x: &[f64],
         ctx: EvalContext,
     ) -> Result<f64, RunnerError> {
-        let episodes = run_worlds(runner, self.config, x, &self.config.worlds, |w| {
-            ctx.seed_for(w)
-        })
-        .map_err(RunnerError)?;
+        self.evaluate_aux(runner, x, ctx).map(|(f, _)| f)
+    }
+
+    /// The fitness in iteration `ctx.iteration`'s worlds, with [`EvaluationFigures`] as the
+    /// auxiliary figures (history.csv's angle, success and distance columns).
+    fn evaluate_aux(
+        &self,
+        runner: &mut B::Runner<'a>,
+        x: &[f64],
+        ctx: EvalContext,
+    ) -> Result<(f64, Vec<f64>), RunnerError> {
+        let worlds = self.config.training_worlds(ctx.iteration);
+        let episodes = run_worlds(runner, self.config, x, &worlds, |w| ctx.seed_for(w))
+            .map_err(RunnerError)?;
         let scores: Vec<EpisodeScore> = episodes.into_iter().map(|(_, s)| s).collect();
-        Ok(mean_fitness(&scores))
+        Ok((
+            mean_fitness(&scores),
+            EvaluationFigures::of(&scores).to_vec(),
+        ))
+    }
+}
+
+/// An evaluation's means over its episodes, kept per iteration in the history (paper Fig. 11
+/// right plots the mean pitch and roll per iteration).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct EvaluationFigures {
+    /// Mean |pitch|, rad.
+    pub mean_abs_pitch: f64,
+    /// Mean |roll|, rad.
+    pub mean_abs_roll: f64,
+    /// Share of episodes that reached the finish line.
+    pub success: f64,
+    /// Mean distance rho, m.
+    pub distance_m: f64,
+}
+
+impl EvaluationFigures {
+    /// The names of [`EvaluationFigures::to_vec`]'s values, as history.csv's columns.
+    pub const NAMES: [&'static str; 4] = ["mean_abs_pitch", "mean_abs_roll", "success", "distance"];
+
+    /// The means over `scores` (zeros for none).
+    pub fn of(scores: &[EpisodeScore]) -> Self {
+        let n = scores.len().max(1) as f64;
+        let sum = |f: fn(&EpisodeScore) -> f64| scores.iter().map(f).sum::<f64>() / n;
+        EvaluationFigures {
+            mean_abs_pitch: sum(|s| s.mean_abs_pitch),
+            mean_abs_roll: sum(|s| s.mean_abs_roll),
+            success: sum(|s| f64::from(u8::from(s.finished))),
+            distance_m: sum(|s| s.rho),
+        }
+    }
+
+    /// As the PSO's auxiliary vector, in the order of [`EvaluationFigures::NAMES`].
+    pub fn to_vec(self) -> Vec<f64> {
+        vec![
+            self.mean_abs_pitch,
+            self.mean_abs_roll,
+            self.success,
+            self.distance_m,
+        ]
     }
 }
 
@@ -94,9 +148,9 @@ impl<'a, B: Backend> Problem for TrainingProblem<'a, B> {
 pub struct TrainingReport {
     /// Finished or stopped.
     pub status: RunStatus,
-    /// Best fitness.
+    /// The PSO's best (training) fitness.
     pub best_fitness: f64,
-    /// Best parameters.
+    /// The chosen parameters (validated, when validation is on).
     pub best_params: Vec<f64>,
     /// The summary written to `summary.txt`.
     pub summary: Summary,
@@ -149,18 +203,41 @@ pub fn train<B: Backend>(
         .with_stop_flag(stop)
         .with_observer(progress)
         .with_observer(HistoryCsv::new(dir.file(RunDir::HISTORY)))
-        .with_observer(FitnessPlot::new(dir.file(RunDir::PLOT), title));
+        .with_observer(FitnessPlot::new(dir.file(RunDir::PLOT), title))
+        .with_observer(ArchiveObserver::new(dir.file(RunDir::BEST_HISTORY)));
     let problem = TrainingProblem::new(backend, config);
     let started = Instant::now();
     let result = match start {
         Start::Fresh => solver.run(&problem)?,
         Start::Resume => solver.resume(&problem, &dir.file(RunDir::CHECKPOINT))?,
     };
-    dir.write_best_params(&backend.best_params_document(
-        config,
-        &result.best_position,
-        result.best_fitness,
-    ))?;
+    let pso_best = backend.best_params_document(config, &result.best_position, result.best_fitness);
+    dir.write(
+        RunDir::PSO_BEST_PARAMS,
+        &serde_json::to_vec_pretty(&pso_best)?,
+    )?;
+    let validated = match result.status {
+        RunStatus::Finished if config.validation.worlds > 0 => {
+            let archive = BestArchive::load(&dir.file(RunDir::BEST_HISTORY))?;
+            let candidates =
+                validation_candidates(&archive, &result.state, config.validation.candidates);
+            log::info!(
+                "choosing the controller: {} candidates on {} validation worlds",
+                candidates.len(),
+                config.validation.worlds
+            );
+            let scored = validate_candidates(backend, config, candidates)
+                .context("validating the candidates")?;
+            dir.write(RunDir::VALIDATION, validation_csv(&scored).as_bytes())?;
+            scored.into_iter().next()
+        }
+        _ => None,
+    };
+    let (chosen, chosen_fitness) = match &validated {
+        Some(v) => (&v.position, v.training_fitness),
+        None => (&result.best_position, result.best_fitness),
+    };
+    dir.write_best_params(&backend.best_params_document(config, chosen, chosen_fitness))?;
     let status = match result.status {
         RunStatus::Finished => "finished".to_string(),
         RunStatus::Stopped { next_iteration } => format!(
@@ -176,7 +253,17 @@ pub fn train<B: Backend>(
             serde_name(&config.experiment),
             serde_name(&config.sensor)
         ),
-        worlds: config.worlds.iter().map(|w| w.to_string()).collect(),
+        worlds: training_world_lines(config),
+        validation: validated.as_ref().map(|v| {
+            format!(
+                "{} (training fitness {:.4}; validation fitness {:.4}, {:.0} % of {} validation worlds finished)",
+                v.source,
+                v.training_fitness,
+                v.validation_fitness,
+                100.0 * v.validation_success,
+                config.validation.worlds
+            )
+        }),
         particles,
         iterations_done: result.history.len(),
         iterations: config.pso.iterations,
@@ -191,9 +278,34 @@ pub fn train<B: Backend>(
     Ok(TrainingReport {
         status: result.status,
         best_fitness: result.best_fitness,
-        best_params: result.best_position,
+        best_params: chosen.clone(),
         summary,
     })
+}
+
+/// The training worlds, as `summary.txt` lists them.
+fn training_world_lines(config: &RunConfig) -> Vec<String> {
+    let mut lines: Vec<String> = config.worlds.iter().map(|w| w.to_string()).collect();
+    if let Some(d) = config.draw.as_ref().filter(|d| d.per_evaluation > 0) {
+        lines.push(format!(
+            "{} drawn anew every iteration from {}",
+            d.per_evaluation, d.distribution
+        ));
+    }
+    lines
+}
+
+/// `validation.csv`: every candidate with its training and validation scores, the chosen first.
+pub fn validation_csv(scored: &[ValidatedCandidate]) -> String {
+    let mut out =
+        String::from("rank,source,training_fitness,validation_fitness,validation_success\n");
+    for (i, c) in scored.iter().enumerate() {
+        out += &format!(
+            "{i},{},{},{},{}\n",
+            c.source, c.training_fitness, c.validation_fitness, c.validation_success
+        );
+    }
+    out
 }
 
 /// One episode's result in a report of `evaluate` or `generalize`.
@@ -209,7 +321,8 @@ pub struct WorldResult {
     pub score: EpisodeScore,
 }
 
-/// Runs `params` once in each of `worlds` (episode `w` with seed `mix(seed, w)`).
+/// Runs `params` once in each of `worlds` (episode `w` with seed `mix(seed, w)`), on the
+/// configuration's worker threads.
 pub fn evaluate_in_worlds<B: Backend>(
     backend: &B,
     config: &RunConfig,
@@ -217,42 +330,206 @@ pub fn evaluate_in_worlds<B: Backend>(
     worlds: &[World],
     seed: u64,
 ) -> anyhow::Result<Vec<WorldResult>> {
-    let mut runner = backend.make_runner(0, config)?;
-    let seed_of = |w: u64| pso::seed::mix(&[seed, w]);
-    let episodes = run_worlds(&mut runner, config, params, worlds, seed_of)?;
-    Ok(episodes
-        .into_iter()
-        .zip(worlds)
-        .enumerate()
-        .map(|(w, ((outcome, score), world))| WorldResult {
-            world: world.clone(),
-            seed: seed_of(w as u64),
-            fallen: outcome.fallen || outcome.recording.diverged,
-            score,
-        })
-        .collect())
+    let jobs = world_jobs(params, worlds, seed);
+    run_jobs(backend, config, &jobs, config.pso.workers, &|_, _| {})
 }
 
-/// `n` random test worlds of the paper's generalization experiments, drawn from `seed`:
-/// slopes of 0.3-0.5 rad with a 5 m course (Section III-C); height maps of 4-6 cm with a
-/// 2 m success distance and a random map seed (Section III-D); flat ground for `flat`.
-pub fn random_worlds(experiment: Experiment, n: usize, seed: u64) -> Vec<World> {
-    let mut rng = pso::seed::rng(&[seed, u64::from_be_bytes(*b"gen.wrld")]);
-    (0..n)
-        .map(|_| match experiment {
-            Experiment::Flat => World::Flat { course_m: None },
-            Experiment::Slope => World::Slope {
-                angle_rad: 0.3 + 0.2 * pso::seed::unit(&mut rng),
-                course_m: 5.0,
-            },
-            Experiment::HeightMap => World::HeightMap {
-                h_max_m: 0.04 + 0.02 * pso::seed::unit(&mut rng),
-                // TOML integers are i64: keep the seed below 2^63.
-                seed: rng.next_u64() >> 1,
-                course_m: 2.0,
-            },
+/// The jobs of `params` in `worlds`, episode `w` with seed `mix(seed, w)`.
+fn world_jobs<'p>(params: &'p [f64], worlds: &[World], seed: u64) -> Vec<Job<'p>> {
+    worlds
+        .iter()
+        .enumerate()
+        .map(|(w, world)| Job {
+            params,
+            world: world.clone(),
+            seed: pso::seed::mix(&[seed, w as u64]),
         })
         .collect()
+}
+
+/// `n` held-out test worlds of `config` (its `test.distribution`) drawn from `seed` on the test
+/// stream, which no training or validation world comes from.
+pub fn test_worlds(config: &RunConfig, n: usize, seed: u64) -> Vec<World> {
+    config.test.distribution.draw(WorldStream::Test, seed, 0, n)
+}
+
+/// The global best after every iteration where it changed, in iteration order: the
+/// candidates of the validation step and the points of the held-out learning curve.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BestArchive {
+    /// (iteration, best-so-far fitness, position).
+    pub entries: Vec<ArchivedBest>,
+}
+
+/// One entry of [`BestArchive`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ArchivedBest {
+    /// The iteration after which this was the global best.
+    pub iteration: usize,
+    /// Its (training) fitness.
+    pub fitness: f64,
+    /// The parameter vector.
+    pub position: Vec<f64>,
+}
+
+impl BestArchive {
+    /// The best after iteration `iteration` (the last entry at or before it).
+    pub fn at(&self, iteration: usize) -> Option<&ArchivedBest> {
+        self.entries.iter().rev().find(|e| e.iteration <= iteration)
+    }
+
+    /// Reads `path` (an empty archive if there is none).
+    pub fn load(path: &std::path::Path) -> anyhow::Result<Self> {
+        match std::fs::read_to_string(path) {
+            Ok(text) => serde_json::from_str(&text)
+                .with_context(|| format!("{} is not a best archive", path.display())),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Self::default()),
+            Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
+        }
+    }
+}
+
+/// Keeps `best_history.json` (a [`BestArchive`]) in step with the run; on resume, entries of
+/// iterations the checkpoint does not hold are dropped, so the file matches an uninterrupted run.
+pub struct ArchiveObserver {
+    path: std::path::PathBuf,
+    archive: BestArchive,
+}
+
+impl ArchiveObserver {
+    /// Writes to `path`.
+    pub fn new(path: std::path::PathBuf) -> Self {
+        ArchiveObserver {
+            path,
+            archive: BestArchive::default(),
+        }
+    }
+}
+
+impl pso::Observer for ArchiveObserver {
+    fn on_start(&mut self, start: &pso::RunStart<'_>) -> Result<(), pso::BoxError> {
+        self.archive = BestArchive::load(&self.path).map_err(|e| format!("{e:#}"))?;
+        self.archive
+            .entries
+            .retain(|e| e.iteration < start.start_iteration);
+        Ok(())
+    }
+
+    fn on_iteration(&mut self, p: &pso::Progress<'_>) -> Result<(), pso::BoxError> {
+        let changed = self
+            .archive
+            .entries
+            .last()
+            .map_or(true, |e| e.position != p.best_position);
+        if changed {
+            self.archive.entries.push(ArchivedBest {
+                iteration: p.stats.iteration,
+                fitness: p.stats.best_so_far,
+                position: p.best_position.to_vec(),
+            });
+            let text = serde_json::to_string(&self.archive)?;
+            crate::rundir::write_atomic(&self.path, text.as_bytes())
+                .map_err(|e| format!("cannot write {}: {e}", self.path.display()))?;
+        }
+        Ok(())
+    }
+}
+
+/// One candidate of the validation step and its scores.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ValidatedCandidate {
+    /// Where it came from, e.g. "best after iteration 17" or "personal best of particle 3".
+    pub source: String,
+    /// Its training fitness (as the PSO saw it).
+    pub training_fitness: f64,
+    /// Mean Eq. (19) over the validation worlds.
+    pub validation_fitness: f64,
+    /// Share of validation worlds whose finish line it reached.
+    pub validation_success: f64,
+    /// The vector.
+    pub position: Vec<f64>,
+}
+
+/// The validation candidates: the latest distinct global bests first, then the personal bests
+/// of the final swarm by fitness, `n` in all, no vector twice.
+pub fn validation_candidates(
+    archive: &BestArchive,
+    state: &pso::SwarmState,
+    n: usize,
+) -> Vec<(String, f64, Vec<f64>)> {
+    let mut out: Vec<(String, f64, Vec<f64>)> = Vec::new();
+    let from_archive = archive.entries.iter().rev().take(n.div_ceil(2));
+    for e in from_archive {
+        out.push((
+            format!("best after iteration {}", e.iteration),
+            e.fitness,
+            e.position.clone(),
+        ));
+    }
+    let mut order: Vec<usize> = (0..state.best_fitness.len()).collect();
+    order.sort_by(|&a, &b| {
+        state.best_fitness[b]
+            .total_cmp(&state.best_fitness[a])
+            .then(a.cmp(&b))
+    });
+    for i in order {
+        if out.len() >= n {
+            break;
+        }
+        if out.iter().all(|(_, _, p)| *p != state.best_positions[i]) {
+            out.push((
+                format!("personal best of particle {i}"),
+                state.best_fitness[i],
+                state.best_positions[i].clone(),
+            ));
+        }
+    }
+    out.truncate(n);
+    out
+}
+
+/// Scores `candidates` on `config`'s validation worlds (the same episodes for every candidate)
+/// and returns them with their scores, the chosen one (highest validation fitness; the earlier
+/// in the list on a tie) first.
+pub fn validate_candidates<B: Backend>(
+    backend: &B,
+    config: &RunConfig,
+    candidates: Vec<(String, f64, Vec<f64>)>,
+) -> anyhow::Result<Vec<ValidatedCandidate>> {
+    let worlds = config.validation_worlds();
+    let seed = pso::seed::mix(&[config.pso.seed, u64::from_be_bytes(*b"val.epis")]);
+    let jobs: Vec<Job<'_>> = candidates
+        .iter()
+        .flat_map(|(_, _, p)| world_jobs(p, &worlds, seed))
+        .collect();
+    let results = run_jobs(backend, config, &jobs, config.pso.workers, &|_, _| {})?;
+    let mut scored: Vec<ValidatedCandidate> = candidates
+        .into_iter()
+        .zip(results.chunks(worlds.len().max(1)))
+        .map(|((source, training_fitness, position), r)| {
+            let scores: Vec<EpisodeScore> = r.iter().map(|w| w.score.clone()).collect();
+            ValidatedCandidate {
+                source,
+                training_fitness,
+                validation_fitness: mean_fitness(&scores),
+                validation_success: EvaluationFigures::of(&scores).success,
+                position,
+            }
+        })
+        .collect();
+    let best = (0..scored.len())
+        .max_by(|&a, &b| {
+            scored[a]
+                .validation_fitness
+                .total_cmp(&scored[b].validation_fitness)
+                .then(b.cmp(&a))
+        })
+        .unwrap_or(0);
+    if !scored.is_empty() {
+        let chosen = scored.remove(best);
+        scored.insert(0, chosen);
+    }
+    Ok(scored)
 }
 
 /// A parameter file as [`load_params`] read it.
@@ -322,35 +599,128 @@ pub struct Generalization {
     pub open_loop: Vec<WorldResult>,
 }
 
+/// The figures of a held-out test (paper Fig. 10 and 12, and the text around them).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TestFigures {
+    /// Worlds tested.
+    pub worlds: usize,
+    /// Success distances and the share of worlds reaching each, (distance m, closed, open);
+    /// the finish line when none are configured.
+    pub success: Vec<(f64, f64, f64)>,
+    /// Share of worlds where the closed loop's Eq. (19) fitness (with the experiment's betas:
+    /// the distance on slopes) is at least the open loop's.
+    pub closed_at_least_open: f64,
+    /// Share of worlds where it is strictly larger ("better").
+    pub closed_better: f64,
+    /// Mean distance rho, closed and open loop, m.
+    pub distance_m: (f64, f64),
+    /// Mean |pitch|, closed and open loop, rad.
+    pub mean_abs_pitch: (f64, f64),
+    /// Mean |roll|, closed and open loop, rad.
+    pub mean_abs_roll: (f64, f64),
+    /// Mean speed rho / tau, closed and open loop, m/s.
+    pub speed_m_s: (f64, f64),
+}
+
+/// `a / b - 1` (0 when `b` is 0).
+pub fn relative_change(closed: f64, open: f64) -> f64 {
+    if open != 0.0 {
+        closed / open - 1.0
+    } else {
+        0.0
+    }
+}
+
 impl Generalization {
     /// Share of worlds whose finish line was reached, closed and open loop.
     pub fn success_rates(&self) -> (f64, f64) {
-        let rate = |r: &[WorldResult]| {
-            if r.is_empty() {
-                0.0
-            } else {
-                r.iter().filter(|w| w.score.finished).count() as f64 / r.len() as f64
-            }
-        };
+        let rate = |r: &[WorldResult]| share(r, |w| w.score.finished);
         (rate(&self.closed_loop), rate(&self.open_loop))
     }
 
     /// Share of worlds where the closed loop's fitness is at least the open loop's.
     pub fn closed_at_least_open(&self) -> f64 {
+        self.paired_share(|c, o| c.score.fitness >= o.score.fitness)
+    }
+
+    fn paired_share(&self, f: impl Fn(&WorldResult, &WorldResult) -> bool) -> f64 {
         if self.closed_loop.is_empty() {
             return 0.0;
         }
-        let better = self
+        let n = self
             .closed_loop
             .iter()
             .zip(&self.open_loop)
-            .filter(|(c, o)| c.score.fitness >= o.score.fitness)
+            .filter(|(c, o)| f(c, o))
             .count();
-        better as f64 / self.closed_loop.len() as f64
+        n as f64 / self.closed_loop.len() as f64
+    }
+
+    /// The test's figures, with success measured at `success_m` (none: the finish line).
+    pub fn figures(&self, success_m: &[f64]) -> TestFigures {
+        let mean = |r: &[WorldResult], f: fn(&WorldResult) -> f64| {
+            r.iter().map(f).sum::<f64>() / r.len().max(1) as f64
+        };
+        let both =
+            |f: fn(&WorldResult) -> f64| (mean(&self.closed_loop, f), mean(&self.open_loop, f));
+        let success = if success_m.is_empty() {
+            let (c, o) = self.success_rates();
+            let finish = self.closed_loop.first().and_then(|w| w.world.finish_m());
+            finish.map(|d| vec![(d, c, o)]).unwrap_or_default()
+        } else {
+            success_m
+                .iter()
+                .map(|&d| {
+                    let reach = |r: &[WorldResult]| share(r, |w| w.score.rho >= d - 1e-9);
+                    (d, reach(&self.closed_loop), reach(&self.open_loop))
+                })
+                .collect()
+        };
+        TestFigures {
+            worlds: self.closed_loop.len(),
+            success,
+            closed_at_least_open: self.paired_share(|c, o| c.score.fitness >= o.score.fitness),
+            closed_better: self.paired_share(|c, o| c.score.fitness > o.score.fitness),
+            distance_m: both(|w| w.score.rho),
+            mean_abs_pitch: both(|w| w.score.mean_abs_pitch),
+            mean_abs_roll: both(|w| w.score.mean_abs_roll),
+            speed_m_s: both(|w| w.score.rho / w.score.duration_s.max(1e-9)),
+        }
     }
 }
 
-/// The paper's generalization test: `params` and the open loop in `n` random worlds.
+fn share(r: &[WorldResult], f: impl Fn(&WorldResult) -> bool) -> f64 {
+    if r.is_empty() {
+        0.0
+    } else {
+        r.iter().filter(|w| f(w)).count() as f64 / r.len() as f64
+    }
+}
+
+/// The held-out test: `params` and the open loop in `worlds`, the same episode seeds for both,
+/// with the configuration's test start offset.
+pub fn test_against_open_loop<B: Backend>(
+    backend: &B,
+    config: &RunConfig,
+    params: &[f64],
+    worlds: &[World],
+    seed: u64,
+) -> anyhow::Result<Generalization> {
+    let mut cfg = config.clone();
+    cfg.episode.start_offset_m = config.test.start_offset_m;
+    let open = backend.open_loop_params(config);
+    let mut jobs = world_jobs(params, worlds, seed);
+    jobs.extend(world_jobs(&open, worlds, seed));
+    let mut results = run_jobs(backend, &cfg, &jobs, cfg.pso.workers, &|_, _| {})?;
+    let open_loop = results.split_off(worlds.len());
+    Ok(Generalization {
+        closed_loop: results,
+        open_loop,
+    })
+}
+
+/// The paper's generalization test: `params` and the open loop in `n` held-out worlds of the
+/// configuration's test distribution.
 pub fn generalize<B: Backend>(
     backend: &B,
     config: &RunConfig,
@@ -358,10 +728,6 @@ pub fn generalize<B: Backend>(
     n: usize,
     seed: u64,
 ) -> anyhow::Result<Generalization> {
-    let worlds = random_worlds(config.experiment, n, seed);
-    let open = backend.open_loop_params(config);
-    Ok(Generalization {
-        closed_loop: evaluate_in_worlds(backend, config, params, &worlds, seed)?,
-        open_loop: evaluate_in_worlds(backend, config, &open, &worlds, seed)?,
-    })
+    let worlds = test_worlds(config, n, seed);
+    test_against_open_loop(backend, config, params, &worlds, seed)
 }

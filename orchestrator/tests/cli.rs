@@ -33,7 +33,7 @@ fn config_prints_a_preset_that_reads_back() {
     let path = dir.join("c.toml");
     std::fs::write(&path, &out).unwrap();
     let cfg = orchestrator::config::RunConfig::from_resolved_file(&path).unwrap();
-    assert_eq!(cfg.worlds.len(), 3);
+    assert_eq!(cfg.training_worlds(0).len(), 4);
     assert_eq!(cfg.inputs(), 11);
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -182,7 +182,10 @@ fn evaluate_and_generalize_run_the_real_plant() {
         &dir,
     );
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("success:") && out.contains("gen"), "{out}");
+    assert!(
+        out.contains("success at 5 m:") && out.contains("gen"),
+        "{out}"
+    );
     let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3);
     assert!(std::fs::read_to_string(dir.join("gen/generalization.svg"))

@@ -383,6 +383,7 @@ fn fitness_is_a_function_of_the_parameters_unless_the_solver_is_resampled() {
     cfg.episode.start_offset_m = 0.0;
     cfg.episode.gyro_noise_rad_s = 0.0;
     cfg.episode.duration_s = 2.0;
+    cfg.episode.resample_solver = false;
     let world = World::Slope {
         angle_rad: 0.4,
         course_m: 3.9,

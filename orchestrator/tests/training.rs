@@ -25,6 +25,11 @@ fn small_config(workers: usize) -> RunConfig {
     c.episode.duration_s = 0.6;
     c.fitness.beta_pitch = 1.0;
     c.fitness.beta_roll = 1.0;
+    if let Some(d) = &mut c.draw {
+        d.per_evaluation = 2;
+    }
+    c.validation.worlds = 3;
+    c.validation.candidates = 3;
     c
 }
 
@@ -46,12 +51,17 @@ fn a_run_fills_its_directory() {
 
     let csv = read(&dir, RunDir::HISTORY);
     let rows: Vec<&str> = csv.lines().collect();
-    assert_eq!(rows[0], "iteration,min,mean,max,best_so_far,evaluations");
+    assert_eq!(rows[0], orchestrator::report::HISTORY_HEADER);
     assert_eq!(rows.len(), 7);
     let last: Vec<f64> = rows[6].split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(last[0], 5.0);
     assert_eq!(last[4], report.best_fitness);
     assert_eq!(last[5], 48.0);
+    // Mean |pitch| of the particles: the fake tilts by 0.05 + 0.1 |params[1]|.
+    assert!((0.05..0.06).contains(&last[6]), "{}", last[6]);
+    // The fake's episodes never reach a finish line: success 0, distance ~3 m less the slope.
+    assert_eq!(last[8], 0.0);
+    assert!((2.4..2.8).contains(&last[9]), "{}", last[9]);
     // The fake robot walks about 3 m minus the slope angle, tilted by > 0.05 rad: the fitness of
     // a near-zero vector is (3 - 0.4 - ...) * Theta_P * Theta_R, well inside (1.5, 3).
     assert!(
@@ -60,13 +70,26 @@ fn a_run_fills_its_directory() {
         report.best_fitness
     );
 
-    let best: serde_json::Value = serde_json::from_str(&read(&dir, RunDir::BEST_PARAMS)).unwrap();
-    assert_eq!(best["params"].as_array().unwrap().len(), 68);
-    assert_eq!(best["fitness"].as_f64().unwrap(), report.best_fitness);
+    let pso_best: serde_json::Value =
+        serde_json::from_str(&read(&dir, RunDir::PSO_BEST_PARAMS)).unwrap();
+    assert_eq!(pso_best["params"].as_array().unwrap().len(), 68);
+    assert_eq!(pso_best["fitness"].as_f64().unwrap(), report.best_fitness);
+    // best_params.json is the validation's choice: the first row of validation.csv, whose
+    // validation fitness is the highest.
     assert_eq!(
         training::load_params(&dir.join(RunDir::BEST_PARAMS)).unwrap(),
         report.best_params
     );
+    let validation = read(&dir, RunDir::VALIDATION);
+    let scores: Vec<f64> = validation
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(3).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(scores.len(), 3, "{validation}");
+    assert!(scores.iter().all(|&v| v <= scores[0]), "{validation}");
+    let archive = training::BestArchive::load(&dir.join(RunDir::BEST_HISTORY)).unwrap();
+    assert_eq!(archive.entries.last().unwrap().fitness, report.best_fitness);
 
     let svg = read(&dir, RunDir::PLOT);
     assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4);
@@ -91,7 +114,13 @@ fn one_and_two_workers_write_identical_results() {
     let (a, b) = (tmp.join("one"), tmp.join("two"));
     run(&small_config(1), &a, Start::Fresh, false);
     run(&small_config(2), &b, Start::Fresh, false);
-    for f in [RunDir::HISTORY, RunDir::BEST_PARAMS, RunDir::PLOT] {
+    for f in [
+        RunDir::HISTORY,
+        RunDir::BEST_PARAMS,
+        RunDir::BEST_HISTORY,
+        RunDir::VALIDATION,
+        RunDir::PLOT,
+    ] {
         assert_eq!(read(&a, f), read(&b, f), "{f} differs");
     }
 }
@@ -113,6 +142,9 @@ fn stop_then_resume_equals_the_uninterrupted_run() {
     for f in [
         RunDir::HISTORY,
         RunDir::BEST_PARAMS,
+        RunDir::PSO_BEST_PARAMS,
+        RunDir::BEST_HISTORY,
+        RunDir::VALIDATION,
         RunDir::CHECKPOINT,
         RunDir::PLOT,
     ] {
@@ -126,7 +158,7 @@ fn resuming_with_another_problem_is_refused() {
     let dir = tmp.join("run");
     run(&small_config(1), &dir, Start::Fresh, true);
     let mut cfg = small_config(1);
-    cfg.worlds.pop();
+    cfg.draw.as_mut().unwrap().per_evaluation = 1;
     let sim = FakeSimulation::new(&cfg);
     let rd = RunDir::open_for_resume(&dir).unwrap().0;
     let err = training::train(
@@ -211,10 +243,11 @@ fn a_directory_with_a_run_is_not_overwritten() {
 }
 
 #[test]
-fn generalization_draws_the_papers_worlds_and_compares_with_the_open_loop() {
-    let worlds = training::random_worlds(Experiment::Slope, 50, 3);
-    assert_eq!(worlds, training::random_worlds(Experiment::Slope, 50, 3));
-    assert_ne!(worlds, training::random_worlds(Experiment::Slope, 50, 4));
+fn held_out_tests_draw_the_papers_worlds_and_compare_with_the_open_loop() {
+    let slope = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    let worlds = training::test_worlds(&slope, 50, 3);
+    assert_eq!(worlds, training::test_worlds(&slope, 50, 3));
+    assert_ne!(worlds, training::test_worlds(&slope, 50, 4));
     for w in &worlds {
         let World::Slope {
             angle_rad,
@@ -225,17 +258,29 @@ fn generalization_draws_the_papers_worlds_and_compares_with_the_open_loop() {
         };
         assert!((0.3..=0.5).contains(&angle_rad) && course_m == 5.0);
     }
-    for w in training::random_worlds(Experiment::HeightMap, 50, 3) {
+    // No test world is a training or validation world (height maps: the seeds).
+    let maps = RunConfig::preset(Experiment::HeightMap, Sensor::Gyro);
+    let seed_of = |w: &World| match *w {
+        World::HeightMap { seed, .. } => seed,
+        _ => panic!(),
+    };
+    let training: std::collections::HashSet<u64> = (0..100)
+        .flat_map(|i| maps.training_worlds(i))
+        .chain(maps.validation_worlds())
+        .map(|w| seed_of(&w))
+        .collect();
+    for w in training::test_worlds(&maps, 100, maps.pso.seed) {
         let World::HeightMap {
             h_max_m, course_m, ..
         } = w
         else {
             panic!()
         };
-        assert!((0.04..=0.06).contains(&h_max_m) && course_m == 2.0);
+        assert!((0.04..=0.06).contains(&h_max_m) && course_m == 2.9);
+        assert!(!training.contains(&seed_of(&w)));
     }
     let mut cfg = small_config(1);
-    cfg.worlds = vec![World::Flat { course_m: None }];
+    cfg.test.distribution = orchestrator::world::WorldDistribution::Flat { course_m: None };
     let sim = FakeSimulation::new(&cfg);
     // A vector at the fake optimum (0.3 everywhere, but params[1] tilts the trunk).
     let mut good = vec![0.3; cfg.parameter_count()];
@@ -248,4 +293,35 @@ fn generalization_draws_the_papers_worlds_and_compares_with_the_open_loop() {
         .iter()
         .zip(&g.open_loop)
         .all(|(c, o)| c.seed == o.seed));
+    let f = g.figures(&[]);
+    assert_eq!((f.closed_at_least_open, f.closed_better), (1.0, 1.0));
+    assert!(f.distance_m.0 > f.distance_m.1);
+}
+
+#[test]
+fn validation_chooses_the_candidate_that_is_best_on_new_worlds() {
+    let cfg = small_config(2);
+    let sim = FakeSimulation::new(&cfg);
+    let n = cfg.parameter_count();
+    // The fake walks farthest at 0.3 everywhere: the candidate listed last with the worst
+    // training fitness is the one validation must choose.
+    let candidates = vec![
+        ("lucky".to_string(), 9.0, vec![0.0; n]),
+        ("far off".to_string(), 5.0, vec![-0.5; n]),
+        ("good".to_string(), 1.0, vec![0.3; n]),
+    ];
+    let scored = training::validate_candidates(&sim, &cfg, candidates).unwrap();
+    assert_eq!(scored[0].source, "good");
+    assert_eq!(scored.len(), 3);
+    assert!(scored[0].validation_fitness > scored[1].validation_fitness);
+    // One or two workers: the same scores, bit for bit.
+    let mut one = cfg.clone();
+    one.pso.workers = 1;
+    let again =
+        training::validate_candidates(&sim, &one, vec![("good".to_string(), 1.0, vec![0.3; n])])
+            .unwrap();
+    assert_eq!(
+        again[0].validation_fitness.to_bits(),
+        scored[0].validation_fitness.to_bits()
+    );
 }

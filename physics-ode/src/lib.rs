@@ -8,6 +8,8 @@
 //! - [`camera`]: the trunk camera (crate `vision`) as a plant sensor: the terrain as a ray-cast
 //!   surface, frames every camera period, 2K optical-flow values ([`Plant::flow`]).
 //! - [`episode`]: running a policy for N seconds, summary figures, trajectory CSV.
+//! - [`hold`]: a trunk held on a prescribed trajectory ([`Plant::hold_trunk`]), e.g. the robot
+//!   actuated in the air (paper Fig. 8).
 //! - `ode` (private): the thin RAII layer over the bindings; `sys`: the raw bindgen output.
 //! - [`math`]: the `static inline` helpers of ODE's odemath.h, rewritten in Rust.
 //! - [`rng`]: a per-thread replacement for ODE's random generator (reproducible QuickStep).
@@ -21,6 +23,7 @@
 
 pub mod camera;
 pub mod episode;
+pub mod hold;
 pub mod math;
 pub mod model;
 mod ode;
@@ -31,6 +34,7 @@ pub mod terrain;
 
 pub use camera::{CameraSensor, TerrainSurface};
 pub use episode::{run_episode, run_episode_with, EpisodeStats, TrajectoryWriter};
+pub use hold::{HeldPose, TrunkHold};
 pub use model::RobotSpec;
 pub use plant::{FallReason, Observation, Plant, PlantConfig, PlantError, Status};
 pub use terrain::{HeightGrid, Terrain, TerrainError, TerrainSpec};

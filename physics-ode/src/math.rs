@@ -86,6 +86,64 @@ pub fn axis_angle(axis: Vec3, angle: f64) -> [f64; 12] {
     ]
 }
 
+/// `A B` for two ODE row-major 3x4 rotations (`dMultiply0_333`).
+pub fn mat_mul(a: &[f64; 12], b: &[f64; 12]) -> [f64; 12] {
+    let mut c = [0.0; 12];
+    for r in 0..3 {
+        for k in 0..3 {
+            c[4 * r + k] = (0..3).map(|j| a[4 * r + j] * b[4 * j + k]).sum();
+        }
+    }
+    c
+}
+
+/// `A B^T` for two ODE row-major 3x4 rotations (`dMultiply2_333`); with rotations, the
+/// rotation taking frame `b` to frame `a`.
+pub fn mat_mul_t(a: &[f64; 12], b: &[f64; 12]) -> [f64; 12] {
+    let mut c = [0.0; 12];
+    for r in 0..3 {
+        for k in 0..3 {
+            c[4 * r + k] = (0..3).map(|j| a[4 * r + j] * b[4 * k + j]).sum();
+        }
+    }
+    c
+}
+
+/// The body-to-world rotation of roll, pitch, yaw (rad), Z-Y-X: the inverse of [`rpy`] for
+/// |pitch| < pi/2. `R = Rz(yaw) Ry(pitch) Rx(roll)`.
+pub fn rpy_matrix(rpy: Vec3) -> [f64; 12] {
+    let (sr, cr) = rpy[0].sin_cos();
+    let (sp, cp) = rpy[1].sin_cos();
+    let (sy, cy) = rpy[2].sin_cos();
+    [
+        cy * cp,
+        cy * sp * sr - sy * cr,
+        cy * sp * cr + sy * sr,
+        0.0,
+        sy * cp,
+        sy * sp * sr + cy * cr,
+        sy * sp * cr - cy * sr,
+        0.0,
+        -sp,
+        cp * sr,
+        cp * cr,
+        0.0,
+    ]
+}
+
+/// Body-frame angular velocity (rad/s) of a Z-Y-X attitude `rpy` changing at `rpy_rate`
+/// (rad/s each): what a trunk-fixed gyro reads. A pure pitch rate reads on the y axis.
+pub fn body_rate_from_rpy(rpy: Vec3, rpy_rate: Vec3) -> Vec3 {
+    let (sr, cr) = rpy[0].sin_cos();
+    let (sp, cp) = rpy[1].sin_cos();
+    let [dr, dp, dy] = rpy_rate;
+    [
+        dr - dy * sp,
+        dp * cr + dy * sr * cp,
+        -dp * sr + dy * cr * cp,
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -110,5 +168,26 @@ mod tests {
         let back = mat_t_vec(&r, mat_vec(&r, v));
         assert!(norm(sub(back, v)) < 1e-12);
         assert!((dot(cross(v, [1.0, 2.0, 3.0]), v)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rpy_matrix_inverts_rpy_and_rates_match_finite_differences() {
+        let e = [0.2, -0.3, 1.1];
+        let r = rpy_matrix(e);
+        assert!(norm(sub(rpy(&r), e)) < 1e-12);
+        let d = [0.7, -1.3, 0.4];
+        // R(t + h) ~ (I + h [w_world]x) R(t): the world rate from a central difference.
+        let h = 1e-6;
+        let at = |s: f64| rpy_matrix(add_scaled(e, s, d));
+        let dr = mat_mul_t(&at(h), &at(-h));
+        let w_world = [
+            (dr[9] - dr[6]) / (4.0 * h),
+            (dr[2] - dr[8]) / (4.0 * h),
+            (dr[4] - dr[1]) / (4.0 * h),
+        ];
+        let w_body = mat_t_vec(&r, w_world);
+        assert!(norm(sub(w_body, body_rate_from_rpy(e, d))) < 1e-8);
+        let i = mat_mul(&r, &axis_angle([0.0, 0.0, 1.0], 0.0));
+        assert!(i.iter().zip(&r).all(|(a, b)| (a - b).abs() < 1e-15));
     }
 }

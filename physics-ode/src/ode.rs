@@ -221,6 +221,27 @@ impl Body {
         // SAFETY: valid body.
         unsafe { sys::dBodySetLinearVel(self.0, v[0], v[1], v[2]) };
     }
+    pub(crate) fn set_angular_vel(self, w: Vec3) {
+        // SAFETY: valid body.
+        unsafe { sys::dBodySetAngularVel(self.0, w[0], w[1], w[2]) };
+    }
+    /// Makes the body kinematic (`true`: infinite mass, moved only by its set velocity and
+    /// pose, unaffected by forces and joints) or dynamic again (`false`: its mass restored).
+    pub(crate) fn set_kinematic(self, on: bool) {
+        // SAFETY: valid body; ODE keeps the body's mass record while it is kinematic and
+        // dBodySetDynamic restores it.
+        unsafe {
+            if on {
+                sys::dBodySetKinematic(self.0);
+            } else {
+                sys::dBodySetDynamic(self.0);
+            }
+        }
+    }
+    pub(crate) fn is_kinematic(self) -> bool {
+        // SAFETY: valid body.
+        unsafe { sys::dBodyIsKinematic(self.0) != 0 }
+    }
     pub(crate) fn rotation(self) -> [f64; 12] {
         let mut r = [0.0; 12];
         // SAFETY: ODE returns a pointer to the body's 12-double dMatrix3.

@@ -12,7 +12,7 @@
 //! | exploding body | linear speed > `max_speed` (20 m/s) or angular speed > `max_angular_speed` (200 rad/s) |
 //! | fell through the ground | trunk centre more than 0.5 m below the ground under it |
 //! | trunk contact | the trunk box touches the ground |
-//! | tilt | angle between the trunk's up axis and the terrain's reference normal > `fall_tilt` (1.0 rad = 57 deg) |
+//! | tilt | angle between the trunk's up axis and the terrain's reference normal > `fall_tilt` (1.0 rad = 57 deg); not checked while the trunk is held ([`Plant::hold_trunk`]) |
 //!
 //! Reproducibility: the same robot spec, terrain, config and targets give bit-identical
 //! trajectories in a fresh plant, on any thread and with other plants stepping in parallel
@@ -21,7 +21,8 @@
 //! around its own steps (so even plants interleaved on one thread do not disturb each other).
 
 use crate::camera::{self, CameraSensor};
-use crate::math::{dot, mat_t_vec, mat_vec, norm, rpy, Vec3};
+use crate::hold::{HeldPose, TrunkHold};
+use crate::math::{add_scaled, dot, mat_mul, mat_mul_t, mat_t_vec, mat_vec, norm, rpy, sub, Vec3};
 use crate::model::{self, knee_sign, RobotParts, RobotSpec, HIP_SIGN};
 use crate::ode::{self, Geom, JointGroup, JointKind, TriMesh, World};
 use crate::rng;
@@ -243,6 +244,8 @@ pub struct Plant {
     noise: ChaCha8Rng,
     start_x: f64,
     camera: Option<CameraSensor>,
+    /// The trunk's prescribed trajectory while it is held (kinematic), else `None`.
+    hold: Option<TrunkHold>,
 }
 
 impl Plant {
@@ -322,6 +325,7 @@ impl Plant {
             noise: ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x6779_726f_6e6f_6973),
             start_x: cfg.start_x,
             camera,
+            hold: None,
         };
         plant.init_joints();
         // Frame 0 at t = 0 (its flow is zero: no previous frame).
@@ -520,6 +524,12 @@ impl Plant {
         self.contact_group.empty();
         self.time = (self.steps + 1) as f64 * self.cfg.dt;
         self.steps += 1;
+        if let Some(pose) = self.hold.as_ref().map(|h| h.at(self.time)) {
+            self.apply_hold(&pose, false);
+        }
+        if self.status != Status::Running {
+            return;
+        }
         self.check();
         if self.camera.as_ref().is_some_and(|c| c.is_due(self.time)) {
             self.sample_camera();
@@ -619,7 +629,7 @@ impl Plant {
         let tilt = dot(up, self.terrain.reference_normal(p[0]))
             .clamp(-1.0, 1.0)
             .acos();
-        if tilt > self.cfg.fall_tilt {
+        if tilt > self.cfg.fall_tilt && self.hold.is_none() {
             self.fall(FallReason::Tilt(tilt));
             return;
         }
@@ -679,6 +689,68 @@ impl Plant {
             foot_forces: self.foot_forces,
             status: self.status.clone(),
         }
+    }
+
+    /// Holds the trunk on the trajectory `hold` from now on (see [`crate::hold`]): the trunk
+    /// body becomes kinematic and, now and after every physics step, its position,
+    /// orientation, linear and angular velocity are set to `hold.at(time)`, so the gyro reads
+    /// the trajectory's body-frame rate ([`HeldPose::body_rate`]) and
+    /// [`Observation::rpy`] its attitude (to rounding). The legs stay dynamic and follow the
+    /// joint targets. At this call the legs are carried rigidly with the trunk to its new pose
+    /// (their velocities are kept). While held, the tilt fall check is off (the attitude is
+    /// prescribed); the numerical checks and trunk contact still end the episode. A new call
+    /// replaces the trajectory; a non-finite pose ends the episode
+    /// ([`FallReason::NonFiniteState`]).
+    ///
+    /// To actuate the robot in the air, build the plant with [`PlantConfig::start_height`]
+    /// high enough that the feet cannot reach the ground (e.g. 0.5 m) and hold the trunk at
+    /// its start position.
+    pub fn hold_trunk(&mut self, hold: TrunkHold) {
+        let pose = hold.at(self.time);
+        self.robot.trunk.set_kinematic(true);
+        self.hold = Some(hold);
+        self.apply_hold(&pose, true);
+    }
+
+    /// Lets the trunk go (dynamic again, its mass restored, keeping its last velocity) and
+    /// returns the trajectory it was held on, if any.
+    pub fn release_trunk(&mut self) -> Option<TrunkHold> {
+        self.robot.trunk.set_kinematic(false);
+        self.hold.take()
+    }
+
+    /// Whether the trunk is held ([`Self::hold_trunk`]).
+    pub fn is_trunk_held(&self) -> bool {
+        self.hold.is_some() && self.robot.trunk.is_kinematic()
+    }
+
+    /// Puts the held trunk at `pose`; with `carry_legs`, moves every other body rigidly with it.
+    fn apply_hold(&mut self, pose: &HeldPose, carry_legs: bool) {
+        let finite = [pose.position, pose.velocity, pose.rpy, pose.rpy_rate]
+            .iter()
+            .flatten()
+            .all(|x| x.is_finite());
+        if !finite {
+            self.fall(FallReason::NonFiniteState);
+            return;
+        }
+        let trunk = self.robot.trunk;
+        let r_new = pose.rotation();
+        if carry_legs {
+            let (p_old, r_old) = (trunk.position(), trunk.rotation());
+            let delta = mat_mul_t(&r_new, &r_old);
+            for b in self.robot.bodies.iter().filter(|b| b.0 != trunk.0) {
+                let rel = mat_vec(&delta, sub(b.position(), p_old));
+                b.set_position(add_scaled(pose.position, 1.0, rel));
+                b.set_rotation(&mat_mul(&delta, &b.rotation()));
+            }
+        }
+        trunk.set_position(pose.position);
+        trunk.set_rotation(&r_new);
+        // ODE stores the rotation through a normalised quaternion, so R differs from r_new by
+        // rounding: the world rate is built from ODE's own R, which the gyro's R^T undoes.
+        trunk.set_angular_vel(mat_vec(&trunk.rotation(), pose.body_rate()));
+        trunk.set_linear_vel(pose.velocity);
     }
 
     /// Sets the trunk's linear velocity (m/s): for tests of the free-flying body.

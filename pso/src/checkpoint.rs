@@ -38,6 +38,9 @@ pub struct RunFingerprint {
     pub direction: Direction,
     /// Run seed.
     pub seed: u64,
+    /// Noise-resistant re-evaluation of the personal bests.
+    #[serde(default)]
+    pub reevaluate_bests: bool,
     /// Search space (bounds and init range).
     pub space: SearchSpace,
     /// The caller's description of its problem (e.g. experiment and sensor), compared verbatim;
@@ -58,6 +61,7 @@ impl RunFingerprint {
             boundary: config.boundary,
             direction: config.direction,
             seed: config.seed,
+            reevaluate_bests: config.reevaluate_bests,
             space: space.clone(),
             problem: problem.to_string(),
         }
@@ -76,6 +80,13 @@ impl RunFingerprint {
         show("dimension", &self.dimension, &now.dimension)
             .or_else(|| show("particles", &self.particles, &now.particles))
             .or_else(|| show("seed", &self.seed, &now.seed))
+            .or_else(|| {
+                show(
+                    "reevaluate_bests",
+                    &self.reevaluate_bests,
+                    &now.reevaluate_bests,
+                )
+            })
             .or_else(|| show("direction", &self.direction, &now.direction))
             .or_else(|| show("topology", &self.topology, &now.topology))
             .or_else(|| show("boundary", &self.boundary, &now.boundary))

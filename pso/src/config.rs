@@ -89,6 +89,12 @@ pub struct PsoConfig {
     pub seed: u64,
     /// Worker threads. Never changes the result, so it is not part of the checkpoint fingerprint.
     pub workers: usize,
+    /// Noise-resistant PSO (Pugh, Martinoli and Zhang, 2005): every iteration also re-evaluates
+    /// each personal best, and a personal best's fitness is the mean of all its evaluations.
+    /// For a noisy fitness (random worlds, start offsets), where a plain PSO keeps the luckiest
+    /// score a position ever got and steers the swarm by luck. Doubles the evaluations of every
+    /// iteration after the first.
+    pub reevaluate_bests: bool,
 }
 
 impl Default for PsoConfig {
@@ -104,6 +110,7 @@ impl Default for PsoConfig {
             direction: Direction::Minimize,
             seed: 0,
             workers: 1,
+            reevaluate_bests: false,
         }
     }
 }

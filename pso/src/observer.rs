@@ -29,6 +29,10 @@ pub struct IterationStats {
     pub best_so_far: f64,
     /// Evaluations done up to and including this iteration.
     pub evaluations: u64,
+    /// The particles' mean of each auxiliary figure of [`crate::Problem::evaluate_aux`]
+    /// (summed in particle order; empty when the problem gives none).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub aux_mean: Vec<f64>,
 }
 
 /// What an observer learns when a run (or a resumed run) starts.

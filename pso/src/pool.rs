@@ -20,7 +20,7 @@ enum Message {
     StartFailed(BoxError),
     Done {
         particle: usize,
-        result: Result<f64, BoxError>,
+        result: Result<(f64, Vec<f64>), BoxError>,
     },
     Panicked {
         ctx: Option<EvalContext>,
@@ -37,12 +37,13 @@ pub(crate) struct Evaluator<'a> {
 }
 
 impl Evaluator<'_> {
-    /// The fitness of each position of iteration `iteration`, indexed like `positions`.
+    /// The fitness and auxiliary figures of each position of iteration `iteration`, indexed
+    /// like `positions`.
     pub(crate) fn evaluate(
         &mut self,
         iteration: usize,
         positions: &[Vec<f64>],
-    ) -> Result<Vec<f64>, PsoError> {
+    ) -> Result<(Vec<f64>, Vec<Vec<f64>>), PsoError> {
         let jobs = self.jobs.as_ref().expect("evaluator is open");
         for (particle, x) in positions.iter().enumerate() {
             let ctx = EvalContext {
@@ -54,13 +55,17 @@ impl Evaluator<'_> {
             let _ = jobs.send(Job { x: x.clone(), ctx });
         }
         let mut fitness = vec![f64::NAN; positions.len()];
+        let mut aux = vec![Vec::new(); positions.len()];
         for _ in 0..positions.len() {
             let (worker, message) = self.results.recv().expect("workers outlive the evaluator");
             match message {
                 Message::Done {
                     particle,
-                    result: Ok(f),
-                } => fitness[particle] = f,
+                    result: Ok((f, a)),
+                } => {
+                    fitness[particle] = f;
+                    aux[particle] = a;
+                }
                 Message::Done {
                     particle,
                     result: Err(source),
@@ -82,7 +87,7 @@ impl Evaluator<'_> {
                 Message::Ready | Message::StartFailed(_) => unreachable!("handshake is over"),
             }
         }
-        Ok(fitness)
+        Ok((fitness, aux))
     }
 
     fn fail(&mut self, error: PsoError) -> PsoError {
@@ -194,7 +199,7 @@ fn worker_loop<P: Problem>(
             return;
         }
         let outcome = catch_unwind(AssertUnwindSafe(|| {
-            problem.evaluate(&mut worker, &job.x, job.ctx)
+            problem.evaluate_aux(&mut worker, &job.x, job.ctx)
         }));
         match outcome {
             Ok(result) => send(Message::Done {

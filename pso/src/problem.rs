@@ -64,6 +64,19 @@ pub trait Problem: Sync {
         x: &[f64],
         ctx: EvalContext,
     ) -> Result<f64, Self::Error>;
+
+    /// The fitness of `x` and auxiliary figures of the evaluation (e.g. the mean pitch and roll
+    /// behind a locomotion fitness), averaged per iteration into
+    /// [`crate::IterationStats::aux_mean`] and checkpointed with it. Every evaluation of a run
+    /// returns the same number of figures. Default: [`Problem::evaluate`] with none.
+    fn evaluate_aux(
+        &self,
+        worker: &mut Self::Worker,
+        x: &[f64],
+        ctx: EvalContext,
+    ) -> Result<(f64, Vec<f64>), Self::Error> {
+        self.evaluate(worker, x, ctx).map(|f| (f, Vec::new()))
+    }
 }
 
 /// A [`Problem`] made of a plain closure `Fn(&[f64]) -> f64` (benchmark functions, tests).

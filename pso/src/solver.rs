@@ -165,8 +165,23 @@ impl<'o> Solver<'o> {
             let workers = config.workers.min(config.particles);
             status = pool::with_workers(problem, workers, config.seed, |evaluator| {
                 while state.next_iteration < config.iterations {
-                    let fitness = evaluator.evaluate(state.next_iteration, &state.positions)?;
-                    let stats = state.absorb(&fitness, config.direction)?.clone();
+                    let it = state.next_iteration;
+                    let (fitness, aux) = if config.reevaluate_bests && it > 0 {
+                        // One batch: the new positions, then the personal bests (particle
+                        // indices n..2n, so their episodes have seeds of their own).
+                        let mut batch = state.positions.clone();
+                        batch.extend(state.best_positions.iter().cloned());
+                        let (mut f, mut a) = evaluator.evaluate(it, &batch)?;
+                        let again = f.split_off(state.positions.len());
+                        a.truncate(state.positions.len());
+                        state.absorb_reevaluations(&again)?;
+                        (f, a)
+                    } else {
+                        evaluator.evaluate(it, &state.positions)?
+                    };
+                    let stats = state
+                        .absorb_with_aux(&fitness, &aux, config.direction)?
+                        .clone();
                     // Moving right away (also after the last iteration) makes the checkpoint a
                     // state that starts with an evaluation, and lets a run be extended.
                     state.advance(config, space);

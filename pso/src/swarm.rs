@@ -22,9 +22,13 @@ pub struct SwarmState {
     pub velocities: Vec<Vec<f64>>,
     /// Personal best positions.
     pub best_positions: Vec<Vec<f64>>,
-    /// Personal best fitness values.
+    /// Personal best fitness values (with re-evaluation: the mean of the best's evaluations).
     #[serde(with = "crate::json_f64::vec")]
     pub best_fitness: Vec<f64>,
+    /// How many evaluations each personal best's fitness is the mean of (empty when the run
+    /// does not re-evaluate its bests).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub best_evaluations: Vec<u32>,
     /// Index of the particle holding the swarm's best personal best.
     pub global_best_particle: usize,
     /// Evaluations done so far.
@@ -66,7 +70,28 @@ impl SwarmState {
             global_best_particle: 0,
             evaluations: 0,
             history: Vec::new(),
+            best_evaluations: Vec::new(),
         }
+    }
+
+    /// Folds re-evaluations of the personal bests (indexed by particle) into their fitness: each
+    /// becomes the mean of all the evaluations of its position (noise-resistant PSO). Call
+    /// before [`SwarmState::absorb_with_aux`] of the same iteration.
+    pub fn absorb_reevaluations(&mut self, fitness: &[f64]) -> Result<(), PsoError> {
+        if let Some(particle) = fitness.iter().position(|f| f.is_nan()) {
+            return Err(PsoError::NanFitness {
+                iteration: self.next_iteration,
+                particle,
+            });
+        }
+        self.best_evaluations.resize(self.best_fitness.len(), 1);
+        for (i, &f) in fitness.iter().enumerate() {
+            let k = f64::from(self.best_evaluations[i]);
+            self.best_fitness[i] = (self.best_fitness[i] * k + f) / (k + 1.0);
+            self.best_evaluations[i] += 1;
+        }
+        self.evaluations += fitness.len() as u64;
+        Ok(())
     }
 
     /// The best position found so far.
@@ -86,6 +111,17 @@ impl SwarmState {
         fitness: &[f64],
         direction: Direction,
     ) -> Result<&IterationStats, PsoError> {
+        self.absorb_with_aux(fitness, &[], direction)
+    }
+
+    /// [`SwarmState::absorb`] with each particle's auxiliary figures (indexed by particle, all
+    /// of one length; or none), whose particle means go into [`IterationStats::aux_mean`].
+    pub fn absorb_with_aux(
+        &mut self,
+        fitness: &[f64],
+        aux: &[Vec<f64>],
+        direction: Direction,
+    ) -> Result<&IterationStats, PsoError> {
         let iteration = self.next_iteration;
         if let Some(particle) = fitness.iter().position(|f| f.is_nan()) {
             return Err(PsoError::NanFitness {
@@ -99,6 +135,9 @@ impl SwarmState {
             if iteration == 0 || direction.is_better(f, self.best_fitness[i]) {
                 self.best_fitness[i] = f;
                 self.best_positions[i].clone_from(&self.positions[i]);
+                if let Some(n) = self.best_evaluations.get_mut(i) {
+                    *n = 1;
+                }
             }
         }
         self.global_best_particle =
@@ -117,6 +156,7 @@ impl SwarmState {
             max,
             best_so_far: self.best_fitness(),
             evaluations: self.evaluations,
+            aux_mean: aux_mean(aux),
         });
         Ok(self.history.last().expect("just pushed"))
     }
@@ -202,7 +242,19 @@ impl SwarmState {
                 self.next_iteration
             ));
         }
-        if self.evaluations != (self.next_iteration * particles) as u64 {
+        // Noise-resistant runs (best_evaluations kept) re-evaluate every best after iteration 0.
+        let per_particle = if self.best_evaluations.is_empty() {
+            self.next_iteration
+        } else {
+            (2 * self.next_iteration).saturating_sub(1)
+        };
+        if !self.best_evaluations.is_empty() && self.best_evaluations.len() != particles {
+            return Err(format!(
+                "`best_evaluations` has {} values for {particles} particles",
+                self.best_evaluations.len()
+            ));
+        }
+        if self.evaluations != (per_particle * particles) as u64 {
             return Err(format!(
                 "`evaluations` is {} after {} iterations",
                 self.evaluations, self.next_iteration
@@ -273,6 +325,24 @@ pub fn wrap(x: f64, lo: f64, hi: f64) -> f64 {
         // rem_euclid can round up to `width` itself; clamp keeps the result in the box.
         (lo + (x - lo).rem_euclid(width)).clamp(lo, hi)
     }
+}
+
+/// Element-wise mean of the particles' auxiliary figures, in particle order (empty when there
+/// are none or their lengths differ).
+fn aux_mean(aux: &[Vec<f64>]) -> Vec<f64> {
+    let Some(first) = aux.first() else {
+        return Vec::new();
+    };
+    if first.is_empty() || aux.iter().any(|a| a.len() != first.len()) {
+        return Vec::new();
+    }
+    let mut sum = vec![0.0; first.len()];
+    for a in aux {
+        for (s, v) in sum.iter_mut().zip(a) {
+            *s += v;
+        }
+    }
+    sum.iter().map(|s| s / aux.len() as f64).collect()
 }
 
 #[cfg(test)]

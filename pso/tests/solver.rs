@@ -654,3 +654,130 @@ fn a_failing_observer_stops_the_run_after_the_checkpoint() {
     );
     assert_eq!(Checkpoint::load(&path).unwrap().state.next_iteration, 1);
 }
+
+/// A noisy problem that records every evaluation (position bits -> fitness values), returns one
+/// auxiliary figure (the noise itself), and whose fitness does not depend on the worker.
+struct RecordingProblem {
+    seen: Mutex<std::collections::HashMap<Vec<u64>, Vec<f64>>>,
+}
+
+impl Problem for RecordingProblem {
+    type Worker = ();
+    type Error = std::convert::Infallible;
+    fn make_worker(&self, _index: usize) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn evaluate(&self, w: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
+        self.evaluate_aux(w, x, ctx).map(|(f, _)| f)
+    }
+    fn evaluate_aux(
+        &self,
+        _w: &mut (),
+        x: &[f64],
+        ctx: EvalContext,
+    ) -> Result<(f64, Vec<f64>), Self::Error> {
+        let noise = (ctx.rng(0).next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let f = sphere(x) + noise;
+        self.seen
+            .lock()
+            .unwrap()
+            .entry(bits(x))
+            .or_default()
+            .push(f);
+        Ok((f, vec![noise, 2.0 * noise]))
+    }
+}
+
+fn noise_resistant(particles: usize, iterations: usize, workers: usize) -> PsoConfig {
+    PsoConfig {
+        workers,
+        reevaluate_bests: true,
+        ..config(particles, iterations, 4)
+    }
+}
+
+/// Pugh et al.'s noise-resistant PSO: a personal best's fitness is the mean of every
+/// evaluation its position got, and the evaluations count the re-evaluations.
+#[test]
+fn reevaluated_bests_score_the_mean_of_all_their_evaluations() {
+    let space = SearchSpace::uniform(3, -2.0, 2.0).unwrap();
+    let problem = RecordingProblem {
+        seen: Mutex::new(Default::default()),
+    };
+    let r = Solver::new(noise_resistant(6, 12, 2), space)
+        .unwrap()
+        .run(&problem)
+        .unwrap();
+    assert_eq!(r.evaluations, 6 + 11 * 12);
+    let seen = problem.seen.lock().unwrap();
+    let mut reevaluated = 0;
+    for (p, f) in r.state.best_positions.iter().zip(&r.state.best_fitness) {
+        let evals = &seen[&bits(p)];
+        let mean = evals.iter().sum::<f64>() / evals.len() as f64;
+        assert!((f - mean).abs() < 1e-12, "{f} vs mean {mean} of {evals:?}");
+        reevaluated += usize::from(evals.len() > 1);
+    }
+    assert!(
+        reevaluated > 0,
+        "no personal best was kept and re-evaluated"
+    );
+    assert_eq!(
+        r.state
+            .best_evaluations
+            .iter()
+            .map(|&n| n as usize)
+            .sum::<usize>(),
+        r.state
+            .best_positions
+            .iter()
+            .map(|p| seen[&bits(p)].len())
+            .sum::<usize>()
+    );
+    // The auxiliary figures are the particles' means of the new positions' noise.
+    for s in &r.history {
+        assert_eq!(s.aux_mean.len(), 2);
+        assert!((0.0..1.0).contains(&s.aux_mean[0]));
+        assert_eq!(s.aux_mean[1], 2.0 * s.aux_mean[0]);
+    }
+}
+
+#[test]
+fn noise_resistant_runs_are_the_same_on_any_workers_and_after_a_resume() {
+    let dir = TempDir::new("reeval");
+    let space = SearchSpace::uniform(4, -2.0, 2.0).unwrap();
+    let fresh = || RecordingProblem {
+        seen: Mutex::new(Default::default()),
+    };
+    let one = Solver::new(noise_resistant(7, 10, 1), space.clone())
+        .unwrap()
+        .run(&fresh())
+        .unwrap();
+    let cut = dir.path("cut.json");
+    let flag = Arc::new(AtomicBool::new(false));
+    Solver::new(noise_resistant(7, 10, 3), space.clone())
+        .unwrap()
+        .with_checkpoint(&cut)
+        .with_stop_flag(flag.clone())
+        .with_observer(StopAt { at: 4, flag })
+        .run(&fresh())
+        .unwrap();
+    let resumed = Solver::new(noise_resistant(7, 10, 2), space.clone())
+        .unwrap()
+        .resume(&fresh(), &cut)
+        .unwrap();
+    assert_identical(&one, &resumed);
+    assert_eq!(one.state.best_evaluations, resumed.state.best_evaluations);
+    // A plain run's checkpoint is refused by a noise-resistant solver, naming the setting.
+    let plain = dir.path("plain.json");
+    Solver::new(config(7, 2, 4), space.clone())
+        .unwrap()
+        .with_checkpoint(&plain)
+        .run(&fresh())
+        .unwrap();
+    let e = Solver::new(noise_resistant(7, 4, 1), space)
+        .unwrap()
+        .resume(&fresh(), &plain)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("reevaluate_bests"), "{e}");
+}

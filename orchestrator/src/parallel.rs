@@ -1,0 +1,95 @@
+//! Many single episodes at once: `(parameter vector, world, seed)` jobs on worker threads,
+//! each thread with its own runner (FMU instance and plant), jobs handed out one at a time from
+//! a shared counter (episodes differ widely in length: falls end early), results put back by
+//! job index, so the answer never depends on the number of threads.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+use anyhow::Context;
+
+use crate::config::RunConfig;
+use crate::episode::{Backend, EpisodeRunner, EpisodeSpec};
+use crate::fitness::score;
+use crate::training::WorldResult;
+use crate::world::World;
+
+/// One episode to run.
+#[derive(Clone, Debug)]
+pub struct Job<'p> {
+    /// The parameter vector.
+    pub params: &'p [f64],
+    /// The world.
+    pub world: World,
+    /// The episode's seed (start offset, noise; the solver's too with `resample_solver`).
+    pub seed: u64,
+}
+
+/// Runs every job of `jobs` with the settings of `config` on `workers` threads and returns
+/// their results in job order. `on_done(done, total)` is called after each finished episode
+/// (from the worker threads). The first runner error stops the others and is returned.
+pub fn run_jobs<B: Backend>(
+    backend: &B,
+    config: &RunConfig,
+    jobs: &[Job<'_>],
+    workers: usize,
+    on_done: &(dyn Fn(usize, usize) + Sync),
+) -> anyhow::Result<Vec<WorldResult>> {
+    let next = AtomicUsize::new(0);
+    let done = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
+    let results: Mutex<Vec<Option<WorldResult>>> = Mutex::new(vec![None; jobs.len()]);
+    let first_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
+    let fail = |e: anyhow::Error| {
+        failed.store(true, Ordering::SeqCst);
+        first_error.lock().expect("error slot").get_or_insert(e);
+    };
+    std::thread::scope(|scope| {
+        for w in 0..workers.clamp(1, jobs.len().max(1)) {
+            let (next, done, failed, results, fail) = (&next, &done, &failed, &results, &fail);
+            scope.spawn(move || {
+                let mut runner = match backend.make_runner(w, config) {
+                    Ok(r) => r,
+                    Err(e) => return fail(e.context(format!("starting episode worker {w}"))),
+                };
+                loop {
+                    let i = next.fetch_add(1, Ordering::SeqCst);
+                    if i >= jobs.len() || failed.load(Ordering::SeqCst) {
+                        return;
+                    }
+                    match run_one(&mut runner, config, &jobs[i]) {
+                        Ok(r) => results.lock().expect("results")[i] = Some(r),
+                        Err(e) => return fail(e),
+                    }
+                    on_done(done.fetch_add(1, Ordering::SeqCst) + 1, jobs.len());
+                }
+            });
+        }
+    });
+    if let Some(e) = first_error.into_inner().expect("error slot") {
+        return Err(e);
+    }
+    Ok(results
+        .into_inner()
+        .expect("results")
+        .into_iter()
+        .map(|r| r.expect("every job ran"))
+        .collect())
+}
+
+fn run_one<R: EpisodeRunner>(
+    runner: &mut R,
+    config: &RunConfig,
+    job: &Job<'_>,
+) -> anyhow::Result<WorldResult> {
+    let spec = EpisodeSpec::from_config(config, job.seed);
+    let outcome = runner
+        .run(job.params, &job.world, &spec)
+        .with_context(|| format!("episode in {} (seed {})", job.world, job.seed))?;
+    Ok(WorldResult {
+        world: job.world.clone(),
+        seed: job.seed,
+        fallen: outcome.fallen || outcome.recording.diverged,
+        score: score(&outcome.recording, job.world.finish_m(), config.fitness),
+    })
+}

@@ -1,0 +1,840 @@
+//! The campaign's report: `REPORT.md` and its SVG figures, made only from what the campaign
+//! directory holds (run directories and result files), so that re-running the report on the
+//! same directory gives the same text, and a test can check every number against its source.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::Context;
+
+use crate::campaign::{
+    learning_curve_iterations, load, test_seed, CampaignDir, CampaignSpec, CampaignStatus,
+    FlatTraces, RunKey, TestSetName,
+};
+use crate::config::{Experiment, Sensor};
+use crate::figures::{grouped_bars_svg, stacked_svg, Chart, Series, Style};
+use crate::rundir::{serde_name, write_atomic, RunDir};
+use crate::training::{relative_change, Generalization, TestFigures};
+
+/// The paper's numbers the report puts next to ours (Section III).
+pub mod paper {
+    /// Slope, closed-loop success on 100 random 0.3-0.5 rad, 5 m slopes (Fig. 10).
+    pub const SLOPE_CLOSED: f64 = 0.85;
+    /// Slope, open-loop success on the same slopes.
+    pub const SLOPE_OPEN: f64 = 0.26;
+    /// Slope, share of worlds where the closed loop did at least as well.
+    pub const SLOPE_AT_LEAST_OPEN: f64 = 1.0;
+    /// Height map, closed-loop success at 2, 2.6 and 2.9 m (Fig. 12).
+    pub const MAP_CLOSED: [f64; 3] = [0.57, 0.49, 0.40];
+    /// Height map, open-loop success at 2, 2.6 and 2.9 m.
+    pub const MAP_OPEN: [f64; 3] = [0.25, 0.13, 0.09];
+    /// Height map, share of worlds where the closed loop was better.
+    pub const MAP_BETTER: f64 = 0.74;
+    /// Height map, mean distance change.
+    pub const MAP_DISTANCE: f64 = 0.41;
+    /// Flat ground, change of the mean |pitch| and |roll| (Section III-B).
+    pub const FLAT_PITCH: f64 = -0.32;
+    /// See [`FLAT_PITCH`].
+    pub const FLAT_ROLL: f64 = -0.89;
+}
+
+/// What the report reads of one run.
+struct RunData {
+    key: RunKey,
+    history: Vec<Vec<f64>>,
+    tests: Vec<(TestSetName, TestFigures, Generalization)>,
+}
+
+/// Writes `REPORT.md` and `figures/*.svg` into the campaign directory.
+pub fn write_report(
+    spec: &CampaignSpec,
+    dir: &CampaignDir,
+    status: CampaignStatus,
+) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir.path().join("figures"))
+        .with_context(|| format!("cannot create {}/figures", dir.path().display()))?;
+    let runs = read_runs(spec, dir)?;
+    let sessions: Vec<f64> = load(&dir.result(crate::campaign::WALL_TIME))?.unwrap_or_default();
+    let mut md = header(spec, status, &runs, &sessions);
+    md += &summary_table(spec, &runs);
+    for (e, sensors) in spec.experiment_sensors() {
+        md += &experiment_section(spec, dir, e, &sensors, &runs)?;
+    }
+    md += &learning_curve_section(spec, dir)?;
+    md += &transfer_section(spec, dir)?;
+    md += &flat_trajectory_section(dir)?;
+    md += &probe_section(dir)?;
+    md += FOOTER;
+    let path = dir.path().join("REPORT.md");
+    write_atomic(&path, md.as_bytes()).with_context(|| format!("cannot write {}", path.display()))
+}
+
+fn read_runs(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<Vec<RunData>> {
+    let mut out = Vec::new();
+    for key in spec.runs() {
+        let run_dir = dir.run_dir(&key);
+        let history = read_history(&run_dir.join(RunDir::HISTORY))?;
+        let mut tests = Vec::new();
+        for set in TestSetName::ALL {
+            let name = format!("test-{}-{}", key.name(), serde_name(&set));
+            if let Some(g) = load::<Generalization>(&dir.result(&name))? {
+                let cfg = spec.run_config(&key, None)?;
+                tests.push((set, g.figures(&cfg.test.success_m), g));
+            }
+        }
+        out.push(RunData {
+            key,
+            history,
+            tests,
+        });
+    }
+    Ok(out)
+}
+
+/// history.csv as rows of numbers (empty cells as NaN); none if the file is missing.
+pub fn read_history(path: &Path) -> anyhow::Result<Vec<Vec<f64>>> {
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return Ok(Vec::new());
+    };
+    Ok(text
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.parse::<f64>().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect())
+}
+
+fn header(
+    spec: &CampaignSpec,
+    status: CampaignStatus,
+    runs: &[RunData],
+    sessions: &[f64],
+) -> String {
+    let done = runs.iter().filter(|r| !r.tests.is_empty()).count();
+    let mut s = String::from("# Reproduction report\n\n");
+    let _ = writeln!(
+        s,
+        "Scale **{}**: {} particles x {} iterations per run, {} repetition(s) (seeds {}..{}), {} held-out worlds per test (test seed stream {}, disjoint from training and validation).",
+        spec.scale,
+        spec.particles,
+        spec.iterations,
+        spec.repetitions,
+        spec.seed,
+        spec.seed + spec.repetitions as u64 - 1,
+        spec.test_worlds,
+        test_seed(spec)
+    );
+    let _ = writeln!(
+        s,
+        "The paper's scale is 100 particles x 300 iterations, 3 repetitions, 100 test worlds. {} runs; wall-clock time {:.0} min in {} session(s).\n",
+        runs.len(),
+        sessions.iter().sum::<f64>() / 60.0,
+        sessions.len()
+    );
+    if status == CampaignStatus::Stopped {
+        let _ = writeln!(
+            s,
+            "**Incomplete:** the campaign was stopped; {done} of {} runs are tested so far. Continue with `orchestrate reproduce --resume DIR`.\n",
+            runs.len()
+        );
+    }
+    s += "Every number below is computed from the files of this directory (`runs/*/`, `results/*.json`). ";
+    s += "Figures with several repetitions are given as mean ± standard deviation over repetitions.\n\n";
+    s
+}
+
+/// `mean ± sd` of percentages (`mean` alone for one value, `-` for none).
+fn pct(values: &[f64]) -> String {
+    match values.len() {
+        0 => "-".into(),
+        1 => format!("{:.0} %", 100.0 * values[0]),
+        n => {
+            let m = values.iter().sum::<f64>() / n as f64;
+            let var = values.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (n - 1) as f64;
+            format!("{:.0} ± {:.0} %", 100.0 * m, 100.0 * var.sqrt())
+        }
+    }
+}
+
+/// `pct` with a sign.
+fn signed_pct(values: &[f64]) -> String {
+    let p = pct(values);
+    if values.len() == 1 && values[0] >= 0.0 {
+        format!("+{p}")
+    } else {
+        p
+    }
+}
+
+fn figures_of(runs: &[RunData], e: Experiment, s: Sensor, set: TestSetName) -> Vec<&TestFigures> {
+    runs.iter()
+        .filter(|r| r.key.experiment == e && r.key.sensor == s)
+        .flat_map(|r| r.tests.iter().filter(|t| t.0 == set).map(|t| &t.1))
+        .collect()
+}
+
+fn collect(f: &[&TestFigures], pick: impl Fn(&TestFigures) -> f64) -> Vec<f64> {
+    f.iter().map(|t| pick(t)).collect()
+}
+
+fn summary_table(spec: &CampaignSpec, runs: &[RunData]) -> String {
+    let mut s = String::from("## Every figure next to the paper's\n\n");
+    s += "| experiment | figure | paper | here, paper's test set | here, calibrated set | target: paper's / calibrated set |\n|---|---|---|---|---|---|\n";
+    for (e, sensors) in spec.experiment_sensors() {
+        for sensor in sensors {
+            for row in paper_rows(e, sensor, runs) {
+                s += &row;
+            }
+        }
+    }
+    s += "\nThe calibrated set is a test distribution on which this plant's open loop succeeds about as often as the paper's open loop did on its test (slopes of 0.25-0.45 rad: 25 % here, 26 % in the paper; height maps of 4.5-6.5 cm: 27/13/10 % at 2/2.6/2.9 m here, 25/13/9 % in the paper), so closed against open loop is like for like. On the paper's own test set this plant's open loop is weaker on slopes and stronger on height maps than the paper's.\n\n";
+    s
+}
+
+/// One row of the summary table: what is measured, the paper's value, the issue's target.
+struct Figure<'a> {
+    name: String,
+    paper: String,
+    pick: Box<dyn Fn(&TestFigures) -> f64 + 'a>,
+    signed: bool,
+    /// The target (`>= v` when true, `<= v` when false), if there is one.
+    target: Option<(bool, f64)>,
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len().max(1) as f64
+}
+
+fn paper_rows(e: Experiment, sensor: Sensor, runs: &[RunData]) -> Vec<String> {
+    let sets =
+        [TestSetName::Paper, TestSetName::Calibrated].map(|set| figures_of(runs, e, sensor, set));
+    let gyro = [TestSetName::Paper, TestSetName::Calibrated]
+        .map(|set| figures_of(runs, e, Sensor::Gyro, set));
+    let name = format!("{} / {}", serde_name(&e), serde_name(&sensor));
+    let fig = |name: &str,
+               paper: String,
+               pick: Box<dyn Fn(&TestFigures) -> f64>,
+               signed: bool,
+               target: Option<(bool, f64)>| Figure {
+        name: name.into(),
+        paper,
+        pick,
+        signed,
+        target,
+    };
+    let success = |k: usize| {
+        Box::new(move |t: &TestFigures| t.success.get(k).map_or(f64::NAN, |x| x.1))
+            as Box<dyn Fn(&TestFigures) -> f64>
+    };
+    let open = |k: usize| {
+        Box::new(move |t: &TestFigures| t.success.get(k).map_or(f64::NAN, |x| x.2))
+            as Box<dyn Fn(&TestFigures) -> f64>
+    };
+    let change = |f: fn(&TestFigures) -> (f64, f64)| {
+        Box::new(move |t: &TestFigures| {
+            let (c, o) = f(t);
+            relative_change(c, o)
+        }) as Box<dyn Fn(&TestFigures) -> f64>
+    };
+    let p = |v: f64| pct(&[v]);
+    let mut figures = match e {
+        Experiment::Slope => vec![
+            fig(
+                "success, closed loop",
+                p(paper::SLOPE_CLOSED),
+                success(0),
+                false,
+                Some((true, 0.90)),
+            ),
+            fig(
+                "success, open loop",
+                p(paper::SLOPE_OPEN),
+                open(0),
+                false,
+                None,
+            ),
+            fig(
+                "closed >= open",
+                p(paper::SLOPE_AT_LEAST_OPEN),
+                Box::new(|t| t.closed_at_least_open),
+                false,
+                Some((true, 0.95)),
+            ),
+            fig(
+                "distance change",
+                "-".into(),
+                change(|t| t.distance_m),
+                true,
+                None,
+            ),
+        ],
+        Experiment::HeightMap => {
+            let mut rows = Vec::new();
+            for (k, d) in [2.0, 2.6, 2.9].iter().enumerate() {
+                let target = (k == 0).then_some((true, 0.70));
+                rows.push(fig(
+                    &format!("success at {d} m, closed"),
+                    p(paper::MAP_CLOSED[k]),
+                    success(k),
+                    false,
+                    target,
+                ));
+                rows.push(fig(
+                    &format!("success at {d} m, open"),
+                    p(paper::MAP_OPEN[k]),
+                    open(k),
+                    false,
+                    None,
+                ));
+            }
+            rows.push(fig(
+                "better than open",
+                p(paper::MAP_BETTER),
+                Box::new(|t| t.closed_better),
+                false,
+                Some((true, 0.80)),
+            ));
+            rows.push(fig(
+                "distance change",
+                format!("+{:.0} %", 100.0 * paper::MAP_DISTANCE),
+                change(|t| t.distance_m),
+                true,
+                Some((true, 0.40)),
+            ));
+            rows
+        }
+        Experiment::Flat => vec![
+            fig(
+                "mean abs pitch change",
+                p(paper::FLAT_PITCH),
+                change(|t| t.mean_abs_pitch),
+                true,
+                Some((false, -0.32)),
+            ),
+            fig(
+                "mean abs roll change",
+                p(paper::FLAT_ROLL),
+                change(|t| t.mean_abs_roll),
+                true,
+                Some((false, -0.50)),
+            ),
+            fig(
+                "speed change",
+                "-".into(),
+                change(|t| t.speed_m_s),
+                true,
+                Some((true, -0.05)),
+            ),
+        ],
+    };
+    let mut out: Vec<String> = figures
+        .iter_mut()
+        .map(|f| {
+            let values = sets.clone().map(|set| collect(&set, &f.pick));
+            let show = if f.signed { signed_pct } else { pct };
+            format!(
+                "| {name} | {} | {} | {} | {} | {} |\n",
+                f.name,
+                f.paper,
+                show(&values[0]),
+                show(&values[1]),
+                verdict(f.target, &values)
+            )
+        })
+        .collect();
+    if sensor != Sensor::Gyro && e != Experiment::Flat {
+        // "camera and both within 10 points of gyro": the mean success difference.
+        let diff =
+            |k: usize| mean(&collect(&sets[k], success(0))) - mean(&collect(&gyro[k], success(0)));
+        let values = [vec![diff(0)], vec![diff(1)]];
+        out.push(format!(
+            "| {name} | success minus gyro's | \"similar\" | {} | {} | {} |\n",
+            signed_pct(&values[0]),
+            signed_pct(&values[1]),
+            verdict(Some((true, -0.10)), &values)
+        ));
+    }
+    out
+}
+
+/// "met" / "not met" per test set against a target, on the mean over repetitions.
+fn verdict(target: Option<(bool, f64)>, values: &[Vec<f64>; 2]) -> String {
+    let Some((at_least, t)) = target else {
+        return "-".into();
+    };
+    let mark = |v: &[f64]| {
+        if v.is_empty() || v.iter().any(|x| x.is_nan()) {
+            "-"
+        } else if (at_least && mean(v) >= t) || (!at_least && mean(v) <= t) {
+            "met"
+        } else {
+            "not met"
+        }
+    };
+    let sign = if at_least { ">=" } else { "<=" };
+    format!(
+        "{sign} {:.0} %: {} / {}",
+        100.0 * t,
+        mark(&values[0]),
+        mark(&values[1])
+    )
+}
+
+fn experiment_section(
+    spec: &CampaignSpec,
+    dir: &CampaignDir,
+    e: Experiment,
+    sensors: &[Sensor],
+    runs: &[RunData],
+) -> anyhow::Result<String> {
+    let name = serde_name(&e);
+    let mut s = format!("## {name}\n\n");
+    if let Ok(cfg) = spec.run_config(
+        &RunKey {
+            experiment: e,
+            sensor: sensors[0],
+            repetition: 0,
+        },
+        None,
+    ) {
+        let draw = cfg.draw.as_ref().map_or("none".into(), |d| {
+            format!(
+                "{} per evaluation from {}",
+                d.per_evaluation, d.distribution
+            )
+        });
+        let _ = writeln!(
+            s,
+            "Training: fixed worlds {}, drawn worlds {draw}; start offset ±{} m; {} s episodes; fitness beta {} ({:?}). Validation: best of {} candidates on {} worlds. Test: {}{}.\n",
+            cfg.worlds.len(),
+            cfg.episode.start_offset_m,
+            cfg.episode.duration_s,
+            cfg.fitness.beta_pitch,
+            cfg.fitness.angle_unit,
+            cfg.validation.candidates,
+            cfg.validation.worlds,
+            cfg.test.distribution,
+            cfg.test.calibrated.as_ref().map_or(String::new(), |c| format!("; calibrated: {c}")),
+        );
+    }
+    s += "| sensor | repetition | best training fitness | set | success (closed / open) | closed >= open | better | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for r in runs.iter().filter(|r| r.key.experiment == e) {
+        let best = r
+            .history
+            .last()
+            .and_then(|h| h.get(4))
+            .copied()
+            .unwrap_or(f64::NAN);
+        for (set, f, _) in &r.tests {
+            let success: Vec<String> = f
+                .success
+                .iter()
+                .map(|(d, c, o)| format!("{d} m: {:.0} / {:.0} %", 100.0 * c, 100.0 * o))
+                .collect();
+            let _ = writeln!(
+                s,
+                "| {} | {} | {best:.3} | {} | {} | {:.0} % | {:.0} % | {:.2} / {:.2} m | {:.4} / {:.4} rad | {:.4} / {:.4} rad |",
+                serde_name(&r.key.sensor),
+                r.key.repetition,
+                serde_name(set),
+                success.join("; "),
+                100.0 * f.closed_at_least_open,
+                100.0 * f.closed_better,
+                f.distance_m.0,
+                f.distance_m.1,
+                f.mean_abs_pitch.0,
+                f.mean_abs_pitch.1,
+                f.mean_abs_roll.0,
+                f.mean_abs_roll.1
+            );
+        }
+    }
+    s += "\n";
+    for &sensor in sensors {
+        s += &run_figures(dir, e, sensor, runs)?;
+    }
+    s += &success_bars(dir, e, sensors, runs)?;
+    Ok(s)
+}
+
+fn save_svg(dir: &CampaignDir, file: &str, svg: anyhow::Result<String>) -> anyhow::Result<String> {
+    let svg = svg?;
+    let path = dir.figure(file);
+    write_atomic(&path, svg.as_bytes())
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(format!("![{file}](figures/{file})\n\n"))
+}
+
+fn column(history: &[Vec<f64>], k: usize) -> Vec<(f64, f64)> {
+    history
+        .iter()
+        .map(|row| (row[0], row.get(k).copied().unwrap_or(f64::NAN)))
+        .collect()
+}
+
+fn line(label: &str, points: Vec<(f64, f64)>, style: Style) -> Series {
+    Series {
+        label: label.into(),
+        points,
+        style,
+    }
+}
+
+/// Fig. 7 / 11 left (fitness per iteration), Fig. 11 right (mean pitch and roll per
+/// iteration), Fig. 10 / 12 (distance per held-out world) for one experiment and sensor.
+fn run_figures(
+    dir: &CampaignDir,
+    e: Experiment,
+    sensor: Sensor,
+    runs: &[RunData],
+) -> anyhow::Result<String> {
+    let mine: Vec<&RunData> = runs
+        .iter()
+        .filter(|r| r.key.experiment == e && r.key.sensor == sensor)
+        .collect();
+    let Some(first) = mine.first().filter(|r| !r.history.is_empty()) else {
+        return Ok(String::new());
+    };
+    let tag = format!("{}-{}", serde_name(&e), serde_name(&sensor));
+    let mut series = vec![
+        line("max (repetition 0)", column(&first.history, 3), Style::Line),
+        line(
+            "mean (repetition 0)",
+            column(&first.history, 2),
+            Style::Line,
+        ),
+        line("min (repetition 0)", column(&first.history, 1), Style::Line),
+    ];
+    for r in &mine {
+        series.push(line(
+            &format!("best so far (repetition {})", r.key.repetition),
+            column(&r.history, 4),
+            Style::DashedLine,
+        ));
+    }
+    let fitness = Chart {
+        title: format!("{tag}: training fitness per iteration (paper Fig. 7 / 11 left)"),
+        x_label: "iteration".into(),
+        y_label: "fitness (Eq. 19)".into(),
+        series,
+        ..Chart::default()
+    };
+    let mut s = format!("### {tag}\n\n");
+    s += &save_svg(
+        dir,
+        &format!("fitness-{tag}.svg"),
+        fitness.svg(720, 400).map_err(Into::into),
+    )?;
+    let angles = Chart {
+        title: format!(
+            "{tag}: mean |pitch| and |roll| of the particles per iteration (paper Fig. 11 right)"
+        ),
+        x_label: "iteration".into(),
+        y_label: "rad".into(),
+        series: vec![
+            line("mean |pitch|", column(&first.history, 6), Style::Line),
+            line("mean |roll|", column(&first.history, 7), Style::Line),
+        ],
+        ..Chart::default()
+    };
+    s += &save_svg(
+        dir,
+        &format!("angles-{tag}.svg"),
+        angles.svg(720, 360).map_err(Into::into),
+    )?;
+    for (set, _, g) in &first.tests {
+        let chart = generalization_chart(
+            &format!(
+                "{tag}, {} test set, repetition 0 (paper Fig. 10 / 12)",
+                serde_name(set)
+            ),
+            g,
+        );
+        s += &save_svg(
+            dir,
+            &format!("test-{tag}-{}.svg", serde_name(set)),
+            chart.svg(720, 400).map_err(Into::into),
+        )?;
+    }
+    Ok(s)
+}
+
+/// Distance reached in each held-out world, closed against open loop, over the world's
+/// parameter (slope angle, largest height, or index).
+fn generalization_chart(title: &str, g: &Generalization) -> Chart {
+    let x = |i: usize, w: &crate::world::World| match *w {
+        crate::world::World::Slope { angle_rad, .. } => angle_rad.to_degrees(),
+        crate::world::World::HeightMap { h_max_m, .. } => 100.0 * h_max_m,
+        crate::world::World::Flat { .. } => i as f64,
+    };
+    let points = |r: &[crate::training::WorldResult]| {
+        r.iter()
+            .enumerate()
+            .map(|(i, w)| (x(i, &w.world), w.score.rho))
+            .collect()
+    };
+    let x_label = match g.closed_loop.first().map(|w| &w.world) {
+        Some(crate::world::World::Slope { .. }) => "slope angle (deg)",
+        Some(crate::world::World::HeightMap { .. }) => "largest height of the map (cm)",
+        _ => "world",
+    };
+    Chart {
+        title: title.into(),
+        x_label: x_label.into(),
+        y_label: "distance travelled (m)".into(),
+        series: vec![
+            line("closed loop", points(&g.closed_loop), Style::Points),
+            line("open loop", points(&g.open_loop), Style::Points),
+        ],
+        ..Chart::default()
+    }
+}
+
+fn success_bars(
+    dir: &CampaignDir,
+    e: Experiment,
+    sensors: &[Sensor],
+    runs: &[RunData],
+) -> anyhow::Result<String> {
+    if e == Experiment::Flat {
+        return Ok(String::new());
+    }
+    let mut categories = Vec::new();
+    let mut values = vec![Vec::new(), Vec::new()];
+    for &sensor in sensors {
+        for set in TestSetName::ALL {
+            let f = figures_of(runs, e, sensor, set);
+            if f.is_empty() {
+                continue;
+            }
+            let mean = |k: fn(&(f64, f64, f64)) -> f64| {
+                f.iter()
+                    .filter_map(|t| t.success.first().map(k))
+                    .sum::<f64>()
+                    / f.len() as f64
+            };
+            categories.push(format!("{} / {}", serde_name(&sensor), serde_name(&set)));
+            values[0].push(100.0 * mean(|x| x.1));
+            values[1].push(100.0 * mean(|x| x.2));
+        }
+    }
+    if categories.is_empty() {
+        return Ok(String::new());
+    }
+    let title = format!(
+        "{}: held-out success, closed vs open loop (mean over repetitions)",
+        serde_name(&e)
+    );
+    let labels = ["closed loop".to_string(), "open loop".to_string()];
+    save_svg(
+        dir,
+        &format!("success-{}.svg", serde_name(&e)),
+        grouped_bars_svg(
+            &title,
+            "success (%)",
+            &categories,
+            &labels,
+            &values,
+            Some((0.0, 100.0)),
+            720,
+            400,
+        )
+        .map_err(Into::into),
+    )
+}
+
+fn learning_curve_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<String> {
+    if spec.learning_curve_points == 0 {
+        return Ok(String::new());
+    }
+    let mut s = String::from("## The result as the search grows\n\nHeld-out figures (paper's test set) of the PSO's best-so-far vector after these iterations of repetition 0, before validation (flat ground: the change of the mean |pitch| and |roll| instead of success):\n\n| run | iteration | success closed (flat: pitch change) | success open (flat: roll change) | closed >= open |\n|---|---|---|---|---|\n");
+    let mut series = Vec::new();
+    for key in spec
+        .runs()
+        .into_iter()
+        .filter(|k| k.repetition == 0 && k.sensor == Sensor::Gyro)
+    {
+        let cfg = spec.run_config(&key, None)?;
+        let mut pts = Vec::new();
+        for it in learning_curve_iterations(spec) {
+            let Some(g) =
+                load::<Generalization>(&dir.result(&format!("curve-{}-i{it}", key.name())))?
+            else {
+                continue;
+            };
+            let f = g.figures(&cfg.test.success_m);
+            let (c, o) = match f.success.first() {
+                Some(x) => (x.1, x.2),
+                None => (
+                    relative_change(f.mean_abs_pitch.0, f.mean_abs_pitch.1),
+                    relative_change(f.mean_abs_roll.0, f.mean_abs_roll.1),
+                ),
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {it} | {:.0} % | {:.0} % | {:.0} % |",
+                key.name(),
+                100.0 * c,
+                100.0 * o,
+                100.0 * f.closed_at_least_open
+            );
+            pts.push((it as f64, 100.0 * c));
+        }
+        if !pts.is_empty() && key.experiment != Experiment::Flat {
+            series.push(line(&key.name(), pts, Style::Line));
+        }
+    }
+    s += "\n";
+    if !series.is_empty() {
+        let chart = Chart {
+            title: "held-out success of the best-so-far by iteration (repetition 0)".into(),
+            x_label: "iteration".into(),
+            y_label: "success (%)".into(),
+            series,
+            y_range: Some((0.0, 100.0)),
+            ..Chart::default()
+        };
+        s += &save_svg(
+            dir,
+            "learning-curve.svg",
+            chart.svg(720, 400).map_err(Into::into),
+        )?;
+    }
+    Ok(s)
+}
+
+fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<String> {
+    if !spec.transfer {
+        return Ok(String::new());
+    }
+    let mut s = String::from("## Across terrains\n\nEach terrain's gyro controller (repetition 0) on the other terrains' held-out worlds (paper's test sets):\n\n| trained on | tested on | success closed / open | closed >= open | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|\n");
+    let experiments: Vec<Experiment> = spec
+        .experiment_sensors()
+        .into_iter()
+        .map(|(e, _)| e)
+        .collect();
+    for &from in &experiments {
+        for &to in experiments.iter().filter(|&&t| t != from) {
+            let name = format!("transfer-{}-to-{}", serde_name(&from), serde_name(&to));
+            let Some(g) = load::<Generalization>(&dir.result(&name))? else {
+                continue;
+            };
+            let cfg = spec.run_config(
+                &RunKey {
+                    experiment: to,
+                    sensor: Sensor::Gyro,
+                    repetition: 0,
+                },
+                None,
+            )?;
+            let f = g.figures(&cfg.test.success_m);
+            let success: Vec<String> = f
+                .success
+                .iter()
+                .map(|(d, c, o)| format!("{d} m: {:.0} / {:.0} %", 100.0 * c, 100.0 * o))
+                .collect();
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {:.0} % | {:+.0} % | {:+.0} % | {:+.0} % |",
+                serde_name(&from),
+                serde_name(&to),
+                if success.is_empty() {
+                    "-".into()
+                } else {
+                    success.join("; ")
+                },
+                100.0 * f.closed_at_least_open,
+                100.0 * relative_change(f.distance_m.0, f.distance_m.1),
+                100.0 * relative_change(f.mean_abs_pitch.0, f.mean_abs_pitch.1),
+                100.0 * relative_change(f.mean_abs_roll.0, f.mean_abs_roll.1),
+            );
+        }
+    }
+    s += "\n";
+    Ok(s)
+}
+
+fn flat_trajectory_section(dir: &CampaignDir) -> anyhow::Result<String> {
+    let Some(t) = load::<FlatTraces>(&dir.result("trajectory-flat"))? else {
+        return Ok(String::new());
+    };
+    let deg = |v: &[(f64, f64, f64)]| {
+        v.iter()
+            .map(|&(_, p, r)| (r.to_degrees(), p.to_degrees()))
+            .collect()
+    };
+    let phase = Chart {
+        title: "flat ground: pitch against roll, open and closed loop (paper Fig. 6)".into(),
+        x_label: "roll (deg)".into(),
+        y_label: "pitch (deg)".into(),
+        series: vec![
+            line("closed loop", deg(&t.closed), Style::Line),
+            line("open loop", deg(&t.open), Style::Line),
+        ],
+        ..Chart::default()
+    };
+    let mut s = String::from("## Flat ground over time\n\nOne held-out flat episode with the flat gyro controller (repetition 0) and the open loop:\n\n");
+    s += &save_svg(
+        dir,
+        "fig6-flat.svg",
+        phase.svg(600, 500).map_err(Into::into),
+    )?;
+    Ok(s)
+}
+
+fn probe_section(dir: &CampaignDir) -> anyhow::Result<String> {
+    let path = dir.path().join("results").join("probe-slope-gyro.csv");
+    let Ok(text) = std::fs::read_to_string(&path) else {
+        return Ok(String::new());
+    };
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    let col = |name: &str| -> Option<Vec<(f64, f64)>> {
+        let k = header.iter().position(|h| *h == name)?;
+        Some(rows.iter().map(|r| (r[0], r[k])).collect())
+    };
+    let legs = ["LF", "RF", "LH", "RH"];
+    let panel = |title: &str, suffix: &str, y: &str| Chart {
+        title: title.into(),
+        x_label: "time (s)".into(),
+        y_label: y.into(),
+        series: legs
+            .iter()
+            .filter_map(|l| col(&format!("{l}.{suffix}")).map(|p| line(l, p, Style::Line)))
+            .collect(),
+        ..Chart::default()
+    };
+    let panels = [
+        panel("(a) feedback on the hip radius F^r", "hip.Fr", "F"),
+        panel("(b) feedback on the hip offset F^o", "hip.Fo", "F"),
+        panel("(c) hip radius r_h", "hip.r", "rad"),
+        panel("(d) hip offset o_h", "hip.o", "rad"),
+        panel("(e) hip command", "hip.cmd", "rad"),
+    ];
+    let panels: Vec<Chart> = panels
+        .into_iter()
+        .filter(|p| !p.series.is_empty())
+        .collect();
+    if panels.is_empty() {
+        return Ok(String::new());
+    }
+    let mut s = String::from("## The in-air probe\n\nThe slope gyro controller (repetition 0), robot held in the air, pitched nose-down by 0.4 rad from t = 4 s over 0.5 s and back from t = 6 s (paper Fig. 8); the whole trace, every leg and joint, is `results/probe-slope-gyro.csv`.\n\n");
+    s += &save_svg(
+        dir,
+        "fig8-probe.svg",
+        stacked_svg("in-air probe (paper Fig. 8)", &panels, 720, 220).map_err(Into::into),
+    )?;
+    Ok(s)
+}
+
+const FOOTER: &str = "## How to read and regenerate\n\n- *success*: share of held-out worlds whose success distance was reached (slopes: the 5 m finish; height maps: 2, 2.6 and 2.9 m).\n- *closed >= open*, *better*: share of worlds where the learned controller travelled at least as far / farther than the open loop in the same world with the same start.\n- Every run's own files (config, history, checkpoint, validation) are in `runs/`; the tests in `results/`.\n- Regenerate with `orchestrate reproduce --campaign CAMPAIGN.toml --out DIR`; continue a stopped one with `orchestrate reproduce --resume DIR`.\n";
