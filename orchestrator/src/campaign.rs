@@ -443,9 +443,9 @@ impl<'a> CampaignRunner<'a> {
         let path = self.dir.run_dir(run);
         let cfg = self.spec.run_config(run, self.workers)?;
         let (dir, start) = if path.join(RunDir::CHECKPOINT).is_file() {
-            let (dir, saved) = RunDir::open_for_resume(&path)?;
-            if path.join(RunDir::BEST_PARAMS).is_file()
-                && run_finished(&path, saved.pso.iterations)?
+            let (dir, _) = RunDir::open_for_resume(&path)?;
+            // The campaign's iteration count decides (a campaign may be extended).
+            if path.join(RunDir::BEST_PARAMS).is_file() && run_finished(&path, cfg.pso.iterations)?
             {
                 return Ok(true);
             }

@@ -117,6 +117,16 @@ enum Command {
         #[command(flatten)]
         sim: SimArgs,
     },
+    /// Score a parameter vector on a run's validation worlds: reproduces the run's
+    /// `validation.csv` (give the run's --config RUN/config.toml).
+    Validate {
+        /// Parameter file, as for `evaluate`.
+        params: PathBuf,
+        #[command(flatten)]
+        preset: PresetArgs,
+        #[command(flatten)]
+        sim: SimArgs,
+    },
     /// Run a parameter vector and the open loop in N held-out worlds (paper Fig. 10 / 12).
     Generalize {
         /// Parameter file, as for `evaluate`.
@@ -320,6 +330,11 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             preset,
             sim,
         }) => evaluate(&params, &world, seed, csv.as_deref(), json, &preset, &sim),
+        Some(Command::Validate {
+            params,
+            preset,
+            sim,
+        }) => validate(&params, &preset, &sim),
         Some(Command::Generalize {
             params,
             worlds,
@@ -357,7 +372,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             fmu,
         }) => bench(episodes, seconds, &world, rounds, fmu),
         None if cli.pso => train(cli.train),
-        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, generalize, reproduce, bench); see --help"),
+        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, validate, generalize, reproduce, bench); see --help"),
     }
 }
 
@@ -493,6 +508,32 @@ fn evaluate(
     if let Some(p) = csv {
         println!("trajectory     {}", p.display());
     }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn validate(params: &Path, preset: &PresetArgs, sim: &SimArgs) -> anyhow::Result<ExitCode> {
+    let cfg = preset.resolve()?;
+    cfg.validate()?;
+    anyhow::ensure!(
+        cfg.validation.worlds > 0,
+        "the configuration has validation.worlds = 0; give the run's --config RUN/config.toml"
+    );
+    let vector = load_params_for(params, &cfg)?;
+    let backend = sim.backend()?;
+    backend.check(&cfg)?;
+    let scored = training::validate_candidates(
+        &backend,
+        &cfg,
+        vec![(params.display().to_string(), f64::NAN, vector)],
+    )?;
+    let v = &scored[0];
+    println!(
+        "validation fitness {} (mean Eq. 19 over {} validation worlds of seed {}), {:.0} % finished",
+        v.validation_fitness,
+        cfg.validation.worlds,
+        cfg.pso.seed,
+        100.0 * v.validation_success
+    );
     Ok(ExitCode::SUCCESS)
 }
 

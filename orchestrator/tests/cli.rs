@@ -33,7 +33,11 @@ fn config_prints_a_preset_that_reads_back() {
     let path = dir.join("c.toml");
     std::fs::write(&path, &out).unwrap();
     let cfg = orchestrator::config::RunConfig::from_resolved_file(&path).unwrap();
-    assert_eq!(cfg.training_worlds(0).len(), 4);
+    assert_eq!(
+        cfg.training_worlds(0).len(),
+        6,
+        "six new maps per evaluation"
+    );
     assert_eq!(cfg.inputs(), 11);
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -211,5 +215,132 @@ fn evaluate_and_generalize_run_the_real_plant() {
         err.contains("open.json") && err.contains("--sensor"),
         "{err}"
     );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A run's reported validation fitness is what `orchestrate validate` computes again from its
+/// best_params.json and config.toml.
+#[test]
+fn validate_reproduces_the_runs_validation_score() {
+    let dir = tempdir("validate");
+    std::fs::write(
+        dir.join("tiny.toml"),
+        "[episode]\nduration_s = 1.0\n[validation]\nworlds = 2\ncandidates = 2\n[draw]\nper_evaluation = 1\n[draw.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_m = [3.9, 5.4]\n",
+    )
+    .unwrap();
+    let (code, _, err) = orchestrate(
+        &[
+            "--pso",
+            "--particles",
+            "2",
+            "--iterations",
+            "2",
+            "--config",
+            "tiny.toml",
+            "--out",
+            "run",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(dir.join("run/validation.csv")).unwrap();
+    let reported = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(3)
+        .unwrap()
+        .to_string();
+    let (code, out, err) = orchestrate(
+        &[
+            "validate",
+            "run/best_params.json",
+            "--config",
+            "run/config.toml",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains(&format!("validation fitness {reported} ")),
+        "{out} vs {csv}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// SIGTERM (what a cluster scheduler sends before it kills a job) stops a campaign after the
+/// running iteration's checkpoint; `reproduce --resume` finishes it.
+#[test]
+fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
+    let dir = tempdir("sigterm");
+    std::fs::write(
+        dir.join("short.toml"),
+        "[episode]\nduration_s = 1.0\n[validation]\nworlds = 1\ncandidates = 1\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("c.toml"),
+        "scale = \"t\"\nparticles = 2\niterations = 400\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n",
+    )
+    .unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_orchestrate"))
+        .args([
+            "reproduce",
+            "--campaign",
+            "c.toml",
+            "--out",
+            "camp",
+            "--controller",
+            "native",
+        ])
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let checkpoint = dir.join("camp/runs/flat-gyro-r0/checkpoint.json");
+    let started = std::time::Instant::now();
+    while !checkpoint.exists() {
+        assert!(
+            started.elapsed().as_secs() < 120,
+            "no checkpoint after 2 minutes"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let pid = child.id().to_string();
+    assert!(Command::new("kill")
+        .args(["-TERM", &pid])
+        .status()
+        .unwrap()
+        .success());
+    let out = child.wait_with_output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(130), "{stdout}");
+    assert!(stdout.contains("reproduce --resume"), "{stdout}");
+    let history = std::fs::read_to_string(dir.join("camp/runs/flat-gyro-r0/history.csv")).unwrap();
+    let done = history.lines().count() - 1;
+    assert!((1..400).contains(&done), "{done} iterations");
+    let report = std::fs::read_to_string(dir.join("camp/REPORT.md")).unwrap();
+    assert!(report.contains("**Incomplete:**"), "{report}");
+    // Shorten the campaign so the resume finishes quickly: iterations is the one setting a
+    // resume may change (the run's checkpoint stays valid).
+    let spec = std::fs::read_to_string(dir.join("camp/campaign.toml")).unwrap();
+    let spec = spec.replace("iterations = 400", &format!("iterations = {}", done + 1));
+    std::fs::write(dir.join("camp/campaign.toml"), spec).unwrap();
+    let (code, out, err) = orchestrate(
+        &["reproduce", "--resume", "camp", "--controller", "native"],
+        &dir,
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    let history = std::fs::read_to_string(dir.join("camp/runs/flat-gyro-r0/history.csv")).unwrap();
+    assert_eq!(history.lines().count() - 1, done + 1);
+    assert!(!std::fs::read_to_string(dir.join("camp/REPORT.md"))
+        .unwrap()
+        .contains("**Incomplete:**"));
     let _ = std::fs::remove_dir_all(&dir);
 }

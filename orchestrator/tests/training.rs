@@ -56,7 +56,9 @@ fn a_run_fills_its_directory() {
     let last: Vec<f64> = rows[6].split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(last[0], 5.0);
     assert_eq!(last[4], report.best_fitness);
-    assert_eq!(last[5], 48.0);
+    // 8 particles, then 5 iterations of 8 new positions and 8 re-evaluated personal bests
+    // (noise-resistant PSO, the presets' default).
+    assert_eq!(last[5], 88.0);
     // Mean |pitch| of the particles: the fake tilts by 0.05 + 0.1 |params[1]|.
     assert!((0.05..0.06).contains(&last[6]), "{}", last[6]);
     // The fake's episodes never reach a finish line: success 0, distance ~3 m less the slope.

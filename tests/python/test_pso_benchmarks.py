@@ -24,10 +24,13 @@ import subprocess
 import numpy as np
 import pytest
 
-# A plain import: pyswarms is in requirements.txt, so a missing install must fail, not skip.
-import pyswarms
-
 REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(autouse=True)
+def _work_in_a_temporary_directory(tmp_path, monkeypatch):
+    # pyswarms' reporter writes report.log to the working directory: keep it out of the checkout.
+    monkeypatch.chdir(tmp_path)
 DIM, PARTICLES, ITERATIONS, SEEDS = 30, 50, 1000, 20
 TOLERANCE_RATIO, TOLERANCE_ABS = 1.10, 1e-8
 
@@ -91,6 +94,11 @@ def theirs(function, lower, upper, bh_strategy):
     results = []
     for seed in range(SEEDS):
         np.random.seed(seed)
+        # Imported here, in the test's temporary directory: importing pyswarms writes report.log to
+        # the working directory. A plain import: pyswarms is in requirements.txt, so a missing
+        # install must fail, not skip.
+        import pyswarms
+
         optimizer = pyswarms.single.GlobalBestPSO(
             n_particles=PARTICLES,
             dimensions=DIM,
