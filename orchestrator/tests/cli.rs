@@ -288,7 +288,7 @@ fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
         "scale = \"t\"\nparticles = 2\niterations = 400\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n",
     )
     .unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_orchestrate"))
+    let child = Command::new(env!("CARGO_BIN_EXE_orchestrate"))
         .args([
             "reproduce",
             "--campaign",
