@@ -5,10 +5,10 @@ SHELL := /bin/bash
 VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
-DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential
+DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential chromium
 FMU := target/fmu/CpgFeedbackController.fmu
 
-.PHONY: run test deps system-deps venv fmu fmu-demo rust-test python-test lint bench clean reproduce
+.PHONY: run test deps system-deps venv web fmu fmu-demo rust-test python-test lint bench clean reproduce
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -30,18 +30,29 @@ venv: system-deps $(VENV)/.installed
 
 deps: system-deps venv
 
+## three.js for the 3-D replay (`orchestrate evaluate --replay`): `npm ci` installs the version
+## pinned in orchestrator/web/package-lock.json from the npm registry into node_modules (not
+## committed); orchestrator/build.rs embeds it into the binary, so pages and binary need no network.
+WEB := orchestrator/web
+$(WEB)/node_modules/.package-lock.json: $(WEB)/package.json $(WEB)/package-lock.json
+	@command -v npm >/dev/null || { echo "npm is missing: install Node.js (Debian: apt-get install nodejs npm)"; exit 1; }
+	cd $(WEB) && npm ci --no-audit --no-fund
+	touch $@
+
+web: $(WEB)/node_modules/.package-lock.json
+
 ## Build the FMU binary, package it, and build the Rust helpers the Python tests call.
 fmu: system-deps
 	$(CARGO) build --release -p fmu --lib --bins --examples
 	./target/release/package --out $(FMU)
 
-rust-test: system-deps fmu
+rust-test: system-deps web fmu
 	$(CARGO) test --workspace
 
-python-test: venv fmu
+python-test: venv web fmu
 	$(PY) -m pytest -q tests/python
 
-lint: system-deps
+lint: system-deps web
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets -- -D warnings
 
@@ -49,7 +60,7 @@ test: deps lint rust-test python-test
 
 ## Speed: the FMU's step (fmu crate), then the co-simulation (episodes/s, simulated s per wall s,
 ## 1 and 2 workers, FMU vs native controller).
-bench: fmu
+bench: web fmu
 	./target/release/examples/bench_step
 	$(CARGO) build --release -p orchestrator
 	./target/release/orchestrate bench --episodes 16 --seconds 5 --rounds 3
@@ -63,7 +74,7 @@ bench: fmu
 RUN_PARTICLES ?= 20
 RUN_ITERATIONS ?= 16
 RUN_ARGS ?=
-run: system-deps fmu
+run: system-deps web fmu
 	$(CARGO) build --release -p orchestrator
 	@dir=runs/make-run-$$(date -u +%Y%m%d-%H%M%S); \
 	./target/release/orchestrate --pso --experiment slope --sensor gyro --particles $(RUN_PARTICLES) --iterations $(RUN_ITERATIONS) --seed 1 --fmu $(FMU) --out $$dir $(RUN_ARGS) && \
@@ -75,7 +86,7 @@ run: system-deps fmu
 ## CAMPAIGN=campaigns/reference.toml is the checked-in report's; a stopped campaign continues
 ## with ./target/release/orchestrate reproduce --resume DIR.
 CAMPAIGN ?= campaigns/small.toml
-reproduce: system-deps fmu
+reproduce: system-deps web fmu
 	$(CARGO) build --release -p orchestrator
 	@dir=runs/reproduce-$$(basename $(CAMPAIGN) .toml)-$$(date -u +%Y%m%d-%H%M%S); \
 	./target/release/orchestrate reproduce --campaign $(CAMPAIGN) --fmu $(FMU) --out $$dir && \

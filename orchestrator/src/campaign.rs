@@ -425,6 +425,7 @@ impl<'a> CampaignRunner<'a> {
         self.flat_trajectories()?;
         if self.spec.probe {
             self.probe()?;
+            self.snapshots()?;
         }
         self.finish(CampaignStatus::Finished)
     }
@@ -637,6 +638,108 @@ impl<'a> CampaignRunner<'a> {
         write_atomic(&csv, trace.csv().as_bytes())
             .with_context(|| format!("cannot write {}", csv.display()))
     }
+}
+
+impl CampaignRunner<'_> {
+    /// Fig. 9: snapshots of the slope gyro controller (rep 0) before, on and after a held-out
+    /// slope it crossed where the open loop fell (else the first it crossed, else the first),
+    /// from the 3-D replay in headless Chromium. Without Chromium the report says so.
+    fn snapshots(&mut self) -> anyhow::Result<()> {
+        let key = RunKey {
+            experiment: Experiment::Slope,
+            sensor: Sensor::Gyro,
+            repetition: 0,
+        };
+        let done = self.dir.figure(&format!("{FIG9_PREFIX}after.png"));
+        let test = self.dir.result(&format!("test-{}-paper", key.name()));
+        let Some(g) = load::<Generalization>(&test)? else {
+            return Ok(());
+        };
+        if done.is_file() || !self.spec.runs().contains(&key) {
+            return Ok(());
+        }
+        let chromium = match crate::replay::browser::Chromium::find() {
+            Ok(c) => c,
+            Err(e) => {
+                log::warn!("Fig. 9 not drawn: {e:#}");
+                return Ok(());
+            }
+        };
+        self.announce("Fig. 9: snapshots of the slope controller before, on and after a slope");
+        let pick = (0..g.closed_loop.len())
+            .find(|&i| g.closed_loop[i].score.finished && !g.open_loop[i].score.finished)
+            .or_else(|| (0..g.closed_loop.len()).find(|&i| g.closed_loop[i].score.finished))
+            .unwrap_or(0);
+        let (world, seed) = (g.closed_loop[pick].world.clone(), g.closed_loop[pick].seed);
+        let mut cfg = self.spec.run_config(&key, self.workers)?;
+        cfg.episode.start_offset_m = cfg.test.start_offset_m;
+        let params = chosen_params(&self.dir.run_dir(&key))?;
+        let open = self.backend.open_loop_params(&cfg);
+        let spec = EpisodeSpec::from_config(&cfg, seed);
+        let mut runner = self.backend.runner(0, &cfg)?;
+        let mut tracks = Vec::new();
+        let mut x_at = Vec::new();
+        let mut scene = None;
+        for (params, label, color) in [
+            (&params, "closed loop", crate::replay::CLOSED_LOOP_COLOR),
+            (&open, "open loop", crate::replay::OPEN_LOOP_COLOR),
+        ] {
+            let mut rec = crate::replay::TrackRecorder::new(label, color);
+            let outcome = runner.run_inspected(params, &world, &spec, &mut |p, o| {
+                rec.record(p, o);
+                if label == "closed loop" {
+                    x_at.push((o.time, o.position[0]));
+                }
+            })?;
+            let (track, s) = rec.finish(&outcome, &world)?;
+            scene.get_or_insert(s);
+            tracks.push(track);
+        }
+        let times = snapshot_times(&world, &x_at);
+        let html = self.dir.path().join("results").join("fig9-replay.html");
+        let title = format!("Fig. 9: the slope gyro controller on {world}");
+        let page = crate::replay::Replay::new(
+            &title,
+            "held-out slope, repetition 0",
+            &world,
+            scene.expect("two tracks"),
+            tracks,
+        );
+        page.write(&html)?;
+        let tmp = self.dir.path().join("results").join("fig9-snapshots");
+        let figures = self.dir.path().join("figures");
+        std::fs::create_dir_all(&figures)
+            .with_context(|| format!("cannot create {}", figures.display()))?;
+        // One at a time: two times may coincide (a place never reached).
+        for (&t, name) in times.iter().zip(["before", "on", "after"]) {
+            let files = crate::replay::browser::snapshots(&chromium, &html, &[t], &tmp.join(name))?;
+            let to = self.dir.figure(&format!("{FIG9_PREFIX}{name}.png"));
+            std::fs::rename(&files[0], &to)
+                .with_context(|| format!("cannot write {}", to.display()))?;
+        }
+        let _ = std::fs::remove_dir_all(&tmp);
+        save(&self.dir.result("fig9"), &(world, seed, times))
+    }
+}
+
+/// Fig. 9's file names: `fig9-before.png`, `fig9-on.png`, `fig9-after.png`.
+pub const FIG9_PREFIX: &str = "fig9-";
+
+/// The times at which the trunk is 0.5 m into the run-up, halfway down the slope, and 0.4 m
+/// past its foot (the last time for a place never reached).
+fn snapshot_times(world: &World, x_at: &[(f64, f64)]) -> Vec<f64> {
+    let x0 = x_at.first().map_or(0.0, |p| p.1);
+    let slope = world.slope_length_m().unwrap_or(1.0);
+    let run_up = crate::world::SLOPE_RUN_UP_M;
+    [0.5, run_up + slope / 2.0, run_up + slope + 0.4]
+        .iter()
+        .map(|&d| {
+            x_at.iter()
+                .find(|(_, x)| x - x0 >= d)
+                .or(x_at.last())
+                .map_or(0.0, |p| p.0)
+        })
+        .collect()
 }
 
 /// Pitch and roll per control step of one flat episode, closed and open loop (Fig. 6).

@@ -19,6 +19,7 @@
 //! - [`campaign`] — `orchestrate reproduce`: experiments x sensors x repetitions, resumable;
 //! - [`reproduction`] — the campaign's REPORT.md and figures;
 //! - [`probe`] — the in-air probe of the paper's Fig. 8;
+//! - [`replay`] — `evaluate --replay`: an episode in 3-D in one self-contained HTML page (three.js), PNG snapshots by headless Chromium;
 //! - [`bench`] — episodes/s and simulated s per wall s, for N workers.
 
 #![warn(missing_docs)]
@@ -33,6 +34,7 @@ pub mod fitness;
 pub mod parallel;
 pub mod probe;
 pub mod progress;
+pub mod replay;
 pub mod report;
 pub mod reproduction;
 pub mod rundir;

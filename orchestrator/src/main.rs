@@ -11,6 +11,7 @@ use orchestrator::config::{Experiment, RunConfig, Sensor};
 use orchestrator::cosim::{ControllerKind, CosimBackend, DEFAULT_FMU_PATH};
 use orchestrator::episode::EpisodeSpec;
 use orchestrator::fitness::score;
+use orchestrator::replay::{self, TrackRecorder};
 use orchestrator::report::{generalization_csv, generalization_svg};
 use orchestrator::rundir::{serde_name, utc_stamp, write_atomic, RunDir};
 use orchestrator::training::{self, Start};
@@ -113,6 +114,8 @@ enum Command {
         #[arg(long)]
         json: bool,
         #[command(flatten)]
+        replay: ReplayArgs,
+        #[command(flatten)]
         preset: PresetArgs,
         #[command(flatten)]
         sim: SimArgs,
@@ -193,6 +196,63 @@ enum Command {
         #[arg(long, value_name = "FMU")]
         fmu: Option<PathBuf>,
     },
+}
+
+/// `evaluate`'s 3-D replay and snapshots (see `orchestrator::replay`).
+#[derive(Args, Debug, Clone, Default)]
+struct ReplayArgs {
+    /// Write a 3-D replay of the episode here: one self-contained HTML file (three.js embedded,
+    /// no network needed) with the terrain, every body at every control step, contacts, the
+    /// camera's field of view, a time slider and plots of pitch, roll and distance.
+    #[arg(long, value_name = "FILE.html")]
+    replay: Option<PathBuf>,
+    /// Also run the open loop in the same world with the same seed and start, and overlay it
+    /// in the replay (blue trunk; the closed loop's is orange).
+    #[arg(long)]
+    replay_open: bool,
+    /// Write PNG snapshots of the 3-D scene at these times (s), seen from the robot's left side
+    /// (the paper's Fig. 9), e.g. --snapshots 2,5.5,9; needs headless Chromium.
+    #[arg(
+        long,
+        value_name = "T1,T2,...",
+        value_delimiter = ',',
+        requires = "snapshot_dir"
+    )]
+    snapshots: Vec<f64>,
+    /// Directory for the snapshots (snapshot-T.TTTs.png), and for replay.html without --replay.
+    #[arg(long, value_name = "DIR", requires = "snapshots")]
+    snapshot_dir: Option<PathBuf>,
+}
+
+impl ReplayArgs {
+    /// Whether anything is to be drawn.
+    fn wanted(&self) -> bool {
+        self.replay.is_some() || !self.snapshots.is_empty()
+    }
+
+    /// Checks the flags before anything runs.
+    fn check(&self) -> anyhow::Result<()> {
+        if self.replay_open && !self.wanted() {
+            bail!("--replay-open overlays the open loop in a replay: give --replay FILE.html or --snapshots");
+        }
+        if let Some(t) = self
+            .snapshots
+            .iter()
+            .find(|t| !(t.is_finite() && **t >= 0.0))
+        {
+            bail!("--snapshots: {t} is not a time >= 0 (s)");
+        }
+        Ok(())
+    }
+}
+
+/// What `evaluate` runs and writes, besides the parameters and the configuration.
+struct EvaluateArgs {
+    world: World,
+    seed: u64,
+    csv: Option<PathBuf>,
+    json: bool,
+    replay: ReplayArgs,
 }
 
 /// The held-out test distributions of a configuration.
@@ -327,9 +387,21 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             seed,
             csv,
             json,
+            replay,
             preset,
             sim,
-        }) => evaluate(&params, &world, seed, csv.as_deref(), json, &preset, &sim),
+        }) => evaluate(
+            &params,
+            &EvaluateArgs {
+                world,
+                seed,
+                csv,
+                json,
+                replay,
+            },
+            &preset,
+            &sim,
+        ),
         Some(Command::Validate {
             params,
             preset,
@@ -415,19 +487,69 @@ fn load_params_for(path: &Path, cfg: &RunConfig) -> anyhow::Result<Vec<f64>> {
 
 fn evaluate(
     params: &Path,
-    world: &World,
-    seed: u64,
-    csv: Option<&Path>,
-    json: bool,
+    args: &EvaluateArgs,
     preset: &PresetArgs,
     sim: &SimArgs,
 ) -> anyhow::Result<ExitCode> {
+    use orchestrator::episode::Backend as _;
     let cfg = preset.resolve()?;
     cfg.validate()?;
-    let params = load_params_for(params, &cfg)?;
+    args.replay.check()?;
+    let vector = load_params_for(params, &cfg)?;
     let backend = sim.backend()?;
     let mut runner = backend.runner(0, &cfg)?;
-    let spec = EpisodeSpec::from_config(&cfg, seed);
+    let spec = EpisodeSpec::from_config(&cfg, args.seed);
+    let mut track = args
+        .replay
+        .wanted()
+        .then(|| TrackRecorder::new("closed loop", replay::CLOSED_LOOP_COLOR));
+    let started = std::time::Instant::now();
+    let outcome = run_with_csv(&mut runner, &vector, args, &spec, track.as_mut())?;
+    let wall = started.elapsed().as_secs_f64();
+    let s = score(&outcome.recording, args.world.finish_m(), cfg.fitness);
+    let drawn = match track {
+        Some(track) => {
+            let closed = track.finish(&outcome, &args.world)?;
+            let open = &backend.open_loop_params(&cfg);
+            let open = args.replay.replay_open.then_some(open.as_slice());
+            let title = format!("{}: {}", args.world, params.display());
+            let subtitle = format!("seed {}, {}", args.seed, backend.describe());
+            draw_replay(&mut runner, args, &spec, closed, open, (&title, &subtitle))?
+        }
+        None => Vec::new(),
+    };
+    if args.json {
+        let result = training::WorldResult {
+            world: args.world.clone(),
+            seed: args.seed,
+            fallen: outcome.fallen,
+            score: s,
+        };
+        println!("{}", serde_json::to_string_pretty(&result)?);
+        for line in drawn {
+            log::info!("{}", line.split_whitespace().collect::<Vec<_>>().join(" "));
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    print_evaluation(&args.world, &backend, &outcome, &s, &cfg, wall);
+    if let Some(p) = &args.csv {
+        println!("trajectory     {}", p.display());
+    }
+    for line in drawn {
+        println!("{line}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Runs the episode, writing the trajectory CSV (`args.csv`) and recording `track` as it goes.
+fn run_with_csv(
+    runner: &mut orchestrator::cosim::CosimRunner<'_>,
+    params: &[f64],
+    args: &EvaluateArgs,
+    spec: &EpisodeSpec,
+    mut track: Option<&mut TrackRecorder>,
+) -> anyhow::Result<orchestrator::episode::EpisodeOutcome> {
+    let csv = args.csv.as_deref();
     let mut writer = match csv {
         Some(p) => Some(
             physics_ode::TrajectoryWriter::new(std::io::BufWriter::new(
@@ -439,15 +561,16 @@ fn evaluate(
         None => None,
     };
     let mut write_error = None;
-    let started = std::time::Instant::now();
-    let outcome = runner.run_observed(&params, world, &spec, &mut |o| {
+    let outcome = runner.run_inspected(params, &args.world, spec, &mut |plant, o| {
+        if let Some(t) = track.as_deref_mut() {
+            t.record(plant, o);
+        }
         if let Some(w) = writer.as_mut() {
             if let Err(e) = w.write(o) {
                 write_error.get_or_insert(e);
             }
         }
     })?;
-    let wall = started.elapsed().as_secs_f64();
     if let (Some(w), Some(p)) = (writer, csv) {
         if let Some(e) = write_error {
             return Err(e).with_context(|| format!("cannot write {}", p.display()));
@@ -455,17 +578,62 @@ fn evaluate(
         w.finish()
             .with_context(|| format!("cannot write {}", p.display()))?;
     }
-    let s = score(&outcome.recording, world.finish_m(), cfg.fitness);
-    if json {
-        let result = training::WorldResult {
-            world: world.clone(),
-            seed,
-            fallen: outcome.fallen,
-            score: s,
-        };
-        println!("{}", serde_json::to_string_pretty(&result)?);
-        return Ok(ExitCode::SUCCESS);
+    Ok(outcome)
+}
+
+/// Writes the replay page (and the snapshots) of the closed loop, with the open loop of
+/// `open_params` overlaid when given; returns the lines that say what was written.
+fn draw_replay(
+    runner: &mut orchestrator::cosim::CosimRunner<'_>,
+    args: &EvaluateArgs,
+    spec: &EpisodeSpec,
+    (closed, scene): (replay::Track, replay::Scene),
+    open_params: Option<&[f64]>,
+    (title, subtitle): (&str, &str),
+) -> anyhow::Result<Vec<String>> {
+    let r = &args.replay;
+    let mut tracks = vec![closed];
+    if let Some(open) = open_params {
+        let mut rec = TrackRecorder::new("open loop", replay::OPEN_LOOP_COLOR);
+        let outcome =
+            runner.run_inspected(open, &args.world, spec, &mut |p, o| rec.record(p, o))?;
+        tracks.push(rec.finish(&outcome, &args.world)?.0);
     }
+    let page = replay::Replay::new(title, subtitle, &args.world, scene, tracks);
+    let html = match (&r.replay, &r.snapshot_dir) {
+        (Some(p), _) => p.clone(),
+        (None, Some(dir)) => {
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("cannot create {}", dir.display()))?;
+            dir.join("replay.html")
+        }
+        (None, None) => unreachable!("a replay is drawn only when wanted"),
+    };
+    page.write(&html)?;
+    let size = std::fs::metadata(&html).map_or(0, |m| m.len());
+    let mut lines = vec![format!(
+        "replay         {} ({:.1} MB; open it in a browser)",
+        html.display(),
+        size as f64 / 1e6
+    )];
+    if let Some(dir) = &r.snapshot_dir {
+        let chromium = replay::browser::Chromium::find()?;
+        for f in replay::browser::snapshots(&chromium, &html, &r.snapshots, dir)? {
+            lines.push(format!("snapshot       {}", f.display()));
+        }
+    }
+    Ok(lines)
+}
+
+/// The text report of one episode.
+fn print_evaluation(
+    world: &World,
+    backend: &CosimBackend,
+    outcome: &orchestrator::episode::EpisodeOutcome,
+    s: &orchestrator::fitness::EpisodeScore,
+    cfg: &RunConfig,
+    wall: f64,
+) {
     let end = if outcome.fallen {
         format!("fell: {}", outcome.note.as_deref().unwrap_or("?"))
     } else if s.finished {
@@ -505,10 +673,6 @@ fn evaluate(
         "wall time      {wall:.2} s ({:.0}x real time)",
         s.duration_s / wall.max(1e-9)
     );
-    if let Some(p) = csv {
-        println!("trajectory     {}", p.display());
-    }
-    Ok(ExitCode::SUCCESS)
 }
 
 fn validate(params: &Path, preset: &PresetArgs, sim: &SimArgs) -> anyhow::Result<ExitCode> {

@@ -64,6 +64,7 @@ pub fn write_report(
     md += &transfer_section(spec, dir)?;
     md += &flat_trajectory_section(dir)?;
     md += &probe_section(dir)?;
+    md += &snapshot_section(spec, dir)?;
     md += FOOTER;
     let path = dir.path().join("REPORT.md");
     write_atomic(&path, md.as_bytes()).with_context(|| format!("cannot write {}", path.display()))
@@ -834,6 +835,28 @@ fn probe_section(dir: &CampaignDir) -> anyhow::Result<String> {
         "fig8-probe.svg",
         stacked_svg("in-air probe (paper Fig. 8)", &panels, 720, 220).map_err(Into::into),
     )?;
+    Ok(s)
+}
+
+fn snapshot_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<String> {
+    if !spec.probe {
+        return Ok(String::new());
+    }
+    let Some((world, seed, times)) =
+        load::<(crate::world::World, u64, Vec<f64>)>(&dir.result("fig9"))?
+    else {
+        return Ok("## Snapshots\n\nFig. 9 was not drawn: it needs headless Chromium (`make` installs the Debian package `chromium`).\n\n".into());
+    };
+    let mut s = format!(
+        "## Snapshots\n\nThe slope gyro controller (repetition 0, orange) and the open loop (blue) on the held-out slope {world} (episode seed {seed}), before, on and after the slope (paper Fig. 9), at t = {} s; the whole episode plays in `results/fig9-replay.html` (3-D, offline).\n\n",
+        times.iter().map(|t| format!("{t:.2}")).collect::<Vec<_>>().join(", ")
+    );
+    for name in ["before", "on", "after"] {
+        let file = format!("{}{name}.png", crate::campaign::FIG9_PREFIX);
+        if dir.figure(&file).is_file() {
+            s += &format!("![{name} the slope](figures/{file})\n\n");
+        }
+    }
     Ok(s)
 }
 

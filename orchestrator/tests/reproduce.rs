@@ -74,20 +74,28 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
     let dir = CampaignDir::new(&out);
     let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
 
-    // Every figure the report shows exists and is an SVG.
+    // Every figure the report shows exists: an SVG chart or a PNG snapshot.
     let mut shown = 0;
     for line in report.lines().filter(|l| l.starts_with("![")) {
         let file = line.split("](").nth(1).unwrap().trim_end_matches(')');
-        let svg = std::fs::read_to_string(out.join(file)).unwrap();
-        assert!(
-            svg.trim_start().starts_with("<svg") && svg.contains("</svg>"),
-            "{file}"
-        );
+        let bytes = std::fs::read(out.join(file)).unwrap();
+        if file.ends_with(".png") {
+            assert!(
+                bytes.starts_with(b"\x89PNG") && bytes.len() > 10_000,
+                "{file}"
+            );
+        } else {
+            let svg = String::from_utf8(bytes).unwrap();
+            assert!(
+                svg.trim_start().starts_with("<svg") && svg.contains("</svg>"),
+                "{file}"
+            );
+        }
         shown += 1;
     }
     // fitness, angles, 2 tests (slope); fitness, angles, 1 test (flat); success bars; learning
-    // curve; Fig. 6; Fig. 8.
-    assert_eq!(shown, 11, "{report}");
+    // curve; Fig. 6; Fig. 8; Fig. 9's three snapshots (headless Chromium, which make installs).
+    assert_eq!(shown, 14, "{report}");
 
     // The summary table's slope success is the mean over the repetitions' test files.
     let success: Vec<f64> = (0..2)
@@ -159,6 +167,7 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
         "transfer-slope-to-flat".into(),
         "transfer-flat-to-slope".into(),
         "trajectory-flat".into(),
+        "fig9".into(),
     ] {
         assert!(dir.result(&name).is_file(), "{name}");
     }

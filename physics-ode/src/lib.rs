@@ -3,6 +3,8 @@
 //! Table of contents:
 //! - [`plant`]: the [`Plant`] API (build from a [`RobotSpec`] and a [`TerrainSpec`], set 12
 //!   joint targets, step, observe), fall and explosion detection, [`PlantConfig`].
+//! - [`bodies`]: the robot's rigid bodies for drawing: shapes in body frames
+//!   ([`Plant::body_shapes`]) and poses at any step ([`Plant::body_poses`]).
 //! - [`model`]: the Oncilla model and its numbers ([`RobotSpec`], table in README.md).
 //! - [`terrain`]: flat, slope and height-map worlds as exact, ODE-free geometry.
 //! - [`camera`]: the trunk camera (crate `vision`) as a plant sensor: the terrain as a ray-cast
@@ -21,6 +23,7 @@
 
 #![warn(missing_docs)]
 
+pub mod bodies;
 pub mod camera;
 pub mod episode;
 pub mod hold;
@@ -32,6 +35,7 @@ pub mod rng;
 pub mod sys;
 pub mod terrain;
 
+pub use bodies::{BodyPart, BodyPose, BodyShape, Primitive};
 pub use camera::{CameraSensor, TerrainSurface};
 pub use episode::{run_episode, run_episode_with, EpisodeStats, TrajectoryWriter};
 pub use hold::{HeldPose, TrunkHold};

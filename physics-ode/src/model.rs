@@ -13,7 +13,8 @@
 //! beyond the commanded flexion (so the leg can always be compressed further by load: the
 //! series compliance), its end point moved by the knee servo at a limited speed.
 
-use crate::math::{add_scaled, Vec3};
+use crate::bodies::{BodyPart, BodyShape, Primitive};
+use crate::math::{add_scaled, sub, Vec3};
 use crate::ode::{Body, Geom, Joint, World};
 use serde::{Deserialize, Serialize};
 
@@ -275,8 +276,11 @@ pub(crate) struct RobotParts {
     pub feet: Vec<Geom>,
     /// Trunk box (its ground contact is a fall).
     pub trunk_geom: Geom,
-    /// Every body, for the NaN/explosion checks.
+    /// Every body, for the NaN/explosion checks: the trunk, then femur, tibia, distal of each
+    /// leg.
     pub bodies: Vec<Body>,
+    /// The shape of each body of `bodies`, in its frame (for drawing; see [`crate::bodies`]).
+    pub shapes: Vec<BodyShape>,
 }
 
 fn rod_inertia(m: f64, len: f64, r: f64, e: Vec3) -> [f64; 6] {
@@ -340,6 +344,7 @@ pub(crate) fn build(world: &World, s: &RobotSpec, trunk_pos: Vec3, yaw: f64) -> 
     trunk_geom.attach(trunk, [0.0, 0.0, 0.0]);
 
     let mut bodies = vec![trunk];
+    let mut shapes = vec![trunk_shape(s)];
     let mut feet = Vec::new();
     let (e1l, e2l) = leg_directions(s, s.knee_min);
     let (e1, e2) = (dir_world(e1l), dir_world(e2l));
@@ -378,6 +383,11 @@ pub(crate) fn build(world: &World, s: &RobotSpec, trunk_pos: Vec3, yaw: f64) -> 
         foot.attach(distal, [f[0] - dp[0], f[1] - dp[1], f[2] - dp[2]]);
         feet.push(foot);
         bodies.extend_from_slice(&[femur, tibia, distal]);
+        shapes.extend(leg_shapes(
+            s,
+            i,
+            [(femur, h, k), (tibia, k, a), (distal, a, f)],
+        ));
         // left legs (0, 2): outward = child +x relative to parent = angle1 negative
         let abd_sign = if i % 2 == 0 { -1.0 } else { 1.0 };
         LegParts {
@@ -395,7 +405,58 @@ pub(crate) fn build(world: &World, s: &RobotSpec, trunk_pos: Vec3, yaw: f64) -> 
         feet,
         trunk_geom,
         bodies,
+        shapes,
     }
+}
+
+/// The trunk's shape: its collision box.
+fn trunk_shape(s: &RobotSpec) -> BodyShape {
+    BodyShape {
+        name: "trunk".into(),
+        part: BodyPart::Trunk,
+        leg: None,
+        primitives: vec![Primitive::Box {
+            center: [0.0; 3],
+            size: s.trunk_size,
+        }],
+    }
+}
+
+/// The shapes of leg `leg`'s femur, tibia and distal segment, each given as (body, start point,
+/// end point) in world coordinates at build time. A new leg body has the identity rotation, so
+/// its frame is the world's axes shifted to its centre: the world points less its position are
+/// body-frame points. The distal segment carries the foot sphere at its end.
+fn leg_shapes(s: &RobotSpec, leg: usize, segments: [(Body, Vec3, Vec3); 3]) -> Vec<BodyShape> {
+    let parts = [
+        (BodyPart::Femur, "femur"),
+        (BodyPart::Tibia, "tibia"),
+        (BodyPart::Distal, "distal"),
+    ];
+    segments
+        .iter()
+        .zip(parts)
+        .map(|(&(body, p0, p1), (part, name))| {
+            let c = body.position();
+            let (from, to) = (sub(p0, c), sub(p1, c));
+            let mut primitives = vec![Primitive::Capsule {
+                from,
+                to,
+                radius: s.segment_radius,
+            }];
+            if part == BodyPart::Distal {
+                primitives.push(Primitive::Sphere {
+                    center: to,
+                    radius: s.foot_radius,
+                });
+            }
+            BodyShape {
+                name: format!("{}.{name}", LEG_NAMES[leg]),
+                part,
+                leg: Some(leg),
+                primitives,
+            }
+        })
+        .collect()
 }
 
 /// Vertical distance (m) from the trunk centre down to the foot centres in the build pose.

@@ -242,6 +242,15 @@ impl Body {
         // SAFETY: valid body.
         unsafe { sys::dBodyIsKinematic(self.0) != 0 }
     }
+    /// The body-to-world rotation as ODE stores it: a unit quaternion `[w, x, y, z]`.
+    pub(crate) fn quaternion(self) -> [f64; 4] {
+        // SAFETY: valid body (see module doc); ODE returns a pointer to the body's 4-double
+        // dQuaternion, read at once (no ODE call in between can move or free it).
+        unsafe {
+            let q = sys::dBodyGetQuaternion(self.0);
+            [*q, *q.add(1), *q.add(2), *q.add(3)]
+        }
+    }
     pub(crate) fn rotation(self) -> [f64; 12] {
         let mut r = [0.0; 12];
         // SAFETY: ODE returns a pointer to the body's 12-double dMatrix3.

@@ -20,6 +20,7 @@
 //! generator that is per thread (see `rng.rs`) and whose state each plant saves and restores
 //! around its own steps (so even plants interleaved on one thread do not disturb each other).
 
+use crate::bodies::{BodyPose, BodyShape};
 use crate::camera::{self, CameraSensor};
 use crate::hold::{HeldPose, TrunkHold};
 use crate::math::{add_scaled, dot, mat_mul, mat_mul_t, mat_t_vec, mat_vec, norm, rpy, sub, Vec3};
@@ -406,6 +407,26 @@ impl Plant {
     /// Trunk pose: position (m) and body-to-world rotation (ODE 3x4 row-major), for cameras.
     pub fn trunk_pose(&self) -> (Vec3, [f64; 12]) {
         (self.robot.trunk.position(), self.robot.trunk.rotation())
+    }
+
+    /// Every rigid body's shape in its own frame (for drawing the robot; see
+    /// [`crate::bodies`]): the trunk, then femur, tibia and distal segment of LF, RF, LH, RH,
+    /// the order of [`Self::body_poses`]. Fixed for the plant's life.
+    pub fn body_shapes(&self) -> &[BodyShape] {
+        &self.robot.shapes
+    }
+
+    /// Every rigid body's pose now (centre of mass and ODE's orientation quaternion), in the
+    /// order of [`Self::body_shapes`]. Read-only: it changes nothing in the simulation.
+    pub fn body_poses(&self) -> Vec<BodyPose> {
+        self.robot
+            .bodies
+            .iter()
+            .map(|b| BodyPose {
+                position: b.position(),
+                quaternion: b.quaternion(),
+            })
+            .collect()
     }
 
     fn apply_servos(&mut self) {

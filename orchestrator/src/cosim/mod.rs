@@ -358,6 +358,18 @@ impl<'a> CosimRunner<'a> {
         spec: &EpisodeSpec,
         on_obs: &mut dyn FnMut(&Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
+        self.run_inspected(params, world, spec, &mut |_, obs| on_obs(obs))
+    }
+
+    /// As [`Self::run_observed`], also showing the plant itself at every observation (read
+    /// only), e.g. to record every body's pose for a 3-D replay (`Plant::body_poses`).
+    pub fn run_inspected(
+        &mut self,
+        params: &[f64],
+        world: &World,
+        spec: &EpisodeSpec,
+        on_obs: &mut dyn FnMut(&Plant, &Observation),
+    ) -> anyhow::Result<EpisodeOutcome> {
         let cfg = controller_config_for(spec, params)?;
         let mut rng = pso::seed::rng(&[spec.seed, START_TAG]);
         let start_x = if spec.start_offset_m > 0.0 {
@@ -384,7 +396,7 @@ impl<'a> CosimRunner<'a> {
         let steps = (spec.duration_s / h).round().max(1.0) as usize;
         let finish = world.finish_m();
         let mut obs = plant.observe();
-        on_obs(&obs);
+        on_obs(&plant, &obs);
         let x0 = obs.position[0];
         let mut recording = EpisodeRecorder::new();
         let mut inputs = [0.0; FMU_INPUTS];
@@ -410,7 +422,7 @@ impl<'a> CosimRunner<'a> {
             let before = obs.time;
             plant.advance(h);
             obs = plant.observe();
-            on_obs(&obs);
+            on_obs(&plant, &obs);
             recording.record(
                 obs.time - before,
                 obs.position[0] - x0,
