@@ -320,6 +320,14 @@ impl CampaignDir {
 /// The result file with the wall-clock seconds of every session of the campaign.
 pub const WALL_TIME: &str = "wall-time";
 
+/// Whether every run of `spec` in `dir` has its held-out test (what `--report-only` reports
+/// as a finished campaign).
+pub fn is_complete(spec: &CampaignSpec, dir: &CampaignDir) -> bool {
+    spec.runs()
+        .iter()
+        .all(|r| dir.result(&format!("test-{}-paper", r.name())).is_file())
+}
+
 /// The seed of every held-out test of a campaign (the test stream; the same worlds for every
 /// run of an experiment, so closed loops are compared on equal terms).
 pub fn test_seed(spec: &CampaignSpec) -> u64 {

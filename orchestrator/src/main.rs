@@ -803,7 +803,12 @@ fn reproduce(
     };
     let dir = cdir.path().to_path_buf();
     if report_only {
-        orchestrator::reproduction::write_report(&spec, &cdir, CampaignStatus::Stopped)?;
+        let status = if orchestrator::campaign::is_complete(&spec, &cdir) {
+            CampaignStatus::Finished
+        } else {
+            CampaignStatus::Stopped
+        };
+        orchestrator::reproduction::write_report(&spec, &cdir, status)?;
         println!("report in {}", dir.join("REPORT.md").display());
         return Ok(ExitCode::SUCCESS);
     }

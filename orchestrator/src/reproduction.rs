@@ -160,10 +160,10 @@ fn pct(values: &[f64]) -> String {
     }
 }
 
-/// `pct` with a sign.
+/// `pct` with a sign on the mean.
 fn signed_pct(values: &[f64]) -> String {
     let p = pct(values);
-    if values.len() == 1 && values[0] >= 0.0 {
+    if !values.is_empty() && mean(values) >= 0.0 {
         format!("+{p}")
     } else {
         p
@@ -860,4 +860,4 @@ fn snapshot_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
     Ok(s)
 }
 
-const FOOTER: &str = "## How to read and regenerate\n\n- *success*: share of held-out worlds whose success distance was reached (slopes: the 5 m finish; height maps: 2, 2.6 and 2.9 m).\n- *closed >= open*, *better*: share of worlds where the learned controller travelled at least as far / farther than the open loop in the same world with the same start.\n- Every run's own files (config, history, checkpoint, validation) are in `runs/`; the tests in `results/`.\n- Regenerate with `orchestrate reproduce --campaign CAMPAIGN.toml --out DIR`; continue a stopped one with `orchestrate reproduce --resume DIR`.\n";
+const FOOTER: &str = "## How to read and regenerate\n\n- *success*: share of held-out worlds whose success distance was reached (slopes: the 5 m finish; height maps: 2, 2.6 and 2.9 m).\n- *closed >= open*, *better*: share of worlds where the learned controller scored at least as high / higher than the open loop on the experiment's own fitness (Eq. 19: the distance on slopes; distance and angles on height maps and flat ground), in the same world with the same start.\n- *target*: the goals this project set itself (paper-level results); \"met / not met\" is judged on the mean over repetitions, on the paper's and on the calibrated test set.\n- How the experiments are posed, and what each choice bought, is in the project README (\"How the experiments are posed\").\n- Every run's own files (config, history, validation, chosen controller) are in `runs/`; the tests in `results/`.\n- Regenerate with `orchestrate reproduce --campaign CAMPAIGN.toml --out DIR`; continue a stopped one with `orchestrate reproduce --resume DIR`; redraw this report with `orchestrate reproduce --resume DIR --report-only`.\n";

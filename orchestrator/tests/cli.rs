@@ -192,6 +192,28 @@ fn evaluate_and_generalize_run_the_real_plant() {
     );
     let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3);
+    // A held-out episode is evaluate's with the row's world and seed, so it can be replayed
+    // (`evaluate --world W --seed S --replay out.html`).
+    let row: Vec<&str> = csv.lines().nth(2).unwrap().split(',').collect();
+    let (code, out, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            row[1],
+            "--seed",
+            row[3],
+            "--json",
+            "--config",
+            "short.toml",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let r: orchestrator::training::WorldResult = serde_json::from_str(&out).unwrap();
+    assert_eq!(r.score.rho.to_string(), row[4], "{row:?}");
     assert!(std::fs::read_to_string(dir.join("gen/generalization.svg"))
         .unwrap()
         .contains("</svg>"));
