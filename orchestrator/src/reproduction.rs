@@ -191,7 +191,7 @@ fn summary_table(spec: &CampaignSpec, runs: &[RunData]) -> String {
             }
         }
     }
-    s += "\nThe calibrated set is a test distribution on which this plant's open loop succeeds about as often as the paper's open loop did on its test (slopes of 0.25-0.45 rad: 25 % here, 26 % in the paper; height maps of 4.5-6.5 cm: 27/13/10 % at 2/2.6/2.9 m here, 25/13/9 % in the paper), so closed against open loop is like for like. On the paper's own test set this plant's open loop is weaker on slopes and stronger on height maps than the paper's.\n\n";
+    s += "\nThe calibrated set is a test distribution chosen so that this plant's open loop succeeds about as often as the paper's open loop did on the paper's test (26 % on slopes; 25, 13 and 9 % at 2, 2.6 and 2.9 m on height maps), so that closed against open loop is like for like; the open-loop rows above show how often it succeeds here. On the paper's own test distributions this plant's open loop is weaker on slopes and stronger on height maps than the paper's.\n\n";
     s
 }
 
