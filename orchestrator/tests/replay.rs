@@ -17,7 +17,7 @@ use orchestrator::replay::browser::{file_url, BrowserRun, Chromium};
 use orchestrator::replay::{self, Replay, Scene, Track, TrackRecorder};
 use orchestrator::world::World;
 use physics_ode::{FallReason, Status};
-use support::TempDir;
+use support::{orchestrate, TempDir};
 
 fn chromium() -> Chromium {
     Chromium::find().unwrap_or_else(|e| panic!("{e:#}"))
@@ -404,19 +404,6 @@ fn assert_drawn_where_it_ended(mut track: Track, scene: Scene, world: &World, di
         "the last finite pose is drawn: {trunk} trunk pixels"
     );
     assert!(marker >= 50, "the red X marks the end: {marker} pixels");
-}
-
-fn orchestrate(args: &[&str], cwd: &Path) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_orchestrate"))
-        .args(args)
-        .current_dir(cwd)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 /// A parameter file of the slope preset's open loop, in `dir`.

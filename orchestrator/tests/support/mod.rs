@@ -14,6 +14,20 @@ use orchestrator::rundir::RunDir;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 
+/// Runs the `orchestrate` binary in `cwd`: (exit code, stdout, stderr).
+pub fn orchestrate(args: &[&str], cwd: &Path) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_orchestrate"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
 /// A directory under the system's temp dir, removed on drop.
 pub struct TempDir(PathBuf);
 
