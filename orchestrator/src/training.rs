@@ -450,8 +450,11 @@ pub struct ValidatedCandidate {
     pub position: Vec<f64>,
 }
 
-/// The validation candidates: the latest distinct global bests first, then the personal bests
-/// of the final swarm by fitness, `n` in all, no vector twice.
+/// The validation candidates: the archive's latest global bests first, then the personal bests
+/// of the final swarm by fitness, `n` in all. A personal best already in the list is skipped;
+/// the archive's entries are taken as they are, and one position can be the global best at two
+/// different iterations, so it may then be scored twice (a few wasted validation episodes, never
+/// a different choice: its scores are the same both times).
 pub fn validation_candidates(
     archive: &BestArchive,
     state: &pso::SwarmState,
