@@ -22,12 +22,12 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::Context;
-use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use serde::{Deserialize, Serialize};
 
-use crate::config::{Experiment, RunConfig, Sensor};
+use crate::config::{Experiment, RunConfig, Sensor, TestSet};
 use crate::cosim::CosimBackend;
 use crate::episode::{Backend, EpisodeSpec};
-use crate::rundir::{serde_name, write_atomic, RunDir};
+use crate::rundir::{load_json, save_json, serde_name, write_atomic, RunDir};
 use crate::training::{self, BestArchive, Generalization, Start, WorldResult};
 use crate::world::World;
 
@@ -223,30 +223,6 @@ impl RunKey {
     }
 }
 
-/// The held-out test sets.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum TestSetName {
-    /// The paper's test distribution.
-    Paper,
-    /// The distribution calibrated to the paper's open-loop rate.
-    Calibrated,
-}
-
-impl TestSetName {
-    /// Both, in report order.
-    pub const ALL: [TestSetName; 2] = [TestSetName::Paper, TestSetName::Calibrated];
-
-    /// The configuration with this set as its test distribution (none if it has no such set).
-    pub fn apply(self, cfg: &RunConfig) -> Option<RunConfig> {
-        let mut c = cfg.clone();
-        if self == TestSetName::Calibrated {
-            c.test.distribution = cfg.test.calibrated.clone()?;
-        }
-        Some(c)
-    }
-}
-
 /// The campaign directory's layout.
 #[derive(Clone, Debug)]
 pub struct CampaignDir {
@@ -404,7 +380,7 @@ impl<'a> CampaignRunner<'a> {
             }
         }
         for run in &runs {
-            for set in TestSetName::ALL {
+            for set in TestSet::ALL {
                 if self.stopped() {
                     return self.finish(CampaignStatus::Stopped);
                 }
@@ -440,9 +416,9 @@ impl<'a> CampaignRunner<'a> {
 
     fn finish(&mut self, status: CampaignStatus) -> anyhow::Result<CampaignStatus> {
         let path = self.dir.result(WALL_TIME);
-        let mut sessions: Vec<f64> = load(&path)?.unwrap_or_default();
+        let mut sessions: Vec<f64> = load_json(&path)?.unwrap_or_default();
         sessions.push(self.started.elapsed().as_secs_f64());
-        save(&path, &sessions)?;
+        save_json(&path, &sessions)?;
         crate::reproduction::write_report(self.spec, &self.dir, status)?;
         Ok(status)
     }
@@ -454,8 +430,7 @@ impl<'a> CampaignRunner<'a> {
         let (dir, start) = if path.join(RunDir::CHECKPOINT).is_file() {
             let (dir, _) = RunDir::open_for_resume(&path)?;
             // The campaign's iteration count decides (a campaign may be extended).
-            if path.join(RunDir::BEST_PARAMS).is_file() && run_finished(&path, cfg.pso.iterations)?
-            {
+            if path.join(RunDir::BEST_PARAMS).is_file() && run_finished(&path, cfg.pso.iterations) {
                 return Ok(true);
             }
             (dir, Start::Resume)
@@ -482,7 +457,7 @@ impl<'a> CampaignRunner<'a> {
     }
 
     /// The held-out test of `run`'s chosen controller on `set`.
-    fn test(&mut self, run: &RunKey, set: TestSetName) -> anyhow::Result<()> {
+    fn test(&mut self, run: &RunKey, set: TestSet) -> anyhow::Result<()> {
         let name = format!("test-{}-{}", run.name(), serde_name(&set));
         if self.dir.result(&name).is_file() {
             return Ok(());
@@ -498,7 +473,7 @@ impl<'a> CampaignRunner<'a> {
             serde_name(&set)
         ));
         let g = self.closed_vs_open(&cfg, &params, run.experiment, set)?;
-        save(&self.dir.result(&name), &g)
+        save_json(&self.dir.result(&name), &g)
     }
 
     /// The closed loop of `params` with the open loop of the experiment's test set (computed
@@ -508,17 +483,17 @@ impl<'a> CampaignRunner<'a> {
         cfg: &RunConfig,
         params: &[f64],
         experiment: Experiment,
-        set: TestSetName,
+        set: TestSet,
     ) -> anyhow::Result<Generalization> {
         let seed = test_seed(self.spec);
         let worlds = training::test_worlds(cfg, cfg.test.worlds, seed);
         let open_name = format!("open-{}-{}", serde_name(&experiment), serde_name(&set));
-        let open_loop: Vec<WorldResult> = match load(&self.dir.result(&open_name))? {
+        let open_loop: Vec<WorldResult> = match load_json(&self.dir.result(&open_name))? {
             Some(o) => o,
             None => {
                 let open = self.backend.open_loop_params(cfg);
                 let o = self.test_episodes(cfg, &open, &worlds, seed)?;
-                save(&self.dir.result(&open_name), &o)?;
+                save_json(&self.dir.result(&open_name), &o)?;
                 o
             }
         };
@@ -536,9 +511,7 @@ impl<'a> CampaignRunner<'a> {
         worlds: &[World],
         seed: u64,
     ) -> anyhow::Result<Vec<WorldResult>> {
-        let mut c = cfg.clone();
-        c.episode.start_offset_m = cfg.test.start_offset_m;
-        training::evaluate_in_worlds(self.backend, &c, params, worlds, seed)
+        training::evaluate_in_worlds(self.backend, &cfg.for_test_episodes(), params, worlds, seed)
     }
 
     /// The held-out test (paper set) of the best-so-far after iteration `iteration`.
@@ -556,13 +529,9 @@ impl<'a> CampaignRunner<'a> {
             "learning curve of {}: best after iteration {iteration}",
             run.name()
         ));
-        let g = self.closed_vs_open(
-            &cfg,
-            &best.position.clone(),
-            run.experiment,
-            TestSetName::Paper,
-        )?;
-        save(&self.dir.result(&name), &g)
+        let g =
+            self.closed_vs_open(&cfg, &best.position.clone(), run.experiment, TestSet::Paper)?;
+        save_json(&self.dir.result(&name), &g)
     }
 
     /// Each experiment's gyro controller (repetition 0) on every other experiment's paper test.
@@ -598,8 +567,8 @@ impl<'a> CampaignRunner<'a> {
                     serde_name(&from),
                     serde_name(&to)
                 ));
-                let g = self.closed_vs_open(&cfg, &params, to, TestSetName::Paper)?;
-                save(&self.dir.result(&name), &g)?;
+                let g = self.closed_vs_open(&cfg, &params, to, TestSet::Paper)?;
+                save_json(&self.dir.result(&name), &g)?;
             }
         }
         Ok(())
@@ -624,7 +593,7 @@ impl<'a> CampaignRunner<'a> {
             closed: trajectory(self.backend, &cfg, &params)?,
             open: trajectory(self.backend, &cfg, &open)?,
         };
-        save(&self.dir.result(name), &traces)
+        save_json(&self.dir.result(name), &traces)
     }
 
     /// Fig. 8: the slope gyro controller (rep 0) held in the air and pitched.
@@ -660,7 +629,7 @@ impl CampaignRunner<'_> {
         };
         let done = self.dir.figure(&format!("{FIG9_PREFIX}after.png"));
         let test = self.dir.result(&format!("test-{}-paper", key.name()));
-        let Some(g) = load::<Generalization>(&test)? else {
+        let Some(g) = load_json::<Generalization>(&test)? else {
             return Ok(());
         };
         if done.is_file() || !self.spec.runs().contains(&key) {
@@ -679,8 +648,10 @@ impl CampaignRunner<'_> {
             .or_else(|| (0..g.closed_loop.len()).find(|&i| g.closed_loop[i].score.finished))
             .unwrap_or(0);
         let (world, seed) = (g.closed_loop[pick].world.clone(), g.closed_loop[pick].seed);
-        let mut cfg = self.spec.run_config(&key, self.workers)?;
-        cfg.episode.start_offset_m = cfg.test.start_offset_m;
+        let cfg = self
+            .spec
+            .run_config(&key, self.workers)?
+            .for_test_episodes();
         let params = chosen_params(&self.dir.run_dir(&key))?;
         let open = self.backend.open_loop_params(&cfg);
         let spec = EpisodeSpec::from_config(&cfg, seed);
@@ -726,7 +697,7 @@ impl CampaignRunner<'_> {
                 .with_context(|| format!("cannot write {}", to.display()))?;
         }
         let _ = std::fs::remove_dir_all(&tmp);
-        save(&self.dir.result("fig9"), &(world, seed, times))
+        save_json(&self.dir.result("fig9"), &(world, seed, times))
     }
 }
 
@@ -788,33 +759,12 @@ pub fn learning_curve_iterations(spec: &CampaignSpec) -> Vec<usize> {
 }
 
 /// Whether the run in `dir` has done all `iterations` (its history has that many rows).
-fn run_finished(dir: &Path, iterations: usize) -> anyhow::Result<bool> {
+fn run_finished(dir: &Path, iterations: usize) -> bool {
     let history = std::fs::read_to_string(dir.join(RunDir::HISTORY)).unwrap_or_default();
-    Ok(history.lines().count().saturating_sub(1) >= iterations)
+    history.lines().count().saturating_sub(1) >= iterations
 }
 
 /// The chosen controller of a finished run (its `best_params.json`).
 pub fn chosen_params(run_dir: &Path) -> anyhow::Result<Vec<f64>> {
     training::load_params(&run_dir.join(RunDir::BEST_PARAMS))
-}
-
-/// Writes `value` as JSON to `path` (atomically, creating the folder).
-pub fn save<T: Serialize>(path: &Path, value: &T) -> anyhow::Result<()> {
-    if let Some(parent) = path.parent() {
-        std::fs::create_dir_all(parent)
-            .with_context(|| format!("cannot create {}", parent.display()))?;
-    }
-    write_atomic(path, &serde_json::to_vec(value)?)
-        .with_context(|| format!("cannot write {}", path.display()))
-}
-
-/// Reads the JSON at `path`, none if there is no such file.
-pub fn load<T: DeserializeOwned>(path: &Path) -> anyhow::Result<Option<T>> {
-    match std::fs::read(path) {
-        Ok(bytes) => Ok(Some(serde_json::from_slice(&bytes).with_context(|| {
-            format!("{} is not a valid result file", path.display())
-        })?)),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
-    }
 }

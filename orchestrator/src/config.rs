@@ -190,6 +190,30 @@ pub struct TestSettings {
     pub success_m: Vec<f64>,
 }
 
+/// The held-out test distributions of a configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum TestSet {
+    /// `test.distribution`: the paper's test worlds.
+    Paper,
+    /// `test.calibrated`: worlds where this plant's open loop succeeds as often as the paper's.
+    Calibrated,
+}
+
+impl TestSet {
+    /// Both, in report order.
+    pub const ALL: [TestSet; 2] = [TestSet::Paper, TestSet::Calibrated];
+
+    /// The configuration with this set as its test distribution (none if it has no such set).
+    pub fn apply(self, cfg: &RunConfig) -> Option<RunConfig> {
+        let mut c = cfg.clone();
+        if self == TestSet::Calibrated {
+            c.test.distribution = cfg.test.calibrated.clone()?;
+        }
+        Some(c)
+    }
+}
+
 /// The whole configuration of a training run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -392,6 +416,14 @@ impl RunConfig {
             0,
             self.validation.worlds,
         )
+    }
+
+    /// This configuration with the held-out test's episodes (its start offset), for the
+    /// episodes of `generalize` and of a campaign's tests.
+    pub fn for_test_episodes(&self) -> RunConfig {
+        let mut c = self.clone();
+        c.episode.start_offset_m = self.test.start_offset_m;
+        c
     }
 
     /// Number of network inputs.

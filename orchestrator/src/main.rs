@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use anyhow::{bail, Context};
 use clap::{Args, Parser, Subcommand};
-use orchestrator::config::{Experiment, RunConfig, Sensor};
+use orchestrator::config::{Experiment, RunConfig, Sensor, TestSet};
 use orchestrator::cosim::{ControllerKind, CosimBackend, DEFAULT_FMU_PATH};
 use orchestrator::episode::EpisodeSpec;
 use orchestrator::fitness::score;
@@ -253,15 +253,6 @@ struct EvaluateArgs {
     csv: Option<PathBuf>,
     json: bool,
     replay: ReplayArgs,
-}
-
-/// The held-out test distributions of a configuration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-enum TestSet {
-    /// `test.distribution`: the paper's test worlds.
-    Paper,
-    /// `test.calibrated`: worlds where this plant's open loop succeeds as often as the paper's.
-    Calibrated,
 }
 
 #[derive(Args, Debug)]
@@ -723,14 +714,12 @@ fn generalize(
     if let Some(o) = args.start_offset {
         cfg.test.start_offset_m = o;
     }
-    if args.set == TestSet::Calibrated {
-        cfg.test.distribution = cfg.test.calibrated.clone().with_context(|| {
-            format!(
-                "the {} configuration has no test.calibrated distribution",
-                serde_name(&cfg.experiment)
-            )
-        })?;
-    }
+    let cfg = args.set.apply(&cfg).with_context(|| {
+        format!(
+            "the {} configuration has no test.calibrated distribution",
+            serde_name(&cfg.experiment)
+        )
+    })?;
     cfg.validate()?;
     let params = load_params_for(params, &cfg)?;
     let backend = sim.backend()?;

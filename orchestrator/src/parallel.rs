@@ -26,17 +26,14 @@ pub struct Job<'p> {
 }
 
 /// Runs every job of `jobs` with the settings of `config` on `workers` threads and returns
-/// their results in job order. `on_done(done, total)` is called after each finished episode
-/// (from the worker threads). The first runner error stops the others and is returned.
+/// their results in job order. The first runner error stops the others and is returned.
 pub fn run_jobs<B: Backend>(
     backend: &B,
     config: &RunConfig,
     jobs: &[Job<'_>],
     workers: usize,
-    on_done: &(dyn Fn(usize, usize) + Sync),
 ) -> anyhow::Result<Vec<WorldResult>> {
     let next = AtomicUsize::new(0);
-    let done = AtomicUsize::new(0);
     let failed = AtomicBool::new(false);
     let results: Mutex<Vec<Option<WorldResult>>> = Mutex::new(vec![None; jobs.len()]);
     let first_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
@@ -46,7 +43,7 @@ pub fn run_jobs<B: Backend>(
     };
     std::thread::scope(|scope| {
         for w in 0..workers.clamp(1, jobs.len().max(1)) {
-            let (next, done, failed, results, fail) = (&next, &done, &failed, &results, &fail);
+            let (next, failed, results, fail) = (&next, &failed, &results, &fail);
             scope.spawn(move || {
                 let mut runner = match backend.make_runner(w, config) {
                     Ok(r) => r,
@@ -61,7 +58,6 @@ pub fn run_jobs<B: Backend>(
                         Ok(r) => results.lock().expect("results")[i] = Some(r),
                         Err(e) => return fail(e),
                     }
-                    on_done(done.fetch_add(1, Ordering::SeqCst) + 1, jobs.len());
                 }
             });
         }
@@ -77,7 +73,9 @@ pub fn run_jobs<B: Backend>(
         .collect())
 }
 
-fn run_one<R: EpisodeRunner>(
+/// Runs one job on `runner` with the settings of `config` and scores it (Eq. 19-21): the one
+/// way an episode becomes a [`WorldResult`], for training evaluations and tests alike.
+pub fn run_one<R: EpisodeRunner>(
     runner: &mut R,
     config: &RunConfig,
     job: &Job<'_>,
@@ -85,7 +83,14 @@ fn run_one<R: EpisodeRunner>(
     let spec = EpisodeSpec::from_config(config, job.seed);
     let outcome = runner
         .run(job.params, &job.world, &spec)
-        .with_context(|| format!("episode in {} (seed {})", job.world, job.seed))?;
+        .with_context(|| format!("episode in world {} (seed {})", job.world, job.seed))?;
+    if outcome.fallen || outcome.recording.diverged {
+        log::debug!(
+            "{}: fell ({})",
+            job.world,
+            outcome.note.as_deref().unwrap_or("no detail")
+        );
+    }
     Ok(WorldResult {
         world: job.world.clone(),
         seed: job.seed,

@@ -8,11 +8,27 @@ use pso::{BoxError, IterationStats, Observer, Progress, RunStart};
 
 use crate::rundir::write_atomic;
 
+/// The PSO's columns of `history.csv`, then [`crate::training::EvaluationFigures::NAMES`].
+pub const PSO_COLUMNS: [&str; 6] = [
+    "iteration",
+    "min",
+    "mean",
+    "max",
+    "best_so_far",
+    "evaluations",
+];
+
 /// The CSV header of `history.csv`: the PSO's figures, then the particles' means of each
 /// evaluation's figures (`crate::training::EvaluationFigures`: mean |pitch| and |roll| in rad,
 /// share of episodes finished, distance in m; paper Fig. 11 right).
-pub const HISTORY_HEADER: &str =
-    "iteration,min,mean,max,best_so_far,evaluations,mean_abs_pitch,mean_abs_roll,success,distance";
+pub fn history_header() -> String {
+    PSO_COLUMNS
+        .iter()
+        .chain(crate::training::EvaluationFigures::NAMES.iter())
+        .copied()
+        .collect::<Vec<_>>()
+        .join(",")
+}
 
 fn csv_row(s: &IterationStats) -> String {
     // `{}` prints the shortest text that reads back as the same f64.
@@ -32,7 +48,7 @@ fn csv_row(s: &IterationStats) -> String {
 
 /// The whole `history.csv` text for a history.
 pub fn history_csv(history: &[IterationStats]) -> String {
-    let mut out = format!("{HISTORY_HEADER}\n");
+    let mut out = history_header() + "\n";
     for s in history {
         out.push_str(&csv_row(s));
     }
@@ -396,7 +412,7 @@ pub fn best_iteration(history: &[IterationStats]) -> Option<usize> {
 
 /// The x value of a generalization world in its plot and CSV, and the axis label: the slope
 /// angle in degrees, the height map's largest height in cm, or the world's index on flat ground.
-fn world_x(world: &crate::world::World, index: usize) -> (f64, &'static str) {
+pub(crate) fn world_x(world: &crate::world::World, index: usize) -> (f64, &'static str) {
     match *world {
         crate::world::World::Slope { angle_rad, .. } => {
             (angle_rad.to_degrees(), "slope angle (deg)")
@@ -556,7 +572,10 @@ mod tests {
         ];
         let csv = history_csv(&h);
         let lines: Vec<&str> = csv.lines().collect();
-        assert_eq!(lines[0], HISTORY_HEADER);
+        assert_eq!(
+            lines[0],
+            "iteration,min,mean,max,best_so_far,evaluations,mean_abs_pitch,mean_abs_roll,success,distance"
+        );
         assert_eq!(lines.len(), 3);
         let mean: f64 = lines[2].split(',').nth(2).unwrap().parse().unwrap();
         assert_eq!(mean, 1.0 / 3.0);

@@ -8,12 +8,13 @@ use std::path::Path;
 use anyhow::Context;
 
 use crate::campaign::{
-    learning_curve_iterations, load, test_seed, CampaignDir, CampaignSpec, CampaignStatus,
-    FlatTraces, RunKey, TestSetName,
+    learning_curve_iterations, test_seed, CampaignDir, CampaignSpec, CampaignStatus, FlatTraces,
+    RunKey,
 };
-use crate::config::{Experiment, Sensor};
+use crate::config::{Experiment, Sensor, TestSet};
 use crate::figures::{grouped_bars_svg, stacked_svg, Chart, Series, Style};
-use crate::rundir::{serde_name, write_atomic, RunDir};
+use crate::report::world_x;
+use crate::rundir::{load_json, serde_name, write_atomic, RunDir};
 use crate::training::{relative_change, Generalization, TestFigures};
 
 /// The paper's numbers the report puts next to ours (Section III).
@@ -41,8 +42,8 @@ pub mod paper {
 /// What the report reads of one run.
 struct RunData {
     key: RunKey,
-    history: Vec<Vec<f64>>,
-    tests: Vec<(TestSetName, TestFigures, Generalization)>,
+    history: History,
+    tests: Vec<(TestSet, TestFigures, Generalization)>,
 }
 
 /// Writes `REPORT.md` and `figures/*.svg` into the campaign directory.
@@ -54,7 +55,8 @@ pub fn write_report(
     std::fs::create_dir_all(dir.path().join("figures"))
         .with_context(|| format!("cannot create {}/figures", dir.path().display()))?;
     let runs = read_runs(spec, dir)?;
-    let sessions: Vec<f64> = load(&dir.result(crate::campaign::WALL_TIME))?.unwrap_or_default();
+    let sessions: Vec<f64> =
+        load_json(&dir.result(crate::campaign::WALL_TIME))?.unwrap_or_default();
     let mut md = header(spec, status, &runs, &sessions);
     md += &summary_table(spec, &runs);
     for (e, sensors) in spec.experiment_sensors() {
@@ -74,11 +76,11 @@ fn read_runs(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<Vec<RunDa
     let mut out = Vec::new();
     for key in spec.runs() {
         let run_dir = dir.run_dir(&key);
-        let history = read_history(&run_dir.join(RunDir::HISTORY))?;
+        let history = History::read(&run_dir.join(RunDir::HISTORY));
         let mut tests = Vec::new();
-        for set in TestSetName::ALL {
+        for set in TestSet::ALL {
             let name = format!("test-{}-{}", key.name(), serde_name(&set));
-            if let Some(g) = load::<Generalization>(&dir.result(&name))? {
+            if let Some(g) = load_json::<Generalization>(&dir.result(&name))? {
                 let cfg = spec.run_config(&key, None)?;
                 tests.push((set, g.figures(&cfg.test.success_m), g));
             }
@@ -92,20 +94,59 @@ fn read_runs(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<Vec<RunDa
     Ok(out)
 }
 
-/// history.csv as rows of numbers (empty cells as NaN); none if the file is missing.
-pub fn read_history(path: &Path) -> anyhow::Result<Vec<Vec<f64>>> {
-    let Ok(text) = std::fs::read_to_string(path) else {
-        return Ok(Vec::new());
-    };
-    Ok(text
-        .lines()
-        .skip(1)
-        .map(|l| {
-            l.split(',')
-                .map(|c| c.parse::<f64>().unwrap_or(f64::NAN))
-                .collect()
-        })
-        .collect())
+/// A run's `history.csv`, its columns looked up by name.
+#[derive(Debug, Default)]
+pub struct History {
+    columns: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+impl History {
+    /// Reads `path` (empty cells as NaN; an empty history if the file is missing).
+    pub fn read(path: &Path) -> Self {
+        let Ok(text) = std::fs::read_to_string(path) else {
+            return Self::default();
+        };
+        let mut lines = text.lines();
+        let columns = lines
+            .next()
+            .unwrap_or_default()
+            .split(',')
+            .map(String::from)
+            .collect();
+        let rows = lines
+            .map(|l| {
+                l.split(',')
+                    .map(|c| c.parse::<f64>().unwrap_or(f64::NAN))
+                    .collect()
+            })
+            .collect();
+        History { columns, rows }
+    }
+
+    /// Whether it has no iteration.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// Column `name` against the iteration (NaN where the file has no such column).
+    pub fn column(&self, name: &str) -> Vec<(f64, f64)> {
+        let k = self.columns.iter().position(|c| c == name);
+        self.rows
+            .iter()
+            .map(|row| {
+                (
+                    row[0],
+                    k.and_then(|k| row.get(k).copied()).unwrap_or(f64::NAN),
+                )
+            })
+            .collect()
+    }
+
+    /// The last value of column `name` (NaN if none).
+    pub fn last(&self, name: &str) -> f64 {
+        self.column(name).last().map_or(f64::NAN, |p| p.1)
+    }
 }
 
 fn header(
@@ -170,7 +211,7 @@ fn signed_pct(values: &[f64]) -> String {
     }
 }
 
-fn figures_of(runs: &[RunData], e: Experiment, s: Sensor, set: TestSetName) -> Vec<&TestFigures> {
+fn figures_of(runs: &[RunData], e: Experiment, s: Sensor, set: TestSet) -> Vec<&TestFigures> {
     runs.iter()
         .filter(|r| r.key.experiment == e && r.key.sensor == s)
         .flat_map(|r| r.tests.iter().filter(|t| t.0 == set).map(|t| &t.1))
@@ -210,10 +251,9 @@ fn mean(v: &[f64]) -> f64 {
 }
 
 fn paper_rows(e: Experiment, sensor: Sensor, runs: &[RunData]) -> Vec<String> {
-    let sets =
-        [TestSetName::Paper, TestSetName::Calibrated].map(|set| figures_of(runs, e, sensor, set));
-    let gyro = [TestSetName::Paper, TestSetName::Calibrated]
-        .map(|set| figures_of(runs, e, Sensor::Gyro, set));
+    let sets = [TestSet::Paper, TestSet::Calibrated].map(|set| figures_of(runs, e, sensor, set));
+    let gyro =
+        [TestSet::Paper, TestSet::Calibrated].map(|set| figures_of(runs, e, Sensor::Gyro, set));
     let name = format!("{} / {}", serde_name(&e), serde_name(&sensor));
     let fig = |name: &str,
                paper: String,
@@ -423,12 +463,7 @@ fn experiment_section(
     }
     s += "| sensor | repetition | best training fitness | set | success (closed / open) | closed >= open | better | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for r in runs.iter().filter(|r| r.key.experiment == e) {
-        let best = r
-            .history
-            .last()
-            .and_then(|h| h.get(4))
-            .copied()
-            .unwrap_or(f64::NAN);
+        let best = r.history.last("best_so_far");
         for (set, f, _) in &r.tests {
             let success: Vec<String> = f
                 .success
@@ -469,13 +504,6 @@ fn save_svg(dir: &CampaignDir, file: &str, svg: anyhow::Result<String>) -> anyho
     Ok(format!("![{file}](figures/{file})\n\n"))
 }
 
-fn column(history: &[Vec<f64>], k: usize) -> Vec<(f64, f64)> {
-    history
-        .iter()
-        .map(|row| (row[0], row.get(k).copied().unwrap_or(f64::NAN)))
-        .collect()
-}
-
 fn line(label: &str, points: Vec<(f64, f64)>, style: Style) -> Series {
     Series {
         label: label.into(),
@@ -501,18 +529,26 @@ fn run_figures(
     };
     let tag = format!("{}-{}", serde_name(&e), serde_name(&sensor));
     let mut series = vec![
-        line("max (repetition 0)", column(&first.history, 3), Style::Line),
         line(
-            "mean (repetition 0)",
-            column(&first.history, 2),
+            "max (repetition 0)",
+            first.history.column("max"),
             Style::Line,
         ),
-        line("min (repetition 0)", column(&first.history, 1), Style::Line),
+        line(
+            "mean (repetition 0)",
+            first.history.column("mean"),
+            Style::Line,
+        ),
+        line(
+            "min (repetition 0)",
+            first.history.column("min"),
+            Style::Line,
+        ),
     ];
     for r in &mine {
         series.push(line(
             &format!("best so far (repetition {})", r.key.repetition),
-            column(&r.history, 4),
+            r.history.column("best_so_far"),
             Style::DashedLine,
         ));
     }
@@ -536,8 +572,16 @@ fn run_figures(
         x_label: "iteration".into(),
         y_label: "rad".into(),
         series: vec![
-            line("mean |pitch|", column(&first.history, 6), Style::Line),
-            line("mean |roll|", column(&first.history, 7), Style::Line),
+            line(
+                "mean |pitch|",
+                first.history.column("mean_abs_pitch"),
+                Style::Line,
+            ),
+            line(
+                "mean |roll|",
+                first.history.column("mean_abs_roll"),
+                Style::Line,
+            ),
         ],
         ..Chart::default()
     };
@@ -566,22 +610,16 @@ fn run_figures(
 /// Distance reached in each held-out world, closed against open loop, over the world's
 /// parameter (slope angle, largest height, or index).
 fn generalization_chart(title: &str, g: &Generalization) -> Chart {
-    let x = |i: usize, w: &crate::world::World| match *w {
-        crate::world::World::Slope { angle_rad, .. } => angle_rad.to_degrees(),
-        crate::world::World::HeightMap { h_max_m, .. } => 100.0 * h_max_m,
-        crate::world::World::Flat { .. } => i as f64,
-    };
     let points = |r: &[crate::training::WorldResult]| {
         r.iter()
             .enumerate()
-            .map(|(i, w)| (x(i, &w.world), w.score.rho))
+            .map(|(i, w)| (world_x(&w.world, i).0, w.score.rho))
             .collect()
     };
-    let x_label = match g.closed_loop.first().map(|w| &w.world) {
-        Some(crate::world::World::Slope { .. }) => "slope angle (deg)",
-        Some(crate::world::World::HeightMap { .. }) => "largest height of the map (cm)",
-        _ => "world",
-    };
+    let x_label = g
+        .closed_loop
+        .first()
+        .map_or("world", |w| world_x(&w.world, 0).1);
     Chart {
         title: title.into(),
         x_label: x_label.into(),
@@ -606,7 +644,7 @@ fn success_bars(
     let mut categories = Vec::new();
     let mut values = vec![Vec::new(), Vec::new()];
     for &sensor in sensors {
-        for set in TestSetName::ALL {
+        for set in TestSet::ALL {
             let f = figures_of(runs, e, sensor, set);
             if f.is_empty() {
                 continue;
@@ -662,7 +700,7 @@ fn learning_curve_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Res
         let mut pts = Vec::new();
         for it in learning_curve_iterations(spec) {
             let Some(g) =
-                load::<Generalization>(&dir.result(&format!("curve-{}-i{it}", key.name())))?
+                load_json::<Generalization>(&dir.result(&format!("curve-{}-i{it}", key.name())))?
             else {
                 continue;
             };
@@ -720,7 +758,7 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
     for &from in &experiments {
         for &to in experiments.iter().filter(|&&t| t != from) {
             let name = format!("transfer-{}-to-{}", serde_name(&from), serde_name(&to));
-            let Some(g) = load::<Generalization>(&dir.result(&name))? else {
+            let Some(g) = load_json::<Generalization>(&dir.result(&name))? else {
                 continue;
             };
             let cfg = spec.run_config(
@@ -759,7 +797,7 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
 }
 
 fn flat_trajectory_section(dir: &CampaignDir) -> anyhow::Result<String> {
-    let Some(t) = load::<FlatTraces>(&dir.result("trajectory-flat"))? else {
+    let Some(t) = load_json::<FlatTraces>(&dir.result("trajectory-flat"))? else {
         return Ok(String::new());
     };
     let deg = |v: &[(f64, f64, f64)]| {
@@ -843,7 +881,7 @@ fn snapshot_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
         return Ok(String::new());
     }
     let Some((world, seed, times)) =
-        load::<(crate::world::World, u64, Vec<f64>)>(&dir.result("fig9"))?
+        load_json::<(crate::world::World, u64, Vec<f64>)>(&dir.result("fig9"))?
     else {
         return Ok("## Snapshots\n\nFig. 9 was not drawn: it needs headless Chromium (`make` installs the Debian package `chromium`).\n\n".into());
     };

@@ -10,9 +10,9 @@ use pso::{EvalContext, Problem, RunStatus, Solver};
 use serde::{Deserialize, Serialize};
 
 use crate::config::RunConfig;
-use crate::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
-use crate::fitness::{mean_fitness, score, EpisodeScore};
-use crate::parallel::{run_jobs, Job};
+use crate::episode::Backend;
+use crate::fitness::{mean_fitness, EpisodeScore};
+use crate::parallel::{run_jobs, run_one, Job};
 use crate::progress::ProgressReporter;
 use crate::report::{best_iteration, FitnessPlot, HistoryCsv, Summary};
 use crate::rundir::{serde_name, RunDir};
@@ -34,34 +34,6 @@ impl<'a, B: Backend> TrainingProblem<'a, B> {
     pub fn new(backend: &'a B, config: &'a RunConfig) -> Self {
         TrainingProblem { backend, config }
     }
-}
-
-/// Runs `params` in every world of `worlds`, episode `w` with randomness `seed_of(w)`.
-fn run_worlds<R: EpisodeRunner>(
-    runner: &mut R,
-    config: &RunConfig,
-    params: &[f64],
-    worlds: &[World],
-    seed_of: impl Fn(u64) -> u64,
-) -> anyhow::Result<Vec<(EpisodeOutcome, EpisodeScore)>> {
-    worlds
-        .iter()
-        .enumerate()
-        .map(|(w, world)| {
-            let spec = EpisodeSpec::from_config(config, seed_of(w as u64));
-            let outcome = runner
-                .run(params, world, &spec)
-                .with_context(|| format!("episode in world {w} ({world})"))?;
-            if outcome.fallen || outcome.recording.diverged {
-                log::debug!(
-                    "world {w} ({world}): fell ({})",
-                    outcome.note.as_deref().unwrap_or("no detail")
-                );
-            }
-            let s = score(&outcome.recording, world.finish_m(), config.fitness);
-            Ok((outcome, s))
-        })
-        .collect()
 }
 
 impl<'a, B: Backend> Problem for TrainingProblem<'a, B> {
@@ -91,10 +63,21 @@ impl<'a, B: Backend> Problem for TrainingProblem<'a, B> {
         x: &[f64],
         ctx: EvalContext,
     ) -> Result<(f64, Vec<f64>), RunnerError> {
-        let worlds = self.config.training_worlds(ctx.iteration);
-        let episodes = run_worlds(runner, self.config, x, &worlds, |w| ctx.seed_for(w))
+        let scores = self
+            .config
+            .training_worlds(ctx.iteration)
+            .into_iter()
+            .enumerate()
+            .map(|(w, world)| {
+                let job = Job {
+                    params: x,
+                    world,
+                    seed: ctx.seed_for(w as u64),
+                };
+                run_one(runner, self.config, &job).map(|r| r.score)
+            })
+            .collect::<anyhow::Result<Vec<EpisodeScore>>>()
             .map_err(RunnerError)?;
-        let scores: Vec<EpisodeScore> = episodes.into_iter().map(|(_, s)| s).collect();
         Ok((
             mean_fitness(&scores),
             EvaluationFigures::of(&scores).to_vec(),
@@ -331,7 +314,7 @@ pub fn evaluate_in_worlds<B: Backend>(
     seed: u64,
 ) -> anyhow::Result<Vec<WorldResult>> {
     let jobs = world_jobs(params, worlds, seed);
-    run_jobs(backend, config, &jobs, config.pso.workers, &|_, _| {})
+    run_jobs(backend, config, &jobs, config.pso.workers)
 }
 
 /// The jobs of `params` in `worlds`, episode `w` with seed `mix(seed, w)`.
@@ -380,12 +363,7 @@ impl BestArchive {
 
     /// Reads `path` (an empty archive if there is none).
     pub fn load(path: &std::path::Path) -> anyhow::Result<Self> {
-        match std::fs::read_to_string(path) {
-            Ok(text) => serde_json::from_str(&text)
-                .with_context(|| format!("{} is not a best archive", path.display())),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Self::default()),
-            Err(e) => Err(e).with_context(|| format!("cannot read {}", path.display())),
-        }
+        Ok(crate::rundir::load_json(path)?.unwrap_or_default())
     }
 }
 
@@ -505,7 +483,7 @@ pub fn validate_candidates<B: Backend>(
         .iter()
         .flat_map(|(_, _, p)| world_jobs(p, &worlds, seed))
         .collect();
-    let results = run_jobs(backend, config, &jobs, config.pso.workers, &|_, _| {})?;
+    let results = run_jobs(backend, config, &jobs, config.pso.workers)?;
     let mut scored: Vec<ValidatedCandidate> = candidates
         .into_iter()
         .zip(results.chunks(worlds.len().max(1)))
@@ -682,7 +660,7 @@ impl Generalization {
         TestFigures {
             worlds: self.closed_loop.len(),
             success,
-            closed_at_least_open: self.paired_share(|c, o| c.score.fitness >= o.score.fitness),
+            closed_at_least_open: self.closed_at_least_open(),
             closed_better: self.paired_share(|c, o| c.score.fitness > o.score.fitness),
             distance_m: both(|w| w.score.rho),
             mean_abs_pitch: both(|w| w.score.mean_abs_pitch),
@@ -709,12 +687,11 @@ pub fn test_against_open_loop<B: Backend>(
     worlds: &[World],
     seed: u64,
 ) -> anyhow::Result<Generalization> {
-    let mut cfg = config.clone();
-    cfg.episode.start_offset_m = config.test.start_offset_m;
+    let cfg = config.for_test_episodes();
     let open = backend.open_loop_params(config);
     let mut jobs = world_jobs(params, worlds, seed);
     jobs.extend(world_jobs(&open, worlds, seed));
-    let mut results = run_jobs(backend, &cfg, &jobs, cfg.pso.workers, &|_, _| {})?;
+    let mut results = run_jobs(backend, &cfg, &jobs, cfg.pso.workers)?;
     let open_loop = results.split_off(worlds.len());
     Ok(Generalization {
         closed_loop: results,

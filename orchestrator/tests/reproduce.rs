@@ -8,12 +8,11 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use orchestrator::campaign::{
-    chosen_params, load, test_seed, CampaignDir, CampaignRunner, CampaignSpec, CampaignStatus,
-    RunKey, TestSetName,
+    chosen_params, test_seed, CampaignDir, CampaignRunner, CampaignSpec, CampaignStatus, RunKey,
 };
-use orchestrator::config::{Experiment, Sensor};
+use orchestrator::config::{Experiment, Sensor, TestSet};
 use orchestrator::cosim::CosimBackend;
-use orchestrator::rundir::RunDir;
+use orchestrator::rundir::{load_json, RunDir};
 use orchestrator::training::{self, Generalization};
 use support::TempDir;
 
@@ -105,7 +104,7 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
                 sensor: Sensor::Gyro,
                 repetition: r,
             };
-            let g: Generalization = load(&dir.result(&format!("test-{}-paper", key.name())))
+            let g: Generalization = load_json(&dir.result(&format!("test-{}-paper", key.name())))
                 .unwrap()
                 .unwrap();
             g.success_rates().0
@@ -142,19 +141,24 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
         report.contains(&format!("| gyro | 1 | {best:.3} | paper |")),
         "{report}"
     );
-    let g: Generalization = load(&dir.result(&format!("test-{}-paper", key.name())))
+    let g: Generalization = load_json(&dir.result(&format!("test-{}-paper", key.name())))
         .unwrap()
         .unwrap();
-    let mut cfg = spec.run_config(&key, Some(2)).unwrap();
+    let cfg = spec.run_config(&key, Some(2)).unwrap();
     let worlds = training::test_worlds(&cfg, 3, test_seed(&spec));
     assert_eq!(
         g.closed_loop.iter().map(|w| &w.world).collect::<Vec<_>>(),
         worlds.iter().collect::<Vec<_>>()
     );
-    cfg.episode.start_offset_m = cfg.test.start_offset_m;
     let params = chosen_params(&dir.run_dir(&key)).unwrap();
-    let again =
-        training::evaluate_in_worlds(&backend, &cfg, &params, &worlds, test_seed(&spec)).unwrap();
+    let again = training::evaluate_in_worlds(
+        &backend,
+        &cfg.for_test_episodes(),
+        &params,
+        &worlds,
+        test_seed(&spec),
+    )
+    .unwrap();
     assert_eq!(
         again, g.closed_loop,
         "the test is not reproduced from best_params.json"
@@ -171,7 +175,7 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
     ] {
         assert!(dir.result(&name).is_file(), "{name}");
     }
-    assert!(TestSetName::Calibrated.apply(&cfg).is_some());
+    assert!(TestSet::Calibrated.apply(&cfg).is_some());
     let probe = std::fs::read_to_string(out.join("results/probe-slope-gyro.csv")).unwrap();
     assert!(probe.lines().count() > 1000, "10 s at 6 ms");
 
@@ -193,7 +197,7 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
             p.display()
         );
     }
-    let sessions: Vec<f64> = load(&dir.result("wall-time")).unwrap().unwrap();
+    let sessions: Vec<f64> = load_json(&dir.result("wall-time")).unwrap().unwrap();
     assert_eq!(sessions.len(), 2);
     let strip = |r: &str| {
         r.lines()

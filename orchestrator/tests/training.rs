@@ -51,7 +51,7 @@ fn a_run_fills_its_directory() {
 
     let csv = read(&dir, RunDir::HISTORY);
     let rows: Vec<&str> = csv.lines().collect();
-    assert_eq!(rows[0], orchestrator::report::HISTORY_HEADER);
+    assert_eq!(rows[0], orchestrator::report::history_header());
     assert_eq!(rows.len(), 7);
     let last: Vec<f64> = rows[6].split(',').map(|v| v.parse().unwrap()).collect();
     assert_eq!(last[0], 5.0);
