@@ -5,7 +5,7 @@ SHELL := /bin/bash
 VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
-DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential chromium
+DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential chromium libopenmpi-dev openmpi-bin
 FMU := target/fmu/CpgFeedbackController.fmu
 
 .PHONY: run test deps system-deps venv web fmu fmu-demo rust-test python-test lint bench clean reproduce

@@ -11,7 +11,11 @@
 //! - [`episode`] — the seam to the co-simulation master;
 //! - [`cosim`] — the co-simulation master: controller FMU (or native controller) + ODE plant;
 //! - [`training`] — the PSO problem, the training run, validation, held-out tests;
-//! - [`parallel`] — many single episodes on worker threads (tests, validation);
+//! - [`parallel`] — many single episodes on worker threads (tests, validation), and the seam
+//!   where the MPI layer takes over job lists and training runs;
+//! - [`distributed`] — work items spread over MPI ranks x threads (the MPI transport under the
+//!   cargo feature `mpi`);
+//! - [`stop`] — stop requests (Ctrl-C, SIGTERM, SIGUSR1, any rank's);
 //! - [`figures`] — SVG charts (plotters) for the report;
 //! - [`rundir`] — the run directory layout and atomic writes;
 //! - [`report`] — `history.csv`, `fitness.svg`, `summary.txt`;
@@ -28,6 +32,7 @@ pub mod bench;
 pub mod campaign;
 pub mod config;
 pub mod cosim;
+pub mod distributed;
 pub mod episode;
 pub mod figures;
 pub mod fitness;
@@ -38,5 +43,6 @@ pub mod replay;
 pub mod report;
 pub mod reproduction;
 pub mod rundir;
+pub mod stop;
 pub mod training;
 pub mod world;

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use anyhow::{bail, Context};
@@ -14,6 +14,7 @@ use orchestrator::fitness::score;
 use orchestrator::replay::{self, TrackRecorder};
 use orchestrator::report::{generalization_csv, generalization_svg};
 use orchestrator::rundir::{serde_name, utc_stamp, write_atomic, RunDir};
+use orchestrator::stop::EXIT_INTERRUPTED;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
 use pso::RunStatus;
@@ -288,9 +289,6 @@ fn resolve(
     };
     Ok(cfg)
 }
-
-/// Exit code of a run stopped by Ctrl-C (after its checkpoint was written), as shells expect.
-const EXIT_INTERRUPTED: u8 = 130;
 
 fn train(args: TrainArgs) -> anyhow::Result<ExitCode> {
     let (dir, config, start) = match &args.resume {
@@ -822,17 +820,7 @@ fn reproduce(
 /// Ctrl-C and SIGTERM set the returned flag (the run stops after its current iteration's
 /// checkpoint); a second one exits at once.
 fn install_stop_handler() -> anyhow::Result<Arc<AtomicBool>> {
-    let stop = Arc::new(AtomicBool::new(false));
-    let flag = stop.clone();
-    ctrlc::set_handler(move || {
-        if flag.swap(true, Ordering::SeqCst) {
-            eprintln!("\nsecond Ctrl-C: exiting now (the last finished iteration's checkpoint is on disk)");
-            std::process::exit(i32::from(EXIT_INTERRUPTED));
-        }
-        eprintln!("\nCtrl-C: stopping after this iteration's checkpoint (Ctrl-C again to quit at once)");
-    })
-    .context("installing the Ctrl-C handler")?;
-    Ok(stop)
+    orchestrator::stop::install_handler()
 }
 
 fn bench(
@@ -946,11 +934,57 @@ fn init_logging(verbose: u8) {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     init_logging(cli.verbose);
-    match run(cli) {
+    #[cfg(feature = "mpi")]
+    if orchestrator::distributed::mpi::launched() {
+        return mpi_main(cli);
+    }
+    finish(run(cli))
+}
+
+/// The exit code of a command's result, its error printed.
+fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {
+    match result {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE
         }
     }
+}
+
+/// Under an MPI launcher this process is one rank of the job: rank 0 runs the command, whose
+/// job lists and training runs are spread over every rank's threads (see
+/// `orchestrator::distributed`); the others serve them.
+#[cfg(feature = "mpi")]
+fn mpi_main(cli: Cli) -> ExitCode {
+    use orchestrator::distributed::mpi;
+    let (sim, workers) = match &cli.command {
+        Some(
+            Command::Evaluate { sim, .. }
+            | Command::Validate { sim, .. }
+            | Command::Generalize { sim, .. },
+        ) => (Some(sim.clone()), None),
+        Some(Command::Reproduce { sim, workers, .. }) => (Some(sim.clone()), *workers),
+        Some(Command::Config(_) | Command::Bench { .. }) => (None, None),
+        None => (Some(cli.train.sim.clone()), cli.train.workers),
+    };
+    let backend = match &sim {
+        Some(sim) => sim.backend(),
+        None => Ok(CosimBackend::native()),
+    };
+    let backend = match backend {
+        Ok(b) => b,
+        Err(e) => return finish(Err(e)),
+    };
+    let native = sim
+        .as_ref()
+        .map_or(true, |s| s.controller == Some(ControllerKind::Native));
+    let launch = mpi::Launch {
+        backend,
+        fmu: mpi::fmu_path(native, sim.as_ref().and_then(|s| s.fmu.as_deref())),
+        threads: workers.unwrap_or_else(mpi::default_threads),
+        schedule: Default::default(),
+    };
+    let args: Vec<String> = std::env::args().collect();
+    mpi::run(launch, &args, || finish(run(cli)))
 }

@@ -2,16 +2,23 @@
 //! each thread with its own runner (FMU instance and plant), jobs handed out one at a time from
 //! a shared counter (episodes differ widely in length: falls end early), results put back by
 //! job index, so the answer never depends on the number of threads.
+//!
+//! This is also the seam of the MPI layer: when this process is rank 0 of several, a
+//! [`Dispatcher`] is installed here ([`use_dispatcher`]) and job lists ([`run_jobs`]) and
+//! training runs ([`run_swarm`]) are spread over ranks x threads instead.
 
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex, RwLock};
 
 use anyhow::Context;
+use pso::{PsoError, RunResult, Solver};
 
 use crate::config::RunConfig;
+use crate::distributed::Dispatcher;
 use crate::episode::{Backend, EpisodeRunner, EpisodeSpec};
 use crate::fitness::score;
-use crate::training::WorldResult;
+use crate::training::{TrainingProblem, WorldResult};
 use crate::world::World;
 
 /// One episode to run.
@@ -25,14 +32,18 @@ pub struct Job<'p> {
     pub seed: u64,
 }
 
-/// Runs every job of `jobs` with the settings of `config` on `workers` threads and returns
-/// their results in job order. The first runner error stops the others and is returned.
+/// Runs every job of `jobs` with the settings of `config` on `workers` threads (or the
+/// installed dispatcher's ranks and threads) and returns their results in job order. The first
+/// runner error stops the others and is returned.
 pub fn run_jobs<B: Backend>(
     backend: &B,
     config: &RunConfig,
     jobs: &[Job<'_>],
     workers: usize,
 ) -> anyhow::Result<Vec<WorldResult>> {
+    if let Some(d) = dispatcher() {
+        return d.run_jobs(config, jobs);
+    }
     let next = AtomicUsize::new(0);
     let failed = AtomicBool::new(false);
     let results: Mutex<Vec<Option<WorldResult>>> = Mutex::new(vec![None; jobs.len()]);
@@ -97,4 +108,35 @@ pub fn run_one<R: EpisodeRunner>(
         fallen: outcome.fallen || outcome.recording.diverged,
         score: score(&outcome.recording, job.world.finish_m(), config.fitness),
     })
+}
+
+/// The dispatcher every job list and training run of this process goes to, when it is rank 0
+/// of an MPI job (installed by [`crate::distributed`]); none: worker threads.
+static DISPATCHER: RwLock<Option<Arc<Dispatcher>>> = RwLock::new(None);
+
+/// Sends every later job list and training run of this process to `dispatcher` (none: back to
+/// worker threads). The dispatcher evaluates with its own backend, made from the same
+/// controller as the command's.
+pub fn use_dispatcher(dispatcher: Option<Arc<Dispatcher>>) {
+    *DISPATCHER.write().unwrap_or_else(|e| e.into_inner()) = dispatcher;
+}
+
+fn dispatcher() -> Option<Arc<Dispatcher>> {
+    DISPATCHER.read().unwrap_or_else(|e| e.into_inner()).clone()
+}
+
+/// Runs `solver` on `problem` (fresh, or resumed from checkpoint `resume`): on the installed
+/// dispatcher's ranks and threads, else on `config.pso.workers` threads.
+pub fn run_swarm<B: Backend>(
+    solver: &mut Solver<'_>,
+    problem: &TrainingProblem<'_, B>,
+    config: &RunConfig,
+    resume: Option<&Path>,
+) -> Result<RunResult, PsoError> {
+    match (dispatcher(), resume) {
+        (Some(d), None) => solver.run_on(&mut d.executor(config)),
+        (Some(d), Some(path)) => solver.resume_on(&mut d.executor(config), path),
+        (None, None) => solver.run(problem),
+        (None, Some(path)) => solver.resume(problem, path),
+    }
 }

@@ -10,9 +10,9 @@ use pso::{EvalContext, Problem, RunStatus, Solver};
 use serde::{Deserialize, Serialize};
 
 use crate::config::RunConfig;
-use crate::episode::Backend;
+use crate::episode::{Backend, EpisodeRunner};
 use crate::fitness::{mean_fitness, EpisodeScore};
-use crate::parallel::{run_jobs, run_one, Job};
+use crate::parallel::{run_jobs, run_one, run_swarm, Job};
 use crate::progress::ProgressReporter;
 use crate::report::{best_iteration, FitnessPlot, HistoryCsv, Summary};
 use crate::rundir::{serde_name, RunDir};
@@ -63,26 +63,36 @@ impl<'a, B: Backend> Problem for TrainingProblem<'a, B> {
         x: &[f64],
         ctx: EvalContext,
     ) -> Result<(f64, Vec<f64>), RunnerError> {
-        let scores = self
-            .config
-            .training_worlds(ctx.iteration)
-            .into_iter()
-            .enumerate()
-            .map(|(w, world)| {
-                let job = Job {
-                    params: x,
-                    world,
-                    seed: ctx.seed_for(w as u64),
-                };
-                run_one(runner, self.config, &job).map(|r| r.score)
-            })
-            .collect::<anyhow::Result<Vec<EpisodeScore>>>()
-            .map_err(RunnerError)?;
-        Ok((
-            mean_fitness(&scores),
-            EvaluationFigures::of(&scores).to_vec(),
-        ))
+        particle_fitness(runner, self.config, x, ctx).map_err(RunnerError)
     }
+}
+
+/// The fitness of `x` in iteration `ctx.iteration`'s worlds of `config`, with
+/// [`EvaluationFigures`] as the auxiliary figures: [`TrainingProblem`]'s evaluation, on any
+/// runner (the MPI layer runs it on every rank).
+pub fn particle_fitness<R: EpisodeRunner>(
+    runner: &mut R,
+    config: &RunConfig,
+    x: &[f64],
+    ctx: EvalContext,
+) -> anyhow::Result<(f64, Vec<f64>)> {
+    let scores = config
+        .training_worlds(ctx.iteration)
+        .into_iter()
+        .enumerate()
+        .map(|(w, world)| {
+            let job = Job {
+                params: x,
+                world,
+                seed: ctx.seed_for(w as u64),
+            };
+            run_one(runner, config, &job).map(|r| r.score)
+        })
+        .collect::<anyhow::Result<Vec<EpisodeScore>>>()?;
+    Ok((
+        mean_fitness(&scores),
+        EvaluationFigures::of(&scores).to_vec(),
+    ))
 }
 
 /// An evaluation's means over its episodes, kept per iteration in the history (paper Fig. 11
@@ -190,10 +200,8 @@ pub fn train<B: Backend>(
         .with_observer(ArchiveObserver::new(dir.file(RunDir::BEST_HISTORY)));
     let problem = TrainingProblem::new(backend, config);
     let started = Instant::now();
-    let result = match start {
-        Start::Fresh => solver.run(&problem)?,
-        Start::Resume => solver.resume(&problem, &dir.file(RunDir::CHECKPOINT))?,
-    };
+    let resume_from = (start == Start::Resume).then(|| dir.file(RunDir::CHECKPOINT));
+    let result = run_swarm(&mut solver, &problem, config, resume_from.as_deref())?;
     let pso_best = backend.best_params_document(config, &result.best_position, result.best_fitness);
     dir.write(
         RunDir::PSO_BEST_PARAMS,

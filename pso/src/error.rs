@@ -90,6 +90,13 @@ pub enum PsoError {
         /// The I/O or serialization error.
         source: std::io::Error,
     },
+    /// An [`crate::Executor`] other than the built-in threads failed (a remote process died or
+    /// refused the work); its message names the process and the fix.
+    #[error("{source}")]
+    Executor {
+        /// The executor's error.
+        source: BoxError,
+    },
     /// An observer returned an error (e.g. its CSV file could not be written).
     #[error("observer failed{}: {source}", iteration.map(|i| format!(" after iteration {i}")).unwrap_or_default())]
     Observer {
@@ -104,5 +111,16 @@ fn at_particle(iteration: Option<usize>, particle: Option<usize>) -> String {
     match (iteration, particle) {
         (Some(i), Some(p)) => format!(" evaluating particle {p} at iteration {i}"),
         _ => " while creating its worker".to_string(),
+    }
+}
+
+/// A panic's message, when its payload is a string (what `panic!` with a message gives).
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(non-string panic payload)".to_string()
     }
 }

@@ -19,7 +19,10 @@
 //! Table of contents:
 //! - [`config`] — [`PsoConfig`], [`Direction`], [`Boundary`], [`Topology`], [`SearchSpace`];
 //! - [`problem`] — the [`Problem`] trait, [`EvalContext`], the closure adaptor [`FnProblem`];
-//! - [`solver`] — [`Solver`] (`run`, `resume`), [`RunResult`], [`RunStatus`];
+//! - [`solver`] — [`Solver`] (`run`, `resume`, and `run_on`/`resume_on` an executor),
+//!   [`RunResult`], [`RunStatus`];
+//! - [`executor`] — the seam the swarm hands its batches to: [`Executor`], [`Batch`],
+//!   [`Evaluated`]; worker threads ([`with_threads`], [`Threads`]) are the built-in one;
 //! - [`swarm`] — [`SwarmState`] and the update rules (velocity, reflection, bests);
 //! - [`checkpoint`] — [`Checkpoint`], [`RunFingerprint`], atomic save and checked load;
 //! - [`observer`] — [`Observer`], [`IterationStats`], [`Progress`], [`LogObserver`];
@@ -33,6 +36,7 @@ pub mod benchmarks;
 pub mod checkpoint;
 pub mod config;
 pub mod error;
+pub mod executor;
 mod json_f64;
 pub mod observer;
 mod pool;
@@ -44,7 +48,9 @@ pub mod swarm;
 pub use checkpoint::{Checkpoint, RunFingerprint};
 pub use config::{Boundary, Direction, PsoConfig, SearchSpace, Topology};
 pub use error::{BoxError, PsoError};
+pub use executor::{Batch, Evaluated, Executor};
 pub use observer::{IterationStats, LogObserver, Observer, Progress, RunStart};
+pub use pool::{with_threads, Threads};
 pub use problem::{EvalContext, FnProblem, Problem};
 pub use solver::{RunResult, RunStatus, Solver};
 pub use swarm::SwarmState;

@@ -1,13 +1,14 @@
-//! Worker threads: one [`Problem::Worker`] per thread, particles handed out from a shared
-//! queue (so a slow episode does not hold up the others), results put back by particle index
-//! (so the number of threads never changes the outcome).
+//! Worker threads, the built-in [`Executor`]: one [`Problem::Worker`] per thread, particles
+//! handed out from a shared queue (so a slow episode does not hold up the others), results put
+//! back by particle index (so the number of threads never changes the outcome).
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Mutex;
 
-use crate::error::{BoxError, PsoError};
+use crate::error::{panic_message, BoxError, PsoError};
+use crate::executor::{Batch, Evaluated, Executor};
 use crate::problem::{EvalContext, Problem};
 
 struct Job {
@@ -28,29 +29,19 @@ enum Message {
     },
 }
 
-/// The solver's handle on the running workers.
-pub(crate) struct Evaluator<'a> {
+/// The running worker threads of [`with_threads`].
+pub struct Threads<'a> {
     jobs: Option<Sender<Job>>,
     results: Receiver<(usize, Message)>,
     abort: &'a AtomicBool,
-    seed: u64,
 }
 
-impl Evaluator<'_> {
-    /// The fitness and auxiliary figures of each position of iteration `iteration`, indexed
-    /// like `positions`.
-    pub(crate) fn evaluate(
-        &mut self,
-        iteration: usize,
-        positions: &[Vec<f64>],
-    ) -> Result<(Vec<f64>, Vec<Vec<f64>>), PsoError> {
+impl Executor for Threads<'_> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError> {
+        let (iteration, positions) = (batch.iteration, batch.positions);
         let jobs = self.jobs.as_ref().expect("evaluator is open");
         for (particle, x) in positions.iter().enumerate() {
-            let ctx = EvalContext {
-                seed: self.seed,
-                iteration,
-                particle,
-            };
+            let ctx = batch.context(particle);
             // A send fails only when every worker has exited, which a message explains below.
             let _ = jobs.send(Job { x: x.clone(), ctx });
         }
@@ -87,9 +78,11 @@ impl Evaluator<'_> {
                 Message::Ready | Message::StartFailed(_) => unreachable!("handshake is over"),
             }
         }
-        Ok((fitness, aux))
+        Ok(Evaluated { fitness, aux })
     }
+}
 
+impl Threads<'_> {
     fn fail(&mut self, error: PsoError) -> PsoError {
         // Queued jobs are skipped, and dropping the sender lets idle workers exit.
         self.abort.store(true, Ordering::SeqCst);
@@ -98,13 +91,13 @@ impl Evaluator<'_> {
     }
 }
 
-/// Starts `workers` threads, each with its own worker, runs `body` with an [`Evaluator`] on
-/// them, and joins them.
-pub(crate) fn with_workers<P, R>(
+/// Starts `workers` threads, each with its own [`Problem::Worker`] made on that thread, runs
+/// `body` with them as an [`Executor`], and joins them. A worker that cannot start fails the
+/// call with its own error before `body` runs.
+pub fn with_threads<P, R>(
     problem: &P,
     workers: usize,
-    seed: u64,
-    body: impl FnOnce(&mut Evaluator<'_>) -> Result<R, PsoError>,
+    body: impl FnOnce(&mut Threads<'_>) -> Result<R, PsoError>,
 ) -> Result<R, PsoError>
 where
     P: Problem,
@@ -124,11 +117,10 @@ where
                 .expect("spawn a PSO worker thread");
         }
         drop(res_tx);
-        let mut evaluator = Evaluator {
+        let mut evaluator = Threads {
             jobs: Some(job_tx),
             results: res_rx,
             abort: &abort,
-            seed,
         };
         // Handshake: every worker must exist before the first particle is handed out, so that a
         // broken setup fails at once with the worker's own error.
@@ -214,15 +206,5 @@ fn worker_loop<P: Problem>(
                 });
             }
         }
-    }
-}
-
-fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
-    if let Some(s) = payload.downcast_ref::<&str>() {
-        s.to_string()
-    } else if let Some(s) = payload.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "(non-string panic payload)".to_string()
     }
 }

@@ -8,8 +8,9 @@ use std::time::Instant;
 use crate::checkpoint::{Checkpoint, RunFingerprint};
 use crate::config::{PsoConfig, SearchSpace};
 use crate::error::PsoError;
+use crate::executor::{Batch, Evaluated, Executor, Idle};
 use crate::observer::{IterationStats, Observer, Progress, RunStart};
-use crate::pool;
+use crate::pool::with_threads;
 use crate::problem::Problem;
 use crate::swarm::SwarmState;
 
@@ -110,20 +111,41 @@ impl<'o> Solver<'o> {
         RunFingerprint::new(&self.config, &self.space, &self.problem_tag)
     }
 
-    /// Runs from a fresh swarm.
+    /// Runs from a fresh swarm on `config.workers` threads.
     pub fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, PsoError> {
         let state = SwarmState::initial(&self.config, &self.space);
-        self.drive(problem, state)
+        self.on_threads(problem, state)
+    }
+
+    /// Runs from a fresh swarm, every batch evaluated by `executor`.
+    pub fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, PsoError> {
+        let state = SwarmState::initial(&self.config, &self.space);
+        self.drive(executor, state)
     }
 
     /// Continues the run saved in `checkpoint` (which must match this solver's settings; only
-    /// `iterations` and `workers` may differ). With a checkpoint path set, new checkpoints go
-    /// there; without one, they go back to `checkpoint`.
+    /// `iterations` and `workers` may differ) on `config.workers` threads. With a checkpoint
+    /// path set, new checkpoints go there; without one, they go back to `checkpoint`.
     pub fn resume<P: Problem>(
         &mut self,
         problem: &P,
         checkpoint: &Path,
     ) -> Result<RunResult, PsoError> {
+        let state = self.restore(checkpoint)?;
+        self.on_threads(problem, state)
+    }
+
+    /// [`Solver::resume`] with every batch evaluated by `executor`.
+    pub fn resume_on(
+        &mut self,
+        executor: &mut dyn Executor,
+        checkpoint: &Path,
+    ) -> Result<RunResult, PsoError> {
+        let state = self.restore(checkpoint)?;
+        self.drive(executor, state)
+    }
+
+    fn restore(&mut self, checkpoint: &Path) -> Result<SwarmState, PsoError> {
         let saved = Checkpoint::load(checkpoint)?;
         saved.check_matches(checkpoint, &self.fingerprint())?;
         if self.checkpoint.is_none() {
@@ -135,12 +157,25 @@ impl<'o> Solver<'o> {
             saved.state.next_iteration,
             self.config.iterations
         );
-        self.drive(problem, saved.state)
+        Ok(saved.state)
     }
 
-    fn drive<P: Problem>(
+    /// Drives `state` on worker threads, started only when there is something to evaluate.
+    fn on_threads<P: Problem>(
         &mut self,
         problem: &P,
+        state: SwarmState,
+    ) -> Result<RunResult, PsoError> {
+        if state.next_iteration >= self.config.iterations {
+            return self.drive(&mut Idle, state);
+        }
+        let workers = self.config.workers.min(self.config.particles);
+        with_threads(problem, workers, |threads| self.drive(threads, state))
+    }
+
+    fn drive(
+        &mut self,
+        executor: &mut dyn Executor,
         mut state: SwarmState,
     ) -> Result<RunResult, PsoError> {
         let started = Instant::now();
@@ -161,63 +196,43 @@ impl<'o> Solver<'o> {
         let (config, space, observers) = (&self.config, &self.space, &mut self.observers);
         let (checkpoint, stop) = (self.checkpoint.as_deref(), self.stop.as_deref());
         let mut status = RunStatus::Finished;
-        if state.next_iteration < config.iterations {
-            let workers = config.workers.min(config.particles);
-            status = pool::with_workers(problem, workers, config.seed, |evaluator| {
-                while state.next_iteration < config.iterations {
-                    let it = state.next_iteration;
-                    let (fitness, aux) = if config.reevaluate_bests && it > 0 {
-                        // One batch: the new positions, then the personal bests (particle
-                        // indices n..2n, so their episodes have seeds of their own).
-                        let mut batch = state.positions.clone();
-                        batch.extend(state.best_positions.iter().cloned());
-                        let (mut f, mut a) = evaluator.evaluate(it, &batch)?;
-                        let again = f.split_off(state.positions.len());
-                        a.truncate(state.positions.len());
-                        state.absorb_reevaluations(&again)?;
-                        (f, a)
-                    } else {
-                        evaluator.evaluate(it, &state.positions)?
-                    };
-                    let stats = state
-                        .absorb_with_aux(&fitness, &aux, config.direction)?
-                        .clone();
-                    // Moving right away (also after the last iteration) makes the checkpoint a
-                    // state that starts with an evaluation, and lets a run be extended.
-                    state.advance(config, space);
-                    if let Some(path) = checkpoint {
-                        // Cloning the state to write it keeps the borrow simple; a checkpoint is
-                        // rare next to the evaluations it protects.
-                        Checkpoint::new(fingerprint.clone(), state.clone()).save(path)?;
-                    }
-                    let progress = Progress {
-                        stats: &stats,
-                        total_iterations: config.iterations,
-                        start_iteration,
-                        elapsed: started.elapsed(),
-                        best_position: state.best_position(),
-                    };
-                    for o in observers.iter_mut() {
-                        o.on_iteration(&progress)
-                            .map_err(|source| PsoError::Observer {
-                                iteration: Some(stats.iteration),
-                                source,
-                            })?;
-                    }
-                    if stop.is_some_and(|f| f.load(Ordering::SeqCst))
-                        && state.next_iteration < config.iterations
-                    {
-                        log::info!(
-                            "stop requested: stopping after iteration {}",
-                            stats.iteration
-                        );
-                        return Ok(RunStatus::Stopped {
-                            next_iteration: state.next_iteration,
-                        });
-                    }
-                }
-                Ok(RunStatus::Finished)
-            })?;
+        while state.next_iteration < config.iterations {
+            let it = state.next_iteration;
+            let (fitness, aux) = evaluate_iteration(executor, config, &mut state)?;
+            let stats = state
+                .absorb_with_aux(&fitness, &aux, config.direction)?
+                .clone();
+            // Moving right away (also after the last iteration) makes the checkpoint a state
+            // that starts with an evaluation, and lets a run be extended.
+            state.advance(config, space);
+            if let Some(path) = checkpoint {
+                // Cloning the state to write it keeps the borrow simple; a checkpoint is rare
+                // next to the evaluations it protects.
+                Checkpoint::new(fingerprint.clone(), state.clone()).save(path)?;
+            }
+            let progress = Progress {
+                stats: &stats,
+                total_iterations: config.iterations,
+                start_iteration,
+                elapsed: started.elapsed(),
+                best_position: state.best_position(),
+            };
+            for o in observers.iter_mut() {
+                o.on_iteration(&progress)
+                    .map_err(|source| PsoError::Observer {
+                        iteration: Some(it),
+                        source,
+                    })?;
+            }
+            if stop.is_some_and(|f| f.load(Ordering::SeqCst))
+                && state.next_iteration < config.iterations
+            {
+                log::info!("stop requested: stopping after iteration {it}");
+                status = RunStatus::Stopped {
+                    next_iteration: state.next_iteration,
+                };
+                break;
+            }
         }
         let result = RunResult {
             status,
@@ -235,4 +250,50 @@ impl<'o> Solver<'o> {
         }
         Ok(result)
     }
+}
+
+/// Evaluates iteration `state.next_iteration` on `executor`: the positions, and with
+/// noise-resistant PSO the personal bests in the same batch (particle indices n..2n, so their
+/// episodes have seeds of their own), folded into the bests here. Returns the positions'
+/// fitness and auxiliary figures.
+fn evaluate_iteration(
+    executor: &mut dyn Executor,
+    config: &PsoConfig,
+    state: &mut SwarmState,
+) -> Result<(Vec<f64>, Vec<Vec<f64>>), PsoError> {
+    let iteration = state.next_iteration;
+    let reevaluate = config.reevaluate_bests && iteration > 0;
+    let mut positions = std::borrow::Cow::Borrowed(&state.positions);
+    if reevaluate {
+        positions
+            .to_mut()
+            .extend(state.best_positions.iter().cloned());
+    }
+    let batch = Batch {
+        seed: config.seed,
+        iteration,
+        positions: &positions,
+    };
+    let Evaluated {
+        mut fitness,
+        mut aux,
+    } = executor.evaluate(&batch)?;
+    if fitness.len() != positions.len() || aux.len() != positions.len() {
+        return Err(PsoError::Executor {
+            source: format!(
+                "the executor returned {} fitness values and {} auxiliary rows for {} positions of iteration {iteration}",
+                fitness.len(),
+                aux.len(),
+                positions.len()
+            )
+            .into(),
+        });
+    }
+    if reevaluate {
+        let n = state.positions.len();
+        let again = fitness.split_off(n);
+        aux.truncate(n);
+        state.absorb_reevaluations(&again)?;
+    }
+    Ok((fitness, aux))
 }

@@ -1,0 +1,405 @@
+//! Rank 0's dispatcher: one queue of work items for this process's threads and every other
+//! rank. Items are handed out one at a time on request (dynamic scheduling: a slow episode
+//! holds up one worker, not a block of them) and their outcomes put back by index, so a job
+//! list's answer never depends on how many ranks and threads shared it. Several job lists may
+//! be in the queue at once (from several threads), which lets independent runs fill each
+//! other's idle workers.
+//!
+//! The dispatcher knows nothing of MPI: a transport (the MPI layer) takes items for the other
+//! ranks with [`Dispatcher::take_remote`] and gives their outcomes back with
+//! [`Ticket::complete`]. Without one, it is a pool of local threads.
+
+use std::collections::{HashMap, VecDeque};
+use std::ops::Range;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard, RwLock};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crate::config::RunConfig;
+use crate::cosim::CosimBackend;
+use crate::parallel::Job;
+use crate::training::WorldResult;
+
+use super::work::{ConfigId, Outcome, Work, WorkRunner};
+
+/// How items are handed to workers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Schedule {
+    /// One item at a time to whichever worker is free (the default).
+    #[default]
+    Dynamic,
+    /// Fixed contiguous blocks: item `i` of `n` to worker slot `i * slots / n` (for comparison
+    /// in `bench --mpi`).
+    Static,
+}
+
+/// What one worker slot (a thread of some rank) is, for the static schedule and the figures.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RankSlots {
+    /// The rank.
+    pub rank: usize,
+    /// Its worker threads.
+    pub threads: usize,
+}
+
+/// The dispatcher; see the module documentation.
+pub struct Dispatcher {
+    shared: Arc<Shared>,
+    threads: Vec<JoinHandle<()>>,
+}
+
+struct Shared {
+    queue: Mutex<Queue>,
+    /// Local threads wait here for items.
+    ready: Condvar,
+    configs: RwLock<Configs>,
+    schedule: Schedule,
+    /// Slot ranges: `slots[0]` are this process's threads, `slots[k]` rank k's.
+    slots: Vec<Range<usize>>,
+    /// Woken when items arrive (the transport's thread).
+    transport: Mutex<Option<std::thread::Thread>>,
+    /// Seconds the local threads spent evaluating (for the efficiency figures).
+    busy_s: Mutex<f64>,
+}
+
+#[derive(Default)]
+struct Configs {
+    by_text: HashMap<String, ConfigId>,
+    list: Vec<(Arc<RunConfig>, Arc<str>)>,
+}
+
+#[derive(Default)]
+struct Queue {
+    pending: VecDeque<Ticket>,
+    next_id: u64,
+    closed: bool,
+}
+
+/// One work item in the queue or on its way to a rank.
+pub struct Ticket {
+    /// Unique in this dispatcher (the wire's reference to it).
+    pub id: u64,
+    /// Its configuration.
+    pub config: ConfigId,
+    /// The item.
+    pub work: Work,
+    slot: usize,
+    index: usize,
+    list: Arc<ListState>,
+}
+
+struct ListState {
+    state: Mutex<ListProgress>,
+    done: Condvar,
+}
+
+struct ListProgress {
+    outcomes: Vec<Option<Outcome>>,
+    remaining: usize,
+    error: Option<String>,
+}
+
+impl Ticket {
+    /// Puts the item's outcome (or its worker's error, naming the worker) back into its list.
+    pub fn complete(self, result: Result<Outcome, String>) {
+        let mut p = lock(&self.list.state);
+        if p.error.is_none() {
+            match result {
+                Ok(o) => {
+                    p.outcomes[self.index] = Some(o);
+                    p.remaining -= 1;
+                }
+                Err(e) => p.error = Some(e),
+            }
+        }
+        self.list.done.notify_all();
+    }
+}
+
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    // A worker that panicked holding a lock left plain data behind: carry on with it.
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+impl Dispatcher {
+    /// A dispatcher with `local_threads` threads of its own (each with its runners on
+    /// `backend`) and the worker threads of the other ranks in `remote` (none: threads only).
+    pub fn new(
+        backend: Arc<CosimBackend>,
+        local_threads: usize,
+        remote: &[RankSlots],
+        schedule: Schedule,
+    ) -> Self {
+        let mut slots = vec![0..local_threads];
+        for r in remote {
+            let start = slots.last().map_or(0, |s| s.end);
+            slots.push(start..start + r.threads);
+        }
+        let shared = Arc::new(Shared {
+            queue: Mutex::new(Queue::default()),
+            ready: Condvar::new(),
+            configs: RwLock::new(Configs::default()),
+            schedule,
+            slots,
+            transport: Mutex::new(None),
+            busy_s: Mutex::new(0.0),
+        });
+        let threads = (0..local_threads)
+            .map(|k| {
+                let (shared, backend) = (shared.clone(), backend.clone());
+                std::thread::Builder::new()
+                    .name(format!("dispatch-{k}"))
+                    .spawn(move || local_thread(&shared, &backend, k))
+                    .expect("spawn a dispatcher thread")
+            })
+            .collect();
+        Dispatcher { shared, threads }
+    }
+
+    /// Worker slots in all (threads of every rank).
+    pub fn slots(&self) -> usize {
+        self.shared.slots.last().map_or(0, |s| s.end)
+    }
+
+    /// The configuration registered as `id`, with its JSON text (what a rank is sent).
+    pub fn config(&self, id: ConfigId) -> (Arc<RunConfig>, Arc<str>) {
+        let configs = self
+            .shared
+            .configs
+            .read()
+            .unwrap_or_else(|e| e.into_inner());
+        configs.list[id as usize].clone()
+    }
+
+    fn register(&self, config: &RunConfig) -> anyhow::Result<ConfigId> {
+        let text = serde_json::to_string(config)?;
+        let mut configs = self
+            .shared
+            .configs
+            .write()
+            .unwrap_or_else(|e| e.into_inner());
+        if let Some(&id) = configs.by_text.get(&text) {
+            return Ok(id);
+        }
+        let id = ConfigId::try_from(configs.list.len())?;
+        configs
+            .list
+            .push((Arc::new(config.clone()), Arc::from(text.as_str())));
+        configs.by_text.insert(text, id);
+        Ok(id)
+    }
+
+    /// Runs `works` under `config` on every worker and returns their outcomes in order; the
+    /// first worker error fails the list (its items still queued are dropped).
+    pub fn run(&self, config: &RunConfig, works: Vec<Work>) -> anyhow::Result<Vec<Outcome>> {
+        let n = works.len();
+        if n == 0 {
+            return Ok(Vec::new());
+        }
+        let id = self.register(config)?;
+        let list = Arc::new(ListState {
+            state: Mutex::new(ListProgress {
+                outcomes: vec![None; n],
+                remaining: n,
+                error: None,
+            }),
+            done: Condvar::new(),
+        });
+        let slots = self.slots();
+        {
+            let mut q = lock(&self.shared.queue);
+            anyhow::ensure!(!q.closed, "the dispatcher is shut down");
+            for (index, work) in works.into_iter().enumerate() {
+                let id_ = q.next_id;
+                q.next_id += 1;
+                q.pending.push_back(Ticket {
+                    id: id_,
+                    config: id,
+                    work,
+                    slot: index * slots / n,
+                    index,
+                    list: list.clone(),
+                });
+            }
+        }
+        self.shared.ready.notify_all();
+        self.wake_transport();
+        let mut p = lock(&list.state);
+        while p.remaining > 0 && p.error.is_none() {
+            p = list.done.wait(p).unwrap_or_else(|e| e.into_inner());
+        }
+        if let Some(e) = p.error.take() {
+            drop(p);
+            lock(&self.shared.queue)
+                .pending
+                .retain(|t| !Arc::ptr_eq(&t.list, &list));
+            anyhow::bail!(e);
+        }
+        Ok(p.outcomes
+            .iter_mut()
+            .map(|o| o.take().expect("every item has its outcome"))
+            .collect())
+    }
+
+    /// [`crate::parallel::run_jobs`] on this dispatcher.
+    pub fn run_jobs(
+        &self,
+        config: &RunConfig,
+        jobs: &[Job<'_>],
+    ) -> anyhow::Result<Vec<WorldResult>> {
+        let outcomes = self.run(config, jobs.iter().map(Work::episode).collect())?;
+        outcomes
+            .into_iter()
+            .zip(jobs)
+            .map(|(o, job)| o.into_world_result(job))
+            .collect()
+    }
+
+    /// A [`pso::Executor`] that evaluates a training run's batches of `config` here.
+    pub fn executor<'a>(&'a self, config: &'a RunConfig) -> SwarmExecutor<'a> {
+        SwarmExecutor {
+            dispatcher: self,
+            config,
+        }
+    }
+
+    /// The next item for rank `rank` (static: one of its slots' items; dynamic: the next).
+    pub fn take_remote(&self, rank: usize) -> Option<Ticket> {
+        let slots = self.shared.slots.get(rank)?.clone();
+        let mut q = lock(&self.shared.queue);
+        let pos = match self.shared.schedule {
+            Schedule::Dynamic => (!q.pending.is_empty()).then_some(0),
+            Schedule::Static => q.pending.iter().position(|t| slots.contains(&t.slot)),
+        }?;
+        q.pending.remove(pos)
+    }
+
+    /// How many of rank `rank`'s items may be on their way at once: one per thread (dynamic),
+    /// or all of them (static).
+    pub fn credit(&self, rank: usize) -> usize {
+        match self.shared.schedule {
+            Schedule::Dynamic => self.shared.slots.get(rank).map_or(0, |s| s.len()),
+            Schedule::Static => usize::MAX,
+        }
+    }
+
+    /// Registers the transport's thread, woken whenever items arrive.
+    pub fn set_transport(&self, thread: std::thread::Thread) {
+        *lock(&self.shared.transport) = Some(thread);
+    }
+
+    fn wake_transport(&self) {
+        if let Some(t) = lock(&self.shared.transport).as_ref() {
+            t.unpark();
+        }
+    }
+
+    /// Seconds this process's threads have spent evaluating so far.
+    pub fn local_busy_s(&self) -> f64 {
+        *lock(&self.shared.busy_s)
+    }
+
+    /// Stops the local threads (after their current item) and joins them.
+    pub fn shut_down(mut self) {
+        self.close();
+    }
+
+    fn close(&mut self) {
+        lock(&self.shared.queue).closed = true;
+        self.shared.ready.notify_all();
+        for t in self.threads.drain(..) {
+            let _ = t.join();
+        }
+    }
+}
+
+impl Drop for Dispatcher {
+    fn drop(&mut self) {
+        self.close();
+    }
+}
+
+fn local_thread(shared: &Shared, backend: &CosimBackend, k: usize) {
+    let mut runner = WorkRunner::new(backend, k);
+    loop {
+        let ticket = {
+            let mut q = lock(&shared.queue);
+            loop {
+                if q.closed {
+                    return;
+                }
+                let pos = match shared.schedule {
+                    Schedule::Dynamic => (!q.pending.is_empty()).then_some(0),
+                    Schedule::Static => q.pending.iter().position(|t| t.slot == k),
+                };
+                if let Some(t) = pos.and_then(|p| q.pending.remove(p)) {
+                    break t;
+                }
+                q = shared.ready.wait(q).unwrap_or_else(|e| e.into_inner());
+            }
+        };
+        let config = {
+            let configs = shared.configs.read().unwrap_or_else(|e| e.into_inner());
+            configs.list[ticket.config as usize].0.clone()
+        };
+        let started = Instant::now();
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            runner.execute(ticket.config, &config, &ticket.work)
+        }));
+        *lock(&shared.busy_s) += started.elapsed().as_secs_f64();
+        let who = format!("rank 0, thread {k}");
+        match result {
+            Ok(r) => ticket.complete(r.map_err(|e| format!("{who}: {e:#}"))),
+            Err(payload) => {
+                ticket.complete(Err(format!(
+                    "{who} panicked: {}",
+                    pso::error::panic_message(&*payload)
+                )));
+                // The runner's state is suspect after a panic: start afresh.
+                runner = WorkRunner::new(backend, k);
+            }
+        }
+    }
+}
+
+/// The swarm's batches of one training run, evaluated by a [`Dispatcher`].
+pub struct SwarmExecutor<'a> {
+    dispatcher: &'a Dispatcher,
+    config: &'a RunConfig,
+}
+
+impl pso::Executor for SwarmExecutor<'_> {
+    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, pso::PsoError> {
+        let works = (0..batch.positions.len())
+            .map(|k| Work::particle(batch, k))
+            .collect();
+        let outcomes =
+            self.dispatcher
+                .run(self.config, works)
+                .map_err(|e| pso::PsoError::Executor {
+                    source: format!("iteration {}: {e:#}", batch.iteration).into(),
+                })?;
+        let mut out = pso::Evaluated::default();
+        for o in outcomes {
+            match o {
+                Outcome::Particle { fitness, aux } => {
+                    out.fitness.push(fitness);
+                    out.aux.push(aux);
+                }
+                Outcome::Episode { .. } => {
+                    return Err(pso::PsoError::Executor {
+                        source: "a particle got an episode's outcome".into(),
+                    })
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// How long a transport waits between looks at its messages while items are out (short: an
+/// idle remote worker waits this long at most) and while nothing is (longer: no busy loop).
+pub const POLL_BUSY: Duration = Duration::from_micros(500);
+/// See [`POLL_BUSY`].
+pub const POLL_IDLE: Duration = Duration::from_millis(5);
