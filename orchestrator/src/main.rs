@@ -941,12 +941,13 @@ fn main() -> ExitCode {
     finish(run(cli))
 }
 
-/// The exit code of a command's result, its error printed.
+/// The exit code of a command's result, its error printed (in one write: under mpirun, lines
+/// of several ranks must not interleave).
 fn finish(result: anyhow::Result<ExitCode>) -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            orchestrator::progress::eprint_line(&format!("error: {e:#}"));
             ExitCode::FAILURE
         }
     }

@@ -161,3 +161,10 @@ impl Drop for ProgressReporter {
         }
     }
 }
+
+/// Writes `line` to stderr in one piece: under mpirun a process may be ended right after, and
+/// the lines of several ranks must not interleave.
+pub fn eprint_line(line: &str) {
+    use std::io::Write;
+    let _ = std::io::stderr().write_all(format!("{line}\n").as_bytes());
+}

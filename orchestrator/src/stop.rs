@@ -33,10 +33,10 @@ pub fn install_handler() -> anyhow::Result<Arc<AtomicBool>> {
         .get_or_init(|| {
             ctrlc::set_handler(move || {
                 if flag.swap(true, Ordering::SeqCst) {
-                    eprintln!("\nsecond Ctrl-C: exiting now (the last finished iteration's checkpoint is on disk)");
+                    eprintln!("\nsecond stop request: exiting now (the last finished iteration's checkpoint is on disk)");
                     std::process::exit(i32::from(EXIT_INTERRUPTED));
                 }
-                eprintln!("\nCtrl-C: stopping after this iteration's checkpoint (Ctrl-C again to quit at once)");
+                eprintln!("\nCtrl-C or SIGTERM: stopping after this iteration's checkpoint (again to quit at once)");
             })
             .map_err(|e| e.to_string())
         })

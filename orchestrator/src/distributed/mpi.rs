@@ -30,6 +30,7 @@ use super::identity::Identity;
 use super::work::{ConfigId, Outcome, Work, WorkRunner};
 use crate::config::RunConfig;
 use crate::cosim::CosimBackend;
+use crate::progress::eprint_line;
 use crate::stop;
 
 /// Rank 0 to another rank.
@@ -114,7 +115,7 @@ pub fn run(launch: Launch, args: &[String], command: impl FnOnce() -> ExitCode +
     match run_inner(launch, args, command) {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprint_line(&format!("error: {e:#}"));
             ExitCode::FAILURE
         }
     }
@@ -163,7 +164,9 @@ fn root(
     me: RankInfo,
     command: impl FnOnce() -> ExitCode + Send,
 ) -> anyhow::Result<ExitCode> {
-    let ranks = greet(world, me)?;
+    let Some(ranks) = greet(world, me)? else {
+        return Ok(ExitCode::from(2));
+    };
     let remote: Vec<RankSlots> = ranks[1..]
         .iter()
         .enumerate()
@@ -213,8 +216,9 @@ fn root(
     code.map_err(|p| anyhow::anyhow!("the command panicked: {}", pso::error::panic_message(&*p)))
 }
 
-/// Rank 0's side of the handshake: every rank's [`RankInfo`] (index = rank), or the refusal.
-fn greet(world: &SimpleCommunicator, me: RankInfo) -> anyhow::Result<Vec<RankInfo>> {
+/// Rank 0's side of the handshake: every rank's [`RankInfo`] (index = rank), or none when a
+/// rank was refused (the reason is printed).
+fn greet(world: &SimpleCommunicator, me: RankInfo) -> anyhow::Result<Option<Vec<RankInfo>>> {
     let size = world.size() as usize;
     let mut ranks: Vec<Option<RankInfo>> = vec![None; size];
     for _ in 1..size {
@@ -236,6 +240,10 @@ fn greet(world: &SimpleCommunicator, me: RankInfo) -> anyhow::Result<Vec<RankInf
             )
         })
     });
+    if let Some(why) = &refusal {
+        // Printed before the other ranks hear of it: mpirun ends the job as soon as one exits.
+        eprint_line(&format!("error: refusing to start: {why}"));
+    }
     let verdict = match &refusal {
         Some(why) => ToRank::Refuse(why.clone()),
         None => ToRank::Welcome,
@@ -243,11 +251,13 @@ fn greet(world: &SimpleCommunicator, me: RankInfo) -> anyhow::Result<Vec<RankInf
     for r in 1..world.size() {
         send(world, r, &verdict)?;
     }
-    if let Some(why) = refusal {
-        anyhow::bail!("refusing to start: {why}");
+    if refusal.is_some() {
+        return Ok(None);
     }
     ranks[0] = Some(me);
-    Ok(ranks.into_iter().map(|r| r.expect("filled")).collect())
+    Ok(Some(
+        ranks.into_iter().map(|r| r.expect("filled")).collect(),
+    ))
 }
 
 /// Rank 0's message pump.
