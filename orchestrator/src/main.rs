@@ -196,7 +196,28 @@ enum Command {
         /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu].
         #[arg(long, value_name = "FMU")]
         fmu: Option<PathBuf>,
+        #[command(flatten)]
+        mpi: BenchMpiArgs,
     },
+}
+
+/// `bench --mpi`: the distributed layer's figures (run it as docs/cluster/bench-mpi.sh does).
+#[derive(Args, Debug, Clone)]
+struct BenchMpiArgs {
+    /// Measure the distributed layer instead, on the ranks x threads this was started with
+    /// (threads only outside mpirun): evaluations/s of a slope run's first swarm, the MPI
+    /// overhead, dynamic vs static scheduling, and the cluster model of the paper's campaign.
+    #[arg(long)]
+    mpi: bool,
+    /// Worker threads of this rank (threads only: in all).
+    #[arg(long, default_value_t = 2)]
+    workers: usize,
+    /// Particles of the measured swarm.
+    #[arg(long, default_value_t = 40)]
+    particles: usize,
+    /// The JSON file the record is added to (its summary covers every record in it).
+    #[arg(long, value_name = "FILE", default_value = "runs/bench-mpi.json")]
+    out: PathBuf,
 }
 
 /// `evaluate`'s 3-D replay and snapshots (see `orchestrator::replay`).
@@ -426,11 +447,22 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             sim,
         }) => reproduce(campaign, out, resume, workers, report_only, &sim),
         Some(Command::Bench {
+            fmu, rounds, mpi, ..
+        }) if mpi.mpi => {
+            let backend = CosimBackend::new(ControllerKind::Fmu, fmu.as_deref())?;
+            let dispatcher = orchestrator::parallel::dispatcher();
+            let (workers, particles) = (mpi.workers, mpi.particles);
+            let text = orchestrator::distributed::bench::run(backend, dispatcher, workers, particles, rounds, &mpi.out)?;
+            print!("{text}");
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Bench {
             episodes,
             seconds,
             world,
             rounds,
             fmu,
+            ..
         }) => bench(episodes, seconds, &world, rounds, fmu),
         None if cli.pso => train(cli.train),
         None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, validate, generalize, reproduce, bench); see --help"),
@@ -966,6 +998,13 @@ fn mpi_main(cli: Cli) -> ExitCode {
             | Command::Generalize { sim, .. },
         ) => (Some(sim.clone()), None),
         Some(Command::Reproduce { sim, workers, .. }) => (Some(sim.clone()), *workers),
+        Some(Command::Bench { fmu, mpi, .. }) if mpi.mpi => {
+            let sim = SimArgs {
+                controller: None,
+                fmu: fmu.clone(),
+            };
+            (Some(sim), Some(mpi.workers))
+        }
         Some(Command::Config(_) | Command::Bench { .. }) => (None, None),
         None => (Some(cli.train.sim.clone()), cli.train.workers),
     };
@@ -984,7 +1023,6 @@ fn mpi_main(cli: Cli) -> ExitCode {
         backend,
         fmu: mpi::fmu_path(native, sim.as_ref().and_then(|s| s.fmu.as_deref())),
         threads: workers.unwrap_or_else(mpi::default_threads),
-        schedule: Default::default(),
     };
     let args: Vec<String> = std::env::args().collect();
     mpi::run(launch, &args, || finish(run(cli)))

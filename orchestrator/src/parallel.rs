@@ -121,7 +121,8 @@ pub fn use_dispatcher(dispatcher: Option<Arc<Dispatcher>>) {
     *DISPATCHER.write().unwrap_or_else(|e| e.into_inner()) = dispatcher;
 }
 
-fn dispatcher() -> Option<Arc<Dispatcher>> {
+/// The installed dispatcher, if any.
+pub fn dispatcher() -> Option<Arc<Dispatcher>> {
     DISPATCHER.read().unwrap_or_else(|e| e.into_inner()).clone()
 }
 

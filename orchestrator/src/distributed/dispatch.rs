@@ -54,13 +54,13 @@ struct Shared {
     /// Local threads wait here for items.
     ready: Condvar,
     configs: RwLock<Configs>,
-    schedule: Schedule,
+    schedule: Mutex<Schedule>,
     /// Slot ranges: `slots[0]` are this process's threads, `slots[k]` rank k's.
     slots: Vec<Range<usize>>,
     /// Woken when items arrive (the transport's thread).
     transport: Mutex<Option<std::thread::Thread>>,
-    /// Seconds the local threads spent evaluating (for the efficiency figures).
-    busy_s: Mutex<f64>,
+    /// Seconds the transport spent handing out items and taking in outcomes.
+    transport_s: Mutex<f64>,
 }
 
 #[derive(Default)]
@@ -96,18 +96,29 @@ struct ListState {
 
 struct ListProgress {
     outcomes: Vec<Option<Outcome>>,
+    seconds: Vec<f64>,
     remaining: usize,
     error: Option<String>,
 }
 
+/// A job list's outcomes with the seconds each item took on its worker.
+pub struct Timed {
+    /// The outcomes, in item order.
+    pub outcomes: Vec<Outcome>,
+    /// Seconds each item took, on the worker that ran it.
+    pub seconds: Vec<f64>,
+}
+
 impl Ticket {
-    /// Puts the item's outcome (or its worker's error, naming the worker) back into its list.
-    pub fn complete(self, result: Result<Outcome, String>) {
+    /// Puts the item's outcome (or its worker's error, naming the worker) back into its list,
+    /// with the seconds it took on that worker.
+    pub fn complete(self, result: Result<Outcome, String>, seconds: f64) {
         let mut p = lock(&self.list.state);
         if p.error.is_none() {
             match result {
                 Ok(o) => {
                     p.outcomes[self.index] = Some(o);
+                    p.seconds[self.index] = seconds;
                     p.remaining -= 1;
                 }
                 Err(e) => p.error = Some(e),
@@ -140,10 +151,10 @@ impl Dispatcher {
             queue: Mutex::new(Queue::default()),
             ready: Condvar::new(),
             configs: RwLock::new(Configs::default()),
-            schedule,
+            schedule: Mutex::new(schedule),
             slots,
             transport: Mutex::new(None),
-            busy_s: Mutex::new(0.0),
+            transport_s: Mutex::new(0.0),
         });
         let threads = (0..local_threads)
             .map(|k| {
@@ -155,6 +166,16 @@ impl Dispatcher {
             })
             .collect();
         Dispatcher { shared, threads }
+    }
+
+    /// Ranks served (1: this process only).
+    pub fn ranks(&self) -> usize {
+        self.shared.slots.len()
+    }
+
+    /// This process's worker threads.
+    pub fn local_slots(&self) -> usize {
+        self.shared.slots.first().map_or(0, |s| s.len())
     }
 
     /// Worker slots in all (threads of every rank).
@@ -193,14 +214,23 @@ impl Dispatcher {
     /// Runs `works` under `config` on every worker and returns their outcomes in order; the
     /// first worker error fails the list (its items still queued are dropped).
     pub fn run(&self, config: &RunConfig, works: Vec<Work>) -> anyhow::Result<Vec<Outcome>> {
+        Ok(self.run_timed(config, works)?.outcomes)
+    }
+
+    /// [`Dispatcher::run`], with the seconds each item took.
+    pub fn run_timed(&self, config: &RunConfig, works: Vec<Work>) -> anyhow::Result<Timed> {
         let n = works.len();
         if n == 0 {
-            return Ok(Vec::new());
+            return Ok(Timed {
+                outcomes: Vec::new(),
+                seconds: Vec::new(),
+            });
         }
         let id = self.register(config)?;
         let list = Arc::new(ListState {
             state: Mutex::new(ListProgress {
                 outcomes: vec![None; n],
+                seconds: vec![0.0; n],
                 remaining: n,
                 error: None,
             }),
@@ -236,10 +266,14 @@ impl Dispatcher {
                 .retain(|t| !Arc::ptr_eq(&t.list, &list));
             anyhow::bail!(e);
         }
-        Ok(p.outcomes
-            .iter_mut()
-            .map(|o| o.take().expect("every item has its outcome"))
-            .collect())
+        Ok(Timed {
+            outcomes: p
+                .outcomes
+                .iter_mut()
+                .map(|o| o.take().expect("every item has its outcome"))
+                .collect(),
+            seconds: std::mem::take(&mut p.seconds),
+        })
     }
 
     /// [`crate::parallel::run_jobs`] on this dispatcher.
@@ -268,7 +302,7 @@ impl Dispatcher {
     pub fn take_remote(&self, rank: usize) -> Option<Ticket> {
         let slots = self.shared.slots.get(rank)?.clone();
         let mut q = lock(&self.shared.queue);
-        let pos = match self.shared.schedule {
+        let pos = match self.schedule() {
             Schedule::Dynamic => (!q.pending.is_empty()).then_some(0),
             Schedule::Static => q.pending.iter().position(|t| slots.contains(&t.slot)),
         }?;
@@ -278,7 +312,7 @@ impl Dispatcher {
     /// How many of rank `rank`'s items may be on their way at once: one per thread (dynamic),
     /// or all of them (static).
     pub fn credit(&self, rank: usize) -> usize {
-        match self.shared.schedule {
+        match self.schedule() {
             Schedule::Dynamic => self.shared.slots.get(rank).map_or(0, |s| s.len()),
             Schedule::Static => usize::MAX,
         }
@@ -295,14 +329,24 @@ impl Dispatcher {
         }
     }
 
-    /// Seconds this process's threads have spent evaluating so far.
-    pub fn local_busy_s(&self) -> f64 {
-        *lock(&self.shared.busy_s)
+    /// The schedule in force.
+    pub fn schedule(&self) -> Schedule {
+        *lock(&self.shared.schedule)
     }
 
-    /// Stops the local threads (after their current item) and joins them.
-    pub fn shut_down(mut self) {
-        self.close();
+    /// Changes the schedule (between job lists: `bench --mpi` compares them).
+    pub fn set_schedule(&self, schedule: Schedule) {
+        *lock(&self.shared.schedule) = schedule;
+    }
+
+    /// Adds `seconds` to the transport's time (its cost per item is a figure of the bench).
+    pub fn add_transport_time(&self, seconds: f64) {
+        *lock(&self.shared.transport_s) += seconds;
+    }
+
+    /// Seconds the transport has spent so far.
+    pub fn transport_s(&self) -> f64 {
+        *lock(&self.shared.transport_s)
     }
 
     fn close(&mut self) {
@@ -329,7 +373,7 @@ fn local_thread(shared: &Shared, backend: &CosimBackend, k: usize) {
                 if q.closed {
                     return;
                 }
-                let pos = match shared.schedule {
+                let pos = match *lock(&shared.schedule) {
                     Schedule::Dynamic => (!q.pending.is_empty()).then_some(0),
                     Schedule::Static => q.pending.iter().position(|t| t.slot == k),
                 };
@@ -347,15 +391,18 @@ fn local_thread(shared: &Shared, backend: &CosimBackend, k: usize) {
         let result = catch_unwind(AssertUnwindSafe(|| {
             runner.execute(ticket.config, &config, &ticket.work)
         }));
-        *lock(&shared.busy_s) += started.elapsed().as_secs_f64();
+        let seconds = started.elapsed().as_secs_f64();
         let who = format!("rank 0, thread {k}");
         match result {
-            Ok(r) => ticket.complete(r.map_err(|e| format!("{who}: {e:#}"))),
+            Ok(r) => ticket.complete(r.map_err(|e| format!("{who}: {e:#}")), seconds),
             Err(payload) => {
-                ticket.complete(Err(format!(
-                    "{who} panicked: {}",
-                    pso::error::panic_message(&*payload)
-                )));
+                ticket.complete(
+                    Err(format!(
+                        "{who} panicked: {}",
+                        pso::error::panic_message(&*payload)
+                    )),
+                    seconds,
+                );
                 // The runner's state is suspect after a panic: start afresh.
                 runner = WorkRunner::new(backend, k);
             }

@@ -8,13 +8,17 @@
 //! - [`work`] — the work items ([`Work`]: a particle, an episode), their [`Outcome`]s, and the
 //!   one way any rank runs them ([`WorkRunner`]);
 //! - [`dispatch`] — rank 0's queue, its threads, dynamic or static [`Schedule`];
+//! - [`bench`] — `orchestrate bench --mpi`: evaluations/s, overhead, efficiency of the schedules;
+//! - [`model`] — a campaign's wall time on a cluster, from measured costs;
 //! - `identity` (feature `mpi`) — the build, FMU and configuration every rank must share;
 //! - `mpi` (feature `mpi`) — the start-up handshake, rank 0's message pump, the other ranks'
 //!   serve loop (rsmpi over the system's MPI).
 
+pub mod bench;
 pub mod dispatch;
 #[cfg(feature = "mpi")]
 pub mod identity;
+pub mod model;
 #[cfg(feature = "mpi")]
 pub mod mpi;
 pub mod work;

@@ -61,6 +61,7 @@ enum ToRoot {
     Done {
         ticket: u64,
         result: Result<Outcome, String>,
+        seconds: f64,
     },
     /// This rank got a stop signal: stop the run after the current iteration.
     StopRequested,
@@ -87,8 +88,6 @@ pub struct Launch {
     pub fmu: Option<std::path::PathBuf>,
     /// Worker threads of this rank.
     pub threads: usize,
-    /// How rank 0 hands out items.
-    pub schedule: Schedule,
 }
 
 /// Whether this process was started by an MPI launcher (`mpirun`, `mpiexec`, `srun`).
@@ -176,19 +175,15 @@ fn root(
         })
         .collect();
     log::info!(
-        "MPI: {} rank(s), {} worker thread(s) in all ({} schedule)",
+        "MPI: {} rank(s), {} worker thread(s) in all",
         ranks.len(),
         ranks.iter().map(|r| r.threads).sum::<usize>(),
-        match launch.schedule {
-            Schedule::Dynamic => "dynamic",
-            Schedule::Static => "static",
-        }
     );
     let dispatcher = Arc::new(Dispatcher::new(
         Arc::new(launch.backend),
         ranks[0].threads,
         &remote,
-        launch.schedule,
+        Schedule::Dynamic,
     ));
     dispatcher.set_transport(std::thread::current());
     crate::parallel::use_dispatcher(Some(dispatcher.clone()));
@@ -292,11 +287,16 @@ impl<'a> Pump<'a> {
     /// Until `done`: hands out items to ranks with free credit, takes in their messages.
     fn run(mut self, done: &AtomicBool) -> anyhow::Result<()> {
         while !done.load(Ordering::SeqCst) {
+            let started = Instant::now();
             let mut busy = self.hand_out()?;
             while let Some(probed) = self.world.any_process().immediate_matched_probe() {
                 let (bytes, status) = probed.matched_receive_vec::<u8>();
                 self.take_in(status.source_rank() as usize, &bytes);
                 busy = true;
+            }
+            if busy {
+                self.dispatcher
+                    .add_transport_time(started.elapsed().as_secs_f64());
             }
             if !busy {
                 let out = self.in_flight.iter().any(|m| !m.is_empty());
@@ -334,7 +334,7 @@ impl<'a> Pump<'a> {
                         self.world.process_at_rank(rank as i32).send(&bytes[..]);
                         self.in_flight[rank].insert(ticket.id, ticket);
                     }
-                    Err(e) => ticket.complete(Err(format!("{e:#}"))),
+                    Err(e) => ticket.complete(Err(format!("{e:#}")), 0.0),
                 }
                 sent = true;
             }
@@ -344,10 +344,14 @@ impl<'a> Pump<'a> {
 
     fn take_in(&mut self, rank: usize, bytes: &[u8]) {
         match postcard::from_bytes::<ToRoot>(bytes) {
-            Ok(ToRoot::Done { ticket, result }) => {
+            Ok(ToRoot::Done {
+                ticket,
+                result,
+                seconds,
+            }) => {
                 if let Some(t) = self.in_flight[rank].remove(&ticket) {
                     let name = self.name(rank);
-                    t.complete(result.map_err(|e| format!("{name}: {e}")));
+                    t.complete(result.map_err(|e| format!("{name}: {e}")), seconds);
                 }
             }
             Ok(ToRoot::StopRequested) => {
@@ -361,7 +365,7 @@ impl<'a> Pump<'a> {
             Ok(ToRoot::Hello(_)) | Err(_) => {
                 let why = format!("{} sent a message this rank cannot read", self.name(rank));
                 for (_, t) in self.in_flight[rank].drain() {
-                    t.complete(Err(why.clone()));
+                    t.complete(Err(why.clone()), 0.0);
                 }
             }
         }
@@ -505,8 +509,15 @@ fn serve_thread(
             })?
             .map_err(|e| format!("thread {k}: {e:#}"))
         });
-        log::trace!("item {ticket} in {:.3} s", started.elapsed().as_secs_f64());
-        if done_tx.send(ToRoot::Done { ticket, result }).is_err() {
+        let seconds = started.elapsed().as_secs_f64();
+        if done_tx
+            .send(ToRoot::Done {
+                ticket,
+                result,
+                seconds,
+            })
+            .is_err()
+        {
             return;
         }
     }
