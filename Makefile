@@ -8,7 +8,7 @@ CARGO ?= cargo
 DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential chromium libopenmpi-dev openmpi-bin
 FMU := target/fmu/CpgFeedbackController.fmu
 
-.PHONY: run test deps system-deps venv web fmu fmu-demo rust-test python-test lint bench clean reproduce
+.PHONY: run test deps system-deps venv web fmu fmu-demo rust-test python-test lint bench bench-mpi clean reproduce
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -46,8 +46,13 @@ fmu: system-deps
 	$(CARGO) build --release -p fmu --lib --bins --examples
 	./target/release/package --out $(FMU)
 
+## Open MPI refuses to start as root unless told twice (CI runs as root); nothing else changes.
+MPI_ENV := OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+## The workspace's tests with the orchestrator's `mpi` feature, which adds the multi-rank tests
+## (orchestrator/tests/mpi.rs, under mpirun --oversubscribe).
 rust-test: system-deps web fmu
-	$(CARGO) test --workspace
+	$(MPI_ENV) $(CARGO) test --workspace --features orchestrator/mpi
 
 python-test: venv web fmu
 	$(PY) -m pytest -q tests/python
@@ -55,6 +60,7 @@ python-test: venv web fmu
 lint: system-deps web
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets -- -D warnings
+	$(CARGO) clippy -p orchestrator --all-targets --features mpi -- -D warnings
 
 test: deps lint rust-test python-test
 
@@ -64,6 +70,12 @@ bench: web fmu
 	./target/release/examples/bench_step
 	$(CARGO) build --release -p orchestrator
 	./target/release/orchestrate bench --episodes 16 --seconds 5 --rounds 3
+
+## The MPI layer's figures (docs/cluster/bench-mpi.sh): threads only, 1 rank x 2 threads,
+## 2 ranks x 1 thread, in one sitting; the summary ends with the cluster model of the campaign.
+bench-mpi: web fmu
+	$(CARGO) build --release -p orchestrator --features mpi
+	$(MPI_ENV) bash docs/cluster/bench-mpi.sh ./target/release/orchestrate runs/bench-mpi.json
 
 ## The main job: a small training of the paper's slope experiment (noise-resistant PSO over the
 ## controller FMU in the ODE plant: 20 particles x 16 iterations, 4 new random slopes per

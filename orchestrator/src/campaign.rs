@@ -17,7 +17,7 @@
 //! it was with `reproduce --resume CAMPAIGN_DIR`, with nothing recomputed and nothing lost.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -322,10 +322,14 @@ pub struct CampaignRunner<'a> {
     pub workers: Option<usize>,
     /// Set by Ctrl-C: stop after the current step (a training run after its iteration).
     pub stop: Arc<AtomicBool>,
-    /// Draw progress bars (none: when stderr is a terminal).
+    /// Draw progress bars (none: when stderr is a terminal; never with runs side by side).
     pub progress_bar: Option<bool>,
+    /// Training runs trained at once (their evaluations share the workers, so one run's
+    /// stragglers leave theirs to the others: what keeps many MPI ranks busy); 1: one after
+    /// the other. Never changes a result.
+    pub runs_at_once: usize,
     started: Instant,
-    steps_done: usize,
+    steps_done: AtomicUsize,
 }
 
 /// How a campaign session ended.
@@ -352,8 +356,9 @@ impl<'a> CampaignRunner<'a> {
             workers: None,
             stop,
             progress_bar: None,
+            runs_at_once: 1,
             started: Instant::now(),
-            steps_done: 0,
+            steps_done: AtomicUsize::new(0),
         }
     }
 
@@ -362,11 +367,10 @@ impl<'a> CampaignRunner<'a> {
     }
 
     /// One log line per step: which, how far, elapsed.
-    fn announce(&mut self, what: &str) {
-        self.steps_done += 1;
+    fn announce(&self, what: &str) {
+        let step = self.steps_done.fetch_add(1, Ordering::SeqCst) + 1;
         log::info!(
-            "campaign step {}: {what} ({:.0} s into this session)",
-            self.steps_done,
+            "campaign step {step}: {what} ({:.0} s into this session)",
             self.started.elapsed().as_secs_f64()
         );
     }
@@ -374,10 +378,8 @@ impl<'a> CampaignRunner<'a> {
     /// Runs every step not yet done, then writes the report.
     pub fn run(&mut self) -> anyhow::Result<CampaignStatus> {
         let runs = self.spec.runs();
-        for (i, run) in runs.iter().enumerate() {
-            if self.stopped() || !self.train(run, i, runs.len())? {
-                return self.finish(CampaignStatus::Stopped);
-            }
+        if !self.train_all(&runs)? {
+            return self.finish(CampaignStatus::Stopped);
         }
         for run in &runs {
             for set in TestSet::ALL {
@@ -423,8 +425,36 @@ impl<'a> CampaignRunner<'a> {
         Ok(status)
     }
 
+    /// Trains every run, [`CampaignRunner::runs_at_once`] at a time; false if stopped.
+    fn train_all(&self, runs: &[RunKey]) -> anyhow::Result<bool> {
+        let next = AtomicUsize::new(0);
+        let all_finished = AtomicBool::new(true);
+        let trainer = || -> anyhow::Result<()> {
+            loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                if i >= runs.len() || self.stopped() {
+                    return Ok(());
+                }
+                if !self.train(&runs[i], i, runs.len())? {
+                    all_finished.store(false, Ordering::SeqCst);
+                    return Ok(());
+                }
+            }
+        };
+        std::thread::scope(|s| {
+            let trainers: Vec<_> = (0..self.runs_at_once.clamp(1, runs.len().max(1)))
+                .map(|_| s.spawn(trainer))
+                .collect();
+            trainers
+                .into_iter()
+                .map(|t| t.join().expect("a training thread panicked"))
+                .collect::<anyhow::Result<Vec<()>>>()
+        })?;
+        Ok(all_finished.load(Ordering::SeqCst) && !self.stopped())
+    }
+
     /// Trains (or resumes, or skips) `run`; false if it was stopped.
-    fn train(&mut self, run: &RunKey, index: usize, total: usize) -> anyhow::Result<bool> {
+    fn train(&self, run: &RunKey, index: usize, total: usize) -> anyhow::Result<bool> {
         let path = self.dir.run_dir(run);
         let cfg = self.spec.run_config(run, self.workers)?;
         let (dir, start) = if path.join(RunDir::CHECKPOINT).is_file() {
@@ -444,14 +474,13 @@ impl<'a> CampaignRunner<'a> {
             cfg.pso.particles,
             cfg.pso.iterations
         ));
-        let report = training::train(
-            self.backend,
-            &cfg,
-            &dir,
-            start,
-            self.stop.clone(),
-            self.progress_bar,
-        )
+        // Bars of runs side by side would draw over each other.
+        let bar = if self.runs_at_once > 1 {
+            Some(false)
+        } else {
+            self.progress_bar
+        };
+        let report = training::train(self.backend, &cfg, &dir, start, self.stop.clone(), bar)
         .with_context(|| format!("training {}", run.name()))?;
         Ok(report.status == pso::RunStatus::Finished)
     }

@@ -172,6 +172,10 @@ enum Command {
         /// Worker threads [default: all cores]; never changes a result.
         #[arg(long)]
         workers: Option<usize>,
+        /// Training runs trained at once, sharing the workers (what keeps many MPI ranks busy:
+        /// see docs/cluster/README.md); never changes a result.
+        #[arg(long, default_value_t = 1)]
+        runs_at_once: usize,
         /// Only rewrite REPORT.md and the figures from what the directory holds.
         #[arg(long)]
         report_only: bool,
@@ -443,9 +447,17 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             out,
             resume,
             workers,
+            runs_at_once,
             report_only,
             sim,
-        }) => reproduce(campaign, out, resume, workers, report_only, &sim),
+        }) => reproduce(
+            campaign,
+            out,
+            resume,
+            (workers, runs_at_once),
+            report_only,
+            &sim,
+        ),
         Some(Command::Bench {
             fmu, rounds, mpi, ..
         }) if mpi.mpi => {
@@ -800,7 +812,7 @@ fn reproduce(
     campaign: Option<PathBuf>,
     out: Option<PathBuf>,
     resume: Option<PathBuf>,
-    workers: Option<usize>,
+    (workers, runs_at_once): (Option<usize>, usize),
     report_only: bool,
     sim: &SimArgs,
 ) -> anyhow::Result<ExitCode> {
@@ -835,6 +847,7 @@ fn reproduce(
     let stop = install_stop_handler()?;
     let mut runner = CampaignRunner::new(&spec, cdir, &backend, stop);
     runner.workers = workers;
+    runner.runs_at_once = runs_at_once;
     let status = runner.run()?;
     println!("report in {}", dir.join("REPORT.md").display());
     Ok(match status {

@@ -464,11 +464,11 @@ fn a_rank_with_another_fmu_is_refused() {
 }
 
 #[test]
-fn a_campaign_across_ranks_writes_the_results_of_threads() {
+fn a_campaign_across_ranks_with_runs_side_by_side_writes_the_results_of_threads() {
     let dir = setup("campaign");
     std::fs::write(
         dir.join("tiny.toml"),
-        "scale = \"tiny\"\nparticles = 3\niterations = 2\nrepetitions = 1\ntest_worlds = 2\n\
+        "scale = \"tiny\"\nparticles = 3\niterations = 2\nrepetitions = 2\ntest_worlds = 2\n\
          [[experiments]]\nexperiment = \"slope\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n",
     )
     .unwrap();
@@ -489,7 +489,10 @@ fn a_campaign_across_ranks_writes_the_results_of_threads() {
     };
     let (code, _, err) = orchestrate(&strs(&args("threads", 2)), &dir.join(""));
     assert_eq!(code, 0, "{err}");
-    let (code, _, err) = mpirun(2, &args("ranks", 1), &dir.join(""));
+    // Both repetitions side by side on the ranks.
+    let mut side_by_side = args("ranks", 1);
+    side_by_side.extend(["--runs-at-once".to_string(), "2".to_string()]);
+    let (code, _, err) = mpirun(2, &side_by_side, &dir.join(""));
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("MPI: 2 rank(s)"), "{err}");
     let results: Vec<_> = std::fs::read_dir(dir.join("threads/results"))
@@ -507,8 +510,10 @@ fn a_campaign_across_ranks_writes_the_results_of_threads() {
         let read = |side: &str| std::fs::read(dir.join(side).join("results").join(name)).unwrap();
         assert_eq!(read("threads"), read("ranks"), "{name:?}");
     }
-    assert_same_run(
-        &dir.join("threads/runs/slope-gyro-r0"),
-        &dir.join("ranks/runs/slope-gyro-r0"),
-    );
+    for run in ["slope-gyro-r0", "slope-gyro-r1"] {
+        assert_same_run(
+            &dir.join("threads/runs").join(run),
+            &dir.join("ranks/runs").join(run),
+        );
+    }
 }

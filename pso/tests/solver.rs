@@ -781,3 +781,94 @@ fn noise_resistant_runs_are_the_same_on_any_workers_and_after_a_resume() {
         .to_string();
     assert!(e.contains("reevaluate_bests"), "{e}");
 }
+
+/// An executor that evaluates each batch backwards on the calling thread, with a worker that
+/// has already evaluated other positions: what a remote process with its own history does.
+struct Backwards {
+    worker: u64,
+    batches: usize,
+}
+
+impl pso::Executor for Backwards {
+    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, PsoError> {
+        self.batches += 1;
+        let n = batch.positions.len();
+        let mut out = pso::Evaluated {
+            fitness: vec![0.0; n],
+            aux: vec![Vec::new(); n],
+        };
+        for k in (0..n).rev() {
+            out.fitness[k] = NoisyProblem
+                .evaluate(&mut self.worker, &batch.positions[k], batch.context(k))
+                .unwrap();
+        }
+        Ok(out)
+    }
+}
+
+#[test]
+fn any_executor_gives_the_threads_run_and_resumes_it() {
+    let space = SearchSpace::uniform(6, -5.12, 5.12).unwrap();
+    let cfg = PsoConfig {
+        workers: 3,
+        reevaluate_bests: true,
+        ..config(11, 12, 5)
+    };
+    let threads = Solver::new(cfg.clone(), space.clone())
+        .unwrap()
+        .run(&NoisyProblem)
+        .unwrap();
+    let mut backwards = Backwards {
+        worker: 0,
+        batches: 0,
+    };
+    let other = Solver::new(cfg.clone(), space.clone())
+        .unwrap()
+        .run_on(&mut backwards)
+        .unwrap();
+    assert_eq!(backwards.batches, 12, "one batch per iteration");
+    assert_identical(&threads, &other);
+    // Stopped on threads, resumed on the other executor.
+    let dir = TempDir::new("executor");
+    let flag = Arc::new(AtomicBool::new(false));
+    let stopped = Solver::new(cfg.clone(), space.clone())
+        .unwrap()
+        .with_checkpoint(dir.path("cp.json"))
+        .with_stop_flag(flag.clone())
+        .with_observer(StopAt { at: 4, flag })
+        .run(&NoisyProblem)
+        .unwrap();
+    assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 5 });
+    let resumed = Solver::new(cfg, space)
+        .unwrap()
+        .resume_on(&mut backwards, &dir.path("cp.json"))
+        .unwrap();
+    assert_identical(&threads, &resumed);
+}
+
+/// An executor that loses a position.
+struct Short;
+
+impl pso::Executor for Short {
+    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, PsoError> {
+        let n = batch.positions.len() - 1;
+        Ok(pso::Evaluated {
+            fitness: vec![1.0; n],
+            aux: vec![Vec::new(); n],
+        })
+    }
+}
+
+#[test]
+fn an_executor_that_loses_results_is_refused() {
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    let e = Solver::new(config(4, 3, 1), space)
+        .unwrap()
+        .run_on(&mut Short)
+        .unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("3 fitness values and 3 auxiliary rows for 4 positions"),
+        "{e}"
+    );
+}

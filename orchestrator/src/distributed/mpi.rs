@@ -141,11 +141,28 @@ fn run_inner(
         threads: launch.threads.max(1),
         identity: Identity::of_this_process(launch.fmu.as_deref(), args)?,
     };
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if me.threads > cores {
+        log::warn!(
+            "rank {}: {} worker threads on {cores} core(s) this process may use: the launcher bound it; give mpirun --bind-to none (or --map-by slot:PE={}), or srun --cpus-per-task={}",
+            world.rank(),
+            me.threads,
+            me.threads,
+            me.threads
+        );
+    }
     if world.rank() == 0 {
         root(&world, launch, me, command)
     } else {
         other_rank(&world, launch, me)
     }
+}
+
+/// This thread's CPU time, s: the master's cost per item, without the time a shared machine
+/// takes the core away.
+fn thread_cpu_s() -> f64 {
+    nix::time::clock_gettime(nix::time::ClockId::CLOCK_THREAD_CPUTIME_ID)
+        .map_or(0.0, |t| t.tv_sec() as f64 + 1e-9 * t.tv_nsec() as f64)
 }
 
 fn encode<T: Serialize>(message: &T) -> anyhow::Result<Vec<u8>> {
@@ -287,7 +304,7 @@ impl<'a> Pump<'a> {
     /// Until `done`: hands out items to ranks with free credit, takes in their messages.
     fn run(mut self, done: &AtomicBool) -> anyhow::Result<()> {
         while !done.load(Ordering::SeqCst) {
-            let started = Instant::now();
+            let started = thread_cpu_s();
             let mut busy = self.hand_out()?;
             while let Some(probed) = self.world.any_process().immediate_matched_probe() {
                 let (bytes, status) = probed.matched_receive_vec::<u8>();
@@ -295,8 +312,7 @@ impl<'a> Pump<'a> {
                 busy = true;
             }
             if busy {
-                self.dispatcher
-                    .add_transport_time(started.elapsed().as_secs_f64());
+                self.dispatcher.add_transport_time(thread_cpu_s() - started);
             }
             if !busy {
                 let out = self.in_flight.iter().any(|m| !m.is_empty());
