@@ -481,7 +481,7 @@ impl<'a> CampaignRunner<'a> {
             self.progress_bar
         };
         let report = training::train(self.backend, &cfg, &dir, start, self.stop.clone(), bar)
-        .with_context(|| format!("training {}", run.name()))?;
+            .with_context(|| format!("training {}", run.name()))?;
         Ok(report.status == pso::RunStatus::Finished)
     }
 

@@ -166,6 +166,20 @@ fn spawn_quiet(mut c: Command) -> Child {
         .unwrap()
 }
 
+/// The run `run` started on 2 ranks x 1 thread, past its first iteration's checkpoint.
+fn running(dir: &TempDir, run: &str) -> Child {
+    let args = with_workers(train_args(run, 4), 1);
+    let mut job = spawn_quiet(mpirun_command(2, &args, &dir.join("")));
+    wait_for_first_iteration(&mut job, &dir.join(run));
+    job
+}
+
+/// `--resume RUN` with `workers` threads (the controller is not part of the run directory).
+fn resume_args(run: &str, workers: usize) -> Vec<String> {
+    let args = ["--pso", "--resume", run, "--controller", "native"];
+    with_workers(args.map(String::from).to_vec(), workers)
+}
+
 /// The reference: the uninterrupted run on threads only, in `dir/name`.
 fn reference(dir: &TempDir, name: &str, iterations: usize) -> PathBuf {
     let (code, _, err) = orchestrate(
@@ -206,12 +220,7 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
     let dir = setup("stop");
     let whole = reference(&dir, "whole", 4);
     // SIGTERM to every rank (what SLURM sends), then resume on 3 ranks.
-    let mut job = spawn_quiet(mpirun_command(
-        2,
-        &with_workers(train_args("term", 4), 1),
-        &dir.join(""),
-    ));
-    wait_for_first_iteration(&mut job, &dir.join("term"));
+    let mut job = running(&dir, "term");
     let ranks = ranks_of(&job);
     assert_eq!(ranks.len(), 2, "{ranks:?}");
     for (pid, _) in &ranks {
@@ -222,43 +231,17 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
     assert!(out.contains("stopped after iteration"), "{out}");
     let done = iterations_done(&dir.join("term"));
     assert!((1..4).contains(&done), "{done} iterations before the stop");
-    let resume = [
-        "--pso",
-        "--resume",
-        "term",
-        "--workers",
-        "1",
-        "--controller",
-        "native",
-    ]
-    .map(String::from);
-    let (code, _, err) = mpirun(3, &resume, &dir.join(""));
+    let (code, _, err) = mpirun(3, &resume_args("term", 1), &dir.join(""));
     assert_eq!(code, 0, "{err}");
     assert_same_run(&whole, &dir.join("term"));
 
     // SIGUSR1 to mpirun (it forwards it to every rank), then resume on threads only.
-    let mut job = spawn_quiet(mpirun_command(
-        2,
-        &with_workers(train_args("usr1", 4), 1),
-        &dir.join(""),
-    ));
-    wait_for_first_iteration(&mut job, &dir.join("usr1"));
+    let mut job = running(&dir, "usr1");
     signal(job.id(), "USR1");
     let (code, out, err) = text(&job.wait_with_output().unwrap());
     assert_eq!(code, 130, "{out}\n{err}");
     assert!(iterations_done(&dir.join("usr1")) < 4);
-    let (code, _, err) = orchestrate(
-        &[
-            "--pso",
-            "--resume",
-            "usr1",
-            "--workers",
-            "2",
-            "--controller",
-            "native",
-        ],
-        &dir.join(""),
-    );
+    let (code, _, err) = orchestrate(&strs(&resume_args("usr1", 2)), &dir.join(""));
     assert_eq!(code, 0, "{err}");
     assert_same_run(&whole, &dir.join("usr1"));
 }
@@ -267,12 +250,7 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
 fn a_rank_that_dies_is_named_and_the_resumed_run_loses_nothing() {
     let dir = setup("death");
     let whole = reference(&dir, "whole", 4);
-    let mut job = spawn_quiet(mpirun_command(
-        2,
-        &with_workers(train_args("dead", 4), 1),
-        &dir.join(""),
-    ));
-    wait_for_first_iteration(&mut job, &dir.join("dead"));
+    let mut job = running(&dir, "dead");
     let (victim, _) = *ranks_of(&job)
         .iter()
         .find(|(_, rank)| *rank == 1)
@@ -282,22 +260,22 @@ fn a_rank_that_dies_is_named_and_the_resumed_run_loses_nothing() {
     assert_ne!(code, 0);
     assert!(err.contains("rank 1") && err.contains("signal 9"), "{err}");
     // The last checkpoint is whole: the run continues from it, on one rank.
-    let resume = [
-        "--pso",
-        "--resume",
-        "dead",
-        "--workers",
-        "2",
-        "--controller",
-        "native",
-    ]
-    .map(String::from);
-    let (code, _, err) = mpirun(1, &resume, &dir.join(""));
+    let (code, _, err) = mpirun(1, &resume_args("dead", 2), &dir.join(""));
     assert_eq!(code, 0, "{err}");
     assert_same_run(&whole, &dir.join("dead"));
 }
 
-/// `mpirun -n 1 A : -n 1 B`, each in its own directory.
+/// A directory with the two working directories `a` and `b` of [`two_programs`].
+fn two_dirs(name: &str) -> TempDir {
+    let dir = TempDir::new(name);
+    for sub in ["a", "b"] {
+        std::fs::create_dir_all(dir.join(sub)).unwrap();
+        std::fs::write(dir.join(sub).join("short.toml"), SHORT).unwrap();
+    }
+    dir
+}
+
+/// `mpirun -n 1 A : -n 1 B`, A in `dir/a`, B in `dir/b`.
 fn two_programs(
     dir: &TempDir,
     a: (&str, &[String]),
@@ -319,11 +297,7 @@ fn two_programs(
 
 #[test]
 fn ranks_started_differently_are_refused_saying_which() {
-    let dir = TempDir::new("refuse");
-    for sub in ["a", "b"] {
-        std::fs::create_dir_all(dir.join(sub)).unwrap();
-        std::fs::write(dir.join(sub).join("short.toml"), SHORT).unwrap();
-    }
+    let dir = two_dirs("refuse");
     let args = train_args("run", 2);
     let refused = |(code, _, err): (i32, String, String), what: &str| {
         assert_ne!(code, 0, "{err}");
@@ -427,11 +401,7 @@ fn packaged_fmu() -> PathBuf {
 
 #[test]
 fn a_rank_with_another_fmu_is_refused() {
-    let dir = TempDir::new("fmu");
-    for sub in ["a", "b"] {
-        std::fs::create_dir_all(dir.join(sub)).unwrap();
-        std::fs::write(dir.join(sub).join("short.toml"), SHORT).unwrap();
-    }
+    let dir = two_dirs("fmu");
     // The same FMU with one more file inside: it loads, but it is not the same file.
     let packaged = packaged_fmu();
     let mut source = zip::ZipArchive::new(std::fs::File::open(&packaged).unwrap()).unwrap();

@@ -214,14 +214,30 @@ pub fn summary(records: &[Record]) -> String {
             );
         }
     }
+    // The worker time lost to handing items out over MPI: what dynamic scheduling leaves idle
+    // on the ranks beyond what it leaves idle on threads (the same items, the same tail).
+    // Robust on a shared machine, unlike the ratio of wall times, which is printed beside it.
+    let dynamic = |r: &Record| r.cases.iter().find(|c| c.name == "dynamic").cloned();
+    let efficiency = |c: &Case, slots: usize| c.busy_s.unwrap_or(0.0) / (c.wall_s * slots as f64);
+    let baseline = records
+        .iter()
+        .find(|r| r.ranks == 0)
+        .and_then(|r| Some(efficiency(&dynamic(r)?, r.slots)));
     for r in records.iter().filter(|r| r.ranks >= 2) {
-        let rate = |name: &str| r.cases.iter().find(|c| c.name == name).map(Case::rate);
-        if let (Some(threads), Some(mpi)) = (rate("threads"), rate("dynamic")) {
+        let (Some(d), Some(base)) = (dynamic(r), baseline) else {
+            continue;
+        };
+        let here = efficiency(&d, r.slots);
+        s += &format!(
+            "MPI overhead at {}: {:.2} % of the worker time (dynamic efficiency {here:.3} vs {base:.3} on threads only)   [target <= 2 %]\n",
+            r.layout,
+            100.0 * (base - here),
+        );
+        if let Some(threads) = r.cases.iter().find(|c| c.name == "threads").map(Case::rate) {
             s += &format!(
-                "MPI overhead of {} vs {} threads on rank 0 (same sitting): {:+.1} % of the wall time   [target <= 2 % at 2 ranks]\n",
-                r.layout,
+                "  wall time vs {} threads on rank 0 in the same sitting: {:+.1} % (a shared machine moves this one)\n",
                 r.slots,
-                100.0 * (threads / mpi - 1.0)
+                100.0 * (threads / d.rate() - 1.0)
             );
         }
     }

@@ -309,12 +309,17 @@ impl Dispatcher {
         q.pending.remove(pos)
     }
 
-    /// How many of rank `rank`'s items may be on their way at once: one per thread (dynamic),
-    /// or all of them (static).
+    /// At most this many items per worker thread are on their way to a rank at once.
+    pub const MAX_CREDIT_PER_THREAD: usize = 4;
+
+    /// How many of rank `rank`'s items may be on their way at once: one per thread (dynamic:
+    /// the next goes to whichever is free first), or a few (static: its items are its own
+    /// anyway, so it never waits for the next).
     pub fn credit(&self, rank: usize) -> usize {
+        let threads = self.shared.slots.get(rank).map_or(0, |s| s.len());
         match self.schedule() {
-            Schedule::Dynamic => self.shared.slots.get(rank).map_or(0, |s| s.len()),
-            Schedule::Static => usize::MAX,
+            Schedule::Dynamic => threads,
+            Schedule::Static => Self::MAX_CREDIT_PER_THREAD * threads,
         }
     }
 

@@ -125,7 +125,7 @@ fn run_inner(
     args: &[String],
     command: impl FnOnce() -> ExitCode + Send,
 ) -> anyhow::Result<ExitCode> {
-    let (universe, threading) = mpi::initialize_with_threading(mpi::Threading::Funneled)
+    let (mut universe, threading) = mpi::initialize_with_threading(mpi::Threading::Funneled)
         .context("MPI was initialized twice")?;
     anyhow::ensure!(
         threading >= mpi::Threading::Funneled,
@@ -152,7 +152,7 @@ fn run_inner(
         );
     }
     if world.rank() == 0 {
-        root(&world, launch, me, command)
+        root(&world, &mut universe, launch, me, command)
     } else {
         other_rank(&world, launch, me)
     }
@@ -163,6 +163,17 @@ fn run_inner(
 fn thread_cpu_s() -> f64 {
     nix::time::clock_gettime(nix::time::ClockId::CLOCK_THREAD_CPUTIME_ID)
         .map_or(0.0, |t| t.tv_sec() as f64 + 1e-9 * t.tv_nsec() as f64)
+}
+
+/// The largest message rank 0 hands out, with room to spare: a work item (a parameter vector
+/// of a few hundred f64, a world) or a configuration (JSON of a few KB).
+const MAX_MESSAGE_BYTES: usize = 64 << 10;
+
+/// Rank 0's buffer for buffered sends (`MPI_Bsend`: a message above the MPI's eager limit
+/// would otherwise keep rank 0 spinning in `MPI_Send` until its rank next looks): room for
+/// every item that may be on its way at once and every rank's configurations.
+fn send_buffer_bytes(slots: usize, ranks: usize) -> usize {
+    (Dispatcher::MAX_CREDIT_PER_THREAD * slots + 4 * ranks) * MAX_MESSAGE_BYTES
 }
 
 fn encode<T: Serialize>(message: &T) -> anyhow::Result<Vec<u8>> {
@@ -176,6 +187,7 @@ fn send<T: Serialize>(world: &SimpleCommunicator, rank: i32, message: &T) -> any
 
 fn root(
     world: &SimpleCommunicator,
+    universe: &mut mpi::environment::Universe,
     launch: Launch,
     me: RankInfo,
     command: impl FnOnce() -> ExitCode + Send,
@@ -183,6 +195,8 @@ fn root(
     let Some(ranks) = greet(world, me)? else {
         return Ok(ExitCode::from(2));
     };
+    let slots: usize = ranks.iter().map(|r| r.threads).sum();
+    universe.set_buffer_size(send_buffer_bytes(slots, ranks.len()));
     let remote: Vec<RankSlots> = ranks[1..]
         .iter()
         .enumerate()
@@ -331,14 +345,13 @@ impl<'a> Pump<'a> {
                 };
                 if self.defined[rank].insert(ticket.config) {
                     let (_, json) = self.dispatcher.config(ticket.config);
-                    send(
-                        self.world,
-                        rank as i32,
-                        &ToRank::Define {
-                            id: ticket.config,
-                            json: json.to_string(),
-                        },
-                    )?;
+                    let define = encode(&ToRank::Define {
+                        id: ticket.config,
+                        json: json.to_string(),
+                    })?;
+                    self.world
+                        .process_at_rank(rank as i32)
+                        .buffered_send(&define[..]);
                 }
                 let message = ToRank::Work {
                     ticket: ticket.id,
@@ -347,7 +360,9 @@ impl<'a> Pump<'a> {
                 };
                 match encode(&message) {
                     Ok(bytes) => {
-                        self.world.process_at_rank(rank as i32).send(&bytes[..]);
+                        self.world
+                            .process_at_rank(rank as i32)
+                            .buffered_send(&bytes[..]);
                         self.in_flight[rank].insert(ticket.id, ticket);
                     }
                     Err(e) => ticket.complete(Err(format!("{e:#}")), 0.0),
