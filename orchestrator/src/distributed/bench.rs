@@ -1,6 +1,6 @@
 //! `orchestrate bench --mpi`: the figures of the distributed layer on real, uneven episodes
-//! (the first swarm of a slope run: falls end some evaluations in a second, others walk the
-//! full 20 s), for the ranks x threads the command was started with.
+//! (slope controllers from the whole search space: falls end some evaluations in a second,
+//! others walk the full 20 s), for the ranks x threads the command was started with.
 //!
 //! Every invocation appends its [`Record`] to a JSON file and prints the summary of all the
 //! records there, so `threads only`, `1 rank x 2 threads` and `2 ranks x 1 thread` (three
@@ -61,7 +61,9 @@ impl Case {
     }
 }
 
-/// The bench's workload: the slope preset (gyro) and the first swarm of `particles` particles.
+/// The bench's workload: the slope preset (gyro) and `particles` positions drawn over the
+/// whole search space, as a swarm that has spread out: some controllers fall at once, others
+/// walk the full 20 s, so evaluations differ widely in cost.
 pub fn workload<B: Backend>(
     backend: &B,
     particles: usize,
@@ -69,8 +71,9 @@ pub fn workload<B: Backend>(
     let mut config = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
     config.pso.particles = particles;
     config.validate()?;
-    let space = backend.search_space(&config)?;
-    let swarm = pso::SwarmState::initial(&config.pso_config(), &space);
+    let bounds = backend.search_space(&config)?;
+    let spread = pso::SearchSpace::new(bounds.lower().to_vec(), bounds.upper().to_vec())?;
+    let swarm = pso::SwarmState::initial(&config.pso_config(), &spread);
     Ok((config, swarm.positions))
 }
 

@@ -454,4 +454,4 @@ impl pso::Executor for SwarmExecutor<'_> {
 /// idle remote worker waits this long at most) and while nothing is (longer: no busy loop).
 pub const POLL_BUSY: Duration = Duration::from_micros(500);
 /// See [`POLL_BUSY`].
-pub const POLL_IDLE: Duration = Duration::from_millis(5);
+pub const POLL_IDLE: Duration = Duration::from_millis(2);

@@ -336,39 +336,51 @@ impl<'a> Pump<'a> {
         Ok(())
     }
 
+    /// Hands out items: first one per free thread of every rank, then one spare per rank,
+    /// which waits on the rank for its next free thread (so a thread never idles for a round
+    /// trip to rank 0) but never goes to a rank while another has a thread with nothing.
     fn hand_out(&mut self) -> anyhow::Result<bool> {
         let mut sent = false;
-        for rank in 1..self.ranks.len() {
-            while self.in_flight[rank].len() < self.dispatcher.credit(rank) {
-                let Some(ticket) = self.dispatcher.take_remote(rank) else {
-                    break;
-                };
-                if self.defined[rank].insert(ticket.config) {
-                    let (_, json) = self.dispatcher.config(ticket.config);
-                    let define = encode(&ToRank::Define {
-                        id: ticket.config,
-                        json: json.to_string(),
-                    })?;
+        for spare in [0, 1] {
+            for rank in 1..self.ranks.len() {
+                sent |= self.fill(rank, self.dispatcher.credit(rank) + spare)?;
+            }
+        }
+        Ok(sent)
+    }
+
+    /// Sends rank `rank` items until it has `credit` on its way.
+    fn fill(&mut self, rank: usize, credit: usize) -> anyhow::Result<bool> {
+        let mut sent = false;
+        while self.in_flight[rank].len() < credit {
+            let Some(ticket) = self.dispatcher.take_remote(rank) else {
+                break;
+            };
+            if self.defined[rank].insert(ticket.config) {
+                let (_, json) = self.dispatcher.config(ticket.config);
+                let define = encode(&ToRank::Define {
+                    id: ticket.config,
+                    json: json.to_string(),
+                })?;
+                self.world
+                    .process_at_rank(rank as i32)
+                    .buffered_send(&define[..]);
+            }
+            let message = ToRank::Work {
+                ticket: ticket.id,
+                config: ticket.config,
+                work: ticket.work.clone(),
+            };
+            match encode(&message) {
+                Ok(bytes) => {
                     self.world
                         .process_at_rank(rank as i32)
-                        .buffered_send(&define[..]);
+                        .buffered_send(&bytes[..]);
+                    self.in_flight[rank].insert(ticket.id, ticket);
                 }
-                let message = ToRank::Work {
-                    ticket: ticket.id,
-                    config: ticket.config,
-                    work: ticket.work.clone(),
-                };
-                match encode(&message) {
-                    Ok(bytes) => {
-                        self.world
-                            .process_at_rank(rank as i32)
-                            .buffered_send(&bytes[..]);
-                        self.in_flight[rank].insert(ticket.id, ticket);
-                    }
-                    Err(e) => ticket.complete(Err(format!("{e:#}")), 0.0),
-                }
-                sent = true;
+                Err(e) => ticket.complete(Err(format!("{e:#}")), 0.0),
             }
+            sent = true;
         }
         Ok(sent)
     }
