@@ -32,6 +32,9 @@ if [ -f "$DIR/campaign.toml" ]; then
 else
   what=(reproduce --campaign campaigns/paper.toml --out "$DIR")
 fi
+# All runs side by side: a 100-particle swarm alone keeps at most 200 cores busy (see
+# docs/cluster/README.md); the campaign's runs together keep hundreds.
+what+=(--runs-at-once 18)
 # srun starts the ranks itself (PMIx) and delivers SIGTERM to each of them. With mpirun
 # instead, send SIGUSR1 to mpirun to stop cleanly: it forwards that one to every rank, while
 # on SIGTERM it ends the job within a second (the last checkpoint is intact either way).

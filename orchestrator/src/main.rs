@@ -209,8 +209,9 @@ enum Command {
 #[derive(Args, Debug, Clone)]
 struct BenchMpiArgs {
     /// Measure the distributed layer instead, on the ranks x threads this was started with
-    /// (threads only outside mpirun): evaluations/s of a slope run's first swarm, the MPI
-    /// overhead, dynamic vs static scheduling, and the cluster model of the paper's campaign.
+    /// (threads only outside mpirun): evaluations/s of slope controllers spread over the
+    /// search space (uneven episodes), the MPI overhead, dynamic vs static scheduling, and the
+    /// cluster model of the paper's campaign.
     #[arg(long)]
     mpi: bool,
     /// Worker threads of this rank (threads only: in all).
@@ -460,14 +461,7 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         ),
         Some(Command::Bench {
             fmu, rounds, mpi, ..
-        }) if mpi.mpi => {
-            let backend = CosimBackend::new(ControllerKind::Fmu, fmu.as_deref())?;
-            let dispatcher = orchestrator::parallel::dispatcher();
-            let (workers, particles) = (mpi.workers, mpi.particles);
-            let text = orchestrator::distributed::bench::run(backend, dispatcher, workers, particles, rounds, &mpi.out)?;
-            print!("{text}");
-            Ok(ExitCode::SUCCESS)
-        }
+        }) if mpi.mpi => bench_mpi(fmu, rounds, &mpi),
         Some(Command::Bench {
             episodes,
             seconds,
@@ -866,6 +860,22 @@ fn reproduce(
 /// checkpoint); a second one exits at once.
 fn install_stop_handler() -> anyhow::Result<Arc<AtomicBool>> {
     orchestrator::stop::install_handler()
+}
+
+/// `bench --mpi`: on the installed dispatcher's ranks and threads (under mpirun), else on
+/// `--workers` threads.
+fn bench_mpi(fmu: Option<PathBuf>, rounds: usize, args: &BenchMpiArgs) -> anyhow::Result<ExitCode> {
+    let backend = CosimBackend::new(ControllerKind::Fmu, fmu.as_deref())?;
+    let text = orchestrator::distributed::bench::run(
+        backend,
+        orchestrator::parallel::dispatcher(),
+        args.workers,
+        args.particles,
+        rounds,
+        &args.out,
+    )?;
+    print!("{text}");
+    Ok(ExitCode::SUCCESS)
 }
 
 fn bench(

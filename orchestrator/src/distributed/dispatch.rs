@@ -168,6 +168,11 @@ impl Dispatcher {
         Dispatcher { shared, threads }
     }
 
+    /// Items in the queue, not yet handed to any worker.
+    pub fn pending(&self) -> usize {
+        lock(&self.shared.queue).pending.len()
+    }
+
     /// Ranks served (1: this process only).
     pub fn ranks(&self) -> usize {
         self.shared.slots.len()

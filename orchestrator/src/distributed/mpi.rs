@@ -338,12 +338,17 @@ impl<'a> Pump<'a> {
 
     /// Hands out items: first one per free thread of every rank, then one spare per rank,
     /// which waits on the rank for its next free thread (so a thread never idles for a round
-    /// trip to rank 0) but never goes to a rank while another has a thread with nothing.
+    /// trip to rank 0). A spare never goes to a rank while another has a thread with nothing,
+    /// nor near the end of the queue, where it could wait behind a long item while a thread
+    /// elsewhere runs out of work.
     fn hand_out(&mut self) -> anyhow::Result<bool> {
         let mut sent = false;
-        for spare in [0, 1] {
-            for rank in 1..self.ranks.len() {
-                sent |= self.fill(rank, self.dispatcher.credit(rank) + spare)?;
+        for rank in 1..self.ranks.len() {
+            sent |= self.fill(rank, self.dispatcher.credit(rank))?;
+        }
+        for rank in 1..self.ranks.len() {
+            if self.dispatcher.pending() > self.dispatcher.slots() {
+                sent |= self.fill(rank, self.dispatcher.credit(rank) + 1)?;
             }
         }
         Ok(sent)
