@@ -6,6 +6,26 @@ use crate::error::{ConfigError, StepError};
 use crate::network::FeedbackNetwork;
 use crate::JointTargets;
 
+/// Whether the network's feedback acts in a step (paper: closed loop) or the CPG runs its
+/// open-loop gait.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FeedbackSwitch {
+    /// The network reads the sensors and its 28 outputs feed the CPG (Eq. 11-18).
+    On,
+    /// No feedback: the open-loop gait (Eq. 1-10).
+    Off,
+}
+
+impl From<bool> for FeedbackSwitch {
+    fn from(on: bool) -> Self {
+        if on {
+            FeedbackSwitch::On
+        } else {
+            FeedbackSwitch::Off
+        }
+    }
+}
+
 /// The CPG with its feedback network.
 #[derive(Debug, Clone)]
 pub struct Controller {
@@ -99,19 +119,20 @@ impl Controller {
     /// Advance by `dt` seconds with the sensor values `inputs` held over the step, and return the
     /// joint targets at the end of the step.
     ///
-    /// With `feedback_on` false the network is not evaluated, the CPG runs open loop and `inputs`
-    /// is ignored (it may be empty). On error nothing changes.
+    /// With [`FeedbackSwitch::Off`] the network is not evaluated, the CPG runs open loop and
+    /// `inputs` is ignored (it may be empty). The switch also converts from a `bool` (the FMU's
+    /// `feedback_on` variable): `true` is [`FeedbackSwitch::On`]. On error nothing changes.
     pub fn step(
         &mut self,
         dt: f64,
         inputs: &[f64],
-        feedback_on: bool,
+        feedback: impl Into<FeedbackSwitch>,
     ) -> Result<JointTargets, StepError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(StepError::BadStepSize(dt));
         }
-        let mut feedback = [0.0; FEEDBACK_LEN];
-        if feedback_on {
+        let mut feedback_terms = [0.0; FEEDBACK_LEN];
+        if feedback.into() == FeedbackSwitch::On {
             if inputs.len() != self.input_len() {
                 return Err(StepError::InputLength {
                     expected: self.input_len(),
@@ -127,9 +148,9 @@ impl Controller {
                 });
             }
             self.network
-                .evaluate(inputs, self.config.gains.lambda, &mut feedback);
+                .evaluate(inputs, self.config.gains.lambda, &mut feedback_terms);
         }
-        self.step_with_feedback(dt, &feedback)
+        self.step_with_feedback(dt, &feedback_terms)
     }
 
     /// Advance by `dt` seconds with explicitly given feedback values (bypassing the network), as

@@ -15,6 +15,8 @@
 //! hip in rad (positive = protraction), knee a unitless flexion command (0 = extended,
 //! 1 = full flexion), abduction in rad (positive = outward).
 
+#![warn(missing_docs)]
+
 pub mod config;
 pub mod controller;
 pub mod cpg;
@@ -25,7 +27,7 @@ pub mod oscillator;
 pub mod params;
 
 pub use config::{ControllerConfig, NetworkConfig};
-pub use controller::Controller;
+pub use controller::{Controller, FeedbackSwitch};
 pub use cpg::{Cpg, CpgState, Feedback, FEEDBACK_LEN, STATE_LEN};
 pub use error::{ConfigError, StepError};
 pub use gait::{GaitParams, GaitPattern, Leg};

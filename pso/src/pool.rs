@@ -90,6 +90,31 @@ impl Evaluator<'_> {
         Ok((fitness, aux))
     }
 
+    /// Waits for every worker's first message: each must exist before the first particle is
+    /// handed out, so that a broken setup fails at once with the worker's own error (the first
+    /// one, when several fail).
+    fn handshake(&mut self, workers: usize) -> Option<PsoError> {
+        let mut start_error = None;
+        for _ in 0..workers {
+            match self.results.recv().expect("workers answer the handshake") {
+                (_, Message::Ready) => {}
+                (worker, Message::StartFailed(source)) => {
+                    start_error.get_or_insert(PsoError::WorkerStart { worker, source });
+                }
+                (worker, Message::Panicked { message, .. }) => {
+                    start_error.get_or_insert(PsoError::WorkerPanic {
+                        worker,
+                        iteration: None,
+                        particle: None,
+                        message,
+                    });
+                }
+                (_, Message::Done { .. }) => unreachable!("no job was sent yet"),
+            }
+        }
+        start_error
+    }
+
     fn fail(&mut self, error: PsoError) -> PsoError {
         // Queued jobs are skipped, and dropping the sender lets idle workers exit.
         self.abort.store(true, Ordering::SeqCst);
@@ -130,30 +155,7 @@ where
             abort: &abort,
             seed,
         };
-        // Handshake: every worker must exist before the first particle is handed out, so that a
-        // broken setup fails at once with the worker's own error.
-        let mut start_error = None;
-        for _ in 0..workers {
-            match evaluator
-                .results
-                .recv()
-                .expect("workers answer the handshake")
-            {
-                (_, Message::Ready) => {}
-                (worker, Message::StartFailed(source)) => {
-                    start_error.get_or_insert(PsoError::WorkerStart { worker, source });
-                }
-                (worker, Message::Panicked { message, .. }) => {
-                    start_error.get_or_insert(PsoError::WorkerPanic {
-                        worker,
-                        iteration: None,
-                        particle: None,
-                        message,
-                    });
-                }
-                (_, Message::Done { .. }) => unreachable!("no job was sent yet"),
-            }
-        }
+        let start_error = evaluator.handshake(workers);
         let result = match start_error {
             Some(e) => Err(evaluator.fail(e)),
             None => body(&mut evaluator),

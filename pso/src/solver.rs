@@ -9,7 +9,7 @@ use crate::checkpoint::{Checkpoint, RunFingerprint};
 use crate::config::{PsoConfig, SearchSpace};
 use crate::error::PsoError;
 use crate::observer::{IterationStats, Observer, Progress, RunStart};
-use crate::pool;
+use crate::pool::{self, Evaluator};
 use crate::problem::Problem;
 use crate::swarm::SwarmState;
 
@@ -143,12 +143,10 @@ impl<'o> Solver<'o> {
         problem: &P,
         mut state: SwarmState,
     ) -> Result<RunResult, PsoError> {
-        let started = Instant::now();
-        let start_iteration = state.next_iteration;
         let start = RunStart {
             config: &self.config,
             space: &self.space,
-            start_iteration,
+            start_iteration: state.next_iteration,
             history: &state.history,
         };
         for o in &mut self.observers {
@@ -157,66 +155,21 @@ impl<'o> Solver<'o> {
                 source,
             })?;
         }
-        let fingerprint = self.fingerprint();
-        let (config, space, observers) = (&self.config, &self.space, &mut self.observers);
-        let (checkpoint, stop) = (self.checkpoint.as_deref(), self.stop.as_deref());
         let mut status = RunStatus::Finished;
-        if state.next_iteration < config.iterations {
-            let workers = config.workers.min(config.particles);
-            status = pool::with_workers(problem, workers, config.seed, |evaluator| {
-                while state.next_iteration < config.iterations {
-                    let it = state.next_iteration;
-                    let (fitness, aux) = if config.reevaluate_bests && it > 0 {
-                        // One batch: the new positions, then the personal bests (particle
-                        // indices n..2n, so their episodes have seeds of their own).
-                        let mut batch = state.positions.clone();
-                        batch.extend(state.best_positions.iter().cloned());
-                        let (mut f, mut a) = evaluator.evaluate(it, &batch)?;
-                        let again = f.split_off(state.positions.len());
-                        a.truncate(state.positions.len());
-                        state.absorb_reevaluations(&again)?;
-                        (f, a)
-                    } else {
-                        evaluator.evaluate(it, &state.positions)?
-                    };
-                    let stats = state
-                        .absorb_with_aux(&fitness, &aux, config.direction)?
-                        .clone();
-                    // Moving right away (also after the last iteration) makes the checkpoint a
-                    // state that starts with an evaluation, and lets a run be extended.
-                    state.advance(config, space);
-                    if let Some(path) = checkpoint {
-                        // Cloning the state to write it keeps the borrow simple; a checkpoint is
-                        // rare next to the evaluations it protects.
-                        Checkpoint::new(fingerprint.clone(), state.clone()).save(path)?;
-                    }
-                    let progress = Progress {
-                        stats: &stats,
-                        total_iterations: config.iterations,
-                        start_iteration,
-                        elapsed: started.elapsed(),
-                        best_position: state.best_position(),
-                    };
-                    for o in observers.iter_mut() {
-                        o.on_iteration(&progress)
-                            .map_err(|source| PsoError::Observer {
-                                iteration: Some(stats.iteration),
-                                source,
-                            })?;
-                    }
-                    if stop.is_some_and(|f| f.load(Ordering::SeqCst))
-                        && state.next_iteration < config.iterations
-                    {
-                        log::info!(
-                            "stop requested: stopping after iteration {}",
-                            stats.iteration
-                        );
-                        return Ok(RunStatus::Stopped {
-                            next_iteration: state.next_iteration,
-                        });
-                    }
-                }
-                Ok(RunStatus::Finished)
+        if state.next_iteration < self.config.iterations {
+            let workers = self.config.workers.min(self.config.particles);
+            let mut iterations = Iterations {
+                fingerprint: self.fingerprint(),
+                config: &self.config,
+                space: &self.space,
+                observers: &mut self.observers,
+                checkpoint: self.checkpoint.as_deref(),
+                stop: self.stop.as_deref(),
+                started: Instant::now(),
+                start_iteration: state.next_iteration,
+            };
+            status = pool::with_workers(problem, workers, self.config.seed, |evaluator| {
+                iterations.run(evaluator, &mut state)
             })?;
         }
         let result = RunResult {
@@ -234,5 +187,96 @@ impl<'o> Solver<'o> {
             })?;
         }
         Ok(result)
+    }
+}
+
+/// The iterations of one session of a run, with the solver's settings borrowed.
+struct Iterations<'s, 'o> {
+    config: &'s PsoConfig,
+    space: &'s SearchSpace,
+    fingerprint: RunFingerprint,
+    observers: &'s mut Vec<Box<dyn Observer + 'o>>,
+    checkpoint: Option<&'s Path>,
+    stop: Option<&'s AtomicBool>,
+    started: Instant,
+    start_iteration: usize,
+}
+
+impl Iterations<'_, '_> {
+    /// Iterates until the configured count, or until a stop is requested.
+    fn run(
+        &mut self,
+        evaluator: &mut Evaluator<'_>,
+        state: &mut SwarmState,
+    ) -> Result<RunStatus, PsoError> {
+        while state.next_iteration < self.config.iterations {
+            let stats = self.iterate(evaluator, state)?;
+            self.notify(state, &stats)?;
+            if self.stop.is_some_and(|f| f.load(Ordering::SeqCst))
+                && state.next_iteration < self.config.iterations
+            {
+                log::info!(
+                    "stop requested: stopping after iteration {}",
+                    stats.iteration
+                );
+                return Ok(RunStatus::Stopped {
+                    next_iteration: state.next_iteration,
+                });
+            }
+        }
+        Ok(RunStatus::Finished)
+    }
+
+    /// One iteration: evaluate, update the bests, move the swarm, write the checkpoint.
+    fn iterate(
+        &self,
+        evaluator: &mut Evaluator<'_>,
+        state: &mut SwarmState,
+    ) -> Result<IterationStats, PsoError> {
+        let it = state.next_iteration;
+        let (fitness, aux) = if self.config.reevaluate_bests && it > 0 {
+            // One batch: the new positions, then the personal bests (particle indices n..2n,
+            // so their episodes have seeds of their own).
+            let mut batch = state.positions.clone();
+            batch.extend(state.best_positions.iter().cloned());
+            let (mut f, mut a) = evaluator.evaluate(it, &batch)?;
+            let again = f.split_off(state.positions.len());
+            a.truncate(state.positions.len());
+            state.absorb_reevaluations(&again)?;
+            (f, a)
+        } else {
+            evaluator.evaluate(it, &state.positions)?
+        };
+        let stats = state
+            .absorb_with_aux(&fitness, &aux, self.config.direction)?
+            .clone();
+        // Moving right away (also after the last iteration) makes the checkpoint a state that
+        // starts with an evaluation, and lets a run be extended.
+        state.advance(self.config, self.space);
+        if let Some(path) = self.checkpoint {
+            // Cloning the state to write it keeps the borrow simple; a checkpoint is rare next
+            // to the evaluations it protects.
+            Checkpoint::new(self.fingerprint.clone(), state.clone()).save(path)?;
+        }
+        Ok(stats)
+    }
+
+    /// Shows the iteration to every observer.
+    fn notify(&mut self, state: &SwarmState, stats: &IterationStats) -> Result<(), PsoError> {
+        let progress = Progress {
+            stats,
+            total_iterations: self.config.iterations,
+            start_iteration: self.start_iteration,
+            elapsed: self.started.elapsed(),
+            best_position: state.best_position(),
+        };
+        for o in self.observers.iter_mut() {
+            o.on_iteration(&progress)
+                .map_err(|source| PsoError::Observer {
+                    iteration: Some(stats.iteration),
+                    source,
+                })?;
+        }
+        Ok(())
     }
 }

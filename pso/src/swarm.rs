@@ -223,6 +223,11 @@ impl SwarmState {
                 return Err(format!("`{name}` holds a non-finite value"));
             }
         }
+        self.check_counters(particles)
+    }
+
+    /// Checks the per-particle lists and the counters against each other.
+    fn check_counters(&self, particles: usize) -> Result<(), String> {
         if self.best_fitness.len() != particles {
             return Err(format!(
                 "`best_fitness` has {} values for {particles} particles",
