@@ -36,7 +36,7 @@ impl BenchResult {
 /// first swarm), so the network is evaluated and the robot walks.
 pub fn bench_params<B: Backend>(backend: &B, config: &RunConfig) -> Vec<f64> {
     let mut p = backend.open_loop_params(config);
-    let weights = p.len() - crate::config::LEARNED_GAINS;
+    let weights = config.base_controller().weight_count();
     let mut rng = pso::seed::rng(&[u64::from_be_bytes(*b"bench.pa")]);
     for w in &mut p[..weights] {
         *w = 0.1 * pso::seed::unit(&mut rng) - 0.05;
@@ -82,4 +82,74 @@ pub fn run<B: Backend>(
         wall_s: started.elapsed().as_secs_f64(),
         simulated_s,
     })
+}
+
+/// What `orchestrate bench` measures: episodes of `config` in `world`, for each controller
+/// with 1 and 2 workers.
+#[derive(Debug, Clone)]
+pub struct BenchSetup {
+    /// Episodes per case.
+    pub episodes: usize,
+    /// The world.
+    pub world: World,
+    /// Repetitions of every case (the fastest counts: the machine may be shared).
+    pub rounds: usize,
+    /// Episode settings (its `episode.duration_s` is each episode's simulated time).
+    pub config: RunConfig,
+}
+
+/// The worker counts of every controller's cases.
+pub const BENCH_WORKERS: [usize; 2] = [1, 2];
+
+/// The fastest round of every case, in the order native 1, FMU 1, native 2, FMU 2 workers.
+#[derive(Debug, Clone)]
+pub struct BenchTable {
+    /// (controller, result) per case.
+    pub cases: Vec<(&'static str, BenchResult)>,
+}
+
+impl BenchTable {
+    /// The case of `controller` with `workers`.
+    pub fn case(&self, controller: &str, workers: usize) -> Option<&BenchResult> {
+        self.cases
+            .iter()
+            .find(|(name, r)| *name == controller && r.workers == workers)
+            .map(|(_, r)| r)
+    }
+}
+
+impl BenchSetup {
+    /// Runs every case `rounds` times (at least once), interleaved, and keeps the fastest of
+    /// each.
+    pub fn run<B: Backend>(&self, native: &B, fmu: &B) -> anyhow::Result<BenchTable> {
+        let params = bench_params(native, &self.config);
+        let cases: Vec<(&'static str, &B, usize)> = BENCH_WORKERS
+            .iter()
+            .flat_map(|&w| [("native", native, w), ("fmu", fmu, w)])
+            .collect();
+        let mut best: Vec<Option<BenchResult>> = vec![None; cases.len()];
+        // Rounds interleave the cases, so a burst of load on the shared machine hits all alike.
+        for _ in 0..self.rounds.max(1) {
+            for (k, (_, backend, workers)) in cases.iter().enumerate() {
+                let r = run(
+                    *backend,
+                    &self.config,
+                    &params,
+                    &self.world,
+                    self.episodes,
+                    *workers,
+                )?;
+                if best[k].as_ref().map_or(true, |b| r.wall_s < b.wall_s) {
+                    best[k] = Some(r);
+                }
+            }
+        }
+        Ok(BenchTable {
+            cases: cases
+                .iter()
+                .zip(best)
+                .map(|((name, _, _), r)| (*name, r.expect("one round at least")))
+                .collect(),
+        })
+    }
 }

@@ -26,9 +26,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{Experiment, RunConfig, Sensor, TestSet};
 use crate::cosim::CosimBackend;
-use crate::episode::{Backend, EpisodeSpec};
+use crate::episode::{Backend, EpisodeSpec, WorldResult};
+use crate::generalization::{self, Generalization};
+use crate::progress::ProgressDisplay;
 use crate::rundir::{load_json, save_json, serde_name, write_atomic, RunDir};
-use crate::training::{self, BestArchive, Generalization, Start, WorldResult};
+use crate::training::{self, Start};
+use crate::validation::BestArchive;
 use crate::world::World;
 
 /// A campaign: what to train and test, at which scale.
@@ -291,6 +294,11 @@ impl CampaignDir {
     pub fn figure(&self, name: &str) -> PathBuf {
         self.root.join("figures").join(name)
     }
+
+    /// `REPORT.md`.
+    pub fn report(&self) -> PathBuf {
+        self.root.join("REPORT.md")
+    }
 }
 
 /// The result file with the wall-clock seconds of every session of the campaign.
@@ -302,6 +310,41 @@ pub fn is_complete(spec: &CampaignSpec, dir: &CampaignDir) -> bool {
     spec.runs()
         .iter()
         .all(|r| dir.result(&format!("test-{}-paper", r.name())).is_file())
+}
+
+/// The campaign to work on: the one in `resume`, else a new one of the spec file `campaign` in
+/// `out` (default `runs/reproduce-SCALE-TIMESTAMP`).
+pub fn start_or_resume(
+    campaign: Option<&Path>,
+    out: Option<PathBuf>,
+    resume: Option<&Path>,
+) -> anyhow::Result<(CampaignDir, CampaignSpec)> {
+    match (resume, campaign) {
+        (Some(dir), _) => CampaignDir::open(dir),
+        (None, Some(file)) => {
+            let spec = CampaignSpec::load(file)?;
+            let dir = out.unwrap_or_else(|| {
+                PathBuf::from("runs").join(format!(
+                    "reproduce-{}-{}",
+                    spec.scale,
+                    crate::rundir::utc_stamp(std::time::SystemTime::now())
+                ))
+            });
+            Ok((CampaignDir::create(&dir, &spec)?, spec))
+        }
+        (None, None) => anyhow::bail!("give --campaign FILE or --resume DIR"),
+    }
+}
+
+/// Rewrites `REPORT.md` and the figures of the campaign in `dir` from what it holds, as a
+/// finished campaign when every run has its held-out test.
+pub fn write_report_only(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<()> {
+    let status = if is_complete(spec, dir) {
+        CampaignStatus::Finished
+    } else {
+        CampaignStatus::Stopped
+    };
+    crate::reproduction::write_report(spec, dir, status)
 }
 
 /// The seed of every held-out test of a campaign (the test stream; the same worlds for every
@@ -322,8 +365,8 @@ pub struct CampaignRunner<'a> {
     pub workers: Option<usize>,
     /// Set by Ctrl-C: stop after the current step (a training run after its iteration).
     pub stop: Arc<AtomicBool>,
-    /// Draw progress bars (none: when stderr is a terminal).
-    pub progress_bar: Option<bool>,
+    /// How training runs show their progress.
+    pub progress: ProgressDisplay,
     started: Instant,
     steps_done: usize,
 }
@@ -351,7 +394,7 @@ impl<'a> CampaignRunner<'a> {
             backend,
             workers: None,
             stop,
-            progress_bar: None,
+            progress: ProgressDisplay::Auto,
             started: Instant::now(),
             steps_done: 0,
         }
@@ -450,7 +493,7 @@ impl<'a> CampaignRunner<'a> {
             &dir,
             start,
             self.stop.clone(),
-            self.progress_bar,
+            self.progress,
         )
         .with_context(|| format!("training {}", run.name()))?;
         Ok(report.status == pso::RunStatus::Finished)
@@ -486,7 +529,7 @@ impl<'a> CampaignRunner<'a> {
         set: TestSet,
     ) -> anyhow::Result<Generalization> {
         let seed = test_seed(self.spec);
-        let worlds = training::test_worlds(cfg, cfg.test.worlds, seed);
+        let worlds = generalization::test_worlds(cfg, cfg.test.worlds, seed);
         let open_name = format!("open-{}-{}", serde_name(&experiment), serde_name(&set));
         let open_loop: Vec<WorldResult> = match load_json(&self.dir.result(&open_name))? {
             Some(o) => o,
@@ -511,7 +554,13 @@ impl<'a> CampaignRunner<'a> {
         worlds: &[World],
         seed: u64,
     ) -> anyhow::Result<Vec<WorldResult>> {
-        training::evaluate_in_worlds(self.backend, &cfg.for_test_episodes(), params, worlds, seed)
+        generalization::evaluate_in_worlds(
+            self.backend,
+            &cfg.for_test_episodes(),
+            params,
+            worlds,
+            seed,
+        )
     }
 
     /// The held-out test (paper set) of the best-so-far after iteration `iteration`.
@@ -610,7 +659,7 @@ impl<'a> CampaignRunner<'a> {
         let cfg = self.spec.run_config(&key, self.workers)?;
         let params = chosen_params(&self.dir.run_dir(&key))?;
         self.announce("Fig. 8: the in-air probe of the slope controller");
-        let controller = CosimBackend::controller_config(&cfg, &params)?;
+        let controller = cfg.controller_for(&params)?;
         let trace = crate::probe::run_probe(&controller, &crate::probe::ProbeSpec::default())?;
         write_atomic(&csv, trace.csv().as_bytes())
             .with_context(|| format!("cannot write {}", csv.display()))
@@ -643,47 +692,15 @@ impl CampaignRunner<'_> {
             }
         };
         self.announce("Fig. 9: snapshots of the slope controller before, on and after a slope");
-        let pick = (0..g.closed_loop.len())
-            .find(|&i| g.closed_loop[i].score.finished && !g.open_loop[i].score.finished)
-            .or_else(|| (0..g.closed_loop.len()).find(|&i| g.closed_loop[i].score.finished))
-            .unwrap_or(0);
-        let (world, seed) = (g.closed_loop[pick].world.clone(), g.closed_loop[pick].seed);
+        let (world, seed) = fig9_episode(&g);
         let cfg = self
             .spec
             .run_config(&key, self.workers)?
             .for_test_episodes();
         let params = chosen_params(&self.dir.run_dir(&key))?;
-        let open = self.backend.open_loop_params(&cfg);
-        let spec = EpisodeSpec::from_config(&cfg, seed);
-        let mut runner = self.backend.runner(0, &cfg)?;
-        let mut tracks = Vec::new();
-        let mut x_at = Vec::new();
-        let mut scene = None;
-        for (params, label, color) in [
-            (&params, "closed loop", crate::replay::CLOSED_LOOP_COLOR),
-            (&open, "open loop", crate::replay::OPEN_LOOP_COLOR),
-        ] {
-            let mut rec = crate::replay::TrackRecorder::new(label, color);
-            let outcome = runner.run_inspected(params, &world, &spec, &mut |p, o| {
-                rec.record(p, o);
-                if label == "closed loop" {
-                    x_at.push((o.time, o.position[0]));
-                }
-            })?;
-            let (track, s) = rec.finish(&outcome, &world)?;
-            scene.get_or_insert(s);
-            tracks.push(track);
-        }
+        let (page, x_at) = self.fig9_replay(&cfg, &params, &world, seed)?;
         let times = snapshot_times(&world, &x_at);
         let html = self.dir.path().join("results").join("fig9-replay.html");
-        let title = format!("Fig. 9: the slope gyro controller on {world}");
-        let page = crate::replay::Replay::new(
-            &title,
-            "held-out slope, repetition 0",
-            &world,
-            scene.expect("two tracks"),
-            tracks,
-        );
         page.write(&html)?;
         let tmp = self.dir.path().join("results").join("fig9-snapshots");
         let figures = self.dir.path().join("figures");
@@ -701,6 +718,59 @@ impl CampaignRunner<'_> {
     }
 }
 
+impl CampaignRunner<'_> {
+    /// The replay page of Fig. 9: `params` and the open loop in the episode `(world, seed)`,
+    /// and the closed loop's (time, x) at every control step.
+    fn fig9_replay(
+        &self,
+        cfg: &RunConfig,
+        params: &[f64],
+        world: &World,
+        seed: u64,
+    ) -> anyhow::Result<(crate::replay::Replay, Vec<(f64, f64)>)> {
+        let open = self.backend.open_loop_params(cfg);
+        let spec = EpisodeSpec::from_config(cfg, seed);
+        let mut runner = self.backend.runner(0, cfg)?;
+        let mut tracks = Vec::new();
+        let mut x_at = Vec::new();
+        let mut scene = None;
+        for (params, label, color) in [
+            (params, "closed loop", crate::replay::CLOSED_LOOP_COLOR),
+            (&open, "open loop", crate::replay::OPEN_LOOP_COLOR),
+        ] {
+            let mut rec = crate::replay::TrackRecorder::new(label, color);
+            let outcome = runner.run_inspected(params, world, &spec, &mut |p, o| {
+                rec.record(p, o);
+                if label == "closed loop" {
+                    x_at.push((o.time, o.position[0]));
+                }
+            })?;
+            let (track, s) = rec.finish(&outcome, world)?;
+            scene.get_or_insert(s);
+            tracks.push(track);
+        }
+        let title = format!("Fig. 9: the slope gyro controller on {world}");
+        let page = crate::replay::Replay::new(
+            &title,
+            "held-out slope, repetition 0",
+            world,
+            scene.expect("two tracks"),
+            tracks,
+        );
+        Ok((page, x_at))
+    }
+}
+
+/// The held-out episode Fig. 9 shows: the first slope the closed loop crossed where the open
+/// loop did not, else the first it crossed, else the first.
+fn fig9_episode(g: &Generalization) -> (World, u64) {
+    let pick = (0..g.closed_loop.len())
+        .find(|&i| g.closed_loop[i].score.finished && !g.open_loop[i].score.finished)
+        .or_else(|| (0..g.closed_loop.len()).find(|&i| g.closed_loop[i].score.finished))
+        .unwrap_or(0);
+    (g.closed_loop[pick].world.clone(), g.closed_loop[pick].seed)
+}
+
 /// Fig. 9's file names: `fig9-before.png`, `fig9-on.png`, `fig9-after.png`.
 pub const FIG9_PREFIX: &str = "fig9-";
 
@@ -708,8 +778,9 @@ pub const FIG9_PREFIX: &str = "fig9-";
 /// past its foot (the last time for a place never reached).
 fn snapshot_times(world: &World, x_at: &[(f64, f64)]) -> Vec<f64> {
     let x0 = x_at.first().map_or(0.0, |p| p.1);
-    let slope = world.slope_length_m().unwrap_or(1.0);
-    let run_up = crate::world::SLOPE_RUN_UP_M;
+    let layout = world.slope_layout();
+    let slope = layout.map_or(1.0, |l| l.slope_m);
+    let run_up = layout.map_or(crate::world::SLOPE_RUN_UP_M, |l| l.run_up_m);
     [0.5, run_up + slope / 2.0, run_up + slope + 0.4]
         .iter()
         .map(|&d| {
@@ -736,7 +807,7 @@ fn trajectory(
     cfg: &RunConfig,
     params: &[f64],
 ) -> anyhow::Result<Vec<(f64, f64, f64)>> {
-    let world = training::test_worlds(cfg, 1, 0).remove(0);
+    let world = generalization::test_worlds(cfg, 1, 0).remove(0);
     let mut runner = backend.runner(0, cfg)?;
     let spec = EpisodeSpec::from_config(cfg, 0);
     let mut out = Vec::new();
@@ -766,5 +837,5 @@ fn run_finished(dir: &Path, iterations: usize) -> bool {
 
 /// The chosen controller of a finished run (its `best_params.json`).
 pub fn chosen_params(run_dir: &Path) -> anyhow::Result<Vec<f64>> {
-    training::load_params(&run_dir.join(RunDir::BEST_PARAMS))
+    crate::params_file::load_params(&run_dir.join(RunDir::BEST_PARAMS))
 }

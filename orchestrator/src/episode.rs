@@ -4,8 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{RunConfig, Sensor};
-use crate::fitness::EpisodeRecorder;
+use crate::config::{EpisodeSettings, NetworkSettings, RunConfig, Sensor};
+use crate::fitness::{EpisodeRecorder, EpisodeScore};
 use crate::world::World;
 
 /// Purpose tag of the plant's seed (ASCII "ep.plant").
@@ -20,23 +20,13 @@ pub struct EpisodeSpec {
     /// Seed of the simulator itself (solver order, plant sensor noise): per evaluation from
     /// `seed` if `episode.resample_solver`, else from the run seed alone.
     pub plant_seed: u64,
-    /// Simulated time, s.
-    pub duration_s: f64,
-    /// Control step, s.
-    pub control_step_s: f64,
-    /// Camera frame period, s.
-    pub camera_period_s: f64,
-    /// Start position drawn within +- this many m along the course.
-    pub start_offset_m: f64,
-    /// Gyro noise, standard deviation per axis, rad/s.
-    #[serde(default)]
-    pub gyro_noise_rad_s: f64,
+    /// The episode's timing, start offset and sensor noise (its `resample_solver` is already
+    /// in `plant_seed`).
+    pub episode: EpisodeSettings,
     /// The network's input.
     pub sensor: Sensor,
-    /// Hidden neurons.
-    pub hidden: usize,
-    /// Camera regions.
-    pub flow_regions: usize,
+    /// The network's shape.
+    pub network: NetworkSettings,
 }
 
 impl EpisodeSpec {
@@ -50,15 +40,17 @@ impl EpisodeSpec {
         EpisodeSpec {
             seed,
             plant_seed,
-            duration_s: config.episode.duration_s,
-            control_step_s: config.episode.control_step_s,
-            camera_period_s: config.episode.camera_period_s,
-            start_offset_m: config.episode.start_offset_m,
-            gyro_noise_rad_s: config.episode.gyro_noise_rad_s,
+            episode: config.episode.clone(),
             sensor: config.sensor,
-            hidden: config.network.hidden,
-            flow_regions: config.network.flow_regions,
+            network: config.network.clone(),
         }
+    }
+
+    /// The controller configuration whose learned vector the episode runs (see
+    /// [`Sensor::base_controller`]).
+    pub fn base_controller(&self) -> controller::ControllerConfig {
+        self.sensor
+            .base_controller(self.network.hidden, self.network.flow_regions)
     }
 }
 
@@ -72,6 +64,20 @@ pub struct EpisodeOutcome {
     /// Why it fell, for the log (e.g. "trunk touched the ground at t = 3.2 s").
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
+}
+
+/// One episode scored: its world and seed, whether the robot fell, Eq. (19) and its factors
+/// (a row of a validation, a held-out test, `evaluate --json`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WorldResult {
+    /// The world.
+    pub world: World,
+    /// The episode's seed.
+    pub seed: u64,
+    /// The robot fell.
+    pub fallen: bool,
+    /// Eq. (19) and its factors.
+    pub score: EpisodeScore,
 }
 
 /// Runs episodes; one per worker thread, created on that thread and kept for the whole run (so

@@ -2,6 +2,10 @@
 //! each thread with its own runner (FMU instance and plant), jobs handed out one at a time from
 //! a shared counter (episodes differ widely in length: falls end early), results put back by
 //! job index, so the answer never depends on the number of threads.
+//!
+//! Every list of episodes outside the PSO's own evaluations (validation, held-out tests,
+//! `evaluate_in_worlds`) runs through [`run_jobs`]; the PSO's evaluations run on the `pso`
+//! crate's worker pool, one [`run_one`] per world of a particle's evaluation.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -9,9 +13,8 @@ use std::sync::Mutex;
 use anyhow::Context;
 
 use crate::config::RunConfig;
-use crate::episode::{Backend, EpisodeRunner, EpisodeSpec};
+use crate::episode::{Backend, EpisodeRunner, EpisodeSpec, WorldResult};
 use crate::fitness::score;
-use crate::training::WorldResult;
 use crate::world::World;
 
 /// One episode to run.
@@ -23,6 +26,20 @@ pub struct Job<'p> {
     pub world: World,
     /// The episode's seed (start offset, noise; the solver's too with `resample_solver`).
     pub seed: u64,
+}
+
+/// The jobs of `params` in `worlds`, episode `w` with seed `mix(seed, w)` (so a world's episode
+/// is the same whichever list of jobs it is part of).
+pub fn world_jobs<'p>(params: &'p [f64], worlds: &[World], seed: u64) -> Vec<Job<'p>> {
+    worlds
+        .iter()
+        .enumerate()
+        .map(|(w, world)| Job {
+            params,
+            world: world.clone(),
+            seed: pso::seed::mix(&[seed, w as u64]),
+        })
+        .collect()
 }
 
 /// Runs every job of `jobs` with the settings of `config` on `workers` threads and returns

@@ -18,7 +18,9 @@
 
 use anyhow::{bail, Context};
 use controller::cpg::{FEEDBACK_NAMES, STATE_NAMES, STATE_PER_LEG};
-use controller::{Controller, ControllerConfig, Feedback, Leg, JOINTS};
+use controller::{
+    Controller, ControllerConfig, Feedback, FeedbackSwitch, JointTargets, Leg, JOINTS,
+};
 use physics_ode::{
     HeldPose, Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec, TrunkHold,
 };
@@ -294,7 +296,7 @@ fn network_inputs(cfg: &ControllerConfig, obs: &Observation, out: &mut Vec<f64>)
 }
 
 /// The sample of communication point `obs.time`.
-fn sample(obs: &Observation, c: &Controller, state: &[f64], commands: [f64; 12]) -> ProbeSample {
+fn sample(obs: &Observation, c: &Controller, state: &[f64], commands: JointTargets) -> ProbeSample {
     ProbeSample {
         t: obs.time,
         pitch: obs.rpy[1],
@@ -346,7 +348,7 @@ pub fn run_probe(
         network_inputs(controller_cfg, &obs, &mut inputs);
         let targets = c.targets();
         let state = *c.cpg().state();
-        c.step(h, &inputs, true)
+        c.step(h, &inputs, FeedbackSwitch::On)
             .with_context(|| format!("in-air probe: controller at t = {:.3} s", obs.time))?;
         trace.samples.push(sample(&obs, &c, &state, targets));
         plant.set_targets(&targets);

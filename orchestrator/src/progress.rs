@@ -20,6 +20,29 @@ pub fn suspend_bar<R>(print: impl FnOnce() -> R) -> R {
     }
 }
 
+/// How a training run shows its progress.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ProgressDisplay {
+    /// A bar if stderr is a terminal, log lines otherwise.
+    #[default]
+    Auto,
+    /// A bar on stderr (log lines are printed above it).
+    Bar,
+    /// Log lines only.
+    Log,
+}
+
+impl ProgressDisplay {
+    /// Whether a bar is drawn.
+    fn draws_bar(self) -> bool {
+        match self {
+            ProgressDisplay::Auto => std::io::stderr().is_terminal(),
+            ProgressDisplay::Bar => true,
+            ProgressDisplay::Log => false,
+        }
+    }
+}
+
 /// The progress observer.
 pub struct ProgressReporter {
     particles: usize,
@@ -29,19 +52,12 @@ pub struct ProgressReporter {
     /// Evaluations done before this session.
     evaluations_before: u64,
     bar: Option<ProgressBar>,
-    /// Log one line every this many iterations when there is no bar.
-    log_every: usize,
 }
 
 impl ProgressReporter {
-    /// A bar if stderr is a terminal, log lines otherwise.
-    pub fn auto(particles: usize) -> Self {
-        Self::new(particles, std::io::stderr().is_terminal())
-    }
-
-    /// A bar (`bar = true`) or log lines.
-    pub fn new(particles: usize, bar: bool) -> Self {
-        let bar = bar.then(|| {
+    /// The observer of a swarm of `particles`, shown as `display` says.
+    pub fn new(particles: usize, display: ProgressDisplay) -> Self {
+        let bar = display.draws_bar().then(|| {
             let b = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
             b.set_style(
                 ProgressStyle::with_template(
@@ -57,7 +73,6 @@ impl ProgressReporter {
             per_iteration: particles as u64,
             evaluations_before: 0,
             bar,
-            log_every: 1,
         }
     }
 
@@ -112,22 +127,18 @@ impl Observer for ProgressReporter {
                 bar.set_message(self.message(p));
             }
             None => {
-                if p.stats.iteration % self.log_every == 0
-                    || p.stats.iteration + 1 == p.total_iterations
-                {
-                    let done = p.stats.evaluations - self.evaluations_before;
-                    let left = self
-                        .total_evaluations(p.total_iterations)
-                        .saturating_sub(p.stats.evaluations);
-                    let eta = p.elapsed.as_secs_f64() / done.max(1) as f64 * left as f64;
-                    log::info!(
-                        "{} (max {:.4}, min {:.4}), ETA {:.0} s",
-                        self.message(p),
-                        p.stats.max,
-                        p.stats.min,
-                        eta
-                    );
-                }
+                let done = p.stats.evaluations - self.evaluations_before;
+                let left = self
+                    .total_evaluations(p.total_iterations)
+                    .saturating_sub(p.stats.evaluations);
+                let eta = p.elapsed.as_secs_f64() / done.max(1) as f64 * left as f64;
+                log::info!(
+                    "{} (max {:.4}, min {:.4}), ETA {:.0} s",
+                    self.message(p),
+                    p.stats.max,
+                    p.stats.min,
+                    eta
+                );
             }
         }
         Ok(())

@@ -1,12 +1,21 @@
-//! What a run reports: `history.csv`, `fitness.svg` (observers of the PSO) and `summary.txt`.
+//! What a run reports: `history.csv`, `fitness.svg` (observers of the PSO) and `summary.txt`;
+//! the held-out test's `generalization.csv` and `.svg`; and what every subcommand prints, as
+//! `Display` impls: a training run's summary, an evaluated episode, a validation score, a
+//! held-out test's figures, the benchmark's table.
 
+use std::fmt;
 use std::fs::OpenOptions;
 use std::io::Write;
 use std::path::PathBuf;
 
 use pso::{BoxError, IterationStats, Observer, Progress, RunStart};
 
+use crate::bench::{BenchResult, BenchSetup, BenchTable};
+use crate::evaluation::{Drawn, Evaluation};
+use crate::generalization::{GeneralizationReport, TestFigures};
 use crate::rundir::write_atomic;
+use crate::training::TrainingReport;
+use crate::validation::ValidationScore;
 
 /// The PSO's columns of `history.csv`, then [`crate::training::EvaluationFigures::NAMES`].
 pub const PSO_COLUMNS: [&str; 6] = [
@@ -223,11 +232,9 @@ impl Axes {
     }
 }
 
-/// An SVG line chart of min, mean and max fitness per iteration, and the best so far (the
-/// paper's Fig. 7 and 11). Hand-written: four polylines and two axes do not need a plotting
-/// library. Non-finite values are left out of the lines.
-pub fn fitness_svg(history: &[IterationStats], title: &str) -> String {
-    let pw = PLOT_W;
+/// The axes of [`fitness_svg`]: every iteration, and the finite fitness values' range (unit
+/// range when there are none, widened when flat) rounded out to whole ticks.
+fn fitness_axes(history: &[IterationStats]) -> Axes {
     let finite = history
         .iter()
         .flat_map(|s| [s.min, s.mean, s.max, s.best_so_far])
@@ -245,14 +252,22 @@ pub fn fitness_svg(history: &[IterationStats], title: &str) -> String {
     let (y0, y1) = ((y0 / ystep).floor() * ystep, (y1 / ystep).ceil() * ystep);
     let x1 = history.last().map_or(1.0, |s| s.iteration.max(1) as f64);
     let xstep = tick_step(x1, 8.0).max(1.0);
-    let axes = Axes {
+    Axes {
         x0: 0.0,
         x1,
         xstep,
         y0,
         y1,
         ystep,
-    };
+    }
+}
+
+/// An SVG line chart of min, mean and max fitness per iteration, and the best so far (the
+/// paper's Fig. 7 and 11). Hand-written: four polylines and two axes do not need a plotting
+/// library. Non-finite values are left out of the lines.
+pub fn fitness_svg(history: &[IterationStats], title: &str) -> String {
+    let pw = PLOT_W;
+    let axes = fitness_axes(history);
     let px = |x: f64| axes.px(x);
     let py = |y: f64| axes.py(y);
     let mut svg = axes.open_svg(title, "iteration", "fitness");
@@ -306,7 +321,7 @@ fn format_tick(v: f64, step: f64) -> String {
 /// The facts `summary.txt` is made of.
 #[derive(Debug, Clone)]
 pub struct Summary {
-    /// "finished" or "stopped at iteration N (resume with ...)".
+    /// "finished" or "stopped after iteration N (continue with ...)".
     pub status: String,
     /// Experiment and sensor, e.g. "slope / gyro".
     pub experiment: String,
@@ -362,43 +377,213 @@ impl Summary {
 }
 
 /// A held-out test's figures as lines of text (what `generalize` prints).
-pub fn test_figures_text(f: &crate::training::TestFigures) -> String {
-    use crate::training::relative_change as change;
-    let mut s = String::new();
-    for (d, c, o) in &f.success {
-        s += &format!(
-            "success at {d} m: closed loop {:.0} %, open loop {:.0} % ({} worlds)\n",
-            100.0 * c,
-            100.0 * o,
-            f.worlds
-        );
-    }
-    s += &format!(
-        "closed loop >= open loop in {:.0} % of the worlds, better in {:.0} %\n",
-        100.0 * f.closed_at_least_open,
-        100.0 * f.closed_better
-    );
-    let (dc, dopen) = f.distance_m;
-    s += &format!(
-        "distance: closed loop {dc:.3} m, open loop {dopen:.3} m on average ({:+.0} %)\n",
-        100.0 * change(dc, dopen)
-    );
-    let line = |name: &str, (c, o): (f64, f64)| {
-        format!(
-            "mean |{name}|: closed loop {:.4} rad, open loop {:.4} rad ({:+.0} %)\n",
-            c,
-            o,
-            100.0 * change(c, o)
+impl fmt::Display for TestFigures {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use crate::generalization::relative_change as change;
+        for (d, c, o) in &self.success {
+            writeln!(
+                f,
+                "success at {d} m: closed loop {:.0} %, open loop {:.0} % ({} worlds)",
+                100.0 * c,
+                100.0 * o,
+                self.worlds
+            )?;
+        }
+        writeln!(
+            f,
+            "closed loop >= open loop in {:.0} % of the worlds, better in {:.0} %",
+            100.0 * self.closed_at_least_open,
+            100.0 * self.closed_better
+        )?;
+        let (dc, dopen) = self.distance_m;
+        writeln!(
+            f,
+            "distance: closed loop {dc:.3} m, open loop {dopen:.3} m on average ({:+.0} %)",
+            100.0 * change(dc, dopen)
+        )?;
+        for (name, (c, o)) in [("pitch", self.mean_abs_pitch), ("roll", self.mean_abs_roll)] {
+            writeln!(
+                f,
+                "mean |{name}|: closed loop {c:.4} rad, open loop {o:.4} rad ({:+.0} %)",
+                100.0 * change(c, o)
+            )?;
+        }
+        let (vc, vo) = self.speed_m_s;
+        writeln!(
+            f,
+            "speed: closed loop {vc:.3} m/s, open loop {vo:.3} m/s ({:+.1} %)",
+            100.0 * change(vc, vo)
         )
-    };
-    s += &line("pitch", f.mean_abs_pitch);
-    s += &line("roll", f.mean_abs_roll);
-    let (vc, vo) = f.speed_m_s;
-    s += &format!(
-        "speed: closed loop {vc:.3} m/s, open loop {vo:.3} m/s ({:+.1} %)\n",
-        100.0 * change(vc, vo)
-    );
-    s
+    }
+}
+
+/// The figures, then where the files are.
+impl fmt::Display for GeneralizationReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.figures)?;
+        writeln!(
+            f,
+            "results in {} (generalization.csv, .svg, .json)",
+            self.dir.display()
+        )
+    }
+}
+
+/// The text report of one episode (what `evaluate` prints), then the files it wrote.
+impl fmt::Display for Evaluation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (s, outcome) = (&self.score, &self.outcome);
+        let end = if outcome.fallen {
+            format!("fell: {}", outcome.note.as_deref().unwrap_or("?"))
+        } else if s.finished {
+            "reached the finish line".to_string()
+        } else {
+            "time limit".to_string()
+        };
+        let speed = if s.duration_s > 0.0 {
+            outcome.recording.distance_m / s.duration_s
+        } else {
+            0.0
+        };
+        writeln!(f, "world          {}", self.world)?;
+        writeln!(f, "controller     {}", self.controller)?;
+        writeln!(f, "ended          {end}")?;
+        writeln!(f, "duration       {:.3} s (tau)", s.duration_s)?;
+        writeln!(
+            f,
+            "distance       {:.3} m (rho, capped at the finish)",
+            s.rho
+        )?;
+        writeln!(f, "speed          {speed:.3} m/s")?;
+        for (name, mean, theta, axis, beta) in [
+            (
+                "pitch",
+                s.mean_abs_pitch,
+                s.theta_pitch,
+                "P",
+                self.weights.beta_pitch,
+            ),
+            (
+                "roll",
+                s.mean_abs_roll,
+                s.theta_roll,
+                "R",
+                self.weights.beta_roll,
+            ),
+        ] {
+            let label = format!("mean |{name}|");
+            writeln!(
+                f,
+                "{label:<15}{mean:.4} rad ({:.2} deg) -> Theta_{axis} {theta:.4} (beta_{axis} {beta})",
+                mean.to_degrees(),
+            )?;
+        }
+        writeln!(f, "fitness        {} (Eq. 19)", s.fitness)?;
+        writeln!(
+            f,
+            "wall time      {:.2} s ({:.0}x real time)",
+            self.wall_s,
+            s.duration_s / self.wall_s.max(1e-9)
+        )?;
+        if let Some(p) = &self.trajectory {
+            writeln!(f, "trajectory     {}", p.display())?;
+        }
+        for d in &self.drawn {
+            writeln!(f, "{d}")?;
+        }
+        Ok(())
+    }
+}
+
+/// A file of a replay, as `evaluate` lists it.
+impl fmt::Display for Drawn {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Drawn::Page(p, bytes) => write!(
+                f,
+                "replay         {} ({:.1} MB; open it in a browser)",
+                p.display(),
+                *bytes as f64 / 1e6
+            ),
+            Drawn::Snapshot(p) => write!(f, "snapshot       {}", p.display()),
+        }
+    }
+}
+
+/// What `validate` prints.
+impl fmt::Display for ValidationScore {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "validation fitness {} (mean Eq. 19 over {} validation worlds of seed {}), {:.0} % finished",
+            self.candidate.validation_fitness,
+            self.worlds,
+            self.seed,
+            100.0 * self.candidate.validation_success
+        )
+    }
+}
+
+/// The line `bench` prints before it measures.
+impl fmt::Display for BenchSetup {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{} episodes of {} s in {} per case, fastest of {} round(s); {} cores",
+            self.episodes,
+            self.config.episode.duration_s,
+            self.world,
+            self.rounds.max(1),
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        )
+    }
+}
+
+/// The benchmark's table, then the FMU's overhead and the scaling to 2 workers with their
+/// targets.
+impl fmt::Display for BenchTable {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "controller  workers  episodes/s  simulated s / wall s")?;
+        for (name, r) in &self.cases {
+            writeln!(
+                f,
+                "{name:<10}  {:>7}  {:>10.2}  {:>20.1}",
+                r.workers,
+                r.episodes_per_s(),
+                r.realtime_factor()
+            )?;
+        }
+        let (Some(n1), Some(f1), Some(n2), Some(f2)) = (
+            self.case("native", 1),
+            self.case("fmu", 1),
+            self.case("native", 2),
+            self.case("fmu", 2),
+        ) else {
+            return Ok(());
+        };
+        let overhead =
+            |fmu: &BenchResult, nat: &BenchResult| 100.0 * (fmu.wall_s / nat.wall_s - 1.0);
+        writeln!(
+            f,
+            "FMU overhead over native: {:+.1}% (1 worker), {:+.1}% (2 workers)   [target <= 5%]",
+            overhead(f1, n1),
+            overhead(f2, n2)
+        )?;
+        writeln!(
+            f,
+            "2 workers / 1 worker:     {:.2}x (native), {:.2}x (FMU)           [target >= 1.8x]",
+            n2.episodes_per_s() / n1.episodes_per_s(),
+            f2.episodes_per_s() / f1.episodes_per_s()
+        )
+    }
+}
+
+/// `summary.txt`'s text, then where the run directory is (what a training run prints).
+impl fmt::Display for TrainingReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.summary.text())?;
+        writeln!(f, "results in {}", self.dir.display())
+    }
 }
 
 /// The first iteration whose best-so-far equals the final best.
@@ -428,7 +613,7 @@ pub(crate) fn world_x(world: &crate::world::World, index: usize) -> (f64, &'stat
 pub const GENERALIZATION_HEADER: &str = "world_index,world,x,seed,closed_distance_m,closed_finished,closed_fallen,closed_fitness,open_distance_m,open_finished,open_fallen,open_fitness";
 
 /// `generalization.csv`: one row per world, closed and open loop side by side.
-pub fn generalization_csv(g: &crate::training::Generalization) -> String {
+pub fn generalization_csv(g: &crate::generalization::Generalization) -> String {
     let mut out = format!("{GENERALIZATION_HEADER}\n");
     for (i, (c, o)) in g.closed_loop.iter().zip(&g.open_loop).enumerate() {
         let (x, _) = world_x(&c.world, i);
@@ -449,21 +634,14 @@ pub fn generalization_csv(g: &crate::training::Generalization) -> String {
     out
 }
 
-/// A scatter plot of the travelled distance in each random world, closed loop (blue dots)
-/// against open loop (red crosses), over the slope angle or the map height, with the success
-/// distance dashed (the paper's Fig. 10 and 12).
-pub fn generalization_svg(g: &crate::training::Generalization, title: &str) -> String {
-    let pw = PLOT_W;
-    let xs: Vec<f64> = g
-        .closed_loop
-        .iter()
-        .enumerate()
-        .map(|(i, r)| world_x(&r.world, i).0)
-        .collect();
-    let label = g
-        .closed_loop
-        .first()
-        .map_or("world", |r| world_x(&r.world, 0).1);
+/// The axes of [`generalization_svg`]: the worlds' x values (a unit range around a single
+/// one), the distances from 0 to the farthest (at least the finish line, 0.5 m) with 5 %
+/// headroom.
+fn generalization_axes(
+    g: &crate::generalization::Generalization,
+    xs: &[f64],
+    finish: Option<f64>,
+) -> Axes {
     let (mut x0, mut x1) = xs
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
@@ -474,7 +652,6 @@ pub fn generalization_svg(g: &crate::training::Generalization, title: &str) -> S
     } else if x1 <= x0 {
         (x0, x1) = (x0 - 1.0, x1 + 1.0);
     }
-    let finish = g.closed_loop.first().and_then(|r| r.world.finish_m());
     let dmax = g
         .closed_loop
         .iter()
@@ -488,14 +665,58 @@ pub fn generalization_svg(g: &crate::training::Generalization, title: &str) -> S
     let y1 = (1.05 * dmax / ystep).ceil() * ystep;
     let xstep = tick_step(x1 - x0, 8.0);
     let (x0, x1) = ((x0 / xstep).floor() * xstep, (x1 / xstep).ceil() * xstep);
-    let axes = Axes {
+    Axes {
         x0,
         x1,
         xstep,
         y0: 0.0,
         y1,
         ystep,
-    };
+    }
+}
+
+/// The legend of [`generalization_svg`], with the success rates `closed` and `open`.
+fn generalization_legend(closed: f64, open: f64) -> String {
+    let lx = LEFT + PLOT_W + 14.0;
+    format!(
+        "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3.5\" fill=\"#1f5fbf\"/><text x=\"{:.1}\" y=\"{:.1}\">closed loop</text>\n\
+         <text x=\"{:.1}\" y=\"{:.1}\">success {:.0}%</text>\n\
+         <path d=\"M{:.1},{:.1}l8,8m0,-8l-8,8\" stroke=\"#c83232\" stroke-width=\"1.5\"/><text x=\"{:.1}\" y=\"{:.1}\">open loop</text>\n\
+         <text x=\"{:.1}\" y=\"{:.1}\">success {:.0}%</text>\n",
+        lx + 4.0,
+        TOP + 14.0,
+        lx + 16.0,
+        TOP + 18.0,
+        lx + 16.0,
+        TOP + 34.0,
+        100.0 * closed,
+        lx,
+        TOP + 56.0,
+        lx + 16.0,
+        TOP + 64.0,
+        lx + 16.0,
+        TOP + 80.0,
+        100.0 * open
+    )
+}
+
+/// A scatter plot of the travelled distance in each random world, closed loop (blue dots)
+/// against open loop (red crosses), over the slope angle or the map height, with the success
+/// distance dashed (the paper's Fig. 10 and 12).
+pub fn generalization_svg(g: &crate::generalization::Generalization, title: &str) -> String {
+    let pw = PLOT_W;
+    let xs: Vec<f64> = g
+        .closed_loop
+        .iter()
+        .enumerate()
+        .map(|(i, r)| world_x(&r.world, i).0)
+        .collect();
+    let label = g
+        .closed_loop
+        .first()
+        .map_or("world", |r| world_x(&r.world, 0).1);
+    let finish = g.closed_loop.first().and_then(|r| r.world.finish_m());
+    let axes = generalization_axes(g, &xs, finish);
     let px = |x: f64| axes.px(x);
     let py = |y: f64| axes.py(y);
     let (closed, open) = g.success_rates();
@@ -523,27 +744,7 @@ pub fn generalization_svg(g: &crate::training::Generalization, title: &str) -> S
             py(r.score.rho.max(0.0))
         );
     }
-    let lx = LEFT + pw + 14.0;
-    svg += &format!(
-        "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3.5\" fill=\"#1f5fbf\"/><text x=\"{:.1}\" y=\"{:.1}\">closed loop</text>\n\
-         <text x=\"{:.1}\" y=\"{:.1}\">success {:.0}%</text>\n\
-         <path d=\"M{:.1},{:.1}l8,8m0,-8l-8,8\" stroke=\"#c83232\" stroke-width=\"1.5\"/><text x=\"{:.1}\" y=\"{:.1}\">open loop</text>\n\
-         <text x=\"{:.1}\" y=\"{:.1}\">success {:.0}%</text>\n",
-        lx + 4.0,
-        TOP + 14.0,
-        lx + 16.0,
-        TOP + 18.0,
-        lx + 16.0,
-        TOP + 34.0,
-        100.0 * closed,
-        lx,
-        TOP + 56.0,
-        lx + 16.0,
-        TOP + 64.0,
-        lx + 16.0,
-        TOP + 80.0,
-        100.0 * open
-    );
+    svg += &generalization_legend(closed, open);
     svg += "</svg>\n";
     svg
 }
@@ -624,8 +825,8 @@ mod tests {
         assert!((tick_step(0.07, 6.0) - 0.02).abs() < 1e-15);
     }
 
-    fn world_result(angle: f64, rho: f64) -> crate::training::WorldResult {
-        crate::training::WorldResult {
+    fn world_result(angle: f64, rho: f64) -> crate::episode::WorldResult {
+        crate::episode::WorldResult {
             world: crate::world::World::Slope {
                 angle_rad: angle,
                 course_m: 5.0,
@@ -647,7 +848,7 @@ mod tests {
 
     #[test]
     fn generalization_csv_and_plot_show_every_world() {
-        let g = crate::training::Generalization {
+        let g = crate::generalization::Generalization {
             closed_loop: vec![world_result(0.3, 5.0), world_result(0.5, 2.0)],
             open_loop: vec![world_result(0.3, 1.0), world_result(0.5, 0.5)],
         };

@@ -13,9 +13,9 @@ use crate::campaign::{
 };
 use crate::config::{Experiment, Sensor, TestSet};
 use crate::figures::{grouped_bars_svg, stacked_svg, Chart, Series, Style};
+use crate::generalization::{relative_change, Generalization, TestFigures};
 use crate::report::world_x;
 use crate::rundir::{load_json, serde_name, write_atomic, RunDir};
-use crate::training::{relative_change, Generalization, TestFigures};
 
 /// The paper's numbers the report puts next to ours (Section III).
 pub mod paper {
@@ -68,7 +68,7 @@ pub fn write_report(
     md += &probe_section(dir)?;
     md += &snapshot_section(spec, dir)?;
     md += FOOTER;
-    let path = dir.path().join("REPORT.md");
+    let path = dir.report();
     write_atomic(&path, md.as_bytes()).with_context(|| format!("cannot write {}", path.display()))
 }
 
@@ -237,10 +237,10 @@ fn summary_table(spec: &CampaignSpec, runs: &[RunData]) -> String {
 }
 
 /// One row of the summary table: what is measured, the paper's value, the target.
-struct Figure<'a> {
+struct Figure {
     name: String,
     paper: String,
-    pick: Box<dyn Fn(&TestFigures) -> f64 + 'a>,
+    pick: Pick,
     signed: bool,
     /// The target (`>= v` when true, `<= v` when false), if there is one.
     target: Option<(bool, f64)>,
@@ -250,129 +250,160 @@ fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len().max(1) as f64
 }
 
+/// A figure picked from a held-out test's figures.
+type Pick = Box<dyn Fn(&TestFigures) -> f64>;
+
+impl Figure {
+    fn new(
+        name: &str,
+        paper: String,
+        pick: Pick,
+        signed: bool,
+        target: Option<(bool, f64)>,
+    ) -> Self {
+        Figure {
+            name: name.into(),
+            paper,
+            pick,
+            signed,
+            target,
+        }
+    }
+}
+
+/// The closed loop's share of worlds reaching success distance `k`.
+fn closed_success(k: usize) -> Pick {
+    Box::new(move |t: &TestFigures| t.success.get(k).map_or(f64::NAN, |x| x.1))
+}
+
+/// The open loop's share of worlds reaching success distance `k`.
+fn open_success(k: usize) -> Pick {
+    Box::new(move |t: &TestFigures| t.success.get(k).map_or(f64::NAN, |x| x.2))
+}
+
+/// The closed loop's relative change over the open loop of a (closed, open) pair.
+fn change(f: fn(&TestFigures) -> (f64, f64)) -> Pick {
+    Box::new(move |t: &TestFigures| {
+        let (c, o) = f(t);
+        relative_change(c, o)
+    })
+}
+
+/// The paper's percentage.
+fn paper_pct(v: f64) -> String {
+    pct(&[v])
+}
+
+/// The slope's figures (paper III-C, Fig. 10) with the targets they are held to.
+fn slope_figures() -> Vec<Figure> {
+    vec![
+        Figure::new(
+            "success, closed loop",
+            paper_pct(paper::SLOPE_CLOSED),
+            closed_success(0),
+            false,
+            Some((true, 0.90)),
+        ),
+        Figure::new(
+            "success, open loop",
+            paper_pct(paper::SLOPE_OPEN),
+            open_success(0),
+            false,
+            None,
+        ),
+        Figure::new(
+            "closed >= open",
+            paper_pct(paper::SLOPE_AT_LEAST_OPEN),
+            Box::new(|t| t.closed_at_least_open),
+            false,
+            Some((true, 0.95)),
+        ),
+        Figure::new(
+            "distance change",
+            "-".into(),
+            change(|t| t.distance_m),
+            true,
+            None,
+        ),
+    ]
+}
+
+/// The height map's figures (paper III-D, Fig. 12) with their targets.
+fn map_figures() -> Vec<Figure> {
+    let mut rows = Vec::new();
+    for (k, d) in [2.0, 2.6, 2.9].iter().enumerate() {
+        let target = (k == 0).then_some((true, 0.70));
+        rows.push(Figure::new(
+            &format!("success at {d} m, closed"),
+            paper_pct(paper::MAP_CLOSED[k]),
+            closed_success(k),
+            false,
+            target,
+        ));
+        rows.push(Figure::new(
+            &format!("success at {d} m, open"),
+            paper_pct(paper::MAP_OPEN[k]),
+            open_success(k),
+            false,
+            None,
+        ));
+    }
+    rows.push(Figure::new(
+        "better than open",
+        paper_pct(paper::MAP_BETTER),
+        Box::new(|t| t.closed_better),
+        false,
+        Some((true, 0.80)),
+    ));
+    rows.push(Figure::new(
+        "distance change",
+        format!("+{:.0} %", 100.0 * paper::MAP_DISTANCE),
+        change(|t| t.distance_m),
+        true,
+        Some((true, 0.40)),
+    ));
+    rows
+}
+
+/// Flat ground's figures (paper III-B, Fig. 6) with their targets.
+fn flat_figures() -> Vec<Figure> {
+    vec![
+        Figure::new(
+            "mean abs pitch change",
+            paper_pct(paper::FLAT_PITCH),
+            change(|t| t.mean_abs_pitch),
+            true,
+            Some((false, -0.32)),
+        ),
+        Figure::new(
+            "mean abs roll change",
+            paper_pct(paper::FLAT_ROLL),
+            change(|t| t.mean_abs_roll),
+            true,
+            Some((false, -0.50)),
+        ),
+        Figure::new(
+            "speed change",
+            "-".into(),
+            change(|t| t.speed_m_s),
+            true,
+            Some((true, -0.05)),
+        ),
+    ]
+}
+
 fn paper_rows(e: Experiment, sensor: Sensor, runs: &[RunData]) -> Vec<String> {
     let sets = [TestSet::Paper, TestSet::Calibrated].map(|set| figures_of(runs, e, sensor, set));
     let gyro =
         [TestSet::Paper, TestSet::Calibrated].map(|set| figures_of(runs, e, Sensor::Gyro, set));
     let name = format!("{} / {}", serde_name(&e), serde_name(&sensor));
-    let fig = |name: &str,
-               paper: String,
-               pick: Box<dyn Fn(&TestFigures) -> f64>,
-               signed: bool,
-               target: Option<(bool, f64)>| Figure {
-        name: name.into(),
-        paper,
-        pick,
-        signed,
-        target,
-    };
-    let success = |k: usize| {
-        Box::new(move |t: &TestFigures| t.success.get(k).map_or(f64::NAN, |x| x.1))
-            as Box<dyn Fn(&TestFigures) -> f64>
-    };
-    let open = |k: usize| {
-        Box::new(move |t: &TestFigures| t.success.get(k).map_or(f64::NAN, |x| x.2))
-            as Box<dyn Fn(&TestFigures) -> f64>
-    };
-    let change = |f: fn(&TestFigures) -> (f64, f64)| {
-        Box::new(move |t: &TestFigures| {
-            let (c, o) = f(t);
-            relative_change(c, o)
-        }) as Box<dyn Fn(&TestFigures) -> f64>
-    };
-    let p = |v: f64| pct(&[v]);
-    let mut figures = match e {
-        Experiment::Slope => vec![
-            fig(
-                "success, closed loop",
-                p(paper::SLOPE_CLOSED),
-                success(0),
-                false,
-                Some((true, 0.90)),
-            ),
-            fig(
-                "success, open loop",
-                p(paper::SLOPE_OPEN),
-                open(0),
-                false,
-                None,
-            ),
-            fig(
-                "closed >= open",
-                p(paper::SLOPE_AT_LEAST_OPEN),
-                Box::new(|t| t.closed_at_least_open),
-                false,
-                Some((true, 0.95)),
-            ),
-            fig(
-                "distance change",
-                "-".into(),
-                change(|t| t.distance_m),
-                true,
-                None,
-            ),
-        ],
-        Experiment::HeightMap => {
-            let mut rows = Vec::new();
-            for (k, d) in [2.0, 2.6, 2.9].iter().enumerate() {
-                let target = (k == 0).then_some((true, 0.70));
-                rows.push(fig(
-                    &format!("success at {d} m, closed"),
-                    p(paper::MAP_CLOSED[k]),
-                    success(k),
-                    false,
-                    target,
-                ));
-                rows.push(fig(
-                    &format!("success at {d} m, open"),
-                    p(paper::MAP_OPEN[k]),
-                    open(k),
-                    false,
-                    None,
-                ));
-            }
-            rows.push(fig(
-                "better than open",
-                p(paper::MAP_BETTER),
-                Box::new(|t| t.closed_better),
-                false,
-                Some((true, 0.80)),
-            ));
-            rows.push(fig(
-                "distance change",
-                format!("+{:.0} %", 100.0 * paper::MAP_DISTANCE),
-                change(|t| t.distance_m),
-                true,
-                Some((true, 0.40)),
-            ));
-            rows
-        }
-        Experiment::Flat => vec![
-            fig(
-                "mean abs pitch change",
-                p(paper::FLAT_PITCH),
-                change(|t| t.mean_abs_pitch),
-                true,
-                Some((false, -0.32)),
-            ),
-            fig(
-                "mean abs roll change",
-                p(paper::FLAT_ROLL),
-                change(|t| t.mean_abs_roll),
-                true,
-                Some((false, -0.50)),
-            ),
-            fig(
-                "speed change",
-                "-".into(),
-                change(|t| t.speed_m_s),
-                true,
-                Some((true, -0.05)),
-            ),
-        ],
+    let figures = match e {
+        Experiment::Slope => slope_figures(),
+        Experiment::HeightMap => map_figures(),
+        Experiment::Flat => flat_figures(),
     };
     let mut out: Vec<String> = figures
-        .iter_mut()
+        .iter()
         .map(|f| {
             let values = sets.clone().map(|set| collect(&set, &f.pick));
             let show = if f.signed { signed_pct } else { pct };
@@ -388,8 +419,10 @@ fn paper_rows(e: Experiment, sensor: Sensor, runs: &[RunData]) -> Vec<String> {
         .collect();
     if sensor != Sensor::Gyro && e != Experiment::Flat {
         // "camera and both within 10 points of gyro": the mean success difference.
-        let diff =
-            |k: usize| mean(&collect(&sets[k], success(0))) - mean(&collect(&gyro[k], success(0)));
+        let diff = |k: usize| {
+            mean(&collect(&sets[k], closed_success(0)))
+                - mean(&collect(&gyro[k], closed_success(0)))
+        };
         let values = [vec![diff(0)], vec![diff(1)]];
         out.push(format!(
             "| {name} | success minus gyro's | \"similar\" | {} | {} | {} |\n",
@@ -431,37 +464,51 @@ fn experiment_section(
     sensors: &[Sensor],
     runs: &[RunData],
 ) -> anyhow::Result<String> {
-    let name = serde_name(&e);
-    let mut s = format!("## {name}\n\n");
-    if let Ok(cfg) = spec.run_config(
-        &RunKey {
-            experiment: e,
-            sensor: sensors[0],
-            repetition: 0,
-        },
-        None,
-    ) {
-        let draw = cfg.draw.as_ref().map_or("none".into(), |d| {
-            format!(
-                "{} per evaluation from {}",
-                d.per_evaluation, d.distribution
-            )
-        });
-        let _ = writeln!(
-            s,
-            "Training: fixed worlds {}, drawn worlds {draw}; start offset ±{} m; {} s episodes; fitness beta {} ({:?}). Validation: best of {} candidates on {} worlds. Test: {}{}.\n",
-            cfg.worlds.len(),
-            cfg.episode.start_offset_m,
-            cfg.episode.duration_s,
-            cfg.fitness.beta_pitch,
-            cfg.fitness.angle_unit,
-            cfg.validation.candidates,
-            cfg.validation.worlds,
-            cfg.test.distribution,
-            cfg.test.calibrated.as_ref().map_or(String::new(), |c| format!("; calibrated: {c}")),
-        );
+    let mut s = format!("## {}\n\n", serde_name(&e));
+    if let Some(protocol) = protocol_line(spec, e, sensors[0]) {
+        let _ = writeln!(s, "{protocol}\n");
     }
-    s += "| sensor | repetition | best training fitness | set | success (closed / open) | closed >= open | better | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    s += &results_table(e, runs);
+    s += "\n";
+    for &sensor in sensors {
+        s += &run_figures(dir, e, sensor, runs)?;
+    }
+    s += &success_bars(dir, e, sensors, runs)?;
+    Ok(s)
+}
+
+/// How the experiment was posed: its training, validation and test worlds (none if the
+/// campaign cannot build its configuration).
+fn protocol_line(spec: &CampaignSpec, e: Experiment, sensor: Sensor) -> Option<String> {
+    let key = RunKey {
+        experiment: e,
+        sensor,
+        repetition: 0,
+    };
+    let cfg = spec.run_config(&key, None).ok()?;
+    let draw = cfg.draw.as_ref().map_or("none".into(), |d| {
+        format!(
+            "{} per evaluation from {}",
+            d.per_evaluation, d.distribution
+        )
+    });
+    Some(format!(
+        "Training: fixed worlds {}, drawn worlds {draw}; start offset ±{} m; {} s episodes; fitness beta {} ({:?}). Validation: best of {} candidates on {} worlds. Test: {}{}.",
+        cfg.worlds.len(),
+        cfg.episode.start_offset_m,
+        cfg.episode.duration_s,
+        cfg.fitness.beta_pitch,
+        cfg.fitness.angle_unit,
+        cfg.validation.candidates,
+        cfg.validation.worlds,
+        cfg.test.distribution,
+        cfg.test.calibrated.as_ref().map_or(String::new(), |c| format!("; calibrated: {c}")),
+    ))
+}
+
+/// One row per run of experiment `e` and test set: the held-out test's figures.
+fn results_table(e: Experiment, runs: &[RunData]) -> String {
+    let mut s = String::from("| sensor | repetition | best training fitness | set | success (closed / open) | closed >= open | better | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for r in runs.iter().filter(|r| r.key.experiment == e) {
         let best = r.history.last("best_so_far");
         for (set, f, _) in &r.tests {
@@ -488,12 +535,7 @@ fn experiment_section(
             );
         }
     }
-    s += "\n";
-    for &sensor in sensors {
-        s += &run_figures(dir, e, sensor, runs)?;
-    }
-    s += &success_bars(dir, e, sensors, runs)?;
-    Ok(s)
+    s
 }
 
 fn save_svg(dir: &CampaignDir, file: &str, svg: anyhow::Result<String>) -> anyhow::Result<String> {
@@ -528,67 +570,16 @@ fn run_figures(
         return Ok(String::new());
     };
     let tag = format!("{}-{}", serde_name(&e), serde_name(&sensor));
-    let mut series = vec![
-        line(
-            "max (repetition 0)",
-            first.history.column("max"),
-            Style::Line,
-        ),
-        line(
-            "mean (repetition 0)",
-            first.history.column("mean"),
-            Style::Line,
-        ),
-        line(
-            "min (repetition 0)",
-            first.history.column("min"),
-            Style::Line,
-        ),
-    ];
-    for r in &mine {
-        series.push(line(
-            &format!("best so far (repetition {})", r.key.repetition),
-            r.history.column("best_so_far"),
-            Style::DashedLine,
-        ));
-    }
-    let fitness = Chart {
-        title: format!("{tag}: training fitness per iteration (paper Fig. 7 / 11 left)"),
-        x_label: "iteration".into(),
-        y_label: "fitness (Eq. 19)".into(),
-        series,
-        ..Chart::default()
-    };
     let mut s = format!("### {tag}\n\n");
     s += &save_svg(
         dir,
         &format!("fitness-{tag}.svg"),
-        fitness.svg(720, 400).map_err(Into::into),
+        fitness_chart(&tag, &mine).svg(720, 400).map_err(Into::into),
     )?;
-    let angles = Chart {
-        title: format!(
-            "{tag}: mean |pitch| and |roll| of the particles per iteration (paper Fig. 11 right)"
-        ),
-        x_label: "iteration".into(),
-        y_label: "rad".into(),
-        series: vec![
-            line(
-                "mean |pitch|",
-                first.history.column("mean_abs_pitch"),
-                Style::Line,
-            ),
-            line(
-                "mean |roll|",
-                first.history.column("mean_abs_roll"),
-                Style::Line,
-            ),
-        ],
-        ..Chart::default()
-    };
     s += &save_svg(
         dir,
         &format!("angles-{tag}.svg"),
-        angles.svg(720, 360).map_err(Into::into),
+        angles_chart(&tag, first).svg(720, 360).map_err(Into::into),
     )?;
     for (set, _, g) in &first.tests {
         let chart = generalization_chart(
@@ -607,10 +598,59 @@ fn run_figures(
     Ok(s)
 }
 
+/// Fig. 7 / 11 left: min, mean and max fitness of repetition 0 (`runs[0]`), and every
+/// repetition's best so far.
+fn fitness_chart(tag: &str, runs: &[&RunData]) -> Chart {
+    let first = &runs[0].history;
+    let mut series = vec![
+        line("max (repetition 0)", first.column("max"), Style::Line),
+        line("mean (repetition 0)", first.column("mean"), Style::Line),
+        line("min (repetition 0)", first.column("min"), Style::Line),
+    ];
+    for r in runs {
+        series.push(line(
+            &format!("best so far (repetition {})", r.key.repetition),
+            r.history.column("best_so_far"),
+            Style::DashedLine,
+        ));
+    }
+    Chart {
+        title: format!("{tag}: training fitness per iteration (paper Fig. 7 / 11 left)"),
+        x_label: "iteration".into(),
+        y_label: "fitness (Eq. 19)".into(),
+        series,
+        ..Chart::default()
+    }
+}
+
+/// Fig. 11 right: the particles' mean |pitch| and |roll| per iteration of `run`.
+fn angles_chart(tag: &str, run: &RunData) -> Chart {
+    Chart {
+        title: format!(
+            "{tag}: mean |pitch| and |roll| of the particles per iteration (paper Fig. 11 right)"
+        ),
+        x_label: "iteration".into(),
+        y_label: "rad".into(),
+        series: vec![
+            line(
+                "mean |pitch|",
+                run.history.column("mean_abs_pitch"),
+                Style::Line,
+            ),
+            line(
+                "mean |roll|",
+                run.history.column("mean_abs_roll"),
+                Style::Line,
+            ),
+        ],
+        ..Chart::default()
+    }
+}
+
 /// Distance reached in each held-out world, closed against open loop, over the world's
 /// parameter (slope angle, largest height, or index).
 fn generalization_chart(title: &str, g: &Generalization) -> Chart {
-    let points = |r: &[crate::training::WorldResult]| {
+    let points = |r: &[crate::episode::WorldResult]| {
         r.iter()
             .enumerate()
             .map(|(i, w)| (world_x(&w.world, i).0, w.score.rho))

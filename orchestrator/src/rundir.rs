@@ -23,11 +23,17 @@ use serde::Serialize;
 
 use crate::config::{ConfigError, RunConfig};
 
+/// The command line that continues the run in `path` from its checkpoint (what a stopped
+/// run's `summary.txt` says, and the refusal to start a run over another).
+pub fn resume_command(path: &Path) -> String {
+    format!("orchestrate --pso --resume {}", path.display())
+}
+
 /// Why a run directory could not be used.
 #[derive(Debug, thiserror::Error)]
 pub enum RunDirError {
     /// `--out` points at a directory that already holds a run.
-    #[error("{} already holds a run (it has a checkpoint); continue it with `orchestrate --pso --resume {}`, or choose another --out", path.display(), path.display())]
+    #[error("{} already holds a run (it has a checkpoint); continue it with `{}`, or choose another --out", path.display(), resume_command(path))]
     AlreadyARun {
         /// The directory.
         path: PathBuf,
@@ -78,7 +84,7 @@ impl RunDir {
     pub const PLOT: &'static str = "fitness.svg";
     /// The summary.
     pub const SUMMARY: &'static str = "summary.txt";
-    /// The global best after every iteration where it changed (`training::BestArchive`).
+    /// The global best after every iteration where it changed (`validation::BestArchive`).
     pub const BEST_HISTORY: &'static str = "best_history.json";
     /// The PSO's own best (before validation).
     pub const PSO_BEST_PARAMS: &'static str = "pso_best_params.json";

@@ -1,9 +1,11 @@
 //! The worlds an episode runs in, as the orchestrator describes them. The plant crate has its
-//! own terrain type; the co-simulation master maps one onto the other.
+//! own terrain type; the co-simulation master maps one onto the other
+//! ([`crate::cosim::terrain_for`]), the slopes as [`World::slope_layout`] describes them.
 
 use std::fmt;
 use std::str::FromStr;
 
+use physics_ode::TerrainSpec;
 use rand_chacha::rand_core::RngCore;
 use serde::{Deserialize, Serialize};
 
@@ -37,15 +39,39 @@ pub enum World {
 }
 
 impl World {
-    /// The length of a slope world's slope: the course less the run-up and the run-out (3.9 m:
-    /// 1.5 m; 5 m: 2.6 m); none for other worlds.
-    pub fn slope_length_m(&self) -> Option<f64> {
-        match *self {
-            World::Slope { course_m, .. } => {
-                Some((course_m - SLOPE_RUN_UP_M - SLOPE_RUN_OUT_M).max(0.3))
-            }
+    /// The layout of a slope world along its course (none for other worlds): physics-ode's
+    /// slopes of the paper where the course is theirs (the 3.9 m training course: a 1.5 m
+    /// slope; the 5 m test course: 2.5 m; [`TerrainSpec::slope_training`],
+    /// [`TerrainSpec::slope_test`]), else the 1 m run-up and a slope ending
+    /// [`SLOPE_RUN_OUT_M`] before the finish (at least 0.3 m of it).
+    pub fn slope_layout(&self) -> Option<SlopeLayout> {
+        let World::Slope {
+            angle_rad,
+            course_m,
+        } = *self
+        else {
+            return None;
+        };
+        let papers = [
+            TerrainSpec::slope_training(angle_rad),
+            TerrainSpec::slope_test(angle_rad),
+        ];
+        let paper = papers.iter().find_map(|t| match *t {
+            TerrainSpec::Slope {
+                run_up,
+                length,
+                finish,
+                ..
+            } if finish == course_m => Some(SlopeLayout {
+                run_up_m: run_up,
+                slope_m: length,
+            }),
             _ => None,
-        }
+        });
+        Some(paper.unwrap_or(SlopeLayout {
+            run_up_m: SLOPE_RUN_UP_M,
+            slope_m: (course_m - SLOPE_RUN_UP_M - SLOPE_RUN_OUT_M).max(0.3),
+        }))
     }
 
     /// Where rho is capped, if anywhere.
@@ -284,8 +310,19 @@ impl fmt::Display for WorldDistribution {
 
 /// The slope's run-up before it starts, m (paper Fig. 5: the robot walks on flat ground first).
 pub const SLOPE_RUN_UP_M: f64 = 1.0;
-/// The flat run-out from the slope's foot to the finish line, m (3.9 m course: 1.5 m of slope).
+/// The flat run-out from the slope's foot to the finish line of a course other than the
+/// paper's two, m (as on the 3.9 m training course).
 pub const SLOPE_RUN_OUT_M: f64 = 1.4;
+
+/// A slope world's layout from the start (paper Fig. 5, left): a flat run-up, the descending
+/// slope, then flat ground to the finish line and beyond.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlopeLayout {
+    /// Flat ground before the slope, m.
+    pub run_up_m: f64,
+    /// The slope's horizontal length, m.
+    pub slope_m: f64,
+}
 
 /// Finish distance of a slope given on the command line without one (the paper's test slopes).
 pub const DEFAULT_SLOPE_COURSE_M: f64 = 5.0;

@@ -155,7 +155,7 @@ fn evaluate_and_generalize_run_the_real_plant() {
         &dir,
     );
     assert_eq!(code, 0, "{err}");
-    let r: orchestrator::training::WorldResult = serde_json::from_str(&out).unwrap();
+    let r: orchestrator::episode::WorldResult = serde_json::from_str(&out).unwrap();
     assert!(
         r.score.duration_s <= 2.0 + 1e-9 && r.score.rho > 0.2,
         "{r:?}"
@@ -203,7 +203,7 @@ fn evaluate_and_generalize_run_the_real_plant() {
         &dir,
     );
     assert_eq!(code, 0, "{err}");
-    let r: orchestrator::training::WorldResult = serde_json::from_str(&out).unwrap();
+    let r: orchestrator::episode::WorldResult = serde_json::from_str(&out).unwrap();
     assert_eq!(r.score.rho.to_string(), row[4], "{row:?}");
     assert!(std::fs::read_to_string(dir.join("gen/generalization.svg"))
         .unwrap()

@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use controller::ControllerConfig;
+use controller::{ControllerConfig, JointTargets, JOINTS};
 use cpg_feedback_controller::variables::{
     guid, variables, Causality, Kind, ParamValues, Slot, FMU_INPUTS,
 };
@@ -14,10 +14,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::{Causality as MdCausality, ScalarVariableElement};
 use fmi::traits::FmiImport;
 
-use super::{CosimController, StepFailure};
-
-/// The model identifier of the controller FMU (its binary is `binaries/linux64/<id>.so`).
-pub const MODEL_IDENTIFIER: &str = "CpgFeedbackController";
+use super::controller::{CosimController, StepFailure};
 
 /// Why the controller FMU cannot be used. Every message names the FMU file.
 #[derive(Debug, thiserror::Error)]
@@ -105,7 +102,7 @@ pub enum FmuError {
 /// Value references of the variables the master uses, found by name in the model description.
 #[derive(Debug, Clone)]
 struct References {
-    targets: [u32; 12],
+    targets: [u32; JOINTS],
     inputs: [u32; FMU_INPUTS],
     feedback_on: u32,
     pattern: u32,
@@ -201,7 +198,6 @@ impl ControllerFmu {
             name: name.to_string(),
             instance,
             fresh: true,
-            outputs: [0.0; 12],
         })
     }
 }
@@ -213,7 +209,7 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
     let table = variables(&ControllerConfig::paper_open_loop())
         .expect("the paper's open-loop configuration fits the FMU");
     let mut refs = References {
-        targets: [0; 12],
+        targets: [0; JOINTS],
         inputs: [0; FMU_INPUTS],
         feedback_on: 0,
         pattern: 0,
@@ -234,29 +230,7 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
             .iter()
             .find(|s| s.name == v.name)
             .ok_or_else(|| bad("is not in its modelDescription.xml".into()))?;
-        let kind = match found.elem {
-            ScalarVariableElement::Real(_) => Some(Kind::Real),
-            ScalarVariableElement::Integer(_) => Some(Kind::Integer),
-            ScalarVariableElement::Boolean(_) => Some(Kind::Boolean),
-            _ => None,
-        };
-        if kind != Some(v.kind) {
-            return Err(bad(format!(
-                "has type {:?}, expected {:?}",
-                found.elem, v.kind
-            )));
-        }
-        let causality = match v.causality {
-            Causality::Parameter => MdCausality::Parameter,
-            Causality::Input => MdCausality::Input,
-            Causality::Output => MdCausality::Output,
-        };
-        if found.causality != causality {
-            return Err(bad(format!(
-                "has causality {}, expected {causality}",
-                found.causality
-            )));
-        }
+        check_variable(v, found).map_err(bad)?;
         let vr = found.value_reference;
         match v.slot {
             Slot::Target(i) => refs.targets[i] = vr,
@@ -274,6 +248,37 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
     Ok(refs)
 }
 
+/// Checks that the FMU's variable `found` has the type and causality of the table's `expected`.
+fn check_variable(
+    expected: &cpg_feedback_controller::variables::Variable,
+    found: &fmi::fmi2::schema::ScalarVariable,
+) -> Result<(), String> {
+    let kind = match found.elem {
+        ScalarVariableElement::Real(_) => Some(Kind::Real),
+        ScalarVariableElement::Integer(_) => Some(Kind::Integer),
+        ScalarVariableElement::Boolean(_) => Some(Kind::Boolean),
+        _ => None,
+    };
+    if kind != Some(expected.kind) {
+        return Err(format!(
+            "has type {:?}, expected {:?}",
+            found.elem, expected.kind
+        ));
+    }
+    let causality = match expected.causality {
+        Causality::Parameter => MdCausality::Parameter,
+        Causality::Input => MdCausality::Input,
+        Causality::Output => MdCausality::Output,
+    };
+    if found.causality != causality {
+        return Err(format!(
+            "has causality {}, expected {causality}",
+            found.causality
+        ));
+    }
+    Ok(())
+}
+
 /// One instance of the controller FMU, driven by the co-simulation loop.
 pub struct FmuController<'a> {
     fmu: &'a ControllerFmu,
@@ -281,7 +286,6 @@ pub struct FmuController<'a> {
     instance: InstanceCS,
     /// No episode has run on this instance yet (so no `fmi2Reset` is needed).
     fresh: bool,
-    outputs: [f64; 12],
 }
 
 impl FmuController<'_> {
@@ -339,11 +343,10 @@ impl CosimController for FmuController<'_> {
         Ok(())
     }
 
-    fn targets(&mut self) -> anyhow::Result<[f64; 12]> {
-        let mut out = [0.0; 12];
+    fn targets(&mut self) -> anyhow::Result<JointTargets> {
+        let mut out = [0.0; JOINTS];
         let r = self.instance.get_real(&self.fmu.refs.targets, &mut out);
         self.call("fmi2GetReal", r)?;
-        self.outputs = out;
         Ok(out)
     }
 

@@ -20,30 +20,37 @@
 //!
 //! Randomness of an episode derives from the spec only, never from the worker, so results do not
 //! depend on the number of workers: the start offset from [`EpisodeSpec::seed`], the plant's own
-//! (solver shuffle, sensor noise, camera texture) from [`EpisodeSpec::plant_seed`]. The FMU and the native controller give bit-identical episodes (the FMU embeds
-//! smaller networks with zero weights, which adds exactly nothing).
+//! (solver shuffle, sensor noise, camera texture) from [`EpisodeSpec::plant_seed`]. The FMU and
+//! the native controller give bit-identical episodes (the FMU embeds smaller networks with zero
+//! weights, which adds exactly nothing).
+//!
+//! - [`controller`] — the controller side: [`CosimController`], the FMU instance or
+//!   [`NativeController`];
+//! - [`fmu`] — the controller FMU as this master loads and checks it;
+//! - [`plant`] — the ODE plant of an episode: terrain, camera, start;
+//! - [`episode`] — one episode: set up, stepped (the loop above), scored; the plant behind
+//!   [`CosimPlant`], so a plant FMU can take the ODE plant's place.
 
+pub mod controller;
+pub mod episode;
 pub mod fmu;
+pub mod plant;
 
-use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use controller::{Controller, ControllerConfig, InputSet, NetworkConfig};
-use cpg_feedback_controller::variables::FMU_INPUTS;
-use physics_ode::{CameraSpec, Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec};
+use physics_ode::{Observation, Plant, PlantConfig, RobotSpec};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{RunConfig, Sensor};
 use crate::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
-use crate::fitness::EpisodeRecorder;
 use crate::world::World;
+pub use controller::{CosimController, NativeController, StepFailure};
+pub use episode::{CosimPlant, Episode, StepResult};
 use fmu::{ControllerFmu, FmuError};
+pub use plant::{camera_for, terrain_for};
 
 /// Where `make fmu` puts the packaged controller FMU, relative to the workspace root.
 pub const DEFAULT_FMU_PATH: &str = "target/fmu/CpgFeedbackController.fmu";
-
-/// Purpose tag of an episode's start-offset stream (ASCII "ep.start").
-const START_TAG: u64 = u64::from_be_bytes(*b"ep.start");
 
 /// Which controller implementation runs in the loop.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
@@ -71,99 +78,7 @@ pub enum CosimError {
     },
     /// The parameter vector does not fit the controller of the configuration.
     #[error("parameter vector: {0}")]
-    Params(controller::ConfigError),
-}
-
-/// A controller in the co-simulation loop: the FMU instance or the in-process controller.
-pub trait CosimController {
-    /// Starts a new episode with controller configuration `cfg` (its time is 0). `Err`: the
-    /// controller is broken.
-    fn start(&mut self, cfg: &ControllerConfig) -> anyhow::Result<()>;
-    /// The joint targets at the current communication point.
-    fn targets(&mut self) -> anyhow::Result<[f64; 12]>;
-    /// Advances from `t` by `h` with `inputs` (the FMU's 11: gyro x, y, z, then flow (x, y) of
-    /// the 4 image quadrants) held over the step.
-    fn step(&mut self, t: f64, h: f64, inputs: &[f64; FMU_INPUTS]) -> Result<(), StepFailure>;
-}
-
-/// A failed controller step.
-#[derive(Debug)]
-pub enum StepFailure {
-    /// The controller diverged (its state turned non-finite): the episode ends as fallen.
-    Diverged(String),
-    /// The controller is broken: the run stops.
-    Broken(anyhow::Error),
-}
-
-/// The controller crate in-process, fed with the inputs of its own input set.
-#[derive(Default)]
-pub struct NativeController {
-    controller: Option<Controller>,
-    inputs: Range<usize>,
-}
-
-impl NativeController {
-    /// A controller that is started by [`CosimController::start`].
-    pub fn new() -> Self {
-        Self::default()
-    }
-}
-
-/// Which of the FMU's 11 inputs an input set reads: gyro 0..3, flow 3..3+2K.
-fn input_range(inputs: InputSet) -> Range<usize> {
-    let start = if inputs.gyro { 0 } else { 3 };
-    start..3 + 2 * inputs.flow_parts
-}
-
-impl CosimController for NativeController {
-    fn start(&mut self, cfg: &ControllerConfig) -> anyhow::Result<()> {
-        self.controller = Some(Controller::new(cfg)?);
-        self.inputs = input_range(cfg.network.inputs);
-        Ok(())
-    }
-
-    fn targets(&mut self) -> anyhow::Result<[f64; 12]> {
-        let c = self
-            .controller
-            .as_ref()
-            .ok_or_else(|| anyhow::anyhow!("native controller stepped before start"))?;
-        Ok(c.targets())
-    }
-
-    fn step(&mut self, t: f64, h: f64, inputs: &[f64; FMU_INPUTS]) -> Result<(), StepFailure> {
-        let c = self.controller.as_mut().ok_or_else(|| {
-            StepFailure::Broken(anyhow::anyhow!("native controller stepped before start"))
-        })?;
-        match c.step(h, &inputs[self.inputs.clone()], true) {
-            Ok(_) => Ok(()),
-            Err(e @ controller::StepError::Diverged(_)) => Err(StepFailure::Diverged(format!(
-                "native controller at t = {t:.3} s: {e}"
-            ))),
-            Err(e) => Err(StepFailure::Broken(e.into())),
-        }
-    }
-}
-
-/// The plant's camera for `sensor`: none for the gyro, else the default trunk camera (64x48,
-/// see `vision::CameraSpec`) at `camera_period_s`, its flow averaged over `flow_regions` parts.
-///
-/// The plant renders a frame every camera period of simulated time and holds the flow in
-/// between; the loop reads the held values every control step (zero-order hold).
-pub fn camera_for(
-    sensor: Sensor,
-    camera_period_s: f64,
-    flow_regions: usize,
-) -> Result<Option<CameraSpec>, CosimError> {
-    if sensor == Sensor::Gyro {
-        return Ok(None);
-    }
-    let spec = CameraSpec {
-        rate_hz: 1.0 / camera_period_s,
-        parts: u32::try_from(flow_regions).unwrap_or(u32::MAX),
-        ..CameraSpec::default()
-    };
-    spec.validate().map_err(CosimError::Camera)?;
-    Ok(Some(spec))
+    Params(::controller::ConfigError),
 }
 
 /// Where the controller comes from.
@@ -226,26 +141,6 @@ impl CosimBackend {
         }
     }
 
-    /// The controller configuration whose learned vector the PSO searches for `config`: the
-    /// paper's open-loop gait and default gains, the network of `config` (sensor, hidden).
-    pub fn base_controller(config: &RunConfig) -> ControllerConfig {
-        base_controller(
-            config.sensor,
-            config.network.hidden,
-            config.network.flow_regions,
-        )
-    }
-
-    /// The controller configuration of parameter vector `params` for `config`.
-    pub fn controller_config(
-        config: &RunConfig,
-        params: &[f64],
-    ) -> Result<ControllerConfig, CosimError> {
-        Self::base_controller(config)
-            .with_param_vector(params)
-            .map_err(CosimError::Params)
-    }
-
     /// Checks, before anything runs, that `config` can be simulated (camera settings valid,
     /// network fits the FMU).
     pub fn check(&self, config: &RunConfig) -> anyhow::Result<()> {
@@ -262,7 +157,7 @@ impl CosimBackend {
             );
         }
         if let Source::Fmu(f) = &self.source {
-            cpg_feedback_controller::variables::embed(&Self::base_controller(config)).map_err(
+            cpg_feedback_controller::variables::embed(&config.base_controller()).map_err(
                 |cause| FmuError::Embed {
                     path: f.path().to_path_buf(),
                     cause,
@@ -283,50 +178,6 @@ impl CosimBackend {
             backend: self,
             controller,
         })
-    }
-}
-
-/// The plant's terrain for `world`, with the robot starting at `start_x`.
-///
-/// Slopes keep the paper's layout (1 m flat run-up, the slope, a flat run-out): the training
-/// slope (3.9 m course, 1.5 m long) and the test slope (5 m, 2.5 m long) of physics-ode, else a
-/// slope ending 1.4 m before the finish. The finish line itself is the master's business (it
-/// is `course_m` beyond the start, see [`CosimRunner::run_observed`]), so the plant's is put
-/// out of reach.
-pub fn terrain_for(world: &World, start_x: f64) -> TerrainSpec {
-    match *world {
-        World::Flat { .. } => TerrainSpec::Flat,
-        World::Slope {
-            angle_rad,
-            course_m,
-        } => {
-            let length = if course_m == 3.9 {
-                1.5
-            } else if course_m == 5.0 {
-                2.5
-            } else {
-                (course_m - 2.4).max(0.3)
-            };
-            TerrainSpec::Slope {
-                angle: angle_rad,
-                run_up: 1.0,
-                length,
-                finish: start_x + course_m + 10.0,
-            }
-        }
-        World::HeightMap {
-            h_max_m,
-            seed,
-            course_m,
-        } => {
-            let mut spec = TerrainSpec::heightmap(h_max_m, seed);
-            if let TerrainSpec::Heightmap { length, .. } = &mut spec {
-                // The grid starts 0.5 m behind the start; keep 1.5 m of it beyond the finish
-                // (up to physics-ode's largest grid, 100 m; flat ground continues after it).
-                *length = length.max(course_m + start_x.max(0.0) + 2.0).min(100.0);
-            }
-            spec
-        }
     }
 }
 
@@ -370,117 +221,20 @@ impl<'a> CosimRunner<'a> {
         spec: &EpisodeSpec,
         on_obs: &mut dyn FnMut(&Plant, &Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
-        let cfg = controller_config_for(spec, params)?;
-        let mut rng = pso::seed::rng(&[spec.seed, START_TAG]);
-        let start_x = if spec.start_offset_m > 0.0 {
-            spec.start_offset_m * (2.0 * pso::seed::unit(&mut rng) - 1.0)
-        } else {
-            0.0
-        };
-        let pc = PlantConfig {
-            camera: camera_for(spec.sensor, spec.camera_period_s, spec.flow_regions)?,
-            seed: spec.plant_seed,
-            gyro_noise: spec.gyro_noise_rad_s,
-            start_x,
-            ..self.backend.plant.clone()
-        };
-        let terrain = terrain_for(world, start_x);
-        let mut plant =
-            Plant::new(&self.backend.robot, &terrain, &pc).map_err(|cause| CosimError::Plant {
-                world: world.to_string(),
-                cause,
-            })?;
-        self.controller.start(&cfg)?;
-
-        let h = spec.control_step_s;
-        let steps = (spec.duration_s / h).round().max(1.0) as usize;
-        let finish = world.finish_m();
-        let mut obs = plant.observe();
-        on_obs(&plant, &obs);
-        let x0 = obs.position[0];
-        let mut recording = EpisodeRecorder::new();
-        let mut inputs = [0.0; FMU_INPUTS];
-        let mut note = None;
-        for k in 0..steps {
-            let t = k as f64 * h;
-            inputs[..3].copy_from_slice(&obs.gyro);
-            if let Some(flow) = plant.flow() {
-                // the plant's latest frame, held between frames
-                inputs[3..3 + flow.len()].copy_from_slice(flow);
-            }
-            let targets = self.controller.targets()?;
-            match self.controller.step(t, h, &inputs) {
-                Ok(()) => {}
-                Err(StepFailure::Diverged(msg)) => {
-                    log::warn!("{msg}; episode in {world} scored as fallen at t = {t:.3} s");
-                    note = Some(msg);
-                    break;
-                }
-                Err(StepFailure::Broken(e)) => return Err(e),
-            }
-            plant.set_targets(&targets);
-            let before = obs.time;
-            plant.advance(h);
-            obs = plant.observe();
-            on_obs(&plant, &obs);
-            recording.record(
-                obs.time - before,
-                obs.position[0] - x0,
-                obs.rpy[1],
-                obs.rpy[0],
-            );
-            if recording.diverged {
-                note = Some(format!("non-finite plant state at t = {:.3} s", obs.time));
-                break;
-            }
-            match &obs.status {
-                Status::Running => {}
-                Status::Fallen(reason) => {
-                    note = Some(format!("{reason} at t = {:.3} s", obs.time));
-                    break;
-                }
-                Status::Finished => break,
-            }
-            if finish.is_some_and(|f| recording.distance_m >= f) {
-                break;
+        let config = spec
+            .base_controller()
+            .with_param_vector(params)
+            .map_err(CosimError::Params)?;
+        let plant = plant::ode_plant(&self.backend.robot, &self.backend.plant, world, spec)?;
+        let mut episode = Episode::start(plant, &mut *self.controller, &config, world, spec)?;
+        on_obs(episode.plant(), episode.observation());
+        while !episode.is_over() {
+            if episode.step()? == StepResult::Moved {
+                on_obs(episode.plant(), episode.observation());
             }
         }
-        Ok(EpisodeOutcome {
-            fallen: note.is_some(),
-            recording,
-            note,
-        })
+        Ok(episode.finish())
     }
-}
-
-/// The paper's open-loop gait and default gains with a network reading `sensor` (`flow_regions`
-/// image parts) through `hidden` neurons: the configuration whose learned vector the PSO searches.
-pub fn base_controller(sensor: Sensor, hidden: usize, flow_regions: usize) -> ControllerConfig {
-    let inputs = match sensor {
-        Sensor::Gyro => InputSet::GYRO,
-        Sensor::Camera => InputSet {
-            gyro: false,
-            flow_parts: flow_regions,
-        },
-        Sensor::Both => InputSet {
-            gyro: true,
-            flow_parts: flow_regions,
-        },
-    };
-    ControllerConfig {
-        network: NetworkConfig { inputs, hidden },
-        ..ControllerConfig::paper_open_loop()
-    }
-}
-
-/// The controller configuration of an episode: the paper's gait, the spec's network.
-fn controller_config_for(
-    spec: &EpisodeSpec,
-    params: &[f64],
-) -> Result<ControllerConfig, CosimError> {
-    base_controller(spec.sensor, spec.hidden, spec.flow_regions)
-        .with_param_vector(params)
-        .map_err(CosimError::Params)
 }
 
 impl EpisodeRunner for CosimRunner<'_> {
@@ -498,7 +252,7 @@ impl Backend for CosimBackend {
     type Runner<'a> = CosimRunner<'a>;
 
     fn search_space(&self, config: &RunConfig) -> anyhow::Result<pso::SearchSpace> {
-        let specs = Self::base_controller(config).param_specs();
+        let specs = config.base_controller().param_specs();
         let (lo, hi): (Vec<f64>, Vec<f64>) = specs.iter().map(|s| (s.lower, s.upper)).unzip();
         let (ilo, ihi): (Vec<f64>, Vec<f64>) = specs.iter().map(|s| s.init_range).unzip();
         Ok(pso::SearchSpace::new(lo, hi)?.with_init_range(ilo, ihi)?)
@@ -509,7 +263,7 @@ impl Backend for CosimBackend {
     }
 
     fn open_loop_params(&self, config: &RunConfig) -> Vec<f64> {
-        Self::base_controller(config).param_vector()
+        config.base_controller().param_vector()
     }
 
     /// A `controller::ControllerConfig` (the FMU's parameter file format: package it with
@@ -521,59 +275,9 @@ impl Backend for CosimBackend {
         fitness: f64,
     ) -> serde_json::Value {
         log::debug!("best fitness {fitness}");
-        let cfg = Self::controller_config(config, params)
+        let cfg = config
+            .controller_for(params)
             .expect("the PSO's vector has the search space's dimension");
         serde_json::to_value(cfg).expect("plain data serializes")
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn input_ranges_pick_the_fmu_columns() {
-        assert_eq!(input_range(InputSet::GYRO), 0..3);
-        assert_eq!(input_range(InputSet::FLOW4), 3..11);
-        assert_eq!(input_range(InputSet::BOTH4), 0..11);
-    }
-
-    #[test]
-    fn terrains_keep_the_papers_courses() {
-        assert_eq!(
-            terrain_for(
-                &World::Slope {
-                    angle_rad: 0.4,
-                    course_m: 3.9
-                },
-                0.0
-            ),
-            TerrainSpec::Slope {
-                angle: 0.4,
-                run_up: 1.0,
-                length: 1.5,
-                finish: 13.9
-            }
-        );
-        let TerrainSpec::Heightmap { length, .. } = terrain_for(
-            &World::HeightMap {
-                h_max_m: 0.05,
-                seed: 3,
-                course_m: 6.0,
-            },
-            0.1,
-        ) else {
-            panic!()
-        };
-        assert!(length - 0.5 >= 6.1 + 1.5, "{length}");
-    }
-
-    #[test]
-    fn the_camera_follows_the_sensor_and_bad_settings_are_named() {
-        assert!(camera_for(Sensor::Gyro, 0.02, 4).unwrap().is_none());
-        let spec = camera_for(Sensor::Both, 0.02, 4).unwrap().unwrap();
-        assert_eq!((spec.parts, spec.rate_hz), (4, 50.0));
-        let e = camera_for(Sensor::Camera, 0.02, 3).unwrap_err();
-        assert!(e.to_string().contains("camera"), "{e}");
     }
 }

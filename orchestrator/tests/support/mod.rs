@@ -10,6 +10,7 @@ use std::sync::Arc;
 use orchestrator::config::RunConfig;
 use orchestrator::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
 use orchestrator::fitness::EpisodeRecorder;
+use orchestrator::progress::ProgressDisplay;
 use orchestrator::rundir::RunDir;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
@@ -76,7 +77,7 @@ pub fn train_in<B: Backend>(
         &rd,
         start,
         Arc::new(AtomicBool::new(stop)),
-        Some(false),
+        ProgressDisplay::Log,
     )
     .unwrap()
 }
@@ -133,14 +134,14 @@ impl EpisodeRunner for FakeRunner<'_> {
         let noise = (pso::seed::mix(&[spec.seed]) >> 11) as f64 / (1u64 << 53) as f64;
         let distance = 3.0 - d2 - penalty + 0.01 * noise;
         let fallen = params[0] > 0.8;
-        let steps = (spec.duration_s / spec.control_step_s).round() as usize;
+        let steps = (spec.episode.duration_s / spec.episode.control_step_s).round() as usize;
         // A fall ends the episode halfway.
         let last = if fallen { steps / 2 } else { steps };
         let mut recording = EpisodeRecorder::new();
         for k in 1..=last {
             let t = k as f64 / steps as f64;
             recording.record(
-                spec.control_step_s,
+                spec.episode.control_step_s,
                 distance * t,
                 0.05 + params[1].abs() * 0.1,
                 0.02 * noise,

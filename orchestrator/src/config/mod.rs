@@ -1,10 +1,16 @@
 //! The run configuration: experiment presets, a TOML file over them, command-line flags over
-//! that. The resolved configuration is written to the run directory as `config.toml`, and a
-//! resumed run reads it back from there.
+//! that ([`layers`]), checked key by key ([`RunConfig::validate`]). The resolved configuration is
+//! written to the run directory as `config.toml`, and a resumed run reads it back from there.
+
+mod layers;
+mod validate;
 
 use std::path::{Path, PathBuf};
 
+use controller::{ControllerConfig, InputSet, NetworkConfig};
 use serde::{Deserialize, Serialize};
+
+pub use layers::{ConfigLayers, DEFAULT_EXPERIMENT, DEFAULT_SENSOR};
 
 use crate::fitness::{AngleUnit, FitnessWeights};
 use crate::world::{World, WorldDistribution};
@@ -36,12 +42,37 @@ pub enum Sensor {
 }
 
 impl Sensor {
+    /// The controller's input set for this sensor with `flow_regions` camera regions.
+    pub fn input_set(self, flow_regions: usize) -> InputSet {
+        match self {
+            Sensor::Gyro => InputSet::GYRO,
+            Sensor::Camera => InputSet {
+                gyro: false,
+                flow_parts: flow_regions,
+            },
+            Sensor::Both => InputSet {
+                gyro: true,
+                flow_parts: flow_regions,
+            },
+        }
+    }
+
     /// Network inputs for `flow_regions` camera regions.
     pub fn inputs(self, flow_regions: usize) -> usize {
-        match self {
-            Sensor::Gyro => 3,
-            Sensor::Camera => 2 * flow_regions,
-            Sensor::Both => 3 + 2 * flow_regions,
+        self.input_set(flow_regions).len()
+    }
+
+    /// The controller configuration whose learned vector the PSO searches: the paper's
+    /// open-loop gait and default gains, with a network reading this sensor (`flow_regions`
+    /// image parts) through `hidden` neurons. Its parameter count is the controller's
+    /// ([`ControllerConfig::param_count`]: 378 for the gyro and 12 hidden neurons).
+    pub fn base_controller(self, hidden: usize, flow_regions: usize) -> ControllerConfig {
+        ControllerConfig {
+            network: NetworkConfig {
+                inputs: self.input_set(flow_regions),
+                hidden,
+            },
+            ..ControllerConfig::paper_open_loop()
         }
     }
 }
@@ -52,18 +83,6 @@ pub const CALIBRATED_SLOPE_RAD: [f64; 2] = [0.25, 0.45];
 /// The height maps on which this plant's open loop reaches 2 m about as often as the paper's
 /// did (25 %), measured likewise.
 pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
-
-/// Network outputs: per leg hip {F^r, F^phi, F^o}, knee {F^r, F^o}, abduction {F^r, F^o}.
-pub const FEEDBACK_OUTPUTS: usize = 28;
-/// The gains learned with the weights: gamma, w, kappa_r, kappa_phi, kappa_o, lambda.
-pub const LEARNED_GAINS: usize = 6;
-
-/// Length of the parameter vector `[W^D, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]` of a
-/// network without biases: `inputs x hidden + hidden x 28 + 6` (3 gyro inputs, 12 hidden: 378,
-/// the paper's count).
-pub fn parameter_count(inputs: usize, hidden: usize) -> usize {
-    inputs * hidden + hidden * FEEDBACK_OUTPUTS + LEARNED_GAINS
-}
 
 /// PSO settings (the anchor's defaults; see the `pso` crate).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -214,6 +233,97 @@ impl TestSet {
     }
 }
 
+/// What distinguishes the presets of the experiments (see [`RunConfig::preset`]).
+struct Protocol {
+    fitness: FitnessWeights,
+    duration_s: f64,
+    draw: WorldDraw,
+    validation_worlds: usize,
+    test: TestSettings,
+}
+
+/// Eq. (20)-(21) with `beta_P = beta_R = beta`, as in every experiment of the paper.
+fn same_betas(beta: f64, angle_unit: AngleUnit) -> FitnessWeights {
+    FitnessWeights {
+        beta_pitch: beta,
+        beta_roll: beta,
+        angle_unit,
+    }
+}
+
+impl Protocol {
+    fn of(experiment: Experiment) -> Self {
+        match experiment {
+            Experiment::Flat => Self::flat(),
+            Experiment::Slope => Self::slope(),
+            Experiment::HeightMap => Self::height_map(),
+        }
+    }
+
+    fn flat() -> Self {
+        let flat = WorldDistribution::Flat { course_m: None };
+        Protocol {
+            fitness: same_betas(1.0, AngleUnit::Deg),
+            duration_s: 10.0,
+            draw: WorldDraw {
+                distribution: flat.clone(),
+                per_evaluation: 2,
+            },
+            validation_worlds: 4,
+            test: TestSettings {
+                distribution: flat,
+                calibrated: None,
+                worlds: 20,
+                start_offset_m: 0.1,
+                success_m: Vec::new(),
+            },
+        }
+    }
+
+    fn slope() -> Self {
+        let slope = |angle_rad, course_m| WorldDistribution::Slope {
+            angle_rad,
+            course_m,
+        };
+        Protocol {
+            fitness: same_betas(0.0, AngleUnit::Rad),
+            duration_s: 25.0,
+            draw: WorldDraw {
+                distribution: slope([0.3, 0.5], [3.9, 5.4]),
+                per_evaluation: 4,
+            },
+            validation_worlds: 20,
+            test: TestSettings {
+                distribution: slope([0.3, 0.5], [5.0, 5.0]),
+                calibrated: Some(slope(CALIBRATED_SLOPE_RAD, [5.0, 5.0])),
+                worlds: 100,
+                start_offset_m: 0.1,
+                success_m: Vec::new(),
+            },
+        }
+    }
+
+    fn height_map() -> Self {
+        let maps = |h_max_m, course_m| WorldDistribution::HeightMap { h_max_m, course_m };
+        Protocol {
+            fitness: same_betas(1.0, AngleUnit::Rad),
+            duration_s: 12.0,
+            draw: WorldDraw {
+                distribution: maps([0.04, 0.07], 2.0),
+                per_evaluation: 6,
+            },
+            validation_worlds: 20,
+            test: TestSettings {
+                distribution: maps([0.04, 0.06], 2.9),
+                calibrated: Some(maps(CALIBRATED_MAP_M, 2.9)),
+                worlds: 100,
+                start_offset_m: 0.1,
+                success_m: vec![2.0, 2.6, 2.9],
+            },
+        }
+    }
+}
+
 /// The whole configuration of a training run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -264,65 +374,7 @@ impl RunConfig {
     ///   best of 8 candidates on 20 validation worlds (flat: 4).
     pub fn preset(experiment: Experiment, sensor: Sensor) -> Self {
         let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let slope = |angle_rad, course_m| WorldDistribution::Slope {
-            angle_rad,
-            course_m,
-        };
-        let maps = |h_max_m, course_m| WorldDistribution::HeightMap { h_max_m, course_m };
-        let flat = WorldDistribution::Flat { course_m: None };
-        let (beta, unit, duration_s, draw, validation_worlds, test) = match experiment {
-            Experiment::Flat => (
-                1.0,
-                AngleUnit::Deg,
-                10.0,
-                WorldDraw {
-                    distribution: flat.clone(),
-                    per_evaluation: 2,
-                },
-                4,
-                TestSettings {
-                    distribution: flat,
-                    calibrated: None,
-                    worlds: 20,
-                    start_offset_m: 0.1,
-                    success_m: Vec::new(),
-                },
-            ),
-            Experiment::Slope => (
-                0.0,
-                AngleUnit::Rad,
-                25.0,
-                WorldDraw {
-                    distribution: slope([0.3, 0.5], [3.9, 5.4]),
-                    per_evaluation: 4,
-                },
-                20,
-                TestSettings {
-                    distribution: slope([0.3, 0.5], [5.0, 5.0]),
-                    calibrated: Some(slope(CALIBRATED_SLOPE_RAD, [5.0, 5.0])),
-                    worlds: 100,
-                    start_offset_m: 0.1,
-                    success_m: Vec::new(),
-                },
-            ),
-            Experiment::HeightMap => (
-                1.0,
-                AngleUnit::Rad,
-                12.0,
-                WorldDraw {
-                    distribution: maps([0.04, 0.07], 2.0),
-                    per_evaluation: 6,
-                },
-                20,
-                TestSettings {
-                    distribution: maps([0.04, 0.06], 2.9),
-                    calibrated: Some(maps(CALIBRATED_MAP_M, 2.9)),
-                    worlds: 100,
-                    start_offset_m: 0.1,
-                    success_m: vec![2.0, 2.6, 2.9],
-                },
-            ),
-        };
+        let protocol = Protocol::of(experiment);
         RunConfig {
             experiment,
             sensor,
@@ -344,25 +396,21 @@ impl RunConfig {
                 flow_regions: 4,
             },
             episode: EpisodeSettings {
-                duration_s,
+                duration_s: protocol.duration_s,
                 control_step_s: 0.006,
                 camera_period_s: 0.02,
                 start_offset_m: 0.1,
                 gyro_noise_rad_s: 0.0,
                 resample_solver: true,
             },
-            fitness: FitnessWeights {
-                beta_pitch: beta,
-                beta_roll: beta,
-                angle_unit: unit,
-            },
+            fitness: protocol.fitness,
             worlds: Vec::new(),
-            draw: Some(draw),
+            draw: Some(protocol.draw),
             validation: ValidationSettings {
-                worlds: validation_worlds,
+                worlds: protocol.validation_worlds,
                 candidates: 8,
             },
-            test,
+            test: protocol.test,
         }
     }
 
@@ -431,9 +479,25 @@ impl RunConfig {
         self.sensor.inputs(self.network.flow_regions)
     }
 
-    /// Length of the parameter vector.
+    /// The controller configuration whose learned vector the PSO searches for this
+    /// configuration (see [`Sensor::base_controller`]).
+    pub fn base_controller(&self) -> ControllerConfig {
+        self.sensor
+            .base_controller(self.network.hidden, self.network.flow_regions)
+    }
+
+    /// The controller configuration of parameter vector `params` (the base controller with
+    /// `params` as its weights and gains).
+    pub fn controller_for(
+        &self,
+        params: &[f64],
+    ) -> Result<ControllerConfig, controller::ConfigError> {
+        self.base_controller().with_param_vector(params)
+    }
+
+    /// Length of the parameter vector (the controller's count for this network).
     pub fn parameter_count(&self) -> usize {
-        parameter_count(self.inputs(), self.network.hidden)
+        self.base_controller().param_count()
     }
 
     /// The `pso` crate's configuration.
@@ -484,132 +548,6 @@ impl RunConfig {
         .expect("plain data serializes")
     }
 
-    /// Checks every value; the error names the key and the fix.
-    pub fn validate(&self) -> Result<(), ConfigError> {
-        let invalid = |key: &str, message: String| {
-            Err(ConfigError::Invalid {
-                key: key.to_string(),
-                message,
-            })
-        };
-        let p = &self.pso;
-        for (key, v, min) in [
-            ("pso.particles", p.particles, 1),
-            ("pso.iterations", p.iterations, 1),
-            ("pso.workers", p.workers, 1),
-            ("network.hidden", self.network.hidden, 1),
-        ] {
-            if v < min {
-                return invalid(key, format!("is {v}; it must be at least {min}"));
-            }
-        }
-        if self.sensor != Sensor::Gyro && self.network.flow_regions == 0 {
-            return invalid(
-                "network.flow_regions",
-                "is 0; the camera needs at least 1 region (paper: 4)".into(),
-            );
-        }
-        if p.seed > i64::MAX as u64 {
-            return invalid(
-                "pso.seed",
-                format!(
-                    "is {}; TOML integers stop at {} — use a smaller seed",
-                    p.seed,
-                    i64::MAX
-                ),
-            );
-        }
-        for (key, v) in [("pso.chi", p.chi), ("pso.c1", p.c1), ("pso.c2", p.c2)] {
-            if !(v.is_finite() && v >= 0.0) {
-                return invalid(key, format!("is {v}; it must be a finite number >= 0 (anchor: chi 0.729, c1 = c2 = 2.05)"));
-            }
-        }
-        if p.topology == TopologyName::Ring && p.ring_radius == 0 {
-            return invalid(
-                "pso.ring_radius",
-                "is 0; a ring needs at least 1 neighbour per side".into(),
-            );
-        }
-        let e = &self.episode;
-        for (key, v) in [
-            ("episode.duration_s", e.duration_s),
-            ("episode.control_step_s", e.control_step_s),
-            ("episode.camera_period_s", e.camera_period_s),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return invalid(key, format!("is {v}; it must be a number of seconds > 0"));
-            }
-        }
-        if e.control_step_s > e.duration_s {
-            return invalid(
-                "episode.control_step_s",
-                format!("is {} s, longer than the episode", e.control_step_s),
-            );
-        }
-        if !(e.gyro_noise_rad_s.is_finite() && e.gyro_noise_rad_s >= 0.0) {
-            return invalid(
-                "episode.gyro_noise_rad_s",
-                format!("is {}; it must be >= 0 rad/s", e.gyro_noise_rad_s),
-            );
-        }
-        if !(e.start_offset_m.is_finite() && e.start_offset_m >= 0.0) {
-            return invalid(
-                "episode.start_offset_m",
-                format!("is {}; it must be >= 0 m", e.start_offset_m),
-            );
-        }
-        for (key, v) in [
-            ("fitness.beta_pitch", self.fitness.beta_pitch),
-            ("fitness.beta_roll", self.fitness.beta_roll),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return invalid(
-                    key,
-                    format!("is {v}; it must be >= 0 (0 ignores the angle)"),
-                );
-            }
-        }
-        let drawn = self.draw.as_ref().map_or(0, |d| d.per_evaluation);
-        if self.worlds.is_empty() && drawn == 0 {
-            return invalid(
-                "worlds",
-                "is empty and no worlds are drawn; give at least one [[worlds]] table or set draw.per_evaluation > 0".into(),
-            );
-        }
-        if let Some(d) = &self.draw {
-            if let Err(m) = d.distribution.validate() {
-                return invalid("draw.distribution", m);
-            }
-        }
-        if let Err(m) = self.test.distribution.validate() {
-            return invalid("test.distribution", m);
-        }
-        if let Some(Err(m)) = self.test.calibrated.as_ref().map(|d| d.validate()) {
-            return invalid("test.calibrated", m);
-        }
-        if self.test.worlds == 0 {
-            return invalid("test.worlds", "is 0; give at least 1 (paper: 100)".into());
-        }
-        if !(self.test.start_offset_m.is_finite() && self.test.start_offset_m >= 0.0) {
-            return invalid(
-                "test.start_offset_m",
-                format!("is {}; it must be >= 0 m", self.test.start_offset_m),
-            );
-        }
-        if self.validation.worlds > 0 && self.validation.candidates == 0 {
-            return invalid(
-                "validation.candidates",
-                "is 0; give at least 1, or set validation.worlds = 0 to keep the PSO's best".into(),
-            );
-        }
-        for (i, w) in self.worlds.iter().enumerate() {
-            if let Err(m) = w.validate() {
-                return invalid(&format!("worlds[{i}]"), m);
-            }
-        }
-        Ok(())
-    }
-
     /// The configuration as TOML.
     pub fn to_toml(&self) -> String {
         toml::to_string_pretty(self).expect("a validated config serializes")
@@ -627,24 +565,17 @@ impl RunConfig {
     }
 
     /// The preset of `experiment`/`sensor` (or the file's own `experiment`/`sensor` keys when
-    /// the caller gives none; else slope and gyro), with the file's values over it. Keys the file
-    /// leaves out keep the preset's value; a `worlds` list replaces the preset's list whole.
-    /// Not validated yet: apply command-line overrides first, then call [`RunConfig::validate`].
+    /// the caller gives none; else slope and gyro), with the file's values over it, validated
+    /// (see [`ConfigLayers`]: keys the file leaves out keep the preset's value; a `worlds` list
+    /// replaces the preset's list whole).
     pub fn from_file_over_preset(
         path: &Path,
         experiment: Option<Experiment>,
         sensor: Option<Sensor>,
     ) -> Result<Self, ConfigError> {
-        let text = read(path)?;
-        let file: ConfigFile = toml::from_str(&text).map_err(|e| ConfigError::Parse {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
-        let experiment = experiment.or(file.experiment).unwrap_or(Experiment::Slope);
-        let sensor = sensor.or(file.sensor).unwrap_or(Sensor::Gyro);
-        let mut cfg = RunConfig::preset(experiment, sensor);
-        file.apply(&mut cfg);
-        Ok(cfg)
+        ConfigLayers::preset(experiment, sensor)
+            .file(Some(path))
+            .resolve()
     }
 }
 
@@ -675,6 +606,13 @@ pub enum ConfigError {
         /// TOML's message.
         message: String,
     },
+    /// The layers merged without a file do not make a configuration (a command-line setting
+    /// the configuration does not have).
+    #[error("the configuration is invalid: {message}")]
+    Merged {
+        /// The deserializer's message, with the key.
+        message: String,
+    },
     /// A value is out of its domain.
     #[error("config key `{key}` {message}")]
     Invalid {
@@ -683,140 +621,6 @@ pub enum ConfigError {
         /// The value and the fix.
         message: String,
     },
-}
-
-/// A config file: every key optional, unknown keys refused (typos are errors, not silence).
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ConfigFile {
-    experiment: Option<Experiment>,
-    sensor: Option<Sensor>,
-    #[serde(default)]
-    pso: PsoFile,
-    #[serde(default)]
-    network: NetworkFile,
-    #[serde(default)]
-    episode: EpisodeFile,
-    #[serde(default)]
-    fitness: FitnessFile,
-    worlds: Option<Vec<World>>,
-    draw: Option<WorldDraw>,
-    #[serde(default)]
-    validation: ValidationFile,
-    #[serde(default)]
-    test: TestFile,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ValidationFile {
-    worlds: Option<usize>,
-    candidates: Option<usize>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct TestFile {
-    distribution: Option<WorldDistribution>,
-    calibrated: Option<WorldDistribution>,
-    worlds: Option<usize>,
-    start_offset_m: Option<f64>,
-    success_m: Option<Vec<f64>>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct PsoFile {
-    particles: Option<usize>,
-    iterations: Option<usize>,
-    workers: Option<usize>,
-    seed: Option<u64>,
-    chi: Option<f64>,
-    c1: Option<f64>,
-    c2: Option<f64>,
-    topology: Option<TopologyName>,
-    ring_radius: Option<usize>,
-    boundary: Option<pso::Boundary>,
-    reevaluate_bests: Option<bool>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct NetworkFile {
-    hidden: Option<usize>,
-    flow_regions: Option<usize>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct EpisodeFile {
-    duration_s: Option<f64>,
-    control_step_s: Option<f64>,
-    camera_period_s: Option<f64>,
-    start_offset_m: Option<f64>,
-    gyro_noise_rad_s: Option<f64>,
-    resample_solver: Option<bool>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct FitnessFile {
-    beta_pitch: Option<f64>,
-    beta_roll: Option<f64>,
-    /// Sets both (the paper uses beta_P = beta_R).
-    beta: Option<f64>,
-    angle_unit: Option<AngleUnit>,
-}
-
-fn set<T>(slot: &mut T, value: Option<T>) {
-    if let Some(v) = value {
-        *slot = v;
-    }
-}
-
-impl ConfigFile {
-    fn apply(self, c: &mut RunConfig) {
-        let (p, f) = (&mut c.pso, self.pso);
-        set(&mut p.particles, f.particles);
-        set(&mut p.iterations, f.iterations);
-        set(&mut p.workers, f.workers);
-        set(&mut p.seed, f.seed);
-        set(&mut p.chi, f.chi);
-        set(&mut p.c1, f.c1);
-        set(&mut p.c2, f.c2);
-        set(&mut p.topology, f.topology);
-        set(&mut p.ring_radius, f.ring_radius);
-        set(&mut p.boundary, f.boundary);
-        set(&mut p.reevaluate_bests, f.reevaluate_bests);
-        set(&mut c.network.hidden, self.network.hidden);
-        set(&mut c.network.flow_regions, self.network.flow_regions);
-        let (e, f) = (&mut c.episode, self.episode);
-        set(&mut e.duration_s, f.duration_s);
-        set(&mut e.control_step_s, f.control_step_s);
-        set(&mut e.camera_period_s, f.camera_period_s);
-        set(&mut e.start_offset_m, f.start_offset_m);
-        set(&mut e.gyro_noise_rad_s, f.gyro_noise_rad_s);
-        set(&mut e.resample_solver, f.resample_solver);
-        set(&mut c.fitness.beta_pitch, self.fitness.beta);
-        set(&mut c.fitness.beta_roll, self.fitness.beta);
-        set(&mut c.fitness.beta_pitch, self.fitness.beta_pitch);
-        set(&mut c.fitness.beta_roll, self.fitness.beta_roll);
-        set(&mut c.fitness.angle_unit, self.fitness.angle_unit);
-        set(&mut c.worlds, self.worlds);
-        if self.draw.is_some() {
-            c.draw = self.draw;
-        }
-        set(&mut c.validation.worlds, self.validation.worlds);
-        set(&mut c.validation.candidates, self.validation.candidates);
-        let (t, f) = (&mut c.test, self.test);
-        set(&mut t.distribution, f.distribution);
-        if f.calibrated.is_some() {
-            t.calibrated = f.calibrated;
-        }
-        set(&mut t.worlds, f.worlds);
-        set(&mut t.start_offset_m, f.start_offset_m);
-        set(&mut t.success_m, f.success_m);
-    }
 }
 
 #[cfg(test)]
@@ -939,6 +743,127 @@ course_m = 2.0
         let e = RunConfig::from_file_over_preset(Path::new("/nonexistent/x.toml"), None, None)
             .unwrap_err();
         assert!(e.to_string().contains("cannot read config file"));
+    }
+
+    #[test]
+    fn an_unknown_nested_key_is_named_with_its_table_and_line() {
+        let path = write(
+            "nested.toml",
+            "[pso]\nparticles = 8\n\n[test.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_mm = [5.0, 5.0]\n",
+        );
+        let e = RunConfig::from_file_over_preset(&path, None, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("nested.toml")
+                && e.contains("unknown field `course_mm`")
+                && e.contains("`course_m`")
+                && e.contains("test.distribution")
+                && e.contains("line 4"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_wrong_type_is_named_with_its_key_and_line() {
+        let path = write(
+            "wrong-type.toml",
+            "experiment = \"flat\"\n[episode]\nduration_s = 4.0\nresample_solver = \"yes\"\n",
+        );
+        let e = RunConfig::from_file_over_preset(&path, None, None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("wrong-type.toml")
+                && e.contains("line 4")
+                && e.contains("expected a boolean")
+                && e.contains("episode.resample_solver"),
+            "{e}"
+        );
+        let path = write("experiment-type.toml", "experiment = 3\n");
+        let e = RunConfig::from_file_over_preset(&path, None, None)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 1") && e.contains("experiment"), "{e}");
+    }
+
+    #[test]
+    fn layers_merge_table_by_table_and_the_command_line_goes_last() {
+        let path = write(
+            "layers.toml",
+            r#"
+sensor = "camera"
+[pso]
+particles = 20
+iterations = 7
+[fitness]
+beta = 0.5
+beta_roll = 2.0
+[draw.distribution]
+kind = "heightmap"
+h_max_m = [0.01, 0.02]
+course_m = 1.5
+"#,
+        );
+        let c = ConfigLayers::preset(Some(Experiment::Slope), None)
+            .file(Some(&path))
+            .set("pso.particles", Some(6))
+            .set("pso.seed", None::<u64>)
+            .set("test.worlds", Some(3))
+            .resolve()
+            .unwrap();
+        let preset = RunConfig::preset(Experiment::Slope, Sensor::Camera);
+        assert_eq!(
+            (c.experiment, c.sensor),
+            (Experiment::Slope, Sensor::Camera)
+        );
+        assert_eq!((c.pso.particles, c.pso.iterations), (6, 7));
+        assert_eq!(c.pso.seed, preset.pso.seed);
+        assert_eq!(c.test.worlds, 3);
+        assert_eq!(c.test.distribution, preset.test.distribution);
+        assert_eq!((c.fitness.beta_pitch, c.fitness.beta_roll), (0.5, 2.0));
+        // A table naming its `kind` is a variant of its own: nothing of the preset's slope
+        // distribution is kept, while `draw.per_evaluation` is.
+        let d = c.draw.unwrap();
+        assert_eq!(
+            d.distribution,
+            WorldDistribution::HeightMap {
+                h_max_m: [0.01, 0.02],
+                course_m: 1.5
+            }
+        );
+        assert_eq!(
+            Some(d.per_evaluation),
+            preset.draw.as_ref().map(|d| d.per_evaluation)
+        );
+    }
+
+    #[test]
+    fn a_resolved_configuration_is_a_start_like_a_preset() {
+        let preset = RunConfig::preset(Experiment::Slope, Sensor::Camera);
+        let resumed = ConfigLayers::over(&preset)
+            .set("pso.iterations", Some(9))
+            .resolve()
+            .unwrap();
+        assert_eq!(
+            resumed,
+            RunConfig {
+                pso: PsoSettings {
+                    iterations: 9,
+                    ..preset.pso.clone()
+                },
+                ..preset
+            }
+        );
+        let e = ConfigLayers::preset(None, None)
+            .set("pso.seed", Some(u64::MAX))
+            .resolve()
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("config key `pso.seed` is 18446744073709551615"),
+            "{e}"
+        );
     }
 
     #[test]

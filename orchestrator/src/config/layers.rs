@@ -1,0 +1,267 @@
+//! A run configuration from layers: an experiment's preset (or a resolved configuration), a TOML
+//! file over it, single settings (the command line's flags) over both.
+//!
+//! The layers are merged as TOML values, table by table, and the result is deserialized once
+//! into [`RunConfig`], so every key is spelled in one place (the struct), and a typo, a key
+//! misplaced or a wrong type in the file is refused with the line it is on
+//! (`#[serde(deny_unknown_fields)]` on every table). The merge rules:
+//! - a key the file leaves out keeps the preset's value;
+//! - a table in both is merged key by key, unless the file's table names its `kind` (a world
+//!   or a world distribution): that is a variant of its own and replaces the preset's whole;
+//! - anything else the file gives (a number, a list such as `worlds`) replaces the preset's;
+//! - `fitness.beta` sets both `beta_pitch` and `beta_roll` (the paper has beta_P = beta_R);
+//!   an explicit one wins.
+
+use std::fmt::Display;
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use toml_edit::{DocumentMut, Item, Table, TableLike};
+
+use super::{ConfigError, Experiment, RunConfig, Sensor};
+
+/// The experiment of a configuration file without one, and of no file.
+pub const DEFAULT_EXPERIMENT: Experiment = Experiment::Slope;
+/// The sensor of a configuration file without one, and of no file.
+pub const DEFAULT_SENSOR: Sensor = Sensor::Gyro;
+
+/// Where the layers start.
+#[derive(Debug, Clone)]
+enum Base {
+    /// The preset of this experiment and sensor (none: the file's keys, else the defaults).
+    Preset(Option<Experiment>, Option<Sensor>),
+    /// A complete configuration (a resumed run's).
+    Resolved(Box<RunConfig>),
+}
+
+/// The layers of a run configuration, resolved by [`ConfigLayers::resolve`] (see the module
+/// documentation for the merge rules).
+///
+/// ```
+/// use orchestrator::config::{ConfigLayers, Experiment};
+/// let cfg = ConfigLayers::preset(Some(Experiment::Flat), None)
+///     .set("pso.particles", Some(20))
+///     .resolve()
+///     .unwrap();
+/// assert_eq!((cfg.pso.particles, cfg.pso.iterations), (20, 300));
+/// ```
+#[derive(Debug, Clone)]
+pub struct ConfigLayers {
+    base: Base,
+    file: Option<PathBuf>,
+    /// Dotted key and value (or why the value cannot be TOML), in the order given.
+    settings: Vec<(&'static str, Result<toml_edit::Value, String>)>,
+}
+
+/// The preset's choice a file may make (the caller's wins).
+#[derive(Deserialize)]
+struct PresetChoice {
+    experiment: Option<Experiment>,
+    sensor: Option<Sensor>,
+}
+
+/// A configuration file, read and parsed, its spans kept for the error messages.
+struct FileLayer {
+    path: PathBuf,
+    text: String,
+    table: Table,
+}
+
+impl ConfigLayers {
+    /// Starts from the preset of `experiment` and `sensor`; where one is `None`, from the
+    /// file's own `experiment`/`sensor` key, else [`DEFAULT_EXPERIMENT`]/[`DEFAULT_SENSOR`].
+    pub fn preset(experiment: Option<Experiment>, sensor: Option<Sensor>) -> Self {
+        Self::from_base(Base::Preset(experiment, sensor))
+    }
+
+    /// Starts from a complete configuration (e.g. a resumed run's `config.toml`).
+    pub fn over(config: &RunConfig) -> Self {
+        Self::from_base(Base::Resolved(Box::new(config.clone())))
+    }
+
+    fn from_base(base: Base) -> Self {
+        ConfigLayers {
+            base,
+            file: None,
+            settings: Vec::new(),
+        }
+    }
+
+    /// Lays the TOML file at `path` (if any) over the start.
+    pub fn file(mut self, path: Option<&Path>) -> Self {
+        self.file = path.map(Path::to_path_buf);
+        self
+    }
+
+    /// Sets the dotted `key` (e.g. `pso.particles`) to `value` over the start and the file, as
+    /// a command-line flag does; `None` leaves the key as it is.
+    pub fn set<T: Serialize + Display>(mut self, key: &'static str, value: Option<T>) -> Self {
+        if let Some(v) = value {
+            let toml = v
+                .serialize(toml_edit::ser::ValueSerializer::new())
+                .map_err(|e| format!("is {v}, which TOML cannot hold ({e})"));
+            self.settings.push((key, toml));
+        }
+        self
+    }
+
+    /// Merges the layers, deserializes the result and validates it.
+    pub fn resolve(self) -> Result<RunConfig, ConfigError> {
+        let file = self.file.as_deref().map(FileLayer::read).transpose()?;
+        let mut merged = match (self.base, file.as_ref()) {
+            (Base::Resolved(config), _) => to_table(&config),
+            (Base::Preset(experiment, sensor), file) => {
+                let choice = match file {
+                    Some(f) => f.preset_choice()?,
+                    None => PresetChoice {
+                        experiment: None,
+                        sensor: None,
+                    },
+                };
+                to_table(&RunConfig::preset(
+                    experiment
+                        .or(choice.experiment)
+                        .unwrap_or(DEFAULT_EXPERIMENT),
+                    sensor.or(choice.sensor).unwrap_or(DEFAULT_SENSOR),
+                ))
+            }
+        };
+        if let Some(f) = &file {
+            let mut over = f.table.clone();
+            // The preset chosen above is the experiment and sensor.
+            over.remove("experiment");
+            over.remove("sensor");
+            expand_beta(&mut over);
+            fill(&mut over, merged);
+            merged = over;
+        }
+        for (key, value) in self.settings {
+            let value = value.map_err(|message| ConfigError::Invalid {
+                key: key.to_string(),
+                message,
+            })?;
+            set_dotted(&mut merged, key, value);
+        }
+        let config: RunConfig =
+            toml_edit::de::from_document(DocumentMut::from(merged)).map_err(|e| match &file {
+                Some(f) => f.error(&e),
+                None => ConfigError::Merged {
+                    message: e.to_string(),
+                },
+            })?;
+        config.validate()?;
+        Ok(config)
+    }
+}
+
+impl FileLayer {
+    fn read(path: &Path) -> Result<Self, ConfigError> {
+        let text = super::read(path)?;
+        let table = toml_edit::ImDocument::parse(text.clone())
+            .map_err(|e| ConfigError::Parse {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            })?
+            .into_table();
+        Ok(FileLayer {
+            path: path.to_path_buf(),
+            text,
+            table,
+        })
+    }
+
+    fn preset_choice(&self) -> Result<PresetChoice, ConfigError> {
+        toml_edit::de::from_document(DocumentMut::from(self.table.clone()))
+            .map_err(|e| self.error(&e))
+    }
+
+    /// A deserialization error as a [`ConfigError::Parse`] of this file, with the line its span
+    /// points at (values from the preset or the command line have no span).
+    fn error(&self, e: &toml_edit::de::Error) -> ConfigError {
+        let message = match e.span() {
+            Some(span) => format!("{}{e}", excerpt(&self.text, span)),
+            None => e.to_string(),
+        };
+        ConfigError::Parse {
+            path: self.path.clone(),
+            message,
+        }
+    }
+}
+
+/// `config` as a TOML table.
+fn to_table(config: &RunConfig) -> Table {
+    toml_edit::ser::to_document(config)
+        .expect("a run configuration is plain data")
+        .as_table()
+        .clone()
+}
+
+/// Fills the keys `table` leaves out from `base` (see the module documentation).
+fn fill(table: &mut dyn TableLike, base: Table) {
+    for (key, base_item) in base {
+        if !table.contains_key(&key) {
+            table.insert(&key, base_item);
+            continue;
+        }
+        let Some(inner) = table.get_mut(&key).and_then(Item::as_table_like_mut) else {
+            continue;
+        };
+        if inner.contains_key("kind") {
+            continue;
+        }
+        if let Ok(base_table) = base_item.into_table() {
+            fill(inner, base_table);
+        }
+    }
+}
+
+/// `fitness.beta` as `beta_pitch` and `beta_roll` where the file gives neither.
+fn expand_beta(file: &mut Table) {
+    let Some(fitness) = file.get_mut("fitness").and_then(Item::as_table_like_mut) else {
+        return;
+    };
+    if let Some(beta) = fitness.remove("beta") {
+        for key in ["beta_pitch", "beta_roll"] {
+            if !fitness.contains_key(key) {
+                fitness.insert(key, beta.clone());
+            }
+        }
+    }
+}
+
+/// Sets the dotted `key` in `root`, creating the tables on its way. A key under a value that
+/// is not a table is left for the deserializer to refuse.
+fn set_dotted(root: &mut Table, key: &str, value: toml_edit::Value) {
+    let mut parts: Vec<&str> = key.split('.').collect();
+    let last = parts.pop().expect("split yields one part at least");
+    let mut table: &mut dyn TableLike = root;
+    for part in parts {
+        let item = table
+            .entry(part)
+            .or_insert_with(|| Item::Table(Table::new()));
+        match item.as_table_like_mut() {
+            Some(t) => table = t,
+            None => return,
+        }
+    }
+    table.insert(last, Item::Value(value));
+}
+
+/// The line of `text` that `span` starts on, marked under, as TOML's own parse errors show it.
+fn excerpt(text: &str, span: Range<usize>) -> String {
+    let start = span.start.min(text.len());
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line = text[line_start..].lines().next().unwrap_or("");
+    let number = text[..start].matches('\n').count() + 1;
+    let column = text[line_start..start].chars().count() + 1;
+    let end = span.end.clamp(start, line_start + line.len());
+    let marks = text[start..end].chars().count().max(1);
+    let gutter = " ".repeat(number.to_string().len() + 1);
+    format!(
+        "TOML parse error at line {number}, column {column}\n{gutter}|\n{number} | {line}\n{gutter}| {}{}\n",
+        " ".repeat(column - 1),
+        "^".repeat(marks)
+    )
+}
