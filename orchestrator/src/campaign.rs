@@ -24,7 +24,7 @@ use std::time::Instant;
 use anyhow::Context;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Experiment, RunConfig, Sensor, TestSet};
+use crate::config::{ConfigLayers, Experiment, RunConfig, Sensor, TestSet};
 use crate::cosim::CosimBackend;
 use crate::episode::{Backend, EpisodeSpec, WorldResult};
 use crate::generalization::{self, Generalization};
@@ -185,20 +185,14 @@ impl CampaignSpec {
             .iter()
             .find(|e| e.experiment == run.experiment)
             .and_then(|e| e.config.as_deref());
-        let mut cfg = match file {
-            Some(path) => {
-                RunConfig::from_file_over_preset(path, Some(run.experiment), Some(run.sensor))?
-            }
-            None => RunConfig::preset(run.experiment, run.sensor),
-        };
-        cfg.pso.particles = self.particles;
-        cfg.pso.iterations = self.iterations;
-        cfg.pso.seed = self.seed + run.repetition as u64;
-        if let Some(w) = workers {
-            cfg.pso.workers = w;
-        }
-        cfg.test.worlds = self.test_worlds;
-        cfg.validate()?;
+        let cfg = ConfigLayers::preset(Some(run.experiment), Some(run.sensor))
+            .file(file)
+            .set("pso.particles", Some(self.particles))
+            .set("pso.iterations", Some(self.iterations))
+            .set("pso.seed", Some(self.seed + run.repetition as u64))
+            .set("pso.workers", workers)
+            .set("test.worlds", Some(self.test_worlds))
+            .resolve()?;
         Ok(cfg)
     }
 }

@@ -31,7 +31,7 @@
 //! - [`reproduction`] — the campaign's REPORT.md and figures;
 //! - [`probe`] — the in-air probe of the paper's Fig. 8;
 //! - [`replay`] — `evaluate --replay`: an episode in 3-D in one self-contained HTML page (three.js), PNG snapshots by headless Chromium;
-//! - [`bench`] — episodes/s and simulated s per wall s, for N workers.
+//! - [`bench`](mod@bench) — episodes/s and simulated s per wall s, for N workers.
 
 #![warn(missing_docs)]
 

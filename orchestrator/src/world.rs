@@ -146,8 +146,8 @@ pub enum WorldDistribution {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         course_m: Option<f64>,
     },
-    /// Slopes with a random angle and a random course (so a random slope length: the course
-    /// is the 1 m run-up, the slope and a 1.4 m run-out to the finish).
+    /// Slopes with a random angle and a random course (so a random slope length, laid out as
+    /// [`World::slope_layout`] says: the 1 m run-up, the slope, the run-out to the finish).
     Slope {
         /// Angle range, rad (paper: 0.3-0.5).
         angle_rad: [f64; 2],

@@ -1,6 +1,10 @@
 //! Worker threads: one [`Problem::Worker`] per thread, particles handed out from a shared
 //! queue (so a slow episode does not hold up the others), results put back by particle index
 //! (so the number of threads never changes the outcome).
+//!
+//! The solver evaluates a swarm only through [`with_workers`] and [`Evaluator::evaluate`]
+//! (`solver.rs`, `Solver::drive` and `Iterations::iterate`): the one place another way of
+//! spreading evaluations would go.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering};

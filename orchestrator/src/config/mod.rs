@@ -1,5 +1,5 @@
 //! The run configuration: experiment presets, a TOML file over them, command-line flags over
-//! that ([`layers`]), checked key by key ([`RunConfig::validate`]). The resolved configuration is
+//! that ([`ConfigLayers`]), checked key by key ([`RunConfig::validate`]). The resolved configuration is
 //! written to the run directory as `config.toml`, and a resumed run reads it back from there.
 
 mod layers;

@@ -128,6 +128,28 @@ mod tests {
                 finish: 13.9
             }
         );
+        // The paper's test slope is physics-ode's, moved to the start; any other course ends
+        // its slope 1.4 m before the finish.
+        let TerrainSpec::Slope { run_up, length, .. } = TerrainSpec::slope_test(0.3) else {
+            panic!()
+        };
+        let slope = |course_m| World::Slope {
+            angle_rad: 0.3,
+            course_m,
+        };
+        assert_eq!(
+            terrain_for(&slope(5.0), 0.0),
+            TerrainSpec::Slope {
+                angle: 0.3,
+                run_up,
+                length,
+                finish: 15.0
+            }
+        );
+        let TerrainSpec::Slope { length, .. } = terrain_for(&slope(4.4), 0.0) else {
+            panic!()
+        };
+        assert!((length - 2.0).abs() < 1e-12, "{length}");
         let TerrainSpec::Heightmap { length, .. } = terrain_for(
             &World::HeightMap {
                 h_max_m: 0.05,
