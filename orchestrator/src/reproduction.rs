@@ -332,21 +332,25 @@ fn slope_figures() -> Vec<Figure> {
 fn map_figures() -> Vec<Figure> {
     let mut rows = Vec::new();
     for (k, d) in [2.0, 2.6, 2.9].iter().enumerate() {
-        let target = (k == 0).then_some((true, 0.70));
-        rows.push(Figure::new(
-            &format!("success at {d} m, closed"),
-            paper_pct(paper::MAP_CLOSED[k]),
-            closed_success(k),
-            false,
-            target,
-        ));
-        rows.push(Figure::new(
-            &format!("success at {d} m, open"),
-            paper_pct(paper::MAP_OPEN[k]),
-            open_success(k),
-            false,
-            None,
-        ));
+        let sides = [
+            (
+                "closed",
+                paper::MAP_CLOSED[k],
+                closed_success(k),
+                (k == 0).then_some((true, 0.70)),
+            ),
+            ("open", paper::MAP_OPEN[k], open_success(k), None),
+        ];
+        for (side, paper_share, pick, target) in sides {
+            let name = format!("success at {d} m, {side}");
+            rows.push(Figure::new(
+                &name,
+                paper_pct(paper_share),
+                pick,
+                false,
+                target,
+            ));
+        }
     }
     rows.push(Figure::new(
         "better than open",
@@ -365,31 +369,38 @@ fn map_figures() -> Vec<Figure> {
     rows
 }
 
+/// A figure that is a relative change, closed over open loop: name, the paper's value, the
+/// (closed, open) pair, the target.
+type ChangeRow = (
+    &'static str,
+    String,
+    fn(&TestFigures) -> (f64, f64),
+    (bool, f64),
+);
+
 /// Flat ground's figures (paper III-B, Fig. 6) with their targets.
 fn flat_figures() -> Vec<Figure> {
-    vec![
-        Figure::new(
+    let changes: [ChangeRow; 3] = [
+        (
             "mean abs pitch change",
             paper_pct(paper::FLAT_PITCH),
-            change(|t| t.mean_abs_pitch),
-            true,
-            Some((false, -0.32)),
+            |t| t.mean_abs_pitch,
+            (false, -0.32),
         ),
-        Figure::new(
+        (
             "mean abs roll change",
             paper_pct(paper::FLAT_ROLL),
-            change(|t| t.mean_abs_roll),
-            true,
-            Some((false, -0.50)),
+            |t| t.mean_abs_roll,
+            (false, -0.50),
         ),
-        Figure::new(
-            "speed change",
-            "-".into(),
-            change(|t| t.speed_m_s),
-            true,
-            Some((true, -0.05)),
-        ),
-    ]
+        ("speed change", "-".into(), |t| t.speed_m_s, (true, -0.05)),
+    ];
+    changes
+        .into_iter()
+        .map(|(name, paper, pair, target)| {
+            Figure::new(name, paper, change(pair), true, Some(target))
+        })
+        .collect()
 }
 
 fn paper_rows(e: Experiment, sensor: Sensor, runs: &[RunData]) -> Vec<String> {

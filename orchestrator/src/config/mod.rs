@@ -635,6 +635,13 @@ mod tests {
         path
     }
 
+    /// The error of the file `name` holding `text` over the default preset.
+    fn file_error(name: &str, text: &str) -> String {
+        RunConfig::from_file_over_preset(&write(name, text), None, None)
+            .unwrap_err()
+            .to_string()
+    }
+
     #[test]
     fn the_gyro_preset_has_the_papers_378_parameters() {
         let c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
@@ -722,23 +729,14 @@ course_m = 2.0
 
     #[test]
     fn malformed_files_name_the_key_and_the_line() {
-        let path = write("typo.toml", "[pso]\npartcles = 20\n");
-        let e = RunConfig::from_file_over_preset(&path, None, None)
-            .unwrap_err()
-            .to_string();
+        let e = file_error("typo.toml", "[pso]\npartcles = 20\n");
         assert!(
             e.contains("partcles") && e.contains("particles") && e.contains("typo.toml"),
             "{e}"
         );
-        let path = write("type.toml", "[pso]\nparticles = \"many\"\n");
-        let e = RunConfig::from_file_over_preset(&path, None, None)
-            .unwrap_err()
-            .to_string();
+        let e = file_error("type.toml", "[pso]\nparticles = \"many\"\n");
         assert!(e.contains("line 2") && e.contains("particles"), "{e}");
-        let path = write("world.toml", "[[worlds]]\nkind = \"hill\"\n");
-        let e = RunConfig::from_file_over_preset(&path, None, None)
-            .unwrap_err()
-            .to_string();
+        let e = file_error("world.toml", "[[worlds]]\nkind = \"hill\"\n");
         assert!(e.contains("hill") && e.contains("slope"), "{e}");
         let e = RunConfig::from_file_over_preset(Path::new("/nonexistent/x.toml"), None, None)
             .unwrap_err();
@@ -747,13 +745,7 @@ course_m = 2.0
 
     #[test]
     fn an_unknown_nested_key_is_named_with_its_table_and_line() {
-        let path = write(
-            "nested.toml",
-            "[pso]\nparticles = 8\n\n[test.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_mm = [5.0, 5.0]\n",
-        );
-        let e = RunConfig::from_file_over_preset(&path, None, None)
-            .unwrap_err()
-            .to_string();
+        let e = file_error("nested.toml", "[pso]\nparticles = 8\n\n[test.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_mm = [5.0, 5.0]\n");
         assert!(
             e.contains("nested.toml")
                 && e.contains("unknown field `course_mm`")
@@ -766,13 +758,10 @@ course_m = 2.0
 
     #[test]
     fn a_wrong_type_is_named_with_its_key_and_line() {
-        let path = write(
+        let e = file_error(
             "wrong-type.toml",
             "experiment = \"flat\"\n[episode]\nduration_s = 4.0\nresample_solver = \"yes\"\n",
         );
-        let e = RunConfig::from_file_over_preset(&path, None, None)
-            .unwrap_err()
-            .to_string();
         assert!(
             e.contains("wrong-type.toml")
                 && e.contains("line 4")
@@ -780,10 +769,7 @@ course_m = 2.0
                 && e.contains("episode.resample_solver"),
             "{e}"
         );
-        let path = write("experiment-type.toml", "experiment = 3\n");
-        let e = RunConfig::from_file_over_preset(&path, None, None)
-            .unwrap_err()
-            .to_string();
+        let e = file_error("experiment-type.toml", "experiment = 3\n");
         assert!(e.contains("line 1") && e.contains("experiment"), "{e}");
     }
 
