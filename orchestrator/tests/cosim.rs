@@ -12,6 +12,7 @@ use orchestrator::config::{Experiment, RunConfig, Sensor};
 use orchestrator::cosim::fmu::{expected_guid, ControllerFmu, FmuError};
 use orchestrator::cosim::{CosimBackend, CosimController, CosimRunner, StepFailure};
 use orchestrator::episode::{Backend, EpisodeRunner, EpisodeSpec};
+use orchestrator::params_file;
 use orchestrator::rundir::RunDir;
 use orchestrator::training::Start;
 use orchestrator::world::World;
@@ -153,7 +154,7 @@ fn training_with_the_real_plant_is_identical_for_1_and_2_workers_and_after_resum
     assert_eq!(cfg.network.hidden, 4);
     cpg_feedback_controller::package::model_description_for(&cfg).unwrap();
     assert_eq!(
-        orchestrator::params_file::load_params(&one.join(RunDir::BEST_PARAMS)).unwrap(),
+        params_file::load_params(&one.join(RunDir::BEST_PARAMS)).unwrap(),
         a.best_params
     );
 }

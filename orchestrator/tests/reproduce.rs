@@ -12,7 +12,7 @@ use orchestrator::campaign::{
 };
 use orchestrator::config::{Experiment, Sensor, TestSet};
 use orchestrator::cosim::CosimBackend;
-use orchestrator::generalization::Generalization;
+use orchestrator::generalization::{self, Generalization};
 use orchestrator::progress::ProgressDisplay;
 use orchestrator::rundir::{load_json, RunDir};
 use support::TempDir;
@@ -146,13 +146,13 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
         .unwrap()
         .unwrap();
     let cfg = spec.run_config(&key, Some(2)).unwrap();
-    let worlds = orchestrator::generalization::test_worlds(&cfg, 3, test_seed(&spec));
+    let worlds = generalization::test_worlds(&cfg, 3, test_seed(&spec));
     assert_eq!(
         g.closed_loop.iter().map(|w| &w.world).collect::<Vec<_>>(),
         worlds.iter().collect::<Vec<_>>()
     );
     let params = chosen_params(&dir.run_dir(&key)).unwrap();
-    let again = orchestrator::generalization::evaluate_in_worlds(
+    let again = generalization::evaluate_in_worlds(
         &backend,
         &cfg.for_test_episodes(),
         &params,

@@ -12,6 +12,7 @@ use orchestrator::progress::ProgressDisplay;
 use orchestrator::rundir::RunDir;
 use orchestrator::training::{self, Start};
 use orchestrator::world::World;
+use orchestrator::{generalization, params_file, validation};
 use pso::RunStatus;
 use support::{read, train_in, FakeSimulation, TempDir};
 
@@ -80,7 +81,7 @@ fn a_run_fills_its_directory() {
     // best_params.json is the validation's choice: the first row of validation.csv, whose
     // validation fitness is the highest.
     assert_eq!(
-        orchestrator::params_file::load_params(&dir.join(RunDir::BEST_PARAMS)).unwrap(),
+        params_file::load_params(&dir.join(RunDir::BEST_PARAMS)).unwrap(),
         report.best_params
     );
     let validation = read(&dir, RunDir::VALIDATION);
@@ -91,8 +92,7 @@ fn a_run_fills_its_directory() {
         .collect();
     assert_eq!(scores.len(), 3, "{validation}");
     assert!(scores.iter().all(|&v| v <= scores[0]), "{validation}");
-    let archive =
-        orchestrator::validation::BestArchive::load(&dir.join(RunDir::BEST_HISTORY)).unwrap();
+    let archive = validation::BestArchive::load(&dir.join(RunDir::BEST_HISTORY)).unwrap();
     assert_eq!(archive.entries.last().unwrap().fitness, report.best_fitness);
 
     let svg = read(&dir, RunDir::PLOT);
@@ -214,11 +214,9 @@ fn a_broken_runner_stops_the_run_with_its_message_and_a_fall_does_not() {
         angle_rad: 0.4,
         course_m: 3.9,
     }];
-    let fell =
-        orchestrator::generalization::evaluate_in_worlds(&sim, &cfg, &params, &worlds, 0).unwrap();
+    let fell = generalization::evaluate_in_worlds(&sim, &cfg, &params, &worlds, 0).unwrap();
     params[0] = 0.0;
-    let walked =
-        orchestrator::generalization::evaluate_in_worlds(&sim, &cfg, &params, &worlds, 0).unwrap();
+    let walked = generalization::evaluate_in_worlds(&sim, &cfg, &params, &worlds, 0).unwrap();
     assert!(fell[0].fallen && !walked[0].fallen);
     assert!(
         fell[0].score.rho < 0.6 * walked[0].score.rho,
@@ -251,15 +249,9 @@ fn a_directory_with_a_run_is_not_overwritten() {
 #[test]
 fn held_out_tests_draw_the_papers_worlds_and_compare_with_the_open_loop() {
     let slope = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
-    let worlds = orchestrator::generalization::test_worlds(&slope, 50, 3);
-    assert_eq!(
-        worlds,
-        orchestrator::generalization::test_worlds(&slope, 50, 3)
-    );
-    assert_ne!(
-        worlds,
-        orchestrator::generalization::test_worlds(&slope, 50, 4)
-    );
+    let worlds = generalization::test_worlds(&slope, 50, 3);
+    assert_eq!(worlds, generalization::test_worlds(&slope, 50, 3));
+    assert_ne!(worlds, generalization::test_worlds(&slope, 50, 4));
     for w in &worlds {
         let World::Slope {
             angle_rad,
@@ -281,7 +273,7 @@ fn held_out_tests_draw_the_papers_worlds_and_compare_with_the_open_loop() {
         .chain(maps.validation_worlds())
         .map(|w| seed_of(&w))
         .collect();
-    for w in orchestrator::generalization::test_worlds(&maps, 100, maps.pso.seed) {
+    for w in generalization::test_worlds(&maps, 100, maps.pso.seed) {
         let World::HeightMap {
             h_max_m, course_m, ..
         } = w
@@ -297,7 +289,7 @@ fn held_out_tests_draw_the_papers_worlds_and_compare_with_the_open_loop() {
     // A vector at the fake optimum (0.3 everywhere, but params[1] tilts the trunk).
     let mut good = vec![0.3; cfg.parameter_count()];
     good[1] = 0.0;
-    let g = orchestrator::generalization::generalize(&sim, &cfg, &good, 10, 1).unwrap();
+    let g = generalization::generalize(&sim, &cfg, &good, 10, 1).unwrap();
     assert_eq!(g.closed_loop.len(), 10);
     assert_eq!(g.closed_at_least_open(), 1.0);
     assert!(g
@@ -322,19 +314,16 @@ fn validation_chooses_the_candidate_that_is_best_on_new_worlds() {
         ("far off".to_string(), 5.0, vec![-0.5; n]),
         ("good".to_string(), 1.0, vec![0.3; n]),
     ];
-    let scored = orchestrator::validation::validate_candidates(&sim, &cfg, candidates).unwrap();
+    let scored = validation::validate_candidates(&sim, &cfg, candidates).unwrap();
     assert_eq!(scored[0].source, "good");
     assert_eq!(scored.len(), 3);
     assert!(scored[0].validation_fitness > scored[1].validation_fitness);
     // One or two workers: the same scores, bit for bit.
     let mut one = cfg.clone();
     one.pso.workers = 1;
-    let again = orchestrator::validation::validate_candidates(
-        &sim,
-        &one,
-        vec![("good".to_string(), 1.0, vec![0.3; n])],
-    )
-    .unwrap();
+    let again =
+        validation::validate_candidates(&sim, &one, vec![("good".to_string(), 1.0, vec![0.3; n])])
+            .unwrap();
     assert_eq!(
         again[0].validation_fitness.to_bits(),
         scored[0].validation_fitness.to_bits()
