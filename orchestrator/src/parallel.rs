@@ -3,6 +3,11 @@
 //! a shared counter (episodes differ widely in length: falls end early), results put back by
 //! job index, so the answer never depends on the number of threads.
 //!
+//! Every list of episodes outside the PSO's own evaluations (validation, held-out tests,
+//! `evaluate_in_worlds`) runs through [`run_jobs`]; the PSO's evaluations run on the `pso`
+//! crate's worker pool, one [`run_one`] per world of a particle's evaluation
+//! ([`run_swarm`]).
+//!
 //! This is also the seam of the MPI layer: when this process is rank 0 of several, a
 //! [`Dispatcher`] is installed here ([`use_dispatcher`]) and job lists ([`run_jobs`]) and
 //! training runs ([`run_swarm`]) are spread over ranks x threads instead.
@@ -16,9 +21,9 @@ use pso::{PsoError, RunResult, Solver};
 
 use crate::config::RunConfig;
 use crate::distributed::Dispatcher;
-use crate::episode::{Backend, EpisodeRunner, EpisodeSpec};
+use crate::episode::{Backend, EpisodeRunner, EpisodeSpec, WorldResult};
 use crate::fitness::score;
-use crate::training::{TrainingProblem, WorldResult};
+use crate::training::TrainingProblem;
 use crate::world::World;
 
 /// One episode to run.
@@ -30,6 +35,20 @@ pub struct Job<'p> {
     pub world: World,
     /// The episode's seed (start offset, noise; the solver's too with `resample_solver`).
     pub seed: u64,
+}
+
+/// The jobs of `params` in `worlds`, episode `w` with seed `mix(seed, w)` (so a world's episode
+/// is the same whichever list of jobs it is part of).
+pub fn world_jobs<'p>(params: &'p [f64], worlds: &[World], seed: u64) -> Vec<Job<'p>> {
+    worlds
+        .iter()
+        .enumerate()
+        .map(|(w, world)| Job {
+            params,
+            world: world.clone(),
+            seed: pso::seed::mix(&[seed, w as u64]),
+        })
+        .collect()
 }
 
 /// Runs every job of `jobs` with the settings of `config` on `workers` threads (or the

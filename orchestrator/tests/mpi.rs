@@ -220,7 +220,7 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
     let dir = setup("stop");
     let whole = reference(&dir, "whole", 4);
     // SIGTERM to every rank (what SLURM sends), then resume on 3 ranks.
-    let mut job = running(&dir, "term");
+    let job = running(&dir, "term");
     let ranks = ranks_of(&job);
     assert_eq!(ranks.len(), 2, "{ranks:?}");
     for (pid, _) in &ranks {
@@ -236,7 +236,7 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
     assert_same_run(&whole, &dir.join("term"));
 
     // SIGUSR1 to mpirun (it forwards it to every rank), then resume on threads only.
-    let mut job = running(&dir, "usr1");
+    let job = running(&dir, "usr1");
     signal(job.id(), "USR1");
     let (code, out, err) = text(&job.wait_with_output().unwrap());
     assert_eq!(code, 130, "{out}\n{err}");
@@ -250,7 +250,7 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
 fn a_rank_that_dies_is_named_and_the_resumed_run_loses_nothing() {
     let dir = setup("death");
     let whole = reference(&dir, "whole", 4);
-    let mut job = running(&dir, "dead");
+    let job = running(&dir, "dead");
     let (victim, _) = *ranks_of(&job)
         .iter()
         .find(|(_, rank)| *rank == 1)

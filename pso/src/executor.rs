@@ -47,16 +47,3 @@ pub trait Executor {
     /// Evaluates every position of `batch`.
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError>;
 }
-
-/// The executor of a run with nothing left to evaluate (a resumed run already at its last
-/// iteration): starts no worker.
-pub(crate) struct Idle;
-
-impl Executor for Idle {
-    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError> {
-        unreachable!(
-            "a finished run evaluated iteration {} again",
-            batch.iteration
-        )
-    }
-}

@@ -1,6 +1,9 @@
 //! Worker threads, the built-in [`Executor`]: one [`Problem::Worker`] per thread, particles
 //! handed out from a shared queue (so a slow episode does not hold up the others), results put
 //! back by particle index (so the number of threads never changes the outcome).
+//!
+//! The solver evaluates a swarm only through an [`Executor`] (`solver.rs`,
+//! `Iterations::iterate`); [`with_threads`] is the one it makes itself.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -83,6 +86,31 @@ impl Executor for Threads<'_> {
 }
 
 impl Threads<'_> {
+    /// Waits for every worker's first message: each must exist before the first particle is
+    /// handed out, so that a broken setup fails at once with the worker's own error (the first
+    /// one, when several fail).
+    fn handshake(&mut self, workers: usize) -> Option<PsoError> {
+        let mut start_error = None;
+        for _ in 0..workers {
+            match self.results.recv().expect("workers answer the handshake") {
+                (_, Message::Ready) => {}
+                (worker, Message::StartFailed(source)) => {
+                    start_error.get_or_insert(PsoError::WorkerStart { worker, source });
+                }
+                (worker, Message::Panicked { message, .. }) => {
+                    start_error.get_or_insert(PsoError::WorkerPanic {
+                        worker,
+                        iteration: None,
+                        particle: None,
+                        message,
+                    });
+                }
+                (_, Message::Done { .. }) => unreachable!("no job was sent yet"),
+            }
+        }
+        start_error
+    }
+
     fn fail(&mut self, error: PsoError) -> PsoError {
         // Queued jobs are skipped, and dropping the sender lets idle workers exit.
         self.abort.store(true, Ordering::SeqCst);
@@ -122,30 +150,7 @@ where
             results: res_rx,
             abort: &abort,
         };
-        // Handshake: every worker must exist before the first particle is handed out, so that a
-        // broken setup fails at once with the worker's own error.
-        let mut start_error = None;
-        for _ in 0..workers {
-            match evaluator
-                .results
-                .recv()
-                .expect("workers answer the handshake")
-            {
-                (_, Message::Ready) => {}
-                (worker, Message::StartFailed(source)) => {
-                    start_error.get_or_insert(PsoError::WorkerStart { worker, source });
-                }
-                (worker, Message::Panicked { message, .. }) => {
-                    start_error.get_or_insert(PsoError::WorkerPanic {
-                        worker,
-                        iteration: None,
-                        particle: None,
-                        message,
-                    });
-                }
-                (_, Message::Done { .. }) => unreachable!("no job was sent yet"),
-            }
-        }
+        let start_error = evaluator.handshake(workers);
         let result = match start_error {
             Some(e) => Err(evaluator.fail(e)),
             None => body(&mut evaluator),

@@ -8,7 +8,7 @@ use std::time::Instant;
 use crate::checkpoint::{Checkpoint, RunFingerprint};
 use crate::config::{PsoConfig, SearchSpace};
 use crate::error::PsoError;
-use crate::executor::{Batch, Evaluated, Executor, Idle};
+use crate::executor::{Batch, Evaluated, Executor};
 use crate::observer::{IterationStats, Observer, Progress, RunStart};
 use crate::pool::with_threads;
 use crate::problem::Problem;
@@ -120,7 +120,7 @@ impl<'o> Solver<'o> {
     /// Runs from a fresh swarm, every batch evaluated by `executor`.
     pub fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, PsoError> {
         let state = SwarmState::initial(&self.config, &self.space);
-        self.drive(executor, state)
+        self.drive(state, |iterations, state| iterations.run(executor, state))
     }
 
     /// Continues the run saved in `checkpoint` (which must match this solver's settings; only
@@ -142,9 +142,10 @@ impl<'o> Solver<'o> {
         checkpoint: &Path,
     ) -> Result<RunResult, PsoError> {
         let state = self.restore(checkpoint)?;
-        self.drive(executor, state)
+        self.drive(state, |iterations, state| iterations.run(executor, state))
     }
 
+    /// The state saved in `checkpoint`, checked against this solver's settings.
     fn restore(&mut self, checkpoint: &Path) -> Result<SwarmState, PsoError> {
         let saved = Checkpoint::load(checkpoint)?;
         saved.check_matches(checkpoint, &self.fingerprint())?;
@@ -160,30 +161,29 @@ impl<'o> Solver<'o> {
         Ok(saved.state)
     }
 
-    /// Drives `state` on worker threads, started only when there is something to evaluate.
+    /// Drives `state` on worker threads (started only when there is something to evaluate).
     fn on_threads<P: Problem>(
         &mut self,
         problem: &P,
         state: SwarmState,
     ) -> Result<RunResult, PsoError> {
-        if state.next_iteration >= self.config.iterations {
-            return self.drive(&mut Idle, state);
-        }
         let workers = self.config.workers.min(self.config.particles);
-        with_threads(problem, workers, |threads| self.drive(threads, state))
+        self.drive(state, |iterations, state| {
+            with_threads(problem, workers, |threads| iterations.run(threads, state))
+        })
     }
 
+    /// Tells the observers, runs the iterations left with `iterate` (skipped when none are),
+    /// and tells the observers how it ended.
     fn drive(
         &mut self,
-        executor: &mut dyn Executor,
         mut state: SwarmState,
+        iterate: impl FnOnce(&mut Iterations<'_, 'o>, &mut SwarmState) -> Result<RunStatus, PsoError>,
     ) -> Result<RunResult, PsoError> {
-        let started = Instant::now();
-        let start_iteration = state.next_iteration;
         let start = RunStart {
             config: &self.config,
             space: &self.space,
-            start_iteration,
+            start_iteration: state.next_iteration,
             history: &state.history,
         };
         for o in &mut self.observers {
@@ -192,47 +192,19 @@ impl<'o> Solver<'o> {
                 source,
             })?;
         }
-        let fingerprint = self.fingerprint();
-        let (config, space, observers) = (&self.config, &self.space, &mut self.observers);
-        let (checkpoint, stop) = (self.checkpoint.as_deref(), self.stop.as_deref());
         let mut status = RunStatus::Finished;
-        while state.next_iteration < config.iterations {
-            let it = state.next_iteration;
-            let (fitness, aux) = evaluate_iteration(executor, config, &mut state)?;
-            let stats = state
-                .absorb_with_aux(&fitness, &aux, config.direction)?
-                .clone();
-            // Moving right away (also after the last iteration) makes the checkpoint a state
-            // that starts with an evaluation, and lets a run be extended.
-            state.advance(config, space);
-            if let Some(path) = checkpoint {
-                // Cloning the state to write it keeps the borrow simple; a checkpoint is rare
-                // next to the evaluations it protects.
-                Checkpoint::new(fingerprint.clone(), state.clone()).save(path)?;
-            }
-            let progress = Progress {
-                stats: &stats,
-                total_iterations: config.iterations,
-                start_iteration,
-                elapsed: started.elapsed(),
-                best_position: state.best_position(),
+        if state.next_iteration < self.config.iterations {
+            let mut iterations = Iterations {
+                fingerprint: self.fingerprint(),
+                config: &self.config,
+                space: &self.space,
+                observers: &mut self.observers,
+                checkpoint: self.checkpoint.as_deref(),
+                stop: self.stop.as_deref(),
+                started: Instant::now(),
+                start_iteration: state.next_iteration,
             };
-            for o in observers.iter_mut() {
-                o.on_iteration(&progress)
-                    .map_err(|source| PsoError::Observer {
-                        iteration: Some(it),
-                        source,
-                    })?;
-            }
-            if stop.is_some_and(|f| f.load(Ordering::SeqCst))
-                && state.next_iteration < config.iterations
-            {
-                log::info!("stop requested: stopping after iteration {it}");
-                status = RunStatus::Stopped {
-                    next_iteration: state.next_iteration,
-                };
-                break;
-            }
+            status = iterate(&mut iterations, &mut state)?;
         }
         let result = RunResult {
             status,
@@ -252,6 +224,83 @@ impl<'o> Solver<'o> {
     }
 }
 
+/// The iterations of one session of a run, with the solver's settings borrowed.
+struct Iterations<'s, 'o> {
+    config: &'s PsoConfig,
+    space: &'s SearchSpace,
+    fingerprint: RunFingerprint,
+    observers: &'s mut Vec<Box<dyn Observer + 'o>>,
+    checkpoint: Option<&'s Path>,
+    stop: Option<&'s AtomicBool>,
+    started: Instant,
+    start_iteration: usize,
+}
+
+impl Iterations<'_, '_> {
+    /// Iterates until the configured count, or until a stop is requested.
+    fn run(
+        &mut self,
+        executor: &mut dyn Executor,
+        state: &mut SwarmState,
+    ) -> Result<RunStatus, PsoError> {
+        while state.next_iteration < self.config.iterations {
+            let stats = self.iterate(executor, state)?;
+            self.notify(state, &stats)?;
+            if self.stop.is_some_and(|f| f.load(Ordering::SeqCst))
+                && state.next_iteration < self.config.iterations
+            {
+                log::info!(
+                    "stop requested: stopping after iteration {}",
+                    stats.iteration
+                );
+                return Ok(RunStatus::Stopped {
+                    next_iteration: state.next_iteration,
+                });
+            }
+        }
+        Ok(RunStatus::Finished)
+    }
+
+    /// One iteration: evaluate, update the bests, move the swarm, write the checkpoint.
+    fn iterate(
+        &self,
+        executor: &mut dyn Executor,
+        state: &mut SwarmState,
+    ) -> Result<IterationStats, PsoError> {
+        let (fitness, aux) = evaluate_iteration(executor, self.config, state)?;
+        let stats = state
+            .absorb_with_aux(&fitness, &aux, self.config.direction)?
+            .clone();
+        // Moving right away (also after the last iteration) makes the checkpoint a state that
+        // starts with an evaluation, and lets a run be extended.
+        state.advance(self.config, self.space);
+        if let Some(path) = self.checkpoint {
+            // Cloning the state to write it keeps the borrow simple; a checkpoint is rare next
+            // to the evaluations it protects.
+            Checkpoint::new(self.fingerprint.clone(), state.clone()).save(path)?;
+        }
+        Ok(stats)
+    }
+
+    /// Shows the iteration to every observer.
+    fn notify(&mut self, state: &SwarmState, stats: &IterationStats) -> Result<(), PsoError> {
+        let progress = Progress {
+            stats,
+            total_iterations: self.config.iterations,
+            start_iteration: self.start_iteration,
+            elapsed: self.started.elapsed(),
+            best_position: state.best_position(),
+        };
+        for o in self.observers.iter_mut() {
+            o.on_iteration(&progress)
+                .map_err(|source| PsoError::Observer {
+                    iteration: Some(stats.iteration),
+                    source,
+                })?;
+        }
+        Ok(())
+    }
+}
 /// Evaluates iteration `state.next_iteration` on `executor`: the positions, and with
 /// noise-resistant PSO the personal bests in the same batch (particle indices n..2n, so their
 /// episodes have seeds of their own), folded into the bests here. Returns the positions'

@@ -18,8 +18,8 @@ use std::time::{Duration, Instant};
 
 use crate::config::RunConfig;
 use crate::cosim::CosimBackend;
+use crate::episode::WorldResult;
 use crate::parallel::Job;
-use crate::training::WorldResult;
 
 use super::work::{ConfigId, Outcome, Work, WorkRunner};
 

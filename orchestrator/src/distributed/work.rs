@@ -11,9 +11,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::RunConfig;
 use crate::cosim::{CosimBackend, CosimRunner};
+use crate::episode::WorldResult;
 use crate::fitness::EpisodeScore;
 use crate::parallel::{run_one, Job};
-use crate::training::{particle_fitness, WorldResult};
+use crate::training::particle_fitness;
 use crate::world::World;
 
 /// A configuration registered with the dispatcher; work items name theirs by this id, and a
