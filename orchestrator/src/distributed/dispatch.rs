@@ -142,7 +142,8 @@ impl Dispatcher {
         remote: &[RankSlots],
         schedule: Schedule,
     ) -> Self {
-        let mut slots = vec![0..local_threads];
+        let mut slots: Vec<Range<usize>> = Vec::with_capacity(remote.len() + 1);
+        slots.push(0..local_threads);
         for r in remote {
             let start = slots.last().map_or(0, |s| s.end);
             slots.push(start..start + r.threads);
