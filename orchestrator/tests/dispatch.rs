@@ -75,10 +75,7 @@ fn a_worker_that_cannot_run_fails_the_list_naming_itself() {
     let jobs = world_jobs(&params, &config().validation_worlds(), 1);
     let d = Dispatcher::new(backend, 2, &[], Schedule::Dynamic);
     let e = format!("{:#}", d.run_jobs(&cfg, &jobs).unwrap_err());
-    assert!(
-        e.contains("rank 0, thread") && e.contains("flow_regions"),
-        "{e}"
-    );
+    assert!(e.contains("rank 0, thread") && e.contains("K = 3"), "{e}");
     // The dispatcher is still usable afterwards.
     assert_eq!(d.run_jobs(&config(), &jobs).unwrap().len(), jobs.len());
 }
