@@ -5,7 +5,7 @@
 //! about +y (y points left, so positive = nose DOWN), yaw about +z (positive = turning left).
 //! Angles travel as a [`Vector`] `(roll, pitch, yaw)`.
 
-use crate::math::{Rotation, Vector};
+use crate::math::{Point, Pose, Rotation, Vector};
 
 /// Roll, pitch, yaw (rad) of a body-to-world rotation: the inverse of
 /// [`rotation_from_roll_pitch_yaw`] for |pitch| < pi/2.
@@ -23,6 +23,11 @@ pub fn roll_pitch_yaw(r: &Rotation) -> Vector {
 /// The body-to-world rotation of roll, pitch, yaw (rad): `Rz(yaw) Ry(pitch) Rx(roll)`.
 pub fn rotation_from_roll_pitch_yaw(rpy: &Vector) -> Rotation {
     Rotation::from_euler_angles(rpy.x, rpy.y, rpy.z)
+}
+
+/// The pose at `position` with the attitude roll, pitch, yaw `rpy` (rad).
+pub fn pose_from_roll_pitch_yaw(position: &Point, rpy: &Vector) -> Pose {
+    Pose::from_parts(position.coords.into(), rotation_from_roll_pitch_yaw(rpy))
 }
 
 /// Body-frame angular velocity (rad/s) of a Z-Y-X attitude `rpy` changing at `rpy_rate`

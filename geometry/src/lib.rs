@@ -20,7 +20,9 @@ pub mod attitude;
 pub mod ground;
 pub mod math;
 
-pub use attitude::{body_rate, roll_pitch_yaw, rotation_from_roll_pitch_yaw};
+pub use attitude::{
+    body_rate, pose_from_roll_pitch_yaw, roll_pitch_yaw, rotation_from_roll_pitch_yaw,
+};
 pub use ground::{Ground, HeightGrid, Plane, Profile, SurfaceError, TriangleMesh};
 pub use math::{Isometry, Orientation, Point, Pose, Real, Rotation, Vector};
 /// nalgebra itself, for what the aliases do not name (`Unit`, `Translation3`, ...).

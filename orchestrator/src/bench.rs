@@ -64,7 +64,7 @@ pub fn run<B: Backend>(
                     let mut sim = 0.0;
                     for e in (w..episodes).step_by(workers) {
                         let spec = EpisodeSpec::from_config(config, e as u64);
-                        sim += runner.run(params, world, &spec)?.recording.duration_s;
+                        sim += runner.run(params, world, &spec)?.recording.duration_s();
                     }
                     Ok(sim)
                 })

@@ -8,20 +8,19 @@
 //! experiment's fitness is the distance alone). A particle's fitness is the mean of `F` over
 //! the worlds it is evaluated in.
 
+use physics_ode::AttitudeIntegral;
 use serde::{Deserialize, Serialize};
 
 /// Accumulates an episode's samples: the master calls [`EpisodeRecorder::record`] once per
 /// control step.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EpisodeRecorder {
-    /// Simulated time recorded, s (tau).
-    pub duration_s: f64,
+    /// Simulated time recorded (tau) and the integrals of |pitch| and |roll| over it: the
+    /// attitude measure of Eq. (20)-(21), physics-ode's one definition.
+    #[serde(flatten)]
+    pub attitude: AttitudeIntegral,
     /// Forward distance from the start at the last sample, m.
     pub distance_m: f64,
-    /// Integral of |pitch| over time, rad s.
-    pub pitch_integral: f64,
-    /// Integral of |roll| over time, rad s.
-    pub roll_integral: f64,
     /// Samples taken in.
     pub samples: u64,
     /// A non-finite sample arrived (an exploding simulation): it and everything after it were
@@ -36,8 +35,7 @@ impl EpisodeRecorder {
     }
 
     /// Takes in one control step of length `dt` s, ending with the trunk `forward_m` m ahead of
-    /// its start (along the course) at `pitch_rad`, `roll_rad`. The integrals use the rectangle
-    /// rule on the step's end values, exact enough at the 6 ms control step.
+    /// its start (along the course) at `pitch_rad`, `roll_rad` ([`AttitudeIntegral::add`]).
     pub fn record(&mut self, dt: f64, forward_m: f64, pitch_rad: f64, roll_rad: f64) {
         if self.diverged {
             return;
@@ -53,29 +51,24 @@ impl EpisodeRecorder {
             self.diverged = true;
             return;
         }
-        self.duration_s += dt;
+        self.attitude.add(dt, pitch_rad, roll_rad);
         self.distance_m = forward_m;
-        self.pitch_integral += pitch_rad.abs() * dt;
-        self.roll_integral += roll_rad.abs() * dt;
         self.samples += 1;
+    }
+
+    /// Simulated time recorded, s (tau).
+    pub fn duration_s(&self) -> f64 {
+        self.attitude.duration_s
     }
 
     /// Mean |pitch| over the episode, rad (0 for an empty episode).
     pub fn mean_abs_pitch(&self) -> f64 {
-        mean(self.pitch_integral, self.duration_s)
+        self.attitude.mean_abs_pitch()
     }
 
     /// Mean |roll| over the episode, rad (0 for an empty episode).
     pub fn mean_abs_roll(&self) -> f64 {
-        mean(self.roll_integral, self.duration_s)
-    }
-}
-
-fn mean(integral: f64, duration: f64) -> f64 {
-    if duration > 0.0 {
-        integral / duration
-    } else {
-        0.0
+        self.attitude.mean_abs_roll()
     }
 }
 
@@ -169,7 +162,7 @@ pub fn score(
         fitness: rho * theta_pitch * theta_roll,
         mean_abs_pitch: mp,
         mean_abs_roll: mr,
-        duration_s: recording.duration_s,
+        duration_s: recording.duration_s(),
         finished,
     }
 }
@@ -223,8 +216,8 @@ mod tests {
     #[test]
     fn constant_angles_give_hand_computed_thetas() {
         let r = constant_episode();
-        assert!((r.duration_s - 2.0).abs() < 1e-12);
-        assert!((r.pitch_integral - 0.2).abs() < 1e-12);
+        assert!((r.duration_s() - 2.0).abs() < 1e-12);
+        assert!((r.attitude.pitch_integral - 0.2).abs() < 1e-12);
         let s = score(&r, None, BETA1);
         // Theta_P = 1 / (1 + 0.2 / 2) = 1/1.1; Theta_R = 1 / 1.25 = 0.8.
         assert!((s.theta_pitch - 1.0 / 1.1).abs() < 1e-12);

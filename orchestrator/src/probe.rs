@@ -19,6 +19,7 @@
 use anyhow::{bail, Context};
 use controller::cpg::{FEEDBACK_NAMES, STATE_NAMES, STATE_PER_LEG};
 use controller::{Controller, ControllerConfig, Feedback, Leg, JOINTS};
+use physics_ode::geometry::Vector;
 use physics_ode::{
     HeldPose, Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec, TrunkHold,
 };
@@ -276,8 +277,8 @@ fn held_plant(spec: &ProbeSpec) -> anyhow::Result<Plant> {
     plant.hold_trunk(TrunkHold::path(move |t| {
         let (pitch, rate) = profile.pitch_at(t);
         HeldPose {
-            rpy_rate: [0.0, rate, 0.0],
-            ..HeldPose::at_rest(position, [0.0, pitch, yaw])
+            rpy_rate: Vector::new(0.0, rate, 0.0),
+            ..HeldPose::at_rest(position, Vector::new(0.0, pitch, yaw))
         }
     }));
     Ok(plant)
@@ -288,7 +289,7 @@ fn held_plant(spec: &ProbeSpec) -> anyhow::Result<Plant> {
 fn network_inputs(cfg: &ControllerConfig, obs: &Observation, out: &mut Vec<f64>) {
     out.clear();
     if cfg.network.inputs.gyro {
-        out.extend_from_slice(&obs.gyro);
+        out.extend_from_slice(obs.gyro.as_slice());
     }
     out.resize(cfg.network.inputs.len(), 0.0);
 }
@@ -298,7 +299,7 @@ fn sample(obs: &Observation, c: &Controller, state: &[f64], commands: [f64; 12])
     ProbeSample {
         t: obs.time,
         pitch: obs.rpy[1],
-        gyro: obs.gyro,
+        gyro: obs.gyro.into(),
         feedback: *c.feedback(),
         cpg: std::array::from_fn(|leg| CPG_RECORDED.map(|i| state[leg * STATE_PER_LEG + i])),
         commands,
@@ -349,7 +350,7 @@ pub fn run_probe(
         c.step(h, &inputs, true)
             .with_context(|| format!("in-air probe: controller at t = {:.3} s", obs.time))?;
         trace.samples.push(sample(&obs, &c, &state, targets));
-        plant.set_targets(&targets);
+        plant.set_targets(targets.into());
         plant.advance(h);
         obs = plant.observe();
         check_in_air(&obs, spec)?;

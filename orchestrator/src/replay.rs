@@ -35,6 +35,7 @@ pub mod browser;
 use std::path::Path;
 
 use anyhow::Context;
+use physics_ode::geometry::{Ground, HeightGrid, Profile};
 use physics_ode::{
     BodyPose, BodyShape, CameraSpec, FallReason, Observation, Plant, Status, Terrain, TextureSpec,
 };
@@ -98,7 +99,14 @@ pub struct Frame {
 impl Frame {
     /// Whether every pose and angle is finite.
     pub fn is_finite(&self) -> bool {
-        self.bodies.iter().all(BodyPose::is_finite)
+        let finite = |b: &BodyPose| {
+            b.translation
+                .vector
+                .iter()
+                .chain(b.rotation.coords.iter())
+                .all(|x| x.is_finite())
+        };
+        self.bodies.iter().all(finite)
             && self.rpy.iter().all(|x| x.is_finite())
             && self.distance.is_finite()
     }
@@ -182,8 +190,8 @@ impl TrackRecorder {
             time: obs.time,
             bodies: plant.body_poses(),
             contacts: obs.contacts,
-            rpy: obs.rpy,
-            distance: obs.position[0] - scene.start_x,
+            rpy: obs.rpy.into(),
+            distance: obs.position.x - scene.start_x,
         });
         self.status = obs.status.clone();
     }
@@ -237,7 +245,7 @@ impl TrackEnd {
             .iter()
             .rev()
             .find(|f| f.is_finite())
-            .map_or([0.0; 3], |f| f.bodies[0].position);
+            .map_or([0.0; 3], |f| f.bodies[0].translation.vector.into());
         let note = outcome.note.clone();
         let exploded = matches!(
             status,
@@ -460,8 +468,8 @@ fn track_data(t: &Track) -> serde_json::Value {
     let poses = || shown.iter().flat_map(|f| f.bodies.iter());
     let quaternions: Vec<u8> = poses()
         .flat_map(|b| {
-            let [w, x, y, z] = b.quaternion;
-            [x, y, z, w]
+            let q = b.rotation;
+            [q.i, q.j, q.k, q.w]
         })
         .flat_map(|q| (((q.clamp(-1.0, 1.0)) * 32767.0).round() as i16).to_le_bytes())
         .collect();
@@ -486,7 +494,7 @@ fn track_data(t: &Track) -> serde_json::Value {
         "bodies": bodies,
         // Times are the frames' own, also for replaced frames (time goes on).
         "times": b64_f32(t.frames.iter().map(|f| f.time)),
-        "positions": b64_f32(poses().flat_map(|b| b.position)),
+        "positions": b64_f32(poses().flat_map(|b| b.translation.vector.iter().copied())),
         "quaternions": base64(&quaternions),
         "contacts": base64(&contacts),
         "pitch_deg": deg(1),
@@ -517,7 +525,7 @@ fn region(r: &Replay) -> [f64; 4] {
         .iter()
         .flat_map(|t| &t.frames)
         .filter(|f| f.is_finite());
-    for p in finite.map(|f| f.bodies[0].position) {
+    for p in finite.map(|f| f.bodies[0].translation.vector) {
         b = [
             b[0].min(p[0]),
             b[1].min(p[1]),
@@ -605,72 +613,36 @@ fn bake_texture(spec: &TextureSpec, region: [f64; 4], texel: f64, w: usize, h: u
 
 /// The drawn ground over `region`: vertices (x, y, z), triangles (counter-clockwise from above),
 /// and the height of a plain plane drawn around it (flat ground and height maps, whose ground
-/// outside the grid is z = 0; none for slopes).
-fn ground_mesh(t: &Terrain, region: [f64; 4]) -> (Vec<f64>, Vec<u32>, Option<f64>) {
-    match t.height_grid() {
-        Some(g) => {
-            let (v, i) = grid_mesh(g, region);
+/// outside the grid is z = 0; none for slopes). The triangles are the terrain's own (the
+/// geometry crate's meshes of its ground).
+fn ground_mesh(t: &Terrain, r: [f64; 4]) -> (Vec<f64>, Vec<u32>, Option<f64>) {
+    let strip = |p: &Profile| p.mesh(r[0], r[2], r[1], r[3]).into_buffers();
+    match t.ground() {
+        Ground::Grid(g) => {
+            let (v, i) = grid_mesh(g, r).into_buffers();
             (v, i, Some(-0.0005))
         }
-        None => {
-            let profile = t.profile().expect("flat and slope worlds have a profile");
-            let (v, i) = profile_mesh(&profile, t, region);
-            (v, i, t.is_plane().then_some(-0.0005))
+        Ground::Profile(p) => {
+            let (v, i) = strip(p);
+            (v, i, None)
+        }
+        Ground::Plane(plane) => {
+            let flat = Profile::new(vec![(r[0], plane.z)]).expect("one finite point is a profile");
+            let (v, i) = strip(&flat);
+            (v, i, Some(plane.z - 0.0005))
         }
     }
 }
 
-/// A strip from the region's start to its end with a node at every kink of the profile
-/// (exactly the collision surface, which is constant in y).
-fn profile_mesh(profile: &[(f64, f64)], t: &Terrain, r: [f64; 4]) -> (Vec<f64>, Vec<u32>) {
-    let mut xs = vec![r[0]];
-    xs.extend(
-        profile
-            .iter()
-            .map(|p| p.0)
-            .filter(|&x| x > r[0] && x < r[2]),
-    );
-    xs.push(r[2]);
-    let mut v = Vec::new();
-    for &x in &xs {
-        let z = t.height_at(x, 0.0);
-        v.extend_from_slice(&[x, r[1], z, x, r[3], z]);
-    }
-    let mut idx = Vec::new();
-    for k in 0..xs.len() as u32 - 1 {
-        let (a, b, c, d) = (2 * k, 2 * k + 2, 2 * k + 3, 2 * k + 1);
-        idx.extend_from_slice(&[a, b, c, a, c, d]);
-    }
-    (v, idx)
-}
-
-/// The height grid's nodes and triangles (its own split of each cell) within the region, whole
-/// cells.
-fn grid_mesh(g: &physics_ode::HeightGrid, r: [f64; 4]) -> (Vec<f64>, Vec<u32>) {
+/// The height grid's cells within the region, whole cells.
+fn grid_mesh(g: &HeightGrid, r: [f64; 4]) -> physics_ode::geometry::TriangleMesh {
     let span = |lo: f64, hi: f64, o: f64, n: usize| {
-        let a = (((lo - o) / g.spacing).floor().max(0.0) as usize).min(n - 2);
-        let b = (((hi - o) / g.spacing).ceil().max(0.0) as usize).clamp(a + 1, n - 1);
-        (a, b)
+        let a = (((lo - o) / g.spacing()).floor().max(0.0) as usize).min(n - 2);
+        let b = (((hi - o) / g.spacing()).ceil().max(0.0) as usize).clamp(a + 1, n - 1);
+        a..=b
     };
-    let (ix0, ix1) = span(r[0], r[2], g.x0, g.nx);
-    let (iy0, iy1) = span(r[1], r[3], g.y0, g.ny);
-    let (nx, ny) = (ix1 - ix0 + 1, iy1 - iy0 + 1);
-    let mut v = Vec::with_capacity(3 * nx * ny);
-    for iy in iy0..=iy1 {
-        for ix in ix0..=ix1 {
-            let (x, y) = (g.x0 + ix as f64 * g.spacing, g.y0 + iy as f64 * g.spacing);
-            v.extend_from_slice(&[x, y, g.heights[iy * g.nx + ix]]);
-        }
-    }
-    let id = |ix: usize, iy: usize| (iy * nx + ix) as u32;
-    let mut t = Vec::with_capacity(6 * (nx - 1) * (ny - 1));
-    for iy in 0..ny - 1 {
-        for ix in 0..nx - 1 {
-            t.extend_from_slice(&[id(ix, iy), id(ix + 1, iy), id(ix + 1, iy + 1)]);
-            t.extend_from_slice(&[id(ix, iy), id(ix + 1, iy + 1), id(ix, iy + 1)]);
-        }
-    }
-    (v, t)
+    let (x0, y0) = g.origin();
+    g.mesh_of_nodes(span(r[0], r[2], x0, g.nx()), span(r[1], r[3], y0, g.ny()))
 }
 
 #[cfg(test)]

@@ -173,7 +173,7 @@ fn falls_end_the_episode_and_are_scored() {
     let spec = EpisodeSpec::from_config(&cfg, 3);
     let out = runner.run(&open, &steep, &spec).unwrap();
     assert!(out.fallen, "{out:?}");
-    assert!(out.recording.duration_s < 6.0);
+    assert!(out.recording.duration_s() < 6.0);
     let note = out.note.unwrap();
     assert!(note.contains(" at t = "), "{note}");
     // The finish line ends an episode as success: flat ground, a 0.5 m course.
@@ -183,7 +183,7 @@ fn falls_end_the_episode_and_are_scored() {
     let out = runner.run(&open, &short, &spec).unwrap();
     let s = orchestrator::fitness::score(&out.recording, short.finish_m(), cfg.fitness);
     assert!(!out.fallen && s.finished && s.rho == 0.5, "{out:?}");
-    assert!(out.recording.duration_s < 5.0);
+    assert!(out.recording.duration_s() < 5.0);
 }
 
 /// A controller that diverges, breaks, or sends NaN after `after` steps.
@@ -236,7 +236,7 @@ fn a_diverging_controller_or_nan_targets_fall_and_a_broken_one_is_an_error() {
     let out = r.run(&params, &world, &spec).unwrap();
     assert!(out.fallen, "{out:?}");
     assert!(out.note.unwrap().contains("not finite"));
-    assert!(out.recording.duration_s < 0.31 + 1e-9);
+    assert!(out.recording.duration_s() < 0.31 + 1e-9);
     let mut r = CosimRunner::with_controller(&backend, faulty(1));
     let e = r.run(&params, &world, &spec).unwrap_err();
     assert!(e.to_string().contains("broken (test)"));

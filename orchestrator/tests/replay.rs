@@ -223,8 +223,8 @@ fn the_replay_loads_cleanly_draws_the_trunk_where_the_trajectory_says_and_the_sl
     let (track, scene) = open_loop_track(&world, 4.0, "closed loop", replay::CLOSED_LOOP_COLOR);
     let (t1, t2) = (0.5, 3.5);
     let (p1, p2) = (
-        track.frame_at(t1).bodies[0].position,
-        track.frame_at(t2).bodies[0].position,
+        track.frame_at(t1).bodies[0].translation.vector,
+        track.frame_at(t2).bodies[0].translation.vector,
     );
     assert!(
         p2[0] - p1[0] > 0.5,
@@ -261,7 +261,7 @@ fn the_replay_loads_cleanly_draws_the_trunk_where_the_trajectory_says_and_the_sl
         played > t1 + 1.0,
         "playing moved the time from {t1} s to {played} s only"
     );
-    let (q1, q2) = (view.project(p1), view.project(p2));
+    let (q1, q2) = (view.project(p1.into()), view.project(p2.into()));
     assert!(
         (q2.0 - q1.0).abs() > 120.0,
         "{q1:?} {q2:?}: the test needs the trunk to move"
@@ -292,7 +292,7 @@ fn non_finite_copy(track: &Track, world: &World) -> Track {
     broken.color = replay::OPEN_LOOP_COLOR.into();
     let half = broken.frames.len() / 2;
     for f in &mut broken.frames[half..] {
-        f.bodies[0].position = [f64::NAN; 3];
+        f.bodies[0].translation.vector.fill(f64::NAN);
         f.rpy[1] = f64::INFINITY;
     }
     let outcome = orchestrator::episode::EpisodeOutcome {
@@ -305,7 +305,7 @@ fn non_finite_copy(track: &Track, world: &World) -> Track {
     assert_eq!(broken.end.time, broken.frames[half].time);
     assert_eq!(
         broken.end.position,
-        broken.frames[half - 1].bodies[0].position
+        <[f64; 3]>::from(broken.frames[half - 1].bodies[0].translation.vector)
     );
     broken
 }

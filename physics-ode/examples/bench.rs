@@ -11,7 +11,7 @@
 mod common;
 
 use common::*;
-use physics_ode::{Plant, PlantConfig, RobotSpec, Status, TerrainSpec};
+use physics_ode::{Joints, Plant, PlantConfig, RobotSpec, Status, TerrainSpec};
 use std::time::Instant;
 
 fn main() {
@@ -38,7 +38,7 @@ fn main() {
         // (a) bare stepping: targets fixed at zero (standing), no per-step Rust work.
         let bare = || {
             let mut p = Plant::new(&spec, &world, &pc).expect("plant");
-            p.set_targets(&[0.0; 12]);
+            p.set_targets(Joints::default());
             p.step();
             let t0 = Instant::now();
             for _ in 0..steps {
@@ -61,7 +61,7 @@ fn main() {
             let mut n = 0u64;
             while n < steps {
                 let obs = p.observe();
-                p.set_targets(&policy(&obs));
+                p.set_targets(policy(&obs));
                 for _ in 0..sub {
                     p.step();
                 }

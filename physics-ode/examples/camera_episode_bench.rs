@@ -59,8 +59,7 @@ fn split_episode(
             // Wall time for these short intervals: the schedstat CPU clock only advances at
             // scheduler ticks (4 ms), far coarser than a frame.
             let c0 = Instant::now();
-            let (p, r) = plant.trunk_pose();
-            let pose = physics_ode::vision::TrunkPose::from_ode(&p, &r);
+            let pose = plant.trunk_pose();
             if let Ok(v) = sensor.sample(plant.time(), &pose) {
                 sum += v[0];
             }
@@ -68,7 +67,7 @@ fn split_episode(
         }
         let obs = plant.observe();
         sum += obs.gyro[0];
-        plant.set_targets(&ctl.targets());
+        plant.set_targets(ctl.targets().into());
         ctl.step(CONTROL_DT, &[], false).expect("CPG step");
         plant.advance(CONTROL_DT);
         if *plant.status() != Status::Running {
@@ -99,7 +98,7 @@ fn episode(
         if let Some(f) = plant.flow() {
             sum += f[0];
         }
-        plant.set_targets(&ctl.targets());
+        plant.set_targets(ctl.targets().into());
         ctl.step(CONTROL_DT, &[], false).expect("CPG step");
         plant.advance(CONTROL_DT);
         if *plant.status() != Status::Running {

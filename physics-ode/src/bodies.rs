@@ -4,14 +4,14 @@
 //!
 //! Bodies come in one fixed order: the trunk, then femur, tibia and distal segment of each
 //! leg LF, RF, LH, RH (13 bodies). A body's frame has its origin at the body's centre of mass
-//! (where ODE puts it); a point `p` of a shape is at `position + R(quaternion) p` in the world.
+//! (where ODE puts it); a point `p` of a shape is at `pose * p` in the world.
 //! Only the trunk box and the foot spheres collide with the ground; the segments are drawn as
 //! capsules of the radius their inertia was computed with.
 //!
 //! [`Plant::body_shapes`]: crate::Plant::body_shapes
 //! [`Plant::body_poses`]: crate::Plant::body_poses
 
-use crate::math::Vec3;
+use geometry::{Isometry, Point, Vector};
 use serde::{Deserialize, Serialize};
 
 /// Which part of the robot a body is.
@@ -35,23 +35,23 @@ pub enum Primitive {
     /// A box centred at `center`, aligned with the body's axes, with edge lengths `size`.
     Box {
         /// Centre (m, body frame).
-        center: Vec3,
+        center: Point,
         /// Edge lengths along x, y, z (m).
-        size: Vec3,
+        size: Vector,
     },
     /// A capsule: the points within `radius` of the segment `from`-`to`.
     Capsule {
         /// One end of the axis (m, body frame).
-        from: Vec3,
+        from: Point,
         /// The other end (m, body frame).
-        to: Vec3,
+        to: Point,
         /// Radius (m).
         radius: f64,
     },
     /// A sphere (the feet).
     Sphere {
         /// Centre (m, body frame).
-        center: Vec3,
+        center: Point,
         /// Radius (m).
         radius: f64,
     },
@@ -70,49 +70,6 @@ pub struct BodyShape {
     pub primitives: Vec<Primitive>,
 }
 
-/// A body's pose at one instant.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct BodyPose {
-    /// World position of the body's origin (its centre of mass), m.
-    pub position: Vec3,
-    /// Body-to-world rotation as a unit quaternion `[w, x, y, z]` (ODE's own).
-    pub quaternion: [f64; 4],
-}
-
-impl BodyPose {
-    /// The world position of the body-frame point `p`.
-    pub fn transform(&self, p: Vec3) -> Vec3 {
-        let r = rotation_of(self.quaternion);
-        std::array::from_fn(|i| self.position[i] + r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2])
-    }
-
-    /// Whether every number is finite.
-    pub fn is_finite(&self) -> bool {
-        self.position
-            .iter()
-            .chain(&self.quaternion)
-            .all(|x| x.is_finite())
-    }
-}
-
-/// The rotation matrix (`r[row][col]`) of a unit quaternion `[w, x, y, z]`.
-pub fn rotation_of(q: [f64; 4]) -> [[f64; 3]; 3] {
-    let [w, x, y, z] = q;
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y - w * z),
-            2.0 * (x * z + w * y),
-        ],
-        [
-            2.0 * (x * y + w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z - w * x),
-        ],
-        [
-            2.0 * (x * z - w * y),
-            2.0 * (y * z + w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
-}
+/// A body's pose at one instant: the world position of its origin (its centre of mass) and
+/// its body-to-world rotation as ODE's own unit quaternion.
+pub type BodyPose = Isometry;

@@ -2,11 +2,10 @@
 //! plant's own terrain from the trunk pose and turns consecutive frames into 2K optical-flow
 //! values.
 //!
-//! - [`TerrainSurface`] is the plant's [`Terrain`] as a `vision` [`Surface`], built from the
-//!   same numbers the collision geometry is built from: the plane z = 0 for flat worlds, the
-//!   slope's profile for slope worlds, the height grid (same nodes, same triangle split, the
-//!   plane z = 0 outside) for height maps. `tests` below check it against `Terrain::height_at`
-//!   and against ODE rays on the collision mesh.
+//! - The camera images the plant's [`Terrain::ground`] itself (a `geometry` [`Ground`], which
+//!   `vision` ray casts and rasterizes): the very surface the collision geometry is built from.
+//!   `tests` below check that ODE's trimesh holds the camera's triangles, and ODE rays against
+//!   the camera's ray casts.
 //! - [`CameraSensor`] owns that surface, the ground texture and the flow sensor, and samples
 //!   at the frame times `k / rate_hz` of simulated time. The plant drives it when
 //!   [`PlantConfig::camera`](crate::PlantConfig::camera) is set (see [`Plant::flow`]); it can
@@ -22,78 +21,8 @@
 //! [`Plant::flow`]: crate::Plant::flow
 
 use crate::terrain::Terrain;
-use vision::{
-    CameraSpec, FlatGround, FlowSensor, Profile, RayHit, Surface, Texture, TextureSpec, TrunkPose,
-    VisionError,
-};
-
-/// The plant's terrain as a `vision` surface (exactly the collision geometry; enum dispatch,
-/// so the renderer's per-pixel ray cast is a direct call).
-#[derive(Debug, Clone, PartialEq)]
-pub enum TerrainSurface {
-    /// Flat worlds: the infinite plane z = 0 (ODE's plane geom).
-    Flat(FlatGround),
-    /// Slope worlds: the profile z(x), constant in y.
-    Profile(Profile),
-    /// Height maps: the 10 cm grid, its two triangles per cell, z = 0 outside.
-    Grid(vision::HeightGrid),
-}
-
-impl TerrainSurface {
-    /// The surface of `terrain`.
-    pub fn new(terrain: &Terrain) -> Result<TerrainSurface, VisionError> {
-        if terrain.is_plane() {
-            return Ok(TerrainSurface::Flat(FlatGround { z: 0.0 }));
-        }
-        if let Some(g) = terrain.height_grid() {
-            // vision's grid has the same node layout (index iy * nx + ix) and the same split
-            // of each cell along the (ix, iy)-(ix+1, iy+1) diagonal as `HeightGrid::mesh`.
-            return Ok(TerrainSurface::Grid(vision::HeightGrid::new(
-                (g.x0, g.y0),
-                g.spacing,
-                g.nx,
-                g.ny,
-                g.heights.clone(),
-            )?));
-        }
-        let points = terrain
-            .profile()
-            .expect("a terrain that is neither a plane nor a grid has a profile");
-        Ok(TerrainSurface::Profile(Profile::new(points)?))
-    }
-}
-
-impl Surface for TerrainSurface {
-    fn height_at(&self, x: f64, y: f64) -> f64 {
-        match self {
-            TerrainSurface::Flat(s) => s.height_at(x, y),
-            TerrainSurface::Profile(s) => s.height_at(x, y),
-            TerrainSurface::Grid(s) => s.height_at(x, y),
-        }
-    }
-
-    fn raycast(&self, origin: [f64; 3], dir: [f64; 3], max_t: f64) -> Option<RayHit> {
-        match self {
-            TerrainSurface::Flat(s) => s.raycast(origin, dir, max_t),
-            TerrainSurface::Profile(s) => s.raycast(origin, dir, max_t),
-            TerrainSurface::Grid(s) => s.raycast(origin, dir, max_t),
-        }
-    }
-
-    fn as_height_grid(&self) -> Option<&vision::HeightGrid> {
-        match self {
-            TerrainSurface::Grid(g) => Some(g),
-            _ => None,
-        }
-    }
-
-    fn as_flat(&self) -> Option<f64> {
-        match self {
-            TerrainSurface::Flat(s) => s.as_flat(),
-            _ => None,
-        }
-    }
-}
+use geometry::{Ground, Pose};
+use vision::{CameraSpec, FlowSensor, Texture, TextureSpec, VisionError};
 
 /// Seed of the ground texture for a plant seed: the texture spec's own seed mixed with the
 /// plant's, so each episode (seed) sees its own ground pattern and a config can still pick
@@ -118,7 +47,7 @@ fn splitmix64(mut z: u64) -> u64 {
 /// The camera on a terrain: surface, texture, flow sensor and the frame clock.
 #[derive(Debug, Clone)]
 pub struct CameraSensor {
-    surface: TerrainSurface,
+    surface: Ground,
     texture: Texture,
     sensor: FlowSensor,
     /// Index of the next frame to take (frame k is due at `k * period`).
@@ -141,7 +70,7 @@ impl CameraSensor {
         let sensor = FlowSensor::new(spec, noise_seed)?;
         let values = vec![0.0; sensor.output_len()];
         Ok(CameraSensor {
-            surface: TerrainSurface::new(terrain)?,
+            surface: terrain.ground().clone(),
             texture: Texture::new(texture)?,
             sensor,
             next_frame: 0,
@@ -170,7 +99,7 @@ impl CameraSensor {
     /// Renders a frame at `pose` taken at simulated time `time`, updates the flow values and
     /// advances the frame clock past `time`. Errors (the values are left unchanged) when the
     /// camera centre is at or below the ground or the pose is not a rotation.
-    pub fn sample(&mut self, time: f64, pose: &TrunkPose) -> Result<&[f64], VisionError> {
+    pub fn sample(&mut self, time: f64, pose: &Pose) -> Result<&[f64], VisionError> {
         let period = self.sensor.period();
         let raw = self.sensor.sample(&self.surface, &self.texture, pose)?;
         let scale = match self.last_time {
@@ -202,7 +131,7 @@ impl CameraSensor {
     }
 
     /// The terrain as the camera sees it.
-    pub fn surface(&self) -> &TerrainSurface {
+    pub fn surface(&self) -> &Ground {
         &self.surface
     }
 
@@ -215,120 +144,153 @@ impl CameraSensor {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ode::{self, Geom, TriMesh};
-    use crate::sys;
+    use crate::ode::{self, ContactBuffer, Geom, TriMesh};
     use crate::terrain::TerrainSpec;
+    use geometry::{Point, Vector};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+    use vision::Surface;
 
-    /// First hit distance of an ODE ray (unit `dir`) on a ground geom.
-    fn ode_ray(ground: sys::dGeomID, is_mesh: bool, o: [f64; 3], d: [f64; 3]) -> Option<f64> {
-        let ray = Geom::ray(o, d, 50.0);
-        let mut buf = vec![sys::dContact::default(); 16];
-        let n = ode::collide(&ray, ground, is_mesh, &mut buf);
-        (0..n).map(|k| buf[k].geom.depth).reduce(f64::min)
+    /// Height of triangle `t`'s plane at (x, y), if (x, y) lies in its footprint.
+    fn barycentric_height(t: &[Point; 3], x: f64, y: f64) -> Option<f64> {
+        let [a, b, c] = t;
+        let det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        let u = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
+        let v = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
+        let eps = 1e-12;
+        (u >= -eps && v >= -eps && u + v <= 1.0 + eps)
+            .then(|| a.z + u * (b.z - a.z) + v * (c.z - a.z))
     }
 
-    fn unit(v: [f64; 3]) -> [f64; 3] {
-        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        [v[0] / n, v[1] / n, v[2] / n]
+    /// The trimesh ODE collides with holds the camera's triangles: read back from ODE
+    /// (`dGeomTriMeshGetTriangle`), a height map's cells are the grid's triangles, in order,
+    /// rounded to single precision (OPCODE's); and at random points (a third near the grid's
+    /// border) the height through the triangles handed to ODE is the height the camera's
+    /// surface gives, to 1e-12.
+    #[test]
+    fn ode_trimesh_holds_the_cameras_triangles() {
+        let mut r = ChaCha8Rng::seed_from_u64(8);
+        for spec in [
+            TerrainSpec::heightmap(0.06, 11),
+            TerrainSpec::heightmap(0.04, 2),
+            TerrainSpec::slope_training(0.5),
+        ] {
+            let t = Terrain::new(&spec).unwrap();
+            let camera =
+                CameraSensor::new(&t, CameraSpec::default(), TextureSpec::default(), 0).unwrap();
+            let mesh = TriMesh::new(t.collision_mesh().unwrap());
+            let (reported, given) = (mesh.triangles(), mesh.given_triangles());
+            assert_eq!(reported.len(), given.len());
+            let single = |p: &Point| p.map(|c| c as f32 as f64);
+            if let Some(g) = t.height_grid() {
+                let cells = (g.nx() - 1) * (g.ny() - 1);
+                for (i, tri) in reported[..2 * cells].iter().enumerate() {
+                    let (cell, k) = (i / 2, i % 2);
+                    let (ix, iy) = (cell % (g.nx() - 1), cell / (g.nx() - 1));
+                    let camera_tri = g.triangle(ix, iy, k);
+                    assert_eq!(
+                        *tri,
+                        camera_tri.map(|p| single(&p)),
+                        "{spec:?}: cell ({ix}, {iy}) triangle {k}"
+                    );
+                    assert_eq!(given[i], camera_tri);
+                }
+            }
+            for (a, b) in reported.iter().zip(&given) {
+                assert_eq!(
+                    *a,
+                    b.map(|p| single(&p)),
+                    "ODE reports the triangles it was given"
+                );
+            }
+            let mut worst = 0.0f64;
+            for _ in 0..2000 {
+                let (x, y) = probe_point(&t, &mut r);
+                let through_ode = given
+                    .iter()
+                    .find_map(|tri| barycentric_height(tri, x, y))
+                    .expect("the mesh covers the course");
+                worst = worst.max((through_ode - camera.surface().height_at(x, y)).abs());
+            }
+            assert!(worst < 1e-12, "{spec:?}: heights differ by {worst:e}");
+        }
     }
 
-    /// Random points and rays, a third of them within 5 cm of the height grid's border.
-    fn probe(t: &Terrain, r: &mut ChaCha8Rng) -> ([f64; 3], [f64; 3]) {
-        let (x, y) = match t.height_grid() {
+    /// A point of the course, a third of them within 5 cm of a height grid's border.
+    fn probe_point(t: &Terrain, r: &mut ChaCha8Rng) -> (f64, f64) {
+        match t.height_grid() {
             Some(g) if r.gen_bool(0.35) => {
-                let x1 = g.x0 + (g.nx - 1) as f64 * g.spacing;
-                let y1 = g.y0 + (g.ny - 1) as f64 * g.spacing;
+                let (x0, y0, x1, y1) = (g.origin().0, g.origin().1, g.x_max(), g.y_max());
                 let near = |r: &mut ChaCha8Rng, e: f64| e + r.gen_range(-0.05..0.05);
                 match r.gen_range(0..4) {
-                    0 => (near(r, g.x0), r.gen_range(g.y0..y1)),
-                    1 => (near(r, x1), r.gen_range(g.y0..y1)),
-                    2 => (r.gen_range(g.x0..x1), near(r, g.y0)),
-                    _ => (r.gen_range(g.x0..x1), near(r, y1)),
+                    0 => (near(r, x0), r.gen_range(y0..y1)),
+                    1 => (near(r, x1), r.gen_range(y0..y1)),
+                    2 => (r.gen_range(x0..x1), near(r, y0)),
+                    _ => (r.gen_range(x0..x1), near(r, y1)),
                 }
             }
             _ => (r.gen_range(-1.0..6.0), r.gen_range(-1.5..1.5)),
-        };
-        let h = t.height_at(x, y);
-        // Camera-like rays: from 7-40 cm above the point they aim near, 10-80 deg down.
-        let d = unit([
+        }
+    }
+
+    /// A camera-like ray near a probe point: from 7-40 cm above the point it aims at, 10-80
+    /// deg down, never starting inside the ground.
+    fn probe_ray(t: &Terrain, r: &mut ChaCha8Rng) -> (Point, Vector) {
+        let (x, y) = probe_point(t, r);
+        let d = Vector::new(
             r.gen_range(-1.0..1.0),
             r.gen_range(-1.0..1.0),
             -r.gen_range(0.18..5.7),
-        ]);
+        )
+        .normalize();
         let up = r.gen_range(0.07..0.4);
-        let (ox, oy) = (x - d[0] / -d[2] * up, y - d[1] / -d[2] * up);
-        // Never start inside the ground (uphill of the aim point on a slope).
-        let oz = (h + up).max(t.height_at(ox, oy) + 0.01);
-        ([ox, oy, oz], d)
+        let (ox, oy) = (x - d.x / -d.z * up, y - d.y / -d.z * up);
+        let oz = (t.height_at(x, y) + up).max(t.height_at(ox, oy) + 0.01);
+        (Point::new(ox, oy, oz), d)
     }
 
+    /// First hit distance of an ODE ray (unit `dir`) on a ground geom.
+    fn ode_ray(ground: &Geom, is_mesh: bool, o: Point, d: Vector) -> Option<f64> {
+        let ray = Geom::ray(o, d, 50.0);
+        let mut buf = ContactBuffer::new(16);
+        let n = buf.collide(&ray, ground, is_mesh);
+        (0..n).map(|k| buf.depth(k)).reduce(f64::min)
+    }
+
+    /// The camera's ray casts against ODE's rays on the collision geometry (plane or
+    /// trimesh), on every kind of world.
     #[test]
-    fn vision_surface_matches_height_at_and_ode_geometry() {
+    fn camera_rays_meet_the_ground_where_ode_rays_do() {
         ode::ensure_thread();
         let mut r = ChaCha8Rng::seed_from_u64(5);
         for spec in [
             TerrainSpec::Flat,
             TerrainSpec::slope_training(0.5),
             TerrainSpec::heightmap(0.06, 11),
-            TerrainSpec::heightmap(0.04, 2),
         ] {
             let t = Terrain::new(&spec).unwrap();
-            let s = TerrainSurface::new(&t).unwrap();
-            let mesh = t.mesh().map(|(v, i)| TriMesh::new(v, i));
+            let surface = t.ground();
+            let mesh = t.collision_mesh().map(TriMesh::new);
             let plane = t.is_plane().then(Geom::plane_z0);
-            let ground = mesh
-                .as_ref()
-                .map(|m| (m.geom.id, true))
-                .or(plane.as_ref().map(|p| (p.id, false)))
-                .unwrap();
-            let (mut worst_h, mut worst_ray, mut border) = (0.0f64, 0.0f64, 0);
+            let (ground, is_mesh) = match (&mesh, &plane) {
+                (Some(m), _) => (&m.geom, true),
+                (None, Some(p)) => (p, false),
+                (None, None) => unreachable!("every world has a mesh or a plane"),
+            };
+            let mut worst = 0.0f64;
             for _ in 0..3000 {
-                // Heights: vision's surface against the plant's own height_at.
-                let (x, y) = (r.gen_range(-1.0..6.0), r.gen_range(-1.6..1.6));
-                worst_h = worst_h.max((s.height_at(x, y) - t.height_at(x, y)).abs());
-                // Rays: vision against ODE's ray on the collision geometry.
-                let (o, d) = probe(&t, &mut r);
-                let ours = s.raycast(o, d, 50.0).map(|h| h.t);
-                let theirs = ode_ray(ground.0, ground.1, o, d);
-                let (a, b) = (
-                    ours.expect("vision ray hits"),
-                    theirs.expect("ODE ray hits"),
-                );
-                // A hit point must also lie on height_at.
-                let p = [o[0] + a * d[0], o[1] + a * d[1], o[2] + a * d[2]];
+                let (o, d) = probe_ray(&t, &mut r);
+                let ours = surface.raycast(o, d, 50.0).expect("camera ray hits").t;
+                let theirs = ode_ray(ground, is_mesh, o, d).expect("ODE ray hits");
+                let p = o + d * ours;
                 assert!(
-                    (p[2] - t.height_at(p[0], p[1])).abs() < 1e-9,
+                    (p.z - t.height_at(p.x, p.y)).abs() < 1e-9,
                     "{spec:?}: hit {p:?} off the terrain"
                 );
-                if let Some(g) = t.height_grid() {
-                    let x1 = g.x0 + (g.nx - 1) as f64 * g.spacing;
-                    let y1 = g.y0 + (g.ny - 1) as f64 * g.spacing;
-                    let dist = (p[0] - g.x0)
-                        .abs()
-                        .min((p[0] - x1).abs())
-                        .min((p[1] - g.y0).abs())
-                        .min((p[1] - y1).abs());
-                    if dist < 0.05 {
-                        border += 1;
-                    }
-                }
-                worst_ray = worst_ray.max((a - b).abs());
-                // OPCODE works in single precision: ~1e-6 m over metres of ray.
-                assert!(
-                    (a - b).abs() < 2e-5,
-                    "{spec:?}: ray {o:?} {d:?}: vision t = {a}, ODE t = {b}"
-                );
+                worst = worst.max((ours - theirs).abs());
             }
-            println!(
-                "{spec:?}: worst |height| difference {worst_h:.2e} m, worst ray difference \
-                 {worst_ray:.2e} m, {border} hits within 5 cm of the grid border"
-            );
-            assert!(worst_h < 1e-12, "{spec:?}: height difference {worst_h}");
-            if t.height_grid().is_some() {
-                assert!(border > 500, "too few probes near the border: {border}");
-            }
+            // OPCODE (ODE's trimesh collider) works in single precision: ~1e-6 m over metres.
+            assert!(worst < 2e-5, "{spec:?}: rays differ by {worst:e} m");
         }
     }
 
@@ -342,7 +304,7 @@ mod tests {
         for k in 0..60 {
             let time = k as f64 * dt;
             if c.is_due(time) {
-                let pose = TrunkPose::at([0.35 * time, 0.0, 0.17]);
+                let pose = Pose::translation(0.35 * time, 0.0, 0.17);
                 c.sample(time, &pose).unwrap();
                 taken.push(k);
             }

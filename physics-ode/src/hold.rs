@@ -8,47 +8,57 @@
 //! stay dynamic, hang from the trunk and follow their joint targets as usual. The gyro
 //! ([`crate::Observation::gyro`]) then reads the trajectory's body-frame rate.
 
-use crate::math::{add_scaled, body_rate_from_rpy, mat_vec, rpy_matrix, Vec3};
+use geometry::{body_rate, rotation_from_roll_pitch_yaw, Point, Rotation, Vector};
 use serde::{Deserialize, Serialize};
 
 /// The trunk's prescribed state at one instant.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct HeldPose {
     /// Trunk centre (m, world).
-    pub position: Vec3,
+    pub position: Point,
     /// Trunk centre velocity (m/s, world): the derivative of `position`.
-    pub velocity: Vec3,
+    pub velocity: Vector,
     /// Roll, pitch, yaw (rad), Z-Y-X, as [`crate::Observation::rpy`] (pitch positive = nose
     /// down, roll positive = left side up).
-    pub rpy: Vec3,
+    pub rpy: Vector,
     /// The derivative of `rpy` (rad/s each).
-    pub rpy_rate: Vec3,
+    pub rpy_rate: Vector,
 }
 
 impl HeldPose {
     /// At rest at `position` with attitude `rpy`.
-    pub fn at_rest(position: Vec3, rpy: Vec3) -> HeldPose {
+    pub fn at_rest(position: Point, rpy: Vector) -> HeldPose {
         HeldPose {
             position,
-            velocity: [0.0; 3],
+            velocity: Vector::zeros(),
             rpy,
-            rpy_rate: [0.0; 3],
+            rpy_rate: Vector::zeros(),
         }
     }
 
-    /// Body-to-world rotation (ODE 3x4 row-major).
-    pub fn rotation(&self) -> [f64; 12] {
-        rpy_matrix(self.rpy)
+    /// Body-to-world rotation.
+    pub fn rotation(&self) -> Rotation {
+        rotation_from_roll_pitch_yaw(&self.rpy)
     }
 
     /// Angular velocity in the trunk frame (rad/s): what a noise-free gyro reads.
-    pub fn body_rate(&self) -> Vec3 {
-        body_rate_from_rpy(self.rpy, self.rpy_rate)
+    pub fn body_rate(&self) -> Vector {
+        body_rate(&self.rpy, &self.rpy_rate)
     }
 
     /// Angular velocity in the world frame (rad/s).
-    pub fn world_rate(&self) -> Vec3 {
-        mat_vec(&self.rotation(), self.body_rate())
+    pub fn world_rate(&self) -> Vector {
+        self.rotation() * self.body_rate()
+    }
+
+    /// Whether every number is finite.
+    pub fn is_finite(&self) -> bool {
+        self.position
+            .iter()
+            .chain(self.velocity.iter())
+            .chain(self.rpy.iter())
+            .chain(self.rpy_rate.iter())
+            .all(|x| x.is_finite())
     }
 }
 
@@ -65,7 +75,7 @@ impl std::fmt::Debug for TrunkHold {
 
 impl TrunkHold {
     /// Held still at `position` with attitude `rpy`.
-    pub fn still(position: Vec3, rpy: Vec3) -> TrunkHold {
+    pub fn still(position: Point, rpy: Vector) -> TrunkHold {
         let pose = HeldPose::at_rest(position, rpy);
         TrunkHold::path(move |_| pose)
     }
@@ -77,8 +87,8 @@ impl TrunkHold {
         TrunkHold::path(move |t| {
             let s = t - t0;
             HeldPose {
-                position: add_scaled(start.position, s, start.velocity),
-                rpy: add_scaled(start.rpy, s, start.rpy_rate),
+                position: start.position + start.velocity * s,
+                rpy: start.rpy + start.rpy_rate * s,
                 ..start
             }
         })
@@ -105,17 +115,19 @@ mod tests {
     #[test]
     fn constant_rate_advances_linearly() {
         let start = HeldPose {
-            position: [0.0, 0.0, 1.0],
-            velocity: [0.1, 0.0, 0.0],
-            rpy: [0.0, 0.1, 0.0],
-            rpy_rate: [0.0, 0.5, 0.0],
+            position: Point::new(0.0, 0.0, 1.0),
+            velocity: Vector::new(0.1, 0.0, 0.0),
+            rpy: Vector::new(0.0, 0.1, 0.0),
+            rpy_rate: Vector::new(0.0, 0.5, 0.0),
         };
         let p = TrunkHold::constant_rate(start, 1.0).at(3.0);
-        assert!((p.position[0] - 0.2).abs() < 1e-15 && (p.rpy[1] - 1.1).abs() < 1e-15);
-        assert_eq!(p.body_rate(), [0.0, 0.5, 0.0]);
+        assert!((p.position.x - 0.2).abs() < 1e-15 && (p.rpy.y - 1.1).abs() < 1e-15);
+        assert_eq!(p.body_rate(), Vector::new(0.0, 0.5, 0.0));
         assert_eq!(
-            TrunkHold::still([0.0; 3], [0.0; 3]).at(5.0).body_rate(),
-            [0.0; 3]
+            TrunkHold::still(Point::origin(), Vector::zeros())
+                .at(5.0)
+                .body_rate(),
+            Vector::zeros()
         );
     }
 }

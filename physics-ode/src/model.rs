@@ -14,8 +14,8 @@
 //! series compliance), its end point moved by the knee servo at a limited speed.
 
 use crate::bodies::{BodyPart, BodyShape, Primitive};
-use crate::math::{add_scaled, sub, Vec3};
 use crate::ode::{Body, Geom, Joint, World};
+use geometry::{Point, Rotation, Vector};
 use serde::{Deserialize, Serialize};
 
 /// Every dimension, mass, spring and gain of the robot. `Default` is our Oncilla estimate;
@@ -271,7 +271,8 @@ pub(crate) struct LegParts {
 /// The robot's bodies and geoms in a world.
 pub(crate) struct RobotParts {
     pub trunk: Body,
-    pub legs: [LegParts; 4],
+    /// The legs LF, RF, LH, RH.
+    pub legs: Vec<LegParts>,
     /// Foot spheres (collide with the ground).
     pub feet: Vec<Geom>,
     /// Trunk box (its ground contact is a fall).
@@ -283,7 +284,7 @@ pub(crate) struct RobotParts {
     pub shapes: Vec<BodyShape>,
 }
 
-fn rod_inertia(m: f64, len: f64, r: f64, e: Vec3) -> [f64; 6] {
+fn rod_inertia(m: f64, len: f64, r: f64, e: Vector) -> [f64; 6] {
     let ia = 0.5 * m * r * r;
     let ip = m * (3.0 * r * r + len * len) / 12.0;
     // I = ip (1 - e e^T) + ia e e^T
@@ -295,38 +296,77 @@ fn rod_inertia(m: f64, len: f64, r: f64, e: Vec3) -> [f64; 6] {
 }
 
 /// Where the hips are in the trunk frame, legs LF, RF, LH, RH.
-pub(crate) fn hip_offsets(s: &RobotSpec) -> [Vec3; 4] {
+pub(crate) fn hip_offsets(s: &RobotSpec) -> [Vector; 4] {
     let (hx, hy) = (0.5 * s.hip_spacing_x, 0.5 * s.hip_spacing_y);
     [
-        [hx, hy, -s.hip_drop],
-        [hx, -hy, -s.hip_drop],
-        [-hx, hy, -s.hip_drop],
-        [-hx, -hy, -s.hip_drop],
+        Vector::new(hx, hy, -s.hip_drop),
+        Vector::new(hx, -hy, -s.hip_drop),
+        Vector::new(-hx, hy, -s.hip_drop),
+        Vector::new(-hx, -hy, -s.hip_drop),
     ]
 }
 
 /// The leg's planar shape at knee angle `delta` with the hip at zero: unit directions of the
 /// femur (e1) and tibia (e2), chosen so that the foot is straight below the hip.
-pub(crate) fn leg_directions(s: &RobotSpec, delta: f64) -> (Vec3, Vec3) {
+pub(crate) fn leg_directions(s: &RobotSpec, delta: f64) -> (Vector, Vector) {
     let a = s.femur_length + s.distal_length;
     let b = s.tibia_length;
     let alpha = (b * delta.sin()).atan2(a + b * delta.cos());
     let d = s.knee_direction;
-    let e1 = [d * alpha.sin(), 0.0, -alpha.cos()];
-    let e2 = [d * (alpha - delta).sin(), 0.0, -(alpha - delta).cos()];
+    let e1 = Vector::new(d * alpha.sin(), 0.0, -alpha.cos());
+    let e2 = Vector::new(d * (alpha - delta).sin(), 0.0, -(alpha - delta).cos());
     (e1, e2)
+}
+
+/// The build pose: the trunk's position and heading, and the world directions of the legs'
+/// segments and joint axes (the same for every leg).
+struct BuildFrame {
+    trunk_pos: Point,
+    rot: Rotation,
+    /// Femur (and distal segment) direction.
+    e1: Vector,
+    /// Tibia direction.
+    e2: Vector,
+    /// Trunk +x (abduction axis) and +y (protraction, knee and ankle axes).
+    x_axis: Vector,
+    y_axis: Vector,
 }
 
 /// Builds the robot with its trunk centre at `trunk_pos`, level and heading +x rotated by
 /// `yaw`, legs at the hip zero and the knees at full extension.
-pub(crate) fn build(world: &World, s: &RobotSpec, trunk_pos: Vec3, yaw: f64) -> RobotParts {
-    let rot = crate::math::axis_angle([0.0, 0.0, 1.0], yaw);
-    let to_world = |p: Vec3| add_scaled(trunk_pos, 1.0, crate::math::mat_vec(&rot, p));
-    let dir_world = |d: Vec3| crate::math::mat_vec(&rot, d);
+pub(crate) fn build(world: &World, s: &RobotSpec, trunk_pos: Point, yaw: f64) -> RobotParts {
+    let rot = Rotation::from_axis_angle(&Vector::z_axis(), yaw);
+    let (e1, e2) = leg_directions(s, s.knee_min);
+    let frame = BuildFrame {
+        trunk_pos,
+        rot,
+        e1: rot * e1,
+        e2: rot * e2,
+        x_axis: rot * Vector::x(),
+        y_axis: rot * Vector::y(),
+    };
+    let trunk = build_trunk(world, s, &frame);
+    let trunk_geom = Geom::bx(Vector::from(s.trunk_size));
+    trunk_geom.attach(trunk, Vector::zeros());
+    let mut parts = RobotParts {
+        trunk,
+        legs: Vec::with_capacity(4),
+        feet: Vec::with_capacity(4),
+        trunk_geom,
+        bodies: vec![trunk],
+        shapes: vec![trunk_shape(s)],
+    };
+    for (i, hip) in hip_offsets(s).iter().enumerate() {
+        build_leg(world, s, &frame, i, hip, &mut parts);
+    }
+    parts
+}
 
+/// The trunk body: a box's mass and inertia at the build pose.
+fn build_trunk(world: &World, s: &RobotSpec, frame: &BuildFrame) -> Body {
     let trunk = world.body();
-    trunk.set_position(trunk_pos);
-    trunk.set_rotation(&rot);
+    trunk.set_position(frame.trunk_pos);
+    trunk.set_rotation(&frame.rot);
     let [lx, ly, lz] = s.trunk_size;
     let m = s.trunk_mass;
     trunk.set_mass(
@@ -340,73 +380,61 @@ pub(crate) fn build(world: &World, s: &RobotSpec, trunk_pos: Vec3, yaw: f64) -> 
             0.0,
         ],
     );
-    let trunk_geom = Geom::bx(s.trunk_size);
-    trunk_geom.attach(trunk, [0.0, 0.0, 0.0]);
+    trunk
+}
 
-    let mut bodies = vec![trunk];
-    let mut shapes = vec![trunk_shape(s)];
-    let mut feet = Vec::new();
-    let (e1l, e2l) = leg_directions(s, s.knee_min);
-    let (e1, e2) = (dir_world(e1l), dir_world(e2l));
-    let y_axis = dir_world([0.0, 1.0, 0.0]);
-    let x_axis = dir_world([1.0, 0.0, 0.0]);
-    let hips = hip_offsets(s);
-    let legs = std::array::from_fn(|i| {
-        let h = to_world(hips[i]);
-        let k = add_scaled(h, s.femur_length, e1);
-        let a = add_scaled(k, s.tibia_length, e2);
-        let f = add_scaled(a, s.distal_length, e1);
-        let mk = |p0: Vec3, p1: Vec3, mass: f64, len: f64, e: Vec3| {
-            let b = world.body();
-            b.set_position([
-                (p0[0] + p1[0]) / 2.0,
-                (p0[1] + p1[1]) / 2.0,
-                (p0[2] + p1[2]) / 2.0,
-            ]);
-            b.set_mass(mass, rod_inertia(mass, len, s.segment_radius, e));
-            b
-        };
-        let femur = mk(h, k, s.femur_mass, s.femur_length, e1);
-        let tibia = mk(k, a, s.tibia_mass, s.tibia_length, e2);
-        let distal = mk(a, f, s.distal_mass, s.distal_length, e1);
-        let hip = world.universal(trunk, femur, h, x_axis, y_axis);
-        let knee = world.hinge(femur, tibia, k, y_axis);
-        let _ankle = world.hinge(tibia, distal, a, y_axis);
-        let _rod = world.rod(
-            femur,
-            distal,
-            add_scaled(k, -s.pantograph_offset, e1),
-            add_scaled(a, -s.pantograph_offset, e1),
-        );
-        let foot = Geom::sphere(s.foot_radius);
-        let dp = distal.position();
-        foot.attach(distal, [f[0] - dp[0], f[1] - dp[1], f[2] - dp[2]]);
-        feet.push(foot);
-        bodies.extend_from_slice(&[femur, tibia, distal]);
-        shapes.extend(leg_shapes(
-            s,
-            i,
-            [(femur, h, k), (tibia, k, a), (distal, a, f)],
-        ));
-        // left legs (0, 2): outward = child +x relative to parent = angle1 negative
-        let abd_sign = if i % 2 == 0 { -1.0 } else { 1.0 };
-        LegParts {
-            femur,
-            tibia,
-            distal,
-            hip,
-            knee,
-            abd_sign,
-        }
+/// Leg `i` (hip at `hip` in the trunk frame): femur, tibia and distal segment as rods, the
+/// hip, knee and ankle joints, the pantograph's rod and the foot sphere, appended to `parts`.
+fn build_leg(
+    world: &World,
+    s: &RobotSpec,
+    frame: &BuildFrame,
+    i: usize,
+    hip: &Vector,
+    parts: &mut RobotParts,
+) {
+    let (e1, e2) = (frame.e1, frame.e2);
+    let h = frame.trunk_pos + frame.rot * hip;
+    let k = h + e1 * s.femur_length;
+    let a = k + e2 * s.tibia_length;
+    let f = a + e1 * s.distal_length;
+    let segment = |p0: Point, p1: Point, mass: f64, len: f64, e: Vector| {
+        let b = world.body();
+        b.set_position(Point::from((p0.coords + p1.coords) / 2.0));
+        b.set_mass(mass, rod_inertia(mass, len, s.segment_radius, e));
+        b
+    };
+    let femur = segment(h, k, s.femur_mass, s.femur_length, e1);
+    let tibia = segment(k, a, s.tibia_mass, s.tibia_length, e2);
+    let distal = segment(a, f, s.distal_mass, s.distal_length, e1);
+    let hip_joint = world.universal(parts.trunk, femur, h, frame.x_axis, frame.y_axis);
+    let knee = world.hinge(femur, tibia, k, frame.y_axis);
+    let _ankle = world.hinge(tibia, distal, a, frame.y_axis);
+    let _rod = world.rod(
+        femur,
+        distal,
+        k + e1 * -s.pantograph_offset,
+        a + e1 * -s.pantograph_offset,
+    );
+    let foot = Geom::sphere(s.foot_radius);
+    foot.attach(distal, f - distal.position());
+    parts.feet.push(foot);
+    parts.bodies.extend_from_slice(&[femur, tibia, distal]);
+    parts.shapes.extend(leg_shapes(
+        s,
+        i,
+        [(femur, h, k), (tibia, k, a), (distal, a, f)],
+    ));
+    // left legs (0, 2): outward = child +x relative to parent = angle1 negative
+    let abd_sign = if i % 2 == 0 { -1.0 } else { 1.0 };
+    parts.legs.push(LegParts {
+        femur,
+        tibia,
+        distal,
+        hip: hip_joint,
+        knee,
+        abd_sign,
     });
-    RobotParts {
-        trunk,
-        legs,
-        feet,
-        trunk_geom,
-        bodies,
-        shapes,
-    }
 }
 
 /// The trunk's shape: its collision box.
@@ -416,8 +444,8 @@ fn trunk_shape(s: &RobotSpec) -> BodyShape {
         part: BodyPart::Trunk,
         leg: None,
         primitives: vec![Primitive::Box {
-            center: [0.0; 3],
-            size: s.trunk_size,
+            center: Point::origin(),
+            size: Vector::from(s.trunk_size),
         }],
     }
 }
@@ -426,7 +454,7 @@ fn trunk_shape(s: &RobotSpec) -> BodyShape {
 /// end point) in world coordinates at build time. A new leg body has the identity rotation, so
 /// its frame is the world's axes shifted to its centre: the world points less its position are
 /// body-frame points. The distal segment carries the foot sphere at its end.
-fn leg_shapes(s: &RobotSpec, leg: usize, segments: [(Body, Vec3, Vec3); 3]) -> Vec<BodyShape> {
+fn leg_shapes(s: &RobotSpec, leg: usize, segments: [(Body, Point, Point); 3]) -> Vec<BodyShape> {
     let parts = [
         (BodyPart::Femur, "femur"),
         (BodyPart::Tibia, "tibia"),
@@ -437,7 +465,7 @@ fn leg_shapes(s: &RobotSpec, leg: usize, segments: [(Body, Vec3, Vec3); 3]) -> V
         .zip(parts)
         .map(|(&(body, p0, p1), (part, name))| {
             let c = body.position();
-            let (from, to) = (sub(p0, c), sub(p1, c));
+            let (from, to) = (Point::from(p0 - c), Point::from(p1 - c));
             let mut primitives = vec![Primitive::Capsule {
                 from,
                 to,
@@ -462,7 +490,7 @@ fn leg_shapes(s: &RobotSpec, leg: usize, segments: [(Body, Vec3, Vec3); 3]) -> V
 /// Vertical distance (m) from the trunk centre down to the foot centres in the build pose.
 pub(crate) fn trunk_height_above_feet(s: &RobotSpec) -> f64 {
     let (e1, e2) = leg_directions(s, s.knee_min);
-    let foot_z = s.femur_length * e1[2] + s.tibia_length * e2[2] + s.distal_length * e1[2];
+    let foot_z = s.femur_length * e1.z + s.tibia_length * e2.z + s.distal_length * e1.z;
     s.hip_drop - foot_z
 }
 
@@ -478,7 +506,7 @@ mod tests {
         assert!((l - 0.18).abs() < 0.01, "leg length {l}");
         // foot straight below the hip at the build pose
         let (e1, e2) = leg_directions(&s, s.knee_min);
-        let fx = (s.femur_length + s.distal_length) * e1[0] + s.tibia_length * e2[0];
+        let fx = (s.femur_length + s.distal_length) * e1.x + s.tibia_length * e2.x;
         assert!(fx.abs() < 1e-12);
         assert!((trunk_height_above_feet(&s) - (l + s.hip_drop)).abs() < 1e-12);
         s.validate().unwrap();

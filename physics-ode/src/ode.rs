@@ -1,5 +1,11 @@
-//! A thin safe layer over the raw ODE bindings: process and thread initialisation, and RAII
-//! owners for worlds, joint groups, geoms and triangle meshes.
+//! A thin safe layer over the raw ODE bindings: process and thread initialisation, RAII
+//! owners for worlds, joint groups, geoms and triangle meshes, contacts and their forces.
+//! Every raw `sys::` call of the crate is in this file.
+//!
+//! The FFI edge of the geometry: ODE's vectors, its `dMatrix3` (3 rows of 4 doubles, the 4th
+//! padding) and its `[w, x, y, z]` quaternion become `geometry`'s [`Point`], [`Vector`],
+//! [`Rotation`] and [`Orientation`] here ([`rotation_from_ode`], [`rotation_to_ode`]), and
+//! nowhere else.
 //!
 //! Ownership model (why handles are `Copy`): ODE destroys a world's bodies and joints with the
 //! world, so [`Body`] and [`Joint`] are plain handles whose validity is tied to the [`World`]
@@ -8,8 +14,9 @@
 //! triangle meshes are real owners ([`Geom`], [`TriMesh`]) and destroy themselves; a trimesh
 //! keeps its vertex and index buffers alive as long as ODE may read them.
 
-use crate::math::Vec3;
 use crate::sys;
+use geometry::nalgebra::{Matrix3, Quaternion};
+use geometry::{Orientation, Point, Rotation, Vector};
 use std::os::raw::c_int;
 use std::sync::{Mutex, Once};
 
@@ -80,13 +87,45 @@ pub(crate) struct World {
     threading: sys::dThreadingImplementationID,
 }
 
-unsafe fn read3(p: *const f64) -> Vec3 {
-    [*p, *p.add(1), *p.add(2)]
+/// Reads the first three doubles at `p` (a `dVector3` or a body's position).
+///
+/// # Safety
+/// `p` must point to at least three readable doubles.
+unsafe fn read3(p: *const f64) -> [f64; 3] {
+    // SAFETY: the caller guarantees three readable doubles.
+    unsafe { [*p, *p.add(1), *p.add(2)] }
+}
+
+/// ODE's row-major 3x4 `dMatrix3` (the 4th column is padding) as a rotation.
+pub(crate) fn rotation_from_ode(m: &[f64; 12]) -> Rotation {
+    Rotation::from_matrix_unchecked(Matrix3::new(
+        m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10],
+    ))
+}
+
+/// A rotation as ODE's row-major 3x4 `dMatrix3` (padding 0).
+pub(crate) fn rotation_to_ode(r: &Rotation) -> [f64; 12] {
+    let m = r.matrix();
+    [
+        m[(0, 0)],
+        m[(0, 1)],
+        m[(0, 2)],
+        0.0,
+        m[(1, 0)],
+        m[(1, 1)],
+        m[(1, 2)],
+        0.0,
+        m[(2, 0)],
+        m[(2, 1)],
+        m[(2, 2)],
+        0.0,
+    ]
 }
 
 impl World {
-    /// A world with gravity `g` along -z, global ERP/CFM, and QuickStep iterations.
-    pub(crate) fn new(g: f64, erp: f64, cfm: f64, iterations: u32) -> World {
+    /// A world with gravity `g` along -z, global ERP/CFM, QuickStep iterations and its
+    /// successive over-relaxation factor `sor_w`.
+    pub(crate) fn new(g: f64, erp: f64, cfm: f64, iterations: u32, sor_w: f64) -> World {
         ensure_thread();
         // SAFETY: plain ODE calls on a world we just created.
         unsafe {
@@ -95,6 +134,7 @@ impl World {
             sys::dWorldSetERP(id, erp);
             sys::dWorldSetCFM(id, cfm);
             sys::dWorldSetQuickStepNumIterations(id, iterations as c_int);
+            sys::dWorldSetQuickStepW(id, sor_w);
             // Contacts may sink 1 mm before ERP pushes back: without this margin ERP pushes a
             // resting foot fully out, the contact vanishes the next step, and the foot chatters
             // (seen as a foot whose contact flag alternates every step).
@@ -125,13 +165,13 @@ impl World {
         Body(unsafe { sys::dBodyCreate(self.id) })
     }
 
-    pub(crate) fn hinge(&self, b1: Body, b2: Body, anchor: Vec3, axis: Vec3) -> Joint {
+    pub(crate) fn hinge(&self, b1: Body, b2: Body, anchor: Point, axis: Vector) -> Joint {
         // SAFETY: valid world and bodies of this world.
         unsafe {
             let j = sys::dJointCreateHinge(self.id, std::ptr::null_mut());
             sys::dJointAttach(j, b1.0, b2.0);
-            sys::dJointSetHingeAnchor(j, anchor[0], anchor[1], anchor[2]);
-            sys::dJointSetHingeAxis(j, axis[0], axis[1], axis[2]);
+            sys::dJointSetHingeAnchor(j, anchor.x, anchor.y, anchor.z);
+            sys::dJointSetHingeAxis(j, axis.x, axis.y, axis.z);
             Joint(j)
         }
     }
@@ -140,29 +180,29 @@ impl World {
         &self,
         b1: Body,
         b2: Body,
-        anchor: Vec3,
-        axis1: Vec3,
-        axis2: Vec3,
+        anchor: Point,
+        axis1: Vector,
+        axis2: Vector,
     ) -> Joint {
         // SAFETY: valid world and bodies of this world.
         unsafe {
             let j = sys::dJointCreateUniversal(self.id, std::ptr::null_mut());
             sys::dJointAttach(j, b1.0, b2.0);
-            sys::dJointSetUniversalAnchor(j, anchor[0], anchor[1], anchor[2]);
-            sys::dJointSetUniversalAxis1(j, axis1[0], axis1[1], axis1[2]);
-            sys::dJointSetUniversalAxis2(j, axis2[0], axis2[1], axis2[2]);
+            sys::dJointSetUniversalAnchor(j, anchor.x, anchor.y, anchor.z);
+            sys::dJointSetUniversalAxis1(j, axis1.x, axis1.y, axis1.z);
+            sys::dJointSetUniversalAxis2(j, axis2.x, axis2.y, axis2.z);
             Joint(j)
         }
     }
 
     /// A massless rod between two anchor points (ODE's "DBall": constant distance).
-    pub(crate) fn rod(&self, b1: Body, b2: Body, a1: Vec3, a2: Vec3) -> Joint {
+    pub(crate) fn rod(&self, b1: Body, b2: Body, a1: Point, a2: Point) -> Joint {
         // SAFETY: valid world and bodies of this world.
         unsafe {
             let j = sys::dJointCreateDBall(self.id, std::ptr::null_mut());
             sys::dJointAttach(j, b1.0, b2.0);
-            sys::dJointSetDBallAnchor1(j, a1[0], a1[1], a1[2]);
-            sys::dJointSetDBallAnchor2(j, a2[0], a2[1], a2[2]);
+            sys::dJointSetDBallAnchor1(j, a1.x, a1.y, a1.z);
+            sys::dJointSetDBallAnchor2(j, a2.x, a2.y, a2.z);
             Joint(j)
         }
     }
@@ -185,13 +225,14 @@ impl Drop for World {
 }
 
 impl Body {
-    pub(crate) fn set_position(self, p: Vec3) {
+    pub(crate) fn set_position(self, p: Point) {
         // SAFETY: valid body (see module doc).
-        unsafe { sys::dBodySetPosition(self.0, p[0], p[1], p[2]) };
+        unsafe { sys::dBodySetPosition(self.0, p.x, p.y, p.z) };
     }
-    pub(crate) fn set_rotation(self, r: &[f64; 12]) {
-        // SAFETY: valid body; r has the 12 doubles of a dMatrix3.
-        unsafe { sys::dBodySetRotation(self.0, r.as_ptr()) };
+    pub(crate) fn set_rotation(self, r: &Rotation) {
+        let m = rotation_to_ode(r);
+        // SAFETY: valid body; m has the 12 doubles of a dMatrix3.
+        unsafe { sys::dBodySetRotation(self.0, m.as_ptr()) };
     }
     /// Sets a mass whose centre is the body origin and whose inertia (body frame) is `i`
     /// (row-major 3x3 as xx, yy, zz, xy, xz, yz).
@@ -205,25 +246,32 @@ impl Body {
             sys::dBodySetMass(self.0, &mass);
         }
     }
-    pub(crate) fn position(self) -> Vec3 {
+    /// The body's mass (kg), read back from ODE.
+    pub(crate) fn mass(self) -> f64 {
+        let mut mass = sys::dMass::default();
+        // SAFETY: valid body, out-struct we own.
+        unsafe { sys::dBodyGetMass(self.0, &mut mass) };
+        mass.mass
+    }
+    pub(crate) fn position(self) -> Point {
         // SAFETY: ODE returns a pointer to 3 (4) doubles owned by the body.
-        unsafe { read3(sys::dBodyGetPosition(self.0)) }
+        Point::from(unsafe { read3(sys::dBodyGetPosition(self.0)) })
     }
-    pub(crate) fn linear_vel(self) -> Vec3 {
+    pub(crate) fn linear_vel(self) -> Vector {
         // SAFETY: as above.
-        unsafe { read3(sys::dBodyGetLinearVel(self.0)) }
+        Vector::from(unsafe { read3(sys::dBodyGetLinearVel(self.0)) })
     }
-    pub(crate) fn angular_vel(self) -> Vec3 {
+    pub(crate) fn angular_vel(self) -> Vector {
         // SAFETY: as above.
-        unsafe { read3(sys::dBodyGetAngularVel(self.0)) }
+        Vector::from(unsafe { read3(sys::dBodyGetAngularVel(self.0)) })
     }
-    pub(crate) fn set_linear_vel(self, v: Vec3) {
+    pub(crate) fn set_linear_vel(self, v: Vector) {
         // SAFETY: valid body.
-        unsafe { sys::dBodySetLinearVel(self.0, v[0], v[1], v[2]) };
+        unsafe { sys::dBodySetLinearVel(self.0, v.x, v.y, v.z) };
     }
-    pub(crate) fn set_angular_vel(self, w: Vec3) {
+    pub(crate) fn set_angular_vel(self, w: Vector) {
         // SAFETY: valid body.
-        unsafe { sys::dBodySetAngularVel(self.0, w[0], w[1], w[2]) };
+        unsafe { sys::dBodySetAngularVel(self.0, w.x, w.y, w.z) };
     }
     /// Makes the body kinematic (`true`: infinite mass, moved only by its set velocity and
     /// pose, unaffected by forces and joints) or dynamic again (`false`: its mass restored).
@@ -242,16 +290,20 @@ impl Body {
         // SAFETY: valid body.
         unsafe { sys::dBodyIsKinematic(self.0) != 0 }
     }
-    /// The body-to-world rotation as ODE stores it: a unit quaternion `[w, x, y, z]`.
-    pub(crate) fn quaternion(self) -> [f64; 4] {
+    /// The body-to-world rotation as ODE stores it next to the matrix: a unit quaternion
+    /// (ODE's `[w, x, y, z]`).
+    pub(crate) fn quaternion(self) -> Orientation {
         // SAFETY: valid body (see module doc); ODE returns a pointer to the body's 4-double
         // dQuaternion, read at once (no ODE call in between can move or free it).
-        unsafe {
+        let [w, x, y, z] = unsafe {
             let q = sys::dBodyGetQuaternion(self.0);
             [*q, *q.add(1), *q.add(2), *q.add(3)]
-        }
+        };
+        // ODE keeps it normalised (dNormalize4 after every update).
+        Orientation::new_unchecked(Quaternion::new(w, x, y, z))
     }
-    pub(crate) fn rotation(self) -> [f64; 12] {
+    /// The body-to-world rotation matrix as ODE stores it (`dBodyGetRotation`).
+    pub(crate) fn rotation(self) -> Rotation {
         let mut r = [0.0; 12];
         // SAFETY: ODE returns a pointer to the body's 12-double dMatrix3.
         unsafe {
@@ -260,19 +312,20 @@ impl Body {
                 12,
             ))
         };
-        r
+        rotation_from_ode(&r)
     }
 }
 
 impl Joint {
-    pub(crate) fn set_param(self, kind: JointKind, param: u32, value: f64) {
-        // SAFETY: valid joint of the stated kind.
-        unsafe {
-            match kind {
-                JointKind::Hinge => sys::dJointSetHingeParam(self.0, param as c_int, value),
-                JointKind::Universal => sys::dJointSetUniversalParam(self.0, param as c_int, value),
-            }
-        }
+    /// Sets a parameter of a hinge.
+    pub(crate) fn set_hinge_param(self, param: Param, value: f64) {
+        // SAFETY: valid hinge (see module doc).
+        unsafe { sys::dJointSetHingeParam(self.0, param.code(Axis::First), value) };
+    }
+    /// Sets a parameter of one axis of a universal joint.
+    pub(crate) fn set_universal_param(self, axis: Axis, param: Param, value: f64) {
+        // SAFETY: valid universal joint (see module doc).
+        unsafe { sys::dJointSetUniversalParam(self.0, param.code(axis), value) };
     }
     pub(crate) fn hinge_angle(self) -> f64 {
         // SAFETY: valid hinge.
@@ -294,11 +347,49 @@ impl Joint {
     }
 }
 
-/// Which parameter setter a joint takes.
+/// A joint parameter (ODE's `dParam*`).
 #[derive(Clone, Copy, Debug)]
-pub(crate) enum JointKind {
-    Hinge,
-    Universal,
+pub(crate) enum Param {
+    /// Low stop angle (rad).
+    LoStop,
+    /// High stop angle (rad).
+    HiStop,
+    /// Motor target velocity (rad/s).
+    Vel,
+    /// Largest motor torque (N m).
+    FMax,
+    /// ERP of the stops.
+    StopErp,
+    /// CFM of the stops.
+    StopCfm,
+}
+
+/// Which axis of a joint a parameter is for.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Axis {
+    /// A hinge's only axis, a universal joint's axis 1.
+    First,
+    /// A universal joint's axis 2.
+    Second,
+}
+
+impl Param {
+    /// ODE's parameter number (bindgen makes the enum constants `c_uint`).
+    fn code(self, axis: Axis) -> c_int {
+        let base = match self {
+            Param::LoStop => sys::dParamLoStop,
+            Param::HiStop => sys::dParamHiStop,
+            Param::Vel => sys::dParamVel,
+            Param::FMax => sys::dParamFMax,
+            Param::StopErp => sys::dParamStopERP,
+            Param::StopCfm => sys::dParamStopCFM,
+        };
+        let group = match axis {
+            Axis::First => 0,
+            Axis::Second => sys::dParamGroup,
+        };
+        (base + group) as c_int
+    }
 }
 
 /// An owned collision geometry (destroyed on drop).
@@ -321,31 +412,38 @@ impl Geom {
             id: unsafe { sys::dCreateSphere(std::ptr::null_mut(), radius) },
         }
     }
-    pub(crate) fn bx(l: Vec3) -> Geom {
+    /// A box with edge lengths `l` (m).
+    pub(crate) fn bx(l: Vector) -> Geom {
         // SAFETY: a geom outside any space.
         Geom {
-            id: unsafe { sys::dCreateBox(std::ptr::null_mut(), l[0], l[1], l[2]) },
+            id: unsafe { sys::dCreateBox(std::ptr::null_mut(), l.x, l.y, l.z) },
         }
     }
     /// A ray from `origin` along the unit `dir`, `length` long (for tests and probes).
-    #[allow(dead_code)]
-    pub(crate) fn ray(origin: Vec3, dir: Vec3, length: f64) -> Geom {
+    #[cfg(test)]
+    pub(crate) fn ray(origin: Point, dir: Vector, length: f64) -> Geom {
         ensure_thread();
         // SAFETY: a geom outside any space.
         unsafe {
             let id = sys::dCreateRay(std::ptr::null_mut(), length);
-            sys::dGeomRaySet(id, origin[0], origin[1], origin[2], dir[0], dir[1], dir[2]);
+            sys::dGeomRaySet(id, origin.x, origin.y, origin.z, dir.x, dir.y, dir.z);
             Geom { id }
         }
     }
 
     /// Attaches to a body with an offset (body coordinates).
-    pub(crate) fn attach(&self, b: Body, offset: Vec3) {
+    pub(crate) fn attach(&self, b: Body, offset: Vector) {
         // SAFETY: valid geom and body; the body outlives the attachment (see module doc).
         unsafe {
             sys::dGeomSetBody(self.id, b.0);
-            sys::dGeomSetOffsetPosition(self.id, offset[0], offset[1], offset[2]);
+            sys::dGeomSetOffsetPosition(self.id, offset.x, offset.y, offset.z);
         }
+    }
+
+    /// The geom's world position (its body's pose applied to its offset).
+    pub(crate) fn position(&self) -> Point {
+        // SAFETY: valid geom; ODE returns a pointer to its 3 (4) doubles.
+        Point::from(unsafe { read3(sys::dGeomGetPosition(self.id)) })
     }
 }
 
@@ -395,11 +493,11 @@ impl Drop for TriMeshData {
 }
 
 impl TriMesh {
-    /// Builds a static mesh from vertices (x, y, z triples) and triangles (counter-clockwise
-    /// seen from above, so normals point up).
-    pub(crate) fn new(vertices: Vec<f64>, indices: Vec<u32>) -> TriMesh {
+    /// Builds a static mesh of `mesh`'s triangles (counter-clockwise seen from above, so
+    /// normals point up).
+    pub(crate) fn new(mesh: geometry::TriangleMesh) -> TriMesh {
         ensure_thread();
-        assert!(vertices.len() % 3 == 0 && indices.len() % 3 == 0);
+        let (vertices, indices) = mesh.into_buffers();
         let _guard = trimesh_lock();
         // SAFETY: ODE keeps pointers into the two Vecs, which live in the returned struct and
         // are never resized; strides match the element layout.
@@ -421,6 +519,43 @@ impl TriMesh {
                 _vertices: vertices,
                 _indices: indices,
             }
+        }
+    }
+
+    /// The triangles of the buffers ODE was given (double precision, as built).
+    #[cfg(test)]
+    pub(crate) fn given_triangles(&self) -> Vec<[Point; 3]> {
+        let v = |k: u32| {
+            let i = 3 * k as usize;
+            Point::new(
+                self._vertices[i],
+                self._vertices[i + 1],
+                self._vertices[i + 2],
+            )
+        };
+        self._indices
+            .chunks(3)
+            .map(|t| [v(t[0]), v(t[1]), v(t[2])])
+            .collect()
+    }
+
+    /// The triangles as ODE's collider reports them (`dGeomTriMeshGetTriangle`, world
+    /// coordinates; OPCODE works in single precision, so each coordinate comes back rounded
+    /// to an `f32`).
+    #[cfg(test)]
+    pub(crate) fn triangles(&self) -> Vec<[Point; 3]> {
+        let _guard = trimesh_lock();
+        // SAFETY: a valid trimesh geom; each call writes three dVector3 we own.
+        unsafe {
+            let n = sys::dGeomTriMeshGetTriangleCount(self.geom.id);
+            (0..n)
+                .map(|i| {
+                    let mut v = [[0.0; 4]; 3];
+                    let [a, b, c] = &mut v;
+                    sys::dGeomTriMeshGetTriangle(self.geom.id, i, a, b, c);
+                    v.map(|p| Point::new(p[0], p[1], p[2]))
+                })
+                .collect()
         }
     }
 }
@@ -446,28 +581,127 @@ impl Drop for JointGroup {
     }
 }
 
-/// Collides two geoms, writing at most `out.len()` contact points; returns how many.
-/// `b_is_mesh` must say whether `b` is a triangle mesh (then the trimesh lock is taken).
-pub(crate) fn collide(
-    a: &Geom,
-    b: sys::dGeomID,
-    b_is_mesh: bool,
-    out: &mut [sys::dContact],
-) -> usize {
-    if out.is_empty() {
-        return 0;
+/// Scratch for the contact points of one pair of geoms (`dCollide`'s output).
+pub(crate) struct ContactBuffer(Vec<sys::dContact>);
+
+impl ContactBuffer {
+    /// Room for `n` contact points.
+    pub(crate) fn new(n: usize) -> ContactBuffer {
+        ContactBuffer(vec![sys::dContact::default(); n])
     }
-    let _guard = b_is_mesh.then(trimesh_lock);
-    // SAFETY: the contact buffer holds out.len() dContact records; ODE writes the dContactGeom
-    // at the start of each record, `skip` bytes apart (see design doc section 8).
-    let n = unsafe {
-        sys::dCollide(
-            a.id,
-            b,
-            out.len() as c_int,
-            &mut out[0].geom,
-            std::mem::size_of::<sys::dContact>() as c_int,
-        )
-    };
-    n.max(0) as usize
+
+    /// Collides `a` with `b`, keeping at most the buffer's size of contact points; returns
+    /// how many. `b_is_mesh` must say whether `b` is a triangle mesh (then the trimesh lock is
+    /// taken).
+    pub(crate) fn collide(&mut self, a: &Geom, b: &Geom, b_is_mesh: bool) -> usize {
+        let out = &mut self.0;
+        if out.is_empty() {
+            return 0;
+        }
+        let _guard = b_is_mesh.then(trimesh_lock);
+        // SAFETY: the contact buffer holds out.len() dContact records; ODE writes the
+        // dContactGeom at the start of each record, `skip` bytes apart (see design doc
+        // section 8).
+        let n = unsafe {
+            sys::dCollide(
+                a.id,
+                b.id,
+                out.len() as c_int,
+                &mut out[0].geom,
+                std::mem::size_of::<sys::dContact>() as c_int,
+            )
+        };
+        n.max(0) as usize
+    }
+
+    /// Penetration depth of contact `k` (for a ray: the distance along it).
+    #[cfg(test)]
+    pub(crate) fn depth(&self, k: usize) -> f64 {
+        self.0[k].geom.depth
+    }
+}
+
+/// Friction and softness of the ground contacts.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ContactSurface {
+    /// Coulomb friction coefficient.
+    pub mu: f64,
+    /// Contact ERP.
+    pub soft_erp: f64,
+    /// Contact CFM.
+    pub soft_cfm: f64,
+}
+
+/// The forces of up to a fixed number of contact joints, read back after a step, each with a
+/// tag saying whose contact it was.
+pub(crate) struct ContactForces {
+    /// Never moved or resized: ODE writes into these records during the step.
+    slots: Box<[sys::dJointFeedback]>,
+    tags: Vec<usize>,
+}
+
+impl ContactForces {
+    /// Room for `capacity` contact joints' forces.
+    pub(crate) fn new(capacity: usize) -> ContactForces {
+        ContactForces {
+            slots: vec![sys::dJointFeedback::default(); capacity].into_boxed_slice(),
+            tags: Vec::with_capacity(capacity),
+        }
+    }
+
+    /// Forgets the last step's contacts (call once their joint group is emptied).
+    pub(crate) fn clear(&mut self) {
+        self.tags.clear();
+    }
+
+    /// Each recorded contact's tag and the force (N, world) it applied to its body.
+    pub(crate) fn forces(&self) -> impl Iterator<Item = (usize, Vector)> + '_ {
+        self.tags
+            .iter()
+            .zip(self.slots.iter())
+            .map(|(&tag, fb)| (tag, Vector::new(fb.f1[0], fb.f1[1], fb.f1[2])))
+    }
+}
+
+impl JointGroup {
+    /// Turns the first `n` contact points of `contacts` into contact joints (with `surface`)
+    /// between `body` and the static ground, and has ODE record the forces of as many of them
+    /// as `forces` has room for, tagged `tag`. The joints live until [`Self::empty`].
+    pub(crate) fn add_contacts(
+        &self,
+        world: &World,
+        contacts: &mut ContactBuffer,
+        n: usize,
+        body: Body,
+        surface: &ContactSurface,
+        forces: &mut ContactForces,
+        tag: usize,
+    ) {
+        for c in contacts.0[..n].iter_mut() {
+            c.surface.mode =
+                (sys::dContactApprox1 | sys::dContactSoftERP | sys::dContactSoftCFM) as i32;
+            c.surface.mu = surface.mu;
+            c.surface.soft_erp = surface.soft_erp;
+            c.surface.soft_cfm = surface.soft_cfm;
+            // SAFETY: world, group and body are alive; the contact record was initialised by
+            // dCollide; the feedback slot is boxed (never moved or resized) and outlives the
+            // joint, which goes when the group is emptied, before the slots are reused.
+            unsafe {
+                let j = sys::dJointCreateContact(world.id, self.0, c);
+                sys::dJointAttach(j, body.0, std::ptr::null_mut());
+                let k = forces.tags.len();
+                if k < forces.slots.len() {
+                    sys::dJointSetFeedback(j, &mut forces.slots[k]);
+                    forces.tags.push(tag);
+                }
+            }
+        }
+    }
+}
+
+/// ODE's `dMakeRandomVector`: fills `v` with uniform values in [-a, a] drawn inside libode
+/// through its `dRand*` calls (see [`crate::rng::interposition_active`]).
+pub(crate) fn make_random_vector(v: &mut [f64], a: f64) {
+    // SAFETY: v holds v.len() doubles, the count passed.
+    unsafe { sys::dMakeRandomVector(v.as_mut_ptr(), v.len() as c_int, a) };
 }

@@ -23,17 +23,20 @@
 use crate::bodies::{BodyPose, BodyShape};
 use crate::camera::{self, CameraSensor};
 use crate::hold::{HeldPose, TrunkHold};
-use crate::math::{add_scaled, dot, mat_mul, mat_mul_t, mat_t_vec, mat_vec, norm, rpy, sub, Vec3};
+use crate::joints::Joints;
 use crate::model::{self, knee_sign, RobotParts, RobotSpec, HIP_SIGN};
-use crate::ode::{self, Geom, JointGroup, JointKind, TriMesh, World};
+use crate::ode::{
+    self, Axis, ContactBuffer, ContactForces, ContactSurface, Geom, JointGroup, Param, TriMesh,
+    World,
+};
 use crate::rng;
-use crate::sys;
 use crate::terrain::{Terrain, TerrainError, TerrainSpec};
+use geometry::{roll_pitch_yaw, Isometry, Point, Pose, Rotation, Vector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
-use vision::{CameraSpec, TextureSpec, TrunkPose};
+use vision::{CameraSpec, TextureSpec};
 
 /// Most contact points kept per (robot geom, ground geom) pair.
 const CONTACTS_PER_PAIR: usize = 4;
@@ -46,9 +49,10 @@ pub const GRAVITY: f64 = 9.81;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PlantConfig {
-    /// Physics step (s). 1 ms: the stiffest element (contact ERP/CFM, servo gain 100/s, knee
-    /// spring with the light shank, about 110 rad/s) stays far inside the explicit stability
-    /// bound, and the 6 ms control step is an integer number of steps.
+    /// Physics step (s), default 1.5 ms: the stiffest element (contact ERP/CFM, servo gain
+    /// 100/s, knee spring with the light shank, about 110 rad/s) stays inside the explicit
+    /// stability bound, and the 6 ms control step is a whole number (4) of steps. (Why 1.5
+    /// and not 1 ms: crate README, "Step and solver".)
     pub dt: f64,
     /// QuickStep (PGS) iterations per step; 20 keeps the pantograph loops closed to < 1 mm.
     pub iterations: u32,
@@ -178,19 +182,20 @@ pub struct Observation {
     /// Simulated time (s).
     pub time: f64,
     /// Trunk centre (m, world).
-    pub position: Vec3,
+    pub position: Point,
     /// Trunk centre velocity (m/s, world).
-    pub velocity: Vec3,
-    /// Roll, pitch, yaw (rad), Z-Y-X; pitch positive = nose down, roll positive = left side up.
-    pub rpy: Vec3,
+    pub velocity: Vector,
+    /// Roll, pitch, yaw (rad), Z-Y-X ([`geometry::attitude`]); pitch positive = nose down,
+    /// roll positive = left side up.
+    pub rpy: Vector,
     /// Gyro: trunk angular rates in the trunk frame (rad/s) plus the configured noise.
-    pub gyro: Vec3,
+    pub gyro: Vector,
     /// Noise-free trunk angular rates, trunk frame (rad/s).
-    pub angular_velocity: Vec3,
+    pub angular_velocity: Vector,
     /// Measured joints in the controller's convention (hip rad, knee u, abduction rad).
-    pub joints: [f64; 12],
+    pub joints: Joints,
     /// The targets being applied (as given, before clamping).
-    pub targets: [f64; 12],
+    pub targets: Joints,
     /// Foot contacts during the last step, legs LF, RF, LH, RH.
     pub contacts: [bool; 4],
     /// Vertical ground reaction (N) on each foot during the last step.
@@ -229,10 +234,10 @@ pub struct Plant {
     terrain: Terrain,
     spec: RobotSpec,
     cfg: PlantConfig,
-    contact_buf: Vec<sys::dContact>,
-    feedback: Box<[sys::dJointFeedback; MAX_FEEDBACK]>,
-    feedback_owner: [usize; MAX_FEEDBACK],
-    targets: [f64; 12],
+    contacts_scratch: ContactBuffer,
+    /// Forces of this step's contact joints, tagged with the robot geom (0-3 feet, 4 trunk).
+    contact_forces: ContactForces,
+    targets: Joints,
     /// Knee cable end point (rad of knee angle), moved towards the command at `knee_speed`.
     cable: [f64; 4],
     contacts: [bool; 4],
@@ -267,40 +272,12 @@ impl Plant {
                  results may differ between runs when plants step in parallel threads"
             );
         }
-        let world = World::new(GRAVITY, cfg.erp, cfg.cfm, cfg.iterations);
-        // SAFETY: valid world.
-        unsafe { sys::dWorldSetQuickStepW(world.id, cfg.sor_w) };
-
-        // Stand the robot so that its lowest foot touches the ground (+1 mm).
-        let yaw = cfg.start_yaw;
-        let h = model::trunk_height_above_feet(spec);
-        let rot = crate::math::axis_angle([0.0, 0.0, 1.0], yaw);
-        let ground = model::hip_offsets(spec)
-            .iter()
-            .map(|o| {
-                let p = mat_vec(&rot, *o);
-                terrain.height_at(cfg.start_x + p[0], cfg.start_y + p[1])
-            })
-            .fold(f64::MIN, f64::max);
-        let z = ground + h + spec.foot_radius + 0.001 + cfg.start_height;
-        let robot = model::build(&world, spec, [cfg.start_x, cfg.start_y, z], yaw);
-
-        let ground_mesh = terrain.mesh().map(|(v, t)| TriMesh::new(v, t));
+        let world = World::new(GRAVITY, cfg.erp, cfg.cfm, cfg.iterations, cfg.sor_w);
+        let start = Point::new(cfg.start_x, cfg.start_y, start_height(spec, &terrain, cfg));
+        let robot = model::build(&world, spec, start, cfg.start_yaw);
+        let ground_mesh = terrain.collision_mesh().map(TriMesh::new);
         let ground_plane = terrain.is_plane().then(Geom::plane_z0);
-
-        let camera = match &cfg.camera {
-            None => None,
-            Some(cs) => Some(CameraSensor::new(
-                &terrain,
-                cs.clone(),
-                TextureSpec {
-                    seed: camera::texture_seed(cfg.seed, cfg.camera_texture.seed),
-                    ..cfg.camera_texture.clone()
-                },
-                camera::flow_noise_seed(cfg.seed),
-            )?),
-        };
-        let cable = [spec.knee_min; 4];
+        let camera = build_camera(cfg, &terrain)?;
         let mut plant = Plant {
             robot,
             ground_mesh,
@@ -310,11 +287,10 @@ impl Plant {
             terrain,
             spec: spec.clone(),
             cfg: cfg.clone(),
-            contact_buf: vec![sys::dContact::default(); CONTACTS_PER_PAIR],
-            feedback: Box::new([sys::dJointFeedback::default(); MAX_FEEDBACK]),
-            feedback_owner: [0; MAX_FEEDBACK],
-            targets: [0.0; 12],
-            cable,
+            contacts_scratch: ContactBuffer::new(CONTACTS_PER_PAIR),
+            contact_forces: ContactForces::new(MAX_FEEDBACK),
+            targets: Joints::default(),
+            cable: [spec.knee_min; 4],
             contacts: [false; 4],
             foot_forces: [0.0; 4],
             trunk_touch: false,
@@ -341,32 +317,28 @@ impl Plant {
             // Hip/abduction stops at the ranges (angle space; the signs are +-1 so a symmetric
             // range maps onto itself).
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamLoStop2, -s.hip_range);
+                .set_universal_param(Axis::Second, Param::LoStop, -s.hip_range);
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamHiStop2, s.hip_range);
+                .set_universal_param(Axis::Second, Param::HiStop, s.hip_range);
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamLoStop, -s.abd_range);
+                .set_universal_param(Axis::First, Param::LoStop, -s.abd_range);
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamHiStop, s.abd_range);
+                .set_universal_param(Axis::First, Param::HiStop, s.abd_range);
             // Knee: angle = ks (delta - knee_min). Full flexion is a hard stop; the
             // other stop is the cable (set every step).
             let lo = ks * (s.knee_max - s.knee_min);
-            leg.knee
-                .set_param(JointKind::Hinge, sys::dParamLoStop, lo.min(0.0));
-            leg.knee
-                .set_param(JointKind::Hinge, sys::dParamHiStop, lo.max(0.0));
-            leg.knee
-                .set_param(JointKind::Hinge, sys::dParamStopCFM, s.knee_cable_cfm);
-            leg.knee
-                .set_param(JointKind::Hinge, sys::dParamStopERP, 0.3);
+            leg.knee.set_hinge_param(Param::LoStop, lo.min(0.0));
+            leg.knee.set_hinge_param(Param::HiStop, lo.max(0.0));
+            leg.knee.set_hinge_param(Param::StopCfm, s.knee_cable_cfm);
+            leg.knee.set_hinge_param(Param::StopErp, 0.3);
         }
         self.apply_servos();
     }
 
     /// Sets the 12 joint targets (leg-major LF, RF, LH, RH; each hip rad, knee u, abduction
     /// rad). Kept until the next call. A non-finite value ends the episode at the next step.
-    pub fn set_targets(&mut self, targets: &[f64; 12]) {
-        self.targets = *targets;
+    pub fn set_targets(&mut self, targets: Joints) {
+        self.targets = targets;
     }
 
     /// The current status.
@@ -404,9 +376,10 @@ impl Plant {
         self.robot.trunk.position()[0] - self.start_x
     }
 
-    /// Trunk pose: position (m) and body-to-world rotation (ODE 3x4 row-major), for cameras.
-    pub fn trunk_pose(&self) -> (Vec3, [f64; 12]) {
-        (self.robot.trunk.position(), self.robot.trunk.rotation())
+    /// Trunk pose: position (m) and body-to-world rotation (ODE's matrix), for cameras.
+    pub fn trunk_pose(&self) -> Pose {
+        let t = self.robot.trunk;
+        Pose::from_parts(t.position().coords.into(), t.rotation())
     }
 
     /// Every rigid body's shape in its own frame (for drawing the robot; see
@@ -422,10 +395,7 @@ impl Plant {
         self.robot
             .bodies
             .iter()
-            .map(|b| BodyPose {
-                position: b.position(),
-                quaternion: b.quaternion(),
-            })
+            .map(|b| Isometry::from_parts(b.position().coords.into(), b.quaternion()))
             .collect()
     }
 
@@ -434,24 +404,24 @@ impl Plant {
         let ks = knee_sign(s);
         let dt = self.cfg.dt;
         for (i, leg) in self.robot.legs.iter().enumerate() {
-            let t = &self.targets[3 * i..3 * i + 3];
+            let t = self.targets.leg(i);
             let (a1, a2) = leg.hip.universal_angles();
             // Hip protraction/retraction (axis 2).
             let q = HIP_SIGN * a2;
             let target = t[0].clamp(-s.hip_range, s.hip_range);
             let v = (s.hip_gain * (target - q)).clamp(-s.hip_speed, s.hip_speed);
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamVel2, HIP_SIGN * v);
+                .set_universal_param(Axis::Second, Param::Vel, HIP_SIGN * v);
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamFMax2, s.hip_torque);
+                .set_universal_param(Axis::Second, Param::FMax, s.hip_torque);
             // Abduction (axis 1).
             let q = leg.abd_sign * a1;
             let target = t[2].clamp(-s.abd_range, s.abd_range);
             let v = (s.abd_gain * (target - q)).clamp(-s.abd_speed, s.abd_speed);
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamVel, leg.abd_sign * v);
+                .set_universal_param(Axis::First, Param::Vel, leg.abd_sign * v);
             leg.hip
-                .set_param(JointKind::Universal, sys::dParamFMax, s.abd_torque);
+                .set_universal_param(Axis::First, Param::FMax, s.abd_torque);
             // Knee: the servo winds the cable towards the commanded flexion at limited speed;
             // the cable is a one-sided stop (no extension beyond it, flexion always free).
             let goal = s.knee_angle(t[1]);
@@ -461,11 +431,9 @@ impl Plant {
             let full = ks * (s.knee_max - s.knee_min);
             // ks < 0: flexion is negative angle, so the cable bounds the angle from above.
             if ks < 0.0 {
-                leg.knee
-                    .set_param(JointKind::Hinge, sys::dParamHiStop, stop.max(full));
+                leg.knee.set_hinge_param(Param::HiStop, stop.max(full));
             } else {
-                leg.knee
-                    .set_param(JointKind::Hinge, sys::dParamLoStop, stop.min(full));
+                leg.knee.set_hinge_param(Param::LoStop, stop.min(full));
             }
             // Diagonal spring (extends the leg) and damping, as a torque in knee-angle space.
             let delta = s.knee_min + ks * leg.knee.hinge_angle();
@@ -476,14 +444,21 @@ impl Plant {
         }
     }
 
-    fn collide(&mut self) -> usize {
-        let mut n_fb = 0;
+    /// Collides the feet and the trunk with the ground and makes this step's contact joints
+    /// (their forces recorded in `contact_forces`); notes whether the trunk touches.
+    fn collide(&mut self) {
         self.trunk_touch = false;
-        let grounds: [Option<(sys::dGeomID, bool)>; 2] = [
-            self.ground_mesh.as_ref().map(|m| (m.geom.id, true)),
-            self.ground_plane.as_ref().map(|g| (g.id, false)),
+        self.contact_forces.clear();
+        let grounds: [Option<(&Geom, bool)>; 2] = [
+            self.ground_mesh.as_ref().map(|m| (&m.geom, true)),
+            self.ground_plane.as_ref().map(|g| (g, false)),
         ];
         let s = &self.spec;
+        let surface = ContactSurface {
+            mu: s.foot_friction,
+            soft_erp: s.contact_erp,
+            soft_cfm: s.contact_cfm,
+        };
         for gi in 0..5 {
             let (geom, body) = if gi < 4 {
                 (&self.robot.feet[gi], self.robot.legs[gi].distal)
@@ -491,32 +466,21 @@ impl Plant {
                 (&self.robot.trunk_geom, self.robot.trunk)
             };
             for &(g, is_mesh) in grounds.iter().flatten() {
-                let n = ode::collide(geom, g, is_mesh, &mut self.contact_buf);
+                let n = self.contacts_scratch.collide(geom, g, is_mesh);
                 if n > 0 && gi == 4 {
                     self.trunk_touch = true;
                 }
-                for c in self.contact_buf[..n].iter_mut() {
-                    c.surface.mode =
-                        (sys::dContactApprox1 | sys::dContactSoftERP | sys::dContactSoftCFM) as i32;
-                    c.surface.mu = s.foot_friction;
-                    c.surface.soft_erp = s.contact_erp;
-                    c.surface.soft_cfm = s.contact_cfm;
-                    // SAFETY: world and group are alive; the contact record is initialised
-                    // by dCollide; the feedback slot lives in self (boxed, never moved or
-                    // resized) until the group is emptied at the end of this step.
-                    unsafe {
-                        let j = sys::dJointCreateContact(self.world.id, self.contact_group.0, c);
-                        sys::dJointAttach(j, body.0, std::ptr::null_mut());
-                        if n_fb < MAX_FEEDBACK {
-                            sys::dJointSetFeedback(j, &mut self.feedback[n_fb]);
-                            self.feedback_owner[n_fb] = gi;
-                            n_fb += 1;
-                        }
-                    }
-                }
+                self.contact_group.add_contacts(
+                    &self.world,
+                    &mut self.contacts_scratch,
+                    n,
+                    body,
+                    &surface,
+                    &mut self.contact_forces,
+                    gi,
+                );
             }
         }
-        n_fb
     }
 
     /// One physics step of `dt`. Does nothing once the episode has ended.
@@ -524,23 +488,20 @@ impl Plant {
         if self.status != Status::Running {
             return;
         }
-        if let Some(i) = self.targets.iter().position(|t| !t.is_finite()) {
+        if let Some(i) = self.targets.first_non_finite() {
             self.fall(FallReason::NonFiniteTarget(i));
             return;
         }
         self.apply_servos();
-        let n_fb = self.collide();
+        self.collide();
         rng::set_seed(self.ode_seed);
         self.world.quick_step(self.cfg.dt);
         self.ode_seed = rng::seed();
         self.contacts = [false; 4];
         self.foot_forces = [0.0; 4];
-        for k in 0..n_fb {
-            let o = self.feedback_owner[k];
-            if o < 4 {
-                self.contacts[o] = true;
-                self.foot_forces[o] += self.feedback[k].f1[2];
-            }
+        for (foot, force) in self.contact_forces.forces().filter(|(gi, _)| *gi < 4) {
+            self.contacts[foot] = true;
+            self.foot_forces[foot] += force.z;
         }
         self.contact_group.empty();
         self.time = (self.steps + 1) as f64 * self.cfg.dt;
@@ -566,7 +527,8 @@ impl Plant {
         let Some(cam) = self.camera.as_mut() else {
             return;
         };
-        let pose = TrunkPose::from_ode(&self.robot.trunk.position(), &self.robot.trunk.rotation());
+        let t = self.robot.trunk;
+        let pose = Pose::from_parts(t.position().coords.into(), t.rotation());
         match cam.sample(self.time, &pose) {
             Ok(_) => {}
             Err(vision::VisionError::CameraBelowTerrain {
@@ -588,8 +550,10 @@ impl Plant {
         self.camera.as_ref()
     }
 
-    /// For benchmarks: one collision + QuickStep with the motor settings left as they are
-    /// (no servo update, no force read-back, no health checks).
+    /// Test support (feature `test-support`), for benchmarks: one collision + QuickStep with
+    /// the motor settings left as they are (no servo update, no force read-back, no health
+    /// checks).
+    #[cfg(feature = "test-support")]
     pub fn step_physics_only(&mut self) {
         self.collide();
         self.world.quick_step(self.cfg.dt);
@@ -625,8 +589,8 @@ impl Plant {
                 self.fall(FallReason::NonFiniteState);
                 return;
             }
-            vmax = vmax.max(norm(v));
-            wmax = wmax.max(norm(w));
+            vmax = vmax.max(v.norm());
+            wmax = wmax.max(w.norm());
         }
         if vmax > self.cfg.max_speed {
             self.fall(FallReason::Exploded(vmax));
@@ -637,7 +601,7 @@ impl Plant {
             return;
         }
         let p = self.robot.trunk.position();
-        if p[2] < self.terrain.height_at(p[0], p[1]) - 0.5 {
+        if p.z < self.terrain.height_at(p.x, p.y) - 0.5 {
             self.fall(FallReason::FellThroughGround);
             return;
         }
@@ -645,9 +609,9 @@ impl Plant {
             self.fall(FallReason::TrunkContact);
             return;
         }
-        let r = self.robot.trunk.rotation();
-        let up = [r[2], r[6], r[10]];
-        let tilt = dot(up, self.terrain.reference_normal(p[0]))
+        let up = self.robot.trunk.rotation().matrix().column(2).into_owned();
+        let tilt = up
+            .dot(&self.terrain.reference_normal(p.x))
             .clamp(-1.0, 1.0)
             .acos();
         if tilt > self.cfg.fall_tilt && self.hold.is_none() {
@@ -655,14 +619,14 @@ impl Plant {
             return;
         }
         if let Some(f) = self.terrain.finish_line() {
-            if p[0] >= f {
+            if p.x >= f {
                 self.status = Status::Finished;
             }
         }
     }
 
     /// Measured joints in the controller's convention.
-    pub fn joint_positions(&self) -> [f64; 12] {
+    pub fn joint_positions(&self) -> Joints {
         let s = &self.spec;
         let ks = knee_sign(s);
         let mut q = [0.0; 12];
@@ -673,24 +637,19 @@ impl Plant {
             q[3 * i + 1] = (delta - s.knee_min) / (s.knee_max - s.knee_min);
             q[3 * i + 2] = leg.abd_sign * a1;
         }
-        q
+        Joints(q)
     }
 
     /// World positions of the four foot centres.
-    pub fn foot_positions(&self) -> [Vec3; 4] {
-        std::array::from_fn(|i| {
-            // SAFETY: the foot geom is alive and attached to its distal body.
-            let p = unsafe { sys::dGeomGetPosition(self.robot.feet[i].id) };
-            // SAFETY: ODE returns a pointer to the geom's 3 (4) doubles.
-            unsafe { [*p, *p.add(1), *p.add(2)] }
-        })
+    pub fn foot_positions(&self) -> [Point; 4] {
+        std::array::from_fn(|i| self.robot.feet[i].position())
     }
 
     /// Senses. Draws fresh gyro noise at every call (call once per control step).
     pub fn observe(&mut self) -> Observation {
         let t = self.robot.trunk;
         let r = t.rotation();
-        let w_body = mat_t_vec(&r, t.angular_vel());
+        let w_body = r.inverse_transform_vector(&t.angular_vel());
         let mut gyro = w_body;
         if self.cfg.gyro_noise > 0.0 {
             for g in gyro.iter_mut() {
@@ -701,7 +660,7 @@ impl Plant {
             time: self.time,
             position: t.position(),
             velocity: t.linear_vel(),
-            rpy: rpy(&r),
+            rpy: roll_pitch_yaw(&r),
             gyro,
             angular_velocity: w_body,
             joints: self.joint_positions(),
@@ -747,11 +706,7 @@ impl Plant {
 
     /// Puts the held trunk at `pose`; with `carry_legs`, moves every other body rigidly with it.
     fn apply_hold(&mut self, pose: &HeldPose, carry_legs: bool) {
-        let finite = [pose.position, pose.velocity, pose.rpy, pose.rpy_rate]
-            .iter()
-            .flatten()
-            .all(|x| x.is_finite());
-        if !finite {
+        if !pose.is_finite() {
             self.fall(FallReason::NonFiniteState);
             return;
         }
@@ -759,24 +714,25 @@ impl Plant {
         let r_new = pose.rotation();
         if carry_legs {
             let (p_old, r_old) = (trunk.position(), trunk.rotation());
-            let delta = mat_mul_t(&r_new, &r_old);
+            let delta: Rotation = r_new * r_old.inverse();
             for b in self.robot.bodies.iter().filter(|b| b.0 != trunk.0) {
-                let rel = mat_vec(&delta, sub(b.position(), p_old));
-                b.set_position(add_scaled(pose.position, 1.0, rel));
-                b.set_rotation(&mat_mul(&delta, &b.rotation()));
+                let rel = delta * (b.position() - p_old);
+                b.set_position(pose.position + rel);
+                b.set_rotation(&(delta * b.rotation()));
             }
         }
         trunk.set_position(pose.position);
         trunk.set_rotation(&r_new);
         // ODE stores the rotation through a normalised quaternion, so R differs from r_new by
         // rounding: the world rate is built from ODE's own R, which the gyro's R^T undoes.
-        trunk.set_angular_vel(mat_vec(&trunk.rotation(), pose.body_rate()));
+        trunk.set_angular_vel(trunk.rotation() * pose.body_rate());
         trunk.set_linear_vel(pose.velocity);
     }
 
-    /// Sets the trunk's linear velocity (m/s): for tests of the free-flying body.
-    #[doc(hidden)]
-    pub fn set_trunk_velocity(&mut self, v: Vec3) {
+    /// Test support (feature `test-support`): sets the trunk's linear velocity (m/s), for
+    /// tests of the free-flying body.
+    #[cfg(feature = "test-support")]
+    pub fn set_trunk_velocity(&mut self, v: Vector) {
         self.robot.trunk.set_linear_vel(v);
     }
 
@@ -786,31 +742,20 @@ impl Plant {
     }
 
     /// Centre of mass of the whole robot (m, world) and its velocity (m/s).
-    pub fn center_of_mass(&self) -> (Vec3, Vec3) {
-        let (mut p, mut v, mut m) = ([0.0; 3], [0.0; 3], 0.0);
+    pub fn center_of_mass(&self) -> (Point, Vector) {
+        let (mut p, mut v, mut m) = (Vector::zeros(), Vector::zeros(), 0.0);
         for b in &self.robot.bodies {
-            let mut mass = sys::dMass::default();
-            // SAFETY: valid body, out-struct we own.
-            unsafe { sys::dBodyGetMass(b.0, &mut mass) };
-            p = crate::math::add_scaled(p, mass.mass, b.position());
-            v = crate::math::add_scaled(v, mass.mass, b.linear_vel());
-            m += mass.mass;
+            let mass = b.mass();
+            p += b.position().coords * mass;
+            v += b.linear_vel() * mass;
+            m += mass;
         }
-        (p.map(|x| x / m), v.map(|x| x / m))
+        (Point::from(p / m), v / m)
     }
 
     /// Total mass of all bodies (kg), read back from ODE.
     pub fn total_mass(&self) -> f64 {
-        self.robot
-            .bodies
-            .iter()
-            .map(|b| {
-                let mut m = sys::dMass::default();
-                // SAFETY: valid body, out-struct we own.
-                unsafe { sys::dBodyGetMass(b.0, &mut m) };
-                m.mass
-            })
-            .sum()
+        self.robot.bodies.iter().map(|b| b.mass()).sum()
     }
 
     /// Largest angle (rad) between a femur and its distal segment: the pantograph keeps them
@@ -820,13 +765,46 @@ impl Plant {
             .legs
             .iter()
             .map(|l| {
-                let (rf, rd) = (l.femur.rotation(), l.distal.rotation());
                 // compare the bodies' x axes (both bodies start world-aligned)
-                let (a, b) = ([rf[0], rf[4], rf[8]], [rd[0], rd[4], rd[8]]);
-                dot(a, b).clamp(-1.0, 1.0).acos()
+                let (a, b) = (
+                    l.femur.rotation() * Vector::x(),
+                    l.distal.rotation() * Vector::x(),
+                );
+                a.dot(&b).clamp(-1.0, 1.0).acos()
             })
             .fold(0.0, f64::max)
     }
+}
+
+/// Height (m) of the trunk centre at the start: the robot standing with its lowest foot 1 mm
+/// above the ground under the hips, plus `start_height`.
+fn start_height(spec: &RobotSpec, terrain: &Terrain, cfg: &PlantConfig) -> f64 {
+    let rot = Rotation::from_axis_angle(&Vector::z_axis(), cfg.start_yaw);
+    let ground = model::hip_offsets(spec)
+        .iter()
+        .map(|o| {
+            let p = rot * o;
+            terrain.height_at(cfg.start_x + p.x, cfg.start_y + p.y)
+        })
+        .fold(f64::MIN, f64::max);
+    ground + model::trunk_height_above_feet(spec) + spec.foot_radius + 0.001 + cfg.start_height
+}
+
+/// The trunk camera of `cfg`, if any, over `terrain`.
+fn build_camera(cfg: &PlantConfig, terrain: &Terrain) -> Result<Option<CameraSensor>, PlantError> {
+    let Some(cs) = &cfg.camera else {
+        return Ok(None);
+    };
+    let texture = TextureSpec {
+        seed: camera::texture_seed(cfg.seed, cfg.camera_texture.seed),
+        ..cfg.camera_texture.clone()
+    };
+    Ok(Some(CameraSensor::new(
+        terrain,
+        cs.clone(),
+        texture,
+        camera::flow_noise_seed(cfg.seed),
+    )?))
 }
 
 fn gaussian(r: &mut ChaCha8Rng) -> f64 {
@@ -880,39 +858,6 @@ fn validate_config(c: &PlantConfig) -> Result<(), PlantError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Casts a vertical ray down at (x, y) against a ground geom; returns the hit height.
-    fn ray_hit(ground: sys::dGeomID, x: f64, y: f64) -> Option<f64> {
-        let ray = Geom::ray([x, y, 5.0], [0.0, 0.0, -1.0], 20.0);
-        let mut buf = vec![sys::dContact::default(); 4];
-        let n = ode::collide(&ray, ground, true, &mut buf);
-        (0..n).map(|k| buf[k].geom.pos[2]).reduce(f64::max)
-    }
-
-    #[test]
-    fn trimesh_matches_height_at() {
-        ode::ensure_thread();
-        let mut r = ChaCha8Rng::seed_from_u64(3);
-        for spec in [
-            TerrainSpec::heightmap(0.06, 11),
-            TerrainSpec::slope_test(0.4),
-        ] {
-            let t = Terrain::new(&spec).unwrap();
-            let (v, i) = t.mesh().unwrap();
-            let mesh = TriMesh::new(v, i);
-            for _ in 0..400 {
-                let x = r.gen_range(-1.0..6.0);
-                let y = r.gen_range(-1.5..1.5);
-                let hit = ray_hit(mesh.geom.id, x, y).expect("the ray must hit the ground");
-                let h = t.height_at(x, y);
-                // OPCODE (ODE's trimesh collider) works in single precision: ~1e-7 m agreement.
-                assert!(
-                    (hit - h).abs() < 1e-5,
-                    "{spec:?} at ({x}, {y}): mesh {hit}, height_at {h}"
-                );
-            }
-        }
-    }
 
     #[test]
     fn interposed_generator_reaches_libode() {

@@ -8,8 +8,8 @@
 //! the dynamic linker binds libode's own PLT calls to the executable's definitions (ordinary
 //! ELF symbol interposition, the way malloc replacements work), so every thread gets its own
 //! generator. [`interposition_active`] checks at run time that the interposition took effect;
-//! if it did not (e.g. a static or unusual link), the plant falls back to a process-wide lock
-//! around each QuickStep (see `world.rs`), which is still reproducible but serialises stepping.
+//! if it did not (e.g. a static or unusual link), the plant logs an error once: its QuickStep
+//! results may then differ between runs when plants step in parallel threads.
 //!
 //! The generator is ODE's own LCG (Numerical Recipes' `1664525 x + 1013904223` mod 2^32).
 
@@ -74,8 +74,7 @@ pub fn set_seed(seed: u32) {
 pub fn interposition_active() -> bool {
     set_seed(12345);
     let mut v = [0.0f64; 2];
-    // SAFETY: v holds 2 doubles as the call's n = 2 requires.
-    unsafe { crate::sys::dMakeRandomVector(v.as_mut_ptr(), 2, 1.0) };
+    crate::ode::make_random_vector(&mut v, 1.0);
     set_seed(12345);
     let expect0 = dRandReal() * 2.0 - 1.0;
     let expect1 = dRandReal() * 2.0 - 1.0;

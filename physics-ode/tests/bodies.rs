@@ -2,9 +2,8 @@
 //! `Plant::body_poses`) are the simulated robot's: they join at the joints, the feet are the
 //! collision spheres, and reading them changes nothing.
 
-use physics_ode::bodies::rotation_of;
-use physics_ode::math::{norm, sub};
-use physics_ode::{BodyPart, Plant, PlantConfig, Primitive, RobotSpec, TerrainSpec};
+use physics_ode::geometry::{Point, Vector};
+use physics_ode::{BodyPart, Joints, Plant, PlantConfig, Primitive, RobotSpec, TerrainSpec};
 
 /// A plant trotting in place with a simple gait (hips and knees swinging), after `secs`.
 fn trotting(secs: f64, yaw: f64) -> Plant {
@@ -22,19 +21,19 @@ fn trotting(secs: f64, yaw: f64) -> Plant {
             t[3 * leg] = 0.25 * s * phase.sin();
             t[3 * leg + 1] = (0.4 * s * phase.cos()).max(0.0);
         }
-        p.set_targets(&t);
+        p.set_targets(Joints(t));
         p.advance(0.006);
     }
     p
 }
 
 /// The world points of the capsule ends of every body: (from, to) per body.
-fn segment_ends(p: &Plant) -> Vec<([f64; 3], [f64; 3])> {
+fn segment_ends(p: &Plant) -> Vec<(Point, Point)> {
     p.body_shapes()
         .iter()
         .zip(p.body_poses())
         .filter_map(|(shape, pose)| match shape.primitives[0] {
-            Primitive::Capsule { from, to, .. } => Some((pose.transform(from), pose.transform(to))),
+            Primitive::Capsule { from, to, .. } => Some((pose * from, pose * to)),
             _ => None,
         })
         .collect()
@@ -54,14 +53,14 @@ fn thirteen_bodies_in_the_documented_order() {
     assert_eq!(
         shapes[0].primitives,
         vec![Primitive::Box {
-            center: [0.0; 3],
-            size: spec.trunk_size
+            center: Point::origin(),
+            size: Vector::from(spec.trunk_size)
         }]
     );
     // Each segment's capsule is as long as the model's segment.
     let lengths = [spec.femur_length, spec.tibia_length, spec.distal_length];
     for (i, (a, b)) in segment_ends(&p).iter().enumerate() {
-        assert!((norm(sub(*b, *a)) - lengths[i % 3]).abs() < 1e-12, "{i}");
+        assert!(((b - a).norm() - lengths[i % 3]).abs() < 1e-12, "{i}");
     }
 }
 
@@ -70,18 +69,24 @@ fn poses_are_the_simulated_bodies_and_the_segments_join_at_the_joints() {
     for yaw in [0.0, 0.7] {
         let mut p = trotting(1.5, yaw);
         let poses = p.body_poses();
-        let (trunk_pos, r) = p.trunk_pose();
-        assert_eq!(poses[0].position, trunk_pos);
-        let q = rotation_of(poses[0].quaternion);
+        let trunk = p.trunk_pose();
+        assert_eq!(poses[0].translation, trunk.translation);
+        // ODE's quaternion (the body poses) and its matrix (the trunk pose) agree.
+        let q = poses[0].rotation.to_rotation_matrix();
         for i in 0..3 {
             for j in 0..3 {
                 assert!(
-                    (q[i][j] - r[4 * i + j]).abs() < 1e-9,
+                    (q[(i, j)] - trunk.rotation[(i, j)]).abs() < 1e-9,
                     "yaw {yaw}: R[{i}][{j}]"
                 );
             }
         }
-        assert!(poses.iter().all(|b| b.is_finite()));
+        assert!(poses.iter().all(|b| b
+            .translation
+            .vector
+            .iter()
+            .chain(b.rotation.coords.iter())
+            .all(|x| x.is_finite())));
         let ends = segment_ends(&p);
         let feet = p.foot_positions();
         for leg in 0..4 {
@@ -89,11 +94,11 @@ fn poses_are_the_simulated_bodies_and_the_segments_join_at_the_joints() {
             // Knee and ankle are hinges: the drawn segments meet there (ODE closes joints to
             // well under a millimetre).
             assert!(
-                norm(sub(femur.1, tibia.0)) < 1e-3,
+                (femur.1 - tibia.0).norm() < 1e-3,
                 "yaw {yaw} leg {leg}: knee"
             );
             assert!(
-                norm(sub(tibia.1, distal.0)) < 1e-3,
+                (tibia.1 - distal.0).norm() < 1e-3,
                 "yaw {yaw} leg {leg}: ankle"
             );
             // The foot sphere drawn is the collision sphere.
@@ -102,17 +107,17 @@ fn poses_are_the_simulated_bodies_and_the_segments_join_at_the_joints() {
                 panic!("the distal segment carries the foot sphere")
             };
             assert_eq!(radius, RobotSpec::default().foot_radius);
-            let foot = poses[3 + 3 * leg].transform(center);
+            let foot = poses[3 + 3 * leg] * center;
             assert!(
-                norm(sub(foot, feet[leg])) < 1e-9,
+                (foot - feet[leg]).norm() < 1e-9,
                 "yaw {yaw} leg {leg}: foot"
             );
         }
         // Hips: the femur starts at the trunk's hip point.
-        let hip = poses[0].transform([0.12, 0.11, -0.02]);
-        assert!(norm(sub(ends[0].0, hip)) < 1e-3, "yaw {yaw}: LF hip");
+        let hip = poses[0] * Point::new(0.12, 0.11, -0.02);
+        assert!((ends[0].0 - hip).norm() < 1e-3, "yaw {yaw}: LF hip");
         let obs = p.observe();
-        assert_eq!(obs.position, poses[0].position);
+        assert_eq!(obs.position, Point::from(poses[0].translation.vector));
     }
 }
 

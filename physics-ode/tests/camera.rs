@@ -20,7 +20,7 @@ fn walk(p: &mut Plant, seconds: f64) -> Vec<(f64, u64, Vec<f64>)> {
         controller::Controller::new(&controller::ControllerConfig::paper_open_loop()).unwrap();
     let mut out = Vec::new();
     for _ in 0..(seconds / CONTROL_DT).round() as usize {
-        p.set_targets(&ctl.targets());
+        p.set_targets(ctl.targets().into());
         ctl.step(CONTROL_DT, &[], false).unwrap();
         p.advance(CONTROL_DT);
         let frames = p.camera().unwrap().frames();
@@ -141,7 +141,7 @@ fn camera_below_the_terrain_ends_the_episode_as_fallen() {
         Status::Running,
         "camera above ground at the start"
     );
-    p.set_targets(&[0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0]);
+    p.set_targets([0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0].into());
     p.advance(2.0);
     assert!(
         matches!(

@@ -1,13 +1,14 @@
 //! The plant maps the controller's joint conventions exactly.
-use physics_ode::math::{mat_t_vec, sub};
+use physics_ode::geometry::Vector;
 use physics_ode::{Plant, PlantConfig, RobotSpec, TerrainSpec};
 
-fn feet_in_trunk(p: &Plant) -> [[f64; 3]; 4] {
-    let (pos, r) = p.trunk_pose();
-    p.foot_positions().map(|f| mat_t_vec(&r, sub(f, pos)))
+fn feet_in_trunk(p: &Plant) -> [Vector; 4] {
+    let trunk = p.trunk_pose();
+    p.foot_positions()
+        .map(|f| trunk.inverse_transform_point(&f).coords)
 }
 
-fn run_with(targets: [f64; 12], secs: f64) -> (Plant, [[f64; 3]; 4]) {
+fn run_with(targets: [f64; 12], secs: f64) -> (Plant, [Vector; 4]) {
     let mut p = Plant::new(
         &RobotSpec::default(),
         &TerrainSpec::Flat,
@@ -16,7 +17,7 @@ fn run_with(targets: [f64; 12], secs: f64) -> (Plant, [[f64; 3]; 4]) {
     .unwrap();
     p.advance(0.3);
     let before = feet_in_trunk(&p);
-    p.set_targets(&targets);
+    p.set_targets(targets.into());
     p.advance(secs);
     (p, before)
 }

@@ -1,4 +1,5 @@
 //! The trunk held on a prescribed trajectory (`Plant::hold_trunk`): the in-air probe's plant.
+use physics_ode::geometry::{Point, Vector};
 use physics_ode::{
     FallReason, HeldPose, Plant, PlantConfig, RobotSpec, Status, TerrainSpec, TrunkHold,
 };
@@ -32,8 +33,8 @@ fn held_trunk_pitching_at_a_constant_rate_reads_that_rate_on_the_gyro() {
     let rate = 0.8;
     p.hold_trunk(TrunkHold::constant_rate(
         HeldPose {
-            rpy_rate: [0.0, rate, 0.0],
-            ..HeldPose::at_rest(start, [0.0; 3])
+            rpy_rate: Vector::new(0.0, rate, 0.0),
+            ..HeldPose::at_rest(start, Vector::zeros())
         },
         0.0,
     ));
@@ -41,7 +42,7 @@ fn held_trunk_pitching_at_a_constant_rate_reads_that_rate_on_the_gyro() {
     let h = 0.006;
     let mut min_foot_z = f64::INFINITY;
     for k in 0..100 {
-        p.set_targets(&swinging_targets(k as f64 * h));
+        p.set_targets(swinging_targets(k as f64 * h).into());
         p.advance(h);
         let o = p.observe();
         assert_eq!(o.status, Status::Running, "at t = {}", o.time);
@@ -59,7 +60,7 @@ fn held_trunk_pitching_at_a_constant_rate_reads_that_rate_on_the_gyro() {
             o.rpy[1]
         );
         assert!(o.rpy[0].abs() < 1e-9 && o.rpy[2].abs() < 1e-9);
-        for (a, b) in o.position.iter().zip(&start) {
+        for (a, b) in o.position.iter().zip(start.iter()) {
             assert!((a - b).abs() < 1e-12, "trunk moved: {:?}", o.position);
         }
         assert_eq!(o.contacts, [false; 4]);
@@ -100,9 +101,9 @@ fn holding_carries_the_legs_and_a_bad_pose_ends_the_episode() {
     .unwrap();
     let o = p.observe();
     let feet = p.foot_positions();
-    let up = [o.position[0], o.position[1], o.position[2] + 0.4];
+    let up = o.position + Vector::new(0.0, 0.0, 0.4);
     // Lifted 0.4 m and pitched 0.3 rad at once: the legs are carried with the trunk.
-    p.hold_trunk(TrunkHold::still(up, [0.0, 0.3, 0.0]));
+    p.hold_trunk(TrunkHold::still(up, Vector::new(0.0, 0.3, 0.0)));
     let lifted = p.foot_positions();
     for (a, b) in lifted.iter().zip(&feet) {
         assert!(a[2] > b[2] + 0.3, "foot at {a:?}, was {b:?}");
@@ -114,7 +115,7 @@ fn holding_carries_the_legs_and_a_bad_pose_ends_the_episode() {
     assert!(p.max_pantograph_error() < 0.02);
 
     p.hold_trunk(TrunkHold::path(|_| {
-        HeldPose::at_rest([f64::NAN; 3], [0.0; 3])
+        HeldPose::at_rest(Point::new(f64::NAN, f64::NAN, f64::NAN), Vector::zeros())
     }));
     assert_eq!(*p.status(), Status::Fallen(FallReason::NonFiniteState));
 }

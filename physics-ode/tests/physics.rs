@@ -1,6 +1,9 @@
 //! Physical behaviour of the plant: free fall, weight through the contacts, fall detection,
 //! determinism (fresh plants, parallel threads).
-use physics_ode::{plant::GRAVITY, FallReason, Plant, PlantConfig, RobotSpec, Status, TerrainSpec};
+use physics_ode::geometry::Vector;
+use physics_ode::{
+    plant::GRAVITY, FallReason, Joints, Plant, PlantConfig, RobotSpec, Status, TerrainSpec,
+};
 
 fn plant(terrain: &TerrainSpec, cfg: &PlantConfig) -> Plant {
     Plant::new(&RobotSpec::default(), terrain, cfg).unwrap()
@@ -41,7 +44,7 @@ fn free_fall_follows_g_t2_over_2() {
 #[test]
 fn resting_weight_goes_through_the_feet() {
     let mut p = plant(&TerrainSpec::Flat, &PlantConfig::default());
-    p.set_targets(&[0.0; 12]);
+    p.set_targets(Joints::default());
     p.advance(3.0);
     let (mut sum, mut k) = (0.0, 0);
     for _ in 0..200 {
@@ -90,7 +93,7 @@ fn nan_target_ends_the_episode_as_fallen() {
     p.advance(0.1);
     let mut t = [0.0; 12];
     t[4] = f64::NAN;
-    p.set_targets(&t);
+    p.set_targets(Joints(t));
     p.advance(0.1);
     assert_eq!(*p.status(), Status::Fallen(FallReason::NonFiniteTarget(4)));
     let o = p.observe();
@@ -100,7 +103,7 @@ fn nan_target_ends_the_episode_as_fallen() {
 #[test]
 fn exploding_body_ends_the_episode_as_fallen() {
     let mut p = plant(&TerrainSpec::Flat, &PlantConfig::default());
-    p.set_trunk_velocity([1.0e3, 0.0, 0.0]);
+    p.set_trunk_velocity(Vector::new(1.0e3, 0.0, 0.0));
     p.step();
     assert!(
         matches!(p.status(), Status::Fallen(FallReason::Exploded(_))),
@@ -119,13 +122,13 @@ fn lying_on_its_back_is_a_fall() {
     let mut p = plant(&TerrainSpec::Flat, &cfg);
     // Legs fully protracted and abducted make it topple from the drop; whatever happens,
     // a fall must be reported within 3 s or the robot must still be upright.
-    p.set_targets(&[
+    p.set_targets(Joints([
         0.9, 1.0, 0.25, 0.9, 1.0, 0.25, -0.9, 1.0, 0.25, -0.9, 1.0, 0.25,
-    ]);
+    ]));
     p.advance(3.0);
     let o = p.observe();
-    let r = p.trunk_pose().1;
-    let upright = r[10] > 0.54; // cos(57 deg)
+    let r = p.trunk_pose().rotation;
+    let upright = r[(2, 2)] > 0.54; // cos(57 deg)
     assert!(
         upright || matches!(o.status, Status::Fallen(_)),
         "tilted without a fall: {:?}",
@@ -173,7 +176,7 @@ fn trajectory(terrain: &TerrainSpec, seed: u64) -> Vec<u64> {
     for k in 0..300 {
         let o = p.observe();
         push_bits(&mut bits, &o);
-        p.set_targets(&sine_targets(k as f64 * 0.006));
+        p.set_targets(sine_targets(k as f64 * 0.006).into());
         p.advance(0.006);
     }
     bits
@@ -221,8 +224,8 @@ fn interleaved_plants_on_one_thread_do_not_disturb_each_other() {
     for k in 0..300 {
         let o = a.observe();
         push_bits(&mut bits, &o);
-        a.set_targets(&sine_targets(k as f64 * 0.006));
-        b.set_targets(&sine_targets(k as f64 * 0.004));
+        a.set_targets(sine_targets(k as f64 * 0.006).into());
+        b.set_targets(sine_targets(k as f64 * 0.004).into());
         a.advance(0.006);
         b.advance(0.006);
     }

@@ -1,15 +1,17 @@
 //! The paper's open-loop gait (controller crate, feedback off) walks this model.
-use physics_ode::{run_episode, Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec};
+use physics_ode::{
+    run_episode, Joints, Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec,
+};
 
 const CONTROL_DT: f64 = 0.006;
 
-fn open_loop() -> impl FnMut(&Observation) -> [f64; 12] {
+fn open_loop() -> impl FnMut(&Observation) -> Joints {
     let mut ctl =
         controller::Controller::new(&controller::ControllerConfig::paper_open_loop()).unwrap();
     move |_| {
         let t = ctl.targets();
         ctl.step(CONTROL_DT, &[], false).unwrap();
-        t
+        t.into()
     }
 }
 

@@ -26,9 +26,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use vision::demo::{demo_height_grid, plant_like_height_grid, WalkingPath};
-use vision::{
-    Camera, CameraSpec, DenseFlow, FlatGround, Image, Profile, Surface, Texture, TextureSpec,
-};
+use vision::geometry::{Plane, Profile};
+use vision::{Camera, CameraSpec, DenseFlow, Image, Surface, Texture, TextureSpec};
 
 /// CPU time of this thread in seconds, from Linux's schedstat (time spent
 /// running, not waiting for a core: the machine may be busy with other
@@ -75,7 +74,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let grid0 = plant_like_height_grid(0.06, 3)?;
     let slope = Profile::descending_slope(0.6, 0.5, 2.0)?;
     let terrains: [(&str, &str, &dyn Surface); 4] = [
-        ("flat", "flat", &FlatGround::default()),
+        ("flat", "flat", &Plane::default()),
         ("slope", "slope 0.5 rad", &slope),
         ("grid", "height grid 60x20, 6 cm", &grid),
         ("grid0", "same, border at 0 (raster)", &grid0),

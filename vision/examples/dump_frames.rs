@@ -23,7 +23,8 @@ use std::path::PathBuf;
 
 use vision::demo::{demo_height_grid, WalkingPath};
 use vision::dump::FrameDumper;
-use vision::{CameraSpec, FlatGround, FlowSensor, Profile, Surface, Texture, TextureSpec};
+use vision::geometry::{Plane, Profile};
+use vision::{CameraSpec, FlowSensor, Surface, Texture, TextureSpec};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (mut out, mut frames, mut terrain, mut seed, mut scale) =
@@ -55,7 +56,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             grid = demo_height_grid(0.05, seed)?;
             &grid
         }
-        "flat" => &FlatGround::default(),
+        "flat" => &Plane::default(),
         "slope" => {
             slope = Profile::descending_slope(0.5, 0.4, 2.0)?;
             &slope

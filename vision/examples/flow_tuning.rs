@@ -9,31 +9,9 @@
 
 use std::time::Instant;
 
-use vision::demo::{demo_height_grid, WalkingPath};
+use vision::demo::{demo_height_grid, true_flow, WalkingPath};
 use vision::sensor::Parts;
-use vision::{
-    Camera, CameraSpec, DenseFlow, FlowField, FlowParams, Image, Surface, Texture, TextureSpec,
-    TrunkPose,
-};
-
-fn true_flow(cam: &Camera, surface: &dyn Surface, a: &TrunkPose, b: &TrunkPose) -> FlowField {
-    let (w, h) = (cam.width(), cam.height());
-    let mut f = FlowField::zeros(w, h);
-    for y in 0..h {
-        for x in 0..w {
-            let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
-            let (o, d) = cam.ray(a, px, py);
-            if let Some(q) = surface
-                .raycast(o, d, cam.spec().max_range)
-                .and_then(|hit| cam.project(b, hit.point))
-            {
-                f.u[y * w + x] = (q[0] - px) as f32;
-                f.v[y * w + x] = (q[1] - py) as f32;
-            }
-        }
-    }
-    f
-}
+use vision::{Camera, CameraSpec, DenseFlow, FlowParams, Image, Texture, TextureSpec};
 
 /// CPU time of this thread in seconds (Linux schedstat; wall time elsewhere).
 fn cpu_seconds(wall0: Instant) -> f64 {

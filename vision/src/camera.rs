@@ -11,13 +11,12 @@
 
 use serde::{Deserialize, Serialize};
 
+use geometry::{Point, Pose, Rotation, Vector};
+
 use crate::flow::FlowParams;
 use crate::image::Image;
-use crate::pose::{
-    add_scaled, dot, mat_t_vec, mat_vec, normalize, rot_y, sub, Mat3, TrunkPose, Vec3,
-};
 use crate::surface::Surface;
-use crate::texture::{approx_log2, Texture};
+use crate::texture::{approx_log2, BakedTexture, Texture};
 use crate::VisionError;
 
 /// Smallest accepted image side: the flow pyramid needs 8 pixels at its
@@ -190,12 +189,12 @@ pub(crate) fn parts_side(parts: u32, width: u32, height: u32) -> Result<u32, Vis
 /// Direction of the light for the Lambert term (world frame, unit; from
 /// above, a little behind and to the left), fixed so that it does not move
 /// with the camera.
-const LIGHT: Vec3 = [-0.371_390_676, 0.278_543_007, 0.885_831_5];
-/// `1 / LIGHT[2]`: flat ground gets its plain albedo (a multiply; a division per pixel is
+const LIGHT: Vector = Vector::new(-0.371_390_676, 0.278_543_007, 0.885_831_5);
+/// `1 / LIGHT.z`: flat ground gets its plain albedo (a multiply; a division per pixel is
 /// not free).
-const INV_LIGHT_Z: f64 = 1.0 / LIGHT[2];
+const INV_LIGHT_Z: f64 = 1.0 / LIGHT.data.0[0][2];
 /// The normal of horizontal ground.
-const UP: Vec3 = [0.0, 0.0, 1.0];
+const UP: Vector = Vector::new(0.0, 0.0, 1.0);
 
 /// A validated camera with its per-pixel ray directions precomputed.
 #[derive(Debug, Clone)]
@@ -204,10 +203,10 @@ pub struct Camera {
     width: usize,
     height: usize,
     focal: f64,
-    /// Mount rotation (camera-to-trunk): `rot_y(pitch)`.
-    mount: Mat3,
+    /// Mount rotation (camera-to-trunk): a pitch of `mount_pitch_deg` about the trunk's y.
+    mount: Rotation,
     /// Unit ray direction of each pixel in the trunk frame.
-    rays: Vec<Vec3>,
+    rays: Vec<Vector>,
     /// Angular size of each pixel, radians (1/f scaled by the off-axis
     /// cosine), for the texture's footprint filter.
     pixel_angle: Vec<f64>,
@@ -219,7 +218,7 @@ impl Camera {
         spec.validate()?;
         let (width, height) = (spec.width as usize, spec.height as usize);
         let focal = spec.focal_px();
-        let mount = rot_y(spec.mount_pitch_deg.to_radians());
+        let mount = Rotation::from_axis_angle(&Vector::y_axis(), spec.mount_pitch_deg.to_radians());
         let (cx, cy) = (0.5 * width as f64, 0.5 * height as f64);
         let mut rays = Vec::with_capacity(width * height);
         let mut pixel_angle = Vec::with_capacity(width * height);
@@ -227,9 +226,9 @@ impl Camera {
             for i in 0..width {
                 let xr = (i as f64 + 0.5 - cx) / focal;
                 let yd = (j as f64 + 0.5 - cy) / focal;
-                let cam = normalize([1.0, -xr, -yd]);
-                rays.push(mat_vec(&mount, cam));
-                pixel_angle.push(cam[0] / focal);
+                let cam = Vector::new(1.0, -xr, -yd).normalize();
+                rays.push(mount * cam);
+                pixel_angle.push(cam.x / focal);
             }
         }
         Ok(Self {
@@ -264,50 +263,45 @@ impl Camera {
     }
 
     /// World position of the camera centre for a trunk pose.
-    pub fn center(&self, pose: &TrunkPose) -> Vec3 {
-        let o = mat_vec(&pose.rotation, self.spec.mount_offset);
-        [
-            pose.position[0] + o[0],
-            pose.position[1] + o[1],
-            pose.position[2] + o[2],
-        ]
+    pub fn center(&self, pose: &Pose) -> Point {
+        pose * Point::from(self.spec.mount_offset)
     }
 
     /// Camera-to-world rotation: columns are the optical axis, image-left
     /// and image-up directions (the camera's own x forward, y left, z up).
-    pub fn orientation(&self, pose: &TrunkPose) -> Mat3 {
-        crate::pose::mat_mul(&pose.rotation, &self.mount)
+    pub fn orientation(&self, pose: &Pose) -> Rotation {
+        pose.rotation * self.mount
     }
 
     /// World ray (origin, unit direction) through the continuous image point
     /// (px, py) (pixel centres at i + 0.5).
-    pub fn ray(&self, pose: &TrunkPose, px: f64, py: f64) -> (Vec3, Vec3) {
+    pub fn ray(&self, pose: &Pose, px: f64, py: f64) -> (Point, Vector) {
         let xr = (px - 0.5 * self.width as f64) / self.focal;
         let yd = (py - 0.5 * self.height as f64) / self.focal;
-        let d = mat_vec(&self.orientation(pose), normalize([1.0, -xr, -yd]));
+        let d = self.orientation(pose) * Vector::new(1.0, -xr, -yd).normalize();
         (self.center(pose), d)
     }
 
     /// Image coordinates (x right, y down, continuous) of a world point, or
     /// None if it is behind the camera. The inverse of [`Self::ray`]; used to
     /// compute geometric ground-truth flow.
-    pub fn project(&self, pose: &TrunkPose, point: Vec3) -> Option<[f64; 2]> {
-        let rel = sub(point, self.center(pose));
-        let c = mat_t_vec(&self.orientation(pose), rel);
-        if c[0] <= 1e-9 {
+    pub fn project(&self, pose: &Pose, point: Point) -> Option<[f64; 2]> {
+        let rel = point - self.center(pose);
+        let c = self.orientation(pose).inverse_transform_vector(&rel);
+        if c.x <= 1e-9 {
             return None;
         }
         Some([
-            0.5 * self.width as f64 - self.focal * c[1] / c[0],
-            0.5 * self.height as f64 - self.focal * c[2] / c[0],
+            0.5 * self.width as f64 - self.focal * c.y / c.x,
+            0.5 * self.height as f64 - self.focal * c.z / c.x,
         ])
     }
 
     /// The unit world direction of every pixel's ray (row-major) for a
     /// trunk pose; all rays start at [`Self::center`].
-    pub fn world_rays(&self, pose: &TrunkPose, out: &mut Vec<Vec3>) {
+    pub fn world_rays(&self, pose: &Pose, out: &mut Vec<Vector>) {
         out.clear();
-        out.extend(self.rays.iter().map(|r| mat_vec(&pose.rotation, *r)));
+        out.extend(self.rays.iter().map(|r| pose.rotation * r));
     }
 
     /// Renders the terrain seen from `pose`; errors if the pose is invalid or
@@ -316,7 +310,7 @@ impl Camera {
         &self,
         surface: &S,
         texture: &Texture,
-        pose: &TrunkPose,
+        pose: &Pose,
     ) -> Result<Image, VisionError> {
         let mut img = Image::new(self.width, self.height);
         self.render_into(surface, texture, pose, &mut img)?;
@@ -326,7 +320,7 @@ impl Camera {
     /// As [`Self::render`], into an existing image of the camera's size (no
     /// allocation once warm: the world rays and the rasterizer's buffers are
     /// kept per thread). A horizontal plane ([`Surface::as_flat`]) is
-    /// intersected with each pixel ray directly, a [`crate::HeightGrid`]
+    /// intersected with each pixel ray directly, a [`geometry::HeightGrid`]
     /// without walls ([`Surface::as_height_grid`]) is rasterized, everything
     /// else is ray cast per pixel ([`Surface::raycast`]); the texture is read
     /// from its baked pyramid ([`Texture::baked`]).
@@ -334,137 +328,193 @@ impl Camera {
         &self,
         surface: &S,
         texture: &Texture,
-        pose: &TrunkPose,
+        pose: &Pose,
         out: &mut Image,
     ) -> Result<(), VisionError> {
-        pose.validate()?;
+        validate_pose(pose)?;
         out.check_same_size(self.width, self.height)?;
         let origin = self.center(pose);
-        let ground = surface.height_at(origin[0], origin[1]);
-        if origin[2] <= ground {
+        let ground = surface.height_at(origin.x, origin.y);
+        if origin.z <= ground {
             return Err(VisionError::CameraBelowTerrain {
-                x: origin[0],
-                y: origin[1],
-                camera_z: origin[2],
+                x: origin.x,
+                y: origin.y,
+                camera_z: origin.z,
                 ground_z: ground,
             });
         }
-        let k = self.spec.shading;
-        let (max_t, sky) = (self.spec.max_range, self.spec.sky);
         let mut baked = texture.baked();
         if let Some(z0) = surface.as_flat() {
-            // A horizontal plane: each pixel ray is intersected with it directly (the hit
-            // `plane_hit` would give; the camera is above the plane, checked above), and its
-            // normal is up, so the Lambert term is the same for every pixel.
-            let shade_flat = lambert_shade(k, UP);
-            let dz = z0 - origin[2];
-            let rot = &pose.rotation;
-            for ((px, r), &ang) in out.data.iter_mut().zip(&self.rays).zip(&self.pixel_angle) {
-                let d = mat_vec(rot, *r);
-                *px = sky;
-                if d[2] < 0.0 {
-                    let t = dz / d[2];
-                    if t <= max_t {
-                        let cos_inc = (-d[2]).max(0.05);
-                        let log2_fp = approx_log2(t * ang) - 0.5 * approx_log2(cos_inc);
-                        let p = add_scaled(origin, t, d);
-                        let albedo = baked.albedo_log2(p[0], p[1], log2_fp);
-                        *px = (albedo * shade_flat).clamp(0.0, 1.0);
-                    }
-                }
-            }
+            self.render_plane(z0, origin, pose, &mut baked, out);
             return Ok(());
         }
         SCRATCH.with(|cell| {
             let mut scratch = cell.borrow_mut();
             let RenderScratch { rays, raster } = &mut *scratch;
-            rays.clear();
-            rays.extend(self.rays.iter().map(|r| mat_vec(&pose.rotation, *r)));
-            let grid = surface.as_height_grid();
-            let rastered = grid.is_some_and(|g| {
+            self.world_rays(pose, rays);
+            let rastered = surface.as_height_grid().is_some_and(|g| {
                 let (w, h) = (self.width as f64, self.height as f64);
                 let corners =
                     [(0.0, 0.0), (w, 0.0), (0.0, h), (w, h)].map(|(x, y)| self.ray(pose, x, y).1);
-                crate::raster::grid_hits(
-                    g,
+                let view = crate::raster::View {
                     origin,
-                    &self.orientation(pose),
-                    self.focal,
-                    self.width,
-                    self.height,
-                    rays,
-                    &corners,
-                    max_t,
-                    raster,
-                )
+                    orientation: self.orientation(pose),
+                    focal: self.focal,
+                    width: self.width,
+                    height: self.height,
+                    max_range: self.spec.max_range,
+                };
+                crate::raster::grid_hits(g, &view, rays, &corners, raster)
             });
-            match grid {
-                Some(_) if rastered => {
-                    // Neighbouring pixels mostly see the same triangle: its shading is
-                    // computed once per run of pixels, from the normal the rasterizer keeps
-                    // per triangle (no integer division or square root per run).
-                    let (mut last_id, mut normal, mut shade) = (u32::MAX, UP, 1.0f32);
-                    let shade_up = lambert_shade(k, UP);
-                    let n = out.data.len();
-                    let pixels = out
-                        .data
-                        .iter_mut()
-                        .zip(&rays[..n])
-                        .zip(&self.pixel_angle[..n]);
-                    for (((px, &d), &ang), (&t, &id)) in
-                        pixels.zip(raster.t[..n].iter().zip(&raster.tri[..n]))
-                    {
-                        *px = if t <= max_t {
-                            if id != last_id {
-                                normal = raster.normals[id as usize];
-                                shade = lambert_shade(k, normal);
-                                last_id = id;
-                            }
-                            shade_pixel(&mut baked, origin, shade, t, normal, d, ang)
-                        } else {
-                            // No triangle (or one beyond range): the plane z = 0 around the
-                            // grid, or the sky. A descending ray that misses every triangle
-                            // cannot meet z = 0 inside the grid (its nodes are at or above 0),
-                            // one whose triangle hit is beyond range reaches z = 0 even later,
-                            // and a rising one (only if the camera is above every node, see
-                            // `grid_hits`) meets nothing: what the ray caster would find.
-                            let t = -origin[2] / d[2];
-                            if d[2] < 0.0 && t <= max_t {
-                                shade_pixel(&mut baked, origin, shade_up, t, UP, d, ang)
-                            } else {
-                                sky
-                            }
-                        };
-                    }
-                }
-                _ => {
-                    for ((px, d), &ang) in
-                        out.data.iter_mut().zip(rays.iter()).zip(&self.pixel_angle)
-                    {
-                        *px = match surface.raycast(origin, *d, max_t) {
-                            None => sky,
-                            Some(hit) => shade_pixel(
-                                &mut baked,
-                                origin,
-                                lambert_shade(k, hit.normal),
-                                hit.t,
-                                hit.normal,
-                                *d,
-                                ang,
-                            ),
-                        };
-                    }
-                }
+            if rastered {
+                self.shade_rasterized(origin, rays, raster, &mut baked, out);
+            } else {
+                self.render_raycast(surface, origin, rays, &mut baked, out);
             }
         });
         Ok(())
     }
+
+    /// A horizontal plane: each pixel ray is intersected with it directly (the hit a ray cast
+    /// would give; the camera is above the plane, checked by the caller), and its normal is
+    /// up, so the Lambert term is the same for every pixel.
+    fn render_plane(
+        &self,
+        z0: f64,
+        origin: Point,
+        pose: &Pose,
+        baked: &mut BakedTexture<'_>,
+        out: &mut Image,
+    ) {
+        let shade_flat = lambert_shade(self.spec.shading, UP);
+        let (max_t, sky) = (self.spec.max_range, self.spec.sky);
+        let dz = z0 - origin.z;
+        let rot = &pose.rotation;
+        for ((px, r), &ang) in out.data.iter_mut().zip(&self.rays).zip(&self.pixel_angle) {
+            let d = rot * r;
+            *px = sky;
+            if d.z < 0.0 {
+                let t = dz / d.z;
+                if t <= max_t {
+                    let cos_inc = (-d.z).max(0.05);
+                    let log2_fp = approx_log2(t * ang) - 0.5 * approx_log2(cos_inc);
+                    let p = origin + d * t;
+                    let albedo = baked.albedo_log2(p.x, p.y, log2_fp);
+                    *px = (albedo * shade_flat).clamp(0.0, 1.0);
+                }
+            }
+        }
+    }
+
+    /// Shades the rasterizer's hits ([`crate::raster::grid_hits`]). Neighbouring pixels mostly
+    /// see the same triangle: its shading is computed once per run of pixels, from the normal
+    /// the rasterizer keeps per triangle (no integer division or square root per run).
+    fn shade_rasterized(
+        &self,
+        origin: Point,
+        rays: &[Vector],
+        raster: &crate::raster::RasterScratch,
+        baked: &mut BakedTexture<'_>,
+        out: &mut Image,
+    ) {
+        let (k, max_t, sky) = (self.spec.shading, self.spec.max_range, self.spec.sky);
+        let (mut last_id, mut normal, mut shade) = (u32::MAX, UP, 1.0f32);
+        let shade_up = lambert_shade(k, UP);
+        let n = out.data.len();
+        let pixels = out
+            .data
+            .iter_mut()
+            .zip(&rays[..n])
+            .zip(&self.pixel_angle[..n]);
+        for (((px, &d), &ang), (&t, &id)) in pixels.zip(raster.t[..n].iter().zip(&raster.tri[..n]))
+        {
+            *px = if t <= max_t {
+                if id != last_id {
+                    normal = raster.normals[id as usize];
+                    shade = lambert_shade(k, normal);
+                    last_id = id;
+                }
+                shade_pixel(baked, origin, shade, t, normal, d, ang)
+            } else {
+                // No triangle (or one beyond range): the plane z = 0 around the grid, or the
+                // sky. A descending ray that misses every triangle cannot meet z = 0 inside
+                // the grid (its nodes are at or above 0), one whose triangle hit is beyond
+                // range reaches z = 0 even later, and a rising one (only if the camera is
+                // above every node, see `grid_hits`) meets nothing: what the ray caster would
+                // find.
+                let t = -origin.z / d.z;
+                if d.z < 0.0 && t <= max_t {
+                    shade_pixel(baked, origin, shade_up, t, UP, d, ang)
+                } else {
+                    sky
+                }
+            };
+        }
+    }
+
+    /// One [`Surface::raycast`] per pixel.
+    fn render_raycast<S: Surface + ?Sized>(
+        &self,
+        surface: &S,
+        origin: Point,
+        rays: &[Vector],
+        baked: &mut BakedTexture<'_>,
+        out: &mut Image,
+    ) {
+        let (k, max_t, sky) = (self.spec.shading, self.spec.max_range, self.spec.sky);
+        for ((px, d), &ang) in out.data.iter_mut().zip(rays.iter()).zip(&self.pixel_angle) {
+            *px = match surface.raycast(origin, *d, max_t) {
+                None => sky,
+                Some(hit) => shade_pixel(
+                    baked,
+                    origin,
+                    lambert_shade(k, hit.normal),
+                    hit.t,
+                    hit.normal,
+                    *d,
+                    ang,
+                ),
+            };
+        }
+    }
+}
+
+/// Checks that a trunk pose is finite and its rotation orthonormal (to 1e-6), so that a
+/// broken simulation state is reported rather than rendered.
+pub fn validate_pose(pose: &Pose) -> Result<(), VisionError> {
+    let r = pose.rotation.matrix();
+    let all = pose
+        .translation
+        .vector
+        .iter()
+        .chain(r.iter())
+        .all(|v| v.is_finite());
+    if !all {
+        return Err(VisionError::InvalidPose {
+            reason: format!("non-finite entry in {pose:?}"),
+        });
+    }
+    for i in 0..3 {
+        for j in 0..3 {
+            let col_dot = r.column(i).dot(&r.column(j));
+            let want = if i == j { 1.0 } else { 0.0 };
+            if (col_dot - want).abs() > 1e-6 {
+                return Err(VisionError::InvalidPose {
+                    reason: format!(
+                        "rotation is not orthonormal (R^T R [{i}][{j}] = {col_dot:.3e}); \
+                         pass the body-to-world rotation matrix"
+                    ),
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Lambert shading factor of weight `k` for a unit surface normal: 1 on flat ground.
 #[inline(always)]
-fn lambert_shade(k: f64, normal: Vec3) -> f32 {
-    let lambert = dot(normal, LIGHT).max(0.0) * INV_LIGHT_Z;
+fn lambert_shade(k: f64, normal: Vector) -> f32 {
+    let lambert = normal.dot(&LIGHT).max(0.0) * INV_LIGHT_Z;
     ((1.0 - k) + k * lambert) as f32
 }
 
@@ -474,21 +524,21 @@ fn lambert_shade(k: f64, normal: Vec3) -> f32 {
 /// costs more than its body).
 #[inline(always)]
 fn shade_pixel(
-    baked: &mut crate::texture::BakedTexture<'_>,
-    origin: Vec3,
+    baked: &mut BakedTexture<'_>,
+    origin: Point,
     shade: f32,
     t: f64,
-    normal: Vec3,
-    d: Vec3,
+    normal: Vector,
+    d: Vector,
     ang: f64,
 ) -> f32 {
-    let cos_inc = (-dot(normal, d)).max(0.05);
+    let cos_inc = (-normal.dot(&d)).max(0.05);
     // The pixel's footprint is the geometric mean of its extent across and along the viewing
     // direction, t * ang / sqrt(cos_inc); the texture only needs its log2 (to pick mip
     // levels), taken without the square root and the division.
     let log2_fp = approx_log2(t * ang) - 0.5 * approx_log2(cos_inc);
-    let p = add_scaled(origin, t, d);
-    let albedo = baked.albedo_log2(p[0], p[1], log2_fp);
+    let p = origin + d * t;
+    let albedo = baked.albedo_log2(p.x, p.y, log2_fp);
     (albedo * shade).clamp(0.0, 1.0)
 }
 
@@ -496,7 +546,7 @@ fn shade_pixel(
 /// kept between frames so that rendering does not allocate.
 #[derive(Debug, Default)]
 struct RenderScratch {
-    rays: Vec<Vec3>,
+    rays: Vec<Vector>,
     raster: crate::raster::RasterScratch,
 }
 
@@ -507,16 +557,24 @@ thread_local! {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surface::FlatGround;
     use crate::texture::TextureSpec;
+    use geometry::{pose_from_roll_pitch_yaw, Plane};
+
+    fn at(x: f64, y: f64, z: f64) -> Pose {
+        Pose::translation(x, y, z)
+    }
+
+    fn posed(p: [f64; 3], roll: f64, pitch: f64, yaw: f64) -> Pose {
+        pose_from_roll_pitch_yaw(&Point::from(p), &Vector::new(roll, pitch, yaw))
+    }
 
     #[test]
     fn default_spec_is_valid_and_round_trips_ray_project() {
         let cam = Camera::new(CameraSpec::default()).unwrap();
-        let pose = TrunkPose::from_rpy([0.3, -0.1, 0.17], 0.05, -0.04, 0.3);
+        let pose = posed([0.3, -0.1, 0.17], 0.05, -0.04, 0.3);
         for &(px, py) in &[(0.5, 0.5), (32.0, 24.0), (63.5, 47.5), (10.2, 40.7)] {
             let (o, d) = cam.ray(&pose, px, py);
-            let q = cam.project(&pose, add_scaled(o, 0.7, d)).unwrap();
+            let q = cam.project(&pose, o + d * 0.7).unwrap();
             assert!((q[0] - px).abs() < 1e-9 && (q[1] - py).abs() < 1e-9);
         }
     }
@@ -524,11 +582,11 @@ mod tests {
     #[test]
     fn default_camera_sees_ground_from_about_15cm_to_1m() {
         let cam = Camera::new(CameraSpec::default()).unwrap();
-        let pose = TrunkPose::at([0.0, 0.0, 0.17]);
-        let g = FlatGround::default();
+        let pose = at(0.0, 0.0, 0.17);
+        let g = Plane::default();
         let dist = |py: f64| {
             let (o, d) = cam.ray(&pose, 32.0, py);
-            g.raycast(o, d, 100.0).unwrap().point[0]
+            g.raycast(o, d, 100.0).unwrap().point.x
         };
         let (near, far) = (dist(48.0), dist(0.0));
         assert!(near > 0.2 && near < 0.35, "near edge {near}");
@@ -596,7 +654,7 @@ mod tests {
         fn height_at(&self, x: f64, y: f64) -> f64 {
             self.0.height_at(x, y)
         }
-        fn raycast(&self, origin: Vec3, dir: Vec3, max_t: f64) -> Option<crate::RayHit> {
+        fn raycast(&self, origin: Point, dir: Vector, max_t: f64) -> Option<crate::RayHit> {
             self.0.raycast(origin, dir, max_t)
         }
     }
@@ -605,7 +663,7 @@ mod tests {
     fn plane_and_raster_shortcuts_render_what_ray_casting_renders() {
         let cam = Camera::new(CameraSpec::default()).unwrap();
         let tex = Texture::new(TextureSpec::default()).unwrap();
-        let flat = FlatGround::default();
+        let flat = Plane::default();
         let grid = crate::demo::plant_like_height_grid(0.06, 3).unwrap();
         assert!(grid.has_flat_border());
         let walk = crate::demo::WalkingPath::default();
@@ -615,9 +673,9 @@ mod tests {
             // yawed, or near the grid's edge (the plane around it in view).
             let mut pose = walk.pose(i as f64 * 0.05);
             if i % 4 == 1 {
-                pose = TrunkPose::from_rpy(pose.position, 0.1, -0.45, 0.3);
+                pose = posed(pose.translation.vector.into(), 0.1, -0.45, 0.3);
             } else if i % 4 == 2 {
-                pose = TrunkPose::from_rpy([3.5, 0.6, 0.2], -0.1, 0.1, 1.2);
+                pose = posed([3.5, 0.6, 0.2], -0.1, 0.1, 1.2);
             }
             let a = cam.render(&flat, &tex, &pose).unwrap();
             let b = cam.render(&RaycastOnly(&flat), &tex, &pose).unwrap();
@@ -638,10 +696,8 @@ mod tests {
     fn camera_below_terrain_is_an_error() {
         let cam = Camera::new(CameraSpec::default()).unwrap();
         let tex = Texture::new(TextureSpec::default()).unwrap();
-        let g = FlatGround { z: 0.5 };
-        let e = cam
-            .render(&g, &tex, &TrunkPose::at([0.0, 0.0, 0.2]))
-            .unwrap_err();
+        let g = Plane { z: 0.5 };
+        let e = cam.render(&g, &tex, &at(0.0, 0.0, 0.2)).unwrap_err();
         assert!(matches!(e, VisionError::CameraBelowTerrain { .. }));
         assert!(e.to_string().contains("below the terrain"));
     }

@@ -1,10 +1,12 @@
-//! A plausible walking trajectory of the trunk and a demo height map, for the
-//! examples (frame dumps, benchmark) and the OpenCV cross-check, where the
-//! real plant is not at hand. Not used by the sensor itself.
+//! A plausible walking trajectory of the trunk, demo height maps and the geometric
+//! ground-truth flow, for the examples (frame dumps, benchmark, flow tuning), the tests and
+//! the OpenCV cross-check, where the real plant is not at hand. Not used by the sensor itself.
 
-use crate::pose::TrunkPose;
-use crate::surface::HeightGrid;
-use crate::VisionError;
+use crate::image::FlowField;
+use crate::{Camera, Surface, VisionError};
+use geometry::{pose_from_roll_pitch_yaw, HeightGrid, Point, Pose, Vector};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 
 /// The trunk moving forward at constant speed with trot-like bobbing:
 /// height, pitch and roll oscillate at the gait frequency, yaw and lateral
@@ -46,26 +48,35 @@ impl Default for WalkingPath {
 
 impl WalkingPath {
     /// The trunk pose at time `t` (seconds); starts at x = 0 heading +x.
-    pub fn pose(&self, t: f64) -> TrunkPose {
+    pub fn pose(&self, t: f64) -> Pose {
         let w = std::f64::consts::TAU * self.freq;
-        TrunkPose::from_rpy(
-            [
+        pose_from_roll_pitch_yaw(
+            &Point::new(
                 self.speed * t,
                 self.sway * (0.5 * w * t).sin(),
                 self.height + self.bob * (w * t).sin(),
-            ],
-            self.roll * (w * t + 1.0).sin(),
-            self.pitch * (w * t + 0.5).sin(),
-            self.yaw * (0.5 * w * t + 2.0).sin(),
+            ),
+            &Vector::new(
+                self.roll * (w * t + 1.0).sin(),
+                self.pitch * (w * t + 0.5).sin(),
+                self.yaw * (0.5 * w * t + 2.0).sin(),
+            ),
         )
     }
 }
 
 /// The training-like height map: 10 cm cells, 60 x 20 cells from x = -0.5 m
 /// (so the camera's whole view is over it from the start), y from -1 to 1 m,
-/// uniform random heights up to `max_height`.
+/// uniform random heights up to `max_height`, drawn in index order from
+/// `ChaCha8Rng::seed_from_u64(seed)`. Its border is not at 0, so it stands on the plane
+/// z = 0 as a block with walls.
 pub fn demo_height_grid(max_height: f64, seed: u64) -> Result<HeightGrid, VisionError> {
-    HeightGrid::random_uniform((-0.5, -1.0), 0.1, 61, 21, max_height, seed)
+    let (nx, ny) = (61, 21);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let heights = (0..nx * ny)
+        .map(|_| rng.gen::<f64>() * max_height)
+        .collect();
+    Ok(HeightGrid::new((-0.5, -1.0), 0.1, nx, ny, heights)?)
 }
 
 /// As [`demo_height_grid`] but with the border nodes at 0, as the plant builds its height
@@ -87,5 +98,27 @@ pub fn plant_like_height_grid(max_height: f64, seed: u64) -> Result<HeightGrid, 
             }
         })
         .collect();
-    HeightGrid::new(g.origin(), g.spacing(), nx, ny, heights)
+    Ok(HeightGrid::new(g.origin(), g.spacing(), nx, ny, heights)?)
+}
+
+/// The true displacement of every pixel between two poses: cast the pixel's ray from `a`,
+/// project the hit point into `b`. Pixels that see the sky (or a point behind the camera at
+/// `b`) get zero, as the estimator gives on an untextured sky.
+pub fn true_flow(cam: &Camera, surface: &dyn Surface, a: &Pose, b: &Pose) -> FlowField {
+    let (w, h) = (cam.width(), cam.height());
+    let mut f = FlowField::zeros(w, h);
+    for y in 0..h {
+        for x in 0..w {
+            let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
+            let (o, d) = cam.ray(a, px, py);
+            if let Some(q) = surface
+                .raycast(o, d, cam.spec().max_range)
+                .and_then(|hit| cam.project(b, hit.point))
+            {
+                f.u[y * w + x] = (q[0] - px) as f32;
+                f.v[y * w + x] = (q[1] - py) as f32;
+            }
+        }
+    }
+    f
 }

@@ -79,11 +79,8 @@ pub enum VisionError {
     },
 
     /// A terrain description is malformed.
-    #[error("terrain is invalid: {reason}")]
-    InvalidTerrain {
-        /// What is wrong with it.
-        reason: String,
-    },
+    #[error(transparent)]
+    InvalidTerrain(#[from] geometry::SurfaceError),
 
     /// Two images (or an image and a flow buffer) of different sizes were
     /// combined.

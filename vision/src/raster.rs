@@ -16,8 +16,8 @@
 //! - the camera is above the highest node, or all four image-corner rays point down. Above
 //!   the nodes, the visible ground within range is bounded by the hits on z = 0 and on the
 //!   highest node of the rays along the image border that descend steeply enough to reach
-//!   it within range (see [`grid_hits`]); the others, and all rising rays, see the sky or the
-//!   plane beyond range. Otherwise the corner rays' hits on both planes bound it.
+//!   it within range (see [`visible_bounds`]); the others, and all rising rays, see the sky or
+//!   the plane beyond range. Otherwise the corner rays' hits on both planes bound it.
 //!
 //! Triangles that straddle the camera's image plane (right beside or under the camera) are
 //! clipped to their part in front of it before projection.
@@ -25,8 +25,7 @@
 //! Why a descending ray that hits a triangle cannot hit the outer plane z = 0 first: after
 //! reaching z = 0 it stays below 0, and every node is at or above 0.
 
-use crate::pose::{add_scaled, dot, mat_t_vec, sub, Mat3, Vec3};
-use crate::surface::HeightGrid;
+use geometry::{HeightGrid, Point, Rotation, Vector};
 
 /// Per-frame buffers of the rasterizer, kept between frames (no allocation once warm).
 #[derive(Debug, Default)]
@@ -39,10 +38,54 @@ pub(crate) struct RasterScratch {
     pub ids: Vec<u32>,
     /// ... and their unit normals ([`HeightGrid::triangle_normal`], computed once per
     /// triangle here rather than per run of pixels by the renderer).
-    pub normals: Vec<Vec3>,
-    /// Projected node positions (pixel x, pixel y), whether the node is in front, and its
-    /// out-code (see [`out_code`]).
-    nodes: Vec<(f64, f64, bool, u8)>,
+    pub normals: Vec<Vector>,
+    /// Projected nodes of the frame's cell range.
+    nodes: Vec<ProjectedNode>,
+}
+
+/// A grid node as the camera sees it.
+#[derive(Debug, Clone, Copy)]
+struct ProjectedNode {
+    /// Pixel x and y of its projection (0 when not in front).
+    x: f64,
+    y: f64,
+    /// Whether it lies in front of the image plane (by more than [`NEAR`]).
+    front: bool,
+    /// Its out-code (see [`out_code`]); 0 when not in front.
+    code: u8,
+}
+
+/// The camera of one frame, as the rasterizer needs it.
+#[derive(Debug, Clone)]
+pub(crate) struct View {
+    /// Camera centre (world).
+    pub origin: Point,
+    /// Camera-to-world rotation (columns: optical axis, image left, image up).
+    pub orientation: Rotation,
+    /// Focal length, pixels.
+    pub focal: f64,
+    /// Image width, pixels.
+    pub width: usize,
+    /// Image height, pixels.
+    pub height: usize,
+    /// Rays longer than this (m) see the sky.
+    pub max_range: f64,
+}
+
+impl View {
+    /// Camera coordinates (x along the optical axis) of a world point.
+    #[inline]
+    fn camera_coordinates(&self, p: Point) -> Vector {
+        self.orientation
+            .inverse_transform_vector(&(p - self.origin))
+    }
+
+    /// Pixel coordinates of camera coordinates `c` (in front: `c.x > 0`).
+    #[inline]
+    fn project(&self, c: Vector) -> (f64, f64) {
+        let (cx, cy) = (0.5 * self.width as f64, 0.5 * self.height as f64);
+        (cx - self.focal * c.y / c.x, cy - self.focal * c.z / c.x)
+    }
 }
 
 /// Nodes closer to the image plane than this (metres along the optical axis) count as not in
@@ -66,242 +109,295 @@ fn out_code(x: f64, y: f64, width: usize, height: usize) -> u8 {
         | u8::from(y > height as f64 - 0.5 + 1e-6) << 3
 }
 
+/// The (x, y) box of the ground a frame can see: `(x_lo, x_hi, y_lo, y_hi)`.
+#[derive(Debug, Clone, Copy)]
+struct GroundBox {
+    x_lo: f64,
+    x_hi: f64,
+    y_lo: f64,
+    y_hi: f64,
+}
+
+impl GroundBox {
+    fn empty() -> Self {
+        Self {
+            x_lo: f64::INFINITY,
+            x_hi: f64::NEG_INFINITY,
+            y_lo: f64::INFINITY,
+            y_hi: f64::NEG_INFINITY,
+        }
+    }
+
+    fn include(&mut self, p: Point) {
+        (self.x_lo, self.x_hi) = (self.x_lo.min(p.x), self.x_hi.max(p.x));
+        (self.y_lo, self.y_hi) = (self.y_lo.min(p.y), self.y_hi.max(p.y));
+    }
+}
+
 /// Fills `scratch.t` / `scratch.tri` with the nearest triangle hit of every pixel ray, or
 /// returns `false` if the frame must be ray cast (see the module doc).
 ///
-/// `cam` is the camera-to-world rotation (columns: optical axis, image left, image up),
-/// `origin` the camera centre, `rays` the unit world ray of every pixel (row-major).
-#[allow(clippy::too_many_arguments)]
+/// `rays` is the unit world ray of every pixel (row-major), `corner_rays` those through the
+/// image's corners (top left, top right, bottom left, bottom right).
 pub(crate) fn grid_hits(
     grid: &HeightGrid,
-    origin: Vec3,
-    cam: &Mat3,
-    focal: f64,
-    width: usize,
-    height: usize,
-    rays: &[Vec3],
-    corner_rays: &[Vec3; 4],
-    max_range: f64,
+    view: &View,
+    rays: &[Vector],
+    corner_rays: &[Vector; 4],
     scratch: &mut RasterScratch,
 ) -> bool {
     if !grid.has_flat_border() {
         return false;
     }
-    let z_top = grid.max_height();
-    let (mut x_lo, mut x_hi, mut y_lo, mut y_hi) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    let mut include = |p: Vec3| {
-        (x_lo, x_hi) = (x_lo.min(p[0]), x_hi.max(p[0]));
-        (y_lo, y_hi) = (y_lo.min(p[1]), y_hi.max(p[1]));
+    let Some(visible) = visible_bounds(grid, view, corner_rays) else {
+        return false;
     };
-    if origin[2] <= z_top {
-        // The camera inside the slab of the nodes: the visible ground is the hull of the
-        // camera centre and the corner rays' hits on both planes, if all of them point down.
-        if corner_rays.iter().any(|d| d[2] >= -1e-9) {
-            return false;
-        }
-        include(origin);
-        for d in corner_rays {
-            for z in [0.0, z_top] {
-                let t = (z - origin[2]) / d[2];
-                if t > 0.0 {
-                    include(add_scaled(origin, t, *d));
-                }
-            }
-        }
-    } else {
-        // Above every node: a ray can only meet a triangle within range if it descends by at
-        // least `delta` per metre (it has to come down to z_top within max_range); the others
-        // see the sky or ground beyond range, which the renderer gets from the plane z = 0.
-        // Directions linearly interpolated between the (unit) corner rays, as across the
-        // image, are at least `cos_a` long (the distance of their rectangle from the centre),
-        // so every pixel that can see a triangle lies where the interpolated direction w has
-        // -w_z >= delta * cos_a: the image rectangle clipped by that line, a convex polygon
-        // whose vertices' hits on z = 0 and z = z_top bound the visible ground.
-        let delta = (origin[2] - z_top) / max_range;
-        let axis = [cam[0][0], cam[1][0], cam[2][0]];
-        let cos_a = corner_rays
-            .iter()
-            .map(|d| dot(*d, axis))
-            .fold(f64::INFINITY, f64::min)
-            .clamp(0.0, 1.0);
-        let bound = (delta * cos_a).max(1e-12);
-        // Corners in cyclic order around the image.
-        let quad = [
-            corner_rays[0],
-            corner_rays[1],
-            corner_rays[3],
-            corner_rays[2],
-        ];
-        let g = |w: &Vec3| -w[2] - bound;
-        for v in 0..4 {
-            let (a, b) = (quad[v], quad[(v + 1) % 4]);
-            let (ga, gb) = (g(&a), g(&b));
-            let mut vertex = |w: Vec3| {
-                for z in [0.0, z_top] {
-                    include(add_scaled(origin, (z - origin[2]) / w[2], w));
-                }
-            };
-            if ga > 0.0 {
-                vertex(a);
-            }
-            if (ga > 0.0) != (gb > 0.0) {
-                let f = ga / (ga - gb);
-                vertex(std::array::from_fn(|k| a[k] + f * (b[k] - a[k])));
-            }
-        }
-    }
-    let (gx0, gy0) = grid.origin();
-    let (s, nx, ny) = (grid.spacing(), grid.nx(), grid.ny());
-    let cell_range = |lo: f64, hi: f64, g0: f64, n: usize| -> Option<(usize, usize)> {
-        let (a, b) = ((lo - g0) / s, (hi - g0) / s);
-        if b < 0.0 || a > (n - 1) as f64 {
-            return None;
-        }
-        let first = a.max(0.0) as usize;
-        let last = (b.max(0.0) as usize).min(n - 2);
-        Some((first.min(n - 2), last))
-    };
-    let n_pix = width * height;
+    let n_pix = view.width * view.height;
     scratch.t.clear();
     scratch.t.resize(n_pix, f64::INFINITY);
     scratch.tri.clear();
     scratch.tri.resize(n_pix, u32::MAX);
     scratch.ids.clear();
     scratch.normals.clear();
+    let (gx0, gy0) = grid.origin();
     let (Some((ix0, ix1)), Some((iy0, iy1))) = (
-        cell_range(x_lo, x_hi, gx0, nx),
-        cell_range(y_lo, y_hi, gy0, ny),
+        cell_range(grid, visible.x_lo, visible.x_hi, gx0, grid.nx()),
+        cell_range(grid, visible.y_lo, visible.y_hi, gy0, grid.ny()),
     ) else {
         // The grid is out of view: every pixel is ray cast (plane or sky).
         return true;
     };
-    // Project the nodes of the cell range once.
-    let (cnx, cny) = (ix1 - ix0 + 2, iy1 - iy0 + 2);
-    scratch.nodes.clear();
-    let (cx, cy) = (0.5 * width as f64, 0.5 * height as f64);
-    for iy in iy0..iy0 + cny {
-        for ix in ix0..ix0 + cnx {
-            let p = [gx0 + ix as f64 * s, gy0 + iy as f64 * s, grid.h(ix, iy)];
-            let c = mat_t_vec(cam, sub(p, origin));
-            if c[0] > NEAR {
-                let (x, y) = (cx - focal * c[1] / c[0], cy - focal * c[2] / c[0]);
-                scratch
-                    .nodes
-                    .push((x, y, true, out_code(x, y, width, height)));
-            } else {
-                // Out-code 0: a cell with a node behind the camera is never culled by codes.
-                scratch.nodes.push((0.0, 0.0, false, 0));
-            }
-        }
-    }
-    let RasterScratch {
-        t: best,
-        tri,
-        ids,
-        normals,
-        nodes,
-    } = scratch;
+    let cnx = ix1 - ix0 + 2;
+    project_nodes(
+        grid,
+        view,
+        (ix0, cnx),
+        (iy0, iy1 - iy0 + 2),
+        &mut scratch.nodes,
+    );
     for iy in iy0..=iy1 {
         for ix in ix0..=ix1 {
-            let node = |dx: usize, dy: usize| nodes[(iy - iy0 + dy) * cnx + (ix - ix0 + dx)];
-            let (n00, n10, n01, n11) = (node(0, 0), node(1, 0), node(0, 1), node(1, 1));
+            let node =
+                |dx: usize, dy: usize| scratch.nodes[(iy - iy0 + dy) * cnx + (ix - ix0 + dx)];
+            let corners = [node(0, 0), node(1, 0), node(0, 1), node(1, 1)];
             // Most cells of the range project outside the image: if all four nodes are in
             // front and their bounding box holds no pixel centre, neither triangle covers one
             // (a common out-code bit; nodes not in front have code 0).
-            if n00.3 & n10.3 & n01.3 & n11.3 != 0 {
+            if corners.iter().fold(0xff, |c, n| c & n.code) != 0 {
                 continue;
             }
-            let world = |dx: usize, dy: usize| {
-                [
-                    gx0 + (ix + dx) as f64 * s,
-                    gy0 + (iy + dy) as f64 * s,
-                    grid.h(ix + dx, iy + dy),
-                ]
-            };
-            // The two triangles as in the ray caster: (00, 10, 11) and (00, 11, 01).
-            for (k, verts, offs) in [
-                (0usize, [n00, n10, n11], [(0, 0), (1, 0), (1, 1)]),
-                (1, [n00, n11, n01], [(0, 0), (1, 1), (0, 1)]),
-            ] {
-                let front = verts.iter().filter(|v| v.2).count();
-                if front == 0 {
-                    continue; // entirely behind the camera: no pixel ray reaches it
-                }
-                if verts[0].3 & verts[1].3 & verts[2].3 != 0 {
-                    continue; // in front, and its bounding box misses every pixel centre
-                }
-                // The projected triangle, or for one that straddles the image plane, the
-                // projection of its part in front of the camera (clipped at `NEAR`: a pixel
-                // ray cannot meet it closer), a triangle or a quadrilateral split in two.
-                let mut parts = [[(0.0, 0.0); 3]; 2];
-                let n_parts = if front == 3 {
-                    parts[0] = [
-                        (verts[0].0, verts[0].1),
-                        (verts[1].0, verts[1].1),
-                        (verts[2].0, verts[2].1),
-                    ];
-                    1
-                } else {
-                    let (cx, cy) = (0.5 * width as f64, 0.5 * height as f64);
-                    let project = |c: Vec3| (cx - focal * c[1] / c[0], cy - focal * c[2] / c[0]);
-                    let cc: [Vec3; 3] = std::array::from_fn(|v| {
-                        mat_t_vec(cam, sub(world(offs[v].0, offs[v].1), origin))
-                    });
-                    let (mut poly, mut n) = ([(0.0, 0.0); 4], 0);
-                    for v in 0..3 {
-                        let (a, b) = (cc[v], cc[(v + 1) % 3]);
-                        if verts[v].2 {
-                            poly[n] = (verts[v].0, verts[v].1);
-                            n += 1;
-                        }
-                        if verts[v].2 != verts[(v + 1) % 3].2 {
-                            let f = (NEAR - a[0]) / (b[0] - a[0]);
-                            let q = [NEAR, a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
-                            poly[n] = project(q);
-                            n += 1;
-                        }
-                    }
-                    for m in 0..n - 2 {
-                        parts[m] = [poly[0], poly[m + 1], poly[m + 2]];
-                    }
-                    n - 2
-                };
-                let id = (2 * ((iy * (nx - 1)) + ix) + k) as u32;
-                let mut plane: Option<(Vec3, f64, u32)> = None;
-                for v2 in &parts[..n_parts] {
-                    // Most triangles of the range project outside the image: reject them
-                    // before any 3D work.
-                    let Some(tri2d) = Triangle2d::new(*v2, width, height) else {
-                        continue;
-                    };
-                    let (normal, plane_d, local) = *plane.get_or_insert_with(|| {
-                        let p: [Vec3; 3] = std::array::from_fn(|v| world(offs[v].0, offs[v].1));
-                        let normal = crate::pose::cross(sub(p[1], p[0]), sub(p[2], p[0]));
-                        ids.push(id);
-                        normals.push(grid.triangle_normal(ix, iy, k));
-                        (normal, dot(normal, sub(p[0], origin)), ids.len() as u32 - 1)
-                    });
-                    tri2d.for_each_pixel(width, |pix| {
-                        let denom = dot(normal, rays[pix]);
-                        if denom == 0.0 {
-                            return;
-                        }
-                        let t = plane_d / denom;
-                        if t > 0.0 && t < best[pix] {
-                            best[pix] = t;
-                            tri[pix] = local;
-                        }
-                    });
-                }
+            for k in 0..2 {
+                rasterize_triangle(grid, view, rays, (ix, iy, k), &corners, scratch);
             }
         }
     }
     true
+}
+
+/// The (x, y) box of the ground within range that the frame can see, or `None` if the frame
+/// must be ray cast (the camera inside the slab of the nodes with a corner ray not pointing
+/// down).
+fn visible_bounds(grid: &HeightGrid, view: &View, corner_rays: &[Vector; 4]) -> Option<GroundBox> {
+    let origin = view.origin;
+    let z_top = grid.max_height();
+    let mut visible = GroundBox::empty();
+    if origin.z <= z_top {
+        // The camera inside the slab of the nodes: the visible ground is the hull of the
+        // camera centre and the corner rays' hits on both planes, if all of them point down.
+        if corner_rays.iter().any(|d| d.z >= -1e-9) {
+            return None;
+        }
+        visible.include(origin);
+        for d in corner_rays {
+            for z in [0.0, z_top] {
+                let t = (z - origin.z) / d.z;
+                if t > 0.0 {
+                    visible.include(origin + d * t);
+                }
+            }
+        }
+        return Some(visible);
+    }
+    // Above every node: a ray can only meet a triangle within range if it descends by at
+    // least `delta` per metre (it has to come down to z_top within max_range); the others
+    // see the sky or ground beyond range, which the renderer gets from the plane z = 0.
+    // Directions linearly interpolated between the (unit) corner rays, as across the
+    // image, are at least `cos_a` long (the distance of their rectangle from the centre),
+    // so every pixel that can see a triangle lies where the interpolated direction w has
+    // -w_z >= delta * cos_a: the image rectangle clipped by that line, a convex polygon
+    // whose vertices' hits on z = 0 and z = z_top bound the visible ground.
+    let delta = (origin.z - z_top) / view.max_range;
+    let axis = view.orientation.matrix().column(0).into_owned();
+    let cos_a = corner_rays
+        .iter()
+        .map(|d| d.dot(&axis))
+        .fold(f64::INFINITY, f64::min)
+        .clamp(0.0, 1.0);
+    let bound = (delta * cos_a).max(1e-12);
+    // Corners in cyclic order around the image.
+    let quad = [
+        corner_rays[0],
+        corner_rays[1],
+        corner_rays[3],
+        corner_rays[2],
+    ];
+    let g = |w: &Vector| -w.z - bound;
+    let mut vertex = |w: Vector| {
+        for z in [0.0, z_top] {
+            visible.include(origin + w * ((z - origin.z) / w.z));
+        }
+    };
+    for v in 0..4 {
+        let (a, b) = (quad[v], quad[(v + 1) % 4]);
+        let (ga, gb) = (g(&a), g(&b));
+        if ga > 0.0 {
+            vertex(a);
+        }
+        if (ga > 0.0) != (gb > 0.0) {
+            let f = ga / (ga - gb);
+            vertex(Vector::from_fn(|k, _| a[k] + f * (b[k] - a[k])));
+        }
+    }
+    Some(visible)
+}
+
+/// The cells (first, last) along one axis whose span meets `[lo, hi]`, or `None`.
+fn cell_range(grid: &HeightGrid, lo: f64, hi: f64, g0: f64, n: usize) -> Option<(usize, usize)> {
+    let s = grid.spacing();
+    let (a, b) = ((lo - g0) / s, (hi - g0) / s);
+    if b < 0.0 || a > (n - 1) as f64 {
+        return None;
+    }
+    let first = a.max(0.0) as usize;
+    let last = (b.max(0.0) as usize).min(n - 2);
+    Some((first.min(n - 2), last))
+}
+
+/// Projects the nodes `(ix0 .. ix0 + cnx) x (iy0 .. iy0 + cny)` once, row-major, into `out`.
+fn project_nodes(
+    grid: &HeightGrid,
+    view: &View,
+    (ix0, cnx): (usize, usize),
+    (iy0, cny): (usize, usize),
+    out: &mut Vec<ProjectedNode>,
+) {
+    out.clear();
+    for iy in iy0..iy0 + cny {
+        for ix in ix0..ix0 + cnx {
+            let c = view.camera_coordinates(grid.node(ix, iy));
+            out.push(if c.x > NEAR {
+                let (x, y) = view.project(c);
+                ProjectedNode {
+                    x,
+                    y,
+                    front: true,
+                    code: out_code(x, y, view.width, view.height),
+                }
+            } else {
+                // Out-code 0: a cell with a node behind the camera is never culled by codes.
+                ProjectedNode {
+                    x: 0.0,
+                    y: 0.0,
+                    front: false,
+                    code: 0,
+                }
+            });
+        }
+    }
+}
+
+/// Rasterizes triangle `k` of cell (ix, iy) (`corners`: its cell's projected nodes 00, 10,
+/// 01, 11) into the z-buffer.
+fn rasterize_triangle(
+    grid: &HeightGrid,
+    view: &View,
+    rays: &[Vector],
+    (ix, iy, k): (usize, usize, usize),
+    corners: &[ProjectedNode; 4],
+    scratch: &mut RasterScratch,
+) {
+    // The corner index (into 00, 10, 01, 11) of each vertex of the triangle.
+    let offs = HeightGrid::CELL_TRIANGLES[k];
+    let verts = offs.map(|(dx, dy)| corners[dx + 2 * dy]);
+    let front = verts.iter().filter(|v| v.front).count();
+    if front == 0 {
+        return; // entirely behind the camera: no pixel ray reaches it
+    }
+    if verts[0].code & verts[1].code & verts[2].code != 0 {
+        return; // in front, and its bounding box misses every pixel centre
+    }
+    let world = grid.triangle(ix, iy, k);
+    // The projected triangle, or for one that straddles the image plane, the projection of
+    // its part in front of the camera (clipped at `NEAR`: a pixel ray cannot meet it
+    // closer), a triangle or a quadrilateral split in two.
+    let mut parts = [[(0.0, 0.0); 3]; 2];
+    let n_parts = if front == 3 {
+        parts[0] = verts.map(|v| (v.x, v.y));
+        1
+    } else {
+        clip_to_front(view, &world, &verts, &mut parts)
+    };
+    let id = (2 * ((iy * (grid.nx() - 1)) + ix) + k) as u32;
+    let mut plane: Option<(Vector, f64, u32)> = None;
+    for v2 in &parts[..n_parts] {
+        // Most triangles of the range project outside the image: reject them before any 3D
+        // work.
+        let Some(tri2d) = Triangle2d::new(*v2, view.width, view.height) else {
+            continue;
+        };
+        let (normal, plane_d, local) = *plane.get_or_insert_with(|| {
+            let normal = (world[1] - world[0]).cross(&(world[2] - world[0]));
+            scratch.ids.push(id);
+            scratch.normals.push(grid.triangle_normal(ix, iy, k));
+            (
+                normal,
+                normal.dot(&(world[0] - view.origin)),
+                scratch.ids.len() as u32 - 1,
+            )
+        });
+        let (best, tri) = (&mut scratch.t, &mut scratch.tri);
+        tri2d.for_each_pixel(view.width, |pix| {
+            let denom = normal.dot(&rays[pix]);
+            if denom == 0.0 {
+                return;
+            }
+            let t = plane_d / denom;
+            if t > 0.0 && t < best[pix] {
+                best[pix] = t;
+                tri[pix] = local;
+            }
+        });
+    }
+}
+
+/// The projection of the part in front of the image plane (`x >= NEAR` in camera
+/// coordinates) of a triangle with some vertices behind it, as one or two triangles in
+/// `parts`; returns how many.
+fn clip_to_front(
+    view: &View,
+    world: &[Point; 3],
+    verts: &[ProjectedNode; 3],
+    parts: &mut [[(f64, f64); 3]; 2],
+) -> usize {
+    let cc = world.map(|p| view.camera_coordinates(p));
+    let (mut poly, mut n) = ([(0.0, 0.0); 4], 0);
+    for v in 0..3 {
+        let (a, b) = (cc[v], cc[(v + 1) % 3]);
+        if verts[v].front {
+            poly[n] = (verts[v].x, verts[v].y);
+            n += 1;
+        }
+        if verts[v].front != verts[(v + 1) % 3].front {
+            let f = (NEAR - a.x) / (b.x - a.x);
+            let q = Vector::new(NEAR, a.y + f * (b.y - a.y), a.z + f * (b.z - a.z));
+            poly[n] = view.project(q);
+            n += 1;
+        }
+    }
+    for m in 0..n - 2 {
+        parts[m] = [poly[0], poly[m + 1], poly[m + 2]];
+    }
+    n - 2
 }
 
 /// A projected triangle clipped to the image: its edge functions (positive inside) and the
@@ -447,118 +543,101 @@ impl Triangle2d {
 mod tests {
     use super::*;
     use crate::camera::{Camera, CameraSpec};
-    use crate::pose::TrunkPose;
-    use crate::surface::Surface;
+    use crate::demo::{demo_height_grid, plant_like_height_grid};
+    use crate::surface::{RayHit, Surface};
+    use geometry::{pose_from_roll_pitch_yaw, Pose};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
-    /// A 5 m x 2 m, 10 cm grid like the plant's: random heights, border nodes at 0.
-    fn plant_like_grid(h_max: f64, seed: u64) -> HeightGrid {
-        let (nx, ny) = (51, 21);
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let heights = (0..nx * ny)
-            .map(|i| {
-                let (ix, iy) = (i % nx, i / nx);
-                let r: f64 = rng.gen();
-                let border = ix == 0 || iy == 0 || ix == nx - 1 || iy == ny - 1;
-                if border {
-                    0.0
-                } else {
-                    r * h_max
-                }
-            })
-            .collect();
-        HeightGrid::new((-0.5, -1.0), 0.1, nx, ny, heights).unwrap()
+    /// The rasterizer's inputs for a pose, as the renderer builds them.
+    fn frame(cam: &Camera, pose: &Pose) -> (View, Vec<Vector>, [Vector; 4]) {
+        let mut rays = Vec::new();
+        cam.world_rays(pose, &mut rays);
+        let (w, h) = (cam.width() as f64, cam.height() as f64);
+        let corners = [(0.0, 0.0), (w, 0.0), (0.0, h), (w, h)].map(|(x, y)| cam.ray(pose, x, y).1);
+        let view = View {
+            origin: cam.center(pose),
+            orientation: cam.orientation(pose),
+            focal: cam.focal_px(),
+            width: cam.width(),
+            height: cam.height(),
+            max_range: 20.0,
+        };
+        (view, rays, corners)
+    }
+
+    /// Checks one rasterized pixel against the ray cast; returns whether it hit a triangle.
+    fn check_pixel(
+        grid: &HeightGrid,
+        scratch: &RasterScratch,
+        cast: Option<RayHit>,
+        i: usize,
+    ) -> bool {
+        let t = scratch.t[i];
+        if !t.is_finite() {
+            // Missed every triangle: the ray caster must agree that the ray ends on the plane
+            // outside the grid or in the sky.
+            if let Some(c) = cast {
+                assert!(
+                    c.point.z.abs() < 1e-9 && !strictly_inside(grid, c.point),
+                    "pixel {i}: ray hits the grid at {:?}",
+                    c.point
+                );
+            }
+            return false;
+        }
+        let c = cast.unwrap_or_else(|| panic!("pixel {i}: raster hit, ray missed"));
+        assert!((c.t - t).abs() < 1e-9, "pixel {i}: t {t} vs {}", c.t);
+        let id = scratch.ids[scratch.tri[i] as usize] as usize;
+        let n = grid.triangle_normal(
+            (id / 2) % (grid.nx() - 1),
+            (id / 2) / (grid.nx() - 1),
+            id % 2,
+        );
+        assert_eq!(scratch.normals[scratch.tri[i] as usize], n);
+        assert!(n.dot(&c.normal) > 1.0 - 1e-9, "pixel {i}: normal");
+        true
     }
 
     #[test]
     fn rasterized_hits_are_the_ray_casters_hits() {
         let cam = Camera::new(CameraSpec::default()).unwrap();
-        let grid = plant_like_grid(0.06, 4);
+        let grid = plant_like_height_grid(0.06, 4).unwrap();
         assert!(grid.has_flat_border());
         let mut rng = ChaCha8Rng::seed_from_u64(9);
         let mut scratch = RasterScratch::default();
-        let (mut frames, mut hits, mut fallbacks, mut worst) = (0, 0usize, 0usize, 0.0f64);
-        for k in 0..300 {
-            // Walking poses over the grid, some near or beyond its border (x up to 4.8 m,
-            // y up to +-1.1 m), trunk bobbing, pitching, rolling and turning.
-            let pose = TrunkPose::from_rpy(
-                [
-                    rng.gen_range(-0.3..4.8),
-                    rng.gen_range(-1.1..1.1),
-                    rng.gen_range(0.12..0.3),
-                ],
+        let (mut frames, mut hits, mut fallbacks) = (0, 0usize, 0usize);
+        for _ in 0..300 {
+            // Walking poses over the grid, some near or beyond its border, trunk bobbing,
+            // pitching, rolling and turning.
+            let position = Point::new(
+                rng.gen_range(-0.3..5.8),
+                rng.gen_range(-1.1..1.1),
+                rng.gen_range(0.12..0.3),
+            );
+            let rpy = Vector::new(
                 rng.gen_range(-0.3..0.3),
                 rng.gen_range(-0.3..0.4),
                 rng.gen_range(-3.2..3.2),
             );
-            let o = cam.center(&pose);
-            if o[2] <= grid.height_at(o[0], o[1]) {
-                continue;
-            }
-            let mut rays = Vec::new();
-            cam.world_rays(&pose, &mut rays);
-            let (w, h) = (cam.width() as f64, cam.height() as f64);
-            let corners =
-                [(0.0, 0.0), (w, 0.0), (0.0, h), (w, h)].map(|(x, y)| cam.ray(&pose, x, y).1);
-            let ok = grid_hits(
-                &grid,
-                o,
-                &cam.orientation(&pose),
-                cam.focal_px(),
-                cam.width(),
-                cam.height(),
-                &rays,
-                &corners,
-                20.0,
-                &mut scratch,
-            );
-            if !ok {
+            let pose = pose_from_roll_pitch_yaw(&position, &rpy);
+            let (view, rays, corners) = frame(&cam, &pose);
+            if view.origin.z <= grid.height_at(view.origin.x, view.origin.y)
+                || !grid_hits(&grid, &view, &rays, &corners, &mut scratch)
+            {
                 continue;
             }
             frames += 1;
             for (i, d) in rays.iter().enumerate() {
-                let cast = grid.raycast(o, *d, 20.0);
-                let t = scratch.t[i];
-                if t.is_finite() {
-                    let c = cast
-                        .unwrap_or_else(|| panic!("pose {k} pixel {i}: raster hit, ray missed"));
-                    worst = worst.max((c.t - t).abs());
-                    assert!(
-                        (c.t - t).abs() < 1e-9,
-                        "pose {k} pixel {i}: t {t} vs {}",
-                        c.t
-                    );
-                    let id = scratch.ids[scratch.tri[i] as usize] as usize;
-                    assert_eq!(scratch.normals[scratch.tri[i] as usize], {
-                        grid.triangle_normal(
-                            (id / 2) % (grid.nx() - 1),
-                            (id / 2) / (grid.nx() - 1),
-                            id % 2,
-                        )
-                    });
-                    let n = grid.triangle_normal(
-                        (id / 2) % (grid.nx() - 1),
-                        (id / 2) / (grid.nx() - 1),
-                        id % 2,
-                    );
-                    assert!(dot(n, c.normal) > 1.0 - 1e-9, "pose {k} pixel {i}: normal");
+                let cast = grid.raycast(view.origin, *d, 20.0);
+                if check_pixel(&grid, &scratch, cast, i) {
                     hits += 1;
                 } else {
-                    // Missed every triangle: the ray caster must agree that the ray ends on the
-                    // plane outside the grid or in the sky.
-                    if let Some(c) = cast {
-                        assert!(
-                            c.point[2].abs() < 1e-9 && !grid_contains(&grid, c.point),
-                            "pose {k} pixel {i}: ray hits the grid at {:?}",
-                            c.point
-                        );
-                    }
                     fallbacks += 1;
                 }
             }
         }
-        println!("{frames} frames rasterized, {hits} triangle hits, {fallbacks} ray-cast pixels, worst |dt| {worst:.2e}");
+        println!("{frames} frames rasterized, {hits} triangle hits, {fallbacks} ray-cast pixels");
         assert!(frames > 200, "most poses rasterize ({frames})");
         // Random headings look off the grid too; still most pixels see triangles.
         assert!(hits > 2 * fallbacks, "mostly triangle hits");
@@ -570,7 +649,7 @@ mod tests {
         fn height_at(&self, x: f64, y: f64) -> f64 {
             self.0.height_at(x, y)
         }
-        fn raycast(&self, o: Vec3, d: Vec3, max_t: f64) -> Option<crate::surface::RayHit> {
+        fn raycast(&self, o: Point, d: Vector, max_t: f64) -> Option<RayHit> {
             self.0.raycast(o, d, max_t)
         }
     }
@@ -579,14 +658,14 @@ mod tests {
     fn rasterized_frames_equal_ray_cast_frames() {
         let cam = Camera::new(CameraSpec::default()).unwrap();
         let tex = crate::texture::Texture::new(crate::texture::TextureSpec::default()).unwrap();
-        let grid = plant_like_grid(0.05, 8);
+        let grid = plant_like_height_grid(0.05, 8).unwrap();
         let path = crate::demo::WalkingPath::default();
         let mut worst = 0.0f32;
         // Along a walk, and the same walk 0.9 m to the left (the grid's side border in view).
         for side in [0.0, 0.9] {
             for i in 0..60 {
                 let mut pose = path.pose(i as f64 * 0.02);
-                pose.position[1] += side;
+                pose.translation.vector.y += side;
                 let a = cam.render(&grid, &tex, &pose).unwrap();
                 let b = cam.render(&RayCastOnly(&grid), &tex, &pose).unwrap();
                 for (x, y) in a.data.iter().zip(&b.data) {
@@ -597,37 +676,18 @@ mod tests {
         assert!(worst < 1e-5, "largest pixel difference {worst}");
     }
 
-    fn grid_contains(g: &HeightGrid, p: Vec3) -> bool {
+    fn strictly_inside(g: &HeightGrid, p: Point) -> bool {
         let (x0, y0) = g.origin();
-        let (x1, y1) = (
-            x0 + (g.nx() - 1) as f64 * g.spacing(),
-            y0 + (g.ny() - 1) as f64 * g.spacing(),
-        );
-        p[0] > x0 + 1e-9 && p[0] < x1 - 1e-9 && p[1] > y0 + 1e-9 && p[1] < y1 - 1e-9
+        p.x > x0 + 1e-9 && p.x < g.x_max() - 1e-9 && p.y > y0 + 1e-9 && p.y < g.y_max() - 1e-9
     }
 
     #[test]
     fn grids_with_walls_are_left_to_the_ray_caster() {
         let cam = Camera::new(CameraSpec::default()).unwrap();
-        let grid = HeightGrid::random_uniform((-0.5, -1.0), 0.1, 61, 21, 0.06, 7).unwrap();
+        let grid = demo_height_grid(0.06, 7).unwrap();
         assert!(!grid.has_flat_border());
-        let pose = TrunkPose::at([0.5, 0.0, 0.2]);
-        let mut rays = Vec::new();
-        cam.world_rays(&pose, &mut rays);
-        let corners = [(0.0, 0.0), (64.0, 0.0), (0.0, 48.0), (64.0, 48.0)]
-            .map(|(x, y)| cam.ray(&pose, x, y).1);
+        let (view, rays, corners) = frame(&cam, &Pose::translation(0.5, 0.0, 0.2));
         let mut scratch = RasterScratch::default();
-        assert!(!grid_hits(
-            &grid,
-            cam.center(&pose),
-            &cam.orientation(&pose),
-            cam.focal_px(),
-            64,
-            48,
-            &rays,
-            &corners,
-            20.0,
-            &mut scratch
-        ));
+        assert!(!grid_hits(&grid, &view, &rays, &corners, &mut scratch));
     }
 }

@@ -16,10 +16,10 @@ use rand_distr::{Distribution, Normal};
 use crate::camera::{parts_side, Camera, CameraSpec};
 use crate::flow::DenseFlow;
 use crate::image::{FlowField, Image};
-use crate::pose::TrunkPose;
 use crate::surface::Surface;
 use crate::texture::Texture;
 use crate::VisionError;
+use geometry::Pose;
 
 /// The n x n grid of image parts over which flow is averaged.
 #[derive(Debug, Clone, PartialEq)]
@@ -160,7 +160,7 @@ impl FlowSensor {
         &mut self,
         surface: &S,
         texture: &Texture,
-        pose: &TrunkPose,
+        pose: &Pose,
     ) -> Result<&[f64], VisionError> {
         self.camera
             .render_into(surface, texture, pose, &mut self.frame)?;

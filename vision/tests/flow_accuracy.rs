@@ -6,10 +6,9 @@ mod common;
 
 use common::*;
 use vision::demo::{demo_height_grid, plant_like_height_grid, WalkingPath};
+use vision::geometry::{HeightGrid, Plane, Pose, Rotation, Vector};
 use vision::sensor::Parts;
-use vision::{
-    Camera, CameraSpec, DenseFlow, FlatGround, FlowParams, Image, Texture, TextureSpec, TrunkPose,
-};
+use vision::{Camera, CameraSpec, DenseFlow, FlowParams, Image, Texture, TextureSpec};
 
 /// A 64x48 view of the texture at 1 cm per pixel, content shifted by
 /// (dx, dy) pixels (so the true flow is exactly (dx, dy) everywhere).
@@ -117,8 +116,8 @@ fn measured(
     tex: &Texture,
     parts: &Parts,
     surface: &dyn vision::Surface,
-    a: &TrunkPose,
-    b: &TrunkPose,
+    a: &Pose,
+    b: &Pose,
 ) -> Vec<f64> {
     let mut flow = DenseFlow::new(cam.width(), cam.height(), cam.spec().flow.clone()).unwrap();
     let ia = cam.render(surface, tex, a).unwrap();
@@ -129,10 +128,10 @@ fn measured(
 #[test]
 fn forward_motion_over_flat_ground_expands_downward_and_outward() {
     let (cam, tex, parts) = setup();
-    let g = FlatGround::default();
-    let a = TrunkPose::at([0.0, 0.0, 0.17]);
+    let g = Plane::default();
+    let a = Pose::translation(0.0, 0.0, 0.17);
     // One frame at 0.35 m/s and 50 Hz.
-    let b = TrunkPose::at([0.007, 0.0, 0.17]);
+    let b = Pose::translation(0.007, 0.0, 0.17);
     let m = measured(&cam, &tex, &parts, &g, &a, &b);
     let t = part_means(&parts, &true_flow(&cam, &g, &a, &b));
     println!("measured {m:.4?}\ntruth    {t:.4?}");
@@ -157,12 +156,11 @@ fn forward_motion_over_flat_ground_expands_downward_and_outward() {
 #[test]
 fn yaw_about_the_camera_gives_uniform_horizontal_flow() {
     let (cam, tex, parts) = setup();
-    let g = FlatGround::default();
-    let a = TrunkPose::at([0.0, 0.0, 0.17]);
-    let o = cam.orientation(&a);
-    let up = [o[0][2], o[1][2], o[2][2]];
+    let g = Plane::default();
+    let a = Pose::translation(0.0, 0.0, 0.17);
+    let up = cam.orientation(&a) * Vector::z_axis();
     let angle = 0.012; // rad per frame: 0.6 rad/s at 50 Hz
-    let b = rotate_about_camera(&cam, &a, &axis_angle(up, angle));
+    let b = rotate_about_camera(&cam, &a, &Rotation::from_axis_angle(&up, angle));
     let m = measured(&cam, &tex, &parts, &g, &a, &b);
     let t = part_means(&parts, &true_flow(&cam, &g, &a, &b));
     println!("measured {m:.4?}\ntruth    {t:.4?}");
@@ -193,9 +191,13 @@ fn yaw_about_the_camera_gives_uniform_horizontal_flow() {
 #[test]
 fn trunk_yaw_gives_same_signed_horizontal_flow_everywhere() {
     let (cam, tex, parts) = setup();
-    let g = FlatGround::default();
-    let a = TrunkPose::at([0.0, 0.0, 0.17]);
-    let b = rotate_about_camera(&cam, &a, &axis_angle([0.0, 0.0, 1.0], -0.012));
+    let g = Plane::default();
+    let a = Pose::translation(0.0, 0.0, 0.17);
+    let b = rotate_about_camera(
+        &cam,
+        &a,
+        &Rotation::from_axis_angle(&Vector::z_axis(), -0.012),
+    );
     let m = measured(&cam, &tex, &parts, &g, &a, &b);
     let t = part_means(&parts, &true_flow(&cam, &g, &a, &b));
     println!("measured {m:.4?}\ntruth    {t:.4?}");
@@ -228,7 +230,7 @@ fn walking_over_a_rasterized_height_map_tracks_geometric_truth() {
     walk_tracks_truth(&grid);
 }
 
-fn walk_tracks_truth(grid: &vision::HeightGrid) {
+fn walk_tracks_truth(grid: &HeightGrid) {
     let (cam, tex, parts) = setup();
     let path = WalkingPath::default();
     let dt = cam.spec().period();

@@ -2,9 +2,9 @@
 //! determinism, K = 1 / 4 / 9, spec parsing, bad input.
 
 use vision::demo::{demo_height_grid, WalkingPath};
-use vision::{
-    CameraSpec, FlatGround, FlowSensor, Image, Texture, TextureSpec, TrunkPose, VisionError,
-};
+use vision::geometry::nalgebra::Matrix3;
+use vision::geometry::{Plane, Pose, Rotation};
+use vision::{CameraSpec, FlowSensor, Image, Texture, TextureSpec, VisionError};
 
 fn run(spec: CameraSpec, seed: u64, frames: usize) -> Vec<Vec<f64>> {
     let grid = demo_height_grid(0.05, 1).unwrap();
@@ -70,7 +70,7 @@ fn noise_has_the_stated_std_and_is_seeded() {
 #[test]
 fn nine_parts_are_row_major_from_the_top_left() {
     let tex = Texture::new(TextureSpec::default()).unwrap();
-    let g = FlatGround::default();
+    let g = Plane::default();
     let mut s = FlowSensor::new(
         CameraSpec {
             parts: 9,
@@ -79,10 +79,10 @@ fn nine_parts_are_row_major_from_the_top_left() {
         0,
     )
     .unwrap();
-    s.sample(&g, &tex, &TrunkPose::at([0.0, 0.0, 0.17]))
+    s.sample(&g, &tex, &Pose::translation(0.0, 0.0, 0.17))
         .unwrap();
     let v = s
-        .sample(&g, &tex, &TrunkPose::at([0.007, 0.0, 0.17]))
+        .sample(&g, &tex, &Pose::translation(0.007, 0.0, 0.17))
         .unwrap()
         .to_vec();
     let (x, y) = (
@@ -110,14 +110,14 @@ fn nine_parts_are_row_major_from_the_top_left() {
 #[test]
 fn reset_forgets_the_previous_frame() {
     let tex = Texture::new(TextureSpec::default()).unwrap();
-    let g = FlatGround::default();
+    let g = Plane::default();
     let mut s = FlowSensor::new(CameraSpec::default(), 0).unwrap();
-    s.sample(&g, &tex, &TrunkPose::at([0.0, 0.0, 0.17]))
+    s.sample(&g, &tex, &Pose::translation(0.0, 0.0, 0.17))
         .unwrap();
     s.reset(0);
     assert!(s.last_image().is_none() && s.last_flow().is_none());
     let v = s
-        .sample(&g, &tex, &TrunkPose::at([0.5, 0.0, 0.17]))
+        .sample(&g, &tex, &Pose::translation(0.5, 0.0, 0.17))
         .unwrap();
     assert!(v.iter().all(|&x| x == 0.0));
 }
@@ -131,11 +131,21 @@ fn bad_input_is_reported() {
     let grid = demo_height_grid(0.06, 1).unwrap();
     // Trunk sunk into the height map: camera centre below the local ground.
     let e = s
-        .sample(&grid, &tex, &TrunkPose::at([1.0, 0.0, -0.05]))
+        .sample(&grid, &tex, &Pose::translation(1.0, 0.0, -0.05))
         .unwrap_err();
     assert!(matches!(e, VisionError::CameraBelowTerrain { .. }), "{e}");
-    let mut bad = TrunkPose::at([0.0, 0.0, 0.2]);
-    bad.rotation[1][1] = f64::NAN;
+    let mut bad = Pose::translation(0.0, 0.0, 0.2);
+    bad.rotation = Rotation::from_matrix_unchecked(Matrix3::new(
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        f64::NAN,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+    ));
     assert!(matches!(
         s.sample(&grid, &tex, &bad),
         Err(VisionError::InvalidPose { .. })

@@ -403,7 +403,7 @@ impl<'a> CosimRunner<'a> {
         let mut note = None;
         for k in 0..steps {
             let t = k as f64 * h;
-            inputs[..3].copy_from_slice(&obs.gyro);
+            inputs[..3].copy_from_slice(obs.gyro.as_slice());
             if let Some(flow) = plant.flow() {
                 // the plant's latest frame, held between frames
                 inputs[3..3 + flow.len()].copy_from_slice(flow);
@@ -418,7 +418,7 @@ impl<'a> CosimRunner<'a> {
                 }
                 Err(StepFailure::Broken(e)) => return Err(e),
             }
-            plant.set_targets(&targets);
+            plant.set_targets(targets.into());
             let before = obs.time;
             plant.advance(h);
             obs = plant.observe();

@@ -102,12 +102,12 @@ pub fn controller_config(args: &[String]) -> Result<controller::ControllerConfig
 /// A policy closure running the open-loop CPG (feedback off) at the control rate.
 pub fn open_loop(
     cfg: &controller::ControllerConfig,
-) -> impl FnMut(&physics_ode::Observation) -> [f64; 12] {
+) -> impl FnMut(&physics_ode::Observation) -> physics_ode::Joints {
     let mut ctl = controller::Controller::new(cfg).expect("valid controller config");
     move |_obs| {
         let t = ctl.targets();
         ctl.step(CONTROL_DT, &[], false)
             .expect("open-loop CPG step");
-        t
+        t.into()
     }
 }
