@@ -166,9 +166,9 @@ impl RobotSpec {
         self.knee_min + u.clamp(0.0, 1.0) * (self.knee_max - self.knee_min)
     }
 
-    /// Checks every field's range.
-    pub fn validate(&self) -> Result<(), RobotError> {
-        let pos: [(&'static str, f64); 23] = [
+    /// The fields that must be positive, each named with its unit and range.
+    fn positive_fields(&self) -> [(&'static str, f64); 23] {
+        [
             ("trunk_mass (kg, > 0)", self.trunk_mass),
             ("trunk_size[0] (m, > 0)", self.trunk_size[0]),
             ("trunk_size[1] (m, > 0)", self.trunk_size[1]),
@@ -192,13 +192,12 @@ impl RobotSpec {
             ("abd_torque (N m, > 0)", self.abd_torque),
             ("abd_speed (rad/s, > 0)", self.abd_speed),
             ("abd_gain (1/s, > 0)", self.abd_gain),
-        ];
-        for (what, value) in pos {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(RobotError::Invalid { what, value });
-            }
-        }
-        let nonneg: [(&'static str, f64); 7] = [
+        ]
+    }
+
+    /// The fields that must be non-negative, each named with its unit and range.
+    fn non_negative_fields(&self) -> [(&'static str, f64); 7] {
+        [
             ("hip_drop (m, >= 0)", self.hip_drop),
             ("knee_spring (N m/rad, >= 0)", self.knee_spring),
             ("knee_preload (N m, >= 0)", self.knee_preload),
@@ -206,8 +205,17 @@ impl RobotSpec {
             ("knee_cable_cfm (>= 0)", self.knee_cable_cfm),
             ("abd_range (rad, >= 0)", self.abd_range),
             ("foot_friction (>= 0)", self.foot_friction),
-        ];
-        for (what, value) in nonneg {
+        ]
+    }
+
+    /// Checks every field's range.
+    pub fn validate(&self) -> Result<(), RobotError> {
+        for (what, value) in self.positive_fields() {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(RobotError::Invalid { what, value });
+            }
+        }
+        for (what, value) in self.non_negative_fields() {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(RobotError::Invalid { what, value });
             }

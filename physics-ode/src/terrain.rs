@@ -127,7 +127,6 @@ impl TerrainSpec {
 
     /// Checks the numbers, naming the bad one.
     pub fn validate(&self) -> Result<(), TerrainError> {
-        let bad = |what: &'static str, v: f64| Err(TerrainError::Invalid { what, value: v });
         match *self {
             TerrainSpec::Flat => Ok(()),
             TerrainSpec::Slope {
@@ -135,24 +134,7 @@ impl TerrainSpec {
                 run_up,
                 length,
                 finish,
-            } => {
-                if !(angle.is_finite() && angle > -1.2 && angle < 1.2) {
-                    return bad("slope angle (rad, |angle| < 1.2)", angle);
-                }
-                if !(run_up.is_finite() && run_up >= 0.3) {
-                    return bad(
-                        "slope run_up (m, >= 0.3 so the robot starts on flat ground)",
-                        run_up,
-                    );
-                }
-                if !(length.is_finite() && length > 0.0 && length < 50.0) {
-                    return bad("slope length (m, in (0, 50))", length);
-                }
-                if !(finish.is_finite() && finish > 0.0 && finish < 100.0) {
-                    return bad("slope finish (m, in (0, 100))", finish);
-                }
-                Ok(())
-            }
+            } => validate_slope(angle, run_up, length, finish),
             TerrainSpec::Heightmap {
                 h_max,
                 length,
@@ -161,34 +143,67 @@ impl TerrainSpec {
                 x_start,
                 finish,
                 ..
-            } => {
-                if !(h_max.is_finite() && (0.0..=0.3).contains(&h_max)) {
-                    return bad("heightmap h_max (m, in [0, 0.3])", h_max);
-                }
-                if !(0.5..=100.0).contains(&length) {
-                    return bad("heightmap length (m, in [0.5, 100])", length);
-                }
-                if !(0.5..=20.0).contains(&width) {
-                    return bad("heightmap width (m, in [0.5, 20])", width);
-                }
-                if !(x_start.is_finite() && x_start <= 0.0) {
-                    return bad(
-                        "heightmap x_start (m, <= 0: the grid starts behind the robot)",
-                        x_start,
-                    );
-                }
-                if !flat_until.is_finite() {
-                    return bad("heightmap flat_until (m)", flat_until);
-                }
-                if let Some(f) = finish {
-                    if !(f.is_finite() && f > 0.0) {
-                        return bad("heightmap finish (m, > 0)", f);
-                    }
-                }
-                Ok(())
-            }
+            } => validate_heightmap(h_max, length, width, x_start, flat_until, finish),
         }
     }
+}
+
+/// `Err` naming `what` (the field and its allowed range) and the value given.
+fn bad(what: &'static str, value: f64) -> Result<(), TerrainError> {
+    Err(TerrainError::Invalid { what, value })
+}
+
+fn validate_slope(angle: f64, run_up: f64, length: f64, finish: f64) -> Result<(), TerrainError> {
+    if !(angle.is_finite() && angle > -1.2 && angle < 1.2) {
+        return bad("slope angle (rad, |angle| < 1.2)", angle);
+    }
+    if !(run_up.is_finite() && run_up >= 0.3) {
+        return bad(
+            "slope run_up (m, >= 0.3 so the robot starts on flat ground)",
+            run_up,
+        );
+    }
+    if !(length.is_finite() && length > 0.0 && length < 50.0) {
+        return bad("slope length (m, in (0, 50))", length);
+    }
+    if !(finish.is_finite() && finish > 0.0 && finish < 100.0) {
+        return bad("slope finish (m, in (0, 100))", finish);
+    }
+    Ok(())
+}
+
+fn validate_heightmap(
+    h_max: f64,
+    length: f64,
+    width: f64,
+    x_start: f64,
+    flat_until: f64,
+    finish: Option<f64>,
+) -> Result<(), TerrainError> {
+    if !(h_max.is_finite() && (0.0..=0.3).contains(&h_max)) {
+        return bad("heightmap h_max (m, in [0, 0.3])", h_max);
+    }
+    if !(0.5..=100.0).contains(&length) {
+        return bad("heightmap length (m, in [0.5, 100])", length);
+    }
+    if !(0.5..=20.0).contains(&width) {
+        return bad("heightmap width (m, in [0.5, 20])", width);
+    }
+    if !(x_start.is_finite() && x_start <= 0.0) {
+        return bad(
+            "heightmap x_start (m, <= 0: the grid starts behind the robot)",
+            x_start,
+        );
+    }
+    if !flat_until.is_finite() {
+        return bad("heightmap flat_until (m)", flat_until);
+    }
+    if let Some(f) = finish {
+        if !(f.is_finite() && f > 0.0) {
+            return bad("heightmap finish (m, > 0)", f);
+        }
+    }
+    Ok(())
 }
 
 /// A bad terrain specification.

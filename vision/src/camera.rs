@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use geometry::{Point, Pose, Rotation, Vector};
 
+use crate::error::check_param;
 use crate::flow::FlowParams;
 use crate::image::Image;
 use crate::surface::Surface;
@@ -100,63 +101,63 @@ impl CameraSpec {
             });
         }
         parts_side(self.parts, self.width, self.height)?;
-        let param = |field, value: f64, ok: bool, expected| {
-            if ok && value.is_finite() {
-                Ok(())
-            } else {
-                Err(VisionError::InvalidParameter {
-                    field,
-                    value,
-                    expected,
-                })
-            }
-        };
-        param(
+        self.validate_mount_and_optics()?;
+        self.validate_output()?;
+        self.flow.validate()
+    }
+
+    /// The field of view and the mount.
+    fn validate_mount_and_optics(&self) -> Result<(), VisionError> {
+        check_param(
             "hfov_deg",
             self.hfov_deg,
             self.hfov_deg >= 1.0 && self.hfov_deg <= 170.0,
             "a horizontal field of view in 1..=170 degrees (default 60)",
         )?;
-        param(
+        check_param(
             "mount_pitch_deg",
             self.mount_pitch_deg,
             self.mount_pitch_deg.abs() <= 90.0,
             "a downward pitch in -90..=90 degrees (default 35)",
         )?;
         for &c in &self.mount_offset {
-            param("mount_offset", c, true, "finite coordinates in metres")?;
+            check_param("mount_offset", c, true, "finite coordinates in metres")?;
         }
-        param(
+        Ok(())
+    }
+
+    /// Frame rate, noise and what the rendered image looks like.
+    fn validate_output(&self) -> Result<(), VisionError> {
+        check_param(
             "rate_hz",
             self.rate_hz,
             self.rate_hz > 0.0 && self.rate_hz <= 10_000.0,
             "a frame rate in (0, 10000] Hz (default 50)",
         )?;
-        param(
+        check_param(
             "flow_noise_std",
             self.flow_noise_std,
             self.flow_noise_std >= 0.0,
             "a non-negative standard deviation in pixels per frame (default 0)",
         )?;
-        param(
+        check_param(
             "shading",
             self.shading,
             (0.0..=1.0).contains(&self.shading),
             "a weight in [0, 1] (default 0.5)",
         )?;
-        param(
+        check_param(
             "max_range",
             self.max_range,
             self.max_range > 0.0,
             "a positive distance in metres (default 20)",
         )?;
-        param(
+        check_param(
             "sky",
             f64::from(self.sky),
             (0.0..=1.0).contains(&self.sky),
             "an intensity in [0, 1] (default 0.9)",
-        )?;
-        self.flow.validate()
+        )
     }
 
     /// Focal length in pixels.

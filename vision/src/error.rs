@@ -116,3 +116,22 @@ pub enum VisionError {
         source: png::EncodingError,
     },
 }
+
+/// `Ok` if `ok` holds and `value` is finite, else [`VisionError::InvalidParameter`] naming
+/// `field` and what a valid value looks like: the check every spec's `validate` is made of.
+pub(crate) fn check_param(
+    field: &'static str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<(), VisionError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(VisionError::InvalidParameter {
+            field,
+            value,
+            expected,
+        })
+    }
+}

@@ -37,6 +37,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::error::check_param;
 use crate::image::{FlowField, Image};
 use crate::VisionError;
 
@@ -57,20 +58,17 @@ pub struct FlowParams {
     /// pixels (0 = none, the default). Derivatives and bilinear warping are
     /// only accurate for content well below the sampling frequency, and a
     /// rendered frame has texture up to it: solving at full resolution
-    /// (`finest_level` 0) needs 1 (rms quadrant error 0.038 px on the
-    /// `flow_tuning` walk, 0.05 without). At the default half resolution the
-    /// pyramid's own binomial blur already does this job: pre-smoothing then
-    /// only costs time and accuracy (0.057 px with 1, 0.053 px with 0).
+    /// (`finest_level` 0) wants 1. At the default half resolution the
+    /// pyramid's own binomial blur already does this job, and pre-smoothing
+    /// only costs time and accuracy (the `flow_tuning` example measures both;
+    /// figures in the crate README).
     pub presmooth_sigma: f64,
     /// Finest pyramid level that is solved (0 = full resolution; the
     /// default is 1, half resolution). Above 0, the flow of that level is
     /// interpolated up to full resolution: each level skipped divides the
-    /// estimator's cost by about four, at some accuracy. On the walking
-    /// benchmark (`flow_tuning` example) level 1 (without pre-smoothing)
-    /// gives an rms error of the quadrant means of 0.053 px instead of
-    /// 0.038 px at level 0 (with pre-smoothing 1), in about 5x less time; 1 is
-    /// the default because the camera has to cost well under the physics of
-    /// an episode (see physics-ode's `camera_episode_bench`).
+    /// estimator's cost by about four, at some accuracy. 1 is the default
+    /// because the camera has to cost well under the physics of an episode
+    /// (the trade-off as `flow_tuning` measures it: crate README).
     pub finest_level: u32,
 }
 
@@ -89,43 +87,36 @@ impl Default for FlowParams {
 impl FlowParams {
     /// Checks the ranges (levels 1..=8, iterations 1..=50, sigma 0.5..=10).
     pub fn validate(&self) -> Result<(), VisionError> {
-        if !(1..=8).contains(&self.levels) {
-            return Err(VisionError::InvalidParameter {
-                field: "flow.levels",
-                value: self.levels as f64,
-                expected: "an integer in 1..=8 (default 3)",
-            });
-        }
-        if !(1..=50).contains(&self.iterations) {
-            return Err(VisionError::InvalidParameter {
-                field: "flow.iterations",
-                value: self.iterations as f64,
-                expected: "an integer in 1..=50 (default 3)",
-            });
-        }
-        if !(self.window_sigma.is_finite() && (0.5..=10.0).contains(&self.window_sigma)) {
-            return Err(VisionError::InvalidParameter {
-                field: "flow.window_sigma",
-                value: self.window_sigma,
-                expected: "a window size in pixels in 0.5..=10 (default 1.5)",
-            });
-        }
-        if !(self.presmooth_sigma.is_finite() && (0.0..=5.0).contains(&self.presmooth_sigma)) {
-            return Err(VisionError::InvalidParameter {
-                field: "flow.presmooth_sigma",
-                value: self.presmooth_sigma,
-                expected: "a blur in pixels in 0..=5 (default 0; 1 with finest_level 0)",
-            });
-        }
-        if self.finest_level >= self.levels {
-            return Err(VisionError::InvalidParameter {
-                field: "flow.finest_level",
-                value: self.finest_level as f64,
-                expected:
-                    "a level below flow.levels (0 = full resolution; default 1, half resolution)",
-            });
-        }
-        Ok(())
+        check_param(
+            "flow.levels",
+            self.levels as f64,
+            (1..=8).contains(&self.levels),
+            "an integer in 1..=8 (default 3)",
+        )?;
+        check_param(
+            "flow.iterations",
+            self.iterations as f64,
+            (1..=50).contains(&self.iterations),
+            "an integer in 1..=50 (default 3)",
+        )?;
+        check_param(
+            "flow.window_sigma",
+            self.window_sigma,
+            (0.5..=10.0).contains(&self.window_sigma),
+            "a window size in pixels in 0.5..=10 (default 1.5)",
+        )?;
+        check_param(
+            "flow.presmooth_sigma",
+            self.presmooth_sigma,
+            (0.0..=5.0).contains(&self.presmooth_sigma),
+            "a blur in pixels in 0..=5 (default 0; 1 with finest_level 0)",
+        )?;
+        check_param(
+            "flow.finest_level",
+            self.finest_level as f64,
+            self.finest_level < self.levels,
+            "a level below flow.levels (0 = full resolution; default 1, half resolution)",
+        )
     }
 }
 
@@ -526,22 +517,36 @@ impl DenseFlow {
         }
     }
 
+    /// Lucas-Kanade on level `l`, starting from its current flow: the gradients and the
+    /// damped structure tensor once, then the configured number of iterations.
     fn refine_level(&mut self, l: usize) {
-        let k = &self.kernel;
-        let pad = &mut self.pad;
+        let (k, pad) = (&self.kernel, &mut self.pad);
         let lv = &mut self.levels[l];
-        let (w, h) = (lv.w, lv.h);
-        // Central-difference gradients of I1 (one-sided at the border). A
-        // 5-point stencil was tried: no more accurate here, and dearer.
+        lv.gradients();
+        let reg = lv.inverse_structure_tensor(k, pad);
+        for _ in 0..self.params.iterations {
+            lv.lucas_kanade_step(reg, k, pad);
+        }
+    }
+}
+
+impl Level {
+    /// Central-difference gradients of I1 (one-sided at the border) into `gx`, `gy`. A
+    /// 5-point stencil was tried: no more accurate here, and dearer.
+    fn gradients(&mut self) {
+        let (w, h) = (self.w, self.h);
         // (The spans are 1 or 2 pixels: multiplying by 1 or 0.5 is exactly the division.)
         for y in 0..h {
             let (ym, yp) = (y.saturating_sub(1), (y + 1).min(h - 1));
             let sy = 1.0 / (yp - ym) as f32;
-            let row = &lv.i1[y * w..(y + 1) * w];
-            let (up, down) = (&lv.i1[ym * w..(ym + 1) * w], &lv.i1[yp * w..(yp + 1) * w]);
+            let row = &self.i1[y * w..(y + 1) * w];
+            let (up, down) = (
+                &self.i1[ym * w..(ym + 1) * w],
+                &self.i1[yp * w..(yp + 1) * w],
+            );
             let (gx, gy) = (
-                &mut lv.gx[y * w..(y + 1) * w],
-                &mut lv.gy[y * w..(y + 1) * w],
+                &mut self.gx[y * w..(y + 1) * w],
+                &mut self.gy[y * w..(y + 1) * w],
             );
             gx[0] = row[1] - row[0];
             for x in 1..w - 1 {
@@ -552,32 +557,42 @@ impl DenseFlow {
                 gy[x] = (down[x] - up[x]) * sy;
             }
         }
-        // Window sums of the structure tensor, fixed for the level.
-        for (p, &a) in lv.px.iter_mut().zip(&lv.gx) {
+    }
+
+    /// The window sums of the structure tensor (fixed for the level), damped by a Tikhonov
+    /// weight and inverted in place into `sxx`, `sxy`, `syy`; returns the weight.
+    fn inverse_structure_tensor(&mut self, k: &[f32], pad: &mut [f32]) -> f32 {
+        let (w, h) = (self.w, self.h);
+        for (p, &a) in self.px.iter_mut().zip(&self.gx) {
             *p = a * a;
         }
-        blur(&lv.px, &mut lv.sxx, &mut lv.tmp, pad, w, h, k);
-        for (p, (&a, &b)) in lv.px.iter_mut().zip(lv.gx.iter().zip(&lv.gy)) {
+        blur(&self.px, &mut self.sxx, &mut self.tmp, pad, w, h, k);
+        for (p, (&a, &b)) in self.px.iter_mut().zip(self.gx.iter().zip(&self.gy)) {
             *p = a * b;
         }
-        blur(&lv.px, &mut lv.sxy, &mut lv.tmp, pad, w, h, k);
-        for (p, &b) in lv.px.iter_mut().zip(&lv.gy) {
+        blur(&self.px, &mut self.sxy, &mut self.tmp, pad, w, h, k);
+        for (p, &b) in self.px.iter_mut().zip(&self.gy) {
             *p = b * b;
         }
-        blur(&lv.px, &mut lv.syy, &mut lv.tmp, pad, w, h, k);
+        blur(&self.px, &mut self.syy, &mut self.tmp, pad, w, h, k);
         // Tikhonov weight: 1% of the mean gradient energy, so a pixel whose
         // window has far less texture than average gets a damped (not a
         // wild) increment; at convergence the increment is zero anyway.
-        let mean_energy =
-            lv.sxx.iter().zip(&lv.syy).map(|(a, b)| a + b).sum::<f32>() / (w * h) as f32;
+        let mean_energy = self
+            .sxx
+            .iter()
+            .zip(&self.syy)
+            .map(|(a, b)| a + b)
+            .sum::<f32>()
+            / (w * h) as f32;
         let reg = 0.01 * mean_energy + 1e-9;
         // The damped 2x2 matrix is fixed for the level: invert it once.
         // (Zipped slices, not indices: no bounds checks, so these loops vectorize.)
-        for ((sxx, sxy), syy) in lv
+        for ((sxx, sxy), syy) in self
             .sxx
             .iter_mut()
-            .zip(lv.sxy.iter_mut())
-            .zip(lv.syy.iter_mut())
+            .zip(self.sxy.iter_mut())
+            .zip(self.syy.iter_mut())
         {
             let (a, b, c) = (*sxx + reg, *sxy, *syy + reg);
             let inv_det = 1.0 / (a * c - b * b);
@@ -585,56 +600,61 @@ impl DenseFlow {
             *sxy = -b * inv_det;
             *syy = a * inv_det;
         }
-        for _ in 0..self.params.iterations {
-            // Residual of the linearised brightness constancy about each
-            // pixel's own flow, r = It - grad I . w; with it the window
-            // equations of pixel x read S(x) w_new(x) = -G * (grad I r),
-            // i.e. every neighbour's residual is re-expressed about x's
-            // flow (first order), which is what makes the dense variant a
-            // real Lucas-Kanade step.
-            let (xmax, ymax) = ((w - 1) as f32, (h - 1) as f32);
-            for y in 0..h {
-                let row = y * w..(y + 1) * w;
-                let (us, vs) = (&lv.u[row.clone()], &lv.v[row.clone()]);
-                let (gxs, gys, i1s) = (
-                    &lv.gx[row.clone()],
-                    &lv.gy[row.clone()],
-                    &lv.i1[row.clone()],
-                );
-                let (pxs, pys) = (&mut lv.px[row.clone()], &mut lv.py[row]);
-                for x in 0..w {
-                    let (u, v) = (us[x], vs[x]);
-                    let (xs, ys) = (x as f32 + u, y as f32 + v);
-                    // A sample outside the frame carries no information:
-                    // It = 0 makes the pixel merely agree with its own flow.
-                    let it = if xs >= 0.0 && ys >= 0.0 && xs <= xmax && ys <= ymax {
-                        sample_inside(&lv.i2, w, h, xs, ys) - i1s[x]
-                    } else {
-                        0.0
-                    };
-                    let r = it - gxs[x] * u - gys[x] * v;
-                    pxs[x] = gxs[x] * r;
-                    pys[x] = gys[x] * r;
-                }
+        reg
+    }
+
+    /// One iteration: the residuals about each pixel's own flow, their window sums, and the
+    /// damped update of `u`, `v`.
+    fn lucas_kanade_step(&mut self, reg: f32, k: &[f32], pad: &mut [f32]) {
+        let (w, h) = (self.w, self.h);
+        // Residual of the linearised brightness constancy about each
+        // pixel's own flow, r = It - grad I . w; with it the window
+        // equations of pixel x read S(x) w_new(x) = -G * (grad I r),
+        // i.e. every neighbour's residual is re-expressed about x's
+        // flow (first order), which is what makes the dense variant a
+        // real Lucas-Kanade step.
+        let (xmax, ymax) = ((w - 1) as f32, (h - 1) as f32);
+        for y in 0..h {
+            let row = y * w..(y + 1) * w;
+            let (us, vs) = (&self.u[row.clone()], &self.v[row.clone()]);
+            let (gxs, gys, i1s) = (
+                &self.gx[row.clone()],
+                &self.gy[row.clone()],
+                &self.i1[row.clone()],
+            );
+            let (pxs, pys) = (&mut self.px[row.clone()], &mut self.py[row]);
+            for x in 0..w {
+                let (u, v) = (us[x], vs[x]);
+                let (xs, ys) = (x as f32 + u, y as f32 + v);
+                // A sample outside the frame carries no information:
+                // It = 0 makes the pixel merely agree with its own flow.
+                let it = if xs >= 0.0 && ys >= 0.0 && xs <= xmax && ys <= ymax {
+                    sample_inside(&self.i2, w, h, xs, ys) - i1s[x]
+                } else {
+                    0.0
+                };
+                let r = it - gxs[x] * u - gys[x] * v;
+                pxs[x] = gxs[x] * r;
+                pys[x] = gys[x] * r;
             }
-            blur(&lv.px, &mut lv.sxt, &mut lv.tmp, pad, w, h, k);
-            blur(&lv.py, &mut lv.syt, &mut lv.tmp, pad, w, h, k);
-            // Levenberg damping towards the current estimate: untextured
-            // pixels keep their (coarse-level) flow, textured ones are
-            // unaffected at the fixed point. At most one pixel of change per
-            // iteration: a larger step is beyond the linearisation's range.
-            let n = w * h;
-            let tensor = lv.sxx[..n].iter().zip(&lv.sxy[..n]).zip(&lv.syy[..n]);
-            let rhs = lv.sxt[..n].iter().zip(&lv.syt[..n]);
-            let flow = lv.u[..n].iter_mut().zip(lv.v[..n].iter_mut());
-            for ((((&gxx, &gxy), &gyy), (&sxt, &syt)), (u, v)) in tensor.zip(rhs).zip(flow) {
-                let (u0, v0) = (*u, *v);
-                let (rx, ry) = (reg * u0 - sxt, reg * v0 - syt);
-                let un = gxx * rx + gxy * ry;
-                let vn = gxy * rx + gyy * ry;
-                *u = u0 + (un - u0).clamp(-1.0, 1.0);
-                *v = v0 + (vn - v0).clamp(-1.0, 1.0);
-            }
+        }
+        blur(&self.px, &mut self.sxt, &mut self.tmp, pad, w, h, k);
+        blur(&self.py, &mut self.syt, &mut self.tmp, pad, w, h, k);
+        // Levenberg damping towards the current estimate: untextured
+        // pixels keep their (coarse-level) flow, textured ones are
+        // unaffected at the fixed point. At most one pixel of change per
+        // iteration: a larger step is beyond the linearisation's range.
+        let n = w * h;
+        let tensor = self.sxx[..n].iter().zip(&self.sxy[..n]).zip(&self.syy[..n]);
+        let rhs = self.sxt[..n].iter().zip(&self.syt[..n]);
+        let flow = self.u[..n].iter_mut().zip(self.v[..n].iter_mut());
+        for ((((&gxx, &gxy), &gyy), (&sxt, &syt)), (u, v)) in tensor.zip(rhs).zip(flow) {
+            let (u0, v0) = (*u, *v);
+            let (rx, ry) = (reg * u0 - sxt, reg * v0 - syt);
+            let un = gxx * rx + gxy * ry;
+            let vn = gxy * rx + gyy * ry;
+            *u = u0 + (un - u0).clamp(-1.0, 1.0);
+            *v = v0 + (vn - v0).clamp(-1.0, 1.0);
         }
     }
 }
@@ -650,68 +670,73 @@ impl DenseFlow {
 /// full resolution, 3072 pixels, when the finest level solved is 1).
 fn upsample_flow(coarse: &Level, fine: &mut Level) {
     let (cw, ch) = (coarse.w, coarse.h);
-    // Coarse index pairs and the weight of the second, per fine coordinate.
-    let taps = |f: usize, c: usize| -> (usize, usize, f32) {
-        let i = f / 2;
-        if i >= c {
-            // Beyond the coarse image (odd fine sizes): clamped to its last pixel.
-            (c - 1, c - 1, 0.0)
-        } else if f % 2 == 0 {
-            (i, i.saturating_sub(1), 0.25)
-        } else {
-            (i, (i + 1).min(c - 1), 0.25)
-        }
-    };
     // The fine level's scratch holds the two interpolated coarse rows (no allocation).
     let (row_u, rest) = fine.tmp.split_at_mut(cw);
     let row_v = &mut rest[..cw];
     let fw = fine.w;
     for y in 0..fine.h {
-        let (ya, yb, wy) = taps(y, ch);
+        let (ya, yb, wy) = upsample_taps(y, ch);
         let (ra, rb) = (ya * cw, yb * cw);
         for cx in 0..cw {
             row_u[cx] = coarse.u[ra + cx] + wy * (coarse.u[rb + cx] - coarse.u[ra + cx]);
             row_v[cx] = coarse.v[ra + cx] + wy * (coarse.v[rb + cx] - coarse.v[ra + cx]);
         }
-        let (fu, fv) = (
-            &mut fine.u[y * fw..(y + 1) * fw],
-            &mut fine.v[y * fw..(y + 1) * fw],
-        );
-        // Fine pixels 2i and 2i + 1 blend coarse pixel i with its left and right
-        // neighbour (clamped); straight-line code over pairs, which the compiler
-        // vectorizes, instead of a per-pixel tap lookup.
-        let pairs = (fw / 2).min(cw);
-        for (row, out) in [(&*row_u, &mut *fu), (&*row_v, &mut *fv)] {
-            let pair = |out: &mut [f32], i: usize, l: f32, c: f32, r: f32| {
-                out[2 * i] = 2.0 * (c + 0.25 * (l - c));
-                out[2 * i + 1] = 2.0 * (c + 0.25 * (r - c));
-            };
-            if pairs > 0 {
-                // The first and last pairs clamp; the interior reads three neighbours.
-                pair(out, 0, row[0], row[0], row[1.min(cw - 1)]);
-                if pairs > 1 {
-                    let last = pairs - 1;
-                    pair(
-                        out,
-                        last,
-                        row[last - 1],
-                        row[last],
-                        row[(last + 1).min(cw - 1)],
-                    );
-                }
-                let interior = &mut out[2..2 * pairs.max(2) - 2];
-                for (o, w3) in interior.chunks_exact_mut(2).zip(row.windows(3)) {
-                    let (l, c, r) = (w3[0], w3[1], w3[2]);
-                    o[0] = 2.0 * (c + 0.25 * (l - c));
-                    o[1] = 2.0 * (c + 0.25 * (r - c));
-                }
-            }
-            // Odd fine widths and fine pixels beyond the coarse image: clamped.
-            for (x, o) in out.iter_mut().enumerate().skip(2 * pairs) {
-                let (xa, xb, wx) = taps(x, cw);
-                *o = 2.0 * (row[xa] + wx * (row[xb] - row[xa]));
-            }
+        upsample_row(row_u, &mut fine.u[y * fw..(y + 1) * fw]);
+        upsample_row(row_v, &mut fine.v[y * fw..(y + 1) * fw]);
+    }
+}
+
+/// The coarse index pair and the weight of the second for fine coordinate `f` over `c`
+/// coarse pixels (see [`upsample_flow`]).
+#[inline]
+fn upsample_taps(f: usize, c: usize) -> (usize, usize, f32) {
+    let i = f / 2;
+    if i >= c {
+        // Beyond the coarse image (odd fine sizes): clamped to its last pixel.
+        (c - 1, c - 1, 0.0)
+    } else if f % 2 == 0 {
+        (i, i.saturating_sub(1), 0.25)
+    } else {
+        (i, (i + 1).min(c - 1), 0.25)
+    }
+}
+
+/// One fine row of an upsampled flow component from its interpolated coarse row, doubled.
+/// Fine pixels 2i and 2i + 1 blend coarse pixel i with its left and right neighbour
+/// (clamped); straight-line code over pairs, which the compiler vectorizes, instead of a
+/// per-pixel tap lookup.
+#[inline]
+fn upsample_row(row: &[f32], out: &mut [f32]) {
+    let cw = row.len();
+    let pairs = (out.len() / 2).min(cw);
+    let pair = |out: &mut [f32], i: usize, l: f32, c: f32, r: f32| {
+        out[2 * i] = 2.0 * (c + 0.25 * (l - c));
+        out[2 * i + 1] = 2.0 * (c + 0.25 * (r - c));
+    };
+    if pairs > 0 {
+        // The first and last pairs clamp; the interior reads three neighbours.
+        pair(out, 0, row[0], row[0], row[1.min(cw - 1)]);
+        if pairs > 1 {
+            let last = pairs - 1;
+            pair(
+                out,
+                last,
+                row[last - 1],
+                row[last],
+                row[(last + 1).min(cw - 1)],
+            );
         }
+        let interior = &mut out[2..2 * pairs.max(2) - 2];
+        for (o, w3) in interior.chunks_exact_mut(2).zip(row.windows(3)) {
+            let (l, c, r) = (w3[0], w3[1], w3[2]);
+            o[0] = 2.0 * (c + 0.25 * (l - c));
+            o[1] = 2.0 * (c + 0.25 * (r - c));
+        }
+    }
+    // Odd fine widths and fine pixels beyond the coarse image: clamped.
+    for (x, o) in out.iter_mut().enumerate().skip(2 * pairs) {
+        let (xa, xb, wx) = upsample_taps(x, cw);
+        *o = 2.0 * (row[xa] + wx * (row[xb] - row[xa]));
     }
 }
 

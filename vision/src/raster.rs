@@ -218,14 +218,22 @@ fn visible_bounds(grid: &HeightGrid, view: &View, corner_rays: &[Vector; 4]) -> 
         }
         return Some(visible);
     }
-    // Above every node: a ray can only meet a triangle within range if it descends by at
-    // least `delta` per metre (it has to come down to z_top within max_range); the others
-    // see the sky or ground beyond range, which the renderer gets from the plane z = 0.
-    // Directions linearly interpolated between the (unit) corner rays, as across the
-    // image, are at least `cos_a` long (the distance of their rectangle from the centre),
-    // so every pixel that can see a triangle lies where the interpolated direction w has
-    // -w_z >= delta * cos_a: the image rectangle clipped by that line, a convex polygon
-    // whose vertices' hits on z = 0 and z = z_top bound the visible ground.
+    bounds_above_nodes(view, corner_rays, z_top, &mut visible);
+    Some(visible)
+}
+
+/// [`visible_bounds`] for a camera above every node.
+///
+/// A ray can only meet a triangle within range if it descends by at least `delta` per metre
+/// (it has to come down to z_top within max_range); the others see the sky or ground beyond
+/// range, which the renderer gets from the plane z = 0. Directions linearly interpolated
+/// between the (unit) corner rays, as across the image, are at least `cos_a` long (the
+/// distance of their rectangle from the centre), so every pixel that can see a triangle lies
+/// where the interpolated direction w has -w_z >= delta * cos_a: the image rectangle clipped
+/// by that line, a convex polygon whose vertices' hits on z = 0 and z = z_top bound the
+/// visible ground.
+fn bounds_above_nodes(view: &View, corner_rays: &[Vector; 4], z_top: f64, visible: &mut GroundBox) {
+    let origin = view.origin;
     let delta = (origin.z - z_top) / view.max_range;
     let axis = view.orientation.matrix().column(0).into_owned();
     let cos_a = corner_rays
@@ -258,7 +266,6 @@ fn visible_bounds(grid: &HeightGrid, view: &View, corner_rays: &[Vector; 4]) -> 
             vertex(Vector::from_fn(|k, _| a[k] + f * (b[k] - a[k])));
         }
     }
-    Some(visible)
 }
 
 /// The cells (first, last) along one axis whose span meets `[lo, hi]`, or `None`.
@@ -400,6 +407,35 @@ fn clip_to_front(
     n - 2
 }
 
+/// The first pixel index whose centre (i + 0.5) is at or above `lo` (a hair wider for the
+/// rasterizer's tolerance), at least 0. Ceil by truncation (a libm call on baseline x86-64).
+#[inline]
+fn first_centre(lo: f64) -> f64 {
+    let x = lo - 0.5 - 1e-6;
+    if x > 0.0 {
+        let t = x as i64 as f64;
+        if t < x {
+            t + 1.0
+        } else {
+            t
+        }
+    } else {
+        0.0
+    }
+}
+
+/// The last pixel index (below `n`) whose centre is at or below `hi` (a hair wider), or -1.
+/// Floor by truncation.
+#[inline]
+fn last_centre(hi: f64, n: usize) -> f64 {
+    let x = hi - 0.5 + 1e-6;
+    if x >= 0.0 {
+        (x as i64 as f64).min(n as f64 - 1.0)
+    } else {
+        -1.0
+    }
+}
+
 /// A projected triangle clipped to the image: its edge functions (positive inside) and the
 /// range of pixel centres its bounding box covers.
 struct Triangle2d {
@@ -432,31 +468,8 @@ impl Triangle2d {
             v[0].1.min(v[1].1).min(v[2].1),
             v[0].1.max(v[1].1).max(v[2].1),
         );
-        // Pixel centres i + 0.5 within [min, max] (a hair wider for the tolerance).
-        // ceil and floor by truncation (a libm call each on baseline x86-64).
-        let first = |lo: f64| {
-            let x = lo - 0.5 - 1e-6;
-            if x > 0.0 {
-                let t = x as i64 as f64;
-                if t < x {
-                    t + 1.0
-                } else {
-                    t
-                }
-            } else {
-                0.0
-            }
-        };
-        let last = |hi: f64, n: usize| {
-            let x = hi - 0.5 + 1e-6;
-            if x >= 0.0 {
-                (x as i64 as f64).min(n as f64 - 1.0)
-            } else {
-                -1.0
-            }
-        };
-        let (i0, i1) = (first(xmin), last(xmax, width));
-        let (j0, j1) = (first(ymin), last(ymax, height));
+        let (i0, i1) = (first_centre(xmin), last_centre(xmax, width));
+        let (j0, j1) = (first_centre(ymin), last_centre(ymax, height));
         if i0 > i1 || j0 > j1 {
             return None;
         }

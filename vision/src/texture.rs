@@ -27,6 +27,7 @@ use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use crate::error::check_param;
 use crate::VisionError;
 
 /// Parameters of the ground texture (serializable, with defaults).
@@ -44,6 +45,36 @@ pub struct TextureSpec {
     /// Standard deviation of the albedo around its mean 0.5 (before
     /// clamping to [0.02, 0.98]).
     pub contrast: f64,
+}
+
+impl TextureSpec {
+    /// Checks every field; the error names the field and its valid range.
+    pub fn validate(&self) -> Result<(), VisionError> {
+        check_param(
+            "texture.base_wavelength",
+            self.base_wavelength,
+            self.base_wavelength > 1e-4,
+            "a positive length in metres (default 0.32)",
+        )?;
+        check_param(
+            "texture.octaves",
+            self.octaves as f64,
+            (1..=16).contains(&self.octaves),
+            "an integer in 1..=16 (default 5)",
+        )?;
+        check_param(
+            "texture.persistence",
+            self.persistence,
+            self.persistence > 0.0 && self.persistence <= 2.0,
+            "a ratio in (0, 2] (default 0.8)",
+        )?;
+        check_param(
+            "texture.contrast",
+            self.contrast,
+            self.contrast >= 0.0 && self.contrast <= 1.0,
+            "a standard deviation in [0, 1] (default 0.2)",
+        )
+    }
 }
 
 impl Default for TextureSpec {
@@ -383,43 +414,10 @@ fn fade(t: f32) -> f32 {
 }
 
 impl Texture {
-    /// Builds the texture; rejects non-finite or non-positive parameters.
+    /// Builds the texture; rejects non-finite or non-positive parameters
+    /// ([`TextureSpec::validate`]).
     pub fn new(spec: TextureSpec) -> Result<Self, VisionError> {
-        let check = |field, v: f64, ok: bool, expected| {
-            if ok && v.is_finite() {
-                Ok(())
-            } else {
-                Err(VisionError::InvalidParameter {
-                    field,
-                    value: v,
-                    expected,
-                })
-            }
-        };
-        check(
-            "texture.base_wavelength",
-            spec.base_wavelength,
-            spec.base_wavelength > 1e-4,
-            "a positive length in metres (default 0.32)",
-        )?;
-        check(
-            "texture.octaves",
-            spec.octaves as f64,
-            (1..=16).contains(&spec.octaves),
-            "an integer in 1..=16 (default 5)",
-        )?;
-        check(
-            "texture.persistence",
-            spec.persistence,
-            spec.persistence > 0.0 && spec.persistence <= 2.0,
-            "a ratio in (0, 2] (default 0.8)",
-        )?;
-        check(
-            "texture.contrast",
-            spec.contrast,
-            spec.contrast >= 0.0 && spec.contrast <= 1.0,
-            "a standard deviation in [0, 1] (default 0.2)",
-        )?;
+        spec.validate()?;
         let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
         let mut octaves = Vec::new();
         let mut var = 0.0f64;
