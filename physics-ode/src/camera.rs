@@ -146,21 +146,11 @@ mod tests {
     use super::*;
     use crate::ode::{self, ContactBuffer, Geom, TriMesh};
     use crate::terrain::TerrainSpec;
+    use geometry::ground::triangle_height;
     use geometry::{Point, Vector};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
     use vision::Surface;
-
-    /// Height of triangle `t`'s plane at (x, y), if (x, y) lies in its footprint.
-    fn barycentric_height(t: &[Point; 3], x: f64, y: f64) -> Option<f64> {
-        let [a, b, c] = t;
-        let det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-        let u = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
-        let v = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
-        let eps = 1e-12;
-        (u >= -eps && v >= -eps && u + v <= 1.0 + eps)
-            .then(|| a.z + u * (b.z - a.z) + v * (c.z - a.z))
-    }
 
     /// The trimesh ODE collides with holds the camera's triangles: read back from ODE
     /// (`dGeomTriMeshGetTriangle`), a height map's cells are the grid's triangles, in order,
@@ -208,7 +198,7 @@ mod tests {
                 let (x, y) = probe_point(&t, &mut r);
                 let through_ode = given
                     .iter()
-                    .find_map(|tri| barycentric_height(tri, x, y))
+                    .find_map(|tri| triangle_height(tri, x, y))
                     .expect("the mesh covers the course");
                 worst = worst.max((through_ode - camera.surface().height_at(x, y)).abs());
             }

@@ -309,6 +309,7 @@ fn validate(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ground::triangle_height;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
@@ -360,21 +361,10 @@ mod tests {
         for _ in 0..2000 {
             let (x, y) = (r.gen_range(-0.3..0.3), r.gen_range(-0.2..0.2));
             let h = (0..m.triangles.len())
-                .find_map(|i| barycentric_height(&m.triangle(i), x, y))
+                .find_map(|i| triangle_height(&m.triangle(i), x, y))
                 .expect("a point of the footprint lies on a triangle");
             assert!((h - g.height_at(x, y)).abs() < 1e-12);
         }
-    }
-
-    /// Height of the triangle's plane at (x, y), if (x, y) lies in its footprint.
-    fn barycentric_height(t: &[Point; 3], x: f64, y: f64) -> Option<f64> {
-        let [a, b, c] = t;
-        let det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-        let u = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
-        let v = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
-        let eps = 1e-12;
-        (u >= -eps && v >= -eps && u + v <= 1.0 + eps)
-            .then(|| a.z + u * (b.z - a.z) + v * (c.z - a.z))
     }
 
     #[test]

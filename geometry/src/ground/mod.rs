@@ -101,6 +101,21 @@ impl TriangleMesh {
     }
 }
 
+/// Height at (x, y) of the plane through triangle `t`, if (x, y) lies in the triangle's
+/// footprint (barycentric coordinates, 1e-12 slack on its edges); `None` otherwise or for a
+/// vertical triangle.
+pub fn triangle_height(t: &[Point; 3], x: f64, y: f64) -> Option<f64> {
+    let [a, b, c] = t;
+    let det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    if det == 0.0 {
+        return None;
+    }
+    let u = ((x - a.x) * (c.y - a.y) - (c.x - a.x) * (y - a.y)) / det;
+    let v = ((b.x - a.x) * (y - a.y) - (x - a.x) * (b.y - a.y)) / det;
+    let eps = 1e-12;
+    (u >= -eps && v >= -eps && u + v <= 1.0 + eps).then(|| a.z + u * (b.z - a.z) + v * (c.z - a.z))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
