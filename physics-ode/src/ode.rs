@@ -581,20 +581,28 @@ impl Drop for JointGroup {
     }
 }
 
-/// Scratch for the contact points of one pair of geoms (`dCollide`'s output).
-pub(crate) struct ContactBuffer(Vec<sys::dContact>);
+/// Scratch for the contact points of one pair of geoms (`dCollide`'s output) and how many
+/// the last collision wrote.
+pub(crate) struct ContactBuffer {
+    records: Vec<sys::dContact>,
+    count: usize,
+}
 
 impl ContactBuffer {
     /// Room for `n` contact points.
     pub(crate) fn new(n: usize) -> ContactBuffer {
-        ContactBuffer(vec![sys::dContact::default(); n])
+        ContactBuffer {
+            records: vec![sys::dContact::default(); n],
+            count: 0,
+        }
     }
 
     /// Collides `a` with `b`, keeping at most the buffer's size of contact points; returns
     /// how many. `b_is_mesh` must say whether `b` is a triangle mesh (then the trimesh lock is
     /// taken).
     pub(crate) fn collide(&mut self, a: &Geom, b: &Geom, b_is_mesh: bool) -> usize {
-        let out = &mut self.0;
+        let out = &mut self.records;
+        self.count = 0;
         if out.is_empty() {
             return 0;
         }
@@ -611,13 +619,14 @@ impl ContactBuffer {
                 std::mem::size_of::<sys::dContact>() as c_int,
             )
         };
-        n.max(0) as usize
+        self.count = n.max(0) as usize;
+        self.count
     }
 
     /// Penetration depth of contact `k` (for a ray: the distance along it).
     #[cfg(test)]
     pub(crate) fn depth(&self, k: usize) -> f64 {
-        self.0[k].geom.depth
+        self.records[k].geom.depth
     }
 }
 
@@ -664,20 +673,21 @@ impl ContactForces {
 }
 
 impl JointGroup {
-    /// Turns the first `n` contact points of `contacts` into contact joints (with `surface`)
-    /// between `body` and the static ground, and has ODE record the forces of as many of them
-    /// as `forces` has room for, tagged `tag`. The joints live until [`Self::empty`].
+    /// Turns the contact points of `contacts`' last collision into contact joints (with
+    /// `surface`) between `body` and the static ground, and has ODE record the forces of as
+    /// many of them as `forces` has room for, tagged `tag`. The joints live until
+    /// [`Self::empty`].
     pub(crate) fn add_contacts(
         &self,
         world: &World,
         contacts: &mut ContactBuffer,
-        n: usize,
         body: Body,
         surface: &ContactSurface,
         forces: &mut ContactForces,
         tag: usize,
     ) {
-        for c in contacts.0[..n].iter_mut() {
+        let n = contacts.count;
+        for c in contacts.records[..n].iter_mut() {
             c.surface.mode =
                 (sys::dContactApprox1 | sys::dContactSoftERP | sys::dContactSoftCFM) as i32;
             c.surface.mu = surface.mu;

@@ -473,7 +473,6 @@ impl Plant {
                 self.contact_group.add_contacts(
                     &self.world,
                     &mut self.contacts_scratch,
-                    n,
                     body,
                     &surface,
                     &mut self.contact_forces,
