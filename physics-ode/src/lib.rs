@@ -30,9 +30,7 @@
 //! turn on), [`Plant`] also has `set_trunk_velocity` and `step_physics_only`, hooks for
 //! tests and benchmarks that are no part of the plant's API.
 //!
-//! Joint targets are ordered leg-major (LF, RF, LH, RH), each `[hip, knee, abduction]`:
-//! hip in rad (positive = protraction, foot forward), knee a flexion command u in [0, 1]
-//! (0 = extended), abduction in rad (positive = outward on both sides). The robot starts at
+//! Joint values ([`Joints`]) are ordered and signed as [`joints`] says. The robot starts at
 //! x = 0 heading +x; +y is left, +z up.
 
 #![warn(missing_docs)]

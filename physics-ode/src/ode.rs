@@ -302,6 +302,16 @@ impl Body {
         // ODE keeps it normalised (dNormalize4 after every update).
         Orientation::new_unchecked(Quaternion::new(w, x, y, z))
     }
+    /// `v` (body frame) in the world frame, as ODE itself computes it
+    /// (`dBodyVectorToWorld`): the reference for the conversions' tests.
+    #[cfg(test)]
+    pub(crate) fn vector_to_world(self, v: Vector) -> Vector {
+        let mut out = [0.0; 4];
+        // SAFETY: valid body; ODE writes a dVector3 (4 doubles) into `out`.
+        unsafe { sys::dBodyVectorToWorld(self.0, v.x, v.y, v.z, out.as_mut_ptr()) };
+        Vector::new(out[0], out[1], out[2])
+    }
+
     /// The body-to-world rotation matrix as ODE stores it (`dBodyGetRotation`).
     pub(crate) fn rotation(self) -> Rotation {
         let mut r = [0.0; 12];
@@ -714,4 +724,35 @@ impl JointGroup {
 pub(crate) fn make_random_vector(v: &mut [f64], a: f64) {
     // SAFETY: v holds v.len() doubles, the count passed.
     unsafe { sys::dMakeRandomVector(v.as_mut_ptr(), v.len() as c_int, a) };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use geometry::rotation_from_roll_pitch_yaw;
+
+    /// ODE's own verdict on the conversions: a rotation handed to ODE and read back is the
+    /// same rotation (to ODE's renormalisation through its quaternion), it turns vectors as
+    /// ODE's `dBodyVectorToWorld` does, and ODE's quaternion is the same rotation.
+    #[test]
+    fn rotations_cross_the_ffi_edge_unchanged() {
+        let world = World::new(9.81, 0.2, 1e-5, 20, 1.3);
+        let body = world.body();
+        for rpy in [
+            Vector::new(0.0, 0.0, 0.0),
+            Vector::new(0.3, -0.2, 1.1),
+            Vector::new(-1.2, 0.7, -2.9),
+        ] {
+            let r = rotation_from_roll_pitch_yaw(&rpy);
+            assert_eq!(rotation_from_ode(&rotation_to_ode(&r)), r);
+            body.set_rotation(&r);
+            let back = body.rotation();
+            assert!((back.matrix() - r.matrix()).abs().max() < 1e-15, "{rpy:?}");
+            for v in [Vector::x(), Vector::y(), Vector::new(0.3, -1.0, 2.0)] {
+                assert!((body.vector_to_world(v) - back * v).norm() < 1e-15);
+            }
+            let q = body.quaternion().to_rotation_matrix();
+            assert!((q.matrix() - back.matrix()).abs().max() < 1e-15);
+        }
+    }
 }
