@@ -25,7 +25,8 @@
 //!   [`Parts`] grid; the output layout and units are documented there.
 //! - [`dump`] — PNG frames and flow visualisations for people ([`dump::FrameDumper`]
 //!   backs a `--dump-frames DIR` option).
-//! - [`demo`] — a walking trunk trajectory and a demo height map for examples.
+//! - [`demo`] — a walking trunk trajectory, demo height maps and geometric ground-truth flow
+//!   ([`demo::true_flow`]) for examples and tests.
 //! - [`error`] — [`VisionError`].
 //!
 //! What a frame costs, and what each speed round bought, is in the crate's README.md and

@@ -86,26 +86,32 @@ impl HeightGrid {
     }
 
     /// Grid origin (x0, y0): the world position of node (0, 0).
+    #[inline]
     pub fn origin(&self) -> (f64, f64) {
         self.origin
     }
     /// Node spacing, metres.
+    #[inline]
     pub fn spacing(&self) -> f64 {
         self.spacing
     }
     /// `1 / spacing` (world to cell coordinates is a multiply).
+    #[inline]
     pub fn inv_spacing(&self) -> f64 {
         self.inv_spacing
     }
     /// Number of nodes along x.
+    #[inline]
     pub fn nx(&self) -> usize {
         self.nx
     }
     /// Number of nodes along y.
+    #[inline]
     pub fn ny(&self) -> usize {
         self.ny
     }
     /// Node heights, index `iy * nx + ix`.
+    #[inline]
     pub fn heights(&self) -> &[f64] {
         &self.heights
     }
@@ -124,10 +130,12 @@ impl HeightGrid {
         )
     }
     /// x of the last node column.
+    #[inline]
     pub fn x_max(&self) -> f64 {
         self.origin.0 + (self.nx - 1) as f64 * self.spacing
     }
     /// y of the last node row.
+    #[inline]
     pub fn y_max(&self) -> f64 {
         self.origin.1 + (self.ny - 1) as f64 * self.spacing
     }
@@ -137,6 +145,7 @@ impl HeightGrid {
         x >= self.origin.0 && x <= self.x_max() && y >= self.origin.1 && y <= self.y_max()
     }
     /// Highest node, metres (at least 0, the surrounding plane).
+    #[inline]
     pub fn max_height(&self) -> f64 {
         self.max_height
     }
@@ -147,6 +156,7 @@ impl HeightGrid {
     }
     /// Whether no node is below 0 and every border node is 0: the grid then meets the plane
     /// z = 0 around it without a step (no walls), as the plant builds its height maps.
+    #[inline]
     pub fn has_flat_border(&self) -> bool {
         self.flat_border
     }
@@ -176,6 +186,7 @@ impl HeightGrid {
     }
 
     /// Unit upward normal of triangle `k` of cell (ix, iy).
+    #[inline]
     pub fn triangle_normal(&self, ix: usize, iy: usize, k: usize) -> Vector {
         let (a, b) = Self::triangle_gradient(self.cell_heights(ix, iy), k);
         let s = self.spacing;
@@ -188,6 +199,7 @@ impl HeightGrid {
     }
 
     /// Height at (x, y) on the grid's triangles; z = 0 outside the footprint.
+    #[inline]
     pub fn height_at(&self, x: f64, y: f64) -> f64 {
         if !self.contains(x, y) {
             return 0.0;

@@ -50,6 +50,7 @@ pub enum Ground {
 
 impl Ground {
     /// Ground height z at (x, y).
+    #[inline]
     pub fn height_at(&self, x: f64, y: f64) -> f64 {
         match self {
             Ground::Plane(p) => p.z,
@@ -61,6 +62,7 @@ impl Ground {
     /// Unit normal of the ground's large-scale surface at x (the reference for a tilt test):
     /// the profile's normal on slopes, +z on planes and on height maps, whose random field has
     /// no mean slope.
+    #[inline]
     pub fn reference_normal(&self, x: f64) -> Vector {
         match self {
             Ground::Profile(p) => p.normal_at(x),

@@ -45,11 +45,13 @@ impl Profile {
     }
 
     /// The (x, z) points.
+    #[inline]
     pub fn points(&self) -> &[(f64, f64)] {
         &self.points
     }
 
     /// Index of the segment [i, i+1) containing x, or None beyond the ends.
+    #[inline]
     fn segment(&self, x: f64) -> Option<usize> {
         let n = self.points.len();
         if n < 2 || x < self.points[0].0 || x >= self.points[n - 1].0 {
@@ -59,6 +61,7 @@ impl Profile {
     }
 
     /// Height z at x (any y).
+    #[inline]
     pub fn height_at(&self, x: f64) -> f64 {
         let n = self.points.len();
         if x <= self.points[0].0 {
@@ -73,6 +76,7 @@ impl Profile {
     }
 
     /// dz/dx at x (0 beyond the ends).
+    #[inline]
     pub fn slope_at(&self, x: f64) -> f64 {
         match self.segment(x) {
             None => 0.0,
@@ -84,6 +88,7 @@ impl Profile {
     }
 
     /// Unit upward normal at x: `(-s, 0, 1) / |(-s, 0, 1)|` for the slope s there.
+    #[inline]
     pub fn normal_at(&self, x: f64) -> Vector {
         Vector::new(-self.slope_at(x), 0.0, 1.0).normalize()
     }
