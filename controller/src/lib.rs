@@ -37,3 +37,24 @@ pub const JOINTS: usize = 12;
 
 /// Joint targets, leg-major: index `3 * leg + joint`, joint 0 = hip, 1 = knee, 2 = abduction.
 pub type JointTargets = [f64; JOINTS];
+
+/// The joints of one leg in target order (`3 * leg + joint`): name, unit, meaning. With
+/// [`Leg::name`] they name the targets (`LF.hip`, ...), which is how the controller FMU's
+/// outputs and the plant FMU's inputs connect name to name.
+pub const LEG_JOINTS: [(&str, Option<&str>, &str); 3] = [
+    (
+        "hip",
+        Some("rad"),
+        "hip protraction/retraction target, positive = protraction",
+    ),
+    (
+        "knee",
+        None,
+        "knee flexion command, 0 = extended, 1 = full flexion",
+    ),
+    (
+        "abduction",
+        Some("rad"),
+        "hip abduction target, positive = outward",
+    ),
+];

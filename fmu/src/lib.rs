@@ -1,20 +1,17 @@
-//! The CPG feedback controller as an FMI 2.0 Co-Simulation FMU (`CpgFeedbackController`).
+//! The CPG feedback controller as an FMI 2.0 Co-Simulation FMU (`CpgFeedbackController`): the
+//! model over the shared FMI layer (`fmi-export`), which provides the C ABI, the state machine,
+//! logging and saved states.
 //!
-//! - [`variables`]: the one table of FMI variables, source of the value references, the model
-//!   description and the getters/setters.
-//! - [`model_description`]: `modelDescription.xml` generated from the table.
-//! - [`instance`]: the FMI state machine over the controller model.
-//! - [`snapshot`]: saved FMU states and their versioned serialized form.
-//! - [`resources`]: `fmuResourceLocation` URIs and the parameter file.
-//! - [`exports`]: the C ABI (every FMI 2.0 common and Co-Simulation function).
+//! - [`variables`]: the controller's table of FMI variables, source of the value references,
+//!   the model description and the getters/setters; embedding smaller networks.
+//! - [`model`]: the controller model ([`ControllerModel`], implementing `fmi_export::Model`).
 //! - [`package`]: writing the `.fmu` archive.
-//! - [`fmi2`]: the FMI 2.0 C types.
 
-pub mod exports;
-pub mod fmi2;
-pub mod instance;
-pub mod model_description;
+pub mod model;
 pub mod package;
-pub mod resources;
-pub mod snapshot;
 pub mod variables;
+
+pub use fmi_export::fmi2;
+pub use model::{ControllerModel, MODEL_IDENTIFIER};
+
+fmi_export::export_fmi2!(crate::model::ControllerModel);

@@ -1,13 +1,18 @@
-//! The one table of FMI variables. Value references, `modelDescription.xml`, the getters and
-//! setters of the C ABI and the parameter file all derive from [`variables`].
+//! The controller FMU's variable table. Value references, `modelDescription.xml`, the getters
+//! and setters of the C ABI, the saved states and the GUID all derive from [`variables`]; each
+//! row reads and writes its value in the [`ControllerModel`] itself.
 //!
 //! The FMU's network has a fixed shape: 11 inputs (gyro x/y/z, then the (x, y) flow of the 4 image
 //! quadrants) and [`FMU_HIDDEN`] hidden neurons. A configuration with fewer inputs or hidden
 //! neurons is embedded with zero weights, which gives bit-identical feedback (a zero product adds
 //! exactly nothing to a sum, and a hidden neuron with zero weights outputs exactly 0).
 
+use crate::model::{ControllerModel, MODEL_IDENTIFIER};
 use controller::cpg::{FEEDBACK_LEN, FEEDBACK_NAMES, FEEDBACK_PER_LEG};
-use controller::{ControllerConfig, Gains, GaitPattern, InputSet, Leg, NetworkConfig};
+use controller::{ControllerConfig, Gains, GaitPattern, InputSet, Leg, NetworkConfig, LEG_JOINTS};
+use fmi_export::variable::{guid_of, structure_fingerprint};
+use fmi_export::Access;
+pub use fmi_export::{Causality, Kind};
 use thiserror::Error;
 
 /// Hidden neurons of the FMU's network (the paper's 12).
@@ -17,29 +22,10 @@ pub const FMU_INPUTS: usize = 11;
 /// Image parts of the flow inputs.
 pub const FMU_FLOW_PARTS: usize = 4;
 
-/// FMI base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Kind {
-    /// `fmi2Real`.
-    Real,
-    /// `fmi2Integer`.
-    Integer,
-    /// `fmi2Boolean`.
-    Boolean,
-}
+/// One row of the controller's table.
+pub type Variable = fmi_export::Variable<ControllerModel>;
 
-/// FMI causality.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// Set before initialization, fixed afterwards.
-    Parameter,
-    /// Set by the master at every communication point.
-    Input,
-    /// Computed by the FMU.
-    Output,
-}
-
-/// Where a variable's value lives in the model.
+/// What a variable means to a master that looks variables up by role (the orchestrator).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Slot {
     /// Joint target `i` (leg-major, hip/knee/abduction).
@@ -50,7 +36,7 @@ pub enum Slot {
     Input(usize),
     /// The feedback on/off switch.
     FeedbackSwitch,
-    /// Real parameter `i` of [`ParamValues::reals`].
+    /// Real parameter `i`, in the order of [`ParamValues::reals`].
     RealParam(usize),
     /// The gait pattern.
     Pattern,
@@ -58,40 +44,6 @@ pub enum Slot {
     UseGyro,
     /// Whether the flow inputs feed the network.
     UseFlow,
-}
-
-/// Start value of a variable.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Start {
-    /// Real start.
-    Real(f64),
-    /// Integer start.
-    Integer(i32),
-    /// Boolean start.
-    Boolean(bool),
-}
-
-/// One FMI scalar variable.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Variable {
-    /// Structured name.
-    pub name: String,
-    /// Value reference (unique over all variables).
-    pub vr: u32,
-    /// Base type.
-    pub kind: Kind,
-    /// Causality.
-    pub causality: Causality,
-    /// Unit (declared in the model description's unit definitions), if any.
-    pub unit: Option<&'static str>,
-    /// What it is.
-    pub description: String,
-    /// Start value (inputs and parameters); outputs have none (`initial="calculated"`).
-    pub start: Option<Start>,
-    /// Integer bounds, for the gait pattern.
-    pub int_range: Option<(i32, i32)>,
-    /// Where the value lives.
-    pub slot: Slot,
 }
 
 /// Units used by the variables, with their SI base-unit exponents (for `UnitDefinitions`).
@@ -108,11 +60,11 @@ pub fn input_names() -> Vec<String> {
     InputSet::BOTH4.names()
 }
 
-/// The FMU's parameter values: everything `fmi2SetReal`/`Integer`/`Boolean` can set before
-/// initialization.
+/// The FMU's parameter values, in the table's terms: what `fmi2SetReal`/`Integer`/`Boolean`
+/// set before initialization to run a configuration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamValues {
-    /// Real parameters in table order (see [`real_param_rows`]).
+    /// Real parameters in table order ([`Slot::RealParam`]).
     pub reals: Vec<f64>,
     /// Gait pattern index into [`PATTERNS`].
     pub pattern: i32,
@@ -131,6 +83,14 @@ pub const PATTERNS: [GaitPattern; 5] = [
     GaitPattern::Pronk,
 ];
 
+/// The FMI code of a pattern.
+pub fn pattern_code(p: GaitPattern) -> i32 {
+    PATTERNS
+        .iter()
+        .position(|q| *q == p)
+        .expect("every pattern has a code") as i32
+}
+
 /// A configuration the FMU cannot hold.
 #[derive(Debug, Error, PartialEq)]
 pub enum EmbedError {
@@ -145,133 +105,8 @@ pub enum EmbedError {
     Config(#[from] controller::ConfigError),
 }
 
-/// One real parameter row: name, unit, description, value.
-pub struct RealParamRow {
-    /// Structured name.
-    pub name: String,
-    /// Unit.
-    pub unit: Option<&'static str>,
-    /// Description.
-    pub description: String,
-    /// Value.
-    pub value: f64,
-}
-
-/// The real parameters of an FMU-shaped configuration (inputs [`InputSet::BOTH4`], hidden
-/// [`FMU_HIDDEN`]), in table order: gait, gains, `W1`, `W2`. [`config_from_params`] reads them
-/// back in the same order.
-pub fn real_param_rows(cfg: &ControllerConfig) -> Vec<RealParamRow> {
-    let g = &cfg.gait;
-    let mut rows = Vec::new();
-    let mut push = |name: String, unit: Option<&'static str>, description: String, value: f64| {
-        rows.push(RealParamRow {
-            name,
-            unit,
-            description,
-            value,
-        })
-    };
-    push(
-        "gait.frequency_hz".into(),
-        Some("Hz"),
-        "oscillation frequency (Eq. 2: omega = 2 pi f)".into(),
-        g.frequency_hz,
-    );
-    push(
-        "gait.duty".into(),
-        None,
-        "virtual duty factor d of the phase filter (Eq. 3), fraction of the cycle in stance".into(),
-        g.duty,
-    );
-    push(
-        "gait.hip_amplitude".into(),
-        Some("rad"),
-        "hip amplitude, mu_h = amplitude^2 (Eq. 1)".into(),
-        g.hip_amplitude,
-    );
-    push(
-        "gait.knee_stance_amplitude".into(),
-        None,
-        "knee stance peak amplitude (unitless flexion), mu_k1 = amplitude^2 (Eq. 4)".into(),
-        g.knee_stance_amplitude,
-    );
-    push(
-        "gait.knee_swing_amplitude".into(),
-        None,
-        "knee swing peak amplitude (unitless flexion), mu_k2 = amplitude^2 (Eq. 5)".into(),
-        g.knee_swing_amplitude,
-    );
-    for leg in Leg::ALL {
-        push(
-            format!("gait.hip_offset[{}]", leg.index() + 1),
-            Some("rad"),
-            format!("hip offset o_h of {} (positive = protraction)", leg.name()),
-            g.hip_offset[leg.index()],
-        );
-    }
-    for leg in Leg::ALL {
-        push(
-            format!("gait.knee_offset[{}]", leg.index() + 1),
-            None,
-            format!("knee offset o_k of {} (unitless flexion)", leg.name()),
-            g.knee_offset[leg.index()],
-        );
-    }
-    push(
-        "gait.psi_hk".into(),
-        Some("rad"),
-        "phase shift between hip and knee: phi_k = phi_L + psi_hk".into(),
-        g.psi_hk,
-    );
-    let gain_units = [None, Some("rad/s"), None, Some("rad/s"), Some("1/s"), None];
-    let gain_descriptions = [
-        "convergence gain gamma of the oscillator radii (Eq. 1, 11)",
-        "phase coupling strength w_ij between hips (Eq. 10, 12)",
-        "scale kappa_r of the radius feedback (Eq. 11, 14, 15, 17)",
-        "scale kappa_phi of the phase feedback (Eq. 12)",
-        "scale kappa_o of the offset feedback (Eq. 13, 16, 18)",
-        "slope lambda of the neuron sigmoid 2/(1+exp(-lambda x))-1",
-    ];
-    for (k, v) in cfg.gains.to_array().into_iter().enumerate() {
-        push(
-            format!("gains.{}", Gains::NAMES[k]),
-            gain_units[k],
-            gain_descriptions[k].into(),
-            v,
-        );
-    }
-    let inputs = input_names();
-    let weights = cfg.effective_weights();
-    let (w1, w2) = weights.split_at(FMU_INPUTS * FMU_HIDDEN);
-    for h in 0..FMU_HIDDEN {
-        for (i, input) in inputs.iter().enumerate() {
-            push(
-                format!("nn.W1[{},{}]", h + 1, i + 1),
-                None,
-                format!("weight from input {input} to hidden neuron {}", h + 1),
-                w1[h * FMU_INPUTS + i],
-            );
-        }
-    }
-    for o in 0..FEEDBACK_LEN {
-        let leg = Leg::ALL[o / FEEDBACK_PER_LEG].name();
-        let what = FEEDBACK_NAMES[o % FEEDBACK_PER_LEG];
-        for h in 0..FMU_HIDDEN {
-            push(
-                format!("nn.W2[{},{}]", o + 1, h + 1),
-                None,
-                format!(
-                    "weight from hidden neuron {} to feedback {leg}.{what}",
-                    h + 1
-                ),
-                w2[o * FMU_HIDDEN + h],
-            );
-        }
-    }
-    rows
-}
-
-/// Embed any supported configuration into the FMU's fixed network shape.
+/// Embed any supported configuration into the FMU's fixed network shape; also says whether
+/// the gyro and the flow inputs feed the network.
 pub fn embed(cfg: &ControllerConfig) -> Result<(ControllerConfig, bool, bool), EmbedError> {
     cfg.validate()?;
     let inputs = cfg.network.inputs;
@@ -311,113 +146,144 @@ pub fn embed(cfg: &ControllerConfig) -> Result<(ControllerConfig, bool, bool), E
 }
 
 impl ParamValues {
-    /// The parameter values of a configuration (embedded into the FMU's shape).
+    /// The parameter values of a configuration (embedded into the FMU's shape), read through
+    /// the table.
     pub fn from_config(cfg: &ControllerConfig) -> Result<Self, EmbedError> {
-        let (embedded, use_gyro, use_flow) = embed(cfg)?;
-        let pattern = PATTERNS
-            .iter()
-            .position(|p| *p == embedded.gait.pattern)
-            .expect("every pattern has a code") as i32;
-        Ok(ParamValues {
-            reals: real_param_rows(&embedded)
-                .into_iter()
-                .map(|r| r.value)
-                .collect(),
-            pattern,
-            use_gyro,
-            use_flow,
-        })
-    }
-
-    /// The controller configuration these values describe (FMU shape: 11 inputs, 12 hidden).
-    /// Inputs switched off by `use_gyro`/`use_flow` are fed as zeros by the instance.
-    pub fn to_config(&self) -> Result<ControllerConfig, String> {
-        let r = &self.reals;
-        let pattern = usize::try_from(self.pattern)
-            .ok()
-            .and_then(|p| PATTERNS.get(p).copied())
-            .ok_or_else(|| format!("gait.pattern = {} is not a pattern code 0..=4 (0 trot, 1 pace, 2 bound, 3 walk, 4 pronk)", self.pattern))?;
-        let mut cfg = ControllerConfig::paper_open_loop();
-        let g = &mut cfg.gait;
-        g.frequency_hz = r[0];
-        g.duty = r[1];
-        g.hip_amplitude = r[2];
-        g.knee_stance_amplitude = r[3];
-        g.knee_swing_amplitude = r[4];
-        g.hip_offset.copy_from_slice(&r[5..9]);
-        g.knee_offset.copy_from_slice(&r[9..13]);
-        g.psi_hk = r[13];
-        g.pattern = pattern;
-        cfg.gains = Gains::from_array(r[14..20].try_into().expect("six gains"));
-        cfg.network = NetworkConfig {
-            inputs: InputSet::BOTH4,
-            hidden: FMU_HIDDEN,
+        let model = ControllerModel::from_config(cfg)?;
+        let mut values = ParamValues {
+            reals: Vec::new(),
+            pattern: 0,
+            use_gyro: false,
+            use_flow: false,
         };
-        cfg.weights = r[20..].to_vec();
-        Ok(cfg)
+        for v in model.table() {
+            match (v.role, v.get(&model)) {
+                (Slot::RealParam(_), fmi_export::Value::Real(x)) => values.reals.push(x),
+                (Slot::Pattern, fmi_export::Value::Integer(p)) => values.pattern = p,
+                (Slot::UseGyro, fmi_export::Value::Boolean(b)) => values.use_gyro = b,
+                (Slot::UseFlow, fmi_export::Value::Boolean(b)) => values.use_flow = b,
+                _ => {}
+            }
+        }
+        Ok(values)
     }
 }
 
 /// The variable table for an FMU whose start values are those of `cfg`.
 pub fn variables(cfg: &ControllerConfig) -> Result<Vec<Variable>, EmbedError> {
-    let (embedded, use_gyro, use_flow) = embed(cfg)?;
-    let mut vars = Vec::new();
-    let mut next_vr = 0u32;
-    let mut add = |name: String, kind, causality, unit, description: String, start, slot| {
-        vars.push(Variable {
+    Ok(ControllerModel::from_config(cfg)?.table())
+}
+
+/// The GUID of a table, `{8-4-4-4-12}` hex from its structure (names, references, types,
+/// causalities), not its start values: an FMU repackaged with learned parameters keeps its
+/// binary's GUID.
+pub fn guid(vars: &[Variable]) -> String {
+    guid_of(structure_fingerprint(MODEL_IDENTIFIER, vars))
+}
+
+/// A table under construction; value references are row positions.
+struct Table {
+    rows: Vec<Variable>,
+    /// Real parameters so far (the next one's [`Slot::RealParam`]).
+    reals: usize,
+}
+
+/// The accessors of the controller model.
+type A = Access<ControllerModel>;
+
+type Real = (
+    fn(&ControllerModel, usize) -> f64,
+    fn(&mut ControllerModel, usize, f64),
+);
+
+impl Table {
+    fn push(&mut self, v: Variable) {
+        self.rows.push(v);
+    }
+
+    fn real_param(
+        &mut self,
+        name: String,
+        unit: Option<&'static str>,
+        description: String,
+        (get, set): Real,
+        index: usize,
+    ) {
+        let k = self.reals;
+        self.reals += 1;
+        let access = A::Real {
+            get,
+            set: Some(set),
+        };
+        self.push(Variable::new(
             name,
-            vr: next_vr,
-            kind,
-            causality,
+            Causality::Parameter,
             unit,
             description,
-            start,
-            int_range: None,
-            slot,
-        });
-        next_vr += 1;
+            access,
+            index,
+            Slot::RealParam(k),
+        ));
+    }
+}
+
+/// The rows: outputs, inputs, discrete parameters, then the real parameters.
+pub(crate) fn table() -> Vec<Variable> {
+    let mut t = Table {
+        rows: Vec::new(),
+        reals: 0,
     };
-    let joints = [
-        (
-            "hip",
-            Some("rad"),
-            "hip protraction/retraction target, positive = protraction",
-        ),
-        (
-            "knee",
-            None,
-            "knee flexion command, 0 = extended, 1 = full flexion",
-        ),
-        (
-            "abduction",
-            Some("rad"),
-            "hip abduction target, positive = outward",
-        ),
-    ];
+    outputs(&mut t);
+    inputs(&mut t);
+    discrete_parameters(&mut t);
+    gait_parameters(&mut t);
+    gain_parameters(&mut t);
+    weight_parameters(&mut t);
+    t.rows
+}
+
+fn outputs(t: &mut Table) {
+    let target = A::Real {
+        get: |m, i| m.outputs.targets[i],
+        set: None,
+    };
     for leg in Leg::ALL {
-        for (j, (joint, unit, what)) in joints.iter().enumerate() {
-            add(
+        for (j, (joint, unit, what)) in LEG_JOINTS.iter().enumerate() {
+            let i = 3 * leg.index() + j;
+            t.push(Variable::new(
                 format!("{}.{joint}", leg.name()),
-                Kind::Real,
                 Causality::Output,
                 *unit,
                 format!("{} {what}", leg.name()),
-                None,
-                Slot::Target(3 * leg.index() + j),
-            );
+                target,
+                i,
+                Slot::Target(i),
+            ));
         }
     }
+    let phase = A::Real {
+        get: |m, i| m.outputs.phases[i],
+        set: None,
+    };
     for leg in Leg::ALL {
-        add(
+        let i = leg.index();
+        t.push(Variable::new(
             format!("{}.phase", leg.name()),
-            Kind::Real,
             Causality::Output,
             Some("rad"),
             format!("hip oscillator phase of {} in [0, 2 pi)", leg.name()),
-            None,
-            Slot::Phase(leg.index()),
-        );
+            phase,
+            i,
+            Slot::Phase(i),
+        ));
     }
+}
+
+fn inputs(t: &mut Table) {
+    let access = A::Real {
+        get: |m, i| m.inputs[i],
+        set: Some(|m, i, v| m.inputs[i] = v),
+    };
     for (i, name) in input_names().into_iter().enumerate() {
         let (unit, description) = if i < 3 {
             (
@@ -436,103 +302,224 @@ pub fn variables(cfg: &ControllerConfig) -> Result<Vec<Variable>, EmbedError> {
             };
             (None, format!("mean optical flow of image quadrant {part} (1 top-left, 2 top-right, 3 bottom-left, 4 bottom-right), {axis}, pixels per frame"))
         };
-        add(
+        t.push(Variable::new(
             name,
-            Kind::Real,
             Causality::Input,
             unit,
             description,
-            Some(Start::Real(0.0)),
+            access,
+            i,
             Slot::Input(i),
-        );
+        ));
     }
-    add(
-        "feedback_on".into(),
-        Kind::Boolean,
+    let switch = A::Boolean {
+        get: |m, _| m.feedback_on,
+        set: Some(|m, _, v| m.feedback_on = v),
+    };
+    t.push(Variable::new(
+        "feedback_on",
         Causality::Input,
         None,
-        "sensory feedback switch: false runs the open-loop CPG".into(),
-        Some(Start::Boolean(true)),
+        "sensory feedback switch: false runs the open-loop CPG",
+        switch,
+        0,
         Slot::FeedbackSwitch,
-    );
-    let pattern = PATTERNS
-        .iter()
-        .position(|p| *p == embedded.gait.pattern)
-        .expect("pattern code") as i32;
-    add(
-        "gait.pattern".into(),
-        Kind::Integer,
+    ));
+}
+
+fn discrete_parameters(t: &mut Table) {
+    let pattern = A::Integer {
+        get: |m, _| pattern_code(m.params.cfg.gait.pattern),
+        set: Some(|m, _, v| m.params.cfg.gait.pattern = PATTERNS[v as usize]),
+        range: Some((0, PATTERNS.len() as i32 - 1)),
+    };
+    t.push(Variable::new(
+        "gait.pattern",
         Causality::Parameter,
         None,
-        "inter-limb pattern: 0 trot, 1 pace, 2 bound, 3 walk, 4 pronk".into(),
-        Some(Start::Integer(pattern)),
+        "inter-limb pattern: 0 trot, 1 pace, 2 bound, 3 walk, 4 pronk",
+        pattern,
+        0,
         Slot::Pattern,
-    );
-    add(
-        "nn.use_gyro".into(),
-        Kind::Boolean,
+    ));
+    let gyro = A::Boolean {
+        get: |m, _| m.params.use_gyro,
+        set: Some(|m, _, v| m.params.use_gyro = v),
+    };
+    t.push(Variable::new(
+        "nn.use_gyro",
         Causality::Parameter,
         None,
-        "the gyro inputs feed the network".into(),
-        Some(Start::Boolean(use_gyro)),
+        "the gyro inputs feed the network",
+        gyro,
+        0,
         Slot::UseGyro,
-    );
-    add(
-        "nn.use_flow".into(),
-        Kind::Boolean,
+    ));
+    let flow = A::Boolean {
+        get: |m, _| m.params.use_flow,
+        set: Some(|m, _, v| m.params.use_flow = v),
+    };
+    t.push(Variable::new(
+        "nn.use_flow",
         Causality::Parameter,
         None,
-        "the optical flow inputs feed the network".into(),
-        Some(Start::Boolean(use_flow)),
+        "the optical flow inputs feed the network",
+        flow,
+        0,
         Slot::UseFlow,
-    );
-    for (k, row) in real_param_rows(&embedded).into_iter().enumerate() {
-        add(
-            row.name,
-            Kind::Real,
-            Causality::Parameter,
-            row.unit,
-            row.description,
-            Some(Start::Real(row.value)),
-            Slot::RealParam(k),
+    ));
+}
+
+fn gait_parameters(t: &mut Table) {
+    let scalars: [(&str, Option<&'static str>, &str, Real); 5] = [
+        (
+            "gait.frequency_hz",
+            Some("Hz"),
+            "oscillation frequency (Eq. 2: omega = 2 pi f)",
+            (
+                |m, _| m.params.cfg.gait.frequency_hz,
+                |m, _, v| m.params.cfg.gait.frequency_hz = v,
+            ),
+        ),
+        (
+            "gait.duty",
+            None,
+            "virtual duty factor d of the phase filter (Eq. 3), fraction of the cycle in stance",
+            (
+                |m, _| m.params.cfg.gait.duty,
+                |m, _, v| m.params.cfg.gait.duty = v,
+            ),
+        ),
+        (
+            "gait.hip_amplitude",
+            Some("rad"),
+            "hip amplitude, mu_h = amplitude^2 (Eq. 1)",
+            (
+                |m, _| m.params.cfg.gait.hip_amplitude,
+                |m, _, v| m.params.cfg.gait.hip_amplitude = v,
+            ),
+        ),
+        (
+            "gait.knee_stance_amplitude",
+            None,
+            "knee stance peak amplitude (unitless flexion), mu_k1 = amplitude^2 (Eq. 4)",
+            (
+                |m, _| m.params.cfg.gait.knee_stance_amplitude,
+                |m, _, v| m.params.cfg.gait.knee_stance_amplitude = v,
+            ),
+        ),
+        (
+            "gait.knee_swing_amplitude",
+            None,
+            "knee swing peak amplitude (unitless flexion), mu_k2 = amplitude^2 (Eq. 5)",
+            (
+                |m, _| m.params.cfg.gait.knee_swing_amplitude,
+                |m, _, v| m.params.cfg.gait.knee_swing_amplitude = v,
+            ),
+        ),
+    ];
+    for (name, unit, description, access) in scalars {
+        t.real_param(name.into(), unit, description.into(), access, 0);
+    }
+    for leg in Leg::ALL {
+        let i = leg.index();
+        t.real_param(
+            format!("gait.hip_offset[{}]", i + 1),
+            Some("rad"),
+            format!("hip offset o_h of {} (positive = protraction)", leg.name()),
+            (
+                |m, i| m.params.cfg.gait.hip_offset[i],
+                |m, i, v| m.params.cfg.gait.hip_offset[i] = v,
+            ),
+            i,
         );
     }
-    if let Some(v) = vars.iter_mut().find(|v| v.slot == Slot::Pattern) {
-        v.int_range = Some((0, PATTERNS.len() as i32 - 1));
+    for leg in Leg::ALL {
+        let i = leg.index();
+        t.real_param(
+            format!("gait.knee_offset[{}]", i + 1),
+            None,
+            format!("knee offset o_k of {} (unitless flexion)", leg.name()),
+            (
+                |m, i| m.params.cfg.gait.knee_offset[i],
+                |m, i, v| m.params.cfg.gait.knee_offset[i] = v,
+            ),
+            i,
+        );
     }
-    Ok(vars)
+    t.real_param(
+        "gait.psi_hk".into(),
+        Some("rad"),
+        "phase shift between hip and knee: phi_k = phi_L + psi_hk".into(),
+        (
+            |m, _| m.params.cfg.gait.psi_hk,
+            |m, _, v| m.params.cfg.gait.psi_hk = v,
+        ),
+        0,
+    );
 }
 
-/// A stable fingerprint of the table's structure (names, references, types, causalities) — not of
-/// start values, so an FMU repackaged with learned parameters keeps its binary's GUID.
-pub fn structure_fingerprint(vars: &[Variable]) -> u128 {
-    // FNV-1a, 128 bit: stable across Rust versions, unlike std's hasher.
-    let mut h: u128 = 0x6c62272e07bb014262b821756295c58d;
-    let prime: u128 = 0x0000000001000000000000000000013b;
-    let mut eat = |bytes: &[u8]| {
-        for b in bytes {
-            h ^= u128::from(*b);
-            h = h.wrapping_mul(prime);
+fn gain_parameters(t: &mut Table) {
+    let gain_units = [None, Some("rad/s"), None, Some("rad/s"), Some("1/s"), None];
+    let gain_descriptions = [
+        "convergence gain gamma of the oscillator radii (Eq. 1, 11)",
+        "phase coupling strength w_ij between hips (Eq. 10, 12)",
+        "scale kappa_r of the radius feedback (Eq. 11, 14, 15, 17)",
+        "scale kappa_phi of the phase feedback (Eq. 12)",
+        "scale kappa_o of the offset feedback (Eq. 13, 16, 18)",
+        "slope lambda of the neuron sigmoid 2/(1+exp(-lambda x))-1",
+    ];
+    let access: Real = (
+        |m, k| m.params.cfg.gains.to_array()[k],
+        |m, k, v| {
+            let mut a = m.params.cfg.gains.to_array();
+            a[k] = v;
+            m.params.cfg.gains = Gains::from_array(a);
+        },
+    );
+    for k in 0..Gains::NAMES.len() {
+        t.real_param(
+            format!("gains.{}", Gains::NAMES[k]),
+            gain_units[k],
+            gain_descriptions[k].into(),
+            access,
+            k,
+        );
+    }
+}
+
+fn weight_parameters(t: &mut Table) {
+    let access: Real = (
+        |m, k| m.params.cfg.weights[k],
+        |m, k, v| m.params.cfg.weights[k] = v,
+    );
+    let inputs = input_names();
+    for h in 0..FMU_HIDDEN {
+        for (i, input) in inputs.iter().enumerate() {
+            t.real_param(
+                format!("nn.W1[{},{}]", h + 1, i + 1),
+                None,
+                format!("weight from input {input} to hidden neuron {}", h + 1),
+                access,
+                h * FMU_INPUTS + i,
+            );
         }
-    };
-    eat(b"CpgFeedbackController/1");
-    for v in vars {
-        eat(v.name.as_bytes());
-        eat(&v.vr.to_le_bytes());
-        eat(format!("{:?}{:?}", v.kind, v.causality).as_bytes());
     }
-    h
-}
-
-/// The GUID of this FMU, `{8-4-4-4-12}` hex from [`structure_fingerprint`].
-pub fn guid(vars: &[Variable]) -> String {
-    let h = format!("{:032x}", structure_fingerprint(vars));
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &h[0..8],
-        &h[8..12],
-        &h[12..16],
-        &h[16..20],
-        &h[20..32]
-    )
+    let w2 = FMU_INPUTS * FMU_HIDDEN;
+    for o in 0..FEEDBACK_LEN {
+        let leg = Leg::ALL[o / FEEDBACK_PER_LEG].name();
+        let what = FEEDBACK_NAMES[o % FEEDBACK_PER_LEG];
+        for h in 0..FMU_HIDDEN {
+            t.real_param(
+                format!("nn.W2[{},{}]", o + 1, h + 1),
+                None,
+                format!(
+                    "weight from hidden neuron {} to feedback {leg}.{what}",
+                    h + 1
+                ),
+                access,
+                w2 + o * FMU_HIDDEN + h,
+            );
+        }
+    }
 }

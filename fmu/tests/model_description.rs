@@ -1,8 +1,10 @@
 //! The checked-in model description matches the generator, and the variable table is coherent.
 
 use controller::{Controller, ControllerConfig, InputSet};
-use cpg_feedback_controller::model_description::model_description;
+use cpg_feedback_controller::package::model_description_for;
 use cpg_feedback_controller::variables::{embed, variables, Causality, ParamValues, FMU_INPUTS};
+use cpg_feedback_controller::ControllerModel;
+use fmi_export::{Model, Value};
 use std::path::Path;
 
 #[test]
@@ -11,7 +13,7 @@ fn checked_in_model_description_is_up_to_date() {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml");
     let checked_in =
         std::fs::read_to_string(&path).expect("modelDescription/modelDescription.xml exists");
-    let generated = model_description(&variables(&ControllerConfig::paper_open_loop()).unwrap());
+    let generated = model_description_for(&ControllerConfig::paper_open_loop()).unwrap();
     assert!(
         checked_in == generated,
         "modelDescription/modelDescription.xml is stale: regenerate it with \
@@ -26,9 +28,29 @@ fn value_references_are_unique_and_names_structured() {
     names.sort();
     names.dedup();
     assert_eq!(names.len(), vars.len());
+    // every input and parameter row writes what it reads, and no two rows share a value
+    let mut model = ControllerModel::reference();
     for (k, v) in vars.iter().enumerate() {
-        assert_eq!(v.vr as usize, k);
-        assert_eq!(v.causality == Causality::Output, v.start.is_none());
+        assert_eq!(v.causality == Causality::Output, !v.is_settable());
+        let probe = match v.get(&model) {
+            Value::Real(_) => Value::Real(1000.0 + k as f64),
+            Value::Integer(_) => Value::Integer(v.range().map_or(7, |r| r.1)),
+            Value::Boolean(b) => Value::Boolean(!b),
+        };
+        if v.is_settable() {
+            assert!(v.set(&mut model, probe), "{}", v.name);
+            assert_eq!(v.get(&model), probe, "{}", v.name);
+        }
+    }
+    for (k, v) in vars.iter().enumerate().filter(|(_, v)| v.is_settable()) {
+        if let Value::Real(x) = v.get(&model) {
+            assert_eq!(
+                x,
+                1000.0 + k as f64,
+                "{} was overwritten by another row",
+                v.name
+            );
+        }
     }
     // 12 targets + 4 phases out; 11 sensors + switch in; gait 16 + gains 6 + weights + 3 discrete
     let outputs = vars
@@ -51,8 +73,19 @@ fn parameter_values_round_trip_through_the_table() {
         .map(|k| (k as f64 * 0.37).sin())
         .collect();
     cfg.gait.hip_offset = [0.1, -0.2, 0.3, -0.4];
+    // the values a master sets, written into a fresh model through the table, give back the
+    // configuration
     let values = ParamValues::from_config(&cfg).unwrap();
-    assert_eq!(values.to_config().unwrap(), cfg);
+    let mut model = ControllerModel::reference();
+    let table = model.variables();
+    let mut reals = values.reals.iter();
+    for v in &table {
+        if let cpg_feedback_controller::variables::Slot::RealParam(_) = v.role {
+            v.set(&mut model, Value::Real(*reals.next().unwrap()));
+        }
+    }
+    assert!(reals.next().is_none());
+    assert_eq!(model.configuration(), &cfg);
 }
 
 /// A gyro-only network with 8 hidden neurons, embedded into the FMU's 11 x 12 network with the

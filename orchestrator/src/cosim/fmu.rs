@@ -240,10 +240,11 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
             ScalarVariableElement::Boolean(_) => Some(Kind::Boolean),
             _ => None,
         };
-        if kind != Some(v.kind) {
+        if kind != Some(v.kind()) {
             return Err(bad(format!(
                 "has type {:?}, expected {:?}",
-                found.elem, v.kind
+                found.elem,
+                v.kind()
             )));
         }
         let causality = match v.causality {
@@ -258,7 +259,7 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
             )));
         }
         let vr = found.value_reference;
-        match v.slot {
+        match v.role {
             Slot::Target(i) => refs.targets[i] = vr,
             Slot::Input(i) => refs.inputs[i] = vr,
             Slot::FeedbackSwitch => refs.feedback_on = vr,

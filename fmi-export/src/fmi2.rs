@@ -1,4 +1,4 @@
-//! The few FMI 2.0 C types this FMU needs (`fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`).
+//! The few FMI 2.0 C types the FMUs need (`fmi2TypesPlatform.h`, `fmi2FunctionTypes.h`).
 //!
 //! Written by hand rather than generated: they are a dozen stable declarations, and bindgen would
 //! add libclang to every build of the FMU.

@@ -1,0 +1,240 @@
+//! The controller as an FMI model: parameters, inputs and outputs of the CPG with network
+//! feedback, behind [`fmi_export::Model`].
+
+use crate::variables::{embed, table, EmbedError, Slot, Variable, FMU_INPUTS, UNITS};
+use controller::{Controller, ControllerConfig, FEEDBACK_LEN, STATE_LEN};
+use fmi_export::snapshot::{DynamicsReader, DynamicsWriter, StateError};
+use fmi_export::{Logger, Model, ModelInfo, StateSupport};
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// The FMI model identifier (binary and function-prefix name).
+pub const MODEL_IDENTIFIER: &str = "CpgFeedbackController";
+
+/// File name of the parameter file inside `resources/`: the start values of every parameter.
+pub const PARAMETER_FILE: &str = "controller.json";
+
+static INFO: ModelInfo = ModelInfo {
+    identifier: MODEL_IDENTIFIER,
+    description: "CPG with neural-network sensory feedback for the Oncilla quadruped (Learning Robot Gait Stability using Neural Networks as Sensory Feedback Function for Central Pattern Generators)",
+    version: env!("CARGO_PKG_VERSION"),
+    generation_tool: concat!("cpg-feedback fmu package ", env!("CARGO_PKG_VERSION")),
+    units: &UNITS,
+    default_experiment: (0.0, 10.0, 0.006),
+    state: StateSupport::Serializable { magic: *b"CPGFMUST" },
+};
+
+/// Why the controller model refused.
+#[derive(Debug, Error)]
+pub enum ControllerFmuError {
+    /// The parameters do not make a controller.
+    #[error("invalid parameters: {0}")]
+    InvalidParameters(#[source] controller::ConfigError),
+    /// `resources/controller.json` cannot be read.
+    #[error("cannot read the parameter file {} ({source}); the FMU's resources/ must hold {PARAMETER_FILE}", path.display())]
+    ParameterFile {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// `resources/controller.json` is not a controller configuration.
+    #[error("parameter file {} is not a valid controller configuration: {source}", path.display())]
+    NotAConfiguration {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: serde_json::Error,
+    },
+    /// The parameter file's configuration does not fit the FMU.
+    #[error("parameter file: {0}")]
+    Embed(#[from] EmbedError),
+    /// A step failed (the state turned non-finite).
+    #[error(transparent)]
+    Step(#[from] controller::StepError),
+    /// A saved state's dynamics cannot be read.
+    #[error(transparent)]
+    State(#[from] StateError),
+}
+
+/// The parameters of the FMU: a configuration of the FMU's network shape and the input gates.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Params {
+    /// The embedded configuration (11 inputs, 12 hidden).
+    pub(crate) cfg: ControllerConfig,
+    /// Gyro inputs feed the network.
+    pub(crate) use_gyro: bool,
+    /// Flow inputs feed the network.
+    pub(crate) use_flow: bool,
+}
+
+/// The controller's outputs at the current time.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Outputs {
+    pub(crate) targets: [f64; 12],
+    pub(crate) phases: [f64; 4],
+}
+
+/// The controller FMU's model.
+pub struct ControllerModel {
+    defaults: Params,
+    pub(crate) params: Params,
+    pub(crate) inputs: [f64; FMU_INPUTS],
+    pub(crate) feedback_on: bool,
+    controller: Option<Controller>,
+    pub(crate) outputs: Outputs,
+    outputs_current: bool,
+}
+
+impl ControllerModel {
+    /// The model with the start values of `cfg` (embedded into the FMU's network shape).
+    pub fn from_config(cfg: &ControllerConfig) -> Result<Self, EmbedError> {
+        let (cfg, use_gyro, use_flow) = embed(cfg)?;
+        let params = Params {
+            cfg,
+            use_gyro,
+            use_flow,
+        };
+        Ok(ControllerModel {
+            defaults: params.clone(),
+            params,
+            inputs: [0.0; FMU_INPUTS],
+            feedback_on: true,
+            controller: None,
+            outputs: Outputs::default(),
+            outputs_current: false,
+        })
+    }
+
+    /// The configuration the parameters describe (the FMU's network shape: 11 inputs, 12
+    /// hidden; inputs switched off by `nn.use_gyro`/`nn.use_flow` are fed as zeros).
+    pub fn configuration(&self) -> &ControllerConfig {
+        &self.params.cfg
+    }
+
+    /// The variable table (see [`crate::variables`]).
+    pub fn table(&self) -> Vec<Variable> {
+        table()
+    }
+
+    /// The controller for the current parameters, built on demand.
+    fn controller(&mut self) -> Result<&mut Controller, ControllerFmuError> {
+        if self.controller.is_none() {
+            let c =
+                Controller::new(&self.params.cfg).map_err(ControllerFmuError::InvalidParameters)?;
+            self.controller = Some(c);
+            self.outputs_current = false;
+        }
+        Ok(self.controller.as_mut().expect("built above"))
+    }
+
+    fn read_parameter_file(dir: &Path) -> Result<ControllerConfig, ControllerFmuError> {
+        let path = dir.join(PARAMETER_FILE);
+        let text =
+            std::fs::read_to_string(&path).map_err(|source| ControllerFmuError::ParameterFile {
+                path: path.clone(),
+                source,
+            })?;
+        serde_json::from_str(&text)
+            .map_err(|source| ControllerFmuError::NotAConfiguration { path, source })
+    }
+}
+
+impl Model for ControllerModel {
+    type Error = ControllerFmuError;
+    type Role = Slot;
+
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn reference() -> Self {
+        Self::from_config(&ControllerConfig::paper_open_loop())
+            .expect("the paper's open loop fits the FMU")
+    }
+
+    fn instantiate(resources: Option<&Path>, logger: &Logger) -> Result<Self, Self::Error> {
+        let config = match resources {
+            None => {
+                logger.warn("no fmuResourceLocation given; using the built-in default parameters");
+                ControllerConfig::paper_open_loop()
+            }
+            Some(dir) => Self::read_parameter_file(dir)?,
+        };
+        Ok(Self::from_config(&config)?)
+    }
+
+    fn variables(&self) -> Vec<Variable> {
+        table()
+    }
+
+    fn parameters_changed(&mut self) {
+        self.controller = None;
+        self.outputs_current = false;
+    }
+
+    fn initialize(&mut self) -> Result<(), Self::Error> {
+        self.controller().map(|_| ())
+    }
+
+    fn update_outputs(&mut self) -> Result<(), Self::Error> {
+        if !self.outputs_current || self.controller.is_none() {
+            let c = self.controller()?;
+            let outputs = Outputs {
+                targets: c.targets(),
+                phases: c.phases(),
+            };
+            self.outputs = outputs;
+            self.outputs_current = true;
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, h: f64) -> Result<(), Self::Error> {
+        let mut inputs = self.inputs;
+        if !self.params.use_gyro {
+            inputs[..3].fill(0.0);
+        }
+        if !self.params.use_flow {
+            inputs[3..].fill(0.0);
+        }
+        let on = self.feedback_on && (self.params.use_gyro || self.params.use_flow);
+        self.outputs_current = false;
+        self.controller()?.step(h, &inputs, on)?;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        self.params = self.defaults.clone();
+        self.inputs = [0.0; FMU_INPUTS];
+        self.feedback_on = true;
+        self.controller = None;
+        self.outputs_current = false;
+    }
+
+    /// The CPG state, the controller's time and the feedback of the last step.
+    fn save_dynamics(&self) -> Option<Vec<u8>> {
+        self.controller.as_ref().map(|c| {
+            DynamicsWriter::default()
+                .reals(c.cpg().state())
+                .reals(&[c.time()])
+                .reals(c.feedback())
+                .finish()
+        })
+    }
+
+    fn restore_dynamics(&mut self, dynamics: Option<&[u8]>) -> Result<(), Self::Error> {
+        self.controller = None;
+        self.outputs_current = false;
+        let Some(bytes) = dynamics else {
+            return Ok(());
+        };
+        let mut r = DynamicsReader::new(bytes);
+        let cpg = r.reals::<STATE_LEN>()?;
+        let [time] = r.reals::<1>()?;
+        let feedback = r.reals::<FEEDBACK_LEN>()?;
+        r.finish()?;
+        self.controller()?.restore(cpg, time, feedback);
+        Ok(())
+    }
+}
