@@ -40,6 +40,9 @@ pub use camera::{CameraSensor, TerrainSurface};
 pub use episode::{run_episode, run_episode_with, EpisodeStats, TrajectoryWriter};
 pub use hold::{HeldPose, TrunkHold};
 pub use model::RobotSpec;
+/// Makes ODE's per-thread data for the calling thread (done by [`Plant::new`]; call it before
+/// stepping a plant on a thread that built none, as an FMU stepped from a master's thread pool).
+pub use ode::ensure_thread;
 pub use plant::{FallReason, Observation, Plant, PlantConfig, PlantError, Status};
 pub use terrain::{HeightGrid, Terrain, TerrainError, TerrainSpec};
 /// The camera crate itself (dumps, flow fields, images).

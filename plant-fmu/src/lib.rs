@@ -1,0 +1,18 @@
+//! The plant as an FMI 2.0 Co-Simulation FMU (`OncillaPlant`): the Oncilla in its ODE world
+//! (crate `physics-ode`) over the shared FMI layer (`fmi-export`). Its inputs are the
+//! controller FMU's outputs and its sensor outputs the controller FMU's inputs, name to name,
+//! so the two close the loop in any FMI master.
+//!
+//! - [`plant_api`]: the only module that uses physics-ode's API ([`plant_api::Episode`]).
+//! - [`variables`]: the plant's table of FMI variables.
+//! - [`model`]: the plant model ([`PlantModel`], implementing `fmi_export::Model`).
+//! - [`package`]: writing `OncillaPlant.fmu` with the libraries the binary needs.
+
+pub mod model;
+pub mod package;
+pub mod plant_api;
+pub mod variables;
+
+pub use model::{PlantModel, MODEL_IDENTIFIER};
+
+fmi_export::export_fmi2!(crate::model::PlantModel);

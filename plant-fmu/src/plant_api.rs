@@ -1,0 +1,328 @@
+//! The one place where this crate uses `physics-ode`'s API: building a plant from the FMU's
+//! parameters, stepping it with the joint targets, and reading its sensors into the FMU's
+//! outputs. Everything else in the crate sees only [`PlantParams`], [`Episode`] and
+//! [`Outputs`].
+
+use physics_ode::{
+    CameraSpec, FallReason, Plant, PlantConfig, PlantError, RobotSpec, Status, TerrainSpec,
+};
+
+/// Gyro axes, flow values (4 image parts x 2), legs: the sizes of the output arrays.
+pub const FLOW_VALUES: usize = 8;
+
+/// The FMU's parameters, as plain numbers (FMI 2.0 Integers are 32 bits, so 64-bit seeds are
+/// two halves).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantParams {
+    /// 0 flat, 1 slope, 2 height map.
+    pub terrain_kind: i32,
+    /// Slope angle, run-up, length, finish (rad, m, m, m).
+    pub slope: [f64; 4],
+    /// Height map: largest height, grid length, width, x start, flat-until, finish (m; finish
+    /// 0 = none).
+    pub heightmap: [f64; 6],
+    /// Height-map seed, low and high 32 bits.
+    pub heightmap_seed: [i32; 2],
+    /// Start x, y (m), heading (rad), extra height (m).
+    pub start: [f64; 4],
+    /// Physics step (s).
+    pub dt: f64,
+    /// QuickStep iterations.
+    pub iterations: i32,
+    /// Solver and sensor-noise seed, low and high 32 bits.
+    pub seed: [i32; 2],
+    /// Gyro noise, standard deviation per axis (rad/s).
+    pub gyro_noise: f64,
+    /// The trunk camera is on.
+    pub camera_on: bool,
+    /// Camera frame rate (Hz).
+    pub camera_rate_hz: f64,
+    /// Image parts the flow is averaged over (1 or 4).
+    pub camera_parts: i32,
+    /// Noise on each flow value (pixels per frame).
+    pub flow_noise: f64,
+}
+
+/// Height-map fields of [`PlantParams::heightmap`], in order.
+pub const HEIGHTMAP_FIELDS: [&str; 6] = [
+    "h_max",
+    "length",
+    "width",
+    "x_start",
+    "flat_until",
+    "finish",
+];
+/// Slope fields of [`PlantParams::slope`], in order.
+pub const SLOPE_FIELDS: [&str; 4] = ["angle", "run_up", "length", "finish"];
+
+fn split_seed(seed: u64) -> [i32; 2] {
+    [seed as u32 as i32, (seed >> 32) as u32 as i32]
+}
+
+fn join_seed(halves: [i32; 2]) -> u64 {
+    u64::from(halves[0] as u32) | (u64::from(halves[1] as u32) << 32)
+}
+
+impl Default for PlantParams {
+    /// physics-ode's defaults: flat ground, [`PlantConfig::default`], the default camera off,
+    /// the paper's training slope and a 5 cm height map ready to be chosen.
+    fn default() -> Self {
+        let pc = PlantConfig::default();
+        let cam = CameraSpec::default();
+        let TerrainSpec::Slope {
+            angle,
+            run_up,
+            length,
+            finish,
+        } = TerrainSpec::slope_training(0.4)
+        else {
+            unreachable!("slope_training is a slope")
+        };
+        let TerrainSpec::Heightmap {
+            h_max,
+            seed,
+            length: hm_length,
+            width,
+            x_start,
+            flat_until,
+            finish: hm_finish,
+        } = TerrainSpec::heightmap(0.05, 0)
+        else {
+            unreachable!("heightmap is a height map")
+        };
+        PlantParams {
+            terrain_kind: 0,
+            slope: [angle, run_up, length, finish],
+            heightmap: [
+                h_max,
+                hm_length,
+                width,
+                x_start,
+                flat_until,
+                hm_finish.unwrap_or(0.0),
+            ],
+            heightmap_seed: split_seed(seed),
+            start: [pc.start_x, pc.start_y, pc.start_yaw, pc.start_height],
+            dt: pc.dt,
+            iterations: pc.iterations as i32,
+            seed: split_seed(pc.seed),
+            gyro_noise: pc.gyro_noise,
+            camera_on: pc.camera.is_some(),
+            camera_rate_hz: cam.rate_hz,
+            camera_parts: cam.parts as i32,
+            flow_noise: cam.flow_noise_std,
+        }
+    }
+}
+
+/// The parameters do not make a plant.
+#[derive(Debug, thiserror::Error)]
+pub enum ParamsError {
+    /// An unknown terrain code.
+    #[error("terrain.kind = {0} is not a terrain (0 flat, 1 slope, 2 height map)")]
+    TerrainKind(i32),
+    /// physics-ode refused the world or the settings (the message names the field).
+    #[error("cannot build the plant: {0}")]
+    Plant(#[from] PlantError),
+}
+
+impl PlantParams {
+    /// The world.
+    pub fn terrain(&self) -> Result<TerrainSpec, ParamsError> {
+        let [angle, run_up, length, finish] = self.slope;
+        let [h_max, hm_length, width, x_start, flat_until, hm_finish] = self.heightmap;
+        match self.terrain_kind {
+            0 => Ok(TerrainSpec::Flat),
+            1 => Ok(TerrainSpec::Slope {
+                angle,
+                run_up,
+                length,
+                finish,
+            }),
+            2 => Ok(TerrainSpec::Heightmap {
+                h_max,
+                seed: join_seed(self.heightmap_seed),
+                length: hm_length,
+                width,
+                x_start,
+                flat_until,
+                finish: (hm_finish != 0.0).then_some(hm_finish),
+            }),
+            k => Err(ParamsError::TerrainKind(k)),
+        }
+    }
+
+    /// The simulation settings.
+    pub fn plant_config(&self) -> PlantConfig {
+        let [start_x, start_y, start_yaw, start_height] = self.start;
+        let camera = self.camera_on.then(|| CameraSpec {
+            rate_hz: self.camera_rate_hz,
+            parts: self.camera_parts.max(0) as u32,
+            flow_noise_std: self.flow_noise,
+            ..CameraSpec::default()
+        });
+        PlantConfig {
+            dt: self.dt,
+            iterations: self.iterations.max(0) as u32,
+            seed: join_seed(self.seed),
+            gyro_noise: self.gyro_noise,
+            start_x,
+            start_y,
+            start_yaw,
+            start_height,
+            camera,
+            ..PlantConfig::default()
+        }
+    }
+
+    /// Sets the solver seed from a 64-bit value.
+    pub fn set_seed(&mut self, seed: u64) {
+        self.seed = split_seed(seed);
+    }
+}
+
+/// Episode status codes of the `status` output.
+pub const STATUS_CODES: [&str; 3] = ["running", "fallen", "finished"];
+
+/// Fall reasons of the `fall_reason` output, by code (0: not fallen).
+pub const FALL_REASONS: [&str; 9] = [
+    "none",
+    "trunk touched the ground",
+    "tilted past the fall angle",
+    "non-finite joint target",
+    "non-finite body state",
+    "a body exploded",
+    "fell through the ground",
+    "camera below the terrain",
+    "camera failed",
+];
+
+fn fall_code(reason: &FallReason) -> i32 {
+    match reason {
+        FallReason::TrunkContact => 1,
+        FallReason::Tilt(_) => 2,
+        FallReason::NonFiniteTarget(_) => 3,
+        FallReason::NonFiniteState => 4,
+        FallReason::Exploded(_) => 5,
+        FallReason::FellThroughGround => 6,
+        FallReason::CameraBelowTerrain { .. } => 7,
+        FallReason::Camera(_) => 8,
+    }
+}
+
+/// What the plant's sensors report, as the FMU's outputs.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Outputs {
+    /// Gyro (rad/s, trunk frame, with noise).
+    pub gyro: [f64; 3],
+    /// Optical flow of the camera's latest frame, part-major (x, y); zeros without a camera.
+    pub flow: [f64; FLOW_VALUES],
+    /// Trunk centre (m, world).
+    pub position: [f64; 3],
+    /// Roll, pitch, yaw (rad).
+    pub rpy: [f64; 3],
+    /// Trunk velocity (m/s, world).
+    pub velocity: [f64; 3],
+    /// Foot contacts LF, RF, LH, RH.
+    pub contacts: [bool; 4],
+    /// Vertical ground reaction per foot (N).
+    pub foot_forces: [f64; 4],
+    /// Forward distance since the start (m).
+    pub distance: f64,
+    /// Index into [`STATUS_CODES`].
+    pub status: i32,
+    /// Index into [`FALL_REASONS`].
+    pub fall_reason: i32,
+}
+
+impl Outputs {
+    fn is_finite(&self) -> bool {
+        [
+            &self.gyro[..],
+            &self.flow,
+            &self.position,
+            &self.rpy,
+            &self.velocity,
+            &self.foot_forces,
+            &[self.distance],
+        ]
+        .iter()
+        .all(|a| a.iter().all(|x| x.is_finite()))
+    }
+}
+
+/// One episode: the plant built from the parameters, and its latest outputs.
+pub struct Episode {
+    plant: Plant,
+    outputs: Outputs,
+}
+
+impl Episode {
+    /// Builds the robot standing at its start on the parameters' world and takes the
+    /// observation at t = 0.
+    pub fn new(params: &PlantParams) -> Result<Episode, ParamsError> {
+        let plant = Plant::new(
+            &RobotSpec::default(),
+            &params.terrain()?,
+            &params.plant_config(),
+        )?;
+        let mut episode = Episode {
+            plant,
+            outputs: Outputs::default(),
+        };
+        episode.observe();
+        Ok(episode)
+    }
+
+    /// The latest outputs.
+    pub fn outputs(&self) -> &Outputs {
+        &self.outputs
+    }
+
+    /// The episode has ended (fallen or finished).
+    pub fn ended(&self) -> bool {
+        *self.plant.status() != Status::Running
+    }
+
+    /// Holds `targets` for `h` seconds of physics steps (none once the episode has ended), then
+    /// observes. Steps on any thread: ODE's per-thread data are made on first use.
+    pub fn step(&mut self, targets: &[f64; 12], h: f64) {
+        physics_ode::ensure_thread();
+        self.plant.set_targets(targets);
+        self.plant.advance(h);
+        self.observe();
+    }
+
+    /// Reads the sensors (fresh gyro noise). A blown-up simulation ends the episode as fallen;
+    /// its non-finite state never reaches the outputs, which keep the last finite values.
+    fn observe(&mut self) {
+        let o = self.plant.observe();
+        let mut flow = [0.0; FLOW_VALUES];
+        if let Some(f) = self.plant.flow() {
+            flow[..f.len()].copy_from_slice(f);
+        }
+        let (status, fall_reason) = match &o.status {
+            Status::Running => (0, 0),
+            Status::Fallen(r) => (1, fall_code(r)),
+            Status::Finished => (2, 0),
+        };
+        let next = Outputs {
+            gyro: o.gyro,
+            flow,
+            position: o.position,
+            rpy: o.rpy,
+            velocity: o.velocity,
+            contacts: o.contacts,
+            foot_forces: o.foot_forces,
+            distance: self.plant.distance(),
+            status,
+            fall_reason,
+        };
+        if next.is_finite() {
+            self.outputs = next;
+        } else {
+            self.outputs.status = 1;
+            self.outputs.fall_reason = fall_code(&FallReason::NonFiniteState);
+        }
+    }
+}

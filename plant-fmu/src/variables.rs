@@ -1,0 +1,459 @@
+//! The plant FMU's variable table: inputs (the 12 joint targets under the controller's output
+//! names), outputs (the controller's sensor inputs under its input names, then the trunk, the
+//! feet, the distance and the episode status) and parameters (world, start, physics, sensors).
+//! Each row reads and writes its value in the [`PlantModel`].
+
+use crate::model::PlantModel;
+use crate::plant_api::{FALL_REASONS, HEIGHTMAP_FIELDS, SLOPE_FIELDS, STATUS_CODES};
+use controller::{InputSet, Leg, LEG_JOINTS};
+use fmi_export::{Access, Causality};
+
+/// One row of the plant's table.
+pub type Variable = fmi_export::Variable<PlantModel>;
+
+type A = Access<PlantModel>;
+
+/// What a variable means to a master that looks variables up by role.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// Joint target `i` (leg-major, hip/knee/abduction), an input.
+    Target(usize),
+    /// Sensor `i` of the controller's 11 inputs (gyro x/y/z, then flow), an output.
+    Sensor(usize),
+    /// Another output (trunk, feet, distance, status).
+    Observation,
+    /// A parameter.
+    Parameter,
+}
+
+/// Units used by the variables, with their SI base-unit exponents (for `UnitDefinitions`).
+pub const UNITS: [(&str, &[(&str, i32)]); 7] = [
+    ("m", &[("m", 1)]),
+    ("rad", &[("rad", 1)]),
+    ("rad/s", &[("rad", 1), ("s", -1)]),
+    ("m/s", &[("m", 1), ("s", -1)]),
+    ("N", &[("kg", 1), ("m", 1), ("s", -2)]),
+    ("s", &[("s", 1)]),
+    ("Hz", &[("s", -1)]),
+];
+
+/// The rows: inputs, outputs, parameters.
+pub(crate) fn table() -> Vec<Variable> {
+    let mut t = Vec::new();
+    targets(&mut t);
+    sensors(&mut t);
+    observations(&mut t);
+    world_parameters(&mut t);
+    simulation_parameters(&mut t);
+    t
+}
+
+fn targets(t: &mut Vec<Variable>) {
+    let access = A::Real {
+        get: |m, i| m.targets[i],
+        set: Some(|m, i, v| m.targets[i] = v),
+    };
+    for leg in Leg::ALL {
+        for (j, (joint, unit, what)) in LEG_JOINTS.iter().enumerate() {
+            let i = 3 * leg.index() + j;
+            let description = format!(
+                "{} {what} (held over each step; clamped to the joint's range)",
+                leg.name()
+            );
+            t.push(Variable::new(
+                format!("{}.{joint}", leg.name()),
+                Causality::Input,
+                *unit,
+                description,
+                access,
+                i,
+                Role::Target(i),
+            ));
+        }
+    }
+}
+
+fn sensors(t: &mut Vec<Variable>) {
+    let gyro = A::Real {
+        get: |m, i| m.outputs().gyro[i],
+        set: None,
+    };
+    let flow = A::Real {
+        get: |m, i| m.outputs().flow[i],
+        set: None,
+    };
+    for (i, name) in InputSet::BOTH4.names().into_iter().enumerate() {
+        let (access, index, unit, description) = if i < 3 {
+            let axis = ["x", "y", "z"][i];
+            (gyro, i, Some("rad/s"), format!("gyro: trunk angular rate about its {axis} axis (x forward, y left, z up), with the configured noise"))
+        } else {
+            let part = (i - 3) / 2 + 1;
+            let axis = if (i - 3) % 2 == 0 {
+                "x (right)"
+            } else {
+                "y (down)"
+            };
+            (flow, i - 3, None, format!("optical flow of image part {part}, {axis}, pixels per frame, held between camera frames (0 without a camera)"))
+        };
+        t.push(Variable::new(
+            name,
+            Causality::Output,
+            unit,
+            description,
+            access,
+            index,
+            Role::Sensor(i),
+        ));
+    }
+}
+
+fn observations(t: &mut Vec<Variable>) {
+    let out = |t: &mut Vec<Variable>, name: String, unit, description: String, access, index| {
+        t.push(Variable::new(
+            name,
+            Causality::Output,
+            unit,
+            description,
+            access,
+            index,
+            Role::Observation,
+        ));
+    };
+    let position = A::Real {
+        get: |m, i| m.outputs().position[i],
+        set: None,
+    };
+    let velocity = A::Real {
+        get: |m, i| m.outputs().velocity[i],
+        set: None,
+    };
+    let rpy = A::Real {
+        get: |m, i| m.outputs().rpy[i],
+        set: None,
+    };
+    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
+        out(
+            t,
+            format!("trunk.{axis}"),
+            Some("m"),
+            format!("trunk centre {axis} (world; the robot starts heading +x, z up)"),
+            position,
+            i,
+        );
+    }
+    let angles = ["roll (left side up)", "pitch (nose down)", "yaw"];
+    for (i, axis) in ["roll", "pitch", "yaw"].into_iter().enumerate() {
+        out(
+            t,
+            format!("trunk.{axis}"),
+            Some("rad"),
+            format!("trunk {}, Z-Y-X Euler angles", angles[i]),
+            rpy,
+            i,
+        );
+    }
+    for (i, axis) in ["vx", "vy", "vz"].into_iter().enumerate() {
+        out(
+            t,
+            format!("trunk.{axis}"),
+            Some("m/s"),
+            format!("trunk velocity along world {}", &axis[1..]),
+            velocity,
+            i,
+        );
+    }
+    let contact = A::Boolean {
+        get: |m, i| m.outputs().contacts[i],
+        set: None,
+    };
+    let force = A::Real {
+        get: |m, i| m.outputs().foot_forces[i],
+        set: None,
+    };
+    for leg in Leg::ALL {
+        let i = leg.index();
+        out(
+            t,
+            format!("{}.contact", leg.name()),
+            None,
+            format!(
+                "{} foot touched the ground during the last physics step",
+                leg.name()
+            ),
+            contact,
+            i,
+        );
+        out(
+            t,
+            format!("{}.force", leg.name()),
+            Some("N"),
+            format!(
+                "{} foot vertical ground reaction during the last physics step",
+                leg.name()
+            ),
+            force,
+            i,
+        );
+    }
+    out(
+        t,
+        "distance".into(),
+        Some("m"),
+        "forward distance travelled in x since the start".into(),
+        A::Real {
+            get: |m, _| m.outputs().distance,
+            set: None,
+        },
+        0,
+    );
+    let codes: Vec<String> = STATUS_CODES
+        .iter()
+        .enumerate()
+        .map(|(k, s)| format!("{k} {s}"))
+        .collect();
+    out(
+        t,
+        "status".into(),
+        None,
+        format!("episode status: {}", codes.join(", ")),
+        A::Integer {
+            get: |m, _| m.outputs().status,
+            set: None,
+            range: None,
+        },
+        0,
+    );
+    let reasons: Vec<String> = FALL_REASONS
+        .iter()
+        .enumerate()
+        .map(|(k, s)| format!("{k} {s}"))
+        .collect();
+    out(
+        t,
+        "fall_reason".into(),
+        None,
+        format!("why the episode ended early: {}", reasons.join(", ")),
+        A::Integer {
+            get: |m, _| m.outputs().fall_reason,
+            set: None,
+            range: None,
+        },
+        0,
+    );
+}
+
+fn parameter(
+    t: &mut Vec<Variable>,
+    name: &str,
+    unit: Option<&'static str>,
+    description: &str,
+    access: A,
+    index: usize,
+) {
+    t.push(Variable::new(
+        name,
+        Causality::Parameter,
+        unit,
+        description,
+        access,
+        index,
+        Role::Parameter,
+    ));
+}
+
+fn world_parameters(t: &mut Vec<Variable>) {
+    parameter(t, "terrain.kind", None, "the world: 0 flat, 1 slope (flat run-up, descending slope, flat run-out, finish line), 2 height map (10 cm grid of random heights)", A::Integer { get: |m, _| m.params.terrain_kind, set: Some(|m, _, v| m.params.terrain_kind = v), range: Some((0, 2)) }, 0);
+    let slope = A::Real {
+        get: |m, i| m.params.slope[i],
+        set: Some(|m, i, v| m.params.slope[i] = v),
+    };
+    let slope_text = [
+        (Some("rad"), "slope angle, > 0 going down in +x"),
+        (
+            Some("m"),
+            "x where the slope starts (the robot starts at x = start.x)",
+        ),
+        (Some("m"), "horizontal length of the slope"),
+        (
+            Some("m"),
+            "x of the finish line (status becomes finished there)",
+        ),
+    ];
+    for (i, field) in SLOPE_FIELDS.iter().enumerate() {
+        parameter(
+            t,
+            &format!("terrain.slope.{field}"),
+            slope_text[i].0,
+            slope_text[i].1,
+            slope,
+            i,
+        );
+    }
+    let hm = A::Real {
+        get: |m, i| m.params.heightmap[i],
+        set: Some(|m, i, v| m.params.heightmap[i] = v),
+    };
+    let hm_text = [
+        "largest height of the random grid (paper: 0.04-0.06)",
+        "extent of the grid in x, from x_start",
+        "extent of the grid in y, centred on y = 0",
+        "x where the grid starts (<= 0, behind the robot)",
+        "grid nodes with x below this stay at 0 (flat start zone)",
+        "x of a finish line; 0 = none",
+    ];
+    for (i, field) in HEIGHTMAP_FIELDS.iter().enumerate() {
+        parameter(
+            t,
+            &format!("terrain.heightmap.{field}"),
+            Some("m"),
+            hm_text[i],
+            hm,
+            i,
+        );
+    }
+    let seed = A::Integer {
+        get: |m, i| m.params.heightmap_seed[i],
+        set: Some(|m, i, v| m.params.heightmap_seed[i] = v),
+        range: None,
+    };
+    parameter(
+        t,
+        "terrain.heightmap.seed",
+        None,
+        "seed of the random heights, low 32 bits (as a signed Integer)",
+        seed,
+        0,
+    );
+    parameter(
+        t,
+        "terrain.heightmap.seed_high",
+        None,
+        "seed of the random heights, high 32 bits (FMI 2.0 Integers are 32-bit)",
+        seed,
+        1,
+    );
+    let start = A::Real {
+        get: |m, i| m.params.start[i],
+        set: Some(|m, i, v| m.params.start[i] = v),
+    };
+    let start_text = [
+        (
+            "start.x",
+            Some("m"),
+            "start position of the trunk centre in x",
+        ),
+        ("start.y", Some("m"), "start position in y"),
+        ("start.yaw", Some("rad"), "start heading about +z"),
+        (
+            "start.height",
+            Some("m"),
+            "extra height above the standing pose at the start",
+        ),
+    ];
+    for (i, (name, unit, what)) in start_text.into_iter().enumerate() {
+        parameter(t, name, unit, what, start, i);
+    }
+}
+
+fn simulation_parameters(t: &mut Vec<Variable>) {
+    parameter(
+        t,
+        "physics.dt",
+        Some("s"),
+        "physics step; each communication step is rounded to whole physics steps",
+        A::Real {
+            get: |m, _| m.params.dt,
+            set: Some(|m, _, v| m.params.dt = v),
+        },
+        0,
+    );
+    parameter(
+        t,
+        "physics.iterations",
+        None,
+        "QuickStep (PGS) iterations per physics step",
+        A::Integer {
+            get: |m, _| m.params.iterations,
+            set: Some(|m, _, v| m.params.iterations = v),
+            range: Some((1, 1000)),
+        },
+        0,
+    );
+    let seed = A::Integer {
+        get: |m, i| m.params.seed[i],
+        set: Some(|m, i, v| m.params.seed[i] = v),
+        range: None,
+    };
+    parameter(
+        t,
+        "physics.seed",
+        None,
+        "seed of the solver's row shuffle, the sensor noise and the camera texture, low 32 bits",
+        seed,
+        0,
+    );
+    parameter(
+        t,
+        "physics.seed_high",
+        None,
+        "that seed's high 32 bits (FMI 2.0 Integers are 32-bit)",
+        seed,
+        1,
+    );
+    parameter(
+        t,
+        "sensors.gyro_noise",
+        Some("rad/s"),
+        "gyro noise: standard deviation of white Gaussian noise per axis",
+        A::Real {
+            get: |m, _| m.params.gyro_noise,
+            set: Some(|m, _, v| m.params.gyro_noise = v),
+        },
+        0,
+    );
+    parameter(
+        t,
+        "camera.on",
+        None,
+        "the trunk camera renders the textured terrain and gives the optical flow outputs",
+        A::Boolean {
+            get: |m, _| m.params.camera_on,
+            set: Some(|m, _, v| m.params.camera_on = v),
+        },
+        0,
+    );
+    parameter(
+        t,
+        "camera.rate_hz",
+        Some("Hz"),
+        "camera frame rate in simulated time",
+        A::Real {
+            get: |m, _| m.params.camera_rate_hz,
+            set: Some(|m, _, v| m.params.camera_rate_hz = v),
+        },
+        0,
+    );
+    parameter(
+        t,
+        "camera.parts",
+        None,
+        "image parts the flow is averaged over (1 or 4; flow[p] of the others stays 0)",
+        A::Integer {
+            get: |m, _| m.params.camera_parts,
+            set: Some(|m, _, v| m.params.camera_parts = v),
+            range: Some((1, 4)),
+        },
+        0,
+    );
+    parameter(
+        t,
+        "camera.flow_noise",
+        None,
+        "standard deviation of the noise on each flow value, pixels per frame",
+        A::Real {
+            get: |m, _| m.params.flow_noise,
+            set: Some(|m, _, v| m.params.flow_noise = v),
+        },
+        0,
+    );
+}
