@@ -7,6 +7,7 @@ PY := $(VENV)/bin/python
 CARGO ?= cargo
 DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential chromium
 FMU := target/fmu/CpgFeedbackController.fmu
+PLANT_FMU := target/fmu/OncillaPlant.fmu
 
 .PHONY: run test deps system-deps venv web fmu fmu-demo rust-test python-test lint bench clean reproduce
 
@@ -41,10 +42,12 @@ $(WEB)/node_modules/.package-lock.json: $(WEB)/package.json $(WEB)/package-lock.
 
 web: $(WEB)/node_modules/.package-lock.json
 
-## Build the FMU binary, package it, and build the Rust helpers the Python tests call.
+## Build both FMU binaries (the controller and the plant), package them into target/fmu/, and
+## build the Rust helpers the Python tests call.
 fmu: system-deps
-	$(CARGO) build --release -p fmu --lib --bins --examples
+	$(CARGO) build --release -p fmu -p plant-fmu --lib --bins --examples
 	./target/release/package --out $(FMU)
+	./target/release/package-plant --out $(PLANT_FMU)
 
 rust-test: system-deps web fmu
 	$(CARGO) test --workspace

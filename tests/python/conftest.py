@@ -19,6 +19,7 @@ from fmpy.fmi2 import (
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "CpgFeedbackController.fmu"
+PLANT_FMU = ROOT / "target" / "fmu" / "OncillaPlant.fmu"
 RELEASE = ROOT / "target" / "release"
 
 
@@ -49,6 +50,73 @@ def unzipdir(fmu_path):
 def vr(model_description):
     """Variable name -> value reference."""
     return {v.name: v.valueReference for v in model_description.modelVariables}
+
+
+class FmuUnderTest:
+    """One of the project's FMUs with what the shared misuse and concurrency tests need of it:
+    example variables of each kind, and an invalid parameter value with the word its error names."""
+
+    def __init__(self, path, **names):
+        self.path = path
+        self.md = read_model_description(str(path))
+        self.unzipdir = extract(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.__dict__.update(names)
+
+
+FMUS = {
+    "controller": dict(
+        path=FMU,
+        output="LF.hip",
+        input="gyro_x",
+        fixed_real="gait.duty",
+        fixed_integer="gait.pattern",
+        boolean="feedback_on",
+        invalid=("gait.duty", 1.5, 0.6, "gait.duty"),
+    ),
+    "plant": dict(
+        path=PLANT_FMU,
+        output="trunk.x",
+        input="LF.hip",
+        fixed_real="physics.dt",
+        fixed_integer="terrain.kind",
+        boolean="LF.contact",
+        invalid=("physics.dt", 0.5, 0.001, "dt"),
+    ),
+}
+
+
+@pytest.fixture(scope="session")
+def plant_path() -> pathlib.Path:
+    return need(PLANT_FMU, "run `make fmu` (make test does it) to package the plant FMU")
+
+
+@pytest.fixture(scope="session")
+def plant(plant_path):
+    """The plant FMU under test."""
+    f = FmuUnderTest(**FMUS["plant"])
+    yield f
+    shutil.rmtree(f.unzipdir, ignore_errors=True)
+
+
+@pytest.fixture(scope="session", params=sorted(FMUS))
+def fut(request):
+    """Each of the project's FMUs in turn."""
+    spec = FMUS[request.param]
+    need(spec["path"], "run `make fmu` (make test does it) to package both FMUs")
+    f = FmuUnderTest(**spec)
+    yield f
+    shutil.rmtree(f.unzipdir, ignore_errors=True)
+
+
+@pytest.fixture()
+def fut_slave(fut):
+    """An instantiated slave of each FMU with logging on and a capturing logger: (slave, log)."""
+    log = Log()
+    s = make_slave(fut.md, fut.unzipdir)
+    s.instantiate(loggingOn=True, callbacks=log.callbacks)
+    yield s, log
+    s.freeInstance()
 
 
 @pytest.fixture()

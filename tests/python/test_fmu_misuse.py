@@ -1,5 +1,6 @@
 """Every misuse of the FMI API gets fmi2Error (or NULL) and a log line; the process survives and
-the instance stays usable."""
+the instance stays usable. Each test runs on both FMUs (the controller and the plant): they share
+one FMI layer, and these are its rules."""
 
 import ctypes
 import math
@@ -8,7 +9,7 @@ import pathlib
 import pytest
 from fmpy.fmi2 import fmi2CoSimulation, fmi2ModelExchange
 
-from conftest import Log, initialized, make_slave
+from conftest import FMUS, Log, initialized, make_slave
 
 ERROR = 3
 
@@ -38,21 +39,30 @@ def raw_instantiate(slave, log, name=b"x", kind=fmi2CoSimulation, guid=None, res
         ("empty name", dict(name=b""), "instance name is empty"),
         ("model exchange", dict(kind=fmi2ModelExchange), "Co-Simulation only"),
         ("bad resource URI", dict(resources=b"http://example.org/r"), "not a file: URI"),
-        ("missing parameter file", dict(resources=b"file:///nonexistent/resources"), "cannot read the parameter file"),
     ],
 )
-def test_instantiate_refuses_bad_arguments(model_description, unzipdir, case, kwargs, needle):
+def test_instantiate_refuses_bad_arguments(fut, case, kwargs, needle):
     log = Log()
-    s = make_slave(model_description, unzipdir)
+    s = make_slave(fut.md, fut.unzipdir)
+    kwargs = dict(kwargs)  # the parameter sets are shared by both FMUs
     if "guid" not in kwargs:
-        kwargs["guid"] = model_description.guid.encode()
-    c = raw_instantiate(s, log, unzipdir=unzipdir, **kwargs)
+        kwargs["guid"] = fut.md.guid.encode()
+    c = raw_instantiate(s, log, unzipdir=fut.unzipdir, **kwargs)
     assert not c, case
     assert needle in log.last_error(), (case, log.messages)
 
 
-def test_illegal_call_sequences(slave, vr):
-    s, log = slave
+def test_controller_needs_its_parameter_file(model_description, unzipdir):
+    log = Log()
+    s = make_slave(model_description, unzipdir)
+    c = raw_instantiate(s, log, guid=model_description.guid.encode(), resources=b"file:///nonexistent/resources")
+    assert not c
+    assert "cannot read the parameter file" in log.last_error(), log.messages
+
+
+def test_illegal_call_sequences(fut, fut_slave):
+    s, log = fut_slave
+    vr = fut.vr
     with pytest.raises(Exception):
         s.doStep(0.0, 0.006)
     assert "fmi2DoStep is not allowed in state Instantiated" in log.last_error()
@@ -60,7 +70,7 @@ def test_illegal_call_sequences(slave, vr):
         s.exitInitializationMode()
     assert "not allowed in state Instantiated" in log.last_error()
     with pytest.raises(Exception):
-        s.getReal([vr["LF.hip"]])
+        s.getReal([vr[fut.output]])
     assert "fmi2GetReal is not allowed" in log.last_error()
     initialized(s)
     with pytest.raises(Exception):
@@ -78,28 +88,29 @@ def test_illegal_call_sequences(slave, vr):
     s.doStep(0.0, 0.006)
 
 
-def test_bad_values_and_references(slave, vr):
-    s, log = slave
+def test_bad_values_and_references(fut, fut_slave):
+    s, log = fut_slave
+    vr = fut.vr
     initialized(s)
     with pytest.raises(Exception):
         s.getReal([99999])
     assert "unknown value reference 99999" in log.last_error()
     with pytest.raises(Exception):
-        s.getReal([vr["feedback_on"]])
+        s.getReal([vr[fut.boolean]])
     assert "is a Boolean variable" in log.last_error()
     for bad in (math.nan, math.inf):
         with pytest.raises(Exception):
-            s.setReal([vr["gyro_x"]], [bad])
-        assert "not finite" in log.last_error() and "gyro_x" in log.last_error()
-    assert s.getReal([vr["gyro_x"]]) == [0.0]
+            s.setReal([vr[fut.input]], [bad])
+        assert "not finite" in log.last_error() and fut.input in log.last_error()
+    assert s.getReal([vr[fut.input]]) == [0.0]
     with pytest.raises(Exception):
-        s.setReal([vr["gait.duty"]], [0.5])
-    assert "`gait.duty` is a fixed parameter" in log.last_error()
+        s.setReal([vr[fut.fixed_real]], [0.5])
+    assert f"`{fut.fixed_real}` is a fixed parameter" in log.last_error()
     with pytest.raises(Exception):
-        s.setReal([vr["LF.hip"]], [0.1])
+        s.setReal([vr[fut.output]], [0.1])
     assert "is an output" in log.last_error()
     with pytest.raises(Exception):
-        s.setInteger([vr["gait.pattern"]], [1])
+        s.setInteger([vr[fut.fixed_integer]], [1])
     assert "fixed parameter" in log.last_error()
     with pytest.raises(Exception):
         s.getString([0])
@@ -107,8 +118,8 @@ def test_bad_values_and_references(slave, vr):
     s.doStep(0.0, 0.006)
 
 
-def test_bad_steps(slave):
-    s, log = slave
+def test_bad_steps(fut_slave):
+    s, log = fut_slave
     initialized(s, stop=1.0)
     for h in (0.0, -0.006, math.nan):
         with pytest.raises(Exception):
@@ -124,34 +135,45 @@ def test_bad_steps(slave):
     s.doStep(0.006, 0.006)
 
 
-def test_invalid_parameter_is_named_at_initialization(slave, vr):
-    s, log = slave
+def test_invalid_parameter_is_named_at_initialization(fut, fut_slave):
+    s, log = fut_slave
+    vr = fut.vr
+    name, bad, good, needle = fut.invalid
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    s.setReal([vr["gait.duty"]], [1.5])
+    s.setReal([vr[name]], [bad])
     with pytest.raises(Exception):
         s.exitInitializationMode()
-    assert "gait.duty" in log.last_error()
-    s.setReal([vr["gait.duty"]], [0.6])
+    assert needle in log.last_error()
+    s.setReal([vr[name]], [good])
     s.exitInitializationMode()
     with pytest.raises(Exception):
-        s.setInteger([vr["gait.pattern"]], [9])
+        s.setInteger([vr[fut.fixed_integer]], [9])
 
 
-def test_null_component_and_unsupported_functions(slave, vr):
-    s, log = slave
+def test_integer_parameters_keep_their_declared_range(fut, fut_slave):
+    s, log = fut_slave
+    v = next(v for v in fut.md.modelVariables if v.name == fut.fixed_integer)
+    with pytest.raises(Exception):
+        s.setInteger([v.valueReference], [int(v.max) + 1])
+    assert f"`{fut.fixed_integer}` = {int(v.max) + 1} is outside" in log.last_error()
+
+
+def test_null_component_and_unsupported_functions(fut, fut_slave):
+    s, log = fut_slave
+    vr = fut.vr
     # raw calls with a NULL instance: an error code, no crash
     assert s.dll.fmi2DoStep(None, ctypes.c_double(0.0), ctypes.c_double(0.006), 1) == ERROR
     assert s.dll.fmi2Reset(None) == ERROR
     s.dll.fmi2FreeInstance(None)
     initialized(s)
     with pytest.raises(Exception):
-        s.getDirectionalDerivative([vr["LF.hip"]], [vr["gyro_x"]], [1.0])
+        s.getDirectionalDerivative([vr[fut.output]], [vr[fut.input]], [1.0])
     assert "not supported" in log.last_error()
     with pytest.raises(Exception):
-        s.setRealInputDerivatives([vr["gyro_x"]], [1], [0.0])
+        s.setRealInputDerivatives([vr[fut.input]], [1], [0.0])
     with pytest.raises(Exception):
-        s.getRealOutputDerivatives([vr["LF.hip"]], [1])
+        s.getRealOutputDerivatives([vr[fut.output]], [1])
     with pytest.raises(Exception):
         s.cancelStep()
     assert s.getRealStatus(2) == 0.0  # fmi2LastSuccessfulTime
@@ -160,8 +182,8 @@ def test_null_component_and_unsupported_functions(slave, vr):
     assert "unknown log category `noSuchCategory`" in log.last_error()
 
 
-def test_logging_categories_are_honoured(slave):
-    s, log = slave
+def test_logging_categories_are_honoured(fut_slave):
+    s, log = fut_slave
     s.setDebugLogging(True, ["logCalls"])
     n = len(log.messages)
     initialized(s)
@@ -180,3 +202,19 @@ def test_logging_categories_are_honoured(slave):
     with pytest.raises(Exception):
         s.doStep(1.0, 0.006)
     assert len(log.messages) == n
+
+
+def test_plant_refuses_fmu_states_naming_why(plant):
+    """The plant declares canGetAndSetFMUstate="false"; the state functions say why."""
+    assert not plant.md.coSimulation.canGetAndSetFMUstate
+    assert not plant.md.coSimulation.canSerializeFMUstate
+    log = Log()
+    s = make_slave(plant.md, plant.unzipdir)
+    s.instantiate(loggingOn=True, callbacks=log.callbacks)
+    initialized(s)
+    with pytest.raises(Exception):
+        s.getFMUstate()
+    assert "fmi2GetFMUstate is not supported" in log.last_error()
+    assert "cannot be saved and restored bit-exactly" in log.last_error()
+    s.doStep(0.0, 0.006)
+    s.freeInstance()

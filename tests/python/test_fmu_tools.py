@@ -1,4 +1,4 @@
-"""Third-party verdicts on the packaged FMU: fmpy validate and fmutool -check."""
+"""Third-party verdicts on the packaged FMUs: fmpy validate and fmutool -check."""
 
 import subprocess
 import sys
@@ -9,7 +9,8 @@ from fmpy.validation import validate_fmu
 BIN = pathlib.Path(sys.executable).parent
 
 
-def test_fmpy_validate_reports_no_problem(fmu_path):
+def test_fmpy_validate_reports_no_problem(fut):
+    fmu_path = fut.path
     problems = validate_fmu(str(fmu_path))
     assert problems == [], problems
     # the command-line form exits with the number of problems
@@ -17,7 +18,8 @@ def test_fmpy_validate_reports_no_problem(fmu_path):
     assert r.returncode == 0, r.stdout + r.stderr
 
 
-def test_fmutool_check_passes(fmu_path):
+def test_fmutool_check_passes(fut):
+    fmu_path = fut.path
     r = subprocess.run([str(BIN / "fmutool"), "-input", str(fmu_path), "-check"], capture_output=True, text=True)
     out = r.stdout + r.stderr
     assert r.returncode == 0, out
