@@ -45,7 +45,7 @@ web: $(WEB)/node_modules/.package-lock.json
 ## Build both FMU binaries (the controller and the plant), package them into target/fmu/, and
 ## build the Rust helpers the Python tests call.
 fmu: system-deps
-	$(CARGO) build --release -p fmu -p plant-fmu --lib --bins --examples
+	$(CARGO) build --release -p fmu -p plant-fmu -p plant-fmu-binary --lib --bins --examples
 	./target/release/package --out $(FMU)
 	./target/release/package-plant --out $(PLANT_FMU)
 

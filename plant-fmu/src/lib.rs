@@ -7,6 +7,9 @@
 //! - [`variables`]: the plant's table of FMI variables.
 //! - [`model`]: the plant model ([`PlantModel`], implementing `fmi_export::Model`).
 //! - [`package`]: writing `OncillaPlant.fmu` with the libraries the binary needs.
+//!
+//! The shared library itself is built by the package `plant-fmu-binary` (`binary/`), so that
+//! this crate can be a library of other programs.
 
 pub mod model;
 pub mod package;
@@ -14,5 +17,3 @@ pub mod plant_api;
 pub mod variables;
 
 pub use model::{PlantModel, MODEL_IDENTIFIER};
-
-fmi_export::export_fmi2!(crate::model::PlantModel);

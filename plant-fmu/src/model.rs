@@ -2,7 +2,7 @@
 
 use crate::plant_api::{Episode, Outputs, ParamsError, PlantParams};
 use crate::variables::{table, Role, Variable, UNITS};
-use fmi_export::{Logger, Model, ModelInfo, StateSupport};
+use fmi_export::{Causality, Logger, Model, ModelInfo, StateSupport, Value};
 use std::path::Path;
 
 /// The FMI model identifier (binary and function-prefix name).
@@ -119,4 +119,17 @@ impl Model for PlantModel {
     fn terminated(&self) -> bool {
         self.episode.as_ref().is_some_and(Episode::ended)
     }
+}
+/// The parameter values that make the FMU simulate `params`, by variable name (what a master
+/// sets before `fmi2ExitInitializationMode`, or writes into an SSD's parameter bindings).
+pub fn parameter_values(params: &PlantParams) -> Vec<(String, Value)> {
+    let model = PlantModel::with_params(params.clone());
+    table()
+        .into_iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .map(|v| {
+            let value = v.get(&model);
+            (v.name, value)
+        })
+        .collect()
 }

@@ -4,7 +4,7 @@
 //! Self-contained binary: Debian's `libode.a` is not position-independent, so ODE cannot be
 //! linked into the FMU's shared object statically; the FMU ships `libode.so.8` and
 //! `libccd.so.2` beside its binary instead, found through the binary's `$ORIGIN` run path (see
-//! `build.rs`). This keeps ODE exactly the library the in-process plant runs (so the FMU and
+//! `binary/build.rs`). This keeps ODE exactly the library the in-process plant runs (so the FMU and
 //! the orchestrator's plant are the same simulator, bit for bit) and keeps physics-ode's
 //! per-thread `dRand` interposition working. Everything else the binaries need is in every
 //! Debian base system ([`SYSTEM_LIBRARIES`]).
@@ -71,7 +71,7 @@ pub fn plant_model_description() -> String {
 pub fn write_fmu(out: &Path, binary: &Path) -> Result<()> {
     let so = std::fs::read(binary).with_context(|| {
         format!(
-            "cannot read the plant FMU binary {}; build it first with `cargo build --release -p plant-fmu`",
+            "cannot read the plant FMU binary {}; build it first with `cargo build --release -p plant-fmu-binary`",
             binary.display()
         )
     })?;

@@ -118,6 +118,9 @@ impl Default for PlantParams {
 /// The parameters do not make a plant.
 #[derive(Debug, thiserror::Error)]
 pub enum ParamsError {
+    /// A plant setting the FMU has no parameter for (it keeps physics-ode's default).
+    #[error("the plant FMU has no parameter for `{0}` (it simulates physics-ode's default); use the in-process plant for other values")]
+    NotAParameter(&'static str),
     /// An unknown terrain code.
     #[error("terrain.kind = {0} is not a terrain (0 flat, 1 slope, 2 height map)")]
     TerrainKind(i32),
@@ -175,9 +178,74 @@ impl PlantParams {
         }
     }
 
-    /// Sets the solver seed from a 64-bit value.
-    pub fn set_seed(&mut self, seed: u64) {
-        self.seed = split_seed(seed);
+    /// The parameters of an episode on `terrain` with settings `cfg` of the default robot:
+    /// the inverse of [`Self::terrain`] and [`Self::plant_config`]. Settings the FMU has no
+    /// parameter for must keep physics-ode's defaults.
+    pub fn from_plant(terrain: &TerrainSpec, cfg: &PlantConfig) -> Result<Self, ParamsError> {
+        let mut p = PlantParams::default();
+        match *terrain {
+            TerrainSpec::Flat => p.terrain_kind = 0,
+            TerrainSpec::Slope {
+                angle,
+                run_up,
+                length,
+                finish,
+            } => {
+                p.terrain_kind = 1;
+                p.slope = [angle, run_up, length, finish];
+            }
+            TerrainSpec::Heightmap {
+                h_max,
+                seed,
+                length,
+                width,
+                x_start,
+                flat_until,
+                finish,
+            } => {
+                p.terrain_kind = 2;
+                p.heightmap = [
+                    h_max,
+                    length,
+                    width,
+                    x_start,
+                    flat_until,
+                    finish.unwrap_or(0.0),
+                ];
+                p.heightmap_seed = split_seed(seed);
+            }
+        }
+        p.start = [cfg.start_x, cfg.start_y, cfg.start_yaw, cfg.start_height];
+        p.dt = cfg.dt;
+        p.iterations =
+            i32::try_from(cfg.iterations).map_err(|_| ParamsError::NotAParameter("iterations"))?;
+        p.seed = split_seed(cfg.seed);
+        p.gyro_noise = cfg.gyro_noise;
+        p.camera_on = cfg.camera.is_some();
+        if let Some(cam) = &cfg.camera {
+            p.camera_rate_hz = cam.rate_hz;
+            p.camera_parts =
+                i32::try_from(cam.parts).map_err(|_| ParamsError::NotAParameter("camera.parts"))?;
+            p.flow_noise = cam.flow_noise_std;
+        }
+        // Everything else must be what the FMU simulates.
+        let back = p.plant_config();
+        let same_camera = match (&back.camera, &cfg.camera) {
+            (Some(a), Some(b)) => a == b,
+            (None, None) => true,
+            _ => false,
+        };
+        if !same_camera {
+            return Err(ParamsError::NotAParameter(
+                "camera (a field other than rate_hz, parts, flow_noise_std)",
+            ));
+        }
+        if back != *cfg {
+            return Err(ParamsError::NotAParameter(
+                "a PlantConfig field other than dt, iterations, seed, gyro_noise, start_*, camera",
+            ));
+        }
+        Ok(p)
     }
 }
 

@@ -24,6 +24,7 @@
 //! smaller networks with zero weights, which adds exactly nothing).
 
 pub mod fmu;
+pub mod plant_fmu;
 
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -330,6 +331,29 @@ pub fn terrain_for(world: &World, start_x: f64) -> TerrainSpec {
     }
 }
 
+/// The world and the plant settings of an episode: `base` with the spec's camera, seed and
+/// gyro noise, and the start offset drawn from the spec's seed.
+pub fn episode_plant(
+    base: &PlantConfig,
+    world: &World,
+    spec: &EpisodeSpec,
+) -> Result<(TerrainSpec, PlantConfig), CosimError> {
+    let mut rng = pso::seed::rng(&[spec.seed, START_TAG]);
+    let start_x = if spec.start_offset_m > 0.0 {
+        spec.start_offset_m * (2.0 * pso::seed::unit(&mut rng) - 1.0)
+    } else {
+        0.0
+    };
+    let pc = PlantConfig {
+        camera: camera_for(spec.sensor, spec.camera_period_s, spec.flow_regions)?,
+        seed: spec.plant_seed,
+        gyro_noise: spec.gyro_noise_rad_s,
+        start_x,
+        ..base.clone()
+    };
+    Ok((terrain_for(world, start_x), pc))
+}
+
 /// Runs episodes on one worker thread with one controller (FMU instance) reused across them.
 pub struct CosimRunner<'a> {
     backend: &'a CosimBackend,
@@ -371,20 +395,7 @@ impl<'a> CosimRunner<'a> {
         on_obs: &mut dyn FnMut(&Plant, &Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
         let cfg = controller_config_for(spec, params)?;
-        let mut rng = pso::seed::rng(&[spec.seed, START_TAG]);
-        let start_x = if spec.start_offset_m > 0.0 {
-            spec.start_offset_m * (2.0 * pso::seed::unit(&mut rng) - 1.0)
-        } else {
-            0.0
-        };
-        let pc = PlantConfig {
-            camera: camera_for(spec.sensor, spec.camera_period_s, spec.flow_regions)?,
-            seed: spec.plant_seed,
-            gyro_noise: spec.gyro_noise_rad_s,
-            start_x,
-            ..self.backend.plant.clone()
-        };
-        let terrain = terrain_for(world, start_x);
+        let (terrain, pc) = episode_plant(&self.backend.plant, world, spec)?;
         let mut plant =
             Plant::new(&self.backend.robot, &terrain, &pc).map_err(|cause| CosimError::Plant {
                 world: world.to_string(),

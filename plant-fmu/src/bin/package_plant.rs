@@ -13,7 +13,7 @@ struct Args {
     /// Output FMU.
     #[arg(long, default_value = "target/fmu/OncillaPlant.fmu")]
     out: PathBuf,
-    /// The shared library; default: liboncilla_plant.so next to this program.
+    /// The shared library; default: liboncilla_plant_fmu.so next to this program (build it with `cargo build --release -p plant-fmu-binary`).
     #[arg(long)]
     binary: Option<PathBuf>,
     /// Only write the model description to this path (no archive).
@@ -34,7 +34,7 @@ fn main() -> Result<()> {
         None => std::env::current_exe()?
             .parent()
             .context("the program has no folder")?
-            .join("liboncilla_plant.so"),
+            .join("liboncilla_plant_fmu.so"),
     };
     write_fmu(&args.out, &binary)?;
     println!("wrote {}", args.out.display());

@@ -1,5 +1,5 @@
 //! Link flags that make `OncillaPlant.so` load the ODE libraries shipped next to it in the
-//! FMU's `binaries/linux64/` (see `src/package.rs`): a `$ORIGIN` run path (DT_RUNPATH), and
+//! FMU's `binaries/linux64/` (see plant-fmu's `src/package.rs`): a `$ORIGIN` run path (DT_RUNPATH), and
 //! libccd as a direct dependency, because a run path applies to the object that has it and
 //! not to the dependencies of its dependencies (libode's own need for libccd would otherwise
 //! be looked up in the system only).

@@ -1,0 +1,45 @@
+//! Prints, as JSON, the plant FMU's parameter values for the episode that
+//! `orchestrate evaluate PARAMS --world WORLD --seed SEED` runs (default preset: slope, gyro),
+//! with the episode's control step and duration, so a third-party master can run the same
+//! closed loop (`tests/python/test_ssp.py`).
+//!
+//! Usage: `plant_fmu_parameters WORLD [SEED]`, WORLD as for `orchestrate evaluate --world`.
+
+use anyhow::{Context, Result};
+use fmi_export::Value;
+use orchestrator::config::{Experiment, RunConfig, Sensor};
+use orchestrator::cosim::plant_fmu::plant_fmu_parameters;
+use orchestrator::cosim::CosimBackend;
+use orchestrator::episode::EpisodeSpec;
+use orchestrator::world::World;
+
+fn main() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let world: World = args
+        .first()
+        .context("usage: plant_fmu_parameters WORLD [SEED]")?
+        .parse()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let seed: u64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(0);
+    let cfg = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    let spec = EpisodeSpec::from_config(&cfg, seed);
+    let params = plant_fmu_parameters(&CosimBackend::native().plant, &world, &spec)?;
+    let values: serde_json::Map<String, serde_json::Value> = params
+        .into_iter()
+        .map(|(name, v)| {
+            let json = match v {
+                Value::Real(x) => serde_json::json!(x),
+                Value::Integer(i) => serde_json::json!(i),
+                Value::Boolean(b) => serde_json::json!(b),
+            };
+            (name, json)
+        })
+        .collect();
+    let out = serde_json::json!({
+        "parameters": values,
+        "control_step_s": spec.control_step_s,
+        "duration_s": spec.duration_s,
+    });
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
