@@ -8,8 +8,11 @@ CARGO ?= cargo
 DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential chromium
 FMU := target/fmu/CpgFeedbackController.fmu
 PLANT_FMU := target/fmu/OncillaPlant.fmu
+SSP := target/ssp/OncillaClosedLoop.ssp
+# The SSP's controller: the learned slope controller (gyro) of the reference campaign.
+SSP_CONTROLLER := docs/results/reference/runs/slope-gyro-r0/best_params.json
 
-.PHONY: run test deps system-deps venv web fmu fmu-demo rust-test python-test lint bench clean reproduce
+.PHONY: run test deps system-deps venv web fmu ssp fmu-demo rust-test python-test lint bench clean reproduce
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -49,10 +52,21 @@ fmu: system-deps
 	./target/release/package --out $(FMU)
 	./target/release/package-plant --out $(PLANT_FMU)
 
+## The closed loop as an SSP archive (ssp/SystemStructure.ssd with both FMUs and the plant's
+## parameter bindings ssp/plant.ssv), for fmpy, fmucontainer, libcosim or any SSP 1.0 tool.
+ssp: fmu
+	rm -rf target/ssp/stage && mkdir -p target/ssp/stage/resources
+	./target/release/package --params $(SSP_CONTROLLER) --out target/ssp/stage/resources/CpgFeedbackController.fmu
+	cp $(PLANT_FMU) ssp/plant.ssv target/ssp/stage/resources/
+	cp ssp/SystemStructure.ssd target/ssp/stage/
+	rm -f $(SSP) && cd target/ssp/stage && python3 -m zipfile -c ../$(notdir $(SSP)) SystemStructure.ssd resources
+	@echo "wrote $(SSP)"
+
 rust-test: system-deps web fmu
 	$(CARGO) test --workspace
 
 python-test: venv web fmu
+	$(CARGO) build --release -p orchestrator --bin orchestrate --example plant_fmu_parameters
 	$(PY) -m pytest -q tests/python
 
 lint: system-deps web

@@ -62,27 +62,111 @@ pub extern "C" fn dRandReal() -> f64 {
     f64::from(next()) / f64::from(u32::MAX)
 }
 
-/// Seeds this thread's ODE generator (QuickStep's row shuffling); call at every episode start.
-pub fn set_seed(seed: u32) {
-    dRandSetSeed(c_ulong::from(seed));
+/// The seed functions of the generator libode's calls actually reach.
+type SeedFns = (extern "C" fn(c_ulong), extern "C" fn() -> c_ulong);
+
+/// Which `dRandSetSeed`/`dRandGetSeed` control libode's draws in this process, found once.
+///
+/// Usually they are the ones above. But when libode is shared by several copies of this crate
+/// (the plant FMU loaded by a program that links physics-ode itself, or two extractions of the
+/// FMU in one master), libode's calls are bound to the copy the dynamic linker found first, and
+/// seeding our own generator would change nothing QuickStep draws. So the candidates (the
+/// default lookup, then every loaded object that defines the functions) are probed, and the
+/// first whose seed controls libode's `dMakeRandomVector` is used.
+static ACTIVE: std::sync::OnceLock<Option<SeedFns>> = std::sync::OnceLock::new();
+
+fn active() -> Option<SeedFns> {
+    *ACTIVE.get_or_init(|| {
+        let own: SeedFns = (dRandSetSeed, dRandGetSeed);
+        std::iter::once(Some(own))
+            .chain(loaded_candidates().into_iter().map(Some))
+            .flatten()
+            .find(|&(set, _)| controls_libode(set))
+    })
 }
 
-/// True when libode's internal calls reach the per-thread generator above.
-///
-/// `dMakeRandomVector` lives inside libode and draws through `dRandReal`/`dRand` via the PLT;
-/// if those calls are bound to our definitions, its output follows our thread-local seed.
-pub fn interposition_active() -> bool {
-    set_seed(12345);
+/// Whether seeding through `set` makes libode's next draws those of ODE's LCG from that seed.
+fn controls_libode(set: extern "C" fn(c_ulong)) -> bool {
+    const PROBE: u32 = 12345;
+    set(c_ulong::from(PROBE));
     let mut v = [0.0f64; 2];
     // SAFETY: v holds 2 doubles as the call's n = 2 requires.
     unsafe { crate::sys::dMakeRandomVector(v.as_mut_ptr(), 2, 1.0) };
-    set_seed(12345);
-    let expect0 = dRandReal() * 2.0 - 1.0;
-    let expect1 = dRandReal() * 2.0 - 1.0;
-    v[0] == expect0 && v[1] == expect1
+    let first = PROBE.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+    let second = first.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+    let real = |x: u32| f64::from(x) / f64::from(u32::MAX) * 2.0 - 1.0;
+    v == [real(first), real(second)]
+}
+
+/// The seed functions of every loaded object that defines both (the executable and the
+/// shared objects, in load order), libode itself excepted.
+fn loaded_candidates() -> Vec<SeedFns> {
+    unsafe extern "C" fn visit(
+        info: *mut libc::dl_phdr_info,
+        _size: usize,
+        data: *mut std::ffi::c_void,
+    ) -> std::ffi::c_int {
+        // SAFETY: dl_iterate_phdr passes a valid info record and our Vec as data.
+        let (info, out) = unsafe { (&*info, &mut *(data as *mut Vec<SeedFns>)) };
+        let name = if info.dlpi_name.is_null() {
+            c"".as_ptr()
+        } else {
+            info.dlpi_name
+        };
+        // libode's own definitions share one process-wide state: never per thread.
+        // SAFETY: dlpi_name is a NUL-terminated path (or the empty string).
+        if unsafe { std::ffi::CStr::from_ptr(name) }
+            .to_bytes()
+            .windows(6)
+            .any(|w| w == b"libode")
+        {
+            return 0;
+        }
+        // SAFETY: RTLD_NOLOAD only returns a handle to an object already loaded (the empty
+        // name is the executable); dlsym reads its symbol table; the handle is released.
+        unsafe {
+            let handle = libc::dlopen(name, libc::RTLD_NOW | libc::RTLD_NOLOAD);
+            if handle.is_null() {
+                return 0;
+            }
+            let set = libc::dlsym(handle, c"dRandSetSeed".as_ptr());
+            let get = libc::dlsym(handle, c"dRandGetSeed".as_ptr());
+            if !set.is_null() && !get.is_null() {
+                out.push((
+                    std::mem::transmute::<*mut std::ffi::c_void, extern "C" fn(c_ulong)>(set),
+                    std::mem::transmute::<*mut std::ffi::c_void, extern "C" fn() -> c_ulong>(get),
+                ));
+            }
+            libc::dlclose(handle);
+        }
+        0
+    }
+    let mut out: Vec<SeedFns> = Vec::new();
+    // SAFETY: the callback only reads the records it is given and pushes into `out`.
+    unsafe { libc::dl_iterate_phdr(Some(visit), &mut out as *mut Vec<SeedFns> as *mut _) };
+    out
+}
+
+/// Seeds this thread's ODE generator (QuickStep's row shuffling); call at every episode start.
+pub fn set_seed(seed: u32) {
+    match active() {
+        Some((set, _)) => set(c_ulong::from(seed)),
+        None => dRandSetSeed(c_ulong::from(seed)),
+    }
+}
+
+/// True when libode's internal calls reach a per-thread generator that [`set_seed`] seeds.
+///
+/// `dMakeRandomVector` lives inside libode and draws through `dRandReal`/`dRand` via the PLT;
+/// if those calls are bound to definitions [`set_seed`] controls, its output follows the seed.
+pub fn interposition_active() -> bool {
+    active().is_some()
 }
 
 /// This thread's generator state (to save it around a plant's step).
 pub fn seed() -> u32 {
-    dRandGetSeed() as u32
+    match active() {
+        Some((_, get)) => get() as u32,
+        None => dRandGetSeed() as u32,
+    }
 }
