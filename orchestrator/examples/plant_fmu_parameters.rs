@@ -1,9 +1,10 @@
 //! Prints, as JSON, the plant FMU's parameter values for the episode that
-//! `orchestrate evaluate PARAMS --world WORLD --seed SEED` runs (default preset: slope, gyro),
-//! with the episode's control step and duration, so a third-party master can run the same
-//! closed loop (`tests/python/test_ssp.py`).
+//! `orchestrate evaluate PARAMS --world WORLD --seed SEED [--config CONFIG]` runs (preset:
+//! slope, gyro), with the episode's control step and duration, so a third-party master can run
+//! the same closed loop (`tests/python/test_ssp.py`, `ssp/plant.ssv`).
 //!
-//! Usage: `plant_fmu_parameters WORLD [SEED]`, WORLD as for `orchestrate evaluate --world`.
+//! Usage: `plant_fmu_parameters WORLD [SEED [CONFIG.toml]]`, WORLD as for `orchestrate evaluate
+//! --world`.
 
 use anyhow::{Context, Result};
 use fmi_export::Value;
@@ -12,16 +13,20 @@ use orchestrator::cosim::plant_fmu::plant_fmu_parameters;
 use orchestrator::cosim::CosimBackend;
 use orchestrator::episode::EpisodeSpec;
 use orchestrator::world::World;
+use std::path::Path;
 
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let world: World = args
         .first()
-        .context("usage: plant_fmu_parameters WORLD [SEED]")?
+        .context("usage: plant_fmu_parameters WORLD [SEED [CONFIG.toml]]")?
         .parse()
         .map_err(|e| anyhow::anyhow!("{e}"))?;
     let seed: u64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(0);
-    let cfg = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    let cfg = match args.get(2) {
+        Some(path) => RunConfig::from_file_over_preset(Path::new(path), None, None)?,
+        None => RunConfig::preset(Experiment::Slope, Sensor::Gyro),
+    };
     let spec = EpisodeSpec::from_config(&cfg, seed);
     let params = plant_fmu_parameters(&CosimBackend::native().plant, &world, &spec)?;
     let values: serde_json::Map<String, serde_json::Value> = params

@@ -45,13 +45,33 @@ struct SimArgs {
     /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu, built by `make fmu`].
     #[arg(long, value_name = "FMU")]
     fmu: Option<PathBuf>,
+    /// The plant: in-process (physics-ode) or the plant FMU; both give the same episodes
+    /// [default: native].
+    #[arg(long, value_enum)]
+    plant: Option<PlantKind>,
+    /// The plant FMU for `--plant fmu` [default: target/fmu/OncillaPlant.fmu, built by `make fmu`].
+    #[arg(long, value_name = "FMU")]
+    plant_fmu: Option<PathBuf>,
+}
+
+/// Where the plant runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum PlantKind {
+    /// physics-ode in this process.
+    Native,
+    /// The plant FMU (`OncillaPlant.fmu`), loaded with the FMI 2.0 importer.
+    Fmu,
 }
 
 impl SimArgs {
     /// The simulation backend: loads and checks the FMU (unless native).
     fn backend(&self) -> anyhow::Result<CosimBackend> {
         let kind = self.controller.unwrap_or(ControllerKind::Fmu);
-        let backend = CosimBackend::new(kind, self.fmu.as_deref())?;
+        let mut backend = CosimBackend::new(kind, self.fmu.as_deref())?;
+        if self.plant == Some(PlantKind::Fmu) || self.plant_fmu.is_some() {
+            let default = PathBuf::from(orchestrator::cosim::plant_fmu::DEFAULT_PLANT_FMU_PATH);
+            backend = backend.with_plant_fmu(self.plant_fmu.as_deref().unwrap_or(&default))?;
+        }
         log::debug!("simulating with the {}", backend.describe());
         Ok(backend)
     }
@@ -552,16 +572,21 @@ fn run_with_csv(
         None => None,
     };
     let mut write_error = None;
-    let outcome = runner.run_inspected(params, &args.world, spec, &mut |plant, o| {
-        if let Some(t) = track.as_deref_mut() {
-            t.record(plant, o);
-        }
+    let mut write = |o: &physics_ode::Observation| {
         if let Some(w) = writer.as_mut() {
             if let Err(e) = w.write(o) {
                 write_error.get_or_insert(e);
             }
         }
-    })?;
+    };
+    let outcome = match track.as_deref_mut() {
+        // only the replay reads the plant's bodies (and so needs the in-process plant)
+        Some(t) => runner.run_inspected(params, &args.world, spec, &mut |plant, o| {
+            t.record(plant, o);
+            write(o);
+        })?,
+        None => runner.run_observed(params, &args.world, spec, &mut write)?,
+    };
     if let (Some(w), Some(p)) = (writer, csv) {
         if let Some(e) = write_error {
             return Err(e).with_context(|| format!("cannot write {}", p.display()));

@@ -36,9 +36,11 @@ static NO_OUTPUTS: Outputs = Outputs {
     position: [0.0; 3],
     rpy: [0.0; 3],
     velocity: [0.0; 3],
+    joints: [0.0; 12],
     contacts: [false; 4],
     foot_forces: [0.0; 4],
     distance: 0.0,
+    physics_time: 0.0,
     status: 0,
     fall_reason: 0,
 };

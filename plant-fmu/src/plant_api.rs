@@ -291,12 +291,16 @@ pub struct Outputs {
     pub rpy: [f64; 3],
     /// Trunk velocity (m/s, world).
     pub velocity: [f64; 3],
+    /// Measured joints in the targets' convention (hip rad, knee flexion u, abduction rad).
+    pub joints: [f64; 12],
     /// Foot contacts LF, RF, LH, RH.
     pub contacts: [bool; 4],
     /// Vertical ground reaction per foot (N).
     pub foot_forces: [f64; 4],
     /// Forward distance since the start (m).
     pub distance: f64,
+    /// Simulated time of the physics (s): physics steps x dt; it stops when the episode ends.
+    pub physics_time: f64,
     /// Index into [`STATUS_CODES`].
     pub status: i32,
     /// Index into [`FALL_REASONS`].
@@ -380,9 +384,11 @@ impl Episode {
             position: o.position,
             rpy: o.rpy,
             velocity: o.velocity,
+            joints: o.joints,
             contacts: o.contacts,
             foot_forces: o.foot_forces,
             distance: self.plant.distance(),
+            physics_time: o.time,
             status,
             fall_reason,
         };

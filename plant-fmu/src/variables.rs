@@ -20,8 +20,26 @@ pub enum Role {
     Target(usize),
     /// Sensor `i` of the controller's 11 inputs (gyro x/y/z, then flow), an output.
     Sensor(usize),
-    /// Another output (trunk, feet, distance, status).
-    Observation,
+    /// Trunk position axis `i` (x, y, z).
+    Position(usize),
+    /// Trunk roll, pitch, yaw (`i`).
+    Rpy(usize),
+    /// Trunk velocity axis `i`.
+    Velocity(usize),
+    /// Measured joint `i` (leg-major, hip/knee/abduction).
+    Joint(usize),
+    /// Foot contact of leg `i`.
+    Contact(usize),
+    /// Foot force of leg `i`.
+    Force(usize),
+    /// Distance travelled.
+    Distance,
+    /// The physics' own time.
+    PhysicsTime,
+    /// Episode status code.
+    Status,
+    /// Fall reason code.
+    FallReason,
     /// A parameter.
     Parameter,
 }
@@ -108,17 +126,18 @@ fn sensors(t: &mut Vec<Variable>) {
 }
 
 fn observations(t: &mut Vec<Variable>) {
-    let out = |t: &mut Vec<Variable>, name: String, unit, description: String, access, index| {
-        t.push(Variable::new(
-            name,
-            Causality::Output,
-            unit,
-            description,
-            access,
-            index,
-            Role::Observation,
-        ));
-    };
+    let out =
+        |t: &mut Vec<Variable>, name: String, unit, description: String, (access, index, role)| {
+            t.push(Variable::new(
+                name,
+                Causality::Output,
+                unit,
+                description,
+                access,
+                index,
+                role,
+            ));
+        };
     let position = A::Real {
         get: |m, i| m.outputs().position[i],
         set: None,
@@ -137,8 +156,7 @@ fn observations(t: &mut Vec<Variable>) {
             format!("trunk.{axis}"),
             Some("m"),
             format!("trunk centre {axis} (world; the robot starts heading +x, z up)"),
-            position,
-            i,
+            (position, i, Role::Position(i)),
         );
     }
     let angles = ["roll (left side up)", "pitch (nose down)", "yaw"];
@@ -148,8 +166,7 @@ fn observations(t: &mut Vec<Variable>) {
             format!("trunk.{axis}"),
             Some("rad"),
             format!("trunk {}, Z-Y-X Euler angles", angles[i]),
-            rpy,
-            i,
+            (rpy, i, Role::Rpy(i)),
         );
     }
     for (i, axis) in ["vx", "vy", "vz"].into_iter().enumerate() {
@@ -158,9 +175,27 @@ fn observations(t: &mut Vec<Variable>) {
             format!("trunk.{axis}"),
             Some("m/s"),
             format!("trunk velocity along world {}", &axis[1..]),
-            velocity,
-            i,
+            (velocity, i, Role::Velocity(i)),
         );
+    }
+    let joint = A::Real {
+        get: |m, i| m.outputs().joints[i],
+        set: None,
+    };
+    for leg in Leg::ALL {
+        for (j, (name, unit, _)) in LEG_JOINTS.iter().enumerate() {
+            let i = 3 * leg.index() + j;
+            out(
+                t,
+                format!("measured.{}.{name}", leg.name()),
+                *unit,
+                format!(
+                    "{} {name} joint as measured, in its target's convention",
+                    leg.name()
+                ),
+                (joint, i, Role::Joint(i)),
+            );
+        }
     }
     let contact = A::Boolean {
         get: |m, i| m.outputs().contacts[i],
@@ -180,8 +215,7 @@ fn observations(t: &mut Vec<Variable>) {
                 "{} foot touched the ground during the last physics step",
                 leg.name()
             ),
-            contact,
-            i,
+            (contact, i, Role::Contact(i)),
         );
         out(
             t,
@@ -191,8 +225,7 @@ fn observations(t: &mut Vec<Variable>) {
                 "{} foot vertical ground reaction during the last physics step",
                 leg.name()
             ),
-            force,
-            i,
+            (force, i, Role::Force(i)),
         );
     }
     out(
@@ -200,11 +233,21 @@ fn observations(t: &mut Vec<Variable>) {
         "distance".into(),
         Some("m"),
         "forward distance travelled in x since the start".into(),
-        A::Real {
-            get: |m, _| m.outputs().distance,
-            set: None,
-        },
-        0,
+        (
+            A::Real {
+                get: |m, _| m.outputs().distance,
+                set: None,
+            },
+            0,
+            Role::Distance,
+        ),
+    );
+    out(
+        t,
+        "physics.time".into(),
+        Some("s"),
+        "simulated time of the physics: physics steps x physics.dt (each step rounded to whole physics steps); it stops when the episode ends".into(),
+        (A::Real { get: |m, _| m.outputs().physics_time, set: None }, 0, Role::PhysicsTime),
     );
     let codes: Vec<String> = STATUS_CODES
         .iter()
@@ -216,12 +259,15 @@ fn observations(t: &mut Vec<Variable>) {
         "status".into(),
         None,
         format!("episode status: {}", codes.join(", ")),
-        A::Integer {
-            get: |m, _| m.outputs().status,
-            set: None,
-            range: None,
-        },
-        0,
+        (
+            A::Integer {
+                get: |m, _| m.outputs().status,
+                set: None,
+                range: None,
+            },
+            0,
+            Role::Status,
+        ),
     );
     let reasons: Vec<String> = FALL_REASONS
         .iter()
@@ -233,12 +279,15 @@ fn observations(t: &mut Vec<Variable>) {
         "fall_reason".into(),
         None,
         format!("why the episode ended early: {}", reasons.join(", ")),
-        A::Integer {
-            get: |m, _| m.outputs().fall_reason,
-            set: None,
-            range: None,
-        },
-        0,
+        (
+            A::Integer {
+                get: |m, _| m.outputs().fall_reason,
+                set: None,
+                range: None,
+            },
+            0,
+            Role::FallReason,
+        ),
     );
 }
 

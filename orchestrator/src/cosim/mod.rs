@@ -176,6 +176,8 @@ enum Source {
 /// The simulation backend: controller + plant.
 pub struct CosimBackend {
     source: Source,
+    /// The plant FMU, if the plant runs as one (`--plant fmu`); else the in-process plant.
+    plant_fmu: Option<plant_fmu::PlantFmu>,
     /// The robot.
     pub robot: RobotSpec,
     /// The plant's settings; `seed`, `gyro_noise` and `start_x` are set per episode.
@@ -195,6 +197,7 @@ impl CosimBackend {
     pub fn native() -> Self {
         CosimBackend {
             source: Source::Native,
+            plant_fmu: None,
             robot: RobotSpec::default(),
             plant: PlantConfig::default(),
         }
@@ -219,11 +222,23 @@ impl CosimBackend {
         }
     }
 
-    /// Which controller runs, for logs.
+    /// With the plant FMU at `path` instead of the in-process plant (same episodes).
+    pub fn with_plant_fmu(self, path: &Path) -> Result<Self, plant_fmu::PlantFmuError> {
+        Ok(CosimBackend {
+            plant_fmu: Some(plant_fmu::PlantFmu::load(path)?),
+            ..self
+        })
+    }
+
+    /// Which controller and plant run, for logs.
     pub fn describe(&self) -> String {
-        match &self.source {
+        let controller = match &self.source {
             Source::Fmu(f) => format!("controller FMU {}", f.path().display()),
             Source::Native => "native controller".into(),
+        };
+        match &self.plant_fmu {
+            Some(p) => format!("{controller} and plant FMU {}", p.path().display()),
+            None => controller,
         }
     }
 
@@ -280,9 +295,14 @@ impl CosimBackend {
             Source::Fmu(f) => Box::new(f.instantiate(&format!("worker{worker}"))?),
             Source::Native => Box::new(NativeController::new()),
         };
+        let plant_fmu = match &self.plant_fmu {
+            Some(p) => Some(p.instantiate(&format!("plant{worker}"))?),
+            None => None,
+        };
         Ok(CosimRunner {
             backend: self,
             controller,
+            plant_fmu,
         })
     }
 }
@@ -358,6 +378,7 @@ pub fn episode_plant(
 pub struct CosimRunner<'a> {
     backend: &'a CosimBackend,
     controller: Box<dyn CosimController + 'a>,
+    plant_fmu: Option<plant_fmu::PlantFmuInstance<'a>>,
 }
 
 impl<'a> CosimRunner<'a> {
@@ -370,6 +391,7 @@ impl<'a> CosimRunner<'a> {
         CosimRunner {
             backend,
             controller,
+            plant_fmu: None,
         }
     }
 
@@ -382,7 +404,19 @@ impl<'a> CosimRunner<'a> {
         spec: &EpisodeSpec,
         on_obs: &mut dyn FnMut(&Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
-        self.run_inspected(params, world, spec, &mut |_, obs| on_obs(obs))
+        let Some(plant) = self.plant_fmu.as_mut() else {
+            return self.run_inspected(params, world, spec, &mut |_, obs| on_obs(obs));
+        };
+        let cfg = controller_config_for(spec, params)?;
+        plant.start(&plant_fmu::plant_fmu_parameters(
+            &self.backend.plant,
+            world,
+            spec,
+        )?)?;
+        self.controller.start(&cfg)?;
+        closed_loop(self.controller.as_mut(), plant, world, spec, &mut |_, o| {
+            on_obs(o)
+        })
     }
 
     /// As [`Self::run_observed`], also showing the plant itself at every observation (read
@@ -394,6 +428,10 @@ impl<'a> CosimRunner<'a> {
         spec: &EpisodeSpec,
         on_obs: &mut dyn FnMut(&Plant, &Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
+        anyhow::ensure!(
+            self.plant_fmu.is_none(),
+            "inspecting the plant's bodies (the 3-D replay) needs the in-process plant: run with --plant native"
+        );
         let cfg = controller_config_for(spec, params)?;
         let (terrain, pc) = episode_plant(&self.backend.plant, world, spec)?;
         let mut plant =
@@ -403,65 +441,109 @@ impl<'a> CosimRunner<'a> {
             })?;
         self.controller.start(&cfg)?;
 
-        let h = spec.control_step_s;
-        let steps = (spec.duration_s / h).round().max(1.0) as usize;
-        let finish = world.finish_m();
-        let mut obs = plant.observe();
-        on_obs(&plant, &obs);
-        let x0 = obs.position[0];
-        let mut recording = EpisodeRecorder::new();
-        let mut inputs = [0.0; FMU_INPUTS];
-        let mut note = None;
-        for k in 0..steps {
-            let t = k as f64 * h;
-            inputs[..3].copy_from_slice(&obs.gyro);
-            if let Some(flow) = plant.flow() {
-                // the plant's latest frame, held between frames
-                inputs[3..3 + flow.len()].copy_from_slice(flow);
-            }
-            let targets = self.controller.targets()?;
-            match self.controller.step(t, h, &inputs) {
-                Ok(()) => {}
-                Err(StepFailure::Diverged(msg)) => {
-                    log::warn!("{msg}; episode in {world} scored as fallen at t = {t:.3} s");
-                    note = Some(msg);
-                    break;
-                }
-                Err(StepFailure::Broken(e)) => return Err(e),
-            }
-            plant.set_targets(&targets);
-            let before = obs.time;
-            plant.advance(h);
-            obs = plant.observe();
-            on_obs(&plant, &obs);
-            recording.record(
-                obs.time - before,
-                obs.position[0] - x0,
-                obs.rpy[1],
-                obs.rpy[0],
-            );
-            if recording.diverged {
-                note = Some(format!("non-finite plant state at t = {:.3} s", obs.time));
-                break;
-            }
-            match &obs.status {
-                Status::Running => {}
-                Status::Fallen(reason) => {
-                    note = Some(format!("{reason} at t = {:.3} s", obs.time));
-                    break;
-                }
-                Status::Finished => break,
-            }
-            if finish.is_some_and(|f| recording.distance_m >= f) {
-                break;
-            }
-        }
-        Ok(EpisodeOutcome {
-            fallen: note.is_some(),
-            recording,
-            note,
-        })
+        closed_loop(self.controller.as_mut(), &mut plant, world, spec, on_obs)
     }
+}
+
+/// The plant side of the loop: the in-process [`Plant`] or a plant FMU instance
+/// ([`plant_fmu::PlantFmuInstance`]).
+pub trait LoopPlant {
+    /// The sensors now (the in-process plant draws fresh gyro noise: once per control step).
+    fn observe(&mut self) -> anyhow::Result<Observation>;
+    /// The camera's latest optical flow, held between frames; `None` without a camera.
+    fn flow(&self) -> Option<&[f64]>;
+    /// Sets the joint targets held over the next [`Self::advance`].
+    fn set_targets(&mut self, targets: &[f64; 12]);
+    /// Steps `h` seconds of physics.
+    fn advance(&mut self, h: f64) -> anyhow::Result<()>;
+}
+
+impl LoopPlant for Plant {
+    fn observe(&mut self) -> anyhow::Result<Observation> {
+        Ok(Plant::observe(self))
+    }
+
+    fn flow(&self) -> Option<&[f64]> {
+        Plant::flow(self)
+    }
+
+    fn set_targets(&mut self, targets: &[f64; 12]) {
+        Plant::set_targets(self, targets);
+    }
+
+    fn advance(&mut self, h: f64) -> anyhow::Result<()> {
+        Plant::advance(self, h);
+        Ok(())
+    }
+}
+
+/// One episode of the loop in the module docs, with the controller started; `on_obs` sees every
+/// observation (the start, then one per control step).
+fn closed_loop<P: LoopPlant>(
+    controller: &mut dyn CosimController,
+    plant: &mut P,
+    world: &World,
+    spec: &EpisodeSpec,
+    on_obs: &mut dyn FnMut(&P, &Observation),
+) -> anyhow::Result<EpisodeOutcome> {
+    let h = spec.control_step_s;
+    let steps = (spec.duration_s / h).round().max(1.0) as usize;
+    let finish = world.finish_m();
+    let mut obs = plant.observe()?;
+    on_obs(plant, &obs);
+    let x0 = obs.position[0];
+    let mut recording = EpisodeRecorder::new();
+    let mut inputs = [0.0; FMU_INPUTS];
+    let mut note = None;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        inputs[..3].copy_from_slice(&obs.gyro);
+        if let Some(flow) = plant.flow() {
+            // the plant's latest frame, held between frames
+            inputs[3..3 + flow.len()].copy_from_slice(flow);
+        }
+        let targets = controller.targets()?;
+        match controller.step(t, h, &inputs) {
+            Ok(()) => {}
+            Err(StepFailure::Diverged(msg)) => {
+                log::warn!("{msg}; episode in {world} scored as fallen at t = {t:.3} s");
+                note = Some(msg);
+                break;
+            }
+            Err(StepFailure::Broken(e)) => return Err(e),
+        }
+        plant.set_targets(&targets);
+        let before = obs.time;
+        plant.advance(h)?;
+        obs = plant.observe()?;
+        on_obs(plant, &obs);
+        recording.record(
+            obs.time - before,
+            obs.position[0] - x0,
+            obs.rpy[1],
+            obs.rpy[0],
+        );
+        if recording.diverged {
+            note = Some(format!("non-finite plant state at t = {:.3} s", obs.time));
+            break;
+        }
+        match &obs.status {
+            Status::Running => {}
+            Status::Fallen(reason) => {
+                note = Some(format!("{reason} at t = {:.3} s", obs.time));
+                break;
+            }
+            Status::Finished => break,
+        }
+        if finish.is_some_and(|f| recording.distance_m >= f) {
+            break;
+        }
+    }
+    Ok(EpisodeOutcome {
+        fallen: note.is_some(),
+        recording,
+        note,
+    })
 }
 
 /// The paper's open-loop gait and default gains with a network reading `sensor` (`flow_regions`
