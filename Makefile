@@ -76,11 +76,13 @@ lint: system-deps web
 test: deps lint rust-test python-test
 
 ## Speed: the FMU's step (fmu crate), then the co-simulation (episodes/s, simulated s per wall s,
-## 1 and 2 workers, FMU vs native controller).
-bench: web fmu
+## 1 and 2 workers, FMU vs native controller, plant FMU vs in-process plant), then the closed
+## loop of ssp/ in libcosim, fmucontainer and fmpy (report only).
+bench: venv web fmu
 	./target/release/examples/bench_step
-	$(CARGO) build --release -p orchestrator
+	$(CARGO) build --release -p orchestrator --bin orchestrate --example plant_fmu_parameters
 	./target/release/orchestrate bench --episodes 16 --seconds 5 --rounds 3
+	$(PY) tests/python/bench_masters.py 5 2>/dev/null
 
 ## The main job: a small training of the paper's slope experiment (noise-resistant PSO over the
 ## controller FMU in the ODE plant: 20 particles x 16 iterations, 4 new random slopes per

@@ -18,6 +18,9 @@ pub struct BenchResult {
     pub wall_s: f64,
     /// Simulated time of all episodes, s.
     pub simulated_s: f64,
+    /// CPU time the worker threads used, s: less disturbed than the wall time by other
+    /// processes on a shared machine.
+    pub cpu_s: f64,
 }
 
 impl BenchResult {
@@ -30,6 +33,22 @@ impl BenchResult {
     pub fn realtime_factor(&self) -> f64 {
         self.simulated_s / self.wall_s
     }
+
+    /// CPU milliseconds per simulated second.
+    pub fn cpu_ms_per_simulated_s(&self) -> f64 {
+        1e3 * self.cpu_s / self.simulated_s
+    }
+}
+
+/// CPU time of the calling thread, s.
+fn thread_cpu_s() -> f64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes the timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
 }
 
 /// A benchmark parameter vector: the open loop with network weights drawn in +-0.05 (like the
@@ -56,17 +75,18 @@ pub fn run<B: Backend>(
 ) -> anyhow::Result<BenchResult> {
     let workers = workers.max(1);
     let started = Instant::now();
-    let simulated: anyhow::Result<Vec<f64>> = std::thread::scope(|scope| {
+    let simulated: anyhow::Result<Vec<(f64, f64)>> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..workers)
             .map(|w| {
-                scope.spawn(move || -> anyhow::Result<f64> {
+                scope.spawn(move || -> anyhow::Result<(f64, f64)> {
+                    let cpu = thread_cpu_s();
                     let mut runner = backend.make_runner(w, config)?;
                     let mut sim = 0.0;
                     for e in (w..episodes).step_by(workers) {
                         let spec = EpisodeSpec::from_config(config, e as u64);
                         sim += runner.run(params, world, &spec)?.recording.duration_s;
                     }
-                    Ok(sim)
+                    Ok((sim, thread_cpu_s() - cpu))
                 })
             })
             .collect();
@@ -75,11 +95,12 @@ pub fn run<B: Backend>(
             .map(|h| h.join().expect("a benchmark thread panicked"))
             .collect()
     });
-    let simulated_s = simulated?.iter().sum();
+    let simulated = simulated?;
     Ok(BenchResult {
         workers,
         episodes,
         wall_s: started.elapsed().as_secs_f64(),
-        simulated_s,
+        simulated_s: simulated.iter().map(|s| s.0).sum(),
+        cpu_s: simulated.iter().map(|s| s.1).sum(),
     })
 }

@@ -215,6 +215,9 @@ enum Command {
         /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu].
         #[arg(long, value_name = "FMU")]
         fmu: Option<PathBuf>,
+        /// The plant FMU [default: target/fmu/OncillaPlant.fmu].
+        #[arg(long, value_name = "FMU")]
+        plant_fmu: Option<PathBuf>,
     },
 }
 
@@ -453,7 +456,8 @@ fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             world,
             rounds,
             fmu,
-        }) => bench(episodes, seconds, &world, rounds, fmu),
+            plant_fmu,
+        }) => bench(episodes, seconds, &world, rounds, fmu, plant_fmu),
         None if cli.pso => train(cli.train),
         None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, validate, generalize, reproduce, bench); see --help"),
     }
@@ -866,6 +870,7 @@ fn bench(
     world: &World,
     rounds: usize,
     fmu: Option<PathBuf>,
+    plant_fmu: Option<PathBuf>,
 ) -> anyhow::Result<ExitCode> {
     use orchestrator::bench::{bench_params, run, BenchResult};
     let mut cfg = RunConfig::preset(Experiment::Flat, Sensor::Gyro);
@@ -874,12 +879,17 @@ fn bench(
     let native = CosimBackend::native();
     let default = PathBuf::from(DEFAULT_FMU_PATH);
     let fmu_backend = CosimBackend::with_fmu(fmu.as_deref().unwrap_or(&default))?;
+    let plant_default = PathBuf::from(orchestrator::cosim::plant_fmu::DEFAULT_PLANT_FMU_PATH);
+    let both_fmus = CosimBackend::with_fmu(fmu.as_deref().unwrap_or(&default))?
+        .with_plant_fmu(plant_fmu.as_deref().unwrap_or(&plant_default))?;
     let params = bench_params(&native, &cfg);
-    let cases: [(&str, &CosimBackend, usize); 4] = [
+    let cases: [(&str, &CosimBackend, usize); 6] = [
         ("native", &native, 1),
         ("fmu", &fmu_backend, 1),
         ("native", &native, 2),
         ("fmu", &fmu_backend, 2),
+        ("fmu+plant", &both_fmus, 1),
+        ("fmu+plant", &both_fmus, 2),
     ];
     println!(
         "{episodes} episodes of {seconds} s in {world} per case, fastest of {} round(s); {} cores",
@@ -900,12 +910,13 @@ fn bench(
         .into_iter()
         .map(|b| b.expect("one round at least"))
         .collect();
-    println!("controller  workers  episodes/s  simulated s / wall s");
+    println!("controller  workers  episodes/s  simulated s / wall s  CPU ms / simulated s   (fmu+plant: the plant FMU too)");
     for ((name, _, workers), r) in cases.iter().zip(&best) {
         println!(
-            "{name:<10}  {workers:>7}  {:>10.2}  {:>20.1}",
+            "{name:<10}  {workers:>7}  {:>10.2}  {:>20.1}  {:>20.2}",
             r.episodes_per_s(),
-            r.realtime_factor()
+            r.realtime_factor(),
+            r.cpu_ms_per_simulated_s()
         );
     }
     let overhead = |fmu: &BenchResult, nat: &BenchResult| 100.0 * (fmu.wall_s / nat.wall_s - 1.0);
@@ -913,6 +924,16 @@ fn bench(
         "FMU overhead over native: {:+.1}% (1 worker), {:+.1}% (2 workers)   [target <= 5%]",
         overhead(&best[1], &best[0]),
         overhead(&best[3], &best[2])
+    );
+    let cpu_overhead = |a: &BenchResult, b: &BenchResult| {
+        100.0 * (a.cpu_ms_per_simulated_s() / b.cpu_ms_per_simulated_s() - 1.0)
+    };
+    println!(
+        "plant FMU over in-process plant: {:+.1}% wall, {:+.1}% CPU (1 worker); {:+.1}% wall, {:+.1}% CPU (2 workers)   [target <= 5%]",
+        overhead(&best[4], &best[1]),
+        cpu_overhead(&best[4], &best[1]),
+        overhead(&best[5], &best[3]),
+        cpu_overhead(&best[5], &best[3])
     );
     println!(
         "2 workers / 1 worker:     {:.2}x (native), {:.2}x (FMU)           [target >= 1.8x]",
