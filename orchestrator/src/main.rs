@@ -562,7 +562,7 @@ fn run_with_csv(
     params: &[f64],
     args: &EvaluateArgs,
     spec: &EpisodeSpec,
-    mut track: Option<&mut TrackRecorder>,
+    track: Option<&mut TrackRecorder>,
 ) -> anyhow::Result<orchestrator::episode::EpisodeOutcome> {
     let csv = args.csv.as_deref();
     let mut writer = match csv {
@@ -583,7 +583,7 @@ fn run_with_csv(
             }
         }
     };
-    let outcome = match track.as_deref_mut() {
+    let outcome = match track {
         // only the replay reads the plant's bodies (and so needs the in-process plant)
         Some(t) => runner.run_inspected(params, &args.world, spec, &mut |plant, o| {
             t.record(plant, o);
