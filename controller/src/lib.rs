@@ -58,3 +58,21 @@ pub const LEG_JOINTS: [(&str, Option<&str>, &str); 3] = [
         "hip abduction target, positive = outward",
     ),
 ];
+
+/// The 12 joint targets in order: index, variable name (`LF.hip`, from [`Leg::name`] and
+/// [`LEG_JOINTS`]), unit, meaning.
+pub fn joint_targets() -> impl Iterator<Item = (usize, String, Option<&'static str>, String)> {
+    Leg::ALL.into_iter().flat_map(|leg| {
+        LEG_JOINTS
+            .iter()
+            .enumerate()
+            .map(move |(j, (joint, unit, what))| {
+                (
+                    3 * leg.index() + j,
+                    format!("{}.{joint}", leg.name()),
+                    *unit,
+                    format!("{} {what}", leg.name()),
+                )
+            })
+    })
+}

@@ -479,30 +479,43 @@ pub unsafe fn do_step<M: Model>(
     }
 }
 
+/// A status function that answers one status kind, `wanted`, with `read`.
+unsafe fn status<M: Model, T>(
+    c: Fmi2Component,
+    func: &'static str,
+    (kind, wanted, why): (c_int, c_int, &'static str),
+    value: *mut T,
+    read: fn(&Instance<M>) -> T,
+) -> Fmi2Status {
+    // SAFETY: FMI contract (module docs).
+    unsafe {
+        with_instance::<M>(c, func, |i| {
+            i.require_mode(func, STATUS_MODES)?;
+            if kind != wanted {
+                return Err(FmiError::Unsupported { func, why });
+            }
+            if value.is_null() {
+                return Err(FmiError::NullPointer("value"));
+            }
+            *value = read(i);
+            Ok(Fmi2Status::Ok)
+        })
+    }
+}
+
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` only.
 pub unsafe fn get_real_status<M: Model>(
     c: Fmi2Component,
     kind: c_int,
     value: *mut Fmi2Real,
 ) -> Fmi2Status {
-    const FUNC: &str = "fmi2GetRealStatus";
+    let only = (
+        kind,
+        status_kind::LAST_SUCCESSFUL_TIME,
+        "only fmi2LastSuccessfulTime is available",
+    );
     // SAFETY: FMI contract (module docs).
-    unsafe {
-        with_instance::<M>(c, FUNC, |i| {
-            i.require_mode(FUNC, STATUS_MODES)?;
-            if kind != status_kind::LAST_SUCCESSFUL_TIME {
-                return Err(FmiError::Unsupported {
-                    func: FUNC,
-                    why: "only fmi2LastSuccessfulTime is available",
-                });
-            }
-            if value.is_null() {
-                return Err(FmiError::NullPointer("value"));
-            }
-            *value = i.time();
-            Ok(Fmi2Status::Ok)
-        })
-    }
+    unsafe { status::<M, _>(c, "fmi2GetRealStatus", only, value, Instance::time) }
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` only (the model says whether it wants to end).
@@ -511,28 +524,20 @@ pub unsafe fn get_boolean_status<M: Model>(
     kind: c_int,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    const FUNC: &str = "fmi2GetBooleanStatus";
+    let only = (
+        kind,
+        status_kind::TERMINATED,
+        "only fmi2Terminated is available",
+    );
+    let read = |i: &Instance<M>| {
+        if i.terminated() {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        }
+    };
     // SAFETY: FMI contract (module docs).
-    unsafe {
-        with_instance::<M>(c, FUNC, |i| {
-            i.require_mode(FUNC, STATUS_MODES)?;
-            if kind != status_kind::TERMINATED {
-                return Err(FmiError::Unsupported {
-                    func: FUNC,
-                    why: "only fmi2Terminated is available",
-                });
-            }
-            if value.is_null() {
-                return Err(FmiError::NullPointer("value"));
-            }
-            *value = if i.terminated() {
-                FMI2_TRUE
-            } else {
-                FMI2_FALSE
-            };
-            Ok(Fmi2Status::Ok)
-        })
-    }
+    unsafe { status::<M, _>(c, "fmi2GetBooleanStatus", only, value, read) }
 }
 
 /// Reads a Real [`Value`] (the getters' `put` for `fmi2GetReal`).

@@ -84,3 +84,13 @@ pub fn write_fmu(out: &Path, contents: &FmuContents) -> Result<(), PackageError>
     zip.finish().map_err(zip_err)?;
     std::fs::rename(&tmp, out).map_err(io("move the FMU to", out))
 }
+
+/// Where a model's shared library is when its packager is not told: `file` in the folder of the
+/// running program (cargo builds both into `target/<profile>/`).
+pub fn library_next_to_program(file: &str) -> std::io::Result<std::path::PathBuf> {
+    let exe = std::env::current_exe()?;
+    let dir = exe
+        .parent()
+        .ok_or_else(|| std::io::Error::other("the program has no folder"))?;
+    Ok(dir.join(file))
+}

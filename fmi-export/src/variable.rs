@@ -213,3 +213,25 @@ pub fn guid_of(fingerprint: u128) -> String {
         &h[20..32]
     )
 }
+
+/// The accessors of a settable model field, for a table row: `field!(Real, params.dt)` reads
+/// and writes `model.params.dt`; `field!(Real, params.start[])` element [`Variable::index`] of
+/// an array; `field!(Integer, params.iterations, 1, 1000)` an Integer with its range.
+#[macro_export]
+macro_rules! field {
+    (Integer, $($f:ident).+ [], $lo:expr, $hi:expr) => {
+        $crate::Access::Integer { get: |m, i| m.$($f).+[i], set: Some(|m, i, v| m.$($f).+[i] = v), range: Some(($lo, $hi)) }
+    };
+    (Integer, $($f:ident).+ [], any) => {
+        $crate::Access::Integer { get: |m, i| m.$($f).+[i], set: Some(|m, i, v| m.$($f).+[i] = v), range: None }
+    };
+    (Integer, $($f:ident).+, $lo:expr, $hi:expr) => {
+        $crate::Access::Integer { get: |m, _| m.$($f).+, set: Some(|m, _, v| m.$($f).+ = v), range: Some(($lo, $hi)) }
+    };
+    ($kind:ident, $($f:ident).+ []) => {
+        $crate::Access::$kind { get: |m, i| m.$($f).+[i], set: Some(|m, i, v| m.$($f).+[i] = v) }
+    };
+    ($kind:ident, $($f:ident).+) => {
+        $crate::Access::$kind { get: |m, _| m.$($f).+, set: Some(|m, _, v| m.$($f).+ = v) }
+    };
+}

@@ -9,9 +9,11 @@
 
 use crate::model::{ControllerModel, MODEL_IDENTIFIER};
 use controller::cpg::{FEEDBACK_LEN, FEEDBACK_NAMES, FEEDBACK_PER_LEG};
-use controller::{ControllerConfig, Gains, GaitPattern, InputSet, Leg, NetworkConfig, LEG_JOINTS};
+use controller::{
+    joint_targets, ControllerConfig, Gains, GaitPattern, InputSet, Leg, NetworkConfig,
+};
 use fmi_export::variable::{guid_of, structure_fingerprint};
-use fmi_export::Access;
+use fmi_export::{field, Access};
 pub use fmi_export::{Causality, Kind};
 use thiserror::Error;
 
@@ -191,11 +193,6 @@ struct Table {
 /// The accessors of the controller model.
 type A = Access<ControllerModel>;
 
-type Real = (
-    fn(&ControllerModel, usize) -> f64,
-    fn(&mut ControllerModel, usize, f64),
-);
-
 impl Table {
     fn push(&mut self, v: Variable) {
         self.rows.push(v);
@@ -206,15 +203,11 @@ impl Table {
         name: String,
         unit: Option<&'static str>,
         description: String,
-        (get, set): Real,
+        access: A,
         index: usize,
     ) {
         let k = self.reals;
         self.reals += 1;
-        let access = A::Real {
-            get,
-            set: Some(set),
-        };
         self.push(Variable::new(
             name,
             Causality::Parameter,
@@ -247,19 +240,16 @@ fn outputs(t: &mut Table) {
         get: |m, i| m.outputs.targets[i],
         set: None,
     };
-    for leg in Leg::ALL {
-        for (j, (joint, unit, what)) in LEG_JOINTS.iter().enumerate() {
-            let i = 3 * leg.index() + j;
-            t.push(Variable::new(
-                format!("{}.{joint}", leg.name()),
-                Causality::Output,
-                *unit,
-                format!("{} {what}", leg.name()),
-                target,
-                i,
-                Slot::Target(i),
-            ));
-        }
+    for (i, name, unit, what) in joint_targets() {
+        t.push(Variable::new(
+            name,
+            Causality::Output,
+            unit,
+            what,
+            target,
+            i,
+            Slot::Target(i),
+        ));
     }
     let phase = A::Real {
         get: |m, i| m.outputs.phases[i],
@@ -371,51 +361,36 @@ fn discrete_parameters(t: &mut Table) {
 }
 
 fn gait_parameters(t: &mut Table) {
-    let scalars: [(&str, Option<&'static str>, &str, Real); 5] = [
+    let scalars: [(&str, Option<&'static str>, &str, A); 5] = [
         (
             "gait.frequency_hz",
             Some("Hz"),
             "oscillation frequency (Eq. 2: omega = 2 pi f)",
-            (
-                |m, _| m.params.cfg.gait.frequency_hz,
-                |m, _, v| m.params.cfg.gait.frequency_hz = v,
-            ),
+            field!(Real, params.cfg.gait.frequency_hz),
         ),
         (
             "gait.duty",
             None,
             "virtual duty factor d of the phase filter (Eq. 3), fraction of the cycle in stance",
-            (
-                |m, _| m.params.cfg.gait.duty,
-                |m, _, v| m.params.cfg.gait.duty = v,
-            ),
+            field!(Real, params.cfg.gait.duty),
         ),
         (
             "gait.hip_amplitude",
             Some("rad"),
             "hip amplitude, mu_h = amplitude^2 (Eq. 1)",
-            (
-                |m, _| m.params.cfg.gait.hip_amplitude,
-                |m, _, v| m.params.cfg.gait.hip_amplitude = v,
-            ),
+            field!(Real, params.cfg.gait.hip_amplitude),
         ),
         (
             "gait.knee_stance_amplitude",
             None,
             "knee stance peak amplitude (unitless flexion), mu_k1 = amplitude^2 (Eq. 4)",
-            (
-                |m, _| m.params.cfg.gait.knee_stance_amplitude,
-                |m, _, v| m.params.cfg.gait.knee_stance_amplitude = v,
-            ),
+            field!(Real, params.cfg.gait.knee_stance_amplitude),
         ),
         (
             "gait.knee_swing_amplitude",
             None,
             "knee swing peak amplitude (unitless flexion), mu_k2 = amplitude^2 (Eq. 5)",
-            (
-                |m, _| m.params.cfg.gait.knee_swing_amplitude,
-                |m, _, v| m.params.cfg.gait.knee_swing_amplitude = v,
-            ),
+            field!(Real, params.cfg.gait.knee_swing_amplitude),
         ),
     ];
     for (name, unit, description, access) in scalars {
@@ -427,10 +402,7 @@ fn gait_parameters(t: &mut Table) {
             format!("gait.hip_offset[{}]", i + 1),
             Some("rad"),
             format!("hip offset o_h of {} (positive = protraction)", leg.name()),
-            (
-                |m, i| m.params.cfg.gait.hip_offset[i],
-                |m, i, v| m.params.cfg.gait.hip_offset[i] = v,
-            ),
+            field!(Real, params.cfg.gait.hip_offset[]),
             i,
         );
     }
@@ -440,10 +412,7 @@ fn gait_parameters(t: &mut Table) {
             format!("gait.knee_offset[{}]", i + 1),
             None,
             format!("knee offset o_k of {} (unitless flexion)", leg.name()),
-            (
-                |m, i| m.params.cfg.gait.knee_offset[i],
-                |m, i, v| m.params.cfg.gait.knee_offset[i] = v,
-            ),
+            field!(Real, params.cfg.gait.knee_offset[]),
             i,
         );
     }
@@ -451,10 +420,7 @@ fn gait_parameters(t: &mut Table) {
         "gait.psi_hk".into(),
         Some("rad"),
         "phase shift between hip and knee: phi_k = phi_L + psi_hk".into(),
-        (
-            |m, _| m.params.cfg.gait.psi_hk,
-            |m, _, v| m.params.cfg.gait.psi_hk = v,
-        ),
+        field!(Real, params.cfg.gait.psi_hk),
         0,
     );
 }
@@ -469,14 +435,14 @@ fn gain_parameters(t: &mut Table) {
         "scale kappa_o of the offset feedback (Eq. 13, 16, 18)",
         "slope lambda of the neuron sigmoid 2/(1+exp(-lambda x))-1",
     ];
-    let access: Real = (
-        |m, k| m.params.cfg.gains.to_array()[k],
-        |m, k, v| {
+    let access = A::Real {
+        get: |m, k| m.params.cfg.gains.to_array()[k],
+        set: Some(|m, k, v| {
             let mut a = m.params.cfg.gains.to_array();
             a[k] = v;
             m.params.cfg.gains = Gains::from_array(a);
-        },
-    );
+        }),
+    };
     for k in 0..Gains::NAMES.len() {
         t.real_param(
             format!("gains.{}", Gains::NAMES[k]),
@@ -489,10 +455,7 @@ fn gain_parameters(t: &mut Table) {
 }
 
 fn weight_parameters(t: &mut Table) {
-    let access: Real = (
-        |m, k| m.params.cfg.weights[k],
-        |m, k, v| m.params.cfg.weights[k] = v,
-    );
+    let access: A = field!(Real, params.cfg.weights[]);
     let inputs = input_names();
     for h in 0..FMU_HIDDEN {
         for (i, input) in inputs.iter().enumerate() {

@@ -20,16 +20,7 @@ use support::{read, train_in, TempDir};
 
 /// The FMU `make fmu` packages, found from this crate's directory (the workspace's target/).
 fn packaged_fmu() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    let path = target.join("fmu/CpgFeedbackController.fmu");
-    assert!(
-        path.is_file(),
-        "{} is missing: run make fmu (make test does it first)",
-        path.display()
-    );
-    path
+    support::packaged("CpgFeedbackController.fmu")
 }
 
 /// A gyro network of 4 hidden neurons, short episodes, noise and a random start.

@@ -7,8 +7,6 @@
 
 mod support;
 
-use std::path::{Path, PathBuf};
-
 use orchestrator::config::{Experiment, RunConfig, Sensor};
 use orchestrator::cosim::CosimBackend;
 use orchestrator::episode::{Backend, EpisodeSpec};
@@ -23,23 +21,9 @@ fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
     ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// The plant FMU `make fmu` packages.
-fn packaged_plant_fmu() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
-    let path = target.join("fmu/OncillaPlant.fmu");
-    assert!(
-        path.is_file(),
-        "{} is missing: run make fmu (make test does it first)",
-        path.display()
-    );
-    path
-}
-
 fn with_plant_fmu() -> CosimBackend {
     CosimBackend::native()
-        .with_plant_fmu(&packaged_plant_fmu())
+        .with_plant_fmu(&support::packaged("OncillaPlant.fmu"))
         .unwrap()
 }
 

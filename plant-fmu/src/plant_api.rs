@@ -43,18 +43,6 @@ pub struct PlantParams {
     pub flow_noise: f64,
 }
 
-/// Height-map fields of [`PlantParams::heightmap`], in order.
-pub const HEIGHTMAP_FIELDS: [&str; 6] = [
-    "h_max",
-    "length",
-    "width",
-    "x_start",
-    "flat_until",
-    "finish",
-];
-/// Slope fields of [`PlantParams::slope`], in order.
-pub const SLOPE_FIELDS: [&str; 4] = ["angle", "run_up", "length", "finish"];
-
 fn split_seed(seed: u64) -> [i32; 2] {
     [seed as u32 as i32, (seed >> 32) as u32 as i32]
 }

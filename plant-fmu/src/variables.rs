@@ -4,9 +4,9 @@
 //! Each row reads and writes its value in the [`PlantModel`].
 
 use crate::model::PlantModel;
-use crate::plant_api::{FALL_REASONS, HEIGHTMAP_FIELDS, SLOPE_FIELDS, STATUS_CODES};
-use controller::{InputSet, Leg, LEG_JOINTS};
-use fmi_export::{Access, Causality};
+use crate::plant_api::{FALL_REASONS, STATUS_CODES};
+use controller::{joint_targets, InputSet, Leg};
+use fmi_export::{field, Access, Causality};
 
 /// One row of the plant's table.
 pub type Variable = fmi_export::Variable<PlantModel>;
@@ -71,23 +71,17 @@ fn targets(t: &mut Vec<Variable>) {
         get: |m, i| m.targets[i],
         set: Some(|m, i, v| m.targets[i] = v),
     };
-    for leg in Leg::ALL {
-        for (j, (joint, unit, what)) in LEG_JOINTS.iter().enumerate() {
-            let i = 3 * leg.index() + j;
-            let description = format!(
-                "{} {what} (held over each step; clamped to the joint's range)",
-                leg.name()
-            );
-            t.push(Variable::new(
-                format!("{}.{joint}", leg.name()),
-                Causality::Input,
-                *unit,
-                description,
-                access,
-                i,
-                Role::Target(i),
-            ));
-        }
+    for (i, name, unit, what) in joint_targets() {
+        let description = format!("{what} (held over each step; clamped to the joint's range)");
+        t.push(Variable::new(
+            name,
+            Causality::Input,
+            unit,
+            description,
+            access,
+            i,
+            Role::Target(i),
+        ));
     }
 }
 
@@ -182,20 +176,15 @@ fn observations(t: &mut Vec<Variable>) {
         get: |m, i| m.outputs().joints[i],
         set: None,
     };
-    for leg in Leg::ALL {
-        for (j, (name, unit, _)) in LEG_JOINTS.iter().enumerate() {
-            let i = 3 * leg.index() + j;
-            out(
-                t,
-                format!("measured.{}.{name}", leg.name()),
-                *unit,
-                format!(
-                    "{} {name} joint as measured, in its target's convention",
-                    leg.name()
-                ),
-                (joint, i, Role::Joint(i)),
-            );
-        }
+    for (i, name, unit, _) in joint_targets() {
+        let description = format!("{name} joint as measured, in its target's convention");
+        out(
+            t,
+            format!("measured.{name}"),
+            unit,
+            description,
+            (joint, i, Role::Joint(i)),
+        );
     }
     let contact = A::Boolean {
         get: |m, i| m.outputs().contacts[i],
@@ -310,199 +299,47 @@ fn parameter(
     ));
 }
 
+/// A parameter row: name, unit, description, accessors, index.
+type Row = (&'static str, Option<&'static str>, &'static str, A, usize);
+
 fn world_parameters(t: &mut Vec<Variable>) {
-    parameter(t, "terrain.kind", None, "the world: 0 flat, 1 slope (flat run-up, descending slope, flat run-out, finish line), 2 height map (10 cm grid of random heights)", A::Integer { get: |m, _| m.params.terrain_kind, set: Some(|m, _, v| m.params.terrain_kind = v), range: Some((0, 2)) }, 0);
-    let slope = A::Real {
-        get: |m, i| m.params.slope[i],
-        set: Some(|m, i, v| m.params.slope[i] = v),
-    };
-    let slope_text = [
-        (Some("rad"), "slope angle, > 0 going down in +x"),
-        (
-            Some("m"),
-            "x where the slope starts (the robot starts at x = start.x)",
-        ),
-        (Some("m"), "horizontal length of the slope"),
-        (
-            Some("m"),
-            "x of the finish line (status becomes finished there)",
-        ),
+    let rows: [Row; 16] = [
+        ("terrain.kind", None, "the world: 0 flat, 1 slope (flat run-up, descending slope, flat run-out, finish line), 2 height map (10 cm grid of random heights)", field!(Integer, params.terrain_kind, 0, 2), 0),
+        ("terrain.slope.angle", Some("rad"), "slope angle, > 0 going down in +x", field!(Real, params.slope[]), 0),
+        ("terrain.slope.run_up", Some("m"), "x where the slope starts (the robot starts at x = start.x)", field!(Real, params.slope[]), 1),
+        ("terrain.slope.length", Some("m"), "horizontal length of the slope", field!(Real, params.slope[]), 2),
+        ("terrain.slope.finish", Some("m"), "x of the finish line (status becomes finished there)", field!(Real, params.slope[]), 3),
+        ("terrain.heightmap.h_max", Some("m"), "largest height of the random grid (paper: 0.04-0.06)", field!(Real, params.heightmap[]), 0),
+        ("terrain.heightmap.length", Some("m"), "extent of the grid in x, from x_start", field!(Real, params.heightmap[]), 1),
+        ("terrain.heightmap.width", Some("m"), "extent of the grid in y, centred on y = 0", field!(Real, params.heightmap[]), 2),
+        ("terrain.heightmap.x_start", Some("m"), "x where the grid starts (<= 0, behind the robot)", field!(Real, params.heightmap[]), 3),
+        ("terrain.heightmap.flat_until", Some("m"), "grid nodes with x below this stay at 0 (flat start zone)", field!(Real, params.heightmap[]), 4),
+        ("terrain.heightmap.finish", Some("m"), "x of a finish line; 0 = none", field!(Real, params.heightmap[]), 5),
+        ("terrain.heightmap.seed", None, "seed of the random heights, low 32 bits (as a signed Integer)", field!(Integer, params.heightmap_seed[], any), 0),
+        ("terrain.heightmap.seed_high", None, "seed of the random heights, high 32 bits (FMI 2.0 Integers are 32-bit)", field!(Integer, params.heightmap_seed[], any), 1),
+        ("start.x", Some("m"), "start position of the trunk centre in x", field!(Real, params.start[]), 0),
+        ("start.y", Some("m"), "start position in y", field!(Real, params.start[]), 1),
+        ("start.yaw", Some("rad"), "start heading about +z", field!(Real, params.start[]), 2),
     ];
-    for (i, field) in SLOPE_FIELDS.iter().enumerate() {
-        parameter(
-            t,
-            &format!("terrain.slope.{field}"),
-            slope_text[i].0,
-            slope_text[i].1,
-            slope,
-            i,
-        );
-    }
-    let hm = A::Real {
-        get: |m, i| m.params.heightmap[i],
-        set: Some(|m, i, v| m.params.heightmap[i] = v),
-    };
-    let hm_text = [
-        "largest height of the random grid (paper: 0.04-0.06)",
-        "extent of the grid in x, from x_start",
-        "extent of the grid in y, centred on y = 0",
-        "x where the grid starts (<= 0, behind the robot)",
-        "grid nodes with x below this stay at 0 (flat start zone)",
-        "x of a finish line; 0 = none",
-    ];
-    for (i, field) in HEIGHTMAP_FIELDS.iter().enumerate() {
-        parameter(
-            t,
-            &format!("terrain.heightmap.{field}"),
-            Some("m"),
-            hm_text[i],
-            hm,
-            i,
-        );
-    }
-    let seed = A::Integer {
-        get: |m, i| m.params.heightmap_seed[i],
-        set: Some(|m, i, v| m.params.heightmap_seed[i] = v),
-        range: None,
-    };
-    parameter(
-        t,
-        "terrain.heightmap.seed",
-        None,
-        "seed of the random heights, low 32 bits (as a signed Integer)",
-        seed,
-        0,
-    );
-    parameter(
-        t,
-        "terrain.heightmap.seed_high",
-        None,
-        "seed of the random heights, high 32 bits (FMI 2.0 Integers are 32-bit)",
-        seed,
-        1,
-    );
-    let start = A::Real {
-        get: |m, i| m.params.start[i],
-        set: Some(|m, i, v| m.params.start[i] = v),
-    };
-    let start_text = [
-        (
-            "start.x",
-            Some("m"),
-            "start position of the trunk centre in x",
-        ),
-        ("start.y", Some("m"), "start position in y"),
-        ("start.yaw", Some("rad"), "start heading about +z"),
-        (
-            "start.height",
-            Some("m"),
-            "extra height above the standing pose at the start",
-        ),
-    ];
-    for (i, (name, unit, what)) in start_text.into_iter().enumerate() {
-        parameter(t, name, unit, what, start, i);
+    for (name, unit, description, access, index) in rows {
+        parameter(t, name, unit, description, access, index);
     }
 }
 
 fn simulation_parameters(t: &mut Vec<Variable>) {
-    parameter(
-        t,
-        "physics.dt",
-        Some("s"),
-        "physics step; each communication step is rounded to whole physics steps",
-        A::Real {
-            get: |m, _| m.params.dt,
-            set: Some(|m, _, v| m.params.dt = v),
-        },
-        0,
-    );
-    parameter(
-        t,
-        "physics.iterations",
-        None,
-        "QuickStep (PGS) iterations per physics step",
-        A::Integer {
-            get: |m, _| m.params.iterations,
-            set: Some(|m, _, v| m.params.iterations = v),
-            range: Some((1, 1000)),
-        },
-        0,
-    );
-    let seed = A::Integer {
-        get: |m, i| m.params.seed[i],
-        set: Some(|m, i, v| m.params.seed[i] = v),
-        range: None,
-    };
-    parameter(
-        t,
-        "physics.seed",
-        None,
-        "seed of the solver's row shuffle, the sensor noise and the camera texture, low 32 bits",
-        seed,
-        0,
-    );
-    parameter(
-        t,
-        "physics.seed_high",
-        None,
-        "that seed's high 32 bits (FMI 2.0 Integers are 32-bit)",
-        seed,
-        1,
-    );
-    parameter(
-        t,
-        "sensors.gyro_noise",
-        Some("rad/s"),
-        "gyro noise: standard deviation of white Gaussian noise per axis",
-        A::Real {
-            get: |m, _| m.params.gyro_noise,
-            set: Some(|m, _, v| m.params.gyro_noise = v),
-        },
-        0,
-    );
-    parameter(
-        t,
-        "camera.on",
-        None,
-        "the trunk camera renders the textured terrain and gives the optical flow outputs",
-        A::Boolean {
-            get: |m, _| m.params.camera_on,
-            set: Some(|m, _, v| m.params.camera_on = v),
-        },
-        0,
-    );
-    parameter(
-        t,
-        "camera.rate_hz",
-        Some("Hz"),
-        "camera frame rate in simulated time",
-        A::Real {
-            get: |m, _| m.params.camera_rate_hz,
-            set: Some(|m, _, v| m.params.camera_rate_hz = v),
-        },
-        0,
-    );
-    parameter(
-        t,
-        "camera.parts",
-        None,
-        "image parts the flow is averaged over (1 or 4; flow[p] of the others stays 0)",
-        A::Integer {
-            get: |m, _| m.params.camera_parts,
-            set: Some(|m, _, v| m.params.camera_parts = v),
-            range: Some((1, 4)),
-        },
-        0,
-    );
-    parameter(
-        t,
-        "camera.flow_noise",
-        None,
-        "standard deviation of the noise on each flow value, pixels per frame",
-        A::Real {
-            get: |m, _| m.params.flow_noise,
-            set: Some(|m, _, v| m.params.flow_noise = v),
-        },
-        0,
-    );
+    let rows: [Row; 10] = [
+        ("start.height", Some("m"), "extra height above the standing pose at the start", field!(Real, params.start[]), 3),
+        ("physics.dt", Some("s"), "physics step; each communication step is rounded to whole physics steps", field!(Real, params.dt), 0),
+        ("physics.iterations", None, "QuickStep (PGS) iterations per physics step", field!(Integer, params.iterations, 1, 1000), 0),
+        ("physics.seed", None, "seed of the solver's row shuffle, the sensor noise and the camera texture, low 32 bits", field!(Integer, params.seed[], any), 0),
+        ("physics.seed_high", None, "that seed's high 32 bits (FMI 2.0 Integers are 32-bit)", field!(Integer, params.seed[], any), 1),
+        ("sensors.gyro_noise", Some("rad/s"), "gyro noise: standard deviation of white Gaussian noise per axis", field!(Real, params.gyro_noise), 0),
+        ("camera.on", None, "the trunk camera renders the textured terrain and gives the optical flow outputs", field!(Boolean, params.camera_on), 0),
+        ("camera.rate_hz", Some("Hz"), "camera frame rate in simulated time", field!(Real, params.camera_rate_hz), 0),
+        ("camera.parts", None, "image parts the flow is averaged over (1 or 4; flow[p] of the others stays 0)", field!(Integer, params.camera_parts, 1, 4), 0),
+        ("camera.flow_noise", None, "standard deviation of the noise on each flow value, pixels per frame", field!(Real, params.flow_noise), 0),
+    ];
+    for (name, unit, description, access, index) in rows {
+        parameter(t, name, unit, description, access, index);
+    }
 }

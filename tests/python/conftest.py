@@ -178,6 +178,27 @@ def slave(model_description, unzipdir):
     s.freeInstance()
 
 
+def in_threads(work, n):
+    """work(k) for k < n, each in its own thread at once; their results, in order."""
+    import threading
+
+    results, errors = [None] * n, []
+
+    def run(k):
+        try:
+            results[k] = work(k)
+        except Exception as e:  # pragma: no cover - reported below
+            errors.append(e)
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(n)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors, errors
+    return results
+
+
 def initialized(s, start=0.0, stop=None):
     s.setupExperiment(startTime=start, stopTime=stop)
     s.enterInitializationMode()

@@ -1,10 +1,8 @@
 """Many instances in parallel threads; FMU state get/set/serialize round trips."""
 
-import threading
-
 import numpy as np
 
-from conftest import Log, initialized, make_slave
+from conftest import Log, in_threads, initialized, make_slave
 
 STEP = 0.006
 
@@ -47,21 +45,7 @@ def test_sixteen_threads_equal_sixteen_serial_runs(model_description, unzipdir, 
         serial.append(drive(s, vr, k))
         s.freeInstance()
     slaves = [new_instance(model_description, unzipdir, vr, k) for k in range(n)]
-    parallel = [None] * n
-    errors = []
-
-    def work(k):
-        try:
-            parallel[k] = drive(slaves[k][0], vr, k)
-        except Exception as e:  # pragma: no cover - reported below
-            errors.append(e)
-
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(n)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert not errors, errors
+    parallel = in_threads(lambda k: drive(slaves[k][0], vr, k), n)
     for k in range(n):
         assert np.array_equal(serial[k], parallel[k]), f"instance {k} differs"
         slaves[k][0].freeInstance()

@@ -3,14 +3,12 @@ name, instances in threads equal serial runs bit for bit, reset starts over, and
 sequences never crash it nor give a non-finite output after an accepted step."""
 
 import math
-import threading
 import xml.etree.ElementTree as ET
 import zipfile
 
 import numpy as np
-import pytest
 
-from conftest import Log, initialized, make_slave
+from conftest import Log, in_threads, initialized, make_slave
 
 STEP = 0.006
 LEGS = ["LF", "RF", "LH", "RH"]
@@ -84,21 +82,7 @@ def test_instances_in_threads_equal_serial_runs(plant):
         serial.append(drive(s, plant.vr, k))
         s.freeInstance()
     slaves = [new_plant(plant, f"q{k}", k) for k in range(n)]
-    parallel = [None] * n
-    errors = []
-
-    def work(k):
-        try:
-            parallel[k] = drive(slaves[k], plant.vr, k)
-        except Exception as e:  # pragma: no cover - reported below
-            errors.append(e)
-
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(n)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert not errors, errors
+    parallel = in_threads(lambda k: drive(slaves[k], plant.vr, k), n)
     for k in range(n):
         assert np.array_equal(serial[k], parallel[k]), f"instance {k} differs"
         slaves[k].freeInstance()

@@ -44,10 +44,7 @@ fn main() -> Result<()> {
     }
     let binary = match args.binary {
         Some(b) => b,
-        None => std::env::current_exe()?
-            .parent()
-            .context("the program has no folder")?
-            .join("libcpg_feedback_controller.so"),
+        None => fmi_export::package::library_next_to_program("libcpg_feedback_controller.so")?,
     };
     write_fmu(&args.out, &binary, &config)?;
     println!("wrote {}", args.out.display());

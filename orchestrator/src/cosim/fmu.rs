@@ -209,7 +209,6 @@ impl ControllerFmu {
 /// Looks up every variable of the fmu crate's table by name in the FMU's model description and
 /// checks its type and causality.
 fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> {
-    let md = import.model_description();
     let table = variables(&ControllerConfig::paper_open_loop())
         .expect("the paper's open-loop configuration fits the FMU");
     let mut refs = References {
@@ -223,42 +222,13 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
     };
     let mut reals = Vec::new();
     for v in &table {
-        let bad = |problem: String| FmuError::Variable {
-            path: path.to_path_buf(),
-            name: v.name.clone(),
-            problem,
-        };
-        let found = md
-            .model_variables
-            .variables
-            .iter()
-            .find(|s| s.name == v.name)
-            .ok_or_else(|| bad("is not in its modelDescription.xml".into()))?;
-        let kind = match found.elem {
-            ScalarVariableElement::Real(_) => Some(Kind::Real),
-            ScalarVariableElement::Integer(_) => Some(Kind::Integer),
-            ScalarVariableElement::Boolean(_) => Some(Kind::Boolean),
-            _ => None,
-        };
-        if kind != Some(v.kind()) {
-            return Err(bad(format!(
-                "has type {:?}, expected {:?}",
-                found.elem,
-                v.kind()
-            )));
-        }
-        let causality = match v.causality {
-            Causality::Parameter => MdCausality::Parameter,
-            Causality::Input => MdCausality::Input,
-            Causality::Output => MdCausality::Output,
-        };
-        if found.causality != causality {
-            return Err(bad(format!(
-                "has causality {}, expected {causality}",
-                found.causality
-            )));
-        }
-        let vr = found.value_reference;
+        let vr = find_variable(import, &v.name, v.kind(), v.causality).map_err(|problem| {
+            FmuError::Variable {
+                path: path.to_path_buf(),
+                name: v.name.clone(),
+                problem,
+            }
+        })?;
         match v.role {
             Slot::Target(i) => refs.targets[i] = vr,
             Slot::Input(i) => refs.inputs[i] = vr,
@@ -273,6 +243,44 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
     reals.sort_by_key(|&(k, _)| k);
     refs.reals = reals.into_iter().map(|(_, vr)| vr).collect();
     Ok(refs)
+}
+
+/// The value reference of variable `name` in `import`'s model description, checked to have the
+/// base type and causality of the table row that names it; else what is wrong with it.
+pub(crate) fn find_variable(
+    import: &Fmi2Import,
+    name: &str,
+    kind: Kind,
+    causality: Causality,
+) -> Result<u32, String> {
+    let found = import
+        .model_description()
+        .model_variables
+        .variables
+        .iter()
+        .find(|s| s.name == name)
+        .ok_or_else(|| "is not in its modelDescription.xml".to_string())?;
+    let found_kind = match found.elem {
+        ScalarVariableElement::Real(_) => Some(Kind::Real),
+        ScalarVariableElement::Integer(_) => Some(Kind::Integer),
+        ScalarVariableElement::Boolean(_) => Some(Kind::Boolean),
+        _ => None,
+    };
+    if found_kind != Some(kind) {
+        return Err(format!("has type {:?}, expected {kind:?}", found.elem));
+    }
+    let causality = match causality {
+        Causality::Parameter => MdCausality::Parameter,
+        Causality::Input => MdCausality::Input,
+        Causality::Output => MdCausality::Output,
+    };
+    if found.causality != causality {
+        return Err(format!(
+            "has causality {}, expected {causality}",
+            found.causality
+        ));
+    }
+    Ok(found.value_reference)
 }
 
 /// One instance of the controller FMU, driven by the co-simulation loop.

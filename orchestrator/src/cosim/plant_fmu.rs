@@ -10,15 +10,15 @@ use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::{Causality as MdCausality, ScalarVariableElement};
 use fmi::traits::FmiImport;
-use fmi_export::{Causality, Kind, Value};
+use fmi_export::{Kind, Value};
 use oncilla_plant::model::parameter_values;
 use oncilla_plant::plant_api::{PlantParams, FLOW_VALUES};
 use oncilla_plant::variables::Role;
 use oncilla_plant::PlantModel;
 use physics_ode::{FallReason, Observation, PlantConfig, Status};
 
+use super::fmu::find_variable;
 use super::{episode_plant, LoopPlant};
 use crate::episode::EpisodeSpec;
 use crate::world::World;
@@ -149,33 +149,10 @@ impl PlantFmu {
 
 /// Finds every variable of the plant FMU crate's table in the model description by name.
 fn references(import: &Fmi2Import) -> Result<References, String> {
-    let md = import.model_description();
     let mut refs = References::default();
     for v in PlantModel::with_params(PlantParams::default()).table() {
-        let found = md
-            .model_variables
-            .variables
-            .iter()
-            .find(|s| s.name == v.name)
-            .ok_or_else(|| format!("variable `{}` is not in its modelDescription.xml", v.name))?;
-        let kind = match found.elem {
-            ScalarVariableElement::Real(_) => Some(Kind::Real),
-            ScalarVariableElement::Integer(_) => Some(Kind::Integer),
-            ScalarVariableElement::Boolean(_) => Some(Kind::Boolean),
-            _ => None,
-        };
-        let causality = match v.causality {
-            Causality::Parameter => MdCausality::Parameter,
-            Causality::Input => MdCausality::Input,
-            Causality::Output => MdCausality::Output,
-        };
-        if kind != Some(v.kind()) || found.causality != causality {
-            return Err(format!(
-                "variable `{}` has another type or causality than the plant FMU crate's",
-                v.name
-            ));
-        }
-        let vr = found.value_reference;
+        let vr = find_variable(import, &v.name, v.kind(), v.causality)
+            .map_err(|problem| format!("variable `{}` {problem}", v.name))?;
         match v.role {
             Role::Target(i) => refs.targets[i] = vr,
             Role::Sensor(i) => refs.sensors[i] = vr,

@@ -28,6 +28,21 @@ pub fn orchestrate(args: &[&str], cwd: &Path) -> (i32, String, String) {
     )
 }
 
+/// An FMU `make fmu` packages into the workspace's `target/fmu/`, found from this crate's
+/// directory.
+pub fn packaged(file: &str) -> PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
+    let path = target.join("fmu").join(file);
+    assert!(
+        path.is_file(),
+        "{} is missing: run make fmu (make test does it first)",
+        path.display()
+    );
+    path
+}
+
 /// A directory under the system's temp dir, removed on drop.
 pub struct TempDir(PathBuf);
 

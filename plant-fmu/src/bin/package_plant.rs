@@ -31,10 +31,7 @@ fn main() -> Result<()> {
     }
     let binary = match args.binary {
         Some(b) => b,
-        None => std::env::current_exe()?
-            .parent()
-            .context("the program has no folder")?
-            .join("liboncilla_plant_fmu.so"),
+        None => fmi_export::package::library_next_to_program("liboncilla_plant_fmu.so")?,
     };
     write_fmu(&args.out, &binary)?;
     println!("wrote {}", args.out.display());
