@@ -55,6 +55,11 @@ pub const UNITS: [(&str, &[(&str, i32)]); 7] = [
     ("Hz", &[("s", -1)]),
 ];
 
+/// A Real output read by `get`.
+fn output(get: fn(&PlantModel, usize) -> f64) -> A {
+    A::Real { get, set: None }
+}
+
 /// The rows: inputs, outputs, parameters.
 pub(crate) fn table() -> Vec<Variable> {
     let mut t = Vec::new();
@@ -86,14 +91,8 @@ fn targets(t: &mut Vec<Variable>) {
 }
 
 fn sensors(t: &mut Vec<Variable>) {
-    let gyro = A::Real {
-        get: |m, i| m.outputs().gyro[i],
-        set: None,
-    };
-    let flow = A::Real {
-        get: |m, i| m.outputs().flow[i],
-        set: None,
-    };
+    let gyro = output(|m, i| m.outputs().gyro[i]);
+    let flow = output(|m, i| m.outputs().flow[i]);
     for (i, name) in InputSet::BOTH4.names().into_iter().enumerate() {
         let (access, index, unit, description) = if i < 3 {
             let axis = ["x", "y", "z"][i];
@@ -132,18 +131,9 @@ fn observations(t: &mut Vec<Variable>) {
                 role,
             ));
         };
-    let position = A::Real {
-        get: |m, i| m.outputs().position[i],
-        set: None,
-    };
-    let velocity = A::Real {
-        get: |m, i| m.outputs().velocity[i],
-        set: None,
-    };
-    let rpy = A::Real {
-        get: |m, i| m.outputs().rpy[i],
-        set: None,
-    };
+    let position = output(|m, i| m.outputs().position[i]);
+    let velocity = output(|m, i| m.outputs().velocity[i]);
+    let rpy = output(|m, i| m.outputs().rpy[i]);
     for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
         out(
             t,
@@ -172,10 +162,7 @@ fn observations(t: &mut Vec<Variable>) {
             (velocity, i, Role::Velocity(i)),
         );
     }
-    let joint = A::Real {
-        get: |m, i| m.outputs().joints[i],
-        set: None,
-    };
+    let joint = output(|m, i| m.outputs().joints[i]);
     for (i, name, unit, _) in joint_targets() {
         let description = format!("{name} joint as measured, in its target's convention");
         out(
@@ -190,10 +177,7 @@ fn observations(t: &mut Vec<Variable>) {
         get: |m, i| m.outputs().contacts[i],
         set: None,
     };
-    let force = A::Real {
-        get: |m, i| m.outputs().foot_forces[i],
-        set: None,
-    };
+    let force = output(|m, i| m.outputs().foot_forces[i]);
     for leg in Leg::ALL {
         let i = leg.index();
         out(
@@ -222,62 +206,57 @@ fn observations(t: &mut Vec<Variable>) {
         "distance".into(),
         Some("m"),
         "forward distance travelled in x since the start".into(),
-        (
-            A::Real {
-                get: |m, _| m.outputs().distance,
-                set: None,
-            },
-            0,
-            Role::Distance,
-        ),
+        (output(|m, _| m.outputs().distance), 0, Role::Distance),
     );
     out(
         t,
         "physics.time".into(),
         Some("s"),
         "simulated time of the physics: physics steps x physics.dt (each step rounded to whole physics steps); it stops when the episode ends".into(),
-        (A::Real { get: |m, _| m.outputs().physics_time, set: None }, 0, Role::PhysicsTime),
+        (output(|m, _| m.outputs().physics_time), 0, Role::PhysicsTime),
     );
-    let codes: Vec<String> = STATUS_CODES
-        .iter()
-        .enumerate()
-        .map(|(k, s)| format!("{k} {s}"))
-        .collect();
-    out(
-        t,
-        "status".into(),
-        None,
-        format!("episode status: {}", codes.join(", ")),
+    type Code = (
+        &'static str,
+        &'static str,
+        &'static [&'static str],
+        fn(&PlantModel, usize) -> i32,
+        Role,
+    );
+    let codes: [Code; 2] = [
         (
-            A::Integer {
-                get: |m, _| m.outputs().status,
-                set: None,
-                range: None,
-            },
-            0,
+            "status",
+            "episode status",
+            &STATUS_CODES,
+            |m, _| m.outputs().status,
             Role::Status,
         ),
-    );
-    let reasons: Vec<String> = FALL_REASONS
-        .iter()
-        .enumerate()
-        .map(|(k, s)| format!("{k} {s}"))
-        .collect();
-    out(
-        t,
-        "fall_reason".into(),
-        None,
-        format!("why the episode ended early: {}", reasons.join(", ")),
         (
-            A::Integer {
-                get: |m, _| m.outputs().fall_reason,
-                set: None,
-                range: None,
-            },
-            0,
+            "fall_reason",
+            "why the episode ended early",
+            &FALL_REASONS,
+            |m, _| m.outputs().fall_reason,
             Role::FallReason,
         ),
-    );
+    ];
+    for (name, what, list, get, role) in codes {
+        let listed: Vec<String> = list
+            .iter()
+            .enumerate()
+            .map(|(k, s)| format!("{k} {s}"))
+            .collect();
+        let access = A::Integer {
+            get,
+            set: None,
+            range: None,
+        };
+        out(
+            t,
+            name.into(),
+            None,
+            format!("{what}: {}", listed.join(", ")),
+            (access, 0, role),
+        );
+    }
 }
 
 fn parameter(
