@@ -360,6 +360,7 @@ fn discrete_parameters(t: &mut Table) {
     ));
 }
 
+/// The gait's rows (one per parameter, a table rather than logic: its length is its rows').
 fn gait_parameters(t: &mut Table) {
     let scalars: [(&str, Option<&'static str>, &str, A); 5] = [
         (

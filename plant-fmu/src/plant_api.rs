@@ -166,21 +166,18 @@ impl PlantParams {
         }
     }
 
-    /// The parameters of an episode on `terrain` with settings `cfg` of the default robot:
-    /// the inverse of [`Self::terrain`] and [`Self::plant_config`]. Settings the FMU has no
-    /// parameter for must keep physics-ode's defaults.
-    pub fn from_plant(terrain: &TerrainSpec, cfg: &PlantConfig) -> Result<Self, ParamsError> {
-        let mut p = PlantParams::default();
+    /// Sets the world's parameters from `terrain` (the inverse of [`Self::terrain`]).
+    fn set_terrain(&mut self, terrain: &TerrainSpec) {
         match *terrain {
-            TerrainSpec::Flat => p.terrain_kind = 0,
+            TerrainSpec::Flat => self.terrain_kind = 0,
             TerrainSpec::Slope {
                 angle,
                 run_up,
                 length,
                 finish,
             } => {
-                p.terrain_kind = 1;
-                p.slope = [angle, run_up, length, finish];
+                self.terrain_kind = 1;
+                self.slope = [angle, run_up, length, finish];
             }
             TerrainSpec::Heightmap {
                 h_max,
@@ -191,8 +188,8 @@ impl PlantParams {
                 flat_until,
                 finish,
             } => {
-                p.terrain_kind = 2;
-                p.heightmap = [
+                self.terrain_kind = 2;
+                self.heightmap = [
                     h_max,
                     length,
                     width,
@@ -200,9 +197,17 @@ impl PlantParams {
                     flat_until,
                     finish.unwrap_or(0.0),
                 ];
-                p.heightmap_seed = split_seed(seed);
+                self.heightmap_seed = split_seed(seed);
             }
         }
+    }
+
+    /// The parameters of an episode on `terrain` with settings `cfg` of the default robot:
+    /// the inverse of [`Self::terrain`] and [`Self::plant_config`]. Settings the FMU has no
+    /// parameter for must keep physics-ode's defaults.
+    pub fn from_plant(terrain: &TerrainSpec, cfg: &PlantConfig) -> Result<Self, ParamsError> {
+        let mut p = PlantParams::default();
+        p.set_terrain(terrain);
         p.start = [cfg.start_x, cfg.start_y, cfg.start_yaw, cfg.start_height];
         p.dt = cfg.dt;
         p.iterations =
@@ -386,5 +391,64 @@ impl Episode {
             self.outputs.status = 1;
             self.outputs.fall_reason = fall_code(&FallReason::NonFiniteState);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_round_trip_the_plants_settings_and_refuse_the_others() {
+        let camera = CameraSpec {
+            rate_hz: 25.0,
+            flow_noise_std: 0.3,
+            ..CameraSpec::default()
+        };
+        let cfg = PlantConfig {
+            dt: 0.001,
+            iterations: 30,
+            seed: 0xDEAD_BEEF_0123_4567,
+            gyro_noise: 0.02,
+            start_x: -0.04,
+            start_yaw: 0.1,
+            camera: Some(camera),
+            ..PlantConfig::default()
+        };
+        for terrain in [
+            TerrainSpec::Flat,
+            TerrainSpec::slope_test(0.3),
+            TerrainSpec::heightmap(0.06, u64::MAX - 7),
+        ] {
+            let p = PlantParams::from_plant(&terrain, &cfg).unwrap();
+            assert_eq!(p.terrain().unwrap(), terrain);
+            assert_eq!(p.plant_config(), cfg);
+        }
+        let other = PlantConfig {
+            fall_tilt: 0.5,
+            ..cfg.clone()
+        };
+        assert!(matches!(
+            PlantParams::from_plant(&TerrainSpec::Flat, &other),
+            Err(ParamsError::NotAParameter(_))
+        ));
+        let wide = PlantConfig {
+            camera: Some(CameraSpec {
+                width: 80,
+                ..CameraSpec::default()
+            }),
+            ..cfg
+        };
+        assert!(PlantParams::from_plant(&TerrainSpec::Flat, &wide).is_err());
+    }
+
+    #[test]
+    fn an_unknown_terrain_code_is_named() {
+        let p = PlantParams {
+            terrain_kind: 7,
+            ..PlantParams::default()
+        };
+        let e = p.terrain().unwrap_err().to_string();
+        assert!(e.contains("terrain.kind = 7"), "{e}");
     }
 }

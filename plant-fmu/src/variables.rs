@@ -118,19 +118,32 @@ fn sensors(t: &mut Vec<Variable>) {
     }
 }
 
+/// An output row.
+fn out(
+    t: &mut Vec<Variable>,
+    name: String,
+    unit: Option<&'static str>,
+    description: String,
+    (access, index, role): (A, usize, Role),
+) {
+    t.push(Variable::new(
+        name,
+        Causality::Output,
+        unit,
+        description,
+        access,
+        index,
+        role,
+    ));
+}
+
 fn observations(t: &mut Vec<Variable>) {
-    let out =
-        |t: &mut Vec<Variable>, name: String, unit, description: String, (access, index, role)| {
-            t.push(Variable::new(
-                name,
-                Causality::Output,
-                unit,
-                description,
-                access,
-                index,
-                role,
-            ));
-        };
+    trunk_outputs(t);
+    leg_outputs(t);
+    episode_outputs(t);
+}
+
+fn trunk_outputs(t: &mut Vec<Variable>) {
     let position = output(|m, i| m.outputs().position[i]);
     let velocity = output(|m, i| m.outputs().velocity[i]);
     let rpy = output(|m, i| m.outputs().rpy[i]);
@@ -162,6 +175,9 @@ fn observations(t: &mut Vec<Variable>) {
             (velocity, i, Role::Velocity(i)),
         );
     }
+}
+
+fn leg_outputs(t: &mut Vec<Variable>) {
     let joint = output(|m, i| m.outputs().joints[i]);
     for (i, name, unit, _) in joint_targets() {
         let description = format!("{name} joint as measured, in its target's convention");
@@ -201,6 +217,9 @@ fn observations(t: &mut Vec<Variable>) {
             (force, i, Role::Force(i)),
         );
     }
+}
+
+fn episode_outputs(t: &mut Vec<Variable>) {
     out(
         t,
         "distance".into(),

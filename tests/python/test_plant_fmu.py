@@ -161,12 +161,12 @@ def test_fuzz_random_call_sequences_never_crash_nor_give_non_finite_outputs(plan
     booleans = [v for v in plant.md.modelVariables if v.type == "Boolean"]
     wild = [0.0, -0.0, 1e-9, 1.0, -1.0, 1e3, -1e6, 1e300, math.nan, math.inf, -math.inf]
     accepted_steps = 0
-    for episode in range(12):
+    for episode in range(40):
         log = Log()
         s = make_slave(plant.md, plant.unzipdir, name=f"fuzz{episode}")
         s.instantiate(loggingOn=False, callbacks=log.callbacks)
         t = 0.0
-        for _ in range(150):
+        for _ in range(200):
             op = rng.integers(0, 10)
             try:
                 if op == 0:
@@ -203,4 +203,5 @@ def test_fuzz_random_call_sequences_never_crash_nor_give_non_finite_outputs(plan
             except Exception:
                 pass  # a refused call: fmi2Error with a log line
         s.freeInstance()
-    assert accepted_steps > 100
+    print(f"fuzz: {accepted_steps} accepted steps, all outputs finite")
+    assert accepted_steps > 400
