@@ -18,6 +18,9 @@ pub struct BenchResult {
     pub wall_s: f64,
     /// Simulated time of all episodes, s.
     pub simulated_s: f64,
+    /// CPU time the worker threads used, s: less disturbed than the wall time by other
+    /// processes on a shared machine.
+    pub cpu_s: f64,
 }
 
 impl BenchResult {
@@ -30,6 +33,22 @@ impl BenchResult {
     pub fn realtime_factor(&self) -> f64 {
         self.simulated_s / self.wall_s
     }
+
+    /// CPU milliseconds per simulated second.
+    pub fn cpu_ms_per_simulated_s(&self) -> f64 {
+        1e3 * self.cpu_s / self.simulated_s
+    }
+}
+
+/// CPU time of the calling thread, s.
+fn thread_cpu_s() -> f64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: clock_gettime writes the timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+    t.tv_sec as f64 + 1e-9 * t.tv_nsec as f64
 }
 
 /// A benchmark parameter vector: the open loop with network weights drawn in +-0.05 (like the
@@ -56,17 +75,18 @@ pub fn run<B: Backend>(
 ) -> anyhow::Result<BenchResult> {
     let workers = workers.max(1);
     let started = Instant::now();
-    let simulated: anyhow::Result<Vec<f64>> = std::thread::scope(|scope| {
+    let simulated: anyhow::Result<Vec<(f64, f64)>> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..workers)
             .map(|w| {
-                scope.spawn(move || -> anyhow::Result<f64> {
+                scope.spawn(move || -> anyhow::Result<(f64, f64)> {
+                    let cpu = thread_cpu_s();
                     let mut runner = backend.make_runner(w, config)?;
                     let mut sim = 0.0;
                     for e in (w..episodes).step_by(workers) {
                         let spec = EpisodeSpec::from_config(config, e as u64);
                         sim += runner.run(params, world, &spec)?.recording.duration_s();
                     }
-                    Ok(sim)
+                    Ok((sim, thread_cpu_s() - cpu))
                 })
             })
             .collect();
@@ -75,12 +95,13 @@ pub fn run<B: Backend>(
             .map(|h| h.join().expect("a benchmark thread panicked"))
             .collect()
     });
-    let simulated_s = simulated?.iter().sum();
+    let simulated = simulated?;
     Ok(BenchResult {
         workers,
         episodes,
         wall_s: started.elapsed().as_secs_f64(),
-        simulated_s,
+        simulated_s: simulated.iter().map(|s| s.0).sum(),
+        cpu_s: simulated.iter().map(|s| s.1).sum(),
     })
 }
 
@@ -121,12 +142,22 @@ impl BenchTable {
 impl BenchSetup {
     /// Runs every case `rounds` times (at least once), interleaved, and keeps the fastest of
     /// each.
-    pub fn run<B: Backend>(&self, native: &B, fmu: &B) -> anyhow::Result<BenchTable> {
+    ///
+    /// `both_fmus` (the controller FMU next to the plant FMU) adds the cases `fmu+plant`.
+    pub fn run<B: Backend>(
+        &self,
+        native: &B,
+        fmu: &B,
+        both_fmus: Option<&B>,
+    ) -> anyhow::Result<BenchTable> {
         let params = bench_params(native, &self.config);
-        let cases: Vec<(&'static str, &B, usize)> = BENCH_WORKERS
+        let mut cases: Vec<(&'static str, &B, usize)> = BENCH_WORKERS
             .iter()
             .flat_map(|&w| [("native", native, w), ("fmu", fmu, w)])
             .collect();
+        if let Some(both) = both_fmus {
+            cases.extend(BENCH_WORKERS.iter().map(|&w| ("fmu+plant", both, w)));
+        }
         let mut best: Vec<Option<BenchResult>> = vec![None; cases.len()];
         // Rounds interleave the cases, so a burst of load on the shared machine hits all alike.
         for _ in 0..self.rounds.max(1) {

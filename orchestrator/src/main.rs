@@ -48,13 +48,33 @@ struct SimArgs {
     /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu, built by `make fmu`].
     #[arg(long, value_name = "FMU")]
     fmu: Option<PathBuf>,
+    /// The plant: in-process (physics-ode) or the plant FMU; both give the same episodes
+    /// [default: native].
+    #[arg(long, value_enum)]
+    plant: Option<PlantKind>,
+    /// The plant FMU for `--plant fmu` [default: target/fmu/OncillaPlant.fmu, built by `make fmu`].
+    #[arg(long, value_name = "FMU")]
+    plant_fmu: Option<PathBuf>,
+}
+
+/// Where the plant runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum PlantKind {
+    /// physics-ode in this process.
+    Native,
+    /// The plant FMU (`OncillaPlant.fmu`), loaded with the FMI 2.0 importer.
+    Fmu,
 }
 
 impl SimArgs {
     /// The simulation backend: loads and checks the FMU (unless native).
     fn backend(&self) -> anyhow::Result<CosimBackend> {
         let kind = self.controller.unwrap_or(ControllerKind::Fmu);
-        let backend = CosimBackend::new(kind, self.fmu.as_deref())?;
+        let mut backend = CosimBackend::new(kind, self.fmu.as_deref())?;
+        if self.plant == Some(PlantKind::Fmu) || self.plant_fmu.is_some() {
+            let default = PathBuf::from(orchestrator::cosim::plant_fmu::DEFAULT_PLANT_FMU_PATH);
+            backend = backend.with_plant_fmu(self.plant_fmu.as_deref().unwrap_or(&default))?;
+        }
         log::debug!("simulating with the {}", backend.describe());
         Ok(backend)
     }
@@ -214,6 +234,9 @@ struct BenchCmd {
     /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu].
     #[arg(long, value_name = "FMU")]
     fmu: Option<PathBuf>,
+    /// The plant FMU [default: target/fmu/OncillaPlant.fmu].
+    #[arg(long, value_name = "FMU")]
+    plant_fmu: Option<PathBuf>,
 }
 
 /// `evaluate`'s 3-D replay and snapshots (see `orchestrator::replay`).
@@ -496,6 +519,9 @@ impl BenchCmd {
         let native = CosimBackend::native();
         let default = PathBuf::from(DEFAULT_FMU_PATH);
         let fmu = CosimBackend::with_fmu(self.fmu.as_deref().unwrap_or(&default))?;
+        let plant_default = PathBuf::from(orchestrator::cosim::plant_fmu::DEFAULT_PLANT_FMU_PATH);
+        let both_fmus = CosimBackend::with_fmu(self.fmu.as_deref().unwrap_or(&default))?
+            .with_plant_fmu(self.plant_fmu.as_deref().unwrap_or(&plant_default))?;
         let setup = BenchSetup {
             episodes: self.episodes,
             world: self.world,
@@ -503,7 +529,7 @@ impl BenchCmd {
             config,
         };
         print!("{setup}");
-        print!("{}", setup.run(&native, &fmu)?);
+        print!("{}", setup.run(&native, &fmu, Some(&both_fmus))?);
         Ok(ExitCode::SUCCESS)
     }
 }

@@ -59,6 +59,9 @@ pub use geometry::HeightGrid;
 pub use hold::{HeldPose, TrunkHold};
 pub use joints::Joints;
 pub use model::RobotSpec;
+/// Makes ODE's per-thread data for the calling thread (done by [`Plant::new`]; call it before
+/// stepping a plant on a thread that built none, as an FMU stepped from a master's thread pool).
+pub use ode::ensure_thread;
 pub use plant::{FallReason, Observation, Plant, PlantConfig, PlantError, Status};
 pub use terrain::{Terrain, TerrainError, TerrainSpec};
 /// The camera crate itself (dumps, flow fields, images).

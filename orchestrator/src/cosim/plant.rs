@@ -81,14 +81,15 @@ fn start_x(spec: &EpisodeSpec) -> f64 {
     }
 }
 
-/// The ODE plant of an episode of `spec` in `world`: `robot`, with `plant`'s settings and the
-/// episode's camera, seed, gyro noise and start.
-pub fn ode_plant(
-    robot: &RobotSpec,
+/// The terrain and the plant settings of an episode of `spec` in `world`: `plant`'s settings
+/// with the episode's camera, seed, gyro noise and start. The in-process plant
+/// ([`ode_plant`]) and the plant FMU (`super::plant_fmu::plant_fmu_parameters`) both start from
+/// here, so they simulate the same episode.
+pub fn episode_plant(
     plant: &PlantConfig,
     world: &World,
     spec: &EpisodeSpec,
-) -> Result<Plant, CosimError> {
+) -> Result<(TerrainSpec, PlantConfig), CosimError> {
     let start_x = start_x(spec);
     let config = PlantConfig {
         camera: camera_for(
@@ -101,7 +102,19 @@ pub fn ode_plant(
         start_x,
         ..plant.clone()
     };
-    Plant::new(robot, &terrain_for(world, start_x), &config).map_err(|cause| CosimError::Plant {
+    Ok((terrain_for(world, start_x), config))
+}
+
+/// The ODE plant of an episode of `spec` in `world`: `robot` on [`episode_plant`]'s terrain
+/// and settings.
+pub fn ode_plant(
+    robot: &RobotSpec,
+    plant: &PlantConfig,
+    world: &World,
+    spec: &EpisodeSpec,
+) -> Result<Plant, CosimError> {
+    let (terrain, config) = episode_plant(plant, world, spec)?;
+    Plant::new(robot, &terrain, &config).map_err(|cause| CosimError::Plant {
         world: world.to_string(),
         cause,
     })
