@@ -147,7 +147,7 @@ fn run_recorded(
     world: &World,
     spec: &EpisodeSpec,
     csv: Option<&Path>,
-    mut track: Option<&mut TrackRecorder>,
+    track: Option<&mut TrackRecorder>,
 ) -> anyhow::Result<EpisodeOutcome> {
     let cannot_write = |p: &Path| format!("cannot write {}", p.display());
     let mut writer = match csv {
@@ -167,7 +167,7 @@ fn run_recorded(
             }
         }
     };
-    let outcome = match track.as_deref_mut() {
+    let outcome = match track {
         // Only the replay reads the plant's bodies, and so needs the in-process plant.
         Some(t) => runner.run_inspected(params, world, spec, &mut |plant: &Plant, o| {
             t.record(plant, o);
