@@ -7,8 +7,12 @@ PY := $(VENV)/bin/python
 CARGO ?= cargo
 DEBIAN_PACKAGES := libode-dev libclang-dev pkg-config python3-venv python3-pip build-essential chromium libopenmpi-dev openmpi-bin
 FMU := target/fmu/CpgFeedbackController.fmu
+PLANT_FMU := target/fmu/OncillaPlant.fmu
+SSP := target/ssp/OncillaClosedLoop.ssp
+# The SSP's controller: the learned slope controller (gyro) of the reference campaign.
+SSP_CONTROLLER := docs/results/reference/runs/slope-gyro-r0/best_params.json
 
-.PHONY: run test deps system-deps venv web fmu fmu-demo rust-test python-test lint bench bench-mpi clean reproduce
+.PHONY: run test deps system-deps venv web fmu ssp fmu-demo rust-test python-test lint bench bench-mpi clean reproduce
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -41,10 +45,22 @@ $(WEB)/node_modules/.package-lock.json: $(WEB)/package.json $(WEB)/package-lock.
 
 web: $(WEB)/node_modules/.package-lock.json
 
-## Build the FMU binary, package it, and build the Rust helpers the Python tests call.
+## Build both FMU binaries (the controller and the plant), package them into target/fmu/, and
+## build the Rust helpers the Python tests call.
 fmu: system-deps
-	$(CARGO) build --release -p fmu --lib --bins --examples
+	$(CARGO) build --release -p fmu -p plant-fmu -p plant-fmu-binary --lib --bins --examples
 	./target/release/package --out $(FMU)
+	./target/release/package-plant --out $(PLANT_FMU)
+
+## The closed loop as an SSP archive (ssp/SystemStructure.ssd with both FMUs and the plant's
+## parameter bindings ssp/plant.ssv), for fmpy, fmucontainer, libcosim or any SSP 1.0 tool.
+ssp: fmu
+	rm -rf target/ssp/stage && mkdir -p target/ssp/stage/resources
+	./target/release/package --params $(SSP_CONTROLLER) --out target/ssp/stage/resources/CpgFeedbackController.fmu
+	cp $(PLANT_FMU) ssp/plant.ssv target/ssp/stage/resources/
+	cp ssp/SystemStructure.ssd target/ssp/stage/
+	rm -f $(SSP) && cd target/ssp/stage && python3 -m zipfile -c ../$(notdir $(SSP)) SystemStructure.ssd resources
+	@echo "wrote $(SSP)"
 
 ## Open MPI refuses to start as root unless told twice (CI runs as root); nothing else changes.
 MPI_ENV := OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -55,6 +71,7 @@ rust-test: system-deps web fmu
 	$(MPI_ENV) $(CARGO) test --workspace --features orchestrator/mpi
 
 python-test: venv web fmu
+	$(CARGO) build --release -p orchestrator --bin orchestrate --example plant_fmu_parameters
 	$(PY) -m pytest -q tests/python
 
 lint: system-deps web
@@ -65,11 +82,13 @@ lint: system-deps web
 test: deps lint rust-test python-test
 
 ## Speed: the FMU's step (fmu crate), then the co-simulation (episodes/s, simulated s per wall s,
-## 1 and 2 workers, FMU vs native controller).
-bench: web fmu
+## 1 and 2 workers, FMU vs native controller, plant FMU vs in-process plant), then the closed
+## loop of ssp/ in libcosim, fmucontainer and fmpy (report only).
+bench: venv web fmu
 	./target/release/examples/bench_step
-	$(CARGO) build --release -p orchestrator
+	$(CARGO) build --release -p orchestrator --bin orchestrate --example plant_fmu_parameters
 	./target/release/orchestrate bench --episodes 16 --seconds 5 --rounds 3
+	$(PY) tests/python/bench_masters.py 5 2>/dev/null
 
 ## The MPI layer's figures (docs/cluster/bench-mpi.sh): threads only, 1 rank x 2 threads,
 ## 2 ranks x 1 thread, in one sitting; the summary ends with the cluster model of the campaign.

@@ -39,3 +39,42 @@ pub const JOINTS: usize = 12;
 
 /// Joint targets, leg-major: index `3 * leg + joint`, joint 0 = hip, 1 = knee, 2 = abduction.
 pub type JointTargets = [f64; JOINTS];
+
+/// The joints of one leg in target order (`3 * leg + joint`): name, unit, meaning. With
+/// [`Leg::name`] they name the targets (`LF.hip`, ...), which is how the controller FMU's
+/// outputs and the plant FMU's inputs connect name to name.
+pub const LEG_JOINTS: [(&str, Option<&str>, &str); 3] = [
+    (
+        "hip",
+        Some("rad"),
+        "hip protraction/retraction target, positive = protraction",
+    ),
+    (
+        "knee",
+        None,
+        "knee flexion command, 0 = extended, 1 = full flexion",
+    ),
+    (
+        "abduction",
+        Some("rad"),
+        "hip abduction target, positive = outward",
+    ),
+];
+
+/// The 12 joint targets in order: index, variable name (`LF.hip`, from [`Leg::name`] and
+/// [`LEG_JOINTS`]), unit, meaning.
+pub fn joint_targets() -> impl Iterator<Item = (usize, String, Option<&'static str>, String)> {
+    Leg::ALL.into_iter().flat_map(|leg| {
+        LEG_JOINTS
+            .iter()
+            .enumerate()
+            .map(move |(j, (joint, unit, what))| {
+                (
+                    3 * leg.index() + j,
+                    format!("{}.{joint}", leg.name()),
+                    *unit,
+                    format!("{} {what}", leg.name()),
+                )
+            })
+    })
+}

@@ -147,7 +147,7 @@ fn run_recorded(
     world: &World,
     spec: &EpisodeSpec,
     csv: Option<&Path>,
-    mut track: Option<&mut TrackRecorder>,
+    track: Option<&mut TrackRecorder>,
 ) -> anyhow::Result<EpisodeOutcome> {
     let cannot_write = |p: &Path| format!("cannot write {}", p.display());
     let mut writer = match csv {
@@ -160,17 +160,21 @@ fn run_recorded(
         None => None,
     };
     let mut write_error = None;
-    let mut inspect = |plant: &Plant, o: &Observation| {
-        if let Some(t) = track.as_deref_mut() {
-            t.record(plant, o);
-        }
+    let mut write = |o: &Observation| {
         if let Some(w) = writer.as_mut() {
             if let Err(e) = w.write(o) {
                 write_error.get_or_insert(e);
             }
         }
     };
-    let outcome = runner.run_inspected(params, world, spec, &mut inspect)?;
+    let outcome = match track {
+        // Only the replay reads the plant's bodies, and so needs the in-process plant.
+        Some(t) => runner.run_inspected(params, world, spec, &mut |plant: &Plant, o| {
+            t.record(plant, o);
+            write(o);
+        })?,
+        None => runner.run_observed(params, world, spec, &mut write)?,
+    };
     if let (Some(w), Some(p)) = (writer, csv) {
         if let Some(e) = write_error {
             return Err(e).with_context(|| cannot_write(p));

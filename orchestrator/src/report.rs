@@ -543,14 +543,18 @@ impl fmt::Display for BenchSetup {
 /// targets.
 impl fmt::Display for BenchTable {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "controller  workers  episodes/s  simulated s / wall s")?;
+        writeln!(
+            f,
+            "controller  workers  episodes/s  simulated s / wall s  CPU ms / simulated s   (fmu+plant: the plant FMU too)"
+        )?;
         for (name, r) in &self.cases {
             writeln!(
                 f,
-                "{name:<10}  {:>7}  {:>10.2}  {:>20.1}",
+                "{name:<10}  {:>7}  {:>10.2}  {:>20.1}  {:>20.2}",
                 r.workers,
                 r.episodes_per_s(),
-                r.realtime_factor()
+                r.realtime_factor(),
+                r.cpu_ms_per_simulated_s()
             )?;
         }
         let (Some(n1), Some(f1), Some(n2), Some(f2)) = (
@@ -569,6 +573,19 @@ impl fmt::Display for BenchTable {
             overhead(f1, n1),
             overhead(f2, n2)
         )?;
+        if let (Some(p1), Some(p2)) = (self.case("fmu+plant", 1), self.case("fmu+plant", 2)) {
+            let cpu = |a: &BenchResult, b: &BenchResult| {
+                100.0 * (a.cpu_ms_per_simulated_s() / b.cpu_ms_per_simulated_s() - 1.0)
+            };
+            writeln!(
+                f,
+                "plant FMU over in-process plant: {:+.1}% wall, {:+.1}% CPU (1 worker); {:+.1}% wall, {:+.1}% CPU (2 workers)   [target <= 5%]",
+                overhead(p1, f1),
+                cpu(p1, f1),
+                overhead(p2, f2),
+                cpu(p2, f2)
+            )?;
+        }
         writeln!(
             f,
             "2 workers / 1 worker:     {:.2}x (native), {:.2}x (FMU)           [target >= 1.8x]",

@@ -79,11 +79,8 @@ pub enum VisionError {
     },
 
     /// A terrain description is malformed.
-    #[error("terrain is invalid: {reason}")]
-    InvalidTerrain {
-        /// What is wrong with it.
-        reason: String,
-    },
+    #[error(transparent)]
+    InvalidTerrain(#[from] geometry::SurfaceError),
 
     /// Two images (or an image and a flow buffer) of different sizes were
     /// combined.
@@ -118,4 +115,23 @@ pub enum VisionError {
         #[source]
         source: png::EncodingError,
     },
+}
+
+/// `Ok` if `ok` holds and `value` is finite, else [`VisionError::InvalidParameter`] naming
+/// `field` and what a valid value looks like: the check every spec's `validate` is made of.
+pub(crate) fn check_param(
+    field: &'static str,
+    value: f64,
+    ok: bool,
+    expected: &'static str,
+) -> Result<(), VisionError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(VisionError::InvalidParameter {
+            field,
+            value,
+            expected,
+        })
+    }
 }

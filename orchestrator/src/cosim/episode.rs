@@ -17,20 +17,40 @@ use crate::world::World;
 
 /// What the co-simulation's step needs from a plant.
 pub trait CosimPlant {
-    /// The plant's sensors and state now.
-    fn observe(&mut self) -> Observation;
+    /// The plant's sensors and state now (`Err`: the plant cannot be read, e.g. a failed FMI
+    /// call of a plant FMU).
+    fn observe(&mut self) -> anyhow::Result<Observation>;
     /// The optical flow of the latest camera frame, held between frames (none without a
     /// camera).
     fn flow(&self) -> Option<&[f64]>;
     /// Holds `targets` over the next step.
     fn set_targets(&mut self, targets: &JointTargets);
     /// Advances the plant by `h` s of simulated time (less if the episode ends within).
-    fn advance(&mut self, h: f64);
+    fn advance(&mut self, h: f64) -> anyhow::Result<()>;
+}
+
+/// A plant reused across episodes (one plant FMU instance per worker) couples by reference.
+impl<P: CosimPlant + ?Sized> CosimPlant for &mut P {
+    fn observe(&mut self) -> anyhow::Result<Observation> {
+        (**self).observe()
+    }
+
+    fn flow(&self) -> Option<&[f64]> {
+        (**self).flow()
+    }
+
+    fn set_targets(&mut self, targets: &JointTargets) {
+        (**self).set_targets(targets);
+    }
+
+    fn advance(&mut self, h: f64) -> anyhow::Result<()> {
+        (**self).advance(h)
+    }
 }
 
 impl CosimPlant for physics_ode::Plant {
-    fn observe(&mut self) -> Observation {
-        physics_ode::Plant::observe(self)
+    fn observe(&mut self) -> anyhow::Result<Observation> {
+        Ok(physics_ode::Plant::observe(self))
     }
 
     fn flow(&self) -> Option<&[f64]> {
@@ -38,11 +58,12 @@ impl CosimPlant for physics_ode::Plant {
     }
 
     fn set_targets(&mut self, targets: &JointTargets) {
-        physics_ode::Plant::set_targets(self, targets);
+        physics_ode::Plant::set_targets(self, (*targets).into());
     }
 
-    fn advance(&mut self, h: f64) {
+    fn advance(&mut self, h: f64) -> anyhow::Result<()> {
         physics_ode::Plant::advance(self, h);
+        Ok(())
     }
 }
 
@@ -88,7 +109,7 @@ impl<'c, P: CosimPlant> Episode<'c, P> {
     ) -> anyhow::Result<Self> {
         controller.start(config)?;
         let h = spec.episode.control_step_s;
-        let obs = plant.observe();
+        let obs = plant.observe()?;
         Ok(Episode {
             plant,
             controller,
@@ -123,14 +144,14 @@ impl<'c, P: CosimPlant> Episode<'c, P> {
 
     /// One control step, t_k -> t_k + h: the controller's inputs from the last observation,
     /// both sides stepped with the other's values at t_k (Jacobi coupling), the plant observed
-    /// and the sample recorded. `Err`: the controller is broken.
+    /// and the sample recorded. `Err`: the controller is broken or the plant failed.
     pub fn step(&mut self) -> anyhow::Result<StepResult> {
         let t = self.k as f64 * self.h;
         self.k += 1;
         // The FMU's input layout: gyro, then the flow of the plant's latest frame (held
         // between frames).
         let gyro = self.obs.gyro.len();
-        self.inputs[..gyro].copy_from_slice(&self.obs.gyro);
+        self.inputs[..gyro].copy_from_slice(self.obs.gyro.as_slice());
         if let Some(flow) = self.plant.flow() {
             self.inputs[gyro..gyro + flow.len()].copy_from_slice(flow);
         }
@@ -149,8 +170,8 @@ impl<'c, P: CosimPlant> Episode<'c, P> {
         }
         self.plant.set_targets(&targets);
         let before = self.obs.time;
-        self.plant.advance(self.h);
-        self.obs = self.plant.observe();
+        self.plant.advance(self.h)?;
+        self.obs = self.plant.observe()?;
         self.recording.record(
             self.obs.time - before,
             self.obs.position[0] - self.x0,

@@ -35,6 +35,7 @@ pub mod controller;
 pub mod episode;
 pub mod fmu;
 pub mod plant;
+pub mod plant_fmu;
 
 use std::path::{Path, PathBuf};
 
@@ -90,6 +91,8 @@ enum Source {
 /// The simulation backend: controller + plant.
 pub struct CosimBackend {
     source: Source,
+    /// The plant FMU, if the plant runs as one (`--plant fmu`); else the in-process plant.
+    plant_fmu: Option<plant_fmu::PlantFmu>,
     /// The robot.
     pub robot: RobotSpec,
     /// The plant's settings; `seed`, `gyro_noise` and `start_x` are set per episode.
@@ -109,6 +112,7 @@ impl CosimBackend {
     pub fn native() -> Self {
         CosimBackend {
             source: Source::Native,
+            plant_fmu: None,
             robot: RobotSpec::default(),
             plant: PlantConfig::default(),
         }
@@ -133,11 +137,23 @@ impl CosimBackend {
         }
     }
 
-    /// Which controller runs, for logs.
+    /// With the plant FMU at `path` instead of the in-process plant (same episodes).
+    pub fn with_plant_fmu(self, path: &Path) -> Result<Self, plant_fmu::PlantFmuError> {
+        Ok(CosimBackend {
+            plant_fmu: Some(plant_fmu::PlantFmu::load(path)?),
+            ..self
+        })
+    }
+
+    /// Which controller and plant run, for logs.
     pub fn describe(&self) -> String {
-        match &self.source {
+        let controller = match &self.source {
             Source::Fmu(f) => format!("controller FMU {}", f.path().display()),
             Source::Native => "native controller".into(),
+        };
+        match &self.plant_fmu {
+            Some(p) => format!("{controller} and plant FMU {}", p.path().display()),
+            None => controller,
         }
     }
 
@@ -174,9 +190,14 @@ impl CosimBackend {
             Source::Fmu(f) => Box::new(f.instantiate(&format!("worker{worker}"))?),
             Source::Native => Box::new(NativeController::new()),
         };
+        let plant_fmu = match &self.plant_fmu {
+            Some(p) => Some(p.instantiate(&format!("plant{worker}"))?),
+            None => None,
+        };
         Ok(CosimRunner {
             backend: self,
             controller,
+            plant_fmu,
         })
     }
 }
@@ -185,6 +206,7 @@ impl CosimBackend {
 pub struct CosimRunner<'a> {
     backend: &'a CosimBackend,
     controller: Box<dyn CosimController + 'a>,
+    plant_fmu: Option<plant_fmu::PlantFmuInstance<'a>>,
 }
 
 impl<'a> CosimRunner<'a> {
@@ -197,6 +219,7 @@ impl<'a> CosimRunner<'a> {
         CosimRunner {
             backend,
             controller,
+            plant_fmu: None,
         }
     }
 
@@ -209,7 +232,26 @@ impl<'a> CosimRunner<'a> {
         spec: &EpisodeSpec,
         on_obs: &mut dyn FnMut(&Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
-        self.run_inspected(params, world, spec, &mut |_, obs| on_obs(obs))
+        let Some(plant) = self.plant_fmu.as_mut() else {
+            return self.run_inspected(params, world, spec, &mut |_, obs| on_obs(obs));
+        };
+        let config = spec
+            .base_controller()
+            .with_param_vector(params)
+            .map_err(CosimError::Params)?;
+        plant.start(&plant_fmu::plant_fmu_parameters(
+            &self.backend.plant,
+            world,
+            spec,
+        )?)?;
+        let mut episode = Episode::start(plant, &mut *self.controller, &config, world, spec)?;
+        on_obs(episode.observation());
+        while !episode.is_over() {
+            if episode.step()? == StepResult::Moved {
+                on_obs(episode.observation());
+            }
+        }
+        Ok(episode.finish())
     }
 
     /// As [`Self::run_observed`], also showing the plant itself at every observation (read
@@ -221,6 +263,10 @@ impl<'a> CosimRunner<'a> {
         spec: &EpisodeSpec,
         on_obs: &mut dyn FnMut(&Plant, &Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
+        anyhow::ensure!(
+            self.plant_fmu.is_none(),
+            "inspecting the plant's bodies (the 3-D replay) needs the in-process plant: run with --plant native"
+        );
         let config = spec
             .base_controller()
             .with_param_vector(params)
