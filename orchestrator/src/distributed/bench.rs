@@ -38,7 +38,7 @@ pub struct Case {
 /// What one invocation measured.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Record {
-    /// `threads only`, or `R rank(s) x T thread(s)`.
+    /// `threads only (T)`, or `R rank(s), T thread(s) in all`.
     pub layout: String,
     /// MPI ranks (0: not under MPI).
     pub ranks: usize,
