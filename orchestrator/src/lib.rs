@@ -13,8 +13,8 @@
 //! - [`fitness`] — Eq. (19)-(21) and the per-episode [`fitness::EpisodeRecorder`];
 //! - [`episode`] — the seam to the co-simulation master: [`episode::Backend`],
 //!   [`episode::EpisodeRunner`], an episode's spec, outcome and scored result;
-//! - [`cosim`] — the co-simulation master: controller FMU (or native controller) + ODE plant,
-//!   an episode as a set-up and a step;
+//! - [`cosim`] — the co-simulation master: controller FMU (or native controller) + ODE plant
+//!   (in process, or the plant FMU with `--plant fmu`), an episode as a set-up and a step;
 //! - [`parallel`] — lists of single episodes on worker threads (validation, held-out tests);
 //!   the PSO's own evaluations run on the `pso` crate's pool; the seam where the MPI layer
 //!   takes over both;
