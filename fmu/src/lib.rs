@@ -7,6 +7,8 @@
 //! - [`model`]: the controller model ([`ControllerModel`], implementing `fmi_export::Model`).
 //! - [`package`]: writing the `.fmu` archive.
 
+#![warn(missing_docs)]
+
 pub mod model;
 pub mod package;
 pub mod variables;

@@ -11,6 +11,8 @@
 //! The shared library itself is built by the package `plant-fmu-binary` (`binary/`), so that
 //! this crate can be a library of other programs.
 
+#![warn(missing_docs)]
+
 pub mod model;
 pub mod package;
 pub mod plant_api;
