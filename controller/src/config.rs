@@ -6,16 +6,30 @@ use crate::error::ConfigError;
 use crate::gait::{GaitParams, Leg};
 use crate::network::{FeedbackNetwork, InputSet};
 use crate::params::{Gains, ParamSpec, WEIGHT_BOUNDS, WEIGHT_INIT_RANGE};
+use crate::reflex::ReflexGains;
 use serde::{Deserialize, Serialize};
 
 /// Shape of the feedback network.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NetworkConfig {
-    /// Sensors feeding the network.
+    /// Sensors feeding the network (or the reflexes, with [`ControllerConfig::reflex`]).
     pub inputs: InputSet,
     /// Hidden neurons. Default 12: with the 3 gyro inputs this gives the paper's 378 parameters.
     pub hidden: usize,
+    /// The robot's weight in N: foot forces reach the network divided by it, so that a foot
+    /// carrying a quarter of the robot reads 0.25.
+    #[serde(default = "NetworkConfig::oncilla_weight_n")]
+    pub body_weight_n: f64,
+}
+
+impl NetworkConfig {
+    /// The Oncilla's weight, 5.1 kg x 9.81 m/s^2 (the plant's robot; a test checks they agree).
+    pub const ONCILLA_WEIGHT_N: f64 = 5.1 * 9.81;
+
+    fn oncilla_weight_n() -> f64 {
+        Self::ONCILLA_WEIGHT_N
+    }
 }
 
 impl Default for NetworkConfig {
@@ -23,6 +37,7 @@ impl Default for NetworkConfig {
         NetworkConfig {
             inputs: InputSet::GYRO,
             hidden: 12,
+            body_weight_n: Self::ONCILLA_WEIGHT_N,
         }
     }
 }
@@ -41,6 +56,10 @@ pub struct ControllerConfig {
     /// means all zeros (the open loop).
     #[serde(default)]
     pub weights: Vec<f64>,
+    /// The hand-designed reflexes ([`crate::reflex`]) in place of the network: the feedback then
+    /// comes from these gains and `weights` must be empty. Needs the gyro and contact inputs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reflex: Option<ReflexGains>,
 }
 
 impl Default for ControllerConfig {
@@ -87,17 +106,46 @@ impl ControllerConfig {
             gains: Gains::DEFAULT,
             network: NetworkConfig::default(),
             weights: Vec::new(),
+            reflex: None,
         }
     }
 
-    /// Number of network weights for this shape.
-    pub fn weight_count(&self) -> usize {
-        FeedbackNetwork::weight_count(self.network.inputs.len(), self.network.hidden)
+    /// The hand-designed reflex baseline with all reflex gains zero (the open loop until
+    /// tuned): gyro and contact inputs, no network.
+    pub fn reflex_open_loop() -> Self {
+        ControllerConfig {
+            network: NetworkConfig {
+                inputs: InputSet {
+                    contacts: true,
+                    ..InputSet::GYRO
+                },
+                ..NetworkConfig::default()
+            },
+            reflex: Some(ReflexGains::ZERO),
+            ..Self::paper_open_loop()
+        }
     }
 
-    /// Length of the learned parameter vector: weights + 6 gains.
+    /// Number of network weights for this shape (0 for the reflexes).
+    pub fn weight_count(&self) -> usize {
+        if self.reflex.is_some() {
+            0
+        } else {
+            FeedbackNetwork::weight_count(self.network.inputs.len(), self.network.hidden)
+        }
+    }
+
+    /// Number of feedback parameters before the gains: the weights, or the reflex gains.
+    fn feedback_param_count(&self) -> usize {
+        match self.reflex {
+            Some(_) => ReflexGains::NAMES.len(),
+            None => self.weight_count(),
+        }
+    }
+
+    /// Length of the learned parameter vector: weights (or reflex gains) + 6 gains.
     pub fn param_count(&self) -> usize {
-        self.weight_count() + Gains::NAMES.len()
+        self.feedback_param_count() + Gains::NAMES.len()
     }
 
     /// The weights, with an empty list expanded to zeros.
@@ -150,6 +198,24 @@ impl ControllerConfig {
                 "a gain >= 0 (the paper's gains are positive)",
             )?;
         }
+        check_range(
+            "network.body_weight_n",
+            self.network.body_weight_n,
+            self.network.body_weight_n > 0.0,
+            "a weight > 0 N",
+        )?;
+        if let Some(reflex) = &self.reflex {
+            let inputs = self.network.inputs;
+            if !(inputs.gyro && inputs.contacts) {
+                return Err(ConfigError::ReflexInputs);
+            }
+            if !self.weights.is_empty() {
+                return Err(ConfigError::ReflexWeights(self.weights.len()));
+            }
+            for (name, v) in ReflexGains::NAMES.iter().zip(reflex.to_array()) {
+                check_finite(&format!("reflex.{name}"), v)?;
+            }
+        }
         if self.network.inputs.is_empty() {
             return Err(ConfigError::EmptyNetwork { what: "inputs" });
         }
@@ -170,9 +236,13 @@ impl ControllerConfig {
         Ok(())
     }
 
-    /// The learned parameter vector `[W, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]`.
+    /// The learned parameter vector `[W, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]`, with
+    /// the reflex gains in place of `W` for the reflexes.
     pub fn param_vector(&self) -> Vec<f64> {
-        let mut v = self.effective_weights();
+        let mut v = match self.reflex {
+            Some(r) => r.to_array().to_vec(),
+            None => self.effective_weights(),
+        };
         v.extend(self.gains.to_array());
         v
     }
@@ -185,9 +255,12 @@ impl ControllerConfig {
                 found: v.len(),
             });
         }
-        let (w, g) = v.split_at(self.weight_count());
+        let (w, g) = v.split_at(self.feedback_param_count());
         let mut out = self.clone();
-        out.weights = w.to_vec();
+        match &mut out.reflex {
+            Some(r) => *r = ReflexGains::from_array(w.try_into().expect("six reflex gains")),
+            None => out.weights = w.to_vec(),
+        }
         out.gains = Gains::from_array(g.try_into().expect("six gains"));
         out.validate()?;
         Ok(out)
@@ -195,9 +268,40 @@ impl ControllerConfig {
 
     /// Name, description and bounds of every entry of the parameter vector, in order.
     pub fn param_specs(&self) -> Vec<ParamSpec> {
+        let mut specs = Vec::with_capacity(self.param_count());
+        if self.reflex.is_some() {
+            specs.extend(ReflexGains::specs());
+        } else {
+            specs.extend(self.weight_specs());
+        }
+        let descriptions = [
+            "convergence gain of the oscillator radii (Eq. 1)",
+            "phase coupling strength between hips (Eq. 10)",
+            "scale of the radius feedback (Eq. 11)",
+            "scale of the phase feedback (Eq. 12)",
+            "scale of the offset feedback (Eq. 13)",
+            if self.reflex.is_some() {
+                "stiffness of the reflexes' offset tracking (the sigmoid's slope)"
+            } else {
+                "slope of the neuron sigmoid"
+            },
+        ];
+        for ((name, desc), (lo, hi)) in Gains::NAMES.iter().zip(descriptions).zip(Gains::BOUNDS) {
+            specs.push(ParamSpec {
+                name: name.to_string(),
+                description: desc.to_string(),
+                lower: lo,
+                upper: hi,
+                init_range: (lo, hi),
+            });
+        }
+        specs
+    }
+
+    /// The network weights' entries of [`Self::param_specs`].
+    fn weight_specs(&self) -> Vec<ParamSpec> {
         let inputs = self.network.inputs.names();
         let hidden = self.network.hidden;
-        let mut specs = Vec::with_capacity(self.param_count());
         let weight = |name: String, description: String| ParamSpec {
             name,
             description,
@@ -205,6 +309,7 @@ impl ControllerConfig {
             upper: WEIGHT_BOUNDS.1,
             init_range: WEIGHT_INIT_RANGE,
         };
+        let mut specs = Vec::with_capacity(self.weight_count());
         for h in 1..=hidden {
             for (i, input) in inputs.iter().enumerate() {
                 specs.push(weight(
@@ -222,23 +327,6 @@ impl ControllerConfig {
                     format!("weight from hidden neuron {h} to feedback {leg}.{what}"),
                 ));
             }
-        }
-        let descriptions = [
-            "convergence gain of the oscillator radii (Eq. 1)",
-            "phase coupling strength between hips (Eq. 10)",
-            "scale of the radius feedback (Eq. 11)",
-            "scale of the phase feedback (Eq. 12)",
-            "scale of the offset feedback (Eq. 13)",
-            "slope of the neuron sigmoid",
-        ];
-        for ((name, desc), (lo, hi)) in Gains::NAMES.iter().zip(descriptions).zip(Gains::BOUNDS) {
-            specs.push(ParamSpec {
-                name: name.to_string(),
-                description: desc.to_string(),
-                lower: lo,
-                upper: hi,
-                init_range: (lo, hi),
-            });
         }
         specs
     }

@@ -3,7 +3,8 @@
 use crate::config::ControllerConfig;
 use crate::cpg::{Cpg, CpgState, Feedback, FEEDBACK_LEN};
 use crate::error::{ConfigError, StepError};
-use crate::network::FeedbackNetwork;
+use crate::network::{FeedbackNetwork, InputGroup, InputSet};
+use crate::reflex::{Reflex, ReflexSensors};
 use crate::JointTargets;
 
 /// Whether the network's feedback acts in a step (paper: closed loop) or the CPG runs its
@@ -26,12 +27,44 @@ impl From<bool> for FeedbackSwitch {
     }
 }
 
-/// The CPG with its feedback network.
+/// Where the feedback comes from.
+#[derive(Debug, Clone)]
+enum FeedbackSource {
+    /// The learned network, with its input vector (sensors, then the phases).
+    Network {
+        network: FeedbackNetwork,
+        inputs: Vec<f64>,
+    },
+    /// The hand-designed reflexes.
+    Reflex(Reflex),
+}
+
+/// Where the sensor groups sit in the sensor vector a master passes to [`Controller::step`].
+#[derive(Debug, Clone, Copy)]
+struct SensorLayout {
+    gyro: Option<usize>,
+    contacts: Option<usize>,
+    /// Where the phases go in the network's inputs.
+    phase: Option<usize>,
+}
+
+impl SensorLayout {
+    fn of(inputs: InputSet) -> Self {
+        SensorLayout {
+            gyro: inputs.group_offset(InputGroup::Gyro),
+            contacts: inputs.group_offset(InputGroup::Contacts),
+            phase: inputs.group_offset(InputGroup::Phase),
+        }
+    }
+}
+
+/// The CPG with its feedback network (or reflexes).
 #[derive(Debug, Clone)]
 pub struct Controller {
     config: ControllerConfig,
     cpg: Cpg,
-    network: FeedbackNetwork,
+    source: FeedbackSource,
+    layout: SensorLayout,
     input_names: Vec<String>,
     time: f64,
     feedback: Feedback,
@@ -43,17 +76,25 @@ impl Controller {
     /// Build a controller from a validated configuration, at time 0 on the open-loop cycle.
     pub fn new(config: &ControllerConfig) -> Result<Self, ConfigError> {
         config.validate()?;
-        let network = FeedbackNetwork::new(
-            config.network.inputs.len(),
-            config.network.hidden,
-            config.effective_weights(),
-        );
+        let inputs = config.network.inputs;
+        let source = match config.reflex {
+            Some(gains) => FeedbackSource::Reflex(Reflex::new(gains)),
+            None => FeedbackSource::Network {
+                network: FeedbackNetwork::new(
+                    inputs.len(),
+                    config.network.hidden,
+                    config.effective_weights(),
+                ),
+                inputs: vec![0.0; inputs.len()],
+            },
+        };
         let cpg = Cpg::new(&config.gait, config.gains);
         Ok(Controller {
             targets: cpg.outputs(),
             cpg,
-            network,
-            input_names: config.network.inputs.names(),
+            source,
+            layout: SensorLayout::of(inputs),
+            input_names: inputs.sensor_names(),
             time: 0.0,
             feedback: [0.0; FEEDBACK_LEN],
             config: config.clone(),
@@ -71,14 +112,18 @@ impl Controller {
         self.targets = self.cpg.outputs();
         self.time = 0.0;
         self.feedback = [0.0; FEEDBACK_LEN];
+        if let FeedbackSource::Reflex(r) = &mut self.source {
+            r.set_attitude([0.0; 2]);
+        }
     }
 
-    /// Number of sensor inputs [`Self::step`] expects when the feedback is on.
+    /// Number of sensor inputs [`Self::step`] expects when the feedback is on (the network's
+    /// inputs without the phases, which the controller takes from its CPG).
     pub fn input_len(&self) -> usize {
         self.input_names.len()
     }
 
-    /// Names of the sensor inputs, in order.
+    /// Names of the sensor inputs, in order ([`InputSet::sensor_names`]).
     pub fn input_names(&self) -> &[String] {
         &self.input_names
     }
@@ -108,8 +153,26 @@ impl Controller {
         &self.cpg
     }
 
-    /// Restore a saved dynamic state: CPG state, time and the feedback of the last step.
-    pub fn restore(&mut self, state: CpgState, time: f64, feedback: Feedback) {
+    /// The reflexes' attitude estimate `[roll, pitch]` (rad); zeros without reflexes.
+    pub fn reflex_attitude(&self) -> [f64; 2] {
+        match &self.source {
+            FeedbackSource::Reflex(r) => r.attitude(),
+            FeedbackSource::Network { .. } => [0.0; 2],
+        }
+    }
+
+    /// Restore a saved dynamic state: CPG state, time, the feedback of the last step and the
+    /// reflexes' attitude estimate (ignored without reflexes).
+    pub fn restore(
+        &mut self,
+        state: CpgState,
+        time: f64,
+        feedback: Feedback,
+        reflex_attitude: [f64; 2],
+    ) {
+        if let FeedbackSource::Reflex(r) = &mut self.source {
+            r.set_attitude(reflex_attitude);
+        }
         self.cpg.set_state(state);
         self.targets = self.cpg.outputs();
         self.time = time;
@@ -117,7 +180,9 @@ impl Controller {
     }
 
     /// Advance by `dt` seconds with the sensor values `inputs` held over the step, and return the
-    /// joint targets at the end of the step.
+    /// joint targets at the end of the step. `inputs` are in physical units, in the order of
+    /// [`Self::input_names`]: foot forces in N (the network sees them in body weights), contacts
+    /// 0 or 1 (above 0.5 is a contact).
     ///
     /// With [`FeedbackSwitch::Off`] the network is not evaluated, the CPG runs open loop and
     /// `inputs` is ignored (it may be empty). The switch also converts from a `bool` (the FMU's
@@ -147,10 +212,47 @@ impl Controller {
                     value: inputs[index],
                 });
             }
-            self.network
-                .evaluate(inputs, self.config.gains.lambda, &mut feedback_terms);
+            self.feedback_terms(dt, inputs, &mut feedback_terms);
         }
         self.step_with_feedback(dt, &feedback_terms)
+    }
+
+    /// The feedback of the network or the reflexes for the sensor values `sensors` (checked).
+    fn feedback_terms(&mut self, dt: f64, sensors: &[f64], out: &mut Feedback) {
+        let layout = self.layout;
+        let lambda = self.config.gains.lambda;
+        match &mut self.source {
+            FeedbackSource::Network { network, inputs } => {
+                inputs[..sensors.len()].copy_from_slice(sensors);
+                if let Some(c) = layout.contacts {
+                    for force in &mut inputs[c + 4..c + 8] {
+                        *force /= self.config.network.body_weight_n;
+                    }
+                }
+                if let Some(p) = layout.phase {
+                    for (leg, phi) in self.cpg.phases().into_iter().enumerate() {
+                        let (sin, cos) = phi.sin_cos();
+                        inputs[p + 2 * leg] = sin;
+                        inputs[p + 2 * leg + 1] = cos;
+                    }
+                }
+                network.evaluate(inputs, lambda, out);
+            }
+            FeedbackSource::Reflex(reflex) => {
+                let (g, c) = (
+                    layout.gyro.expect("validated: reflexes read the gyro"),
+                    layout
+                        .contacts
+                        .expect("validated: reflexes read the contacts"),
+                );
+                let sensors = ReflexSensors {
+                    roll_rate: sensors[g],
+                    pitch_rate: sensors[g + 1],
+                    contacts: std::array::from_fn(|leg| sensors[c + leg] > 0.5),
+                };
+                reflex.feedback(dt, &sensors, &self.cpg, &self.config.gait, lambda, out);
+            }
+        }
     }
 
     /// Advance by `dt` seconds with explicitly given feedback values (bypassing the network), as

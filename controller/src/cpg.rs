@@ -59,6 +59,17 @@ const F_KO: usize = 4;
 const F_AR: usize = 5;
 const F_AO: usize = 6;
 
+/// The offsets of one leg's oscillators.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegOffsets {
+    /// Hip offset `o_h` (rad).
+    pub hip: f64,
+    /// Knee offset `o_k` (flexion units).
+    pub knee: f64,
+    /// Abduction offset `o_a` (rad).
+    pub abduction: f64,
+}
+
 /// Starting abduction radius. `r = 0` is an equilibrium of Eq. (17) whatever the feedback, so
 /// the radius starts slightly positive (0.06 degrees) to let feedback grow it.
 pub const ABDUCTION_START_RADIUS: f64 = 1e-3;
@@ -139,6 +150,25 @@ impl Cpg {
     /// Hip phases `phi_h` of the four legs, in `[0, 2 pi)`.
     pub fn phases(&self) -> [f64; 4] {
         std::array::from_fn(|leg| self.state[leg * STATE_PER_LEG + PHI])
+    }
+
+    /// The offsets of each leg's oscillators, `o_h`, `o_k`, `o_a` (Eq. 13, 16, 18).
+    pub fn offsets(&self) -> [LegOffsets; 4] {
+        std::array::from_fn(|leg| {
+            let s = &self.state[leg * STATE_PER_LEG..(leg + 1) * STATE_PER_LEG];
+            LegOffsets {
+                hip: s[O_H],
+                knee: s[O_K],
+                abduction: s[O_A],
+            }
+        })
+    }
+
+    /// Whether each leg is in stance: its hip retracts, the first half of the filtered cycle
+    /// (Eq. 3: raw phase below `2 pi d`).
+    pub fn stance(&self) -> [bool; 4] {
+        self.phases()
+            .map(|phi| phase_filter(phi, self.duty) < std::f64::consts::PI)
     }
 
     /// The knee phase `phi_k = phi_L + psi_hk` for a hip phase. The knee's double peak follows the

@@ -40,13 +40,19 @@ pub enum ConfigError {
         found: usize,
     },
     /// The network has no input or no hidden neuron.
-    #[error("the network needs at least one input and one hidden neuron ({what} is 0); enable the gyro or flow inputs and set `network.hidden` >= 1")]
+    #[error("the network needs at least one input and one hidden neuron ({what} is 0); enable an input (gyro, flow, contacts or phase) and set `network.hidden` >= 1")]
     EmptyNetwork {
         /// Which dimension is empty.
         what: &'static str,
     },
+    /// Reflexes configured without the sensors they read.
+    #[error("the reflexes read the gyro and the foot contacts; set `network.inputs.gyro` and `network.inputs.contacts` to true")]
+    ReflexInputs,
+    /// Reflexes configured together with network weights.
+    #[error("the configuration has both reflexes and {0} network weights; the reflexes replace the network, so give an empty `weights` list (or remove `reflex`)")]
+    ReflexWeights(usize),
     /// A parameter vector of the wrong length.
-    #[error("parameter vector has {found} values but this network needs {expected} (weights then gamma, w, kappa_r, kappa_phi, kappa_o, lambda)")]
+    #[error("parameter vector has {found} values but this controller needs {expected} (weights or reflex gains, then gamma, w, kappa_r, kappa_phi, kappa_o, lambda)")]
     ParamVectorLength {
         /// Values expected.
         expected: usize,

@@ -25,6 +25,16 @@ impl Leg {
         self as usize
     }
 
+    /// Whether it is a fore leg (LF, RF).
+    pub fn is_fore(self) -> bool {
+        matches!(self, Leg::LF | Leg::RF)
+    }
+
+    /// Whether it is a left leg (LF, LH).
+    pub fn is_left(self) -> bool {
+        matches!(self, Leg::LF | Leg::LH)
+    }
+
     /// Short name (`"LF"`, ...).
     pub fn name(self) -> &'static str {
         match self {

@@ -5,7 +5,10 @@
 //! - [`gait`]: the open-loop gait parameters, the paper's preset and the inter-limb patterns.
 //! - [`oscillator`]: the pure functions of the unit oscillators, Eq. (3) and (6)-(9).
 //! - [`cpg`]: the coupled oscillators of the 4 legs with feedback inside, Eq. (10)-(18).
-//! - [`network`]: the fully connected feedback network mapping sensors to 28 feedback terms.
+//! - [`network`]: the fully connected feedback network mapping sensors to 28 feedback terms, and
+//!   its input groups (gyro, flow, foot contacts and forces, the CPG's phases).
+//! - [`reflex`]: the hand-designed baseline in the same 28 slots: posture, leg-extension and
+//!   stumbling reflexes.
 //! - [`params`]: the learned parameter vector `[W, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]`
 //!   with names and bounds.
 //! - [`config`]: the serializable controller configuration (the FMU's parameter file).
@@ -25,14 +28,16 @@ pub mod gait;
 pub mod network;
 pub mod oscillator;
 pub mod params;
+pub mod reflex;
 
 pub use config::{ControllerConfig, NetworkConfig};
 pub use controller::{Controller, FeedbackSwitch};
-pub use cpg::{Cpg, CpgState, Feedback, FEEDBACK_LEN, STATE_LEN};
+pub use cpg::{Cpg, CpgState, Feedback, LegOffsets, FEEDBACK_LEN, STATE_LEN};
 pub use error::{ConfigError, StepError};
 pub use gait::{GaitParams, GaitPattern, Leg};
-pub use network::{FeedbackNetwork, InputSet};
+pub use network::{FeedbackNetwork, InputGroup, InputSet};
 pub use params::{Gains, ParamSpec};
+pub use reflex::{Reflex, ReflexGains};
 
 /// Number of joint targets: 4 legs x (hip, knee, abduction).
 pub const JOINTS: usize = 12;

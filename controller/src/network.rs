@@ -7,10 +7,16 @@
 //! for 3 gyro inputs and 12 hidden neurons (3x12 + 12x28 + 6 gains).
 
 use crate::cpg::FEEDBACK_LEN;
+use crate::gait::Leg;
 use serde::{Deserialize, Serialize};
 
-/// Which sensors feed the network, in input order: gyro (x, y, z) first, then the optical flow
-/// (x, y) of each image part.
+/// Which sensors feed the network.
+///
+/// The network's inputs come in groups, always in this order ([`InputSet::groups`]): the gyro
+/// (x, y, z), the optical flow (x, y) of each image part, the foot contacts then the foot
+/// forces of the four legs, and the CPG's own hip phases as (sin, cos) per leg. All but the
+/// phases are sensor values a master feeds in ([`InputSet::sensor_names`]); the phases are
+/// taken inside the controller (paper Section IV: "phase-dependent feedback").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InputSet {
@@ -18,6 +24,75 @@ pub struct InputSet {
     pub gyro: bool,
     /// Number K of image parts whose mean flow (x, y) is used; 0 = no camera.
     pub flow_parts: usize,
+    /// Use the four foot contacts (0 or 1) and foot normal forces (N, divided by
+    /// [`crate::NetworkConfig::body_weight_n`] before they reach the network).
+    #[serde(default)]
+    pub contacts: bool,
+    /// Use the CPG's four hip phases, as `sin` and `cos` so that the input is continuous.
+    #[serde(default)]
+    pub phase: bool,
+}
+
+/// One group of network inputs (see [`InputSet`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputGroup {
+    /// Gyro x, y, z (rad/s).
+    Gyro,
+    /// Flow (x, y) of this many image parts (pixels per frame).
+    Flow(usize),
+    /// Contacts of LF, RF, LH, RH (0/1), then their normal forces (in body weights).
+    Contacts,
+    /// `sin`, `cos` of the hip phase of LF, RF, LH, RH.
+    Phase,
+}
+
+impl InputGroup {
+    /// Number of inputs in the group.
+    pub fn len(self) -> usize {
+        match self {
+            InputGroup::Gyro => 3,
+            InputGroup::Flow(parts) => 2 * parts,
+            InputGroup::Contacts => 8,
+            InputGroup::Phase => 8,
+        }
+    }
+
+    /// Whether the group is empty (a flow of 0 parts).
+    pub fn is_empty(self) -> bool {
+        self.len() == 0
+    }
+
+    /// Whether a master feeds these values in (all but the CPG's phases).
+    pub fn is_sensor(self) -> bool {
+        self != InputGroup::Phase
+    }
+
+    /// Names of the group's inputs, in order. Contacts and forces are named like the plant FMU's
+    /// outputs (`LF.contact`, `LF.force`), so a master wires them by name.
+    pub fn names(self) -> Vec<String> {
+        match self {
+            InputGroup::Gyro => ["gyro_x", "gyro_y", "gyro_z"].map(String::from).to_vec(),
+            InputGroup::Flow(parts) => (1..=parts)
+                .flat_map(|p| [format!("flow[{p}].x"), format!("flow[{p}].y")])
+                .collect(),
+            InputGroup::Contacts => {
+                let legs = Leg::ALL.map(|l| l.name());
+                let contacts = legs.iter().map(|l| format!("{l}.contact"));
+                contacts
+                    .chain(legs.iter().map(|l| format!("{l}.force")))
+                    .collect()
+            }
+            InputGroup::Phase => Leg::ALL
+                .iter()
+                .flat_map(|l| {
+                    [
+                        format!("{}.phase.sin", l.name()),
+                        format!("{}.phase.cos", l.name()),
+                    ]
+                })
+                .collect(),
+        }
+    }
 }
 
 impl InputSet {
@@ -25,39 +100,87 @@ impl InputSet {
     pub const GYRO: InputSet = InputSet {
         gyro: true,
         flow_parts: 0,
+        contacts: false,
+        phase: false,
     };
     /// Camera flow over 4 quadrants only (8 inputs), the paper's second sensor.
     pub const FLOW4: InputSet = InputSet {
         gyro: false,
         flow_parts: 4,
+        contacts: false,
+        phase: false,
     };
     /// Gyro and 4-quadrant flow (11 inputs), the fusion the paper proposes.
     pub const BOTH4: InputSet = InputSet {
         gyro: true,
         flow_parts: 4,
+        contacts: false,
+        phase: false,
     };
+    /// Every input: gyro, 4-quadrant flow, contacts and forces, phases (27 inputs; the FMU's
+    /// network shape).
+    pub const EVERY4: InputSet = InputSet {
+        gyro: true,
+        flow_parts: 4,
+        contacts: true,
+        phase: true,
+    };
+
+    /// The selected groups, in input order (a flow of 0 parts is left out).
+    pub fn groups(&self) -> impl Iterator<Item = InputGroup> {
+        [
+            self.gyro.then_some(InputGroup::Gyro),
+            (self.flow_parts > 0).then_some(InputGroup::Flow(self.flow_parts)),
+            self.contacts.then_some(InputGroup::Contacts),
+            self.phase.then_some(InputGroup::Phase),
+        ]
+        .into_iter()
+        .flatten()
+    }
 
     /// Number of network inputs.
     pub fn len(&self) -> usize {
-        3 * usize::from(self.gyro) + 2 * self.flow_parts
+        self.groups().map(InputGroup::len).sum()
     }
 
-    /// Whether no sensor is selected.
+    /// Whether no input is selected.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
 
-    /// Name of each input, in order (`gyro_x`, ..., `flow[1].x`, `flow[1].y`, ...; parts 1-based).
+    /// Number of sensor values a master feeds in (the inputs without the CPG's phases).
+    pub fn sensor_len(&self) -> usize {
+        self.groups()
+            .filter(|g| g.is_sensor())
+            .map(InputGroup::len)
+            .sum()
+    }
+
+    /// Name of each network input, in order (`gyro_x`, ..., `flow[1].x`, `flow[1].y`, ...,
+    /// `LF.contact`, ..., `LF.force`, ..., `LF.phase.sin`, `LF.phase.cos`, ...; parts 1-based).
     pub fn names(&self) -> Vec<String> {
-        let mut names = Vec::with_capacity(self.len());
-        if self.gyro {
-            names.extend(["gyro_x", "gyro_y", "gyro_z"].map(String::from));
+        self.groups().flat_map(InputGroup::names).collect()
+    }
+
+    /// Names of the sensor values a master feeds in, in order (the first
+    /// [`Self::sensor_len`] of [`Self::names`]: the phases come last).
+    pub fn sensor_names(&self) -> Vec<String> {
+        self.groups()
+            .filter(|g| g.is_sensor())
+            .flat_map(InputGroup::names)
+            .collect()
+    }
+
+    /// Where each group starts among the network inputs.
+    pub fn group_offset(&self, group: InputGroup) -> Option<usize> {
+        let mut offset = 0;
+        for g in self.groups() {
+            if std::mem::discriminant(&g) == std::mem::discriminant(&group) {
+                return Some(offset);
+            }
+            offset += g.len();
         }
-        for p in 1..=self.flow_parts {
-            names.push(format!("flow[{p}].x"));
-            names.push(format!("flow[{p}].y"));
-        }
-        names
+        None
     }
 }
 

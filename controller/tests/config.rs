@@ -1,6 +1,10 @@
 //! The configuration: validation errors, JSON round trip, the parameter vector's layout.
 
-use controller::{ConfigError, Controller, ControllerConfig, InputSet, StepError};
+use controller::network::activation;
+use controller::{
+    ConfigError, Controller, ControllerConfig, FeedbackNetwork, InputSet, NetworkConfig,
+    ReflexGains, StepError,
+};
 
 #[test]
 fn json_round_trip_and_unknown_fields_rejected() {
@@ -34,6 +38,8 @@ fn validation_names_the_field() {
     cfg.network.inputs = InputSet {
         gyro: false,
         flow_parts: 0,
+        contacts: false,
+        phase: false,
     };
     assert!(matches!(
         cfg.validate(),
@@ -43,7 +49,12 @@ fn validation_names_the_field() {
 
 #[test]
 fn parameter_vector_layout() {
-    for inputs in [InputSet::GYRO, InputSet::FLOW4, InputSet::BOTH4] {
+    for inputs in [
+        InputSet::GYRO,
+        InputSet::FLOW4,
+        InputSet::BOTH4,
+        InputSet::EVERY4,
+    ] {
         let mut cfg = ControllerConfig::paper_open_loop();
         cfg.network.inputs = inputs;
         let specs = cfg.param_specs();
@@ -98,4 +109,145 @@ fn bad_steps_are_refused_and_leave_state_unchanged() {
     assert!(e.to_string().contains("gyro_y"), "{e}");
     assert_eq!(c.targets(), before);
     assert_eq!(c.time(), 0.0);
+}
+
+#[test]
+fn configurations_from_before_the_contact_and_phase_inputs_still_read() {
+    // a parameter file written before `contacts`, `phase` and `body_weight_n` existed
+    let mut json: serde_json::Value =
+        serde_json::to_value(ControllerConfig::paper_open_loop()).unwrap();
+    let network = json["network"].as_object_mut().unwrap();
+    network.remove("body_weight_n");
+    let inputs = network["inputs"].as_object_mut().unwrap();
+    inputs.remove("contacts");
+    inputs.remove("phase");
+    let back: ControllerConfig = serde_json::from_value(json).unwrap();
+    assert_eq!(back, ControllerConfig::paper_open_loop());
+    assert!(back.reflex.is_none());
+}
+
+#[test]
+fn input_groups_name_the_sensors_and_the_phases_come_from_the_cpg() {
+    let every = InputSet::EVERY4;
+    assert_eq!((every.len(), every.sensor_len()), (27, 19));
+    let names = every.names();
+    assert_eq!(&names[11..13], ["LF.contact", "RF.contact"]);
+    assert_eq!(names[15], "LF.force");
+    assert_eq!(&names[19..21], ["LF.phase.sin", "LF.phase.cos"]);
+    assert_eq!(every.sensor_names(), names[..19]);
+    let mut cfg = ControllerConfig::paper_open_loop();
+    cfg.network.inputs = InputSet {
+        phase: true,
+        ..InputSet::GYRO
+    };
+    let c = Controller::new(&cfg).unwrap();
+    assert_eq!(c.input_names(), ["gyro_x", "gyro_y", "gyro_z"]);
+    assert_eq!(cfg.param_count(), 11 * 12 + 28 * 12 + 6);
+}
+
+/// A network of one hidden neuron with one input weight `w1` on input `column` and one output
+/// weight `w2` to the first feedback value (LF hip radius).
+fn single_path(inputs: InputSet, column: usize, w1: f64, w2: f64) -> ControllerConfig {
+    let mut cfg = ControllerConfig::paper_open_loop();
+    cfg.network = NetworkConfig {
+        inputs,
+        hidden: 1,
+        ..cfg.network
+    };
+    let n = inputs.len();
+    let mut w = vec![0.0; FeedbackNetwork::weight_count(n, 1)];
+    w[column] = w1;
+    w[n] = w2;
+    cfg.weights = w;
+    cfg
+}
+
+#[test]
+fn phase_inputs_are_sin_and_cos_of_the_hip_phase_at_the_start_of_the_step() {
+    let inputs = InputSet {
+        phase: true,
+        ..InputSet::GYRO
+    };
+    // input 3 + 2 * leg + 1: cos of the RF hip phase
+    let cfg = single_path(inputs, 3 + 2 + 1, 2.0, 3.0);
+    let mut c = Controller::new(&cfg).unwrap();
+    let lambda = cfg.gains.lambda;
+    for _ in 0..100 {
+        let phi = c.phases()[1];
+        c.step(0.006, &[0.4, -0.3, 0.2], true).unwrap();
+        let expected = activation(3.0 * activation(2.0 * phi.cos(), lambda), lambda);
+        assert!((c.feedback()[0] - expected).abs() < 1e-15);
+        assert!(c.feedback()[1..].iter().all(|&f| f == 0.0));
+    }
+}
+
+#[test]
+fn foot_forces_reach_the_network_in_body_weights() {
+    let inputs = InputSet {
+        contacts: true,
+        ..InputSet::GYRO
+    };
+    // input 3 + 4 + leg: the force of LH
+    let cfg = single_path(inputs, 3 + 4 + 2, 1.5, -2.0);
+    let mut c = Controller::new(&cfg).unwrap();
+    let mut sensors = [0.0; 11];
+    sensors[3 + 4 + 2] = 0.25 * cfg.network.body_weight_n;
+    c.step(0.006, &sensors, true).unwrap();
+    let lambda = cfg.gains.lambda;
+    let expected = activation(-2.0 * activation(1.5 * 0.25, lambda), lambda);
+    assert!((c.feedback()[0] - expected).abs() < 1e-15);
+    let mut bad = cfg.clone();
+    bad.network.body_weight_n = 0.0;
+    let e = bad.validate().unwrap_err();
+    assert!(e.to_string().contains("network.body_weight_n"), "{e}");
+}
+
+#[test]
+fn the_reflex_baseline_has_its_own_parameter_vector_and_checks() {
+    let cfg = ControllerConfig::reflex_open_loop();
+    cfg.validate().unwrap();
+    assert_eq!(cfg.param_count(), 12);
+    let specs = cfg.param_specs();
+    assert_eq!(specs[0].name, "reflex.pitch_hip");
+    assert_eq!(specs[5].name, "reflex.stumble");
+    let v: Vec<f64> = (0..12).map(|k| 0.01 * k as f64 + 1.0).collect();
+    let tuned = cfg.with_param_vector(&v).unwrap();
+    assert_eq!(tuned.param_vector(), v);
+    assert_eq!(tuned.reflex.unwrap().to_array()[5], 1.05);
+    // zero reflex gains on the open-loop gait: the reflexes hold the open loop
+    let mut reflex = Controller::new(&cfg).unwrap();
+    let mut open = Controller::new(&ControllerConfig::paper_open_loop()).unwrap();
+    for k in 0..500 {
+        let contacts = [f64::from(u8::from(k % 30 < 15)); 4];
+        let sensors = [
+            0.3,
+            -0.2,
+            0.1,
+            contacts[0],
+            1.0,
+            0.0,
+            1.0,
+            20.0,
+            5.0,
+            0.0,
+            12.0,
+        ];
+        assert_eq!(
+            reflex.step(0.006, &sensors, true).unwrap(),
+            open.step(0.006, &[], false).unwrap()
+        );
+    }
+    let mut no_contacts = cfg.clone();
+    no_contacts.network.inputs.contacts = false;
+    assert_eq!(no_contacts.validate(), Err(ConfigError::ReflexInputs));
+    let mut with_weights = cfg.clone();
+    with_weights.weights = vec![0.0; 3];
+    assert_eq!(with_weights.validate(), Err(ConfigError::ReflexWeights(3)));
+    let mut nan = cfg;
+    nan.reflex = Some(ReflexGains {
+        stumble: f64::NAN,
+        ..ReflexGains::ZERO
+    });
+    let e = nan.validate().unwrap_err();
+    assert!(e.to_string().contains("reflex.stumble"), "{e}");
 }

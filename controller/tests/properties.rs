@@ -326,8 +326,8 @@ fn communication_step_size_does_not_change_the_trajectory_beyond_integration_err
         s[leg * STATE_PER_LEG] *= 0.5;
         s[leg * STATE_PER_LEG + 4] *= 1.5;
     }
-    a.restore(s, 0.0, ZERO);
-    b.restore(s, 0.0, ZERO);
+    a.restore(s, 0.0, ZERO, [0.0; 2]);
+    b.restore(s, 0.0, ZERO, [0.0; 2]);
     let mut worst: f64 = 0.0;
     for _ in 0..200 {
         for _ in 0..5 {

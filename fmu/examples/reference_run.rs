@@ -1,13 +1,13 @@
 //! Runs the controller in-process on the inputs and step sizes of a recorded co-simulation trace,
 //! for the cross-check against fmpy (`tests/python/test_fmu_simulate.py`).
 //!
-//! Usage: `reference_run PARAMS.json TRACE.csv OUT.csv`. TRACE has a header with `time`, the 11
-//! input names and `feedback_on`, row k+1 holding the inputs applied during the step from row k's
+//! Usage: `reference_run PARAMS.json TRACE.csv OUT.csv`. TRACE has a header with `time`, the 19
+//! sensor input names and `feedback_on`, row k+1 holding the inputs applied during the step from row k's
 //! time (as fmpy records them). OUT gets `time` and the 16 outputs in full precision.
 
 use anyhow::{bail, Context, Result};
 use controller::{Controller, ControllerConfig};
-use cpg_feedback_controller::variables::{embed, input_names};
+use cpg_feedback_controller::variables::embed;
 
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -16,7 +16,7 @@ fn main() -> Result<()> {
     };
     let cfg: ControllerConfig = serde_json::from_str(&std::fs::read_to_string(params)?)
         .with_context(|| format!("reading {params}"))?;
-    let (_, use_gyro, use_flow) = embed(&cfg)?;
+    let gates = embed(&cfg)?.gates;
     let text = std::fs::read_to_string(trace).with_context(|| format!("reading {trace}"))?;
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().context("empty trace")?.split(',').collect();
@@ -27,7 +27,10 @@ fn main() -> Result<()> {
             .with_context(|| format!("trace lacks column {name}"))
     };
     let time_col = col("time")?;
-    let input_cols: Vec<usize> = input_names()
+    let mut ctl = Controller::new(&cfg)?;
+    // the native controller takes only the inputs of its own network, in order
+    let input_cols: Vec<usize> = ctl
+        .input_names()
         .iter()
         .map(|n| col(n))
         .collect::<Result<_>>()?;
@@ -39,7 +42,6 @@ fn main() -> Result<()> {
                 .collect()
         })
         .collect::<Result<_>>()?;
-    let mut ctl = Controller::new(&cfg)?;
     let mut csv = String::from("time");
     for leg in ["LF", "RF", "LH", "RH"] {
         for j in ["hip", "knee", "abduction"] {
@@ -60,15 +62,8 @@ fn main() -> Result<()> {
     write_row(rows[0][time_col], &ctl);
     for k in 1..rows.len() {
         let h = rows[k][time_col] - rows[k - 1][time_col];
-        // the native controller takes only the inputs of its own network, in order
-        let mut inputs = Vec::new();
-        if cfg.network.inputs.gyro {
-            inputs.extend(input_cols[..3].iter().map(|&c| rows[k][c]));
-        }
-        if cfg.network.inputs.flow_parts > 0 {
-            inputs.extend(input_cols[3..].iter().map(|&c| rows[k][c]));
-        }
-        let on = rows[k][switch_col] != 0.0 && (use_gyro || use_flow);
+        let inputs: Vec<f64> = input_cols.iter().map(|&c| rows[k][c]).collect();
+        let on = rows[k][switch_col] != 0.0 && gates.any();
         ctl.step(h, &inputs, on)?;
         write_row(rows[k][time_col], &ctl);
     }

@@ -1,8 +1,8 @@
 //! The controller as an FMI model: parameters, inputs and outputs of the CPG with network
 //! feedback, behind [`fmi_export::Model`].
 
-use crate::variables::{embed, table, EmbedError, Slot, Variable, FMU_INPUTS, UNITS};
-use controller::{Controller, ControllerConfig, FEEDBACK_LEN, STATE_LEN};
+use crate::variables::{embed, table, EmbedError, Gates, Slot, Variable, FMU_INPUTS, UNITS};
+use controller::{Controller, ControllerConfig, InputSet, ReflexGains, FEEDBACK_LEN, STATE_LEN};
 use fmi_export::snapshot::{DynamicsReader, DynamicsWriter, StateError};
 use fmi_export::{Logger, Model, ModelInfo, StateSupport};
 use std::path::{Path, PathBuf};
@@ -57,15 +57,39 @@ pub enum ControllerFmuError {
     State(#[from] StateError),
 }
 
-/// The parameters of the FMU: a configuration of the FMU's network shape and the input gates.
+/// The parameters of the FMU: a configuration of the FMU's network shape, the reflex gains and
+/// the input gates.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Params {
-    /// The embedded configuration (11 inputs, 12 hidden).
+    /// The embedded configuration (27 inputs, 12 hidden, no reflexes).
     pub(crate) cfg: ControllerConfig,
-    /// Gyro inputs feed the network.
-    pub(crate) use_gyro: bool,
-    /// Flow inputs feed the network.
-    pub(crate) use_flow: bool,
+    /// The reflex gains, used when `gates.reflex` is on.
+    pub(crate) reflex: ReflexGains,
+    /// Which input groups feed the network; whether the reflexes replace it.
+    pub(crate) gates: Gates,
+}
+
+impl Params {
+    /// The configuration the controller runs: the reflexes when switched on, else the network
+    /// with the weights of switched-off inputs zeroed. Zeroing the columns is exact (a zero
+    /// product adds nothing) and also covers the phases, which are not FMI inputs.
+    fn controller_config(&self) -> ControllerConfig {
+        let mut cfg = self.cfg.clone();
+        if self.gates.reflex {
+            cfg.weights.clear();
+            cfg.reflex = Some(self.reflex);
+            return cfg;
+        }
+        let inputs = InputSet::EVERY4;
+        let n = inputs.len();
+        for group in inputs.groups().filter(|g| !self.gates.admits(*g)) {
+            let at = inputs.group_offset(group).expect("a group of the set");
+            for row in cfg.weights[..n * cfg.network.hidden].chunks_exact_mut(n) {
+                row[at..at + group.len()].fill(0.0);
+            }
+        }
+        cfg
+    }
 }
 
 /// The controller's outputs at the current time.
@@ -89,11 +113,11 @@ pub struct ControllerModel {
 impl ControllerModel {
     /// The model with the start values of `cfg` (embedded into the FMU's network shape).
     pub fn from_config(cfg: &ControllerConfig) -> Result<Self, EmbedError> {
-        let (cfg, use_gyro, use_flow) = embed(cfg)?;
+        let embedded = embed(cfg)?;
         let params = Params {
-            cfg,
-            use_gyro,
-            use_flow,
+            cfg: embedded.cfg,
+            reflex: embedded.reflex,
+            gates: embedded.gates,
         };
         Ok(ControllerModel {
             defaults: params.clone(),
@@ -106,10 +130,11 @@ impl ControllerModel {
         })
     }
 
-    /// The configuration the parameters describe (the FMU's network shape: 11 inputs, 12
-    /// hidden; inputs switched off by `nn.use_gyro`/`nn.use_flow` are fed as zeros).
-    pub fn configuration(&self) -> &ControllerConfig {
-        &self.params.cfg
+    /// The configuration the parameters describe, as the controller runs it: the FMU's network
+    /// shape (27 inputs, 12 hidden) with the weights of inputs switched off by `nn.use_*` zeroed,
+    /// or the reflexes with `reflex.on`.
+    pub fn configuration(&self) -> ControllerConfig {
+        self.params.controller_config()
     }
 
     /// The variable table (see [`crate::variables`]).
@@ -120,8 +145,8 @@ impl ControllerModel {
     /// The controller for the current parameters, built on demand.
     fn controller(&mut self) -> Result<&mut Controller, ControllerFmuError> {
         if self.controller.is_none() {
-            let c =
-                Controller::new(&self.params.cfg).map_err(ControllerFmuError::InvalidParameters)?;
+            let c = Controller::new(&self.params.controller_config())
+                .map_err(ControllerFmuError::InvalidParameters)?;
             self.controller = Some(c);
             self.outputs_current = false;
         }
@@ -191,14 +216,16 @@ impl Model for ControllerModel {
     }
 
     fn do_step(&mut self, h: f64) -> Result<(), Self::Error> {
+        // Inputs switched off are fed as zeros, so that a master may leave them unset (or NaN).
         let mut inputs = self.inputs;
-        if !self.params.use_gyro {
-            inputs[..3].fill(0.0);
+        let sensors = InputSet::EVERY4;
+        for group in sensors.groups().filter(|g| g.is_sensor()) {
+            if !self.params.gates.admits(group) {
+                let at = sensors.group_offset(group).expect("a group of the set");
+                inputs[at..at + group.len()].fill(0.0);
+            }
         }
-        if !self.params.use_flow {
-            inputs[3..].fill(0.0);
-        }
-        let on = self.feedback_on && (self.params.use_gyro || self.params.use_flow);
+        let on = self.feedback_on && self.params.gates.any();
         self.outputs_current = false;
         self.controller()?.step(h, &inputs, on)?;
         Ok(())
@@ -212,13 +239,15 @@ impl Model for ControllerModel {
         self.outputs_current = false;
     }
 
-    /// The CPG state, the controller's time and the feedback of the last step.
+    /// The CPG state, the controller's time, the feedback of the last step and the reflexes'
+    /// attitude estimate.
     fn save_dynamics(&self) -> Option<Vec<u8>> {
         self.controller.as_ref().map(|c| {
             DynamicsWriter::default()
                 .reals(c.cpg().state())
                 .reals(&[c.time()])
                 .reals(c.feedback())
+                .reals(&c.reflex_attitude())
                 .finish()
         })
     }
@@ -233,8 +262,9 @@ impl Model for ControllerModel {
         let cpg = r.reals::<STATE_LEN>()?;
         let [time] = r.reals::<1>()?;
         let feedback = r.reals::<FEEDBACK_LEN>()?;
+        let attitude = r.reals::<2>()?;
         r.finish()?;
-        self.controller()?.restore(cpg, time, feedback);
+        self.controller()?.restore(cpg, time, feedback, attitude);
         Ok(())
     }
 }

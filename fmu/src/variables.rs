@@ -2,15 +2,21 @@
 //! and setters of the C ABI, the saved states and the GUID all derive from [`variables`]; each
 //! row reads and writes its value in the [`ControllerModel`] itself.
 //!
-//! The FMU's network has a fixed shape: 11 inputs (gyro x/y/z, then the (x, y) flow of the 4 image
-//! quadrants) and [`FMU_HIDDEN`] hidden neurons. A configuration with fewer inputs or hidden
-//! neurons is embedded with zero weights, which gives bit-identical feedback (a zero product adds
-//! exactly nothing to a sum, and a hidden neuron with zero weights outputs exactly 0).
+//! The FMU's network has a fixed shape: the 27 inputs of [`InputSet::EVERY4`] (gyro x/y/z, the
+//! (x, y) flow of the 4 image quadrants, the 4 foot contacts and 4 foot forces, then sin and cos
+//! of the 4 hip phases, which the controller takes from its own CPG) and [`FMU_HIDDEN`] hidden
+//! neurons. A configuration with fewer inputs or hidden neurons is embedded with zero weights,
+//! which gives bit-identical feedback (a zero product adds exactly nothing to a sum, and a hidden
+//! neuron with zero weights outputs exactly 0). The 19 sensor inputs are FMI inputs named like
+//! the plant FMU's outputs (`gyro_x`, `flow[1].x`, `LF.contact`, `LF.force`), so a master wires
+//! the two by name; the reflex baseline ([`controller::reflex`]) runs in the same slots when
+//! `reflex.on` is set.
 
 use crate::model::{ControllerModel, MODEL_IDENTIFIER};
 use controller::cpg::{FEEDBACK_LEN, FEEDBACK_NAMES, FEEDBACK_PER_LEG};
 use controller::{
-    joint_targets, ControllerConfig, Gains, GaitPattern, InputSet, Leg, NetworkConfig,
+    joint_targets, ControllerConfig, Gains, GaitPattern, InputGroup, InputSet, Leg, NetworkConfig,
+    ReflexGains,
 };
 use fmi_export::variable::{guid_of, structure_fingerprint};
 use fmi_export::{field, Access};
@@ -19,8 +25,11 @@ use thiserror::Error;
 
 /// Hidden neurons of the FMU's network (the paper's 12).
 pub const FMU_HIDDEN: usize = 12;
-/// Inputs of the FMU's network: gyro 3 + flow 2 x 4 quadrants.
-pub const FMU_INPUTS: usize = 11;
+/// Sensor inputs of the FMU: gyro 3 + flow 2 x 4 quadrants + 4 contacts + 4 foot forces (the
+/// sensor values of [`InputSet::EVERY4`]; its 8 phase inputs come from the CPG).
+pub const FMU_INPUTS: usize = 19;
+/// Inputs of the FMU's network: the sensors and the phases of [`InputSet::EVERY4`].
+pub const FMU_NETWORK_INPUTS: usize = 27;
 /// Image parts of the flow inputs.
 pub const FMU_FLOW_PARTS: usize = 4;
 
@@ -34,7 +43,7 @@ pub enum Slot {
     Target(usize),
     /// Hip phase of leg `i`.
     Phase(usize),
-    /// Network input `i` of the 11.
+    /// Sensor input `i` of the [`FMU_INPUTS`] (a Boolean for the contacts).
     Input(usize),
     /// The feedback on/off switch.
     FeedbackSwitch,
@@ -46,10 +55,17 @@ pub enum Slot {
     UseGyro,
     /// Whether the flow inputs feed the network.
     UseFlow,
+    /// Whether the contact and force inputs feed the network.
+    UseContacts,
+    /// Whether the CPG's phases feed the network.
+    UsePhase,
+    /// Whether the reflexes replace the network.
+    UseReflex,
 }
 
 /// Units used by the variables, with their SI base-unit exponents (for `UnitDefinitions`).
-pub const UNITS: [(&str, &[(&str, i32)]); 5] = [
+pub const UNITS: [(&str, &[(&str, i32)]); 6] = [
+    ("N", &[("kg", 1), ("m", 1), ("s", -2)]),
     ("rad", &[("rad", 1)]),
     ("rad/s", &[("rad", 1), ("s", -1)]),
     ("Hz", &[("s", -1)]),
@@ -57,9 +73,42 @@ pub const UNITS: [(&str, &[(&str, i32)]); 5] = [
     ("s", &[("s", 1)]),
 ];
 
-/// Names of the 11 network inputs, as FMI variable names.
+/// Names of the [`FMU_INPUTS`] sensor inputs, as FMI variable names.
 pub fn input_names() -> Vec<String> {
-    InputSet::BOTH4.names()
+    InputSet::EVERY4.sensor_names()
+}
+
+/// The input gates: which of the FMU network's input groups feed it (`nn.use_*`), and whether
+/// the reflexes replace the network (`reflex.on`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Gates {
+    /// `nn.use_gyro`.
+    pub gyro: bool,
+    /// `nn.use_flow`.
+    pub flow: bool,
+    /// `nn.use_contacts`.
+    pub contacts: bool,
+    /// `nn.use_phase`.
+    pub phase: bool,
+    /// `reflex.on`.
+    pub reflex: bool,
+}
+
+impl Gates {
+    /// Whether `group` of the FMU's network inputs is switched on.
+    pub fn admits(&self, group: InputGroup) -> bool {
+        match group {
+            InputGroup::Gyro => self.gyro,
+            InputGroup::Flow(_) => self.flow,
+            InputGroup::Contacts => self.contacts,
+            InputGroup::Phase => self.phase,
+        }
+    }
+
+    /// Whether any feedback can act: the reflexes, or a network with an input switched on.
+    pub fn any(&self) -> bool {
+        self.reflex || self.gyro || self.flow || self.contacts || self.phase
+    }
 }
 
 /// The FMU's parameter values, in the table's terms: what `fmi2SetReal`/`Integer`/`Boolean`
@@ -70,10 +119,8 @@ pub struct ParamValues {
     pub reals: Vec<f64>,
     /// Gait pattern index into [`PATTERNS`].
     pub pattern: i32,
-    /// Gyro inputs feed the network.
-    pub use_gyro: bool,
-    /// Flow inputs feed the network.
-    pub use_flow: bool,
+    /// The input gates and the reflex switch.
+    pub gates: Gates,
 }
 
 /// Gait patterns by their FMI integer code.
@@ -107,9 +154,21 @@ pub enum EmbedError {
     Config(#[from] controller::ConfigError),
 }
 
-/// Embed any supported configuration into the FMU's fixed network shape; also says whether
-/// the gyro and the flow inputs feed the network.
-pub fn embed(cfg: &ControllerConfig) -> Result<(ControllerConfig, bool, bool), EmbedError> {
+/// A configuration embedded into the FMU's fixed network shape, with its gates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Embedded {
+    /// The configuration with the FMU's network shape ([`InputSet::EVERY4`], [`FMU_HIDDEN`]);
+    /// never with reflexes (they are in `reflex`).
+    pub cfg: ControllerConfig,
+    /// The reflex gains (zeros when the configuration has none).
+    pub reflex: ReflexGains,
+    /// Which input groups the configuration uses, and whether it is the reflexes.
+    pub gates: Gates,
+}
+
+/// Embed any supported configuration into the FMU's fixed network shape, with the gates of
+/// the input groups it uses.
+pub fn embed(cfg: &ControllerConfig) -> Result<Embedded, EmbedError> {
     cfg.validate()?;
     let inputs = cfg.network.inputs;
     if inputs.flow_parts != 0 && inputs.flow_parts != FMU_FLOW_PARTS {
@@ -118,33 +177,55 @@ pub fn embed(cfg: &ControllerConfig) -> Result<(ControllerConfig, bool, bool), E
     if cfg.network.hidden > FMU_HIDDEN {
         return Err(EmbedError::TooManyHidden(cfg.network.hidden));
     }
-    let n_in = inputs.len();
-    let hidden = cfg.network.hidden;
-    let weights = cfg.effective_weights();
-    let (w1, w2) = weights.split_at(n_in * hidden);
-    // input column of the small network -> column of the FMU network
-    let column = |i: usize| if inputs.gyro { i } else { i + 3 };
-    let mut full = vec![0.0; FMU_INPUTS * FMU_HIDDEN + FEEDBACK_LEN * FMU_HIDDEN];
-    for h in 0..hidden {
-        for i in 0..n_in {
-            full[h * FMU_INPUTS + column(i)] = w1[h * n_in + i];
+    let full_inputs = InputSet::EVERY4;
+    let mut full = vec![0.0; FMU_NETWORK_INPUTS * FMU_HIDDEN + FEEDBACK_LEN * FMU_HIDDEN];
+    if cfg.reflex.is_none() {
+        let n_in = inputs.len();
+        let hidden = cfg.network.hidden;
+        let weights = cfg.effective_weights();
+        let (w1, w2) = weights.split_at(n_in * hidden);
+        // input column of the small network -> column of the FMU network, group by group
+        let mut column = Vec::with_capacity(n_in);
+        for group in inputs.groups() {
+            let at = full_inputs
+                .group_offset(group)
+                .expect("the FMU's network has every group");
+            column.extend(at..at + group.len());
         }
-    }
-    let off = FMU_INPUTS * FMU_HIDDEN;
-    for o in 0..FEEDBACK_LEN {
         for h in 0..hidden {
-            full[off + o * FMU_HIDDEN + h] = w2[o * hidden + h];
+            for (i, &c) in column.iter().enumerate() {
+                full[h * FMU_NETWORK_INPUTS + c] = w1[h * n_in + i];
+            }
+        }
+        let off = FMU_NETWORK_INPUTS * FMU_HIDDEN;
+        for o in 0..FEEDBACK_LEN {
+            for h in 0..hidden {
+                full[off + o * FMU_HIDDEN + h] = w2[o * hidden + h];
+            }
         }
     }
+    let gates = Gates {
+        gyro: inputs.gyro,
+        flow: inputs.flow_parts == FMU_FLOW_PARTS,
+        contacts: inputs.contacts,
+        phase: inputs.phase,
+        reflex: cfg.reflex.is_some(),
+    };
     let embedded = ControllerConfig {
         network: NetworkConfig {
-            inputs: InputSet::BOTH4,
+            inputs: full_inputs,
             hidden: FMU_HIDDEN,
+            ..cfg.network
         },
         weights: full,
+        reflex: None,
         ..cfg.clone()
     };
-    Ok((embedded, inputs.gyro, inputs.flow_parts == FMU_FLOW_PARTS))
+    Ok(Embedded {
+        cfg: embedded,
+        reflex: cfg.reflex.unwrap_or_default(),
+        gates,
+    })
 }
 
 impl ParamValues {
@@ -155,15 +236,18 @@ impl ParamValues {
         let mut values = ParamValues {
             reals: Vec::new(),
             pattern: 0,
-            use_gyro: false,
-            use_flow: false,
+            gates: Gates::default(),
         };
+        let g = &mut values.gates;
         for v in model.table() {
             match (v.role, v.get(&model)) {
                 (Slot::RealParam(_), fmi_export::Value::Real(x)) => values.reals.push(x),
                 (Slot::Pattern, fmi_export::Value::Integer(p)) => values.pattern = p,
-                (Slot::UseGyro, fmi_export::Value::Boolean(b)) => values.use_gyro = b,
-                (Slot::UseFlow, fmi_export::Value::Boolean(b)) => values.use_flow = b,
+                (Slot::UseGyro, fmi_export::Value::Boolean(b)) => g.gyro = b,
+                (Slot::UseFlow, fmi_export::Value::Boolean(b)) => g.flow = b,
+                (Slot::UseContacts, fmi_export::Value::Boolean(b)) => g.contacts = b,
+                (Slot::UsePhase, fmi_export::Value::Boolean(b)) => g.phase = b,
+                (Slot::UseReflex, fmi_export::Value::Boolean(b)) => g.reflex = b,
                 _ => {}
             }
         }
@@ -231,6 +315,8 @@ pub(crate) fn table() -> Vec<Variable> {
     discrete_parameters(&mut t);
     gait_parameters(&mut t);
     gain_parameters(&mut t);
+    sensor_parameters(&mut t);
+    reflex_parameters(&mut t);
     weight_parameters(&mut t);
     t.rows
 }
@@ -270,37 +356,30 @@ fn outputs(t: &mut Table) {
 }
 
 fn inputs(t: &mut Table) {
-    let access = A::Real {
+    let real = A::Real {
         get: |m, i| m.inputs[i],
         set: Some(|m, i, v| m.inputs[i] = v),
     };
-    for (i, name) in input_names().into_iter().enumerate() {
-        let (unit, description) = if i < 3 {
-            (
-                Some("rad/s"),
-                format!(
-                    "body-frame angular rate about the trunk's {} axis (x forward, y left, z up)",
-                    ["x", "y", "z"][i]
-                ),
-            )
-        } else {
-            let part = (i - 3) / 2 + 1;
-            let axis = if (i - 3) % 2 == 0 {
-                "horizontal (image x, to the right)"
-            } else {
-                "vertical (image y, downward)"
-            };
-            (None, format!("mean optical flow of image quadrant {part} (1 top-left, 2 top-right, 3 bottom-left, 4 bottom-right), {axis}, pixels per frame"))
-        };
-        t.push(Variable::new(
-            name,
-            Causality::Input,
-            unit,
-            description,
-            access,
-            i,
-            Slot::Input(i),
-        ));
+    // A contact is held as 0 or 1 among the sensor values the controller reads.
+    let boolean = A::Boolean {
+        get: |m, i| m.inputs[i] > 0.5,
+        set: Some(|m, i, v| m.inputs[i] = f64::from(u8::from(v))),
+    };
+    let mut i = 0;
+    for group in InputSet::EVERY4.groups().filter(|g| g.is_sensor()) {
+        for (k, name) in group.names().into_iter().enumerate() {
+            let (access, unit, description) = describe_input(group, k, real, boolean);
+            t.push(Variable::new(
+                name,
+                Causality::Input,
+                unit,
+                description,
+                access,
+                i,
+                Slot::Input(i),
+            ));
+            i += 1;
+        }
     }
     let switch = A::Boolean {
         get: |m, _| m.feedback_on,
@@ -315,6 +394,46 @@ fn inputs(t: &mut Table) {
         0,
         Slot::FeedbackSwitch,
     ));
+}
+
+/// Access, unit and description of input `k` of a sensor group.
+fn describe_input(
+    group: InputGroup,
+    k: usize,
+    real: A,
+    boolean: A,
+) -> (A, Option<&'static str>, String) {
+    match group {
+        InputGroup::Gyro => (
+            real,
+            Some("rad/s"),
+            format!(
+                "body-frame angular rate about the trunk's {} axis (x forward, y left, z up)",
+                ["x", "y", "z"][k]
+            ),
+        ),
+        InputGroup::Flow(_) => {
+            let axis = [
+                "horizontal (image x, to the right)",
+                "vertical (image y, downward)",
+            ][k % 2];
+            (real, None, format!("mean optical flow of image quadrant {} (1 top-left, 2 top-right, 3 bottom-left, 4 bottom-right), {axis}, pixels per frame", k / 2 + 1))
+        }
+        InputGroup::Contacts if k < 4 => (
+            boolean,
+            None,
+            format!("{} foot touches the ground", Leg::ALL[k].name()),
+        ),
+        InputGroup::Contacts => (
+            real,
+            Some("N"),
+            format!(
+                "{} foot vertical ground reaction (the network sees it divided by nn.body_weight)",
+                Leg::ALL[k - 4].name()
+            ),
+        ),
+        InputGroup::Phase => unreachable!("the phases are not inputs"),
+    }
 }
 
 fn discrete_parameters(t: &mut Table) {
@@ -333,8 +452,8 @@ fn discrete_parameters(t: &mut Table) {
         Slot::Pattern,
     ));
     let gyro = A::Boolean {
-        get: |m, _| m.params.use_gyro,
-        set: Some(|m, _, v| m.params.use_gyro = v),
+        get: |m, _| m.params.gates.gyro,
+        set: Some(|m, _, v| m.params.gates.gyro = v),
     };
     t.push(Variable::new(
         "nn.use_gyro",
@@ -346,8 +465,8 @@ fn discrete_parameters(t: &mut Table) {
         Slot::UseGyro,
     ));
     let flow = A::Boolean {
-        get: |m, _| m.params.use_flow,
-        set: Some(|m, _, v| m.params.use_flow = v),
+        get: |m, _| m.params.gates.flow,
+        set: Some(|m, _, v| m.params.gates.flow = v),
     };
     t.push(Variable::new(
         "nn.use_flow",
@@ -358,6 +477,79 @@ fn discrete_parameters(t: &mut Table) {
         0,
         Slot::UseFlow,
     ));
+    let contacts = A::Boolean {
+        get: |m, _| m.params.gates.contacts,
+        set: Some(|m, _, v| m.params.gates.contacts = v),
+    };
+    t.push(Variable::new(
+        "nn.use_contacts",
+        Causality::Parameter,
+        None,
+        "the foot contact and foot force inputs feed the network",
+        contacts,
+        0,
+        Slot::UseContacts,
+    ));
+    let phase = A::Boolean {
+        get: |m, _| m.params.gates.phase,
+        set: Some(|m, _, v| m.params.gates.phase = v),
+    };
+    t.push(Variable::new(
+        "nn.use_phase",
+        Causality::Parameter,
+        None,
+        "the CPG's hip phases (sin, cos of each) feed the network",
+        phase,
+        0,
+        Slot::UsePhase,
+    ));
+    let reflex = A::Boolean {
+        get: |m, _| m.params.gates.reflex,
+        set: Some(|m, _, v| m.params.gates.reflex = v),
+    };
+    t.push(Variable::new(
+        "reflex.on",
+        Causality::Parameter,
+        None,
+        "the hand-designed reflexes (reflex.*; gyro and contact inputs) replace the network",
+        reflex,
+        0,
+        Slot::UseReflex,
+    ));
+}
+
+fn sensor_parameters(t: &mut Table) {
+    t.real_param(
+        "nn.body_weight".into(),
+        Some("N"),
+        "the robot's weight: the foot forces reach the network divided by it".into(),
+        field!(Real, params.cfg.network.body_weight_n),
+        0,
+    );
+}
+
+fn reflex_parameters(t: &mut Table) {
+    let access = A::Real {
+        get: |m, k| m.params.reflex.to_array()[k],
+        set: Some(|m, k, v| {
+            let mut a = m.params.reflex.to_array();
+            a[k] = v;
+            m.params.reflex = ReflexGains::from_array(a);
+        }),
+    };
+    for (k, (name, description)) in ReflexGains::NAMES
+        .iter()
+        .zip(ReflexGains::DESCRIPTIONS)
+        .enumerate()
+    {
+        t.real_param(
+            format!("reflex.{name}"),
+            None,
+            description.into(),
+            access,
+            k,
+        );
+    }
 }
 
 /// The gait's rows (one per parameter, a table rather than logic: its length is its rows').
@@ -457,7 +649,7 @@ fn gain_parameters(t: &mut Table) {
 
 fn weight_parameters(t: &mut Table) {
     let access: A = field!(Real, params.cfg.weights[]);
-    let inputs = input_names();
+    let inputs = InputSet::EVERY4.names();
     for h in 0..FMU_HIDDEN {
         for (i, input) in inputs.iter().enumerate() {
             t.real_param(
@@ -465,11 +657,11 @@ fn weight_parameters(t: &mut Table) {
                 None,
                 format!("weight from input {input} to hidden neuron {}", h + 1),
                 access,
-                h * FMU_INPUTS + i,
+                h * FMU_NETWORK_INPUTS + i,
             );
         }
     }
-    let w2 = FMU_INPUTS * FMU_HIDDEN;
+    let w2 = FMU_NETWORK_INPUTS * FMU_HIDDEN;
     for o in 0..FEEDBACK_LEN {
         let leg = Leg::ALL[o / FEEDBACK_PER_LEG].name();
         let what = FEEDBACK_NAMES[o % FEEDBACK_PER_LEG];

@@ -1,7 +1,8 @@
 //! Report figures as SVG documents, drawn with `plotters`' SVG backend.
 //!
 //! Line charts ([`Chart`]), stacked multi-panel figures ([`stacked_svg`]) and grouped bar charts
-//! ([`grouped_bars_svg`]). Text (titles, axis labels, legends) is written as SVG `<text>` elements,
+//! ([`grouped_bars_svg`], and [`grouped_bars_with_points_svg`] with the values behind each bar
+//! as dots). Text (titles, axis labels, legends) is written as SVG `<text>` elements,
 //! so no font files are needed. Series colours come from the Okabe-Ito palette, by series index.
 
 use plotters::backend::SVGBackend;
@@ -501,28 +502,114 @@ pub fn grouped_bars_svg(
     width: u32,
     height: u32,
 ) -> Result<String, FigureError> {
-    let yr = bar_range(title, categories, series_labels, values, y_range)?;
-    render(title, width, height, |root| {
-        let entries: Vec<Entry> = (series_labels.iter().enumerate())
-            .map(|(i, l)| (l.as_str(), i, Marker::Bar))
-            .collect();
-        let plot = legend_split(root, &entries, title)?;
-        let mut ctx = axes(&plot, title, CategoryAxis(categories), yr.0..yr.1)?;
-        let y_tick = |v: &f64| tick_label(*v, yr);
-        ctx.configure_mesh()
-            .disable_x_mesh()
-            .y_desc(y_label)
-            .y_label_formatter(&y_tick)
-            .label_style((FONT, TICK_SIZE))
-            .axis_desc_style((FONT, LABEL_SIZE))
-            .max_light_lines(1)
-            .light_line_style(LIGHT_GRID)
-            .draw()
-            .map_err(draw_err(title))?;
-        let bars = bar_rects(values, yr);
-        ctx.draw_series(bars).map_err(draw_err(title))?;
-        Ok(())
-    })
+    let bars = Bars {
+        title,
+        y_label,
+        categories,
+        series_labels,
+        values,
+        y_range,
+    };
+    bars.draw(&[], width, height)
+}
+
+/// [`grouped_bars_svg`] with the values the bars summarise drawn over them as dots: `points[s][c]`
+/// are the values behind bar `values[s][c]` (e.g. each repetition behind their mean), so that
+/// the spread shows. `points` must have the shape of `values`.
+#[allow(clippy::too_many_arguments)]
+pub fn grouped_bars_with_points_svg(
+    title: &str,
+    y_label: &str,
+    categories: &[String],
+    series_labels: &[String],
+    values: &[Vec<f64>],
+    points: &[Vec<Vec<f64>>],
+    y_range: Option<(f64, f64)>,
+    (width, height): (u32, u32),
+) -> Result<String, FigureError> {
+    let shape_ok =
+        points.len() == values.len() && points.iter().zip(values).all(|(p, v)| p.len() == v.len());
+    if !shape_ok {
+        return Err(FigureError::Draw {
+            title: title.to_string(),
+            message: "points must have one list per bar".into(),
+        });
+    }
+    let bars = Bars {
+        title,
+        y_label,
+        categories,
+        series_labels,
+        values,
+        y_range,
+    };
+    bars.draw(points, width, height)
+}
+
+/// What a grouped bar chart shows.
+struct Bars<'a> {
+    title: &'a str,
+    y_label: &'a str,
+    categories: &'a [String],
+    series_labels: &'a [String],
+    values: &'a [Vec<f64>],
+    y_range: Option<(f64, f64)>,
+}
+
+impl Bars<'_> {
+    fn draw(
+        &self,
+        points: &[Vec<Vec<f64>>],
+        width: u32,
+        height: u32,
+    ) -> Result<String, FigureError> {
+        let title = self.title;
+        let yr = bar_range(
+            title,
+            self.categories,
+            self.series_labels,
+            self.values,
+            self.y_range,
+        )?;
+        render(title, width, height, |root| {
+            let entries: Vec<Entry> = (self.series_labels.iter().enumerate())
+                .map(|(i, l)| (l.as_str(), i, Marker::Bar))
+                .collect();
+            let plot = legend_split(root, &entries, title)?;
+            let mut ctx = axes(&plot, title, CategoryAxis(self.categories), yr.0..yr.1)?;
+            let y_tick = |v: &f64| tick_label(*v, yr);
+            ctx.configure_mesh()
+                .disable_x_mesh()
+                .y_desc(self.y_label)
+                .y_label_formatter(&y_tick)
+                .label_style((FONT, TICK_SIZE))
+                .axis_desc_style((FONT, LABEL_SIZE))
+                .max_light_lines(1)
+                .light_line_style(LIGHT_GRID)
+                .draw()
+                .map_err(draw_err(title))?;
+            ctx.draw_series(bar_rects(self.values, yr))
+                .map_err(draw_err(title))?;
+            ctx.draw_series(bar_points(self.values.len(), points, yr))
+                .map_err(draw_err(title))?;
+            Ok(())
+        })
+    }
+}
+
+/// A small black dot per finite point, at the middle of its bar (see [`bar_rects`]).
+fn bar_points(series: usize, points: &[Vec<Vec<f64>>], yr: Range) -> Vec<Circle<(f64, f64), i32>> {
+    let width = 0.8 / series.max(1) as f64;
+    let mut dots = Vec::new();
+    for (s, row) in points.iter().enumerate() {
+        for (c, values) in row.iter().enumerate() {
+            let x = c as f64 + 0.1 + s as f64 * width + width * 0.46;
+            for &v in values.iter().filter(|v| v.is_finite()) {
+                dots.push(Circle::new((x, v.clamp(yr.0, yr.1)), 3, BLACK.filled()));
+            }
+        }
+    }
+    dots
 }
 
 /// Checks the shape of `values` and returns the y range to draw.
@@ -917,6 +1004,40 @@ mod tests {
                 .expect("number")
         };
         assert!((height(0, 0) / height(1, 0) - 0.9 / 0.4).abs() < 0.05);
+    }
+
+    #[test]
+    fn bars_with_points_draw_a_dot_per_repetition() {
+        let categories = names(&["gyro", "reflex"]);
+        let labels = names(&["paper set", "calibrated set"]);
+        let values = vec![vec![0.5, 0.3], vec![0.4, 0.2]];
+        let points = vec![
+            vec![vec![0.4, 0.6], vec![0.3]],
+            vec![vec![0.3, 0.5, f64::NAN], vec![]],
+        ];
+        let svg = grouped_bars_with_points_svg(
+            "t",
+            "y",
+            &categories,
+            &labels,
+            &values,
+            &points,
+            Some((0.0, 1.0)),
+            (600, 300),
+        )
+        .expect("drawn");
+        assert_eq!(tags(&svg, "circle").len(), 5, "one dot per finite point");
+        let bad = grouped_bars_with_points_svg(
+            "t",
+            "y",
+            &categories,
+            &labels,
+            &values,
+            &points[..1],
+            None,
+            (600, 300),
+        );
+        assert!(matches!(bad, Err(FigureError::Draw { .. })));
     }
 
     #[test]

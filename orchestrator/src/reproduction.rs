@@ -12,7 +12,9 @@ use crate::campaign::{
     RunKey,
 };
 use crate::config::{Experiment, Sensor, TestSet};
-use crate::figures::{grouped_bars_svg, stacked_svg, Chart, Series, Style};
+use crate::figures::{
+    grouped_bars_svg, grouped_bars_with_points_svg, stacked_svg, Chart, Series, Style,
+};
 use crate::generalization::{relative_change, Generalization, TestFigures};
 use crate::report::world_x;
 use crate::rundir::{load_json, serde_name, write_atomic, RunDir};
@@ -62,6 +64,7 @@ pub fn write_report(
     for (e, sensors) in spec.experiment_sensors() {
         md += &experiment_section(spec, dir, e, &sensors, &runs)?;
     }
+    md += &inputs_section(spec, dir, &runs)?;
     md += &learning_curve_section(spec, dir)?;
     md += &transfer_section(spec, dir)?;
     md += &flat_trajectory_section(dir)?;
@@ -428,7 +431,7 @@ fn paper_rows(e: Experiment, sensor: Sensor, runs: &[RunData]) -> Vec<String> {
             )
         })
         .collect();
-    if sensor != Sensor::Gyro && e != Experiment::Flat {
+    if sensor.uses_camera() && e != Experiment::Flat {
         // "camera and both within 10 points of gyro": the mean success difference.
         let diff = |k: usize| {
             mean(&collect(&sets[k], closed_success(0)))
@@ -734,6 +737,242 @@ fn success_bars(
         )
         .map_err(Into::into),
     )
+}
+
+/// The feedbacks compared by [`inputs_section`], in its order: the learned network on its input
+/// sets, then the hand-designed reflexes.
+const COMPARED_FEEDBACKS: [Sensor; 5] = [
+    Sensor::Gyro,
+    Sensor::GyroContacts,
+    Sensor::GyroPhase,
+    Sensor::All,
+    Sensor::Reflex,
+];
+
+/// Points (not per cent) between two success shares' means.
+fn points(a: &[f64], b: &[f64]) -> String {
+    if a.is_empty() || b.is_empty() {
+        return "-".into();
+    }
+    format!("{:+.0}", 100.0 * (mean(a) - mean(b)))
+}
+
+/// The network's input sets against each other and against the reflex baseline, per terrain:
+/// held-out success at the first success distance (mean ± sd over repetitions), the points
+/// each is above gyro only and above the reflexes, the issue's two targets, a figure with every
+/// repetition as a dot, and the reflex gains the PSO chose.
+fn inputs_section(
+    spec: &CampaignSpec,
+    dir: &CampaignDir,
+    runs: &[RunData],
+) -> anyhow::Result<String> {
+    let mut s = String::new();
+    for (e, sensors) in spec.experiment_sensors() {
+        let compared: Vec<Sensor> = COMPARED_FEEDBACKS
+            .into_iter()
+            .filter(|x| sensors.contains(x))
+            .collect();
+        if e == Experiment::Flat || compared.len() < 2 || compared == [Sensor::Gyro] {
+            continue;
+        }
+        let success = |sensor: Sensor, set: TestSet| {
+            collect(&figures_of(runs, e, sensor, set), closed_success(0))
+        };
+        let open = |set: TestSet| {
+            let f = figures_of(runs, e, compared[0], set);
+            collect(&f[..f.len().min(1)], open_success(0))
+        };
+        let distance = figures_of(runs, e, compared[0], TestSet::Paper)
+            .first()
+            .and_then(|f| f.success.first())
+            .map_or(String::new(), |x| format!(" at {} m", x.0));
+        let _ = writeln!(
+            s,
+            "## {}: which inputs help, and the hand-designed reflexes
+",
+            serde_name(&e)
+        );
+        let _ = writeln!(
+            s,
+            "Held-out success{distance} of each feedback on the same 100 worlds per test set as the open loop, mean ± sd over repetitions; \"points\" are differences of means. `gyro+contacts` adds the 4 foot contacts and 4 foot forces (in body weights), `gyro+phase` the sin and cos of the 4 hip phases, `all` both; `reflex` is the hand-designed baseline (posture, leg-extension and stumbling reflexes, `controller::reflex`) with its 6 gains and the CPG gains tuned by the same PSO on the same training worlds.\n"
+        );
+        s += "| feedback | runs | paper set: success | vs gyro only | vs reflex | calibrated set: success | vs gyro only | vs reflex |\n|---|---|---|---|---|---|---|---|\n";
+        let sets = [TestSet::Paper, TestSet::Calibrated];
+        for &sensor in &compared {
+            let row: Vec<String> = sets
+                .iter()
+                .flat_map(|&set| {
+                    let mine = success(sensor, set);
+                    [
+                        pct(&mine),
+                        points(&mine, &success(Sensor::Gyro, set)),
+                        points(&mine, &success(Sensor::Reflex, set)),
+                    ]
+                })
+                .collect();
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} |",
+                serde_name(&sensor),
+                figures_of(runs, e, sensor, TestSet::Paper).len(),
+                row.join(" | ")
+            );
+        }
+        let _ = writeln!(
+            s,
+            "| open loop | - | {} | | | {} | | |\n",
+            pct(&open(TestSet::Paper)),
+            pct(&open(TestSet::Calibrated))
+        );
+        s += &input_targets(e, &compared, &success);
+        s += &input_bars(dir, e, &compared, &success, &open)?;
+        s += &reflex_gains_table(dir, e, runs)?;
+    }
+    Ok(s)
+}
+
+/// The issue's targets for one terrain: the best input set's lead over gyro only (height maps:
+/// at least 15 points) and the best learned feedback's lead over the reflexes.
+fn input_targets(
+    e: Experiment,
+    compared: &[Sensor],
+    success: &dyn Fn(Sensor, TestSet) -> Vec<f64>,
+) -> String {
+    let mut s = String::new();
+    for set in [TestSet::Paper, TestSet::Calibrated] {
+        let learned = compared
+            .iter()
+            .filter(|x| **x != Sensor::Reflex)
+            .map(|&x| (x, success(x, set)))
+            .filter(|(_, v)| !v.is_empty())
+            .max_by(|a, b| mean(&a.1).total_cmp(&mean(&b.1)));
+        let Some((best, best_success)) = learned else {
+            continue;
+        };
+        let gyro = success(Sensor::Gyro, set);
+        let reflex = success(Sensor::Reflex, set);
+        let lead = 100.0 * (mean(&best_success) - mean(&gyro));
+        let _ = write!(
+            s,
+            "- {} set: the best learned feedback is `{}` ({});",
+            serde_name(&set),
+            serde_name(&best),
+            pct(&best_success)
+        );
+        if e == Experiment::HeightMap && !gyro.is_empty() {
+            let verdict = if lead >= 15.0 { "met" } else { "not met" };
+            let _ = write!(
+                s,
+                " {lead:+.0} points over gyro only (target >= +15: {verdict});"
+            );
+        }
+        if !reflex.is_empty() {
+            let ahead = 100.0 * (mean(&best_success) - mean(&reflex));
+            let verdict = if ahead > 0.0 { "met" } else { "not met" };
+            let _ = write!(
+                s,
+                " {ahead:+.0} points over the reflexes ({}; target: learned ahead: {verdict})",
+                pct(&reflex)
+            );
+        }
+        s += ".\n";
+    }
+    s + "\n"
+}
+
+/// The figure of [`inputs_section`]: mean success per feedback and test set, each repetition
+/// a dot, the open loop as the last group.
+fn input_bars(
+    dir: &CampaignDir,
+    e: Experiment,
+    compared: &[Sensor],
+    success: &dyn Fn(Sensor, TestSet) -> Vec<f64>,
+    open: &dyn Fn(TestSet) -> Vec<f64>,
+) -> anyhow::Result<String> {
+    let sets = [TestSet::Paper, TestSet::Calibrated];
+    let mut categories: Vec<String> = compared.iter().map(serde_name).collect();
+    categories.push("open loop".into());
+    let points: Vec<Vec<Vec<f64>>> = sets
+        .iter()
+        .map(|&set| {
+            let mut row: Vec<Vec<f64>> = compared
+                .iter()
+                .map(|&x| success(x, set).iter().map(|v| 100.0 * v).collect())
+                .collect();
+            row.push(open(set).iter().map(|v| 100.0 * v).collect());
+            row
+        })
+        .collect();
+    let values: Vec<Vec<f64>> = points
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|v| if v.is_empty() { f64::NAN } else { mean(v) })
+                .collect()
+        })
+        .collect();
+    if values.iter().flatten().all(|v| !v.is_finite()) {
+        return Ok(String::new());
+    }
+    let title = format!(
+        "{}: held-out success by feedback (bars: mean, dots: repetitions)",
+        serde_name(&e)
+    );
+    let labels = ["paper's test set".to_string(), "calibrated set".to_string()];
+    save_svg(
+        dir,
+        &format!("inputs-{}.svg", serde_name(&e)),
+        grouped_bars_with_points_svg(
+            &title,
+            "success (%)",
+            &categories,
+            &labels,
+            &values,
+            &points,
+            Some((0.0, 100.0)),
+            (760, 400),
+        )
+        .map_err(Into::into),
+    )
+}
+
+/// The reflex gains the PSO chose for each repetition of the reflex baseline on `e`.
+fn reflex_gains_table(
+    dir: &CampaignDir,
+    e: Experiment,
+    runs: &[RunData],
+) -> anyhow::Result<String> {
+    let mut rows = String::new();
+    for r in runs
+        .iter()
+        .filter(|r| r.key.experiment == e && r.key.sensor == Sensor::Reflex)
+    {
+        let path = dir.run_dir(&r.key).join(RunDir::BEST_PARAMS);
+        let Some(cfg) = load_json::<::controller::ControllerConfig>(&path)? else {
+            continue;
+        };
+        let Some(gains) = cfg.reflex else { continue };
+        let values: Vec<String> = gains
+            .to_array()
+            .iter()
+            .chain([cfg.gains.kappa_o, cfg.gains.lambda].iter())
+            .map(|v| format!("{v:+.3}"))
+            .collect();
+        let _ = writeln!(rows, "| {} | {} |", r.key.repetition, values.join(" | "));
+    }
+    if rows.is_empty() {
+        return Ok(String::new());
+    }
+    let names: Vec<String> = ::controller::ReflexGains::NAMES
+        .iter()
+        .map(|n| format!("k {n}"))
+        .chain(["kappa_o".into(), "lambda (tracking)".into()])
+        .collect();
+    Ok(format!(
+        "The reflex gains the PSO chose (equations in `controller/src/reflex.rs`; a sign the design did not expect is the tuning's finding):\n\n| repetition | {} |\n|{}\n{rows}\n",
+        names.join(" | "),
+        "---|".repeat(names.len() + 1)
+    ))
 }
 
 fn learning_curve_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<String> {

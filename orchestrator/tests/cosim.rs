@@ -108,6 +108,48 @@ fn fmu_and_native_controller_give_bit_identical_episodes() {
     }
 }
 
+/// The contact, force and phase inputs and the reflexes couple through the FMU (contacts as
+/// Boolean inputs) exactly as in-process, and they change the walk.
+#[test]
+fn foot_sensors_phases_and_reflexes_give_bit_identical_episodes_through_the_fmu() {
+    let fmu = CosimBackend::with_fmu(&packaged_fmu()).unwrap();
+    let native = CosimBackend::native();
+    let world = World::HeightMap {
+        h_max_m: 0.05,
+        seed: 3,
+        course_m: 2.0,
+    };
+    for sensor in [
+        Sensor::GyroContacts,
+        Sensor::GyroPhase,
+        Sensor::All,
+        Sensor::Reflex,
+    ] {
+        let mut cfg = small_config(1);
+        cfg.sensor = sensor;
+        cfg.episode.duration_s = 2.0;
+        let spec = EpisodeSpec::from_config(&cfg, 78);
+        let mut fr = fmu.runner(0, &cfg).unwrap();
+        let mut nr = native.runner(0, &cfg).unwrap();
+        let params = random_params(&cfg, 0.5, 2);
+        let (a, ta) = trajectory(&mut fr, &params, &world, &spec);
+        let (b, tb) = trajectory(&mut nr, &params, &world, &spec);
+        assert_eq!(a, b, "{sensor:?}");
+        assert_eq!(ta, tb, "{sensor:?}: trajectories differ");
+        assert!(
+            ta.iter().any(|o| o.contacts.iter().any(|&c| c))
+                && ta.iter().any(|o| o.foot_forces[0] > 1.0),
+            "{sensor:?}: the feet touch the ground"
+        );
+        let open = native.open_loop_params(&cfg);
+        assert_ne!(
+            trajectory(&mut nr, &open, &world, &spec).1,
+            tb,
+            "{sensor:?}"
+        );
+    }
+}
+
 #[test]
 fn training_with_the_real_plant_is_identical_for_1_and_2_workers_and_after_resume() {
     let backend = CosimBackend::native();

@@ -51,6 +51,9 @@ fn plant_fmu_episodes_are_bit_identical_to_the_in_process_plant() {
         (Sensor::Gyro, "slope:0.4:3.9"),
         (Sensor::Gyro, "heightmap:0.05:3:2"),
         (Sensor::Both, "flat"),
+        // the foot contacts and forces reach the controller through the plant FMU's outputs
+        (Sensor::All, "heightmap:0.05:4:2"),
+        (Sensor::Reflex, "heightmap:0.05:5:2"),
     ] {
         let mut cfg = RunConfig::preset(Experiment::Slope, sensor);
         cfg.episode.duration_s = 1.5;

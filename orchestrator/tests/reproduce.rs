@@ -223,3 +223,80 @@ fn malformed_campaigns_are_refused_with_the_key() {
     let e = format!("{:#}", CampaignSpec::load(&tmp.join("d.toml")).unwrap_err());
     assert!(e.contains("hill") && e.contains("slope"), "{e}");
 }
+
+/// A campaign comparing the network's input sets with the reflexes gets the comparison
+/// section: one row per feedback whose success is its test file's, the points over gyro only
+/// as the difference, the issue's target lines and the figure.
+#[test]
+fn an_inputs_campaign_reports_each_feedback_against_gyro_only_and_the_reflexes() {
+    let tmp = TempDir::new("inputs-campaign");
+    std::fs::write(
+        tmp.join("short.toml"),
+        "[episode]\nduration_s = 1.5\n[validation]\nworlds = 2\ncandidates = 2\n",
+    )
+    .unwrap();
+    std::fs::write(
+        tmp.join("inputs.toml"),
+        r#"
+scale = "tiny"
+particles = 2
+iterations = 2
+repetitions = 1
+test_worlds = 3
+seed = 2
+[[experiments]]
+experiment = "heightmap"
+sensors = ["gyro", "all", "reflex"]
+config = "short.toml"
+"#,
+    )
+    .unwrap();
+    let spec = CampaignSpec::load(&tmp.join("inputs.toml")).unwrap();
+    let out = tmp.join("out");
+    CampaignDir::create(&out, &spec).unwrap();
+    assert_eq!(
+        run(&spec, &out, &CosimBackend::native()),
+        CampaignStatus::Finished
+    );
+    let dir = CampaignDir::new(&out);
+    let report = std::fs::read_to_string(out.join("REPORT.md")).unwrap();
+    assert!(
+        report.contains("## heightmap: which inputs help, and the hand-designed reflexes"),
+        "{report}"
+    );
+    let success = |sensor| {
+        let key = RunKey {
+            experiment: Experiment::HeightMap,
+            sensor,
+            repetition: 0,
+        };
+        let g: Generalization = load_json(&dir.result(&format!("test-{}-paper", key.name())))
+            .unwrap()
+            .unwrap();
+        let cfg = spec.run_config(&key, None).unwrap();
+        g.figures(&cfg.test.success_m).success[0].1
+    };
+    let row = |name: &str| {
+        report
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} | 1 |")))
+            .unwrap_or_else(|| panic!("no row for {name}: {report}"))
+            .to_string()
+    };
+    let all = row("all");
+    assert!(
+        all.contains(&format!(
+            "| 1 | {:.0} % | {:+.0} |",
+            100.0 * success(Sensor::All),
+            100.0 * (success(Sensor::All) - success(Sensor::Gyro))
+        )),
+        "{all}"
+    );
+    assert!(row("reflex").contains(&format!("{:.0} %", 100.0 * success(Sensor::Reflex))));
+    assert!(report.contains("points over gyro only (target >= +15"));
+    assert!(report.contains("points over the reflexes"));
+    assert!(report.contains("![inputs-heightmap.svg](figures/inputs-heightmap.svg)"));
+    assert!(report.contains("| repetition | k pitch_hip |"));
+    let svg = std::fs::read_to_string(out.join("figures/inputs-heightmap.svg")).unwrap();
+    assert!(svg.contains("<circle"), "a dot per repetition");
+}

@@ -18,7 +18,8 @@ type A = Access<PlantModel>;
 pub enum Role {
     /// Joint target `i` (leg-major, hip/knee/abduction), an input.
     Target(usize),
-    /// Sensor `i` of the controller's 11 inputs (gyro x/y/z, then flow), an output.
+    /// Sensor `i` of the controller's 11 gyro and flow inputs (gyro x/y/z, then flow), an output
+    /// (the contacts and forces are [`Role::Contact`] and [`Role::Force`]).
     Sensor(usize),
     /// Trunk position axis `i` (x, y, z).
     Position(usize),

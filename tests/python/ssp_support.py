@@ -19,7 +19,7 @@ LEARNED = ROOT / "docs" / "results" / "reference" / "runs" / "slope-gyro-r0" / "
 STEP = 0.006
 LEGS = ["LF", "RF", "LH", "RH"]
 TARGETS = [f"{leg}.{j}" for leg in LEGS for j in ["hip", "knee", "abduction"]]
-SENSORS = ["gyro_x", "gyro_y", "gyro_z"] + [f"flow[{p}].{a}" for p in range(1, 5) for a in "xy"]
+SENSORS = ["gyro_x", "gyro_y", "gyro_z"] + [f"flow[{p}].{a}" for p in range(1, 5) for a in "xy"] + [f"{leg}.contact" for leg in LEGS] + [f"{leg}.force" for leg in LEGS]
 # orchestrate's CSV column of each FMU variable
 CSV_COLUMN = {f"{leg}.{j}": f"target_{leg}_{c}" for leg in LEGS for j, c in [("hip", "hip"), ("knee", "knee"), ("abduction", "abd")]}
 CSV_COLUMN.update({g: g for g in ["gyro_x", "gyro_y", "gyro_z"]})

@@ -7,11 +7,13 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import rust_example
+from conftest import RELEASE, rust_example
 
 LEGS = ["LF", "RF", "LH", "RH"]
 OUTPUTS = [f"{leg}.{j}" for leg in LEGS for j in ["hip", "knee", "abduction"]] + [f"{leg}.phase" for leg in LEGS]
 INPUTS = ["gyro_x", "gyro_y", "gyro_z"] + [f"flow[{p}].{a}" for p in range(1, 5) for a in "xy"]
+FORCES = [f"{leg}.force" for leg in LEGS]
+CONTACTS = [f"{leg}.contact" for leg in LEGS]
 STEP = 0.006
 STOP = 10.0
 
@@ -19,12 +21,17 @@ STOP = 10.0
 def input_signal(feedback_on=True, seed=0):
     rng = np.random.default_rng(seed)
     t = np.arange(0.0, STOP + STEP / 2, STEP / 2)
-    dtype = [("time", np.float64)] + [(n, np.float64) for n in INPUTS] + [("feedback_on", np.bool_)]
+    dtype = [("time", np.float64)] + [(n, np.float64) for n in INPUTS + FORCES] + [(n, np.bool_) for n in CONTACTS + ["feedback_on"]]
     signal = np.zeros(len(t), dtype=dtype)
     signal["time"] = t
     for n in INPUTS:
         f, phase, amp = rng.uniform(0.3, 3.0), rng.uniform(0, 6.28), rng.uniform(0.2, 1.5)
         signal[n] = amp * np.sin(2 * np.pi * f * t + phase) + 0.1 * rng.standard_normal(len(t))
+    # forces of up to half the robot's weight; the contacts held (a Boolean input that changes is
+    # an event to fmpy, which adds output rows): the left feet down, the right feet up
+    for c, f in zip(CONTACTS, FORCES):
+        signal[c] = c.startswith("L")
+        signal[f] = rng.uniform(10.0, 25.0) * (1 + np.sin(2 * np.pi * 2.5 * t + rng.uniform(0, 6.28)))
     signal["feedback_on"] = feedback_on
     return signal
 
@@ -65,7 +72,7 @@ def simulate(fmu_path, signal, start_values=None):
         output_interval=STEP,
         input=signal,
         start_values=start_values or {},
-        output=OUTPUTS + INPUTS + ["feedback_on"],
+        output=OUTPUTS + INPUTS + FORCES + CONTACTS + ["feedback_on"],
     )
 
 
@@ -73,7 +80,7 @@ def reference(result, cfg, tmp):
     params = tmp / "params.json"
     params.write_text(json.dumps(cfg))
     trace = tmp / "trace.csv"
-    cols = ["time"] + INPUTS + ["feedback_on"]
+    cols = ["time"] + INPUTS + FORCES + CONTACTS + ["feedback_on"]
     with open(trace, "w") as f:
         f.write(",".join(cols) + "\n")
         for row in result:
@@ -119,3 +126,45 @@ def test_hip_amplitude_and_frequency_of_the_open_loop(fmu_path):
     phase = np.unwrap(r["LF.phase"])
     freq = (phase[-1] - phase[0]) / (2 * np.pi * (r["time"][-1] - r["time"][0]))
     assert freq == pytest.approx(2.5, abs=1e-6)
+
+
+def packaged(cfg, tmp, name):
+    """An FMU whose start values are `cfg` (`package --params`), as a user ships a controller."""
+    params = tmp / f"{name}.json"
+    params.write_text(json.dumps(cfg))
+    fmu = tmp / f"{name}.fmu"
+    subprocess.run([str(RELEASE / "package"), "--params", str(params), "--out", str(fmu)], check=True, capture_output=True)
+    return fmu
+
+
+@pytest.mark.parametrize("groups", [{"contacts": True}, {"phase": True}, {"contacts": True, "phase": True}])
+def test_contact_and_phase_feedback_matches_rust(tmp, groups):
+    """A network reading the foot contacts and forces (wired by name, Boolean and N) and/or the
+    CPG's phases, packaged and run by fmpy, gives the native controller's outputs, and these
+    inputs change the gait."""
+    cfg = open_loop_config()
+    cfg["network"]["inputs"].update(groups)
+    n_in = 3 + 8 * groups.get("contacts", False) + 8 * groups.get("phase", False)
+    hidden = cfg["network"]["hidden"]
+    rng = np.random.default_rng(7)
+    cfg["weights"] = list(rng.uniform(-1.5, 1.5, n_in * hidden + 28 * hidden))
+    # the gyro's weights zeroed: what changes the gait is the new inputs
+    for h in range(hidden):
+        cfg["weights"][h * n_in: h * n_in + 3] = [0.0] * 3
+    fmu = packaged(cfg, tmp, "inputs")
+    closed = simulate(fmu, input_signal())
+    assert max_abs_diff(closed, reference(closed, cfg, tmp)) <= 1e-9
+    open_ = simulate(fmu, input_signal(feedback_on=False))
+    assert max_abs_diff(closed, open_) > 0.01
+
+
+def test_reflex_baseline_matches_rust(tmp):
+    """The hand-designed reflexes run in the FMU (`reflex.on`) as natively."""
+    cfg = open_loop_config()
+    cfg["network"]["inputs"]["contacts"] = True
+    cfg["reflex"] = {"pitch_hip": 0.8, "pitch_knee": -0.6, "roll_knee": 0.5, "roll_abduction": 0.4, "extension": 0.15, "stumble": 2.0}
+    cfg["gains"]["lambda"] = 5.0
+    fmu = packaged(cfg, tmp, "reflex")
+    closed = simulate(fmu, input_signal())
+    assert max_abs_diff(closed, reference(closed, cfg, tmp)) <= 1e-9
+    assert max_abs_diff(closed, simulate(fmu, input_signal(feedback_on=False))) > 0.01

@@ -25,6 +25,10 @@ def test_interface_meets_the_controller_name_to_name(plant, model_description):
         assert ctl[name].unit == pl[name].unit, name
     for name in SENSORS:
         assert ctl[name].causality == "input" and pl[name].causality == "output", name
+    # the foot sensors too, with the same types and units (Boolean contacts, forces in N)
+    for name in [f"{leg}.{s}" for leg in LEGS for s in ["contact", "force"]]:
+        assert ctl[name].causality == "input" and pl[name].causality == "output", name
+        assert (ctl[name].type, ctl[name].unit) == (pl[name].type, pl[name].unit), name
     for name in ["trunk.x", "trunk.pitch", "trunk.vx", "LF.contact", "RH.force", "distance", "status", "fall_reason"]:
         assert pl[name].causality == "output", name
     for name in ["terrain.kind", "terrain.slope.angle", "terrain.heightmap.h_max", "terrain.heightmap.seed", "start.x", "physics.dt", "physics.seed", "camera.on", "sensors.gyro_noise"]:

@@ -29,7 +29,8 @@ pub enum Experiment {
     HeightMap,
 }
 
-/// The network's sensory input.
+/// The feedback's sensory input: what the network reads, or `reflex`, the hand-designed
+/// reflexes (gyro, contacts and the CPG's phases) in place of the network.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Sensor {
@@ -39,22 +40,66 @@ pub enum Sensor {
     Camera,
     /// Both, fused by concatenation.
     Both,
+    /// The gyro, the 4 foot contacts and the 4 foot forces (in body weights).
+    #[value(name = "gyro+contacts")]
+    #[serde(rename = "gyro+contacts")]
+    GyroContacts,
+    /// The gyro and the CPG's 4 hip phases (sin, cos).
+    #[value(name = "gyro+phase")]
+    #[serde(rename = "gyro+phase")]
+    GyroPhase,
+    /// The gyro, the contacts and forces, and the phases (no camera).
+    All,
+    /// No network: the hand-designed posture, leg-extension and stumbling reflexes
+    /// (`controller::reflex`), their 6 gains tuned with the CPG's.
+    Reflex,
 }
 
 impl Sensor {
+    /// Every sensor, in the report's order.
+    pub const ALL: [Sensor; 7] = [
+        Sensor::Gyro,
+        Sensor::Camera,
+        Sensor::Both,
+        Sensor::GyroContacts,
+        Sensor::GyroPhase,
+        Sensor::All,
+        Sensor::Reflex,
+    ];
+
     /// The controller's input set for this sensor with `flow_regions` camera regions.
     pub fn input_set(self, flow_regions: usize) -> InputSet {
+        let gyro = InputSet::GYRO;
         match self {
-            Sensor::Gyro => InputSet::GYRO,
+            Sensor::Gyro => gyro,
             Sensor::Camera => InputSet {
                 gyro: false,
                 flow_parts: flow_regions,
+                ..gyro
             },
             Sensor::Both => InputSet {
-                gyro: true,
                 flow_parts: flow_regions,
+                ..gyro
+            },
+            Sensor::GyroContacts | Sensor::Reflex => InputSet {
+                contacts: true,
+                ..gyro
+            },
+            Sensor::GyroPhase => InputSet {
+                phase: true,
+                ..gyro
+            },
+            Sensor::All => InputSet {
+                contacts: true,
+                phase: true,
+                ..gyro
             },
         }
+    }
+
+    /// Whether the plant needs its camera (the flow is an input).
+    pub fn uses_camera(self) -> bool {
+        matches!(self, Sensor::Camera | Sensor::Both)
     }
 
     /// Network inputs for `flow_regions` camera regions.
@@ -64,13 +109,18 @@ impl Sensor {
 
     /// The controller configuration whose learned vector the PSO searches: the paper's
     /// open-loop gait and default gains, with a network reading this sensor (`flow_regions`
-    /// image parts) through `hidden` neurons. Its parameter count is the controller's
-    /// ([`ControllerConfig::param_count`]: 378 for the gyro and 12 hidden neurons).
+    /// image parts) through `hidden` neurons, or the reflexes with zero gains. Its parameter
+    /// count is the controller's ([`ControllerConfig::param_count`]: 378 for the gyro and 12
+    /// hidden neurons, 12 for the reflexes).
     pub fn base_controller(self, hidden: usize, flow_regions: usize) -> ControllerConfig {
+        if self == Sensor::Reflex {
+            return ControllerConfig::reflex_open_loop();
+        }
         ControllerConfig {
             network: NetworkConfig {
                 inputs: self.input_set(flow_regions),
                 hidden,
+                ..NetworkConfig::default()
             },
             ..ControllerConfig::paper_open_loop()
         }
@@ -683,6 +733,33 @@ mod tests {
         for e in [Experiment::Flat, Experiment::Slope, Experiment::HeightMap] {
             RunConfig::preset(e, Sensor::Both).validate().unwrap();
         }
+    }
+
+    #[test]
+    fn every_sensor_names_itself_alike_on_the_command_line_and_in_toml() {
+        use clap::ValueEnum;
+        for sensor in Sensor::ALL {
+            let cli = sensor.to_possible_value().unwrap().get_name().to_string();
+            assert_eq!(crate::rundir::serde_name(&sensor), cli);
+            assert_eq!(Sensor::from_str(&cli, false), Ok(sensor));
+            let c = RunConfig::preset(Experiment::HeightMap, sensor);
+            c.validate().unwrap();
+            let back = RunConfig::from_resolved_file(&write("sensor.toml", &c.to_toml())).unwrap();
+            assert_eq!(back.sensor, sensor);
+            assert_eq!(
+                c.base_controller().param_count(),
+                c.base_controller().param_specs().len()
+            );
+        }
+        let inputs = |s| RunConfig::preset(Experiment::Slope, s).inputs();
+        assert_eq!(
+            [Sensor::GyroContacts, Sensor::GyroPhase, Sensor::All].map(inputs),
+            [11, 11, 19]
+        );
+        // the reflexes: 6 reflex gains and the 6 CPG gains
+        let reflex = RunConfig::preset(Experiment::Slope, Sensor::Reflex).base_controller();
+        assert_eq!(reflex.param_count(), 12);
+        assert!(!Sensor::All.uses_camera() && Sensor::Both.uses_camera());
     }
 
     #[test]

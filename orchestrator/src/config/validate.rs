@@ -1,7 +1,7 @@
 //! [`RunConfig::validate`]: every value checked against its domain, in the order of the file; the
 //! first bad one is named with its dotted key and the fix.
 
-use super::{ConfigError, RunConfig, Sensor, TopologyName};
+use super::{ConfigError, RunConfig, TopologyName};
 
 /// The error for `key`.
 fn invalid(key: &str, message: String) -> Result<(), ConfigError> {
@@ -45,7 +45,7 @@ impl RunConfig {
                 return invalid(key, format!("is {v}; it must be at least {min}"));
             }
         }
-        if self.sensor != Sensor::Gyro && self.network.flow_regions == 0 {
+        if self.sensor.uses_camera() && self.network.flow_regions == 0 {
             return invalid(
                 "network.flow_regions",
                 "is 0; the camera needs at least 1 region (paper: 4)".into(),

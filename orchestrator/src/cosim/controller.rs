@@ -1,8 +1,6 @@
 //! The controller side of the coupling: the FMU instance ([`super::fmu::FmuController`]) or the
 //! controller crate in-process ([`NativeController`]), behind one trait.
 
-use std::ops::Range;
-
 use controller::{Controller, ControllerConfig, FeedbackSwitch, InputSet, JointTargets};
 use cpg_feedback_controller::variables::FMU_INPUTS;
 
@@ -13,8 +11,9 @@ pub trait CosimController {
     fn start(&mut self, cfg: &ControllerConfig) -> anyhow::Result<()>;
     /// The joint targets at the current communication point.
     fn targets(&mut self) -> anyhow::Result<JointTargets>;
-    /// Advances from `t` by `h` with `inputs` (the FMU's 11: gyro x, y, z, then flow (x, y) of
-    /// the 4 image quadrants) held over the step.
+    /// Advances from `t` by `h` with `inputs` (the FMU's 19 sensor values: gyro x, y, z, flow
+    /// (x, y) of the 4 image quadrants, 4 contacts as 0/1, 4 foot forces in N) held over the
+    /// step.
     fn step(&mut self, t: f64, h: f64, inputs: &[f64; FMU_INPUTS]) -> Result<(), StepFailure>;
 }
 
@@ -31,7 +30,9 @@ pub enum StepFailure {
 #[derive(Default)]
 pub struct NativeController {
     controller: Option<Controller>,
-    inputs: Range<usize>,
+    /// Which of the FMU's sensor values the controller reads, in its order.
+    columns: Vec<usize>,
+    inputs: Vec<f64>,
 }
 
 impl NativeController {
@@ -41,17 +42,25 @@ impl NativeController {
     }
 }
 
-/// Which of the FMU's 11 inputs an input set reads: gyro 0..3, flow 3..3+2K.
-fn input_range(inputs: InputSet) -> Range<usize> {
-    let gyro = InputSet::GYRO.len();
-    let start = if inputs.gyro { 0 } else { gyro };
-    start..gyro + 2 * inputs.flow_parts
+/// Which of the FMU's sensor values an input set reads, in its order: the FMU's groups at
+/// their offsets ([`InputSet::EVERY4`]), the phases left out (the controller takes them).
+fn input_columns(inputs: InputSet) -> Vec<usize> {
+    let fmu = InputSet::EVERY4;
+    inputs
+        .groups()
+        .filter(|g| g.is_sensor())
+        .flat_map(|g| {
+            let at = fmu.group_offset(g).expect("the FMU has every group");
+            at..at + g.len()
+        })
+        .collect()
 }
 
 impl CosimController for NativeController {
     fn start(&mut self, cfg: &ControllerConfig) -> anyhow::Result<()> {
         self.controller = Some(Controller::new(cfg)?);
-        self.inputs = input_range(cfg.network.inputs);
+        self.columns = input_columns(cfg.network.inputs);
+        self.inputs = vec![0.0; self.columns.len()];
         Ok(())
     }
 
@@ -67,7 +76,10 @@ impl CosimController for NativeController {
         let c = self.controller.as_mut().ok_or_else(|| {
             StepFailure::Broken(anyhow::anyhow!("native controller stepped before start"))
         })?;
-        match c.step(h, &inputs[self.inputs.clone()], FeedbackSwitch::On) {
+        for (v, &i) in self.inputs.iter_mut().zip(&self.columns) {
+            *v = inputs[i];
+        }
+        match c.step(h, &self.inputs, FeedbackSwitch::On) {
             Ok(_) => Ok(()),
             Err(e @ controller::StepError::Diverged(_)) => Err(StepFailure::Diverged(format!(
                 "native controller at t = {t:.3} s: {e}"
@@ -82,9 +94,31 @@ mod tests {
     use super::*;
 
     #[test]
-    fn input_ranges_pick_the_fmu_columns() {
-        assert_eq!(input_range(InputSet::GYRO), 0..3);
-        assert_eq!(input_range(InputSet::FLOW4), 3..11);
-        assert_eq!(input_range(InputSet::BOTH4), 0..11);
+    fn input_columns_pick_the_fmu_sensors_by_name() {
+        let fmu = cpg_feedback_controller::variables::input_names();
+        for inputs in [
+            InputSet::GYRO,
+            InputSet::FLOW4,
+            InputSet::BOTH4,
+            InputSet::EVERY4,
+            InputSet {
+                contacts: true,
+                phase: true,
+                ..InputSet::GYRO
+            },
+        ] {
+            let picked: Vec<String> = input_columns(inputs)
+                .into_iter()
+                .map(|i| fmu[i].clone())
+                .collect();
+            assert_eq!(picked, inputs.sensor_names());
+        }
+        assert_eq!(input_columns(InputSet::FLOW4), (3..11).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn the_networks_body_weight_is_the_plants_robot() {
+        let plant = physics_ode::RobotSpec::default().total_mass() * physics_ode::plant::GRAVITY;
+        assert!((controller::NetworkConfig::ONCILLA_WEIGHT_N - plant).abs() < 1e-9);
     }
 }

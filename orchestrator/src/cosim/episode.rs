@@ -6,7 +6,7 @@
 //! to the controller through the same step: it is set up its own way and handed to
 //! [`Episode::start`].
 
-use controller::{ControllerConfig, JointTargets};
+use controller::{ControllerConfig, InputGroup, InputSet, JointTargets};
 use cpg_feedback_controller::variables::FMU_INPUTS;
 use physics_ode::{Observation, Status};
 
@@ -64,6 +64,25 @@ impl CosimPlant for physics_ode::Plant {
     fn advance(&mut self, h: f64) -> anyhow::Result<()> {
         physics_ode::Plant::advance(self, h);
         Ok(())
+    }
+}
+
+/// The FMU's sensor inputs from an observation, in its layout ([`InputSet::EVERY4`]): gyro,
+/// the flow of the plant's latest frame (held between frames; zeros without a camera), the
+/// contacts as 0/1, the foot forces in N.
+pub fn sensor_inputs(obs: &Observation, flow: Option<&[f64]>, out: &mut [f64; FMU_INPUTS]) {
+    let layout = InputSet::EVERY4;
+    let at = |g| layout.group_offset(g).expect("the FMU has every group");
+    let gyro = at(InputGroup::Gyro);
+    out[gyro..gyro + 3].copy_from_slice(obs.gyro.as_slice());
+    if let Some(flow) = flow {
+        let f = at(InputGroup::Flow(0));
+        out[f..f + flow.len()].copy_from_slice(flow);
+    }
+    let c = at(InputGroup::Contacts);
+    for leg in 0..4 {
+        out[c + leg] = f64::from(u8::from(obs.contacts[leg]));
+        out[c + 4 + leg] = obs.foot_forces[leg];
     }
 }
 

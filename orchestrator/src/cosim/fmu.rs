@@ -103,11 +103,16 @@ pub enum FmuError {
 #[derive(Debug, Clone)]
 struct References {
     targets: [u32; JOINTS],
-    inputs: [u32; FMU_INPUTS],
+    /// The Real sensor inputs: their indices among the [`FMU_INPUTS`] and value references.
+    real_inputs: Vec<usize>,
+    real_input_refs: Vec<u32>,
+    /// The Boolean sensor inputs (the contacts), likewise.
+    boolean_inputs: Vec<usize>,
+    boolean_input_refs: Vec<u32>,
     feedback_on: u32,
     pattern: u32,
-    use_gyro: u32,
-    use_flow: u32,
+    /// `nn.use_gyro`, `nn.use_flow`, `nn.use_contacts`, `nn.use_phase`, `reflex.on`.
+    gates: [u32; 5],
     /// In the order of [`ParamValues::reals`].
     reals: Vec<u32>,
 }
@@ -198,6 +203,8 @@ impl ControllerFmu {
             name: name.to_string(),
             instance,
             fresh: true,
+            reals: Vec::new(),
+            booleans: Vec::new(),
         })
     }
 }
@@ -209,11 +216,13 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
         .expect("the paper's open-loop configuration fits the FMU");
     let mut refs = References {
         targets: [0; JOINTS],
-        inputs: [0; FMU_INPUTS],
+        real_inputs: Vec::new(),
+        real_input_refs: Vec::new(),
+        boolean_inputs: Vec::new(),
+        boolean_input_refs: Vec::new(),
         feedback_on: 0,
         pattern: 0,
-        use_gyro: 0,
-        use_flow: 0,
+        gates: [0; 5],
         reals: Vec::new(),
     };
     let mut reals = Vec::new();
@@ -227,11 +236,21 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
         })?;
         match v.role {
             Slot::Target(i) => refs.targets[i] = vr,
-            Slot::Input(i) => refs.inputs[i] = vr,
+            Slot::Input(i) if v.kind() == Kind::Boolean => {
+                refs.boolean_inputs.push(i);
+                refs.boolean_input_refs.push(vr);
+            }
+            Slot::Input(i) => {
+                refs.real_inputs.push(i);
+                refs.real_input_refs.push(vr);
+            }
             Slot::FeedbackSwitch => refs.feedback_on = vr,
             Slot::Pattern => refs.pattern = vr,
-            Slot::UseGyro => refs.use_gyro = vr,
-            Slot::UseFlow => refs.use_flow = vr,
+            Slot::UseGyro => refs.gates[0] = vr,
+            Slot::UseFlow => refs.gates[1] = vr,
+            Slot::UseContacts => refs.gates[2] = vr,
+            Slot::UsePhase => refs.gates[3] = vr,
+            Slot::UseReflex => refs.gates[4] = vr,
             Slot::RealParam(k) => reals.push((k, vr)),
             Slot::Phase(_) => {}
         }
@@ -286,6 +305,9 @@ pub struct FmuController<'a> {
     instance: InstanceCS,
     /// No episode has run on this instance yet (so no `fmi2Reset` is needed).
     fresh: bool,
+    /// The sensor values of a step as `fmi2SetReal` and `fmi2SetBoolean` take them.
+    reals: Vec<f64>,
+    booleans: Vec<i32>,
 }
 
 impl FmuController<'_> {
@@ -331,9 +353,11 @@ impl CosimController for FmuController<'_> {
             .instance
             .set_integer(&[refs.pattern], &[values.pattern]);
         self.call("fmi2SetInteger", r)?;
+        let g = values.gates;
+        let gates = [g.gyro, g.flow, g.contacts, g.phase, g.reflex].map(i32::from);
         let r = self.instance.set_boolean(
-            &[refs.use_gyro, refs.use_flow, refs.feedback_on],
-            &[i32::from(values.use_gyro), i32::from(values.use_flow), 1],
+            &[refs.gates.as_slice(), &[refs.feedback_on]].concat(),
+            &[gates.as_slice(), &[1]].concat(),
         );
         self.call("fmi2SetBoolean", r)?;
         let r = self.instance.enter_initialization_mode();
@@ -351,8 +375,23 @@ impl CosimController for FmuController<'_> {
     }
 
     fn step(&mut self, t: f64, h: f64, inputs: &[f64; FMU_INPUTS]) -> Result<(), StepFailure> {
-        let r = self.instance.set_real(&self.fmu.refs.inputs, inputs);
+        let refs = &self.fmu.refs;
+        self.reals.clear();
+        self.reals
+            .extend(refs.real_inputs.iter().map(|&i| inputs[i]));
+        self.booleans.clear();
+        self.booleans.extend(
+            refs.boolean_inputs
+                .iter()
+                .map(|&i| i32::from(inputs[i] > 0.5)),
+        );
+        let r = self.instance.set_real(&refs.real_input_refs, &self.reals);
         self.call("fmi2SetReal", r)
+            .map_err(|e| StepFailure::Broken(e.into()))?;
+        let r = self
+            .instance
+            .set_boolean(&refs.boolean_input_refs, &self.booleans);
+        self.call("fmi2SetBoolean", r)
             .map_err(|e| StepFailure::Broken(e.into()))?;
         // fmi2Error from fmi2DoStep is this controller diverging (its state turned non-finite):
         // the episode ends as fallen and the next `start` resets the instance.

@@ -42,7 +42,7 @@ use std::path::{Path, PathBuf};
 use physics_ode::{Observation, Plant, PlantConfig, RobotSpec};
 use serde::{Deserialize, Serialize};
 
-use crate::config::{RunConfig, Sensor};
+use crate::config::RunConfig;
 use crate::episode::{Backend, EpisodeOutcome, EpisodeRunner, EpisodeSpec};
 use crate::world::World;
 pub use controller::{CosimController, NativeController, StepFailure};
@@ -165,8 +165,8 @@ impl CosimBackend {
             config.episode.camera_period_s,
             config.network.flow_regions,
         )?;
-        if config.sensor != Sensor::Gyro && config.network.flow_regions != 4 {
-            // The loop's input vector is the FMU's: gyro 3 + the flow of 4 image quadrants.
+        if config.sensor.uses_camera() && config.network.flow_regions != 4 {
+            // The loop's input vector is the FMU's: its flow inputs are the 4 image quadrants.
             anyhow::bail!(
                 "network.flow_regions is {}; the co-simulation feeds the flow of the 4 image quadrants (set it to 4)",
                 config.network.flow_regions

@@ -21,7 +21,7 @@ pub fn camera_for(
     camera_period_s: f64,
     flow_regions: usize,
 ) -> Result<Option<CameraSpec>, CosimError> {
-    if sensor == Sensor::Gyro {
+    if !sensor.uses_camera() {
         return Ok(None);
     }
     let spec = CameraSpec {
