@@ -170,7 +170,7 @@ impl BenchSetup {
                     self.episodes,
                     *workers,
                 )?;
-                if best[k].as_ref().map_or(true, |b| r.wall_s < b.wall_s) {
+                if best[k].as_ref().is_none_or(|b| r.wall_s < b.wall_s) {
                     best[k] = Some(r);
                 }
             }

@@ -682,7 +682,7 @@ fn mpi_main(cli: Cli) -> ExitCode {
     };
     let native = sim
         .as_ref()
-        .map_or(true, |s| s.controller == Some(ControllerKind::Native));
+        .is_none_or(|s| s.controller == Some(ControllerKind::Native));
     let launch = mpi::Launch {
         backend,
         fmu: mpi::fmu_path(native, sim.as_ref().and_then(|s| s.fmu.as_deref())),

@@ -74,7 +74,7 @@ impl pso::Observer for ArchiveObserver {
             .archive
             .entries
             .last()
-            .map_or(true, |e| e.position != p.best_position);
+            .is_none_or(|e| e.position != p.best_position);
         if changed {
             self.archive.entries.push(ArchivedBest {
                 iteration: p.stats.iteration,

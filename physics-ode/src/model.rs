@@ -434,7 +434,7 @@ fn build_leg(
         [(femur, h, k), (tibia, k, a), (distal, a, f)],
     ));
     // left legs (0, 2): outward = child +x relative to parent = angle1 negative
-    let abd_sign = if i % 2 == 0 { -1.0 } else { 1.0 };
+    let abd_sign = if i.is_multiple_of(2) { -1.0 } else { 1.0 };
     parts.legs.push(LegParts {
         femur,
         tibia,

@@ -117,7 +117,7 @@ impl LogObserver {
 impl Observer for LogObserver {
     fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
         let s = p.stats;
-        if s.iteration % self.every == 0 || s.iteration + 1 == p.total_iterations {
+        if s.iteration.is_multiple_of(self.every) || s.iteration + 1 == p.total_iterations {
             log::info!(
                 "iteration {}/{}: min {:.6e} mean {:.6e} max {:.6e} best {:.6e} ({} evaluations, {:.1?})",
                 s.iteration + 1,

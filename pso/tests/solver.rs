@@ -49,7 +49,7 @@ impl Problem for NoisyProblem {
     }
     fn evaluate(&self, worker: &mut u64, x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
         *worker += 1;
-        if *worker % 7 == 0 {
+        if (*worker).is_multiple_of(7) {
             std::thread::sleep(std::time::Duration::from_micros(200));
         }
         let noise = (ctx.rng(0).next_u64() >> 11) as f64 / (1u64 << 53) as f64;

@@ -694,7 +694,7 @@ fn upsample_taps(f: usize, c: usize) -> (usize, usize, f32) {
     if i >= c {
         // Beyond the coarse image (odd fine sizes): clamped to its last pixel.
         (c - 1, c - 1, 0.0)
-    } else if f % 2 == 0 {
+    } else if f.is_multiple_of(2) {
         (i, i.saturating_sub(1), 0.25)
     } else {
         (i, (i + 1).min(c - 1), 0.25)

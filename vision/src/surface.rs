@@ -374,7 +374,7 @@ fn cell_hit(
         if side < -EPS || fx < -EPS || fy < -EPS || fx > 1.0 + EPS || fy > 1.0 + EPS {
             continue;
         }
-        if best.map_or(true, |bst| t < bst.0) {
+        if best.is_none_or(|bst| t < bst.0) {
             best = Some((t, a, b));
         }
     }
