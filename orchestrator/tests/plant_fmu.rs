@@ -113,3 +113,33 @@ fn pso_over_plant_fmu_instances_gives_the_in_process_history() {
         read(&fmu_dir, "best_params.json")
     );
 }
+
+/// The plant FMU is checked like the controller FMU (the same archive checks), each refusal
+/// naming the file and what is wrong.
+#[test]
+fn unusable_plant_fmus_are_refused_with_their_name() {
+    let refuse = |path: &std::path::Path| {
+        format!(
+            "{:#}",
+            CosimBackend::native().with_plant_fmu(path).unwrap_err()
+        )
+    };
+    let tmp = TempDir::new("bad-plant-fmu");
+    let missing = refuse(&tmp.join("none.fmu"));
+    assert!(
+        missing.contains("none.fmu") && missing.contains("not found"),
+        "{missing}"
+    );
+    // the controller FMU is an FMI 2.0 Co-Simulation FMU, but another model
+    let controller = refuse(&support::packaged("CpgFeedbackController.fmu"));
+    assert!(
+        controller.contains("CpgFeedbackController.fmu") && controller.contains("has GUID"),
+        "{controller}"
+    );
+    std::fs::write(tmp.join("junk.fmu"), b"not a zip").unwrap();
+    let junk = refuse(&tmp.join("junk.fmu"));
+    assert!(
+        junk.contains("junk.fmu") && junk.contains("not an FMI 2.0 FMU"),
+        "{junk}"
+    );
+}

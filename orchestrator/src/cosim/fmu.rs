@@ -143,32 +143,18 @@ impl ControllerFmu {
     /// Unpacks and checks the FMU at `path`.
     pub fn load(path: &Path) -> Result<Self, FmuError> {
         let p = || path.to_path_buf();
-        if !path.is_file() {
-            return Err(FmuError::Missing { path: p() });
-        }
-        // Peek first: parsing an FMI 3 description as FMI 2 would fail with an obscure message.
-        let peek = fmi::import::peek_descr_path(path)
-            .map_err(|cause| FmuError::Unreadable { path: p(), cause })?;
-        if !peek.fmi_version.trim().starts_with("2.") {
-            return Err(FmuError::WrongVersion {
+        let import = open_checked(path, &expected_guid()).map_err(|problem| match problem {
+            ArchiveProblem::Missing => FmuError::Missing { path: p() },
+            ArchiveProblem::Unreadable(cause) => FmuError::Unreadable { path: p(), cause },
+            ArchiveProblem::WrongVersion(version) => FmuError::WrongVersion { path: p(), version },
+            ArchiveProblem::NotCoSimulation => FmuError::NotCoSimulation { path: p() },
+            ArchiveProblem::GuidMismatch { found, expected } => FmuError::GuidMismatch {
                 path: p(),
-                version: peek.fmi_version,
-            });
-        }
-        let import: Fmi2Import = fmi::import::from_path(path)
-            .map_err(|cause| FmuError::Unreadable { path: p(), cause })?;
-        let md = import.model_description();
-        if md.co_simulation.is_none() {
-            return Err(FmuError::NotCoSimulation { path: p() });
-        }
-        let expected = expected_guid();
-        if md.guid != expected {
-            return Err(FmuError::GuidMismatch {
-                path: p(),
-                found: md.guid.clone(),
+                found,
                 expected,
-            });
-        }
+            },
+        })?;
+        let md = import.model_description();
         let refs = references(path, &import)?;
         log::debug!(
             "loaded controller FMU {} ({} variables, GUID {})",
@@ -207,6 +193,53 @@ impl ControllerFmu {
             booleans: Vec::new(),
         })
     }
+}
+
+/// Why an FMU archive does not hold the model a master expects ([`open_checked`]); each master
+/// words it for its FMU.
+#[derive(Debug)]
+pub(crate) enum ArchiveProblem {
+    /// No file at the path.
+    Missing,
+    /// Not a zip archive with a readable FMI 2.0 `modelDescription.xml`.
+    Unreadable(fmi::Error),
+    /// An FMI version other than 2.0 (its `fmiVersion`).
+    WrongVersion(String),
+    /// No Co-Simulation interface.
+    NotCoSimulation,
+    /// Another model, or another build of it.
+    GuidMismatch {
+        /// The archive's GUID.
+        found: String,
+        /// The GUID of the variable table this master was built with.
+        expected: String,
+    },
+}
+
+/// Opens the FMU at `path` and checks that it is the FMI 2.0 Co-Simulation model whose GUID is
+/// `expected`: the checks both masters (controller and plant FMU) make before looking up a
+/// single variable.
+pub(crate) fn open_checked(path: &Path, expected: &str) -> Result<Fmi2Import, ArchiveProblem> {
+    if !path.is_file() {
+        return Err(ArchiveProblem::Missing);
+    }
+    // Peek first: parsing an FMI 3 description as FMI 2 would fail with an obscure message.
+    let peek = fmi::import::peek_descr_path(path).map_err(ArchiveProblem::Unreadable)?;
+    if !peek.fmi_version.trim().starts_with("2.") {
+        return Err(ArchiveProblem::WrongVersion(peek.fmi_version));
+    }
+    let import: Fmi2Import = fmi::import::from_path(path).map_err(ArchiveProblem::Unreadable)?;
+    let md = import.model_description();
+    if md.co_simulation.is_none() {
+        return Err(ArchiveProblem::NotCoSimulation);
+    }
+    if md.guid != expected {
+        return Err(ArchiveProblem::GuidMismatch {
+            found: md.guid.clone(),
+            expected: expected.to_string(),
+        });
+    }
+    Ok(import)
 }
 
 /// Looks up every variable of the fmu crate's table by name in the FMU's model description and

@@ -11,7 +11,6 @@ use std::path::{Path, PathBuf};
 use controller::JointTargets;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::traits::FmiImport;
 use fmi_export::{Kind, Value};
 use oncilla_plant::model::parameter_values;
 use oncilla_plant::plant_api::{PlantParams, FLOW_VALUES};
@@ -21,7 +20,7 @@ use physics_ode::geometry::{Point, Vector};
 use physics_ode::{FallReason, Observation, PlantConfig, Status};
 
 use super::episode::CosimPlant;
-use super::fmu::find_variable;
+use super::fmu::{find_variable, open_checked, ArchiveProblem};
 use super::plant::episode_plant;
 use crate::episode::EpisodeSpec;
 use crate::world::World;
@@ -99,22 +98,17 @@ impl PlantFmu {
             path: path.to_path_buf(),
             problem,
         };
-        if !path.is_file() {
-            return Err(bad("not found".into()));
-        }
-        let import: Fmi2Import =
-            fmi::import::from_path(path).map_err(|e| bad(format!("not an FMI 2.0 FMU ({e})")))?;
-        let md = import.model_description();
-        if md.co_simulation.is_none() {
-            return Err(bad("has no Co-Simulation interface".into()));
-        }
-        let expected = fmi_export::guid::<PlantModel>();
-        if md.guid != expected {
-            return Err(bad(format!(
-                "has GUID {}, but this orchestrator was built with the plant FMU {expected} (another version)",
-                md.guid
-            )));
-        }
+        let import = open_checked(path, &fmi_export::guid::<PlantModel>()).map_err(|problem| {
+            bad(match problem {
+                ArchiveProblem::Missing => "not found".into(),
+                ArchiveProblem::Unreadable(e) => format!("not an FMI 2.0 FMU ({e})"),
+                ArchiveProblem::WrongVersion(v) => format!("not an FMI 2.0 FMU (it is FMI {v})"),
+                ArchiveProblem::NotCoSimulation => "has no Co-Simulation interface".into(),
+                ArchiveProblem::GuidMismatch { found, expected } => format!(
+                    "has GUID {found}, but this orchestrator was built with the plant FMU {expected} (another version)"
+                ),
+            })
+        })?;
         let refs = references(&import).map_err(bad)?;
         Ok(PlantFmu {
             path: path.to_path_buf(),
