@@ -451,71 +451,50 @@ fn discrete_parameters(t: &mut Table) {
         0,
         Slot::Pattern,
     ));
-    let gyro = A::Boolean {
-        get: |m, _| m.params.gates.gyro,
-        set: Some(|m, _, v| m.params.gates.gyro = v),
-    };
-    t.push(Variable::new(
-        "nn.use_gyro",
-        Causality::Parameter,
-        None,
-        "the gyro inputs feed the network",
-        gyro,
-        0,
-        Slot::UseGyro,
-    ));
-    let flow = A::Boolean {
-        get: |m, _| m.params.gates.flow,
-        set: Some(|m, _, v| m.params.gates.flow = v),
-    };
-    t.push(Variable::new(
-        "nn.use_flow",
-        Causality::Parameter,
-        None,
-        "the optical flow inputs feed the network",
-        flow,
-        0,
-        Slot::UseFlow,
-    ));
-    let contacts = A::Boolean {
-        get: |m, _| m.params.gates.contacts,
-        set: Some(|m, _, v| m.params.gates.contacts = v),
-    };
-    t.push(Variable::new(
-        "nn.use_contacts",
-        Causality::Parameter,
-        None,
-        "the foot contact and foot force inputs feed the network",
-        contacts,
-        0,
-        Slot::UseContacts,
-    ));
-    let phase = A::Boolean {
-        get: |m, _| m.params.gates.phase,
-        set: Some(|m, _, v| m.params.gates.phase = v),
-    };
-    t.push(Variable::new(
-        "nn.use_phase",
-        Causality::Parameter,
-        None,
-        "the CPG's hip phases (sin, cos of each) feed the network",
-        phase,
-        0,
-        Slot::UsePhase,
-    ));
-    let reflex = A::Boolean {
-        get: |m, _| m.params.gates.reflex,
-        set: Some(|m, _, v| m.params.gates.reflex = v),
-    };
-    t.push(Variable::new(
-        "reflex.on",
-        Causality::Parameter,
-        None,
-        "the hand-designed reflexes (reflex.*; gyro and contact inputs) replace the network",
-        reflex,
-        0,
-        Slot::UseReflex,
-    ));
+    // The gates: a table rather than logic, one row per input group and the reflex switch.
+    let gates: [(&str, &str, A, Slot); 5] = [
+        (
+            "nn.use_gyro",
+            "the gyro inputs feed the network",
+            field!(Boolean, params.gates.gyro),
+            Slot::UseGyro,
+        ),
+        (
+            "nn.use_flow",
+            "the optical flow inputs feed the network",
+            field!(Boolean, params.gates.flow),
+            Slot::UseFlow,
+        ),
+        (
+            "nn.use_contacts",
+            "the foot contact and foot force inputs feed the network",
+            field!(Boolean, params.gates.contacts),
+            Slot::UseContacts,
+        ),
+        (
+            "nn.use_phase",
+            "the CPG's hip phases (sin, cos of each) feed the network",
+            field!(Boolean, params.gates.phase),
+            Slot::UsePhase,
+        ),
+        (
+            "reflex.on",
+            "the hand-designed reflexes (reflex.*; gyro and contact inputs) replace the network",
+            field!(Boolean, params.gates.reflex),
+            Slot::UseReflex,
+        ),
+    ];
+    for (name, description, access, slot) in gates {
+        t.push(Variable::new(
+            name,
+            Causality::Parameter,
+            None,
+            description,
+            access,
+            0,
+            slot,
+        ));
+    }
 }
 
 fn sensor_parameters(t: &mut Table) {

@@ -502,20 +502,21 @@ pub fn grouped_bars_svg(
     width: u32,
     height: u32,
 ) -> Result<String, FigureError> {
-    let bars = Bars {
+    grouped_bars_with_points_svg(
         title,
         y_label,
         categories,
         series_labels,
         values,
+        &[],
         y_range,
-    };
-    bars.draw(&[], width, height)
+        (width, height),
+    )
 }
 
 /// [`grouped_bars_svg`] with the values the bars summarise drawn over them as dots: `points[s][c]`
 /// are the values behind bar `values[s][c]` (e.g. each repetition behind their mean), so that
-/// the spread shows. `points` must have the shape of `values`.
+/// the spread shows. `points` is empty (no dots) or has the shape of `values`.
 #[allow(clippy::too_many_arguments)]
 pub fn grouped_bars_with_points_svg(
     title: &str,
@@ -527,74 +528,39 @@ pub fn grouped_bars_with_points_svg(
     y_range: Option<(f64, f64)>,
     (width, height): (u32, u32),
 ) -> Result<String, FigureError> {
-    let shape_ok =
-        points.len() == values.len() && points.iter().zip(values).all(|(p, v)| p.len() == v.len());
+    let shape_ok = points.is_empty()
+        || (points.len() == values.len()
+            && points.iter().zip(values).all(|(p, v)| p.len() == v.len()));
     if !shape_ok {
         return Err(FigureError::Draw {
             title: title.to_string(),
             message: "points must have one list per bar".into(),
         });
     }
-    let bars = Bars {
-        title,
-        y_label,
-        categories,
-        series_labels,
-        values,
-        y_range,
-    };
-    bars.draw(points, width, height)
-}
-
-/// What a grouped bar chart shows.
-struct Bars<'a> {
-    title: &'a str,
-    y_label: &'a str,
-    categories: &'a [String],
-    series_labels: &'a [String],
-    values: &'a [Vec<f64>],
-    y_range: Option<(f64, f64)>,
-}
-
-impl Bars<'_> {
-    fn draw(
-        &self,
-        points: &[Vec<Vec<f64>>],
-        width: u32,
-        height: u32,
-    ) -> Result<String, FigureError> {
-        let title = self.title;
-        let yr = bar_range(
-            title,
-            self.categories,
-            self.series_labels,
-            self.values,
-            self.y_range,
-        )?;
-        render(title, width, height, |root| {
-            let entries: Vec<Entry> = (self.series_labels.iter().enumerate())
-                .map(|(i, l)| (l.as_str(), i, Marker::Bar))
-                .collect();
-            let plot = legend_split(root, &entries, title)?;
-            let mut ctx = axes(&plot, title, CategoryAxis(self.categories), yr.0..yr.1)?;
-            let y_tick = |v: &f64| tick_label(*v, yr);
-            ctx.configure_mesh()
-                .disable_x_mesh()
-                .y_desc(self.y_label)
-                .y_label_formatter(&y_tick)
-                .label_style((FONT, TICK_SIZE))
-                .axis_desc_style((FONT, LABEL_SIZE))
-                .max_light_lines(1)
-                .light_line_style(LIGHT_GRID)
-                .draw()
-                .map_err(draw_err(title))?;
-            ctx.draw_series(bar_rects(self.values, yr))
-                .map_err(draw_err(title))?;
-            ctx.draw_series(bar_points(self.values.len(), points, yr))
-                .map_err(draw_err(title))?;
-            Ok(())
-        })
-    }
+    let yr = bar_range(title, categories, series_labels, values, y_range)?;
+    render(title, width, height, |root| {
+        let entries: Vec<Entry> = (series_labels.iter().enumerate())
+            .map(|(i, l)| (l.as_str(), i, Marker::Bar))
+            .collect();
+        let plot = legend_split(root, &entries, title)?;
+        let mut ctx = axes(&plot, title, CategoryAxis(categories), yr.0..yr.1)?;
+        let y_tick = |v: &f64| tick_label(*v, yr);
+        ctx.configure_mesh()
+            .disable_x_mesh()
+            .y_desc(y_label)
+            .y_label_formatter(&y_tick)
+            .label_style((FONT, TICK_SIZE))
+            .axis_desc_style((FONT, LABEL_SIZE))
+            .max_light_lines(1)
+            .light_line_style(LIGHT_GRID)
+            .draw()
+            .map_err(draw_err(title))?;
+        ctx.draw_series(bar_rects(values, yr))
+            .map_err(draw_err(title))?;
+        ctx.draw_series(bar_points(values.len(), points, yr))
+            .map_err(draw_err(title))?;
+        Ok(())
+    })
 }
 
 /// A small black dot per finite point, at the middle of its bar (see [`bar_rects`]).

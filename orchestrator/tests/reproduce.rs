@@ -17,12 +17,18 @@ use orchestrator::progress::ProgressDisplay;
 use orchestrator::rundir::{load_json, RunDir};
 use support::TempDir;
 
-fn tiny_campaign(tmp: &TempDir) -> CampaignSpec {
+/// `short.toml`: the experiment configuration of the test campaigns (short episodes, a small
+/// validation).
+fn write_short_episodes(tmp: &TempDir) {
     std::fs::write(
         tmp.join("short.toml"),
         "[episode]\nduration_s = 1.5\n[validation]\nworlds = 2\ncandidates = 2\n",
     )
     .unwrap();
+}
+
+fn tiny_campaign(tmp: &TempDir) -> CampaignSpec {
+    write_short_episodes(tmp);
     std::fs::write(
         tmp.join("tiny.toml"),
         r#"
@@ -230,11 +236,7 @@ fn malformed_campaigns_are_refused_with_the_key() {
 #[test]
 fn an_inputs_campaign_reports_each_feedback_against_gyro_only_and_the_reflexes() {
     let tmp = TempDir::new("inputs-campaign");
-    std::fs::write(
-        tmp.join("short.toml"),
-        "[episode]\nduration_s = 1.5\n[validation]\nworlds = 2\ncandidates = 2\n",
-    )
-    .unwrap();
+    write_short_episodes(&tmp);
     std::fs::write(
         tmp.join("inputs.toml"),
         r#"
