@@ -3,6 +3,7 @@
 use crate::config::ControllerConfig;
 use crate::cpg::{Cpg, CpgState, Feedback, FEEDBACK_LEN};
 use crate::error::{ConfigError, StepError};
+use crate::gait::Leg;
 use crate::network::{FeedbackNetwork, InputGroup, InputSet};
 use crate::reflex::{Reflex, ReflexSensors};
 use crate::JointTargets;
@@ -11,7 +12,8 @@ use crate::JointTargets;
 /// open-loop gait.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FeedbackSwitch {
-    /// The network reads the sensors and its 28 outputs feed the CPG (Eq. 11-18).
+    /// The network (or the reflexes) reads the sensors and its 28 outputs feed the CPG
+    /// (Eq. 11-18).
     On,
     /// No feedback: the open-loop gait (Eq. 1-10).
     Off,
@@ -225,7 +227,9 @@ impl Controller {
             FeedbackSource::Network { network, inputs } => {
                 inputs[..sensors.len()].copy_from_slice(sensors);
                 if let Some(c) = layout.contacts {
-                    for force in &mut inputs[c + 4..c + 8] {
+                    // the group: the legs' contacts, then their forces
+                    let legs = Leg::ALL.len();
+                    for force in &mut inputs[c + legs..c + 2 * legs] {
                         *force /= self.config.network.body_weight_n;
                     }
                 }

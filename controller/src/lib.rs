@@ -12,7 +12,7 @@
 //! - [`params`]: the learned parameter vector `[W, gamma, w, kappa_r, kappa_phi, kappa_o, lambda]`
 //!   with names and bounds.
 //! - [`config`]: the serializable controller configuration (the FMU's parameter file).
-//! - [`controller`]: network + CPG, stepped with sensor values; what a master drives.
+//! - [`controller`]: network (or reflexes) + CPG, stepped with sensor values; what a master drives.
 //!
 //! Joint targets are ordered leg-major ([`Leg::ALL`]), each leg `[hip, knee, abduction]`:
 //! hip in rad (positive = protraction), knee a unitless flexion command (0 = extended,
