@@ -160,15 +160,33 @@ fn header(
 ) -> String {
     let done = runs.iter().filter(|r| !r.tests.is_empty()).count();
     let mut s = String::from("# Reproduction report\n\n");
+    // An experiment may have its own repetitions: say so where it does.
+    let own: Vec<String> = spec
+        .experiments
+        .iter()
+        .filter_map(|e| e.repetitions.map(|r| (e, r)))
+        .filter(|(_, r)| *r != spec.repetitions)
+        .map(|(e, r)| format!("{} {r}", serde_name(&e.experiment)))
+        .collect();
+    let most = spec
+        .experiments
+        .iter()
+        .map(|e| e.repetitions.unwrap_or(spec.repetitions))
+        .max()
+        .unwrap_or(spec.repetitions);
+    let repetitions = if own.is_empty() {
+        format!("{} repetition(s)", spec.repetitions)
+    } else {
+        format!("{} repetition(s) ({})", spec.repetitions, own.join(", "))
+    };
     let _ = writeln!(
         s,
-        "Scale **{}**: {} particles x {} iterations per run, {} repetition(s) (seeds {}..{}), {} held-out worlds per test (test seed stream {}, disjoint from training and validation).",
+        "Scale **{}**: {} particles x {} iterations per run, {repetitions} (seeds {}..{}), {} held-out worlds per test (test seed stream {}, disjoint from training and validation).",
         spec.scale,
         spec.particles,
         spec.iterations,
-        spec.repetitions,
         spec.seed,
-        spec.seed + spec.repetitions as u64 - 1,
+        spec.seed + most as u64 - 1,
         spec.test_worlds,
         test_seed(spec)
     );
