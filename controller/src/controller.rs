@@ -53,9 +53,9 @@ struct SensorLayout {
 impl SensorLayout {
     fn of(inputs: InputSet) -> Self {
         SensorLayout {
-            gyro: inputs.group_offset(InputGroup::Gyro),
-            contacts: inputs.group_offset(InputGroup::Contacts),
-            phase: inputs.group_offset(InputGroup::Phase),
+            gyro: inputs.group_range(InputGroup::Gyro).map(|r| r.start),
+            contacts: inputs.group_range(InputGroup::Contacts).map(|r| r.start),
+            phase: inputs.group_range(InputGroup::Phase).map(|r| r.start),
         }
     }
 }

@@ -171,12 +171,13 @@ impl InputSet {
             .collect()
     }
 
-    /// Where each group starts among the network inputs.
-    pub fn group_offset(&self, group: InputGroup) -> Option<usize> {
+    /// Where the group of `group`'s kind sits among the network inputs (`None` if the set does
+    /// not select it). Groups match by kind: `Flow(k)` finds this set's flow whatever `k`.
+    pub fn group_range(&self, group: InputGroup) -> Option<std::ops::Range<usize>> {
         let mut offset = 0;
         for g in self.groups() {
             if std::mem::discriminant(&g) == std::mem::discriminant(&group) {
-                return Some(offset);
+                return Some(offset..offset + g.len());
             }
             offset += g.len();
         }

@@ -83,9 +83,9 @@ impl Params {
         let inputs = InputSet::EVERY4;
         let n = inputs.len();
         for group in inputs.groups().filter(|g| !self.gates.admits(*g)) {
-            let at = inputs.group_offset(group).expect("a group of the set");
+            let columns = inputs.group_range(group).expect("a group of the set");
             for row in cfg.weights[..n * cfg.network.hidden].chunks_exact_mut(n) {
-                row[at..at + group.len()].fill(0.0);
+                row[columns.clone()].fill(0.0);
             }
         }
         cfg
@@ -221,8 +221,7 @@ impl Model for ControllerModel {
         let sensors = InputSet::EVERY4;
         for group in sensors.groups().filter(|g| g.is_sensor()) {
             if !self.params.gates.admits(group) {
-                let at = sensors.group_offset(group).expect("a group of the set");
-                inputs[at..at + group.len()].fill(0.0);
+                inputs[sensors.group_range(group).expect("a group of the set")].fill(0.0);
             }
         }
         let on = self.feedback_on && self.params.gates.any();

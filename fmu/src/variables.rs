@@ -188,8 +188,9 @@ pub fn embed(cfg: &ControllerConfig) -> Result<Embedded, EmbedError> {
         let mut column = Vec::with_capacity(n_in);
         for group in inputs.groups() {
             let at = full_inputs
-                .group_offset(group)
-                .expect("the FMU's network has every group");
+                .group_range(group)
+                .expect("the FMU's network has every group")
+                .start;
             column.extend(at..at + group.len());
         }
         for h in 0..hidden {

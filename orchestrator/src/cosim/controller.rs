@@ -50,7 +50,7 @@ fn input_columns(inputs: InputSet) -> Vec<usize> {
         .groups()
         .filter(|g| g.is_sensor())
         .flat_map(|g| {
-            let at = fmu.group_offset(g).expect("the FMU has every group");
+            let at = fmu.group_range(g).expect("the FMU has every group").start;
             at..at + g.len()
         })
         .collect()

@@ -7,7 +7,7 @@
 //! [`Episode::start`].
 
 use controller::{ControllerConfig, InputGroup, InputSet, JointTargets};
-use cpg_feedback_controller::variables::FMU_INPUTS;
+use cpg_feedback_controller::variables::{FMU_FLOW_PARTS, FMU_INPUTS};
 use physics_ode::{Observation, Status};
 
 use super::controller::{CosimController, StepFailure};
@@ -72,18 +72,18 @@ impl CosimPlant for physics_ode::Plant {
 /// contacts as 0/1, the foot forces in N.
 pub fn sensor_inputs(obs: &Observation, flow: Option<&[f64]>, out: &mut [f64; FMU_INPUTS]) {
     let layout = InputSet::EVERY4;
-    let at = |g| layout.group_offset(g).expect("the FMU has every group");
-    let gyro = at(InputGroup::Gyro);
-    out[gyro..gyro + 3].copy_from_slice(obs.gyro.as_slice());
+    let at = |g| layout.group_range(g).expect("the FMU has every group");
+    out[at(InputGroup::Gyro)].copy_from_slice(obs.gyro.as_slice());
     if let Some(flow) = flow {
-        let f = at(InputGroup::Flow(0));
+        let f = at(InputGroup::Flow(FMU_FLOW_PARTS)).start;
         out[f..f + flow.len()].copy_from_slice(flow);
     }
-    let c = at(InputGroup::Contacts);
-    for leg in 0..4 {
-        out[c + leg] = f64::from(u8::from(obs.contacts[leg]));
-        out[c + 4 + leg] = obs.foot_forces[leg];
+    // the group: the legs' contacts, then their forces
+    let (contacts, forces) = out[at(InputGroup::Contacts)].split_at_mut(obs.contacts.len());
+    for (c, &touch) in contacts.iter_mut().zip(&obs.contacts) {
+        *c = f64::from(u8::from(touch));
     }
+    forces.copy_from_slice(&obs.foot_forces);
 }
 
 /// What one control step did.
