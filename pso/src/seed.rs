@@ -1,16 +1,9 @@
-//! How every random stream derives from the run seed.
-//!
-//! Nothing random in a run comes from a generator that lives across iterations: the initial
-//! swarm, each iteration's `r1, r2` and each evaluation's randomness are drawn from ChaCha8
-//! streams keyed by (run seed, purpose, iteration[, particle, ...]). So a checkpoint needs no
-//! RNG state, a resumed run draws exactly the numbers the uninterrupted one drew, and no number
-//! depends on which worker thread evaluated which particle.
-//!
-//! Both [`mix`] and ChaCha8 (from `rand_chacha`) are fixed algorithms, so recorded results stay
-//! reproducible across crate versions (unlike `StdRng`, whose algorithm may change).
+//! The optimizer's random streams: the initial swarm, each iteration's `r1, r2` and each
+//! evaluation's seed, keyed by (run seed, purpose, iteration[, particle, ...]) with the `seeds`
+//! crate's hash and ChaCha8 streams (re-exported here), so a checkpoint needs no RNG state and
+//! no number depends on which worker thread evaluated which particle.
 
-use rand_chacha::rand_core::{RngCore, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+pub use seeds::{mix, rng, unit};
 
 /// Purpose tag of the initial swarm's stream (ASCII "pso.init").
 pub(crate) const INIT: u64 = u64::from_be_bytes(*b"pso.init");
@@ -18,55 +11,3 @@ pub(crate) const INIT: u64 = u64::from_be_bytes(*b"pso.init");
 pub(crate) const MOVE: u64 = u64::from_be_bytes(*b"pso.move");
 /// Purpose tag of the evaluations' seeds (ASCII "pso.eval").
 pub(crate) const EVAL: u64 = u64::from_be_bytes(*b"pso.eval");
-
-/// One round of SplitMix64's output function: a bijection of `u64` with good avalanche.
-fn splitmix64(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
-/// Hashes a sequence of words into one seed. Order matters (`[a, b]` and `[b, a]` differ) and
-/// the length is absorbed, so `[a]` and `[a, 0]` differ too. Stable: never change it, recorded
-/// runs depend on it.
-pub fn mix(words: &[u64]) -> u64 {
-    let mut h = splitmix64(words.len() as u64);
-    for &w in words {
-        h = splitmix64(h ^ w);
-    }
-    h
-}
-
-/// A ChaCha8 generator keyed by [`mix`]`(words)`.
-pub fn rng(words: &[u64]) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(mix(words))
-}
-
-/// A uniform number in `[0, 1)` from the top 53 bits of one `u64` (written here rather than
-/// taken from a distribution crate, so that it can never change under us).
-pub fn unit(rng: &mut impl RngCore) -> f64 {
-    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mix_separates_order_and_length() {
-        assert_ne!(mix(&[1, 2]), mix(&[2, 1]));
-        assert_ne!(mix(&[1]), mix(&[1, 0]));
-        assert_eq!(mix(&[7, 8, 9]), mix(&[7, 8, 9]));
-    }
-
-    #[test]
-    fn unit_is_in_half_open_interval_and_roughly_uniform() {
-        let mut r = rng(&[42]);
-        let n = 20_000;
-        let xs: Vec<f64> = (0..n).map(|_| unit(&mut r)).collect();
-        assert!(xs.iter().all(|&x| (0.0..1.0).contains(&x)));
-        let mean = xs.iter().sum::<f64>() / n as f64;
-        assert!((mean - 0.5).abs() < 0.01, "mean {mean}");
-    }
-}

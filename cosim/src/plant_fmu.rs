@@ -1,0 +1,328 @@
+//! The plant FMU (`OncillaPlant.fmu`) as this master loads it (`--plant fmu`): the archive is
+//! checked (FMI 2.0 CS, the GUID of the plant FMU crate this orchestrator was built with), every
+//! variable of that crate's table is looked up **by name** in the FMU's own model description,
+//! and one instance per worker is reused across episodes with `fmi2Reset`. Each episode sets
+//! the parameters that make the FMU simulate exactly the in-process plant's episode
+//! ([`plant_fmu_parameters`]), so both plants give the same history.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use controller::JointTargets;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi_export::{Kind, Value};
+use oncilla_plant::model::parameter_values;
+use oncilla_plant::plant_api::{PlantParams, FLOW_VALUES};
+use oncilla_plant::variables::Role;
+use oncilla_plant::PlantModel;
+use physics_ode::geometry::{Point, Vector};
+use physics_ode::{FallReason, Observation, PlantConfig, Status};
+
+use crate::episode::CosimPlant;
+use crate::fmu::{find_variable, open_checked, ArchiveProblem};
+use crate::plant::episode_plant;
+use crate::spec::EpisodeSpec;
+use crate::world::World;
+
+/// Where `make fmu` puts the packaged plant FMU, relative to the workspace root.
+pub const DEFAULT_PLANT_FMU_PATH: &str = "target/fmu/OncillaPlant.fmu";
+
+/// The plant FMU's parameters for the episode `spec` in `world` with plant settings `base`
+/// (the master's [`super::CosimBackend::plant`]): the same world, start, seeds and sensors as
+/// the in-process plant of [`super::CosimRunner`].
+pub fn plant_fmu_parameters(
+    base: &PlantConfig,
+    world: &World,
+    spec: &EpisodeSpec,
+) -> anyhow::Result<Vec<(String, Value)>> {
+    let (terrain, pc) = episode_plant(base, world, spec)?;
+    Ok(parameter_values(&PlantParams::from_plant(&terrain, &pc)?))
+}
+
+/// Why the plant FMU cannot be used. Every message names the FMU file.
+#[derive(Debug, thiserror::Error)]
+pub enum PlantFmuError {
+    /// No usable FMU at the path.
+    #[error("plant FMU {}: {problem}; build it with `make fmu` (or give --plant-fmu PATH, or --plant native)", path.display())]
+    Unusable {
+        /// The path given.
+        path: PathBuf,
+        /// What is wrong.
+        problem: String,
+    },
+    /// An FMI call failed.
+    #[error("plant FMU {} (instance `{instance}`): {function} returned {status:?} (see the FMU's log lines above)", path.display())]
+    Call {
+        /// The FMU.
+        path: PathBuf,
+        /// The instance.
+        instance: String,
+        /// The FMI function.
+        function: &'static str,
+        /// What it returned.
+        status: fmi::fmi2::Fmi2Error,
+    },
+}
+
+/// Value references of the variables the master uses, found by name.
+#[derive(Debug, Default)]
+struct References {
+    targets: [u32; 12],
+    sensors: [u32; 11],
+    reals: Vec<(Role, u32)>,
+    contacts: [u32; 4],
+    codes: [u32; 2],
+    parameters: HashMap<String, (Kind, u32)>,
+}
+
+/// A loaded (unpacked, checked) plant FMU, shared by all workers.
+pub struct PlantFmu {
+    path: PathBuf,
+    import: Fmi2Import,
+    refs: References,
+}
+
+impl std::fmt::Debug for PlantFmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PlantFmu")
+            .field("path", &self.path)
+            .finish_non_exhaustive()
+    }
+}
+
+impl PlantFmu {
+    /// Unpacks and checks the FMU at `path`.
+    pub fn load(path: &Path) -> Result<Self, PlantFmuError> {
+        let bad = |problem: String| PlantFmuError::Unusable {
+            path: path.to_path_buf(),
+            problem,
+        };
+        let import = open_checked(path, &fmi_export::guid::<PlantModel>()).map_err(|problem| {
+            bad(match problem {
+                ArchiveProblem::Missing => "not found".into(),
+                ArchiveProblem::Unreadable(e) => format!("not an FMI 2.0 FMU ({e})"),
+                ArchiveProblem::WrongVersion(v) => format!("not an FMI 2.0 FMU (it is FMI {v})"),
+                ArchiveProblem::NotCoSimulation => "has no Co-Simulation interface".into(),
+                ArchiveProblem::GuidMismatch { found, expected } => format!(
+                    "has GUID {found}, but this orchestrator was built with the plant FMU {expected} (another version)"
+                ),
+            })
+        })?;
+        let refs = references(&import).map_err(bad)?;
+        Ok(PlantFmu {
+            path: path.to_path_buf(),
+            import,
+            refs,
+        })
+    }
+
+    /// The FMU file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// A new instance named `name` (one per worker thread).
+    pub fn instantiate(&self, name: &str) -> Result<PlantFmuInstance<'_>, PlantFmuError> {
+        let instance = self
+            .import
+            .instantiate_cs(name, false, false)
+            .map_err(|e| PlantFmuError::Unusable {
+                path: self.path.clone(),
+                problem: format!("fmi2Instantiate of `{name}` failed ({e})"),
+            })?;
+        Ok(PlantFmuInstance {
+            fmu: self,
+            name: name.to_string(),
+            instance,
+            fresh: true,
+            time: 0.0,
+            camera: false,
+            targets: [0.0; 12],
+            flow: [0.0; FLOW_VALUES],
+        })
+    }
+}
+
+/// Finds every variable of the plant FMU crate's table in the model description by name.
+fn references(import: &Fmi2Import) -> Result<References, String> {
+    let mut refs = References::default();
+    for v in PlantModel::with_params(PlantParams::default()).table() {
+        let vr = find_variable(import, &v.name, v.kind(), v.causality)
+            .map_err(|problem| format!("variable `{}` {problem}", v.name))?;
+        match v.role {
+            Role::Target(i) => refs.targets[i] = vr,
+            Role::Sensor(i) => refs.sensors[i] = vr,
+            Role::Contact(i) => refs.contacts[i] = vr,
+            Role::Status => refs.codes[0] = vr,
+            Role::FallReason => refs.codes[1] = vr,
+            Role::Parameter => {
+                refs.parameters.insert(v.name.clone(), (v.kind(), vr));
+            }
+            role => refs.reals.push((role, vr)),
+        }
+    }
+    Ok(refs)
+}
+
+/// One instance of the plant FMU, driven by the co-simulation loop.
+pub struct PlantFmuInstance<'a> {
+    fmu: &'a PlantFmu,
+    name: String,
+    instance: InstanceCS,
+    /// No episode has run on this instance yet (so no `fmi2Reset` is needed).
+    fresh: bool,
+    time: f64,
+    camera: bool,
+    targets: [f64; 12],
+    flow: [f64; FLOW_VALUES],
+}
+
+impl PlantFmuInstance<'_> {
+    fn call<T>(
+        &self,
+        function: &'static str,
+        r: Result<T, fmi::fmi2::Fmi2Error>,
+    ) -> Result<T, PlantFmuError> {
+        r.map_err(|status| PlantFmuError::Call {
+            path: self.fmu.path.clone(),
+            instance: self.name.clone(),
+            function,
+            status,
+        })
+    }
+
+    /// Starts an episode with `parameters` (by name): the robot standing at its start.
+    pub fn start(&mut self, parameters: &[(String, Value)]) -> anyhow::Result<()> {
+        if !self.fresh {
+            let r = self.instance.reset();
+            self.call("fmi2Reset", r)?;
+        }
+        self.fresh = false;
+        self.time = 0.0;
+        self.targets = [0.0; 12];
+        let r = self.instance.setup_experiment(None, 0.0, None);
+        self.call("fmi2SetupExperiment", r)?;
+        let (mut reals, mut ints, mut bools) = (
+            (Vec::new(), Vec::new()),
+            (Vec::new(), Vec::new()),
+            (Vec::new(), Vec::new()),
+        );
+        for (name, value) in parameters {
+            let &(_, vr) = self.fmu.refs.parameters.get(name).ok_or_else(|| {
+                anyhow::anyhow!(
+                    "plant FMU {}: no parameter `{name}`",
+                    self.fmu.path.display()
+                )
+            })?;
+            match *value {
+                Value::Real(x) => (reals.0.push(vr), reals.1.push(x)),
+                Value::Integer(i) => (ints.0.push(vr), ints.1.push(i)),
+                Value::Boolean(b) => (bools.0.push(vr), bools.1.push(i32::from(b))),
+            };
+            if name == "camera.on" {
+                self.camera = *value == Value::Boolean(true);
+            }
+        }
+        let r = self.instance.set_real(&reals.0, &reals.1);
+        self.call("fmi2SetReal", r)?;
+        let r = self.instance.set_integer(&ints.0, &ints.1);
+        self.call("fmi2SetInteger", r)?;
+        let r = self.instance.set_boolean(&bools.0, &bools.1);
+        self.call("fmi2SetBoolean", r)?;
+        let r = self.instance.enter_initialization_mode();
+        self.call("fmi2EnterInitializationMode", r)?;
+        let r = self.instance.exit_initialization_mode();
+        self.call("fmi2ExitInitializationMode", r)?;
+        Ok(())
+    }
+}
+
+impl CosimPlant for PlantFmuInstance<'_> {
+    /// The outputs after the last step (the FMU observes once per step, as the loop does).
+    fn observe(&mut self) -> anyhow::Result<Observation> {
+        let refs = &self.fmu.refs;
+        let mut sensors = [0.0; 11];
+        let r = self.instance.get_real(&refs.sensors, &mut sensors);
+        self.call("fmi2GetReal", r)?;
+        let vrs: Vec<u32> = refs.reals.iter().map(|&(_, vr)| vr).collect();
+        let mut reals = vec![0.0; vrs.len()];
+        let r = self.instance.get_real(&vrs, &mut reals);
+        self.call("fmi2GetReal", r)?;
+        let mut contacts = [0; 4];
+        let r = self.instance.get_boolean(&refs.contacts, &mut contacts);
+        self.call("fmi2GetBoolean", r)?;
+        let mut codes = [0; 2];
+        let r = self.instance.get_integer(&refs.codes, &mut codes);
+        self.call("fmi2GetInteger", r)?;
+        self.flow.copy_from_slice(&sensors[3..]);
+        let gyro = Vector::new(sensors[0], sensors[1], sensors[2]);
+        let mut o = Observation {
+            time: f64::NAN,
+            position: Point::origin(),
+            velocity: Vector::zeros(),
+            rpy: Vector::zeros(),
+            gyro,
+            // the FMU reports the gyro (with its noise) only
+            angular_velocity: gyro,
+            joints: Default::default(),
+            targets: self.targets.into(),
+            contacts: contacts.map(|c| c != 0),
+            foot_forces: [0.0; 4],
+            status: status_of(codes),
+        };
+        for (&(role, _), &x) in refs.reals.iter().zip(&reals) {
+            match role {
+                Role::Position(i) => o.position[i] = x,
+                Role::Velocity(i) => o.velocity[i] = x,
+                Role::Rpy(i) => o.rpy[i] = x,
+                Role::Joint(i) => o.joints[i] = x,
+                Role::Force(i) => o.foot_forces[i] = x,
+                Role::PhysicsTime => o.time = x,
+                _ => {}
+            }
+        }
+        Ok(o)
+    }
+
+    fn flow(&self) -> Option<&[f64]> {
+        self.camera.then_some(&self.flow[..])
+    }
+
+    fn set_targets(&mut self, targets: &JointTargets) {
+        self.targets = *targets;
+    }
+
+    fn advance(&mut self, h: f64) -> anyhow::Result<()> {
+        let r = self
+            .instance
+            .set_real(&self.fmu.refs.targets, &self.targets);
+        self.call("fmi2SetReal", r)?;
+        let r = self.instance.do_step(self.time, h, true);
+        self.call("fmi2DoStep", r)?;
+        self.time += h;
+        Ok(())
+    }
+}
+
+/// The episode status from the FMU's `status` and `fall_reason` codes (reasons without their
+/// measured values, which the FMU does not report).
+fn status_of([status, reason]: [i32; 2]) -> Status {
+    match status {
+        0 => Status::Running,
+        2 => Status::Finished,
+        _ => Status::Fallen(match reason {
+            1 => FallReason::TrunkContact,
+            2 => FallReason::Tilt(f64::NAN),
+            3 => FallReason::NonFiniteTarget(0),
+            5 => FallReason::Exploded(f64::NAN),
+            6 => FallReason::FellThroughGround,
+            7 => FallReason::CameraBelowTerrain {
+                camera_z: f64::NAN,
+                ground_z: f64::NAN,
+            },
+            8 => FallReason::Camera("reported by the plant FMU".into()),
+            _ => FallReason::NonFiniteState,
+        }),
+    }
+}

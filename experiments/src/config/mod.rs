@@ -1,0 +1,844 @@
+//! The run configuration: experiment presets, a TOML file over them, command-line flags over
+//! that ([`ConfigLayers`]), checked key by key ([`RunConfig::validate`]). The resolved configuration is
+//! written to the run directory as `config.toml`, and a resumed run reads it back from there.
+
+mod layers;
+mod validate;
+
+use std::path::{Path, PathBuf};
+
+use controller::ControllerConfig;
+use serde::{Deserialize, Serialize};
+
+pub use layers::{ConfigLayers, DEFAULT_EXPERIMENT, DEFAULT_SENSOR};
+
+use crate::fitness::{AngleUnit, FitnessWeights};
+use cosim::World;
+pub use cosim::{EpisodeSettings, NetworkSettings, Sensor};
+
+use crate::worlds::WorldDistribution;
+
+/// The paper's experiments (Section III).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "lowercase")]
+pub enum Experiment {
+    /// Flat ground, fitness with the angle terms (III-B).
+    Flat,
+    /// Three descending slopes, 0.3/0.4/0.5 rad, distance only (III-C).
+    Slope,
+    /// Three random height maps of 4/5/6 cm (III-D).
+    #[cfg_attr(feature = "clap", value(name = "heightmap"))]
+    #[serde(rename = "heightmap")]
+    HeightMap,
+}
+
+/// The slopes on which this plant's open loop crosses about as often as the paper's did on its
+/// test (26 %): measured with `orchestrate generalize` of the open loop (README, calibration).
+pub const CALIBRATED_SLOPE_RAD: [f64; 2] = [0.25, 0.45];
+/// The height maps on which this plant's open loop reaches 2 m about as often as the paper's
+/// did (25 %), measured likewise.
+pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
+
+/// PSO settings (the anchor's defaults; see the `pso` crate).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PsoSettings {
+    /// Swarm size (paper: 100).
+    pub particles: usize,
+    /// Iterations, the initial swarm included (paper: 300).
+    pub iterations: usize,
+    /// Worker threads (never changes the result).
+    pub workers: usize,
+    /// Run seed.
+    pub seed: u64,
+    /// Constriction factor.
+    pub chi: f64,
+    /// Cognitive coefficient.
+    pub c1: f64,
+    /// Social coefficient.
+    pub c2: f64,
+    /// `global` or `ring`.
+    pub topology: TopologyName,
+    /// Neighbours on each side for `ring`.
+    pub ring_radius: usize,
+    /// `reflect` or `periodic`.
+    pub boundary: pso::Boundary,
+    /// Re-evaluate every personal best each iteration and score it by the mean of its
+    /// evaluations (noise-resistant PSO, Pugh et al. 2005; see the `pso` crate). Doubles the
+    /// cost of an iteration.
+    #[serde(default)]
+    pub reevaluate_bests: bool,
+}
+
+/// The topology's name in the config file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TopologyName {
+    /// Global best.
+    Global,
+    /// Ring of `ring_radius` neighbours on each side.
+    Ring,
+}
+
+/// Worlds drawn anew for every iteration from a distribution (the same worlds for every
+/// particle of an iteration, so particles are compared on equal terms, and different ones at
+/// every iteration, so no vector can learn a fixed set by heart).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WorldDraw {
+    /// What the worlds are drawn from.
+    pub distribution: WorldDistribution,
+    /// Worlds per evaluation (0: none drawn, only the fixed `worlds`).
+    pub per_evaluation: usize,
+}
+
+/// How the final controller is chosen once the swarm is done.
+///
+/// The PSO's best-so-far is the best of thousands of noisy scores, so partly a lucky draw;
+/// with `worlds > 0` the last `candidates` distinct best-so-far vectors and the best personal
+/// bests are scored again on `worlds` validation worlds (a stream of their own, disjoint from
+/// training and test) and the best of them there becomes `best_params.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ValidationSettings {
+    /// Validation worlds (0: keep the PSO's best-so-far, the paper's way).
+    pub worlds: usize,
+    /// Candidates scored on them.
+    pub candidates: usize,
+}
+
+/// The held-out test of a trained controller (`generalize`, the report): worlds from the test
+/// stream, never seen in training or validation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TestSettings {
+    /// The paper's test distribution (slopes 0.3-0.5 rad, 5 m; height maps 4-6 cm).
+    pub distribution: WorldDistribution,
+    /// A distribution on which this plant's open loop succeeds about as often as the paper's
+    /// did on its own test (26 % on slopes, 25 % on height maps): the like-for-like comparison.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub calibrated: Option<WorldDistribution>,
+    /// Worlds per test (paper: 100).
+    pub worlds: usize,
+    /// Start position within +- this many m (paper: 0.1).
+    pub start_offset_m: f64,
+    /// Success distances, m (height maps: the paper's 2, 2.6 and 2.9; else the finish line).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub success_m: Vec<f64>,
+}
+
+/// The held-out test distributions of a configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "lowercase")]
+pub enum TestSet {
+    /// `test.distribution`: the paper's test worlds.
+    Paper,
+    /// `test.calibrated`: worlds where this plant's open loop succeeds as often as the paper's.
+    Calibrated,
+}
+
+impl TestSet {
+    /// Both, in report order.
+    pub const ALL: [TestSet; 2] = [TestSet::Paper, TestSet::Calibrated];
+
+    /// The configuration with this set as its test distribution (none if it has no such set).
+    pub fn apply(self, cfg: &RunConfig) -> Option<RunConfig> {
+        let mut c = cfg.clone();
+        if self == TestSet::Calibrated {
+            c.test.distribution = cfg.test.calibrated.clone()?;
+        }
+        Some(c)
+    }
+}
+
+/// What distinguishes the presets of the experiments (see [`RunConfig::preset`]).
+struct Protocol {
+    fitness: FitnessWeights,
+    duration_s: f64,
+    draw: WorldDraw,
+    validation_worlds: usize,
+    test: TestSettings,
+}
+
+/// Eq. (20)-(21) with `beta_P = beta_R = beta`, as in every experiment of the paper.
+fn same_betas(beta: f64, angle_unit: AngleUnit) -> FitnessWeights {
+    FitnessWeights {
+        beta_pitch: beta,
+        beta_roll: beta,
+        angle_unit,
+    }
+}
+
+impl Protocol {
+    fn of(experiment: Experiment) -> Self {
+        match experiment {
+            Experiment::Flat => Self::flat(),
+            Experiment::Slope => Self::slope(),
+            Experiment::HeightMap => Self::height_map(),
+        }
+    }
+
+    fn flat() -> Self {
+        let flat = WorldDistribution::Flat { course_m: None };
+        Protocol {
+            fitness: same_betas(1.0, AngleUnit::Deg),
+            duration_s: 10.0,
+            draw: WorldDraw {
+                distribution: flat.clone(),
+                per_evaluation: 2,
+            },
+            validation_worlds: 4,
+            test: TestSettings {
+                distribution: flat,
+                calibrated: None,
+                worlds: 20,
+                start_offset_m: 0.1,
+                success_m: Vec::new(),
+            },
+        }
+    }
+
+    fn slope() -> Self {
+        let slope = |angle_rad, course_m| WorldDistribution::Slope {
+            angle_rad,
+            course_m,
+        };
+        Protocol {
+            fitness: same_betas(0.0, AngleUnit::Rad),
+            duration_s: 25.0,
+            draw: WorldDraw {
+                distribution: slope([0.3, 0.5], [3.9, 5.4]),
+                per_evaluation: 4,
+            },
+            validation_worlds: 20,
+            test: TestSettings {
+                distribution: slope([0.3, 0.5], [5.0, 5.0]),
+                calibrated: Some(slope(CALIBRATED_SLOPE_RAD, [5.0, 5.0])),
+                worlds: 100,
+                start_offset_m: 0.1,
+                success_m: Vec::new(),
+            },
+        }
+    }
+
+    fn height_map() -> Self {
+        let maps = |h_max_m, course_m| WorldDistribution::HeightMap { h_max_m, course_m };
+        Protocol {
+            fitness: same_betas(1.0, AngleUnit::Rad),
+            duration_s: 12.0,
+            draw: WorldDraw {
+                distribution: maps([0.04, 0.07], 2.0),
+                per_evaluation: 6,
+            },
+            validation_worlds: 20,
+            test: TestSettings {
+                distribution: maps([0.04, 0.06], 2.9),
+                calibrated: Some(maps(CALIBRATED_MAP_M, 2.9)),
+                worlds: 100,
+                start_offset_m: 0.1,
+                success_m: vec![2.0, 2.6, 2.9],
+            },
+        }
+    }
+}
+
+/// The whole configuration of a training run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    /// The experiment preset the rest started from.
+    pub experiment: Experiment,
+    /// The network's input.
+    pub sensor: Sensor,
+    /// PSO settings.
+    pub pso: PsoSettings,
+    /// Network shape.
+    pub network: NetworkSettings,
+    /// Episode timing.
+    pub episode: EpisodeSettings,
+    /// Eq. (20)-(21) exponents.
+    pub fitness: FitnessWeights,
+    /// Fixed worlds every evaluation runs in (the paper's three); a particle's fitness is the
+    /// mean over these and the drawn ones.
+    #[serde(default)]
+    pub worlds: Vec<World>,
+    /// Worlds drawn anew every iteration, on top of `worlds`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub draw: Option<WorldDraw>,
+    /// How the final controller is chosen.
+    pub validation: ValidationSettings,
+    /// The held-out test.
+    pub test: TestSettings,
+}
+
+impl RunConfig {
+    /// The preset of an experiment with a sensor: the paper's protocol, posed so that the
+    /// feedback has something to learn that carries over to worlds it has not seen (README,
+    /// "How the experiments are posed").
+    ///
+    /// Choices the paper leaves open, stated here:
+    /// - slope: slopes of 0.3-0.5 rad and 1.5-3 m (courses 3.9-5.4 m) drawn anew for every
+    ///   iteration, 4 per evaluation, start within +-0.1 m, the solver's randomness drawn per
+    ///   episode; distance only (beta = 0, as in the paper); 25 s episodes;
+    /// - height map: maps of 4-7 cm drawn anew for every iteration, 6 per evaluation (the
+    ///   paper's 4-6 cm maps are crossed by this plant's open loop more often than by the
+    ///   paper's, so harder maps are mixed in; a map's outcome is much more a matter of chance
+    ///   than a slope's, so more of them), Eq. 19 with beta = 1 in radians; 12 s;
+    /// - flat: Eq. 19 with the angles in degrees (in radians, angles near 0.025 move the fitness
+    ///   by 2.5 %, so distance alone decides; in degrees a 1.5 deg mean pitch halves Theta_P)
+    ///   and beta = 1; 2 episodes per evaluation with random start offsets; 10 s;
+    /// - every experiment: noise-resistant PSO (every personal best re-evaluated each
+    ///   iteration, scored by the mean of its evaluations), and the final controller is the
+    ///   best of 8 candidates on 20 validation worlds (flat: 4).
+    pub fn preset(experiment: Experiment, sensor: Sensor) -> Self {
+        let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let protocol = Protocol::of(experiment);
+        RunConfig {
+            experiment,
+            sensor,
+            pso: PsoSettings {
+                particles: 100,
+                iterations: 300,
+                workers,
+                seed: 0,
+                chi: 0.729,
+                c1: 2.05,
+                c2: 2.05,
+                topology: TopologyName::Global,
+                ring_radius: 1,
+                boundary: pso::Boundary::Reflect,
+                reevaluate_bests: true,
+            },
+            network: NetworkSettings {
+                hidden: 12,
+                flow_regions: 4,
+            },
+            episode: EpisodeSettings {
+                duration_s: protocol.duration_s,
+                control_step_s: 0.006,
+                camera_period_s: 0.02,
+                start_offset_m: 0.1,
+                gyro_noise_rad_s: 0.0,
+                resample_solver: true,
+            },
+            fitness: protocol.fitness,
+            worlds: Vec::new(),
+            draw: Some(protocol.draw),
+            validation: ValidationSettings {
+                worlds: protocol.validation_worlds,
+                candidates: 8,
+            },
+            test: protocol.test,
+        }
+    }
+
+    /// The paper's own training worlds for `experiment` (slopes of 0.3, 0.4 and 0.5 rad with a
+    /// 3.9 m course; height maps of 4, 5 and 6 cm, seeds 1-3; flat ground), for configurations
+    /// that reproduce its protocol to the letter (`worlds = [...]`, `draw.per_evaluation = 0`).
+    pub fn paper_worlds(experiment: Experiment) -> Vec<World> {
+        match experiment {
+            Experiment::Flat => vec![World::Flat { course_m: None }],
+            Experiment::Slope => [0.3, 0.4, 0.5]
+                .map(|angle_rad| World::Slope {
+                    angle_rad,
+                    course_m: 3.9,
+                })
+                .to_vec(),
+            Experiment::HeightMap => [(0.04, 1), (0.05, 2), (0.06, 3)]
+                .map(|(h_max_m, seed)| World::HeightMap {
+                    h_max_m,
+                    seed,
+                    course_m: 2.0,
+                })
+                .to_vec(),
+        }
+    }
+
+    /// The worlds of iteration `iteration`'s evaluations: the fixed ones, then the drawn ones.
+    pub fn training_worlds(&self, iteration: usize) -> Vec<World> {
+        let mut worlds = self.worlds.clone();
+        if let Some(d) = &self.draw {
+            worlds.extend(d.distribution.draw(
+                crate::worlds::WorldStream::Training,
+                self.pso.seed,
+                iteration as u64,
+                d.per_evaluation,
+            ));
+        }
+        worlds
+    }
+
+    /// The validation worlds: drawn from the training distribution (else the test's) on the
+    /// validation stream.
+    pub fn validation_worlds(&self) -> Vec<World> {
+        let distribution = self
+            .draw
+            .as_ref()
+            .filter(|d| d.per_evaluation > 0)
+            .map_or(&self.test.distribution, |d| &d.distribution);
+        distribution.draw(
+            crate::worlds::WorldStream::Validation,
+            self.pso.seed,
+            0,
+            self.validation.worlds,
+        )
+    }
+
+    /// This configuration with the held-out test's episodes (its start offset), for the
+    /// episodes of `generalize` and of a campaign's tests.
+    pub fn for_test_episodes(&self) -> RunConfig {
+        let mut c = self.clone();
+        c.episode.start_offset_m = self.test.start_offset_m;
+        c
+    }
+
+    /// Number of network inputs.
+    pub fn inputs(&self) -> usize {
+        self.sensor.inputs(self.network.flow_regions)
+    }
+
+    /// The controller configuration whose learned vector the PSO searches for this
+    /// configuration (see [`Sensor::base_controller`]).
+    pub fn base_controller(&self) -> ControllerConfig {
+        self.sensor
+            .base_controller(self.network.hidden, self.network.flow_regions)
+    }
+
+    /// The controller configuration of parameter vector `params` (the base controller with
+    /// `params` as its weights and gains).
+    pub fn controller_for(
+        &self,
+        params: &[f64],
+    ) -> Result<ControllerConfig, controller::ConfigError> {
+        self.base_controller().with_param_vector(params)
+    }
+
+    /// Length of the parameter vector (the controller's count for this network).
+    pub fn parameter_count(&self) -> usize {
+        self.base_controller().param_count()
+    }
+
+    /// The `pso` crate's configuration.
+    pub fn pso_config(&self) -> pso::PsoConfig {
+        let p = &self.pso;
+        pso::PsoConfig {
+            particles: p.particles,
+            iterations: p.iterations,
+            chi: p.chi,
+            c1: p.c1,
+            c2: p.c2,
+            topology: match p.topology {
+                TopologyName::Global => pso::Topology::Global,
+                TopologyName::Ring => pso::Topology::Ring {
+                    radius: p.ring_radius,
+                },
+            },
+            boundary: p.boundary,
+            direction: pso::Direction::Maximize,
+            seed: p.seed,
+            workers: p.workers,
+            reevaluate_bests: p.reevaluate_bests,
+        }
+    }
+
+    /// What makes two runs evaluate the same problem (experiment, sensor, network, episode,
+    /// fitness, worlds), as a string for the checkpoint fingerprint.
+    pub fn problem_tag(&self) -> String {
+        #[derive(Serialize)]
+        struct Tag<'a> {
+            experiment: Experiment,
+            sensor: Sensor,
+            network: &'a NetworkSettings,
+            episode: &'a EpisodeSettings,
+            fitness: &'a FitnessWeights,
+            worlds: &'a [World],
+            draw: &'a Option<WorldDraw>,
+        }
+        serde_json::to_string(&Tag {
+            experiment: self.experiment,
+            sensor: self.sensor,
+            network: &self.network,
+            episode: &self.episode,
+            fitness: &self.fitness,
+            worlds: &self.worlds,
+            draw: &self.draw,
+        })
+        .expect("plain data serializes")
+    }
+
+    /// The configuration as TOML.
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).expect("a validated config serializes")
+    }
+
+    /// Reads a complete configuration (a run directory's resolved `config.toml`).
+    pub fn from_resolved_file(path: &Path) -> Result<Self, ConfigError> {
+        let text = read(path)?;
+        let cfg: RunConfig = toml::from_str(&text).map_err(|e| ConfigError::Parse {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// The preset of `experiment`/`sensor` (or the file's own `experiment`/`sensor` keys when
+    /// the caller gives none; else slope and gyro), with the file's values over it, validated
+    /// (see [`ConfigLayers`]: keys the file leaves out keep the preset's value; a `worlds` list
+    /// replaces the preset's list whole).
+    pub fn from_file_over_preset(
+        path: &Path,
+        experiment: Option<Experiment>,
+        sensor: Option<Sensor>,
+    ) -> Result<Self, ConfigError> {
+        ConfigLayers::preset(experiment, sensor)
+            .file(Some(path))
+            .resolve()
+    }
+}
+
+fn read(path: &Path) -> Result<String, ConfigError> {
+    std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// Why a configuration was refused.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("cannot read config file {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML for a run configuration (the message has the line, the key
+    /// and what was expected).
+    #[error("config file {} is invalid: {message}\n(see `orchestrate config` for a complete example)", path.display())]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// TOML's message.
+        message: String,
+    },
+    /// The layers merged without a file do not make a configuration (a command-line setting
+    /// the configuration does not have).
+    #[error("the configuration is invalid: {message}")]
+    Merged {
+        /// The deserializer's message, with the key.
+        message: String,
+    },
+    /// A value is out of its domain.
+    #[error("config key `{key}` {message}")]
+    Invalid {
+        /// Dotted key, e.g. `pso.particles`.
+        key: String,
+        /// The value and the fix.
+        message: String,
+    },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write(name: &str, text: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("orchestrator-config-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    /// The error of the file `name` holding `text` over the default preset.
+    fn file_error(name: &str, text: &str) -> String {
+        RunConfig::from_file_over_preset(&write(name, text), None, None)
+            .unwrap_err()
+            .to_string()
+    }
+
+    #[test]
+    fn the_gyro_preset_has_the_papers_378_parameters() {
+        let c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        assert_eq!(c.parameter_count(), 378);
+        assert_eq!((c.pso.particles, c.pso.iterations), (100, 300));
+        assert_eq!(c.fitness.beta_pitch, 0.0);
+        // Four slopes of the paper's range per evaluation, different at every iteration.
+        let (w0, w1) = (c.training_worlds(0), c.training_worlds(1));
+        assert_eq!((w0.len(), w1.len()), (4, 4));
+        assert_ne!(w0, w1);
+        for w in w0.iter().chain(&w1) {
+            let World::Slope {
+                angle_rad,
+                course_m,
+            } = *w
+            else {
+                panic!("{w}")
+            };
+            assert!((0.3..=0.5).contains(&angle_rad) && (3.9..=5.4).contains(&course_m));
+        }
+        assert_eq!(c.validation_worlds().len(), 20);
+        // The paper's own worlds stay available for its protocol to the letter.
+        assert_eq!(
+            RunConfig::paper_worlds(Experiment::Slope)[2],
+            World::Slope {
+                angle_rad: 0.5,
+                course_m: 3.9
+            }
+        );
+        // Camera: 8 flow values.
+        assert_eq!(
+            RunConfig::preset(Experiment::Slope, Sensor::Camera).inputs(),
+            8
+        );
+        assert_eq!(
+            RunConfig::preset(Experiment::Flat, Sensor::Both).inputs(),
+            11
+        );
+        for e in [Experiment::Flat, Experiment::Slope, Experiment::HeightMap] {
+            RunConfig::preset(e, Sensor::Both).validate().unwrap();
+        }
+    }
+
+    #[test]
+    fn every_sensor_names_itself_alike_on_the_command_line_and_in_toml() {
+        use clap::ValueEnum;
+        for sensor in Sensor::ALL {
+            let cli = sensor.to_possible_value().unwrap().get_name().to_string();
+            assert_eq!(crate::rundir::serde_name(&sensor), cli);
+            assert_eq!(Sensor::from_str(&cli, false), Ok(sensor));
+            let c = RunConfig::preset(Experiment::HeightMap, sensor);
+            c.validate().unwrap();
+            let back = RunConfig::from_resolved_file(&write("sensor.toml", &c.to_toml())).unwrap();
+            assert_eq!(back.sensor, sensor);
+            assert_eq!(
+                c.base_controller().param_count(),
+                c.base_controller().param_specs().len()
+            );
+        }
+        let inputs = |s| RunConfig::preset(Experiment::Slope, s).inputs();
+        assert_eq!(
+            [Sensor::GyroContacts, Sensor::GyroPhase, Sensor::All].map(inputs),
+            [11, 11, 19]
+        );
+        // the reflexes: 6 reflex gains and the 6 CPG gains
+        let reflex = RunConfig::preset(Experiment::Slope, Sensor::Reflex).base_controller();
+        assert_eq!(reflex.param_count(), 12);
+        assert!(!Sensor::All.uses_camera() && Sensor::Both.uses_camera());
+    }
+
+    #[test]
+    fn resolved_config_round_trips_through_toml() {
+        let c = RunConfig::preset(Experiment::HeightMap, Sensor::Camera);
+        let path = write("resolved.toml", &c.to_toml());
+        assert_eq!(RunConfig::from_resolved_file(&path).unwrap(), c);
+    }
+
+    #[test]
+    fn a_file_overrides_the_preset_key_by_key() {
+        let path = write(
+            "partial.toml",
+            r#"
+experiment = "heightmap"
+[pso]
+particles = 20
+boundary = "periodic"
+[fitness]
+beta = 0.5
+[[worlds]]
+kind = "heightmap"
+h_max_m = 0.05
+seed = 9
+course_m = 2.0
+"#,
+        );
+        let c = RunConfig::from_file_over_preset(&path, None, Some(Sensor::Camera)).unwrap();
+        assert_eq!(c.experiment, Experiment::HeightMap);
+        assert_eq!(c.sensor, Sensor::Camera);
+        assert_eq!(c.pso.particles, 20);
+        assert_eq!(c.pso.iterations, 300, "untouched keys keep the preset");
+        assert_eq!(c.pso.boundary, pso::Boundary::Periodic);
+        assert_eq!((c.fitness.beta_pitch, c.fitness.beta_roll), (0.5, 0.5));
+        assert_eq!(
+            c.worlds,
+            vec![World::HeightMap {
+                h_max_m: 0.05,
+                seed: 9,
+                course_m: 2.0
+            }]
+        );
+    }
+
+    #[test]
+    fn malformed_files_name_the_key_and_the_line() {
+        let e = file_error("typo.toml", "[pso]\npartcles = 20\n");
+        assert!(
+            e.contains("partcles") && e.contains("particles") && e.contains("typo.toml"),
+            "{e}"
+        );
+        let e = file_error("type.toml", "[pso]\nparticles = \"many\"\n");
+        assert!(e.contains("line 2") && e.contains("particles"), "{e}");
+        let e = file_error("world.toml", "[[worlds]]\nkind = \"hill\"\n");
+        assert!(e.contains("hill") && e.contains("slope"), "{e}");
+        let e = RunConfig::from_file_over_preset(Path::new("/nonexistent/x.toml"), None, None)
+            .unwrap_err();
+        assert!(e.to_string().contains("cannot read config file"));
+    }
+
+    #[test]
+    fn an_unknown_nested_key_is_named_with_its_table_and_line() {
+        let e = file_error("nested.toml", "[pso]\nparticles = 8\n\n[test.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_mm = [5.0, 5.0]\n");
+        assert!(
+            e.contains("nested.toml")
+                && e.contains("unknown field `course_mm`")
+                && e.contains("`course_m`")
+                && e.contains("test.distribution")
+                && e.contains("line 4"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_wrong_type_is_named_with_its_key_and_line() {
+        let e = file_error(
+            "wrong-type.toml",
+            "experiment = \"flat\"\n[episode]\nduration_s = 4.0\nresample_solver = \"yes\"\n",
+        );
+        assert!(
+            e.contains("wrong-type.toml")
+                && e.contains("line 4")
+                && e.contains("expected a boolean")
+                && e.contains("episode.resample_solver"),
+            "{e}"
+        );
+        let e = file_error("experiment-type.toml", "experiment = 3\n");
+        assert!(e.contains("line 1") && e.contains("experiment"), "{e}");
+    }
+
+    #[test]
+    fn layers_merge_table_by_table_and_the_command_line_goes_last() {
+        let path = write(
+            "layers.toml",
+            r#"
+sensor = "camera"
+[pso]
+particles = 20
+iterations = 7
+[fitness]
+beta = 0.5
+beta_roll = 2.0
+[draw.distribution]
+kind = "heightmap"
+h_max_m = [0.01, 0.02]
+course_m = 1.5
+"#,
+        );
+        let c = ConfigLayers::preset(Some(Experiment::Slope), None)
+            .file(Some(&path))
+            .set("pso.particles", Some(6))
+            .set("pso.seed", None::<u64>)
+            .set("test.worlds", Some(3))
+            .resolve()
+            .unwrap();
+        let preset = RunConfig::preset(Experiment::Slope, Sensor::Camera);
+        assert_eq!(
+            (c.experiment, c.sensor),
+            (Experiment::Slope, Sensor::Camera)
+        );
+        assert_eq!((c.pso.particles, c.pso.iterations), (6, 7));
+        assert_eq!(c.pso.seed, preset.pso.seed);
+        assert_eq!(c.test.worlds, 3);
+        assert_eq!(c.test.distribution, preset.test.distribution);
+        assert_eq!((c.fitness.beta_pitch, c.fitness.beta_roll), (0.5, 2.0));
+        // A table naming its `kind` is a variant of its own: nothing of the preset's slope
+        // distribution is kept, while `draw.per_evaluation` is.
+        let d = c.draw.unwrap();
+        assert_eq!(
+            d.distribution,
+            WorldDistribution::HeightMap {
+                h_max_m: [0.01, 0.02],
+                course_m: 1.5
+            }
+        );
+        assert_eq!(
+            Some(d.per_evaluation),
+            preset.draw.as_ref().map(|d| d.per_evaluation)
+        );
+    }
+
+    #[test]
+    fn a_resolved_configuration_is_a_start_like_a_preset() {
+        let preset = RunConfig::preset(Experiment::Slope, Sensor::Camera);
+        let resumed = ConfigLayers::over(&preset)
+            .set("pso.iterations", Some(9))
+            .resolve()
+            .unwrap();
+        assert_eq!(
+            resumed,
+            RunConfig {
+                pso: PsoSettings {
+                    iterations: 9,
+                    ..preset.pso.clone()
+                },
+                ..preset
+            }
+        );
+        let e = ConfigLayers::preset(None, None)
+            .set("pso.seed", Some(u64::MAX))
+            .resolve()
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("config key `pso.seed` is 18446744073709551615"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn bad_values_name_the_key() {
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.pso.particles = 0;
+        assert!(c
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("config key `pso.particles` is 0"));
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.worlds = RunConfig::paper_worlds(Experiment::Slope);
+        c.worlds[1] = World::Slope {
+            angle_rad: 23.0,
+            course_m: 3.9,
+        };
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("`worlds[1]`") && e.contains("radians"), "{e}");
+        let mut c = RunConfig::preset(Experiment::Flat, Sensor::Gyro);
+        c.episode.duration_s = -1.0;
+        assert!(c
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("episode.duration_s"));
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.draw = None;
+        let e = c.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("`worlds`") && e.contains("draw.per_evaluation"),
+            "{e}"
+        );
+        let mut c = RunConfig::preset(Experiment::HeightMap, Sensor::Gyro);
+        c.test.distribution = WorldDistribution::HeightMap {
+            h_max_m: [0.06, 0.04],
+            course_m: 2.0,
+        };
+        let e = c.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("test.distribution") && e.contains("low <= high"),
+            "{e}"
+        );
+    }
+}

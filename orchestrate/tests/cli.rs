@@ -1,0 +1,359 @@
+//! The `orchestrate` binary as a user runs it.
+
+use std::process::Command;
+
+mod support;
+
+use support::orchestrate;
+
+fn tempdir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("orchestrate-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn config_prints_a_preset_that_reads_back() {
+    let dir = tempdir("config");
+    let (code, out, err) = orchestrate(
+        &["config", "--experiment", "heightmap", "--sensor", "both"],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let path = dir.join("c.toml");
+    std::fs::write(&path, &out).unwrap();
+    let cfg = experiments::config::RunConfig::from_resolved_file(&path).unwrap();
+    assert_eq!(
+        cfg.training_worlds(0).len(),
+        6,
+        "six new maps per evaluation"
+    );
+    assert_eq!(cfg.inputs(), 11);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_input_gets_a_clear_error() {
+    let dir = tempdir("errors");
+    std::fs::write(dir.join("bad.toml"), "[pso]\nparticles = 0\n").unwrap();
+    let (code, _, err) = orchestrate(&["--pso", "--config", "bad.toml"], &dir);
+    assert_eq!(code, 1);
+    assert!(err.contains("`pso.particles` is 0"), "{err}");
+    let (code, _, err) = orchestrate(&["--pso", "--resume", "nowhere"], &dir);
+    assert_eq!(code, 1);
+    assert!(err.contains("not a run directory"), "{err}");
+    let (code, _, err) = orchestrate(&["--pso", "--resume", "nowhere", "--seed", "3"], &dir);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("--seed cannot be changed when resuming"),
+        "{err}"
+    );
+    let (code, _, err) = orchestrate(&[], &dir);
+    assert_eq!(code, 1);
+    assert!(err.contains("nothing to do"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
+    let dir = tempdir("missing-fmu");
+    let (code, _, err) = orchestrate(
+        &[
+            "--pso",
+            "--experiment",
+            "flat",
+            "--particles",
+            "4",
+            "--fmu",
+            "nowhere/Controller.fmu",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("nowhere/Controller.fmu") && err.contains("make fmu"),
+        "{err}"
+    );
+    assert!(!dir.join("runs").exists());
+    // A camera that cannot be built is refused before anything runs, whatever the controller.
+    std::fs::write(dir.join("k3.toml"), "[network]\nflow_regions = 3\n").unwrap();
+    let (code, _, err) = orchestrate(
+        &[
+            "--pso",
+            "--experiment",
+            "flat",
+            "--sensor",
+            "camera",
+            "--controller",
+            "native",
+            "--config",
+            "k3.toml",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("flow_regions") || err.contains("camera"),
+        "{err}"
+    );
+    assert!(!dir.join("runs").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn evaluate_and_generalize_run_the_real_plant() {
+    let dir = tempdir("evaluate");
+    let open = serde_json::to_string(&controller::ControllerConfig::paper_open_loop()).unwrap();
+    std::fs::write(dir.join("open.json"), open).unwrap();
+    std::fs::write(dir.join("short.toml"), "[episode]\nduration_s = 2.0\n").unwrap();
+    let (code, out, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            "flat:0.3",
+            "--controller",
+            "native",
+            "--csv",
+            "traj.csv",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("reached the finish line"), "{out}");
+    let csv = std::fs::read_to_string(dir.join("traj.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert!(rows[0].starts_with("time,x,y,z,roll,pitch,yaw"));
+    // The start and one row per 6 ms control step until 0.3 m were walked.
+    let last_x: f64 = rows
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        last_x >= 0.3 && rows.len() > 20,
+        "{} rows, x {last_x}",
+        rows.len()
+    );
+
+    let (code, out, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            "slope:0.4",
+            "--json",
+            "--config",
+            "short.toml",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let r: experiments::WorldResult = serde_json::from_str(&out).unwrap();
+    assert!(
+        r.score.duration_s <= 2.0 + 1e-9 && r.score.rho > 0.2,
+        "{r:?}"
+    );
+
+    let (code, out, err) = orchestrate(
+        &[
+            "generalize",
+            "open.json",
+            "--worlds",
+            "2",
+            "--config",
+            "short.toml",
+            "--out",
+            "gen",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("success at 5 m:") && out.contains("gen"),
+        "{out}"
+    );
+    let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3);
+    // A held-out episode is evaluate's with the row's world and seed, so it can be replayed
+    // (`evaluate --world W --seed S --replay out.html`).
+    let row: Vec<&str> = csv.lines().nth(2).unwrap().split(',').collect();
+    let (code, out, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            row[1],
+            "--seed",
+            row[3],
+            "--json",
+            "--config",
+            "short.toml",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let r: experiments::WorldResult = serde_json::from_str(&out).unwrap();
+    assert_eq!(r.score.rho.to_string(), row[4], "{row:?}");
+    assert!(std::fs::read_to_string(dir.join("gen/generalization.svg"))
+        .unwrap()
+        .contains("</svg>"));
+
+    // A parameter file of another network shape is refused with the fix.
+    let (code, _, err) = orchestrate(
+        &[
+            "evaluate",
+            "open.json",
+            "--world",
+            "flat",
+            "--sensor",
+            "both",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("open.json") && err.contains("--sensor"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A run's reported validation fitness is what `orchestrate validate` computes again from its
+/// best_params.json and config.toml.
+#[test]
+fn validate_reproduces_the_runs_validation_score() {
+    let dir = tempdir("validate");
+    std::fs::write(
+        dir.join("tiny.toml"),
+        "[episode]\nduration_s = 1.0\n[validation]\nworlds = 2\ncandidates = 2\n[draw]\nper_evaluation = 1\n[draw.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_m = [3.9, 5.4]\n",
+    )
+    .unwrap();
+    let (code, _, err) = orchestrate(
+        &[
+            "--pso",
+            "--particles",
+            "2",
+            "--iterations",
+            "2",
+            "--config",
+            "tiny.toml",
+            "--out",
+            "run",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(dir.join("run/validation.csv")).unwrap();
+    let reported = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .nth(3)
+        .unwrap()
+        .to_string();
+    let (code, out, err) = orchestrate(
+        &[
+            "validate",
+            "run/best_params.json",
+            "--config",
+            "run/config.toml",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains(&format!("validation fitness {reported} ")),
+        "{out} vs {csv}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// SIGTERM (what a cluster scheduler sends before it kills a job) stops a campaign after the
+/// running iteration's checkpoint; `reproduce --resume` finishes it.
+#[test]
+fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
+    let dir = tempdir("sigterm");
+    std::fs::write(
+        dir.join("short.toml"),
+        "[episode]\nduration_s = 1.0\n[validation]\nworlds = 1\ncandidates = 1\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("c.toml"),
+        "scale = \"t\"\nparticles = 2\niterations = 400\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n",
+    )
+    .unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_orchestrate"))
+        .args([
+            "reproduce",
+            "--campaign",
+            "c.toml",
+            "--out",
+            "camp",
+            "--controller",
+            "native",
+        ])
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let checkpoint = dir.join("camp/runs/flat-gyro-r0/checkpoint.json");
+    let started = std::time::Instant::now();
+    while !checkpoint.exists() {
+        assert!(
+            started.elapsed().as_secs() < 120,
+            "no checkpoint after 2 minutes"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let pid = child.id().to_string();
+    assert!(Command::new("kill")
+        .args(["-TERM", &pid])
+        .status()
+        .unwrap()
+        .success());
+    let out = child.wait_with_output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(130), "{stdout}");
+    assert!(stdout.contains("reproduce --resume"), "{stdout}");
+    let history = std::fs::read_to_string(dir.join("camp/runs/flat-gyro-r0/history.csv")).unwrap();
+    let done = history.lines().count() - 1;
+    assert!((1..400).contains(&done), "{done} iterations");
+    let report = std::fs::read_to_string(dir.join("camp/REPORT.md")).unwrap();
+    assert!(report.contains("**Incomplete:**"), "{report}");
+    // Shorten the campaign so the resume finishes quickly: iterations is the one setting a
+    // resume may change (the run's checkpoint stays valid).
+    let spec = std::fs::read_to_string(dir.join("camp/campaign.toml")).unwrap();
+    let spec = spec.replace("iterations = 400", &format!("iterations = {}", done + 1));
+    std::fs::write(dir.join("camp/campaign.toml"), spec).unwrap();
+    let (code, out, err) = orchestrate(
+        &["reproduce", "--resume", "camp", "--controller", "native"],
+        &dir,
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    let history = std::fs::read_to_string(dir.join("camp/runs/flat-gyro-r0/history.csv")).unwrap();
+    assert_eq!(history.lines().count() - 1, done + 1);
+    assert!(!std::fs::read_to_string(dir.join("camp/REPORT.md"))
+        .unwrap()
+        .contains("**Incomplete:**"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,341 @@
+//! Training runs end to end on a fake simulation: the run directory, determinism across
+//! workers, stop and resume, errors.
+
+mod support;
+
+use experiments::Pool;
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
+use cosim::World;
+use experiments::config::{Experiment, RunConfig, Sensor};
+use experiments::progress::ProgressDisplay;
+use experiments::rundir::RunDir;
+use experiments::training::{self, Start};
+use experiments::{generalization, params_file, validation};
+use pso::RunStatus;
+use support::{read, train_in, FakeSimulation, TempDir};
+
+/// A small slope run: 3 gyro inputs, 2 hidden neurons -> 3*2 + 2*28 + 6 = 68 parameters.
+fn small_config(workers: usize) -> RunConfig {
+    let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    c.network.hidden = 2;
+    c.pso.particles = 8;
+    c.pso.iterations = 6;
+    c.pso.workers = workers;
+    c.pso.seed = 11;
+    c.episode.duration_s = 0.6;
+    c.fitness.beta_pitch = 1.0;
+    c.fitness.beta_roll = 1.0;
+    if let Some(d) = &mut c.draw {
+        d.per_evaluation = 2;
+    }
+    c.validation.worlds = 3;
+    c.validation.candidates = 3;
+    c
+}
+
+fn run(config: &RunConfig, dir: &Path, start: Start, stop: bool) -> training::TrainingReport {
+    train_in(&FakeSimulation::new(config), config, dir, start, stop)
+}
+
+#[test]
+fn a_run_fills_its_directory() {
+    let tmp = TempDir::new("fills");
+    let dir = tmp.join("run");
+    let cfg = small_config(2);
+    assert_eq!(cfg.parameter_count(), 68);
+    let report = run(&cfg, &dir, Start::Fresh, false);
+    assert_eq!(report.status, RunStatus::Finished);
+
+    let resolved = RunConfig::from_resolved_file(&dir.join(RunDir::CONFIG)).unwrap();
+    assert_eq!(resolved, cfg);
+
+    let csv = read(&dir, RunDir::HISTORY);
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows[0], experiments::observers::history_header());
+    assert_eq!(rows.len(), 7);
+    let last: Vec<f64> = rows[6].split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(last[0], 5.0);
+    assert_eq!(last[4], report.best_fitness);
+    // 8 particles, then 5 iterations of 8 new positions and 8 re-evaluated personal bests
+    // (noise-resistant PSO, the presets' default).
+    assert_eq!(last[5], 88.0);
+    // Mean |pitch| of the particles: the fake tilts by 0.05 + 0.1 |params[1]|.
+    assert!((0.05..0.06).contains(&last[6]), "{}", last[6]);
+    // The fake's episodes never reach a finish line: success 0, distance ~3 m less the slope.
+    assert_eq!(last[8], 0.0);
+    assert!((2.4..2.8).contains(&last[9]), "{}", last[9]);
+    // The fake robot walks about 3 m minus the slope angle, tilted by > 0.05 rad: the fitness of
+    // a near-zero vector is (3 - 0.4 - ...) * Theta_P * Theta_R, well inside (1.5, 3).
+    assert!(
+        report.best_fitness > 1.5 && report.best_fitness < 3.0,
+        "{}",
+        report.best_fitness
+    );
+
+    let pso_best: serde_json::Value =
+        serde_json::from_str(&read(&dir, RunDir::PSO_BEST_PARAMS)).unwrap();
+    assert_eq!(pso_best["params"].as_array().unwrap().len(), 68);
+    assert_eq!(pso_best["fitness"].as_f64().unwrap(), report.best_fitness);
+    // best_params.json is the validation's choice: the first row of validation.csv, whose
+    // validation fitness is the highest.
+    assert_eq!(
+        params_file::load_params(&dir.join(RunDir::BEST_PARAMS)).unwrap(),
+        report.best_params
+    );
+    let validation = read(&dir, RunDir::VALIDATION);
+    let scores: Vec<f64> = validation
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(3).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(scores.len(), 3, "{validation}");
+    assert!(scores.iter().all(|&v| v <= scores[0]), "{validation}");
+    let archive = validation::BestArchive::load(&dir.join(RunDir::BEST_HISTORY)).unwrap();
+    assert_eq!(archive.entries.last().unwrap().fitness, report.best_fitness);
+
+    let svg = read(&dir, RunDir::PLOT);
+    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4);
+    let summary = read(&dir, RunDir::SUMMARY);
+    assert!(
+        summary.contains("status:        finished") && summary.contains("slope / gyro"),
+        "{summary}"
+    );
+    assert!(pso::Checkpoint::load(&dir.join(RunDir::CHECKPOINT)).is_ok());
+    // Nothing half-written is left.
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn one_and_two_workers_write_identical_results() {
+    let tmp = TempDir::new("workers");
+    let (a, b) = (tmp.join("one"), tmp.join("two"));
+    run(&small_config(1), &a, Start::Fresh, false);
+    run(&small_config(2), &b, Start::Fresh, false);
+    for f in [
+        RunDir::HISTORY,
+        RunDir::BEST_PARAMS,
+        RunDir::BEST_HISTORY,
+        RunDir::VALIDATION,
+        RunDir::PLOT,
+    ] {
+        assert_eq!(read(&a, f), read(&b, f), "{f} differs");
+    }
+}
+
+#[test]
+fn stop_then_resume_equals_the_uninterrupted_run() {
+    let tmp = TempDir::new("resume");
+    let (full, cut) = (tmp.join("full"), tmp.join("cut"));
+    run(&small_config(2), &full, Start::Fresh, false);
+    // The stop flag is already up: the run stops after iteration 0's checkpoint.
+    let stopped = run(&small_config(2), &cut, Start::Fresh, true);
+    assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 1 });
+    assert_eq!(read(&cut, RunDir::HISTORY).lines().count(), 2);
+    assert!(read(&cut, RunDir::SUMMARY).contains("--resume"));
+    // Resume as the binary does: the config comes from the run directory; fewer workers.
+    let (_, mut cfg) = RunDir::open_for_resume(&cut).unwrap();
+    cfg.pso.workers = 1;
+    run(&cfg, &cut, Start::Resume, false);
+    for f in [
+        RunDir::HISTORY,
+        RunDir::BEST_PARAMS,
+        RunDir::PSO_BEST_PARAMS,
+        RunDir::BEST_HISTORY,
+        RunDir::VALIDATION,
+        RunDir::CHECKPOINT,
+        RunDir::PLOT,
+    ] {
+        assert_eq!(read(&full, f), read(&cut, f), "{f} differs");
+    }
+}
+
+#[test]
+fn resuming_with_another_problem_is_refused() {
+    let tmp = TempDir::new("mismatch");
+    let dir = tmp.join("run");
+    run(&small_config(1), &dir, Start::Fresh, true);
+    let mut cfg = small_config(1);
+    cfg.draw.as_mut().unwrap().per_evaluation = 1;
+    let sim = FakeSimulation::new(&cfg);
+    let rd = RunDir::open_for_resume(&dir).unwrap().0;
+    let err = training::train(
+        &sim,
+        &Pool::Threads,
+        &cfg,
+        &rd,
+        Start::Resume,
+        Arc::new(AtomicBool::new(false)),
+        ProgressDisplay::Log,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("different run")
+            && err.contains("`problem`")
+            && err.contains("checkpoint.json"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_broken_runner_stops_the_run_with_its_message_and_a_fall_does_not() {
+    let tmp = TempDir::new("broken");
+    let cfg = small_config(2);
+    let mut sim = FakeSimulation::new(&cfg);
+    sim.fail_on_call = Some(30);
+    let rd = RunDir::create(&tmp.join("run")).unwrap();
+    let err = training::train(
+        &sim,
+        &Pool::Threads,
+        &cfg,
+        &rd,
+        Start::Fresh,
+        Arc::new(AtomicBool::new(false)),
+        ProgressDisplay::Log,
+    )
+    .unwrap_err();
+    let msg = format!("{err:#}");
+    assert!(
+        msg.contains("refused fmi2DoStep") && msg.contains("episode in world"),
+        "{msg}"
+    );
+    assert!(msg.contains("evaluation of particle"), "{msg}");
+
+    // A robot that falls is scored (about half the distance), not an error.
+    let sim = FakeSimulation::new(&cfg);
+    let mut params = vec![0.0; cfg.parameter_count()];
+    params[0] = 0.9;
+    let worlds = [World::Slope {
+        angle_rad: 0.4,
+        course_m: 3.9,
+    }];
+    let fell = generalization::evaluate_in_worlds(&sim, &Pool::Threads, &cfg, &params, &worlds, 0)
+        .unwrap();
+    params[0] = 0.0;
+    let walked =
+        generalization::evaluate_in_worlds(&sim, &Pool::Threads, &cfg, &params, &worlds, 0)
+            .unwrap();
+    assert!(fell[0].fallen && !walked[0].fallen);
+    assert!(
+        fell[0].score.rho < 0.6 * walked[0].score.rho,
+        "{:?} vs {:?}",
+        fell[0].score,
+        walked[0].score
+    );
+}
+
+#[test]
+fn a_directory_with_a_run_is_not_overwritten() {
+    let tmp = TempDir::new("exists");
+    let dir = tmp.join("run");
+    run(&small_config(1), &dir, Start::Fresh, true);
+    let err = RunDir::create(&dir).unwrap_err().to_string();
+    assert!(
+        err.contains("already holds a run") && err.contains("--resume"),
+        "{err}"
+    );
+    std::fs::write(tmp.join("file"), "x").unwrap();
+    let err = RunDir::open_for_resume(&tmp.join("nothing-here"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("not a run directory") && err.contains("config.toml"),
+        "{err}"
+    );
+}
+
+#[test]
+fn held_out_tests_draw_the_papers_worlds_and_compare_with_the_open_loop() {
+    let slope = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    let worlds = generalization::test_worlds(&slope, 50, 3);
+    assert_eq!(worlds, generalization::test_worlds(&slope, 50, 3));
+    assert_ne!(worlds, generalization::test_worlds(&slope, 50, 4));
+    for w in &worlds {
+        let World::Slope {
+            angle_rad,
+            course_m,
+        } = *w
+        else {
+            panic!("{w:?}")
+        };
+        assert!((0.3..=0.5).contains(&angle_rad) && course_m == 5.0);
+    }
+    // No test world is a training or validation world (height maps: the seeds).
+    let maps = RunConfig::preset(Experiment::HeightMap, Sensor::Gyro);
+    let seed_of = |w: &World| match *w {
+        World::HeightMap { seed, .. } => seed,
+        _ => panic!(),
+    };
+    let training: std::collections::HashSet<u64> = (0..100)
+        .flat_map(|i| maps.training_worlds(i))
+        .chain(maps.validation_worlds())
+        .map(|w| seed_of(&w))
+        .collect();
+    for w in generalization::test_worlds(&maps, 100, maps.pso.seed) {
+        let World::HeightMap {
+            h_max_m, course_m, ..
+        } = w
+        else {
+            panic!()
+        };
+        assert!((0.04..=0.06).contains(&h_max_m) && course_m == 2.9);
+        assert!(!training.contains(&seed_of(&w)));
+    }
+    let mut cfg = small_config(1);
+    cfg.test.distribution = experiments::worlds::WorldDistribution::Flat { course_m: None };
+    let sim = FakeSimulation::new(&cfg);
+    // A vector at the fake optimum (0.3 everywhere, but params[1] tilts the trunk).
+    let mut good = vec![0.3; cfg.parameter_count()];
+    good[1] = 0.0;
+    let g = generalization::generalize(&sim, &Pool::Threads, &cfg, &good, 10, 1).unwrap();
+    assert_eq!(g.closed_loop.len(), 10);
+    assert_eq!(g.closed_at_least_open(), 1.0);
+    assert!(g
+        .closed_loop
+        .iter()
+        .zip(&g.open_loop)
+        .all(|(c, o)| c.seed == o.seed));
+    let f = g.figures(&[]);
+    assert_eq!((f.closed_at_least_open, f.closed_better), (1.0, 1.0));
+    assert!(f.distance_m.0 > f.distance_m.1);
+}
+
+#[test]
+fn validation_chooses_the_candidate_that_is_best_on_new_worlds() {
+    let cfg = small_config(2);
+    let sim = FakeSimulation::new(&cfg);
+    let n = cfg.parameter_count();
+    // The fake walks farthest at 0.3 everywhere: the candidate listed last with the worst
+    // training fitness is the one validation must choose.
+    let candidates = vec![
+        ("lucky".to_string(), 9.0, vec![0.0; n]),
+        ("far off".to_string(), 5.0, vec![-0.5; n]),
+        ("good".to_string(), 1.0, vec![0.3; n]),
+    ];
+    let scored = validation::validate_candidates(&sim, &Pool::Threads, &cfg, candidates).unwrap();
+    assert_eq!(scored[0].source, "good");
+    assert_eq!(scored.len(), 3);
+    assert!(scored[0].validation_fitness > scored[1].validation_fitness);
+    // One or two workers: the same scores, bit for bit.
+    let mut one = cfg.clone();
+    one.pso.workers = 1;
+    let again = validation::validate_candidates(
+        &sim,
+        &Pool::Threads,
+        &one,
+        vec![("good".to_string(), 1.0, vec![0.3; n])],
+    )
+    .unwrap();
+    assert_eq!(
+        again[0].validation_fitness.to_bits(),
+        scored[0].validation_fitness.to_bits()
+    );
+}
