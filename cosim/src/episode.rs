@@ -167,13 +167,7 @@ impl<'c, P: CosimPlant> Episode<'c, P> {
     pub fn step(&mut self) -> anyhow::Result<StepResult> {
         let t = self.k as f64 * self.h;
         self.k += 1;
-        // The FMU's input layout: gyro, then the flow of the plant's latest frame (held
-        // between frames).
-        let gyro = self.obs.gyro.len();
-        self.inputs[..gyro].copy_from_slice(self.obs.gyro.as_slice());
-        if let Some(flow) = self.plant.flow() {
-            self.inputs[gyro..gyro + flow.len()].copy_from_slice(flow);
-        }
+        sensor_inputs(&self.obs, self.plant.flow(), &mut self.inputs);
         let targets = self.controller.targets()?;
         match self.controller.step(t, self.h, &self.inputs) {
             Ok(()) => {}
@@ -233,5 +227,86 @@ impl<'c, P: CosimPlant> Episode<'c, P> {
             recording: self.recording,
             note: self.note,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use physics_ode::geometry::{Point, Vector};
+    use physics_ode::Joints;
+
+    /// A plant that stands still with two feet down and their forces.
+    struct StandingPlant;
+
+    impl CosimPlant for StandingPlant {
+        fn observe(&mut self) -> anyhow::Result<Observation> {
+            Ok(Observation {
+                time: 0.0,
+                position: Point::origin(),
+                velocity: Vector::zeros(),
+                rpy: Vector::zeros(),
+                gyro: Vector::new(0.1, -0.2, 0.3),
+                angular_velocity: Vector::zeros(),
+                joints: Joints::default(),
+                targets: Joints::default(),
+                contacts: [true, false, false, true],
+                foot_forces: [20.0, 0.0, 0.0, 30.0],
+                status: Status::Running,
+            })
+        }
+        fn flow(&self) -> Option<&[f64]> {
+            None
+        }
+        fn set_targets(&mut self, _: &JointTargets) {}
+        fn advance(&mut self, _: f64) -> anyhow::Result<()> {
+            Ok(())
+        }
+    }
+
+    /// A controller that keeps the inputs of its last step.
+    #[derive(Default)]
+    struct Listener(Vec<f64>);
+
+    impl CosimController for Listener {
+        fn start(&mut self, _: &ControllerConfig) -> anyhow::Result<()> {
+            Ok(())
+        }
+        fn targets(&mut self) -> anyhow::Result<JointTargets> {
+            Ok([0.0; 12])
+        }
+        fn step(&mut self, _: f64, _: f64, inputs: &[f64; FMU_INPUTS]) -> Result<(), StepFailure> {
+            self.0 = inputs.to_vec();
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_step_feeds_the_controller_every_sensor_of_the_last_observation() {
+        let mut listener = Listener::default();
+        let spec = EpisodeSpec {
+            seed: 0,
+            plant_seed: 0,
+            episode: crate::EpisodeSettings::default(),
+            sensor: crate::Sensor::All,
+            network: crate::NetworkSettings::default(),
+        };
+        let world = World::Flat { course_m: None };
+        let config = spec.base_controller();
+        let mut episode =
+            Episode::start(StandingPlant, &mut listener, &config, &world, &spec).unwrap();
+        episode.step().unwrap();
+        let layout = InputSet::EVERY4;
+        let at = |g| layout.group_range(g).unwrap();
+        let inputs = &listener.0;
+        assert_eq!(inputs[at(InputGroup::Gyro)], [0.1, -0.2, 0.3]);
+        assert_eq!(
+            inputs[at(InputGroup::Contacts)],
+            [1.0, 0.0, 0.0, 1.0, 20.0, 0.0, 0.0, 30.0],
+            "the contacts as 0/1, then the foot forces in N"
+        );
+        assert!(inputs[at(InputGroup::Flow(FMU_FLOW_PARTS))]
+            .iter()
+            .all(|&f| f == 0.0));
     }
 }

@@ -6,15 +6,15 @@
 use std::path::{Path, PathBuf};
 
 use controller::{ControllerConfig, JointTargets, JOINTS};
-use cpg_feedback_controller::variables::{
-    guid, variables, Causality, Kind, ParamValues, Slot, FMU_INPUTS,
-};
+use cpg_feedback_controller::variables::{guid, variables, Kind, ParamValues, Slot, FMU_INPUTS};
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::{Causality as MdCausality, ScalarVariableElement};
+use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 
 use crate::controller::{CosimController, StepFailure};
+use crate::fmi_master::{
+    find_variable, open_checked, ArchiveProblem, FmiCallError, Slave, StartValues,
+};
 
 /// Why the controller FMU cannot be used. Every message names the FMU file.
 #[derive(Debug, thiserror::Error)]
@@ -76,17 +76,8 @@ pub enum FmuError {
         cause: cpg_feedback_controller::variables::EmbedError,
     },
     /// An FMI call answered fmi2Error (or worse).
-    #[error("controller FMU {} (instance `{instance}`): {function} returned {status:?} (see the FMU's log lines above)", path.display())]
-    Call {
-        /// The FMU.
-        path: PathBuf,
-        /// The instance name.
-        instance: String,
-        /// The FMI function.
-        function: &'static str,
-        /// What it returned.
-        status: fmi::fmi2::Fmi2Error,
-    },
+    #[error(transparent)]
+    Call(#[from] FmiCallError),
     /// `fmi2Instantiate` returned NULL.
     #[error("controller FMU {}: fmi2Instantiate of `{instance}` failed ({cause}; see the FMU's log lines above)", path.display())]
     Instantiate {
@@ -176,70 +167,20 @@ impl ControllerFmu {
 
     /// A new instance named `name` (one per worker thread).
     pub fn instantiate(&self, name: &str) -> Result<FmuController<'_>, FmuError> {
-        let instance = self
-            .import
-            .instantiate_cs(name, false, false)
-            .map_err(|cause| FmuError::Instantiate {
+        let slave = Slave::instantiate(&self.import, ROLE, &self.path, name).map_err(|cause| {
+            FmuError::Instantiate {
                 path: self.path.clone(),
                 instance: name.to_string(),
                 cause,
-            })?;
+            }
+        })?;
         Ok(FmuController {
             fmu: self,
-            name: name.to_string(),
-            instance,
-            fresh: true,
+            slave,
             reals: Vec::new(),
             booleans: Vec::new(),
         })
     }
-}
-
-/// Why an FMU archive does not hold the model a master expects ([`open_checked`]); each master
-/// words it for its FMU.
-#[derive(Debug)]
-pub(crate) enum ArchiveProblem {
-    /// No file at the path.
-    Missing,
-    /// Not a zip archive with a readable FMI 2.0 `modelDescription.xml`.
-    Unreadable(fmi::Error),
-    /// An FMI version other than 2.0 (its `fmiVersion`).
-    WrongVersion(String),
-    /// No Co-Simulation interface.
-    NotCoSimulation,
-    /// Another model, or another build of it.
-    GuidMismatch {
-        /// The archive's GUID.
-        found: String,
-        /// The GUID of the variable table this master was built with.
-        expected: String,
-    },
-}
-
-/// Opens the FMU at `path` and checks that it is the FMI 2.0 Co-Simulation model whose GUID is
-/// `expected`: the checks both masters (controller and plant FMU) make before looking up a
-/// single variable.
-pub(crate) fn open_checked(path: &Path, expected: &str) -> Result<Fmi2Import, ArchiveProblem> {
-    if !path.is_file() {
-        return Err(ArchiveProblem::Missing);
-    }
-    // Peek first: parsing an FMI 3 description as FMI 2 would fail with an obscure message.
-    let peek = fmi::import::peek_descr_path(path).map_err(ArchiveProblem::Unreadable)?;
-    if !peek.fmi_version.trim().starts_with("2.") {
-        return Err(ArchiveProblem::WrongVersion(peek.fmi_version));
-    }
-    let import: Fmi2Import = fmi::import::from_path(path).map_err(ArchiveProblem::Unreadable)?;
-    let md = import.model_description();
-    if md.co_simulation.is_none() {
-        return Err(ArchiveProblem::NotCoSimulation);
-    }
-    if md.guid != expected {
-        return Err(ArchiveProblem::GuidMismatch {
-            found: md.guid.clone(),
-            expected: expected.to_string(),
-        });
-    }
-    Ok(import)
 }
 
 /// Looks up every variable of the fmu crate's table by name in the FMU's model description and
@@ -293,69 +234,16 @@ fn references(path: &Path, import: &Fmi2Import) -> Result<References, FmuError> 
     Ok(refs)
 }
 
-/// The value reference of variable `name` in `import`'s model description, checked to have the
-/// base type and causality of the table row that names it; else what is wrong with it.
-pub(crate) fn find_variable(
-    import: &Fmi2Import,
-    name: &str,
-    kind: Kind,
-    causality: Causality,
-) -> Result<u32, String> {
-    let found = import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|s| s.name == name)
-        .ok_or_else(|| "is not in its modelDescription.xml".to_string())?;
-    let found_kind = match found.elem {
-        ScalarVariableElement::Real(_) => Some(Kind::Real),
-        ScalarVariableElement::Integer(_) => Some(Kind::Integer),
-        ScalarVariableElement::Boolean(_) => Some(Kind::Boolean),
-        _ => None,
-    };
-    if found_kind != Some(kind) {
-        return Err(format!("has type {:?}, expected {kind:?}", found.elem));
-    }
-    let causality = match causality {
-        Causality::Parameter => MdCausality::Parameter,
-        Causality::Input => MdCausality::Input,
-        Causality::Output => MdCausality::Output,
-    };
-    if found.causality != causality {
-        return Err(format!(
-            "has causality {}, expected {causality}",
-            found.causality
-        ));
-    }
-    Ok(found.value_reference)
-}
+/// What the messages call this FMU.
+const ROLE: &str = "controller FMU";
 
 /// One instance of the controller FMU, driven by the co-simulation loop.
 pub struct FmuController<'a> {
     fmu: &'a ControllerFmu,
-    name: String,
-    instance: InstanceCS,
-    /// No episode has run on this instance yet (so no `fmi2Reset` is needed).
-    fresh: bool,
+    slave: Slave<'a>,
     /// The sensor values of a step as `fmi2SetReal` and `fmi2SetBoolean` take them.
     reals: Vec<f64>,
     booleans: Vec<i32>,
-}
-
-impl FmuController<'_> {
-    fn call<T>(
-        &self,
-        function: &'static str,
-        r: Result<T, fmi::fmi2::Fmi2Error>,
-    ) -> Result<T, FmuError> {
-        r.map_err(|status| FmuError::Call {
-            path: self.fmu.path.clone(),
-            instance: self.name.clone(),
-            function,
-            status,
-        })
-    }
 }
 
 impl CosimController for FmuController<'_> {
@@ -371,39 +259,26 @@ impl CosimController for FmuController<'_> {
             values.reals.len(),
             refs.reals.len()
         );
-        if !self.fresh {
-            // Back to the state after instantiation (also out of fmi2Error after a failed step).
-            let r = self.instance.reset();
-            self.call("fmi2Reset", r)?;
-        }
-        self.fresh = false;
-        let r = self.instance.setup_experiment(None, 0.0, None);
-        self.call("fmi2SetupExperiment", r)?;
-        // Parameters are set before initialization, as FMI 2.0 requires for fixed parameters.
-        let r = self.instance.set_real(&refs.reals, &values.reals);
-        self.call("fmi2SetReal", r)?;
-        let r = self
-            .instance
-            .set_integer(&[refs.pattern], &[values.pattern]);
-        self.call("fmi2SetInteger", r)?;
         let g = values.gates;
         let gates = [g.gyro, g.flow, g.contacts, g.phase, g.reflex].map(i32::from);
-        let r = self.instance.set_boolean(
-            &[refs.gates.as_slice(), &[refs.feedback_on]].concat(),
-            &[gates.as_slice(), &[1]].concat(),
-        );
-        self.call("fmi2SetBoolean", r)?;
-        let r = self.instance.enter_initialization_mode();
-        self.call("fmi2EnterInitializationMode", r)?;
-        let r = self.instance.exit_initialization_mode();
-        self.call("fmi2ExitInitializationMode", r)?;
+        self.slave.start(&StartValues {
+            reals: (refs.reals.clone(), values.reals),
+            integers: (vec![refs.pattern], vec![values.pattern]),
+            booleans: (
+                [refs.gates.as_slice(), &[refs.feedback_on]].concat(),
+                [gates.as_slice(), &[1]].concat(),
+            ),
+        })?;
         Ok(())
     }
 
     fn targets(&mut self) -> anyhow::Result<JointTargets> {
         let mut out = [0.0; JOINTS];
-        let r = self.instance.get_real(&self.fmu.refs.targets, &mut out);
-        self.call("fmi2GetReal", r)?;
+        let r = self
+            .slave
+            .instance
+            .get_real(&self.fmu.refs.targets, &mut out);
+        self.slave.call("fmi2GetReal", r)?;
         Ok(out)
     }
 
@@ -418,24 +293,28 @@ impl CosimController for FmuController<'_> {
                 .iter()
                 .map(|&i| i32::from(inputs[i] > 0.5)),
         );
-        let r = self.instance.set_real(&refs.real_input_refs, &self.reals);
-        self.call("fmi2SetReal", r)
-            .map_err(|e| StepFailure::Broken(e.into()))?;
         let r = self
+            .slave
             .instance
-            .set_boolean(&refs.boolean_input_refs, &self.booleans);
-        self.call("fmi2SetBoolean", r)
+            .set_real(&refs.real_input_refs, &self.reals);
+        self.slave
+            .call("fmi2SetReal", r)
+            .map_err(|e| StepFailure::Broken(e.into()))?;
+        let r = (self.slave.instance).set_boolean(&refs.boolean_input_refs, &self.booleans);
+        self.slave
+            .call("fmi2SetBoolean", r)
             .map_err(|e| StepFailure::Broken(e.into()))?;
         // fmi2Error from fmi2DoStep is this controller diverging (its state turned non-finite):
         // the episode ends as fallen and the next `start` resets the instance.
-        self.instance
+        self.slave
+            .instance
             .do_step(t, h, true)
             .map(|_| ())
             .map_err(|status| {
                 StepFailure::Diverged(format!(
                     "controller FMU {} (instance `{}`): fmi2DoStep at t = {t:.3} s returned {status:?}",
                     self.fmu.path.display(),
-                    self.name
+                    self.slave.name()
                 ))
             })
     }

@@ -59,6 +59,8 @@
 //!   [`CosimPlant`], so a plant FMU (or yours) can take the ODE plant's place;
 //! - [`controller`] — the controller side: [`CosimController`], the FMU instance or
 //!   [`NativeController`];
+//! - [`fmi_master`] — what both FMU masters share: the archive check, the variable lookup, one
+//!   instance's start-up sequence and its calls' errors;
 //! - [`fmu`] — the controller FMU as this master loads and checks it;
 //! - [`plant`] — the ODE plant of an episode: terrain, camera, start;
 //! - [`plant_fmu`] — the plant FMU as this master loads and drives it.
@@ -68,6 +70,7 @@
 pub mod backend;
 pub mod controller;
 pub mod episode;
+pub mod fmi_master;
 pub mod fmu;
 pub mod plant;
 pub mod plant_fmu;

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use controller::JointTargets;
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi_export::{Kind, Value};
 use oncilla_plant::model::parameter_values;
 use oncilla_plant::plant_api::{PlantParams, FLOW_VALUES};
@@ -20,7 +20,9 @@ use physics_ode::geometry::{Point, Vector};
 use physics_ode::{FallReason, Observation, PlantConfig, Status};
 
 use crate::episode::CosimPlant;
-use crate::fmu::{find_variable, open_checked, ArchiveProblem};
+use crate::fmi_master::{
+    find_variable, open_checked, ArchiveProblem, FmiCallError, Slave, StartValues,
+};
 use crate::plant::episode_plant;
 use crate::spec::EpisodeSpec;
 use crate::world::World;
@@ -52,17 +54,8 @@ pub enum PlantFmuError {
         problem: String,
     },
     /// An FMI call failed.
-    #[error("plant FMU {} (instance `{instance}`): {function} returned {status:?} (see the FMU's log lines above)", path.display())]
-    Call {
-        /// The FMU.
-        path: PathBuf,
-        /// The instance.
-        instance: String,
-        /// The FMI function.
-        function: &'static str,
-        /// What it returned.
-        status: fmi::fmi2::Fmi2Error,
-    },
+    #[error(transparent)]
+    Call(#[from] FmiCallError),
 }
 
 /// Value references of the variables the master uses, found by name.
@@ -124,18 +117,15 @@ impl PlantFmu {
 
     /// A new instance named `name` (one per worker thread).
     pub fn instantiate(&self, name: &str) -> Result<PlantFmuInstance<'_>, PlantFmuError> {
-        let instance = self
-            .import
-            .instantiate_cs(name, false, false)
-            .map_err(|e| PlantFmuError::Unusable {
+        let slave = Slave::instantiate(&self.import, ROLE, &self.path, name).map_err(|e| {
+            PlantFmuError::Unusable {
                 path: self.path.clone(),
                 problem: format!("fmi2Instantiate of `{name}` failed ({e})"),
-            })?;
+            }
+        })?;
         Ok(PlantFmuInstance {
             fmu: self,
-            name: name.to_string(),
-            instance,
-            fresh: true,
+            slave,
             time: 0.0,
             camera: false,
             targets: [0.0; 12],
@@ -165,13 +155,13 @@ fn references(import: &Fmi2Import) -> Result<References, String> {
     Ok(refs)
 }
 
+/// What the messages call this FMU.
+const ROLE: &str = "plant FMU";
+
 /// One instance of the plant FMU, driven by the co-simulation loop.
 pub struct PlantFmuInstance<'a> {
     fmu: &'a PlantFmu,
-    name: String,
-    instance: InstanceCS,
-    /// No episode has run on this instance yet (so no `fmi2Reset` is needed).
-    fresh: bool,
+    slave: Slave<'a>,
     time: f64,
     camera: bool,
     targets: [f64; 12],
@@ -179,35 +169,11 @@ pub struct PlantFmuInstance<'a> {
 }
 
 impl PlantFmuInstance<'_> {
-    fn call<T>(
-        &self,
-        function: &'static str,
-        r: Result<T, fmi::fmi2::Fmi2Error>,
-    ) -> Result<T, PlantFmuError> {
-        r.map_err(|status| PlantFmuError::Call {
-            path: self.fmu.path.clone(),
-            instance: self.name.clone(),
-            function,
-            status,
-        })
-    }
-
     /// Starts an episode with `parameters` (by name): the robot standing at its start.
     pub fn start(&mut self, parameters: &[(String, Value)]) -> anyhow::Result<()> {
-        if !self.fresh {
-            let r = self.instance.reset();
-            self.call("fmi2Reset", r)?;
-        }
-        self.fresh = false;
         self.time = 0.0;
         self.targets = [0.0; 12];
-        let r = self.instance.setup_experiment(None, 0.0, None);
-        self.call("fmi2SetupExperiment", r)?;
-        let (mut reals, mut ints, mut bools) = (
-            (Vec::new(), Vec::new()),
-            (Vec::new(), Vec::new()),
-            (Vec::new(), Vec::new()),
-        );
+        let mut values = StartValues::default();
         for (name, value) in parameters {
             let &(_, vr) = self.fmu.refs.parameters.get(name).ok_or_else(|| {
                 anyhow::anyhow!(
@@ -216,24 +182,18 @@ impl PlantFmuInstance<'_> {
                 )
             })?;
             match *value {
-                Value::Real(x) => (reals.0.push(vr), reals.1.push(x)),
-                Value::Integer(i) => (ints.0.push(vr), ints.1.push(i)),
-                Value::Boolean(b) => (bools.0.push(vr), bools.1.push(i32::from(b))),
+                Value::Real(x) => (values.reals.0.push(vr), values.reals.1.push(x)),
+                Value::Integer(i) => (values.integers.0.push(vr), values.integers.1.push(i)),
+                Value::Boolean(b) => (
+                    values.booleans.0.push(vr),
+                    values.booleans.1.push(i32::from(b)),
+                ),
             };
             if name == "camera.on" {
                 self.camera = *value == Value::Boolean(true);
             }
         }
-        let r = self.instance.set_real(&reals.0, &reals.1);
-        self.call("fmi2SetReal", r)?;
-        let r = self.instance.set_integer(&ints.0, &ints.1);
-        self.call("fmi2SetInteger", r)?;
-        let r = self.instance.set_boolean(&bools.0, &bools.1);
-        self.call("fmi2SetBoolean", r)?;
-        let r = self.instance.enter_initialization_mode();
-        self.call("fmi2EnterInitializationMode", r)?;
-        let r = self.instance.exit_initialization_mode();
-        self.call("fmi2ExitInitializationMode", r)?;
+        self.slave.start(&values)?;
         Ok(())
     }
 }
@@ -243,18 +203,21 @@ impl CosimPlant for PlantFmuInstance<'_> {
     fn observe(&mut self) -> anyhow::Result<Observation> {
         let refs = &self.fmu.refs;
         let mut sensors = [0.0; 11];
-        let r = self.instance.get_real(&refs.sensors, &mut sensors);
-        self.call("fmi2GetReal", r)?;
+        let r = self.slave.instance.get_real(&refs.sensors, &mut sensors);
+        self.slave.call("fmi2GetReal", r)?;
         let vrs: Vec<u32> = refs.reals.iter().map(|&(_, vr)| vr).collect();
         let mut reals = vec![0.0; vrs.len()];
-        let r = self.instance.get_real(&vrs, &mut reals);
-        self.call("fmi2GetReal", r)?;
+        let r = self.slave.instance.get_real(&vrs, &mut reals);
+        self.slave.call("fmi2GetReal", r)?;
         let mut contacts = [0; 4];
-        let r = self.instance.get_boolean(&refs.contacts, &mut contacts);
-        self.call("fmi2GetBoolean", r)?;
+        let r = self
+            .slave
+            .instance
+            .get_boolean(&refs.contacts, &mut contacts);
+        self.slave.call("fmi2GetBoolean", r)?;
         let mut codes = [0; 2];
-        let r = self.instance.get_integer(&refs.codes, &mut codes);
-        self.call("fmi2GetInteger", r)?;
+        let r = self.slave.instance.get_integer(&refs.codes, &mut codes);
+        self.slave.call("fmi2GetInteger", r)?;
         self.flow.copy_from_slice(&sensors[3..]);
         let gyro = Vector::new(sensors[0], sensors[1], sensors[2]);
         let mut o = Observation {
@@ -294,12 +257,10 @@ impl CosimPlant for PlantFmuInstance<'_> {
     }
 
     fn advance(&mut self, h: f64) -> anyhow::Result<()> {
-        let r = self
-            .instance
-            .set_real(&self.fmu.refs.targets, &self.targets);
-        self.call("fmi2SetReal", r)?;
-        let r = self.instance.do_step(self.time, h, true);
-        self.call("fmi2DoStep", r)?;
+        let r = (self.slave.instance).set_real(&self.fmu.refs.targets, &self.targets);
+        self.slave.call("fmi2SetReal", r)?;
+        let r = self.slave.instance.do_step(self.time, h, true);
+        self.slave.call("fmi2DoStep", r)?;
         self.time += h;
         Ok(())
     }

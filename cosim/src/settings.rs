@@ -140,3 +140,28 @@ pub struct EpisodeSettings {
     #[serde(default)]
     pub resample_solver: bool,
 }
+
+/// The paper's network: 12 hidden neurons, the flow averaged over the 4 image quarters.
+impl Default for NetworkSettings {
+    fn default() -> Self {
+        NetworkSettings {
+            hidden: 12,
+            flow_regions: 4,
+        }
+    }
+}
+
+/// The paper's timing (a 10 s episode, the 6 ms control step, 50 Hz camera frames), started
+/// where the world says, without sensor noise, the simulator's randomness fixed.
+impl Default for EpisodeSettings {
+    fn default() -> Self {
+        EpisodeSettings {
+            duration_s: 10.0,
+            control_step_s: 0.006,
+            camera_period_s: 0.02,
+            start_offset_m: 0.0,
+            gyro_noise_rad_s: 0.0,
+            resample_solver: false,
+        }
+    }
+}

@@ -311,17 +311,12 @@ impl RunConfig {
                 boundary: pso::Boundary::Reflect,
                 reevaluate_bests: true,
             },
-            network: NetworkSettings {
-                hidden: 12,
-                flow_regions: 4,
-            },
+            network: NetworkSettings::default(),
             episode: EpisodeSettings {
                 duration_s: protocol.duration_s,
-                control_step_s: 0.006,
-                camera_period_s: 0.02,
                 start_offset_m: 0.1,
-                gyro_noise_rad_s: 0.0,
                 resample_solver: true,
+                ..EpisodeSettings::default()
             },
             fitness: protocol.fitness,
             worlds: Vec::new(),
