@@ -35,9 +35,9 @@ venv: system-deps $(VENV)/.installed
 deps: system-deps venv
 
 ## three.js for the 3-D replay (`orchestrate evaluate --replay`): `npm ci` installs the version
-## pinned in orchestrator/web/package-lock.json from the npm registry into node_modules (not
-## committed); orchestrator/build.rs embeds it into the binary, so pages and binary need no network.
-WEB := orchestrator/web
+## pinned in replay/web/package-lock.json from the npm registry into node_modules (not
+## committed); replay/build.rs embeds it into the binary, so pages and binary need no network.
+WEB := replay/web
 $(WEB)/node_modules/.package-lock.json: $(WEB)/package.json $(WEB)/package-lock.json
 	@command -v npm >/dev/null || { echo "npm is missing: install Node.js (Debian: apt-get install nodejs npm)"; exit 1; }
 	cd $(WEB) && npm ci --no-audit --no-fund
@@ -65,19 +65,20 @@ ssp: fmu
 ## Open MPI refuses to start as root unless told twice (CI runs as root); nothing else changes.
 MPI_ENV := OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-## The workspace's tests with the orchestrator's `mpi` feature, which adds the multi-rank tests
-## (orchestrator/tests/mpi.rs, under mpirun --oversubscribe).
+## The workspace's tests with the `mpi` feature, which adds the multi-rank tests
+## (orchestrate/tests/mpi.rs, under mpirun --oversubscribe).
 rust-test: system-deps web fmu
-	$(MPI_ENV) $(CARGO) test --workspace --features orchestrator/mpi
+	$(MPI_ENV) $(CARGO) test --workspace --features orchestrate/mpi
+	$(CARGO) run --release -q -p cosim --example closed_loop -- --fmu $(FMU) --plant-fmu $(PLANT_FMU) --params $(SSP_CONTROLLER)
 
 python-test: venv web fmu
-	$(CARGO) build --release -p orchestrator --bin orchestrate --example plant_fmu_parameters
+	$(CARGO) build --release -p orchestrate -p experiments --bin orchestrate --example plant_fmu_parameters
 	$(PY) -m pytest -q tests/python
 
 lint: system-deps web
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets -- -D warnings
-	$(CARGO) clippy -p orchestrator --all-targets --features mpi -- -D warnings
+	$(CARGO) clippy -p orchestrate -p distributed --all-targets --features orchestrate/mpi -- -D warnings
 
 test: deps lint rust-test python-test
 
@@ -86,14 +87,14 @@ test: deps lint rust-test python-test
 ## loop of ssp/ in libcosim, fmucontainer and fmpy (report only).
 bench: venv web fmu
 	./target/release/examples/bench_step
-	$(CARGO) build --release -p orchestrator --bin orchestrate --example plant_fmu_parameters
+	$(CARGO) build --release -p orchestrate -p experiments --bin orchestrate --example plant_fmu_parameters
 	./target/release/orchestrate bench --episodes 16 --seconds 5 --rounds 3
 	$(PY) tests/python/bench_masters.py 5 2>/dev/null
 
 ## The MPI layer's figures (docs/cluster/bench-mpi.sh): threads only, 1 rank x 2 threads,
 ## 2 ranks x 1 thread, in one sitting; the summary ends with the cluster model of the campaign.
 bench-mpi: web fmu
-	$(CARGO) build --release -p orchestrator --features mpi
+	$(CARGO) build --release -p orchestrate --features mpi
 	$(MPI_ENV) bash docs/cluster/bench-mpi.sh ./target/release/orchestrate runs/bench-mpi.json
 
 ## The main job: a small training of the paper's slope experiment (noise-resistant PSO over the
@@ -106,7 +107,7 @@ RUN_PARTICLES ?= 20
 RUN_ITERATIONS ?= 16
 RUN_ARGS ?=
 run: system-deps web fmu
-	$(CARGO) build --release -p orchestrator
+	$(CARGO) build --release -p orchestrate
 	@dir=runs/make-run-$$(date -u +%Y%m%d-%H%M%S); \
 	./target/release/orchestrate --pso --experiment slope --sensor gyro --particles $(RUN_PARTICLES) --iterations $(RUN_ITERATIONS) --seed 1 --fmu $(FMU) --out $$dir $(RUN_ARGS) && \
 	./target/release/orchestrate generalize $$dir/best_params.json --experiment slope --fmu $(FMU) --out $$dir/generalize && \
@@ -118,7 +119,7 @@ run: system-deps web fmu
 ## with ./target/release/orchestrate reproduce --resume DIR.
 CAMPAIGN ?= campaigns/small.toml
 reproduce: system-deps web fmu
-	$(CARGO) build --release -p orchestrator
+	$(CARGO) build --release -p orchestrate
 	@dir=runs/reproduce-$$(basename $(CAMPAIGN) .toml)-$$(date -u +%Y%m%d-%H%M%S); \
 	./target/release/orchestrate reproduce --campaign $(CAMPAIGN) --fmu $(FMU) --out $$dir && \
 	echo "report: $$dir/REPORT.md"

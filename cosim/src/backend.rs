@@ -3,6 +3,7 @@
 //! ([`CosimBackend`]); a [`CosimRunner`] per worker thread runs episodes with them.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use physics_ode::{Observation, Plant, PlantConfig, RobotSpec};
 use serde::{Deserialize, Serialize};
@@ -50,16 +51,19 @@ pub enum CosimError {
 }
 
 /// Where the controller comes from.
+#[derive(Clone)]
 enum Source {
-    Fmu(Box<ControllerFmu>),
+    Fmu(Arc<ControllerFmu>),
     Native,
 }
 
-/// The simulation backend: controller + plant.
+/// The simulation backend: controller + plant. A clone shares the unpacked FMUs (e.g. one
+/// controller FMU with the in-process plant and with the plant FMU, loaded once).
+#[derive(Clone)]
 pub struct CosimBackend {
     source: Source,
     /// The plant FMU, if the plant runs as one (`--plant fmu`); else the in-process plant.
-    plant_fmu: Option<plant_fmu::PlantFmu>,
+    plant_fmu: Option<Arc<plant_fmu::PlantFmu>>,
     /// The robot.
     pub robot: RobotSpec,
     /// The plant's settings; `seed`, `gyro_noise` and `start_x` are set per episode.
@@ -88,7 +92,7 @@ impl CosimBackend {
     /// With the controller FMU at `path` (checked and unpacked here).
     pub fn with_fmu(path: &Path) -> Result<Self, FmuError> {
         Ok(CosimBackend {
-            source: Source::Fmu(Box::new(ControllerFmu::load(path)?)),
+            source: Source::Fmu(Arc::new(ControllerFmu::load(path)?)),
             ..Self::native()
         })
     }
@@ -107,7 +111,7 @@ impl CosimBackend {
     /// With the plant FMU at `path` instead of the in-process plant (same episodes).
     pub fn with_plant_fmu(self, path: &Path) -> Result<Self, plant_fmu::PlantFmuError> {
         Ok(CosimBackend {
-            plant_fmu: Some(plant_fmu::PlantFmu::load(path)?),
+            plant_fmu: Some(Arc::new(plant_fmu::PlantFmu::load(path)?)),
             ..self
         })
     }

@@ -15,6 +15,11 @@ pub trait CosimController {
     /// (x, y) of the 4 image quadrants, 4 contacts as 0/1, 4 foot forces in N) held over the
     /// step.
     fn step(&mut self, t: f64, h: f64, inputs: &[f64; FMU_INPUTS]) -> Result<(), StepFailure>;
+    /// The controller itself when it runs in-process (its CPG state and feedback can be read,
+    /// e.g. by the in-air probe); none for an FMU.
+    fn native(&self) -> Option<&Controller> {
+        None
+    }
 }
 
 /// A failed controller step.
@@ -70,6 +75,10 @@ impl CosimController for NativeController {
             .as_ref()
             .ok_or_else(|| anyhow::anyhow!("native controller stepped before start"))?;
         Ok(c.targets())
+    }
+
+    fn native(&self) -> Option<&Controller> {
+        self.controller.as_ref()
     }
 
     fn step(&mut self, t: f64, h: f64, inputs: &[f64; FMU_INPUTS]) -> Result<(), StepFailure> {

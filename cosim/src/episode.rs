@@ -151,6 +151,11 @@ impl<'c, P: CosimPlant> Episode<'c, P> {
         &self.plant
     }
 
+    /// The controller (read only), e.g. to record an in-process controller's state.
+    pub fn controller(&self) -> &dyn CosimController {
+        &*self.controller
+    }
+
     /// The latest observation.
     pub fn observation(&self) -> &Observation {
         &self.obs

@@ -1,5 +1,5 @@
 //! The controller FMU as this master loads it: the archive is checked (FMI 2.0, Co-Simulation,
-//! the GUID of the variable table this orchestrator was built with), every variable is looked
+//! the GUID of the variable table this master was built with), every variable is looked
 //! up **by name** in the FMU's own `modelDescription.xml`, and one instance per worker is
 //! instantiated and reused across episodes with `fmi2Reset`.
 
@@ -48,7 +48,7 @@ pub enum FmuError {
         path: PathBuf,
     },
     /// Another model, or another build of the controller.
-    #[error("{} has GUID {found}, but this orchestrator was built with the controller FMU {expected}: the FMU was built from another version; run make fmu", path.display())]
+    #[error("{} has GUID {found}, but this master was built with the controller FMU {expected}: the FMU was built from another version; run make fmu", path.display())]
     GuidMismatch {
         /// The FMU.
         path: PathBuf,
@@ -123,7 +123,7 @@ impl std::fmt::Debug for ControllerFmu {
     }
 }
 
-/// The GUID this orchestrator expects: that of the fmu crate's variable table it was built with.
+/// The GUID this master expects: that of the fmu crate's variable table it was built with.
 pub fn expected_guid() -> String {
     let vars = variables(&ControllerConfig::paper_open_loop())
         .expect("the paper's open-loop configuration fits the FMU");

@@ -1,5 +1,5 @@
 //! The plant FMU (`OncillaPlant.fmu`) as this master loads it (`--plant fmu`): the archive is
-//! checked (FMI 2.0 CS, the GUID of the plant FMU crate this orchestrator was built with), every
+//! checked (FMI 2.0 CS, the GUID of the plant FMU crate this master was built with), every
 //! variable of that crate's table is looked up **by name** in the FMU's own model description,
 //! and one instance per worker is reused across episodes with `fmi2Reset`. Each episode sets
 //! the parameters that make the FMU simulate exactly the in-process plant's episode
@@ -98,7 +98,7 @@ impl PlantFmu {
                 ArchiveProblem::WrongVersion(v) => format!("not an FMI 2.0 FMU (it is FMI {v})"),
                 ArchiveProblem::NotCoSimulation => "has no Co-Simulation interface".into(),
                 ArchiveProblem::GuidMismatch { found, expected } => format!(
-                    "has GUID {found}, but this orchestrator was built with the plant FMU {expected} (another version)"
+                    "has GUID {found}, but this master was built with the plant FMU {expected} (another version)"
                 ),
             })
         })?;

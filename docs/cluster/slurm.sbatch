@@ -2,7 +2,7 @@
 # The paper's campaign (or one training run) across the nodes of a SLURM job.
 #
 # Build once, on a node with the same CPU and libraries as the compute nodes:
-#   make deps && cargo build --release -p orchestrator --features mpi && make fmu
+#   make deps && cargo build --release -p orchestrate --features mpi && make fmu
 # and keep the binary and target/fmu/CpgFeedbackController.fmu on a file system every node
 # sees (rank 0 refuses to start if a rank runs another build or another FMU).
 #

@@ -367,7 +367,8 @@ mod tests {
         assert!((cols[2].parse::<f64>().unwrap() - 0.3f64.to_degrees()).abs() < 1e-12);
         assert_eq!((cols[4], cols[5], cols[8], cols[9]), ("5", "1", "1", "0"));
         let svg = generalization_svg(&g, "slope").unwrap();
-        assert!(svg.contains("closed loop, success 50%") && svg.contains("open loop, success 0%"));
-        assert!(svg.contains("slope angle (deg)") && svg.contains("success distance 5 m"));
+        let text = |t: &str| svg.lines().any(|l| l.trim() == t);
+        assert!(text("closed loop, success 50%") && text("open loop, success 0%"));
+        assert!(text("slope angle (deg)") && text("success distance 5 m"));
     }
 }

@@ -211,7 +211,7 @@ mod tests {
         let svg = fitness_svg(&h, "slope / gyro <test>").unwrap();
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
         for label in ["max", "mean", "min", "best so far"] {
-            assert!(svg.contains(&format!(">{label}<")), "legend {label}");
+            assert!(svg.lines().any(|l| l.trim() == label), "legend {label}");
         }
         assert!(svg.contains("&lt;test&gt;"), "the title is escaped");
         // A non-finite value is left out; no finite value at all is an error, not a picture.

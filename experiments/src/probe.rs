@@ -7,19 +7,23 @@
 //! trajectory is the paper's: level until t = 4 s, a 0.5 s rotation to 0.4 rad (23 deg), held,
 //! a 0.5 s rotation back starting at t = 6 s, level until 10 s.
 //!
-//! The loop is the orchestrator's (see [`crate::cosim`]): at each communication point t_k the
-//! controller reads the gyro of the last observation and steps over `[t_k, t_k + h]`, while
-//! the plant applies the targets of t_k over the same step (Jacobi coupling, 6 ms). The
-//! controller runs in-process ([`controller::Controller`]).
+//! The loop is the co-simulation's own ([`cosim::Episode`]): at each communication point t_k
+//! the controller reads the sensors of the last observation and steps over `[t_k, t_k + h]`,
+//! while the plant applies the targets of t_k over the same step (Jacobi coupling, 6 ms). The
+//! controller runs in-process ([`cosim::NativeController`]), so its feedback and CPG state can
+//! be read at every step.
 //!
-//! Inputs: the gyro's three body-frame rates for a network that reads the gyro. The probe has
-//! no camera: a network that reads optical flow gets **zeros for every flow input** (so a
-//! camera-only network gives no feedback here, and a fused one only its gyro part).
+//! Inputs: the gyro's three body-frame rates for a network that reads the gyro; the feet are
+//! in the air, so contacts and forces are zero. The probe has no camera: a network that reads
+//! optical flow gets **zeros for every flow input** (so a camera-only network gives no
+//! feedback here, and a fused one only its gyro part).
 
 use anyhow::{bail, Context};
 use controller::cpg::{FEEDBACK_NAMES, STATE_NAMES, STATE_PER_LEG};
-use controller::{
-    Controller, ControllerConfig, Feedback, FeedbackSwitch, JointTargets, Leg, JOINTS,
+use controller::{Controller, ControllerConfig, Feedback, JointTargets, Leg, JOINTS};
+use cosim::{
+    Episode, EpisodeSettings, EpisodeSpec, NativeController, NetworkSettings, Sensor, StepResult,
+    World,
 };
 use physics_ode::geometry::Vector;
 use physics_ode::{
@@ -286,16 +290,6 @@ fn held_plant(spec: &ProbeSpec) -> anyhow::Result<Plant> {
     Ok(plant)
 }
 
-/// The network's inputs from an observation: the gyro if the network reads it, then zeros for
-/// every optical-flow input (the probe has no camera).
-fn network_inputs(cfg: &ControllerConfig, obs: &Observation, out: &mut Vec<f64>) {
-    out.clear();
-    if cfg.network.inputs.gyro {
-        out.extend_from_slice(obs.gyro.as_slice());
-    }
-    out.resize(cfg.network.inputs.len(), 0.0);
-}
-
 /// The sample of communication point `obs.time`.
 fn sample(obs: &Observation, c: &Controller, state: &[f64], commands: JointTargets) -> ProbeSample {
     ProbeSample {
@@ -335,27 +329,51 @@ pub fn run_probe(
     spec: &ProbeSpec,
 ) -> anyhow::Result<ProbeTrace> {
     spec.validate()?;
-    let mut c = Controller::new(controller_cfg).context("in-air probe: controller")?;
-    let mut plant = held_plant(spec)?;
-    let h = spec.control_step_s;
-    let steps = (spec.duration_s / h).round().max(1.0) as usize;
-    let mut trace = ProbeTrace {
-        control_step_s: h,
-        samples: Vec::with_capacity(steps),
+    let mut native = NativeController::new();
+    // The held plant is built here; the spec only times the loop.
+    let episode = EpisodeSpec {
+        seed: 0,
+        plant_seed: 0,
+        episode: EpisodeSettings {
+            duration_s: spec.duration_s,
+            control_step_s: spec.control_step_s,
+            ..EpisodeSettings::default()
+        },
+        sensor: Sensor::Gyro,
+        network: NetworkSettings::default(),
     };
-    let mut inputs = Vec::new();
-    let mut obs = plant.observe();
-    for _ in 0..steps {
-        network_inputs(controller_cfg, &obs, &mut inputs);
-        let targets = c.targets();
-        let state = *c.cpg().state();
-        c.step(h, &inputs, FeedbackSwitch::On)
-            .with_context(|| format!("in-air probe: controller at t = {:.3} s", obs.time))?;
-        trace.samples.push(sample(&obs, &c, &state, targets));
-        plant.set_targets(targets.into());
-        plant.advance(h);
-        obs = plant.observe();
-        check_in_air(&obs, spec)?;
+    let world = World::Flat { course_m: None };
+    let mut run = Episode::start(
+        held_plant(spec)?,
+        &mut native,
+        controller_cfg,
+        &world,
+        &episode,
+    )
+    .context("in-air probe: controller")?;
+    let mut trace = ProbeTrace {
+        control_step_s: spec.control_step_s,
+        samples: Vec::new(),
+    };
+    while !run.is_over() {
+        let obs = run.observation().clone();
+        let c = run
+            .controller()
+            .native()
+            .expect("the probe's controller runs in-process");
+        let (targets, state) = (c.targets(), *c.cpg().state());
+        if run.step()? == StepResult::ControllerDiverged {
+            bail!(
+                "in-air probe: the controller diverged after t = {:.3} s",
+                obs.time
+            );
+        }
+        let c = run
+            .controller()
+            .native()
+            .expect("the probe's controller runs in-process");
+        trace.samples.push(sample(&obs, c, &state, targets));
+        check_in_air(run.observation(), spec)?;
     }
     Ok(trace)
 }

@@ -567,8 +567,8 @@ impl BenchCmd {
         let default = PathBuf::from(DEFAULT_FMU_PATH);
         let fmu = CosimBackend::with_fmu(self.fmu.as_deref().unwrap_or(&default))?;
         let plant_default = PathBuf::from(cosim::plant_fmu::DEFAULT_PLANT_FMU_PATH);
-        let both_fmus = CosimBackend::with_fmu(self.fmu.as_deref().unwrap_or(&default))?
-            .with_plant_fmu(self.plant_fmu.as_deref().unwrap_or(&plant_default))?;
+        let both_fmus =
+            (fmu.clone()).with_plant_fmu(self.plant_fmu.as_deref().unwrap_or(&plant_default))?;
         let setup = BenchSetup {
             episodes: self.episodes,
             world: self.world,

@@ -1,4 +1,4 @@
-// The replay viewer of `orchestrate evaluate --replay` (see orchestrator/src/replay.rs for the
+// The replay viewer of `orchestrate evaluate --replay` (see replay/src/lib.rs for the
 // data it reads). World frame as in the plant: x forward, y left, z up, metres.
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";

@@ -29,7 +29,7 @@ CSV_COLUMN.update({"trunk.x": "x", "trunk.y": "y", "trunk.z": "z", "trunk.pitch"
 def episode(world, seed=0, config=None):
     """The plant FMU's parameters (name -> value), control step and duration of the episode
     `orchestrate evaluate --world WORLD --seed SEED [--config CONFIG]` runs."""
-    exe = need(RELEASE / "examples" / "plant_fmu_parameters", "run `make fmu` (it builds the orchestrator's examples)")
+    exe = need(RELEASE / "examples" / "plant_fmu_parameters", "run `cargo build --release -p experiments --example plant_fmu_parameters`")
     args = [str(exe), world, str(seed)] + ([str(config)] if config else [])
     return json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
 
@@ -90,7 +90,7 @@ def package_controller(params, out):
 
 def evaluate_csv(params, world, seed, config, out):
     """`orchestrate evaluate --csv`: row 0 at t = 0, then one row per control step."""
-    exe = need(RELEASE / "orchestrate", "run `make fmu` and `cargo build --release -p orchestrator`")
+    exe = need(RELEASE / "orchestrate", "run `make fmu` and `cargo build --release -p orchestrate`")
     args = [str(exe), "evaluate", str(params), "--world", world, "--seed", str(seed), "--csv", str(out), "--controller", "fmu", "--fmu", str(FMU)]
     if config:
         args += ["--config", str(config)]

@@ -12,8 +12,8 @@ from conftest import RELEASE, ROOT, need
 
 
 def test_best_params_package_into_a_valid_fmu_with_the_learned_weights(tmp):
-    subprocess.run(["cargo", "build", "--release", "-q", "-p", "orchestrator"], cwd=ROOT, check=True)
-    orchestrate = need(RELEASE / "orchestrate", "cargo build --release -p orchestrator")
+    subprocess.run(["cargo", "build", "--release", "-q", "-p", "orchestrate"], cwd=ROOT, check=True)
+    orchestrate = need(RELEASE / "orchestrate", "cargo build --release -p orchestrate")
     package = need(RELEASE / "package", "run `make fmu`")
     (tmp / "short.toml").write_text("[episode]\nduration_s = 0.5\n")
     run = tmp / "run"

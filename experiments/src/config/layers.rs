@@ -39,7 +39,7 @@ enum Base {
 /// documentation for the merge rules).
 ///
 /// ```
-/// use orchestrator::config::{ConfigLayers, Experiment};
+/// use experiments::config::{ConfigLayers, Experiment};
 /// let cfg = ConfigLayers::preset(Some(Experiment::Flat), None)
 ///     .set("pso.particles", Some(20))
 ///     .resolve()
