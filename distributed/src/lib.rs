@@ -9,6 +9,8 @@
 //!   one way any rank runs them ([`WorkRunner`]);
 //! - [`dispatch`] — rank 0's queue, its threads, dynamic or static [`Schedule`];
 //! - [`bench`] — `orchestrate bench --mpi`: evaluations/s, overhead, efficiency of the schedules;
+//! - [`launcher`] — what an MPI launcher tells its processes (in every build: one without the
+//!   `mpi` feature refuses to run as one of several copies);
 //! - [`model`] — a campaign's wall time on a cluster, from measured costs;
 //! - `identity` (feature `mpi`) — the build, FMU and configuration every rank must share;
 //! - `mpi` (feature `mpi`) — the start-up handshake, rank 0's message pump, the other ranks'
@@ -20,6 +22,7 @@ pub mod bench;
 pub mod dispatch;
 #[cfg(feature = "mpi")]
 pub mod identity;
+pub mod launcher;
 pub mod model;
 #[cfg(feature = "mpi")]
 pub mod mpi;

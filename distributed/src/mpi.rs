@@ -90,12 +90,7 @@ pub struct Launch {
     pub threads: usize,
 }
 
-/// Whether this process was started by an MPI launcher (`mpirun`, `mpiexec`, `srun`).
-pub fn launched() -> bool {
-    ["OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"]
-        .iter()
-        .any(|v| std::env::var_os(v).is_some())
-}
+pub use crate::launcher::launched;
 
 /// Worker threads of a rank that was given none: the node's cores shared by its ranks.
 pub fn default_threads() -> usize {

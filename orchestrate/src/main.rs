@@ -655,6 +655,10 @@ fn main() -> ExitCode {
     if distributed::mpi::launched() {
         return mpi_main(cli);
     }
+    #[cfg(not(feature = "mpi"))]
+    if let Some(why) = distributed::launcher::refusal_without_mpi(|v| std::env::var(v).ok()) {
+        return finish(Err(anyhow::anyhow!(why)));
+    }
     finish(run(cli, None))
 }
 
