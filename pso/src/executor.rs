@@ -1,7 +1,8 @@
 //! The seam between the swarm and whatever evaluates it: the solver hands each iteration's
 //! positions to an [`Executor`] as one [`Batch`] and gets an [`Evaluated`] back, indexed like
 //! the batch. Worker threads ([`crate::with_threads`]) are one executor; a cluster of processes
-//! is another (the orchestrator's MPI layer), and the swarm cannot tell them apart.
+//! is another (the orchestrator's MPI layer), and the swarm cannot tell them apart. Every
+//! optimizer of the crate ([`crate::Optimizer`]) evaluates through this seam.
 
 use crate::error::PsoError;
 use crate::problem::EvalContext;
@@ -46,4 +47,13 @@ pub struct Evaluated {
 pub trait Executor {
     /// Evaluates every position of `batch`.
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError>;
+
+    /// Evaluates several batches of one iteration (an [`crate::Ask`]'s blocks, e.g. ARS's
+    /// `+` and `-` members), returning one [`Evaluated`] per batch, in order. The default
+    /// evaluates them one after the other with [`Executor::evaluate`]; an executor that can
+    /// keep its workers busy across the batches (the built-in threads) overrides it. Either
+    /// way the results are the same.
+    fn evaluate_all(&mut self, batches: &[Batch<'_>]) -> Result<Vec<Evaluated>, PsoError> {
+        batches.iter().map(|b| self.evaluate(b)).collect()
+    }
 }

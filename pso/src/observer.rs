@@ -35,6 +35,52 @@ pub struct IterationStats {
     pub aux_mean: Vec<f64>,
 }
 
+impl IterationStats {
+    /// The statistics of an iteration whose evaluations gave `fitness` and `aux` (in batch
+    /// order), after which the best is `best_so_far` and `evaluations` were done in all.
+    pub(crate) fn of(
+        iteration: usize,
+        fitness: &[f64],
+        aux: &[Vec<f64>],
+        best_so_far: f64,
+        evaluations: u64,
+    ) -> Self {
+        let (mut min, mut max, mut sum) = (f64::INFINITY, f64::NEG_INFINITY, 0.0);
+        for &f in fitness {
+            min = min.min(f);
+            max = max.max(f);
+            sum += f;
+        }
+        IterationStats {
+            iteration,
+            min,
+            mean: sum / fitness.len() as f64,
+            max,
+            best_so_far,
+            evaluations,
+            aux_mean: aux_mean(aux),
+        }
+    }
+}
+
+/// Element-wise mean of the particles' auxiliary figures, in particle order (empty when there
+/// are none or their lengths differ).
+fn aux_mean(aux: &[Vec<f64>]) -> Vec<f64> {
+    let Some(first) = aux.first() else {
+        return Vec::new();
+    };
+    if first.is_empty() || aux.iter().any(|a| a.len() != first.len()) {
+        return Vec::new();
+    }
+    let mut sum = vec![0.0; first.len()];
+    for a in aux {
+        for (s, v) in sum.iter_mut().zip(a) {
+            *s += v;
+        }
+    }
+    sum.iter().map(|s| s / aux.len() as f64).collect()
+}
+
 /// What an observer learns when a run (or a resumed run) starts.
 #[derive(Debug)]
 pub struct RunStart<'a> {

@@ -17,12 +17,15 @@ use crate::problem::{EvalContext, Problem};
 struct Job {
     x: Vec<f64>,
     ctx: EvalContext,
+    /// Which batch of [`Executor::evaluate_all`] the position belongs to.
+    block: usize,
 }
 
 enum Message {
     Ready,
     StartFailed(BoxError),
     Done {
+        block: usize,
         particle: usize,
         result: Result<(f64, Vec<f64>), BoxError>,
     },
@@ -41,31 +44,49 @@ pub struct Threads<'a> {
 
 impl Executor for Threads<'_> {
     fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError> {
-        let (iteration, positions) = (batch.iteration, batch.positions);
+        let mut all = self.evaluate_all(std::slice::from_ref(batch))?;
+        Ok(all.pop().expect("one batch in, one result out"))
+    }
+
+    /// Queues every position of every batch at once, so no worker idles between batches.
+    fn evaluate_all(&mut self, batches: &[Batch<'_>]) -> Result<Vec<Evaluated>, PsoError> {
         let jobs = self.jobs.as_ref().expect("evaluator is open");
-        for (particle, x) in positions.iter().enumerate() {
-            let ctx = batch.context(particle);
-            // A send fails only when every worker has exited, which a message explains below.
-            let _ = jobs.send(Job { x: x.clone(), ctx });
+        let mut out = Vec::with_capacity(batches.len());
+        let mut pending = 0;
+        for (block, batch) in batches.iter().enumerate() {
+            for (particle, x) in batch.positions.iter().enumerate() {
+                let ctx = batch.context(particle);
+                // A send fails only when every worker has exited, which a message explains below.
+                let _ = jobs.send(Job {
+                    x: x.clone(),
+                    ctx,
+                    block,
+                });
+            }
+            pending += batch.positions.len();
+            out.push(Evaluated {
+                fitness: vec![f64::NAN; batch.positions.len()],
+                aux: vec![Vec::new(); batch.positions.len()],
+            });
         }
-        let mut fitness = vec![f64::NAN; positions.len()];
-        let mut aux = vec![Vec::new(); positions.len()];
-        for _ in 0..positions.len() {
+        for _ in 0..pending {
             let (worker, message) = self.results.recv().expect("workers outlive the evaluator");
             match message {
                 Message::Done {
+                    block,
                     particle,
                     result: Ok((f, a)),
                 } => {
-                    fitness[particle] = f;
-                    aux[particle] = a;
+                    out[block].fitness[particle] = f;
+                    out[block].aux[particle] = a;
                 }
                 Message::Done {
+                    block,
                     particle,
                     result: Err(source),
                 } => {
                     return Err(self.fail(PsoError::Evaluation {
-                        iteration,
+                        iteration: batches[block].iteration,
                         particle,
                         source,
                     }))
@@ -81,7 +102,7 @@ impl Executor for Threads<'_> {
                 Message::Ready | Message::StartFailed(_) => unreachable!("handshake is over"),
             }
         }
-        Ok(Evaluated { fitness, aux })
+        Ok(out)
     }
 }
 
@@ -200,6 +221,7 @@ fn worker_loop<P: Problem>(
         }));
         match outcome {
             Ok(result) => send(Message::Done {
+                block: job.block,
                 particle: job.ctx.particle,
                 result: result.map_err(|e| Box::new(e) as BoxError),
             }),

@@ -143,21 +143,13 @@ impl SwarmState {
         self.global_best_particle =
             best_index(&self.best_fitness, 0..self.best_fitness.len(), direction);
         self.evaluations += fitness.len() as u64;
-        let (mut min, mut max, mut sum) = (f64::INFINITY, f64::NEG_INFINITY, 0.0);
-        for &f in fitness {
-            min = min.min(f);
-            max = max.max(f);
-            sum += f;
-        }
-        self.history.push(IterationStats {
+        self.history.push(IterationStats::of(
             iteration,
-            min,
-            mean: sum / fitness.len() as f64,
-            max,
-            best_so_far: self.best_fitness(),
-            evaluations: self.evaluations,
-            aux_mean: aux_mean(aux),
-        });
+            fitness,
+            aux,
+            self.best_fitness(),
+            self.evaluations,
+        ));
         Ok(self.history.last().expect("just pushed"))
     }
 
@@ -330,24 +322,6 @@ pub fn wrap(x: f64, lo: f64, hi: f64) -> f64 {
         // rem_euclid can round up to `width` itself; clamp keeps the result in the box.
         (lo + (x - lo).rem_euclid(width)).clamp(lo, hi)
     }
-}
-
-/// Element-wise mean of the particles' auxiliary figures, in particle order (empty when there
-/// are none or their lengths differ).
-fn aux_mean(aux: &[Vec<f64>]) -> Vec<f64> {
-    let Some(first) = aux.first() else {
-        return Vec::new();
-    };
-    if first.is_empty() || aux.iter().any(|a| a.len() != first.len()) {
-        return Vec::new();
-    }
-    let mut sum = vec![0.0; first.len()];
-    for a in aux {
-        for (s, v) in sum.iter_mut().zip(a) {
-            *s += v;
-        }
-    }
-    sum.iter().map(|s| s / aux.len() as f64).collect()
 }
 
 #[cfg(test)]
