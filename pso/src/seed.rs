@@ -18,6 +18,8 @@ pub(crate) const INIT: u64 = u64::from_be_bytes(*b"pso.init");
 pub(crate) const MOVE: u64 = u64::from_be_bytes(*b"pso.move");
 /// Purpose tag of the evaluations' seeds (ASCII "pso.eval").
 pub(crate) const EVAL: u64 = u64::from_be_bytes(*b"pso.eval");
+/// Purpose tag of ARS's directions (ASCII "ars.dirs").
+pub(crate) const ARS: u64 = u64::from_be_bytes(*b"ars.dirs");
 
 /// One round of SplitMix64's output function: a bijection of `u64` with good avalanche.
 fn splitmix64(mut z: u64) -> u64 {
@@ -49,6 +51,14 @@ pub fn unit(rng: &mut impl RngCore) -> f64 {
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
+/// A standard normal number (Box-Muller from two [`unit`] draws; the cosine branch only, so
+/// each call consumes exactly two `u64`s and the stream stays easy to reason about).
+pub fn normal(rng: &mut impl RngCore) -> f64 {
+    // 1 - u is in (0, 1], so the logarithm is finite.
+    let radius = (-2.0 * (1.0 - unit(rng)).ln()).sqrt();
+    radius * (2.0 * std::f64::consts::PI * unit(rng)).cos()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -68,5 +78,19 @@ mod tests {
         assert!(xs.iter().all(|&x| (0.0..1.0).contains(&x)));
         let mean = xs.iter().sum::<f64>() / n as f64;
         assert!((mean - 0.5).abs() < 0.01, "mean {mean}");
+    }
+
+    #[test]
+    fn normal_has_zero_mean_and_unit_variance() {
+        let mut r = rng(&[7]);
+        let n = 40_000;
+        let xs: Vec<f64> = (0..n).map(|_| normal(&mut r)).collect();
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+        assert!(mean.abs() < 0.02, "mean {mean}");
+        assert!((var - 1.0).abs() < 0.03, "variance {var}");
+        // Tails: about 4.6 % of a normal lies beyond 2 standard deviations.
+        let tail = xs.iter().filter(|x| x.abs() > 2.0).count() as f64 / n as f64;
+        assert!((tail - 0.0455).abs() < 0.005, "tail {tail}");
     }
 }

@@ -8,8 +8,9 @@ use std::time::Instant;
 use crate::checkpoint::{Checkpoint, RunFingerprint};
 use crate::config::{PsoConfig, SearchSpace};
 use crate::error::PsoError;
-use crate::executor::{Batch, Evaluated, Executor};
+use crate::executor::Executor;
 use crate::observer::{IterationStats, Observer, Progress, RunStart};
+use crate::particle_swarm;
 use crate::pool::with_threads;
 use crate::problem::Problem;
 use crate::swarm::SwarmState;
@@ -261,19 +262,15 @@ impl Iterations<'_, '_> {
         Ok(RunStatus::Finished)
     }
 
-    /// One iteration: evaluate, update the bests, move the swarm, write the checkpoint.
+    /// One iteration: evaluate, update the bests, move the swarm, write the checkpoint (the
+    /// [`crate::Pso`] optimizer's ask and tell, on this solver's state).
     fn iterate(
         &self,
         executor: &mut dyn Executor,
         state: &mut SwarmState,
     ) -> Result<IterationStats, PsoError> {
-        let (fitness, aux) = evaluate_iteration(executor, self.config, state)?;
-        let stats = state
-            .absorb_with_aux(&fitness, &aux, self.config.direction)?
-            .clone();
-        // Moving right away (also after the last iteration) makes the checkpoint a state that
-        // starts with an evaluation, and lets a run be extended.
-        state.advance(self.config, self.space);
+        let evaluated = particle_swarm::ask(self.config, state).evaluate_on(executor)?;
+        let stats = particle_swarm::tell(self.config, self.space, state, evaluated)?.clone();
         if let Some(path) = self.checkpoint {
             // Cloning the state to write it keeps the borrow simple; a checkpoint is rare next
             // to the evaluations it protects.
@@ -300,49 +297,4 @@ impl Iterations<'_, '_> {
         }
         Ok(())
     }
-}
-/// Evaluates iteration `state.next_iteration` on `executor`: the positions, and with
-/// noise-resistant PSO the personal bests in the same batch (particle indices n..2n, so their
-/// episodes have seeds of their own), folded into the bests here. Returns the positions'
-/// fitness and auxiliary figures.
-fn evaluate_iteration(
-    executor: &mut dyn Executor,
-    config: &PsoConfig,
-    state: &mut SwarmState,
-) -> Result<(Vec<f64>, Vec<Vec<f64>>), PsoError> {
-    let iteration = state.next_iteration;
-    let reevaluate = config.reevaluate_bests && iteration > 0;
-    let mut positions = std::borrow::Cow::Borrowed(&state.positions);
-    if reevaluate {
-        positions
-            .to_mut()
-            .extend(state.best_positions.iter().cloned());
-    }
-    let batch = Batch {
-        seed: config.seed,
-        iteration,
-        positions: &positions,
-    };
-    let Evaluated {
-        mut fitness,
-        mut aux,
-    } = executor.evaluate(&batch)?;
-    if fitness.len() != positions.len() || aux.len() != positions.len() {
-        return Err(PsoError::Executor {
-            source: format!(
-                "the executor returned {} fitness values and {} auxiliary rows for {} positions of iteration {iteration}",
-                fitness.len(),
-                aux.len(),
-                positions.len()
-            )
-            .into(),
-        });
-    }
-    if reevaluate {
-        let n = state.positions.len();
-        let again = fitness.split_off(n);
-        aux.truncate(n);
-        state.absorb_reevaluations(&again)?;
-    }
-    Ok((fitness, aux))
 }

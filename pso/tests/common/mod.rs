@@ -1,0 +1,235 @@
+//! What the optimizer tests share: problems, executors, observers, the bit-identity check and
+//! the determinism and bounds checks every optimizer passes.
+
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+
+use pso::benchmarks::rastrigin;
+use pso::{
+    BoxError, Driver, EvalContext, IterationStats, Observer, Optimizer, Problem, Progress,
+    PsoError, RunResult, RunStatus, SearchSpace,
+};
+use rand_chacha::rand_core::RngCore;
+
+/// A fresh directory under the system temp dir, removed on drop.
+pub struct TempDir(PathBuf);
+
+impl TempDir {
+    pub fn new(name: &str) -> Self {
+        static COUNTER: AtomicUsize = AtomicUsize::new(0);
+        let n = COUNTER.fetch_add(1, Ordering::SeqCst);
+        let dir = std::env::temp_dir().join(format!("pso-opt-{}-{name}-{n}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+    pub fn path(&self, file: &str) -> PathBuf {
+        self.0.join(file)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// The context's own noise in [0, 1).
+pub fn noise(ctx: EvalContext) -> f64 {
+    (ctx.rng(0).next_u64() >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// Rastrigin plus noise from the evaluation context, with a stateful worker that sleeps
+/// unevenly (threads interleave differently from run to run) and one auxiliary figure.
+pub struct Noisy;
+
+impl Problem for Noisy {
+    type Worker = u64;
+    type Error = std::convert::Infallible;
+    fn make_worker(&self, _index: usize) -> Result<u64, Self::Error> {
+        Ok(0)
+    }
+    fn evaluate(&self, w: &mut u64, x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
+        self.evaluate_aux(w, x, ctx).map(|(f, _)| f)
+    }
+    fn evaluate_aux(
+        &self,
+        worker: &mut u64,
+        x: &[f64],
+        ctx: EvalContext,
+    ) -> Result<(f64, Vec<f64>), Self::Error> {
+        *worker += 1;
+        if (*worker).is_multiple_of(5) {
+            std::thread::sleep(std::time::Duration::from_micros(150));
+        }
+        let e = noise(ctx);
+        Ok((rastrigin(x) + 0.5 * e, vec![e]))
+    }
+}
+
+pub fn bits(values: &[f64]) -> Vec<u64> {
+    values.iter().map(|v| v.to_bits()).collect()
+}
+
+pub fn history_bits(h: &[IterationStats]) -> Vec<Vec<u64>> {
+    h.iter()
+        .map(|s| {
+            let mut row = vec![
+                s.iteration as u64,
+                s.min.to_bits(),
+                s.mean.to_bits(),
+                s.max.to_bits(),
+                s.best_so_far.to_bits(),
+                s.evaluations,
+            ];
+            row.extend(bits(&s.aux_mean));
+            row
+        })
+        .collect()
+}
+
+/// Two results are the same run, bit for bit.
+pub fn assert_identical(a: &RunResult, b: &RunResult) {
+    assert_eq!(history_bits(&a.history), history_bits(&b.history));
+    assert_eq!(bits(&a.best_position), bits(&b.best_position));
+    assert_eq!(a.best_fitness.to_bits(), b.best_fitness.to_bits());
+    assert_eq!(a.evaluations, b.evaluations);
+    assert_eq!(a.state.positions.len(), b.state.positions.len());
+    for (x, y) in a.state.positions.iter().zip(&b.state.positions) {
+        assert_eq!(bits(x), bits(y));
+    }
+    for (x, y) in a.state.velocities.iter().zip(&b.state.velocities) {
+        assert_eq!(bits(x), bits(y));
+    }
+}
+
+/// Raises the stop flag once iteration `at` has been observed.
+pub struct StopAt {
+    pub at: usize,
+    pub flag: Arc<AtomicBool>,
+}
+
+impl Observer for StopAt {
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        if p.stats.iteration == self.at {
+            self.flag.store(true, Ordering::SeqCst);
+        }
+        Ok(())
+    }
+}
+
+/// 1 vs 2 threads, an executor of its own, and a stop + resume (on another thread count) all
+/// give the uninterrupted run, bit for bit; the final checkpoints agree.
+pub fn check_determinism<O: Optimizer + Clone>(fresh: impl Fn() -> O, iterations: usize) {
+    let dir = TempDir::new("determinism");
+    let one = Driver::new(fresh(), iterations).run(&Noisy).unwrap();
+    let full_path = dir.path("full.json");
+    let two = Driver::new(fresh(), iterations)
+        .with_workers(2)
+        .with_checkpoint(&full_path)
+        .run(&Noisy)
+        .unwrap();
+    assert_identical(&one, &two);
+    let mut backwards = Backwards { worker: 0 };
+    let other = Driver::new(fresh(), iterations)
+        .run_on(&mut backwards)
+        .unwrap();
+    assert_identical(&one, &other);
+
+    let cut = dir.path("cut.json");
+    let flag = Arc::new(AtomicBool::new(false));
+    let at = iterations / 2;
+    let stopped = Driver::new(fresh(), iterations)
+        .with_checkpoint(&cut)
+        .with_stop_flag(flag.clone())
+        .with_observer(StopAt { at, flag })
+        .run(&Noisy)
+        .unwrap();
+    assert_eq!(
+        stopped.status,
+        RunStatus::Stopped {
+            next_iteration: at + 1
+        }
+    );
+    let mut resumed_driver = Driver::new(fresh(), iterations).with_workers(2);
+    let resumed = resumed_driver.resume(&Noisy, &cut).unwrap();
+    assert_eq!(resumed.status, RunStatus::Finished);
+    assert_identical(&one, &resumed);
+    assert_eq!(
+        std::fs::read(&full_path).unwrap(),
+        std::fs::read(&cut).unwrap(),
+        "final checkpoints differ"
+    );
+}
+
+/// Evaluates each batch backwards on the calling thread with a worker that has a history,
+/// through `Executor::evaluate_all`'s default (one batch after the other).
+pub struct Backwards {
+    pub worker: u64,
+}
+
+impl pso::Executor for Backwards {
+    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, PsoError> {
+        let n = batch.positions.len();
+        let mut out = pso::Evaluated {
+            fitness: vec![0.0; n],
+            aux: vec![Vec::new(); n],
+        };
+        for k in (0..n).rev() {
+            let (f, a) = Noisy
+                .evaluate_aux(&mut self.worker, &batch.positions[k], batch.context(k))
+                .unwrap();
+            out.fitness[k] = f;
+            out.aux[k] = a;
+        }
+        Ok(out)
+    }
+}
+
+/// Records every evaluated position.
+#[derive(Default)]
+pub struct Recording {
+    pub seen: Mutex<Vec<Vec<f64>>>,
+}
+
+impl Problem for Recording {
+    type Worker = ();
+    type Error = std::convert::Infallible;
+    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn evaluate(&self, _: &mut (), x: &[f64], _: EvalContext) -> Result<f64, Self::Error> {
+        self.seen.lock().unwrap().push(x.to_vec());
+        // The optimum lies far outside the box, above every upper bound.
+        Ok(-x.iter().sum::<f64>())
+    }
+}
+
+/// Runs `run` on a box whose optimum lies outside it (above every upper bound) and checks
+/// that every evaluated position and the result (`run`'s return) stay inside, that the search
+/// did press against the bounds, and that it climbed.
+pub fn check_bounds(name: &str, run: impl Fn(&Recording, SearchSpace, Vec<f64>) -> Vec<f64>) {
+    let lower = vec![-1.0, 0.0, 10.0];
+    let upper = vec![1.0, 0.5, 10.001];
+    let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
+    let inside = |x: &[f64]| (0..3).all(|d| (lower[d]..=upper[d]).contains(&x[d]));
+    let problem = Recording::default();
+    let result = run(&problem, space, vec![0.0, 0.25, 10.0005]);
+    let seen = problem.seen.into_inner().unwrap();
+    assert!(
+        seen.iter().all(|x| inside(x)),
+        "{name}: a position left the box"
+    );
+    // Many positions are on the bound.
+    let on_upper = seen.iter().filter(|x| x[0] == upper[0]).count();
+    assert!(
+        on_upper > seen.len() / 4,
+        "{name}: {on_upper} of {}",
+        seen.len()
+    );
+    assert!(inside(&result), "{name}: {result:?}");
+    assert!(result[0] > 0.9, "{name} did not climb: {result:?}");
+}
