@@ -1,5 +1,5 @@
 //! Deterministic, checkpointable optimizers behind one ask-tell interface: the noise-resistant
-//! Particle Swarm Optimization and Augmented Random Search.
+//! Particle Swarm Optimization, Augmented Random Search and sep-CMA-ES.
 //!
 //! The problem is separated from the optimizer: a [`Problem`] evaluates one position with a
 //! per-thread [`Problem::Worker`] (an FMU instance, a physics world, ...). An [`Optimizer`]
@@ -12,7 +12,8 @@
 //! chi = 0.729, c1 = c2 = 2.05, a global-best (or ring) attractor `l`, reflecting bounds and no
 //! velocity clamp.
 //!
-//! [`Ars`] (Mania, Guy and Recht 2018, V2-t) is described in its module.
+//! [`Ars`] (Mania, Guy and Recht 2018, V2-t) and [`SepCma`] (Ros and Hansen 2008, with the
+//! uncertainty handling of Hansen et al. 2009) are described in their modules.
 //!
 //! Guarantees, for every optimizer:
 //! - a run is a function of its configuration (seed included), its [`SearchSpace`] and the
@@ -31,6 +32,7 @@
 //!   ([`StateCheckpoint`], in [`state_checkpoint`]), stop flag and observers;
 //! - [`particle_swarm`] — the PSO as an optimizer, [`Pso`];
 //! - [`ars`] — Augmented Random Search, [`Ars`], [`ArsConfig`];
+//! - [`sep_cma`] — sep-CMA-ES with uncertainty handling, [`SepCma`], [`SepCmaConfig`];
 //! - [`solver`] — the PSO's own driver, [`Solver`] (`run`, `resume`, and `run_on`/`resume_on`
 //!   an executor), [`RunResult`], [`RunStatus`];
 //! - [`executor`] — the seam the swarm hands its batches to: [`Executor`], [`Batch`],
@@ -58,6 +60,7 @@ pub mod particle_swarm;
 mod pool;
 pub mod problem;
 pub mod seed;
+pub mod sep_cma;
 pub mod solver;
 pub mod state_checkpoint;
 pub mod swarm;
@@ -73,6 +76,7 @@ pub use optimizer::{Ask, Optimizer};
 pub use particle_swarm::Pso;
 pub use pool::{with_threads, Threads};
 pub use problem::{EvalContext, FnProblem, Problem};
+pub use sep_cma::{SepCma, SepCmaConfig};
 pub use solver::{RunResult, RunStatus, Solver};
 pub use state_checkpoint::StateCheckpoint;
 pub use swarm::SwarmState;

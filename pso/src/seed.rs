@@ -20,6 +20,8 @@ pub(crate) const MOVE: u64 = u64::from_be_bytes(*b"pso.move");
 pub(crate) const EVAL: u64 = u64::from_be_bytes(*b"pso.eval");
 /// Purpose tag of ARS's directions (ASCII "ars.dirs").
 pub(crate) const ARS: u64 = u64::from_be_bytes(*b"ars.dirs");
+/// Purpose tag of sep-CMA-ES's samples (ASCII "sepcma.z").
+pub(crate) const SEP_CMA: u64 = u64::from_be_bytes(*b"sepcma.z");
 
 /// One round of SplitMix64's output function: a bijection of `u64` with good avalanche.
 fn splitmix64(mut z: u64) -> u64 {

@@ -1,0 +1,136 @@
+//! sep-CMA-ES as a user sees it: it converges on the benchmark functions, its uncertainty
+//! handling raises sigma on noise only, it stays in its bounds, and a run is the same on any
+//! threads, executor and after a resume. (tests/python compares it with pycma.)
+
+mod common;
+
+use common::{check_bounds, check_determinism, noise};
+use pso::benchmarks::{rosenbrock, sphere};
+use pso::{Driver, EvalContext, FnProblem, Problem, SearchSpace, SepCma, SepCmaConfig};
+
+fn sep_cma(dim: usize, seed: u64, noise_handling: bool) -> SepCma {
+    let config = SepCmaConfig {
+        seed,
+        noise_handling,
+        ..SepCmaConfig::default()
+    };
+    let space = SearchSpace::uniform(dim, -5.12, 5.12).unwrap();
+    SepCma::new(config, space, vec![3.0; dim], None).unwrap()
+}
+
+#[test]
+fn sep_cma_es_converges_on_sphere_and_rosenbrock() {
+    let mut d = Driver::new(sep_cma(10, 1, false), 400);
+    let r = d.run(&FnProblem::new(sphere)).unwrap();
+    assert!(r.best_fitness < 1e-12, "sphere {}", r.best_fitness);
+    assert!(sphere(d.optimizer().mean()) < 1e-12);
+    // Rosenbrock's valley is not separable: the diagonal learns it slowly (pycma's
+    // CMA_diagonal ends near 7e-3 at this budget), but it leaves the local minimum near
+    // (-1, 1, ..., 1), where f is about 4, for the global one.
+    let space = SearchSpace::uniform(10, -2.048, 2.048).unwrap();
+    let cma = SepCma::new(SepCmaConfig::default(), space, vec![-1.0; 10], None).unwrap();
+    let mut d = Driver::new(cma, 3000);
+    let r = d.run(&FnProblem::new(rosenbrock)).unwrap();
+    assert!(r.best_fitness < 1e-2, "rosenbrock {}", r.best_fitness);
+    assert!(r
+        .history
+        .windows(2)
+        .all(|w| w[1].best_so_far <= w[0].best_so_far));
+}
+
+#[test]
+fn uncertainty_handling_raises_sigma_on_noise_only() {
+    // Noise-free: re-evaluations rank exactly as the first evaluations, the measure stays
+    // negative, and the run is the one without noise handling's sigma factor.
+    let mut d = Driver::new(sep_cma(8, 2, true), 60);
+    let r = d.run(&FnProblem::new(sphere)).unwrap();
+    assert!(d.optimizer().noise_measure() < 0.0);
+    assert!(r.best_fitness < 1e-3, "{}", r.best_fitness);
+    // lambda = 10 at n = 8, plus 2 re-evaluations per iteration.
+    assert_eq!(r.evaluations, 60 * 12);
+    // Pure noise: the ranking is random, the measure turns positive, sigma grows where plain
+    // sep-CMA-ES lets it shrink.
+    struct PureNoise;
+    impl Problem for PureNoise {
+        type Worker = ();
+        type Error = std::convert::Infallible;
+        fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
+            Ok(())
+        }
+        fn evaluate(&self, _: &mut (), _x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
+            Ok(noise(ctx))
+        }
+    }
+    let mut with = Driver::new(sep_cma(8, 2, true), 40);
+    with.run(&PureNoise).unwrap();
+    let mut without = Driver::new(sep_cma(8, 2, false), 40);
+    without.run(&PureNoise).unwrap();
+    assert!(with.optimizer().noise_measure() > 0.0);
+    assert!(
+        with.optimizer().sigma() > 2.0 * without.optimizer().sigma(),
+        "{} vs {}",
+        with.optimizer().sigma(),
+        without.optimizer().sigma()
+    );
+}
+
+#[test]
+fn sep_cma_es_is_the_same_run_on_any_threads_executor_and_after_a_resume() {
+    check_determinism(|| sep_cma(6, 5, true), 12);
+    check_determinism(|| sep_cma(6, 5, false), 12);
+}
+
+#[test]
+fn sep_cma_es_keeps_every_candidate_and_the_mean_in_the_bounds() {
+    check_bounds("sep-cma-es", |problem, space, start| {
+        let config = SepCmaConfig {
+            sigma: 1.0,
+            noise_handling: true,
+            ..SepCmaConfig::default()
+        };
+        let mut d = Driver::new(SepCma::new(config, space, start, None).unwrap(), 30);
+        d.run(problem).unwrap();
+        d.optimizer().mean().to_vec()
+    });
+}
+
+#[test]
+fn bad_sep_cma_es_settings_name_the_setting() {
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    let e = SepCma::new(
+        SepCmaConfig::default(),
+        space.clone(),
+        vec![0.0; 2],
+        Some(vec![1.0]),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("`scale`"), "{e}");
+    let e = SepCma::new(
+        SepCmaConfig {
+            sigma: -1.0,
+            ..SepCmaConfig::default()
+        },
+        space.clone(),
+        vec![0.0; 2],
+        None,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("`sigma`"), "{e}");
+    let e = SepCma::new(
+        SepCmaConfig {
+            population: 2,
+            ..SepCmaConfig::default()
+        },
+        space,
+        vec![0.0; 2],
+        None,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("`population`") && e.contains("at least 4"),
+        "{e}"
+    );
+}
