@@ -1,0 +1,264 @@
+//! PSO vs ARS vs sep-CMA-ES on the benchmark functions, per evaluation budget: a table of the
+//! median (over seeds) of the noise-free value at each optimizer's recommendation (the PSO's
+//! global best, ARS's theta, sep-CMA-ES's mean) after a tenth, a third and all of the budget.
+//! With `--json`, one JSON object per (optimizer, function) instead (the pycma comparison in
+//! `tests/python/test_sep_cmaes_peer.py` reads it).
+//!
+//! ```text
+//! cargo run --release -p pso --example optimizers -- --dim 30 --budget 20000 --seeds 5
+//! cargo run --release -p pso --example optimizers -- --noise 1 --functions sphere,rosenbrock
+//! ```
+//!
+//! Options: `--dim N`, `--budget EVALUATIONS`, `--seeds N` (seeds 0..N), `--functions a,b`
+//! (of sphere, rastrigin, rosenbrock, ackley), `--optimizers a,b` (of pso, ars, sep-cma-es),
+//! `--noise SD` (adds Gaussian noise of that spread, drawn from each evaluation's context; the
+//! PSO then re-evaluates its bests and sep-CMA-ES handles uncertainty), `--json`.
+//!
+//! Every run drives its optimizer by hand, ask and tell on the calling thread: the interface
+//! the [`pso::Driver`] uses.
+//!
+//! Settings: ARS and sep-CMA-ES start at `lower + 0.25 (upper - lower)` in every dimension;
+//! the PSO (40 particles) fills the box. sep-CMA-ES: sigma 0.2 of the width, its default
+//! population. ARS: 16 directions, the best 8, step 0.02 and noise 0.01 of the width.
+
+use std::process::ExitCode;
+
+use pso::benchmarks::{self, Benchmark};
+use pso::{
+    Ars, ArsConfig, Batch, Evaluated, Executor, Optimizer, Pso, PsoConfig, PsoError, SearchSpace,
+    SepCma, SepCmaConfig,
+};
+
+struct Args {
+    dim: usize,
+    budget: u64,
+    seeds: u64,
+    functions: Vec<String>,
+    optimizers: Vec<String>,
+    noise: f64,
+    json: bool,
+}
+
+const OPTIMIZERS: [&str; 3] = ["pso", "ars", "sep-cma-es"];
+
+fn parse() -> Result<Args, String> {
+    let mut a = Args {
+        dim: 30,
+        budget: 20_000,
+        seeds: 5,
+        functions: benchmarks::ALL.iter().map(|b| b.name.to_string()).collect(),
+        optimizers: OPTIMIZERS.iter().map(|s| s.to_string()).collect(),
+        noise: 0.0,
+        json: false,
+    };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
+        fn num<T: std::str::FromStr>(flag: &str, v: String) -> Result<T, String> {
+            v.parse()
+                .map_err(|_| format!("{flag}: `{v}` is not a valid number"))
+        }
+        let list = |v: String| v.split(',').map(str::to_string).collect::<Vec<_>>();
+        match flag.as_str() {
+            "--dim" => a.dim = num(&flag, value()?)?,
+            "--budget" => a.budget = num(&flag, value()?)?,
+            "--seeds" => a.seeds = num(&flag, value()?)?,
+            "--functions" => a.functions = list(value()?),
+            "--optimizers" => a.optimizers = list(value()?),
+            "--noise" => a.noise = num(&flag, value()?)?,
+            "--json" => a.json = true,
+            "--help" | "-h" => {
+                return Err("see the doc comment of pso/examples/optimizers.rs".into())
+            }
+            other => return Err(format!("unknown option `{other}` (try --help)")),
+        }
+    }
+    if let Some(o) = a
+        .optimizers
+        .iter()
+        .find(|o| !OPTIMIZERS.contains(&o.as_str()))
+    {
+        return Err(format!("unknown optimizer `{o}`; one of {OPTIMIZERS:?}"));
+    }
+    if !(a.noise.is_finite() && a.noise >= 0.0) {
+        return Err(format!("--noise: {} must be finite and >= 0", a.noise));
+    }
+    Ok(a)
+}
+
+/// Evaluates on the calling thread: the function plus the context's Gaussian noise.
+struct Local {
+    f: fn(&[f64]) -> f64,
+    noise: f64,
+}
+
+impl Executor for Local {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError> {
+        let fitness = (0..batch.positions.len())
+            .map(|k| {
+                let e = pso::seed::normal(&mut batch.context(k).rng(0));
+                (self.f)(&batch.positions[k]) + self.noise * e
+            })
+            .collect::<Vec<_>>();
+        Ok(Evaluated {
+            aux: vec![Vec::new(); fitness.len()],
+            fitness,
+        })
+    }
+}
+
+/// One run: the noise-free value at the recommendation after each budget of `budgets`
+/// (iterations that would overshoot a budget do not count for it), and the evaluations done.
+fn curve<O: Optimizer>(
+    mut optimizer: O,
+    bench: Benchmark,
+    noise: f64,
+    budgets: &[u64],
+) -> Result<(Vec<f64>, u64), PsoError> {
+    let mut local = Local { f: bench.f, noise };
+    let last = *budgets.last().expect("at least one budget");
+    let mut values = vec![(bench.f)(optimizer.recommendation()); budgets.len()];
+    loop {
+        let ask = optimizer.ask();
+        if optimizer.evaluations() + ask.len() as u64 > last {
+            break;
+        }
+        let evaluated = ask.evaluate_on(&mut local)?;
+        optimizer.tell(evaluated)?;
+        let value = (bench.f)(optimizer.recommendation());
+        for (v, &b) in values.iter_mut().zip(budgets) {
+            if optimizer.evaluations() <= b {
+                *v = value;
+            }
+        }
+    }
+    Ok((values, optimizer.evaluations()))
+}
+
+fn run(
+    name: &str,
+    bench: Benchmark,
+    args: &Args,
+    seed: u64,
+    budgets: &[u64],
+) -> Result<(Vec<f64>, u64), PsoError> {
+    let space = SearchSpace::uniform(args.dim, bench.lower, bench.upper)?;
+    let start = vec![bench.lower + 0.25 * (bench.upper - bench.lower); args.dim];
+    let noisy = args.noise > 0.0;
+    match name {
+        "pso" => {
+            let config = PsoConfig {
+                particles: 40,
+                seed,
+                reevaluate_bests: noisy,
+                ..PsoConfig::default()
+            };
+            curve(Pso::new(config, space)?, bench, args.noise, budgets)
+        }
+        "ars" => {
+            let config = ArsConfig {
+                step: 0.02,
+                noise: 0.01,
+                seed,
+                ..ArsConfig::default()
+            };
+            curve(
+                Ars::new(config, space, start, None)?,
+                bench,
+                args.noise,
+                budgets,
+            )
+        }
+        _ => {
+            let config = SepCmaConfig {
+                seed,
+                noise_handling: noisy,
+                ..SepCmaConfig::default()
+            };
+            curve(
+                SepCma::new(config, space, start, None)?,
+                bench,
+                args.noise,
+                budgets,
+            )
+        }
+    }
+}
+
+fn median(values: &[f64]) -> f64 {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => f64::NAN,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
+}
+
+fn main() -> ExitCode {
+    let args = match parse() {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("optimizers: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let budgets = [args.budget / 10, args.budget / 3, args.budget];
+    if !args.json {
+        println!(
+            "median over {} seeds of f(recommendation), D = {}, noise sd {}",
+            args.seeds, args.dim, args.noise
+        );
+        println!(
+            "{:<11} {:<11} {:>12} {:>12} {:>12}",
+            "function", "optimizer", budgets[0], budgets[1], budgets[2]
+        );
+    }
+    for function in &args.functions {
+        let Some(bench) = benchmarks::by_name(function) else {
+            let names: Vec<_> = benchmarks::ALL.iter().map(|b| b.name).collect();
+            eprintln!("optimizers: unknown function `{function}`; one of {names:?}");
+            return ExitCode::FAILURE;
+        };
+        for name in &args.optimizers {
+            let mut per_seed = Vec::new();
+            for seed in 0..args.seeds {
+                match run(name, bench, &args, seed, &budgets) {
+                    Ok(r) => per_seed.push(r),
+                    Err(e) => {
+                        eprintln!("optimizers: {name} on {function}: {e}");
+                        return ExitCode::FAILURE;
+                    }
+                }
+            }
+            let at = |i: usize| per_seed.iter().map(|(v, _)| v[i]).collect::<Vec<f64>>();
+            if args.json {
+                let out = serde_json::json!({
+                    "optimizer": name,
+                    "function": bench.name,
+                    "dim": args.dim,
+                    "budget": args.budget,
+                    "noise": args.noise,
+                    "lower": bench.lower,
+                    "upper": bench.upper,
+                    "start": bench.lower + 0.25 * (bench.upper - bench.lower),
+                    "sigma": SepCmaConfig::default().sigma,
+                    "seeds": (0..args.seeds).collect::<Vec<_>>(),
+                    "final": at(2),
+                    "evaluations": per_seed.iter().map(|(_, e)| *e).collect::<Vec<_>>(),
+                });
+                println!("{out}");
+            } else {
+                println!(
+                    "{:<11} {:<11} {:>12.4e} {:>12.4e} {:>12.4e}",
+                    bench.name,
+                    name,
+                    median(&at(0)),
+                    median(&at(1)),
+                    median(&at(2))
+                );
+            }
+        }
+    }
+    ExitCode::SUCCESS
+}
