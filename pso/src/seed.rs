@@ -1,10 +1,11 @@
 //! How every random stream derives from the run seed.
 //!
 //! Nothing random in a run comes from a generator that lives across iterations: the initial
-//! swarm, each iteration's `r1, r2` and each evaluation's randomness are drawn from ChaCha8
-//! streams keyed by (run seed, purpose, iteration[, particle, ...]). So a checkpoint needs no
-//! RNG state, a resumed run draws exactly the numbers the uninterrupted one drew, and no number
-//! depends on which worker thread evaluated which particle.
+//! swarm, each iteration's `r1, r2`, ARS's directions, sep-CMA-ES's samples and each
+//! evaluation's randomness are drawn from ChaCha8 streams keyed by (run seed, purpose,
+//! iteration[, particle, ...]). So a checkpoint needs no RNG state, a resumed run draws exactly
+//! the numbers the uninterrupted one drew, and no number depends on which worker thread
+//! evaluated which particle.
 //!
 //! Both [`mix`] and ChaCha8 (from `rand_chacha`) are fixed algorithms, so recorded results stay
 //! reproducible across crate versions (unlike `StdRng`, whose algorithm may change).
