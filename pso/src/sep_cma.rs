@@ -40,6 +40,9 @@ use crate::optimizer::{self, Ask, Optimizer};
 use crate::seed;
 use crate::swarm::SwarmState;
 
+/// The largest step `sigma sqrt(C_dd)`, in units of the per-dimension scale.
+const SIGMA_MAX: f64 = 1e3;
+
 /// sep-CMA-ES's settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -81,10 +84,13 @@ impl SepCmaConfig {
                 ),
             });
         }
-        if !self.sigma.is_finite() || self.sigma <= 0.0 {
+        if !(self.sigma > 0.0 && self.sigma <= SIGMA_MAX) {
             return Err(PsoError::InvalidConfig {
                 field: "sigma",
-                reason: format!("is {}; must be a finite number > 0", self.sigma),
+                reason: format!(
+                    "is {}; must be > 0 and at most {SIGMA_MAX} (in units of the scale)",
+                    self.sigma
+                ),
             });
         }
         Ok(())
@@ -217,6 +223,12 @@ impl SepCma {
     /// The step size, in units of the per-dimension scale.
     pub fn sigma(&self) -> f64 {
         self.sigma
+    }
+
+    /// The diagonal of the covariance matrix, in units of the per-dimension scale squared (all 1
+    /// at the start): coordinate `d` is sampled with spread `sigma sqrt(C_dd) scale[d]`.
+    pub fn variances(&self) -> &[f64] {
+        &self.variances
     }
 
     /// Uncertainty handling's smoothed measure (> 0: the noise reorders the candidates).
@@ -359,6 +371,13 @@ impl Optimizer for SepCma {
                 self.sigma *= 1.0 + 2.0 / (n as f64 + 10.0);
             }
         }
+        // Under noise alone the step would grow without end (and an infinite step times a zero
+        // sample is NaN); beyond a few widths every candidate is clamped to the bounds anyway.
+        // The cap is on the widest step, sigma sqrt(C_dd): sigma alone drifts against C.
+        let widest = self.variances.iter().fold(0.0f64, |m, &v| m.max(v)).sqrt();
+        if self.sigma * widest > SIGMA_MAX {
+            self.sigma = SIGMA_MAX / widest;
+        }
         let mut best = (!self.history.is_empty())
             .then(|| (std::mem::take(&mut self.best_position), self.best_fitness));
         optimizer::update_best(&mut best, &candidates, &fitness, self.config.direction);
@@ -400,8 +419,12 @@ impl Optimizer for SepCma {
                 ("best_position", &self.best_position[..]),
             ],
         )?;
-        if !self.sigma.is_finite() || self.sigma <= 0.0 {
-            return Err(format!("`sigma` is {}", self.sigma));
+        // 0 is reachable: a long run on a deterministic function shrinks sigma to underflow.
+        if !(0.0..=SIGMA_MAX).contains(&self.sigma) {
+            return Err(format!(
+                "`sigma` is {}, outside [0, {SIGMA_MAX}]",
+                self.sigma
+            ));
         }
         optimizer::check_history(&self.history)
     }
@@ -499,5 +522,31 @@ mod tests {
         assert!(rank_change(&first, &first[..2]) < 0.0);
         // The best two swap with the worst: far beyond chance.
         assert!(rank_change(&first, &[20.0, 19.0]) > 0.0);
+    }
+
+    #[test]
+    fn the_widest_step_is_capped() {
+        // A run whose step has run away (as uncertainty handling on noise alone can make it):
+        // one more iteration brings sigma sqrt(C_dd) back to the cap, and no candidate is NaN.
+        let space = SearchSpace::uniform(3, -1.0, 1.0).unwrap();
+        let config = SepCmaConfig {
+            noise_handling: true,
+            ..SepCmaConfig::default()
+        };
+        let mut cma = SepCma::new(config, space, vec![0.0; 3], None).unwrap();
+        cma.sigma = 1e200;
+        cma.variances = vec![1.0, 4.0, 1e-10];
+        let ask = cma.ask();
+        assert!(ask.blocks[0].iter().flatten().all(|x| x.is_finite()));
+        let n = ask.len();
+        let fitness: Vec<f64> = (0..n).map(|k| ((k * 7) % n) as f64).collect();
+        cma.tell(vec![Evaluated {
+            fitness,
+            aux: vec![Vec::new(); n],
+        }])
+        .unwrap();
+        let widest = cma.sigma * cma.variances.iter().fold(0.0f64, |m, &v| m.max(v)).sqrt();
+        assert!((widest - SIGMA_MAX).abs() <= 1e-9 * SIGMA_MAX, "{widest}");
+        assert!(cma.check().is_ok());
     }
 }
