@@ -1,5 +1,5 @@
 //! The constriction PSO (noise-resistant or not) as an [`Optimizer`]: [`Pso`]. The
-//! [`crate::Solver`] runs the same [`ask`] and [`tell`], so both paths give the same run bit
+//! [`crate::Solver`] runs the same ask and tell functions, so both paths give the same run bit
 //! for bit.
 
 use serde::{Deserialize, Serialize};

@@ -54,7 +54,7 @@ pub fn unit(rng: &mut impl RngCore) -> f64 {
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
-/// A standard normal number (Box-Muller from two [`unit`] draws; the cosine branch only, so
+/// A standard normal number (Box-Muller from two [`unit()`] draws; the cosine branch only, so
 /// each call consumes exactly two `u64`s and the stream stays easy to reason about).
 pub fn normal(rng: &mut impl RngCore) -> f64 {
     // 1 - u is in (0, 1], so the logarithm is finite.

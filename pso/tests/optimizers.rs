@@ -338,3 +338,99 @@ fn bad_ars_settings_name_the_setting() {
     .to_string();
     assert!(e.contains("`scale`") && e.contains("dimension 1"), "{e}");
 }
+
+/// What an observer sees of a run: starts (first iteration, restored history, the run's shape)
+/// and every iteration.
+#[derive(Default)]
+struct Watch {
+    starts: Vec<(usize, usize, usize, usize)>,
+    iterations: Vec<IterationStats>,
+    finished: usize,
+}
+
+impl Observer for Watch {
+    fn on_start(&mut self, s: &pso::RunStart<'_>) -> Result<(), BoxError> {
+        self.starts.push((
+            s.start_iteration,
+            s.history.len(),
+            s.config.particles,
+            s.config.iterations,
+        ));
+        Ok(())
+    }
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        assert_eq!(p.total_iterations, 8);
+        self.iterations.push(p.stats.clone());
+        Ok(())
+    }
+    fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
+        self.finished += 1;
+        Ok(())
+    }
+}
+
+#[test]
+fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
+    let dir = TempDir::new("observer");
+    let path = dir.path("cp.json");
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let mut seen = Watch::default();
+    let first = Driver::new(ars(5, 2, 0, 3), 8)
+        .with_checkpoint(&path)
+        .with_stop_flag(flag.clone())
+        .with_observer(&mut seen)
+        .with_observer(common::StopAt { at: 2, flag })
+        .run(&Noisy)
+        .unwrap();
+    assert_eq!(first.status, pso::RunStatus::Stopped { next_iteration: 3 });
+    let second = Driver::new(ars(5, 2, 0, 3), 8)
+        .with_observer(&mut seen)
+        .resume(&Noisy, &path)
+        .unwrap();
+    // A progress bar sized by `particles x iterations` counts ARS's 2 N evaluations.
+    assert_eq!(seen.starts, vec![(0, 0, 10, 8), (3, 3, 10, 8)]);
+    assert_eq!(seen.finished, 2);
+    assert_eq!(seen.iterations, second.history);
+    assert_eq!(second.evaluations, 8 * 10);
+    // The auxiliary figure (the noise in [0, 1)) is averaged over both members of every pair.
+    assert!(second
+        .history
+        .iter()
+        .all(|s| s.aux_mean.len() == 1 && (0.0..1.0).contains(&s.aux_mean[0])));
+}
+
+/// Fails at (iteration 2, particle 3) for the member of the pair whose first coordinate is
+/// below 3: theta has moved little from theta_0 = 3 by then, so that is one member of the pair,
+/// in the `+` or the `-` block depending on the sign of delta.
+struct FailsOnePairMember;
+
+#[derive(Debug, thiserror::Error)]
+#[error("simulator crashed")]
+struct Crash;
+
+impl Problem for FailsOnePairMember {
+    type Worker = ();
+    type Error = Crash;
+    fn make_worker(&self, _: usize) -> Result<(), Crash> {
+        Ok(())
+    }
+    fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Crash> {
+        if (ctx.iteration, ctx.particle) == (2, 3) && x[0] < 3.0 {
+            return Err(Crash);
+        }
+        Ok(sphere(x))
+    }
+}
+
+#[test]
+fn a_failure_in_either_block_stops_the_run_naming_the_pair() {
+    let e = Driver::new(ars(6, 3, 4, 2), 5)
+        .with_workers(2)
+        .run(&FailsOnePairMember)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("particle 3 at iteration 2") && e.contains("simulator crashed"),
+        "{e}"
+    );
+}
