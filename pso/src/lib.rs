@@ -35,7 +35,7 @@
 //! - [`sep_cma`] — sep-CMA-ES with uncertainty handling, [`SepCma`], [`SepCmaConfig`];
 //! - [`solver`] — the PSO's own driver, [`Solver`] (`run`, `resume`, and `run_on`/`resume_on`
 //!   an executor), [`RunResult`], [`RunStatus`];
-//! - [`executor`] — the seam the swarm hands its batches to: [`Executor`], [`Batch`],
+//! - [`executor`] — the seam every optimizer hands its batches to: [`Executor`], [`Batch`],
 //!   [`Evaluated`]; worker threads ([`with_threads`], [`Threads`]) are the built-in one;
 //! - [`swarm`] — [`SwarmState`] and the update rules (velocity, reflection, bests);
 //! - [`checkpoint`] — [`Checkpoint`], [`RunFingerprint`], atomic save and checked load;
