@@ -241,6 +241,7 @@ impl<O: Optimizer> Session<'_, '_, O> {
             start_iteration: self.start_iteration,
             elapsed: self.started.elapsed(),
             best_position: self.optimizer.best_position(),
+            recommendation: self.optimizer.recommendation(),
         };
         for o in self.observers.iter_mut() {
             o.on_iteration(&progress)

@@ -108,6 +108,10 @@ pub struct Progress<'a> {
     pub elapsed: Duration,
     /// The best position found so far.
     pub best_position: &'a [f64],
+    /// The point the optimizer would return now ([`crate::Optimizer::recommendation`]): the
+    /// PSO's best position, ARS's theta, sep-CMA-ES's mean (what a validation archive of ARS
+    /// or sep-CMA-ES should keep, rather than their luckiest single evaluation).
+    pub recommendation: &'a [f64],
 }
 
 impl Progress<'_> {

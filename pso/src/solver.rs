@@ -287,6 +287,7 @@ impl Iterations<'_, '_> {
             start_iteration: self.start_iteration,
             elapsed: self.started.elapsed(),
             best_position: state.best_position(),
+            recommendation: state.best_position(),
         };
         for o in self.observers.iter_mut() {
             o.on_iteration(&progress)

@@ -345,6 +345,7 @@ fn bad_ars_settings_name_the_setting() {
 struct Watch {
     starts: Vec<(usize, usize, usize, usize)>,
     iterations: Vec<IterationStats>,
+    recommendation: Vec<f64>,
     finished: usize,
 }
 
@@ -361,6 +362,7 @@ impl Observer for Watch {
     fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
         assert_eq!(p.total_iterations, 8);
         self.iterations.push(p.stats.clone());
+        self.recommendation = p.recommendation.to_vec();
         Ok(())
     }
     fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
@@ -383,10 +385,13 @@ fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
         .run(&Noisy)
         .unwrap();
     assert_eq!(first.status, pso::RunStatus::Stopped { next_iteration: 3 });
-    let second = Driver::new(ars(5, 2, 0, 3), 8)
-        .with_observer(&mut seen)
-        .resume(&Noisy, &path)
-        .unwrap();
+    let mut resumed = Driver::new(ars(5, 2, 0, 3), 8).with_observer(&mut seen);
+    let second = resumed.resume(&Noisy, &path).unwrap();
+    let theta = resumed.optimizer().theta().to_vec();
+    drop(resumed);
+    // Observers see theta, ARS's result, beside its best single evaluation.
+    assert_eq!(seen.recommendation, theta);
+    assert_ne!(theta, second.best_position);
     // A progress bar sized by `particles x iterations` counts ARS's 2 N evaluations.
     assert_eq!(seen.starts, vec![(0, 0, 10, 8), (3, 3, 10, 8)]);
     assert_eq!(seen.finished, 2);
