@@ -5,7 +5,8 @@
 
 /// The environment variables that say how many processes the launcher started: Open MPI's,
 /// MPICH's (Hydra, and Slurm's PMI), Slurm's own for a job step.
-const WORLD_SIZE_VARIABLES: [&str; 3] = ["OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"];
+const WORLD_SIZE_VARIABLES: [&str; 3] =
+    ["OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_STEP_NUM_TASKS"];
 
 /// Whether this process was started by an MPI launcher (`mpirun`, `mpiexec`, `srun`).
 pub fn launched() -> bool {
@@ -39,7 +40,7 @@ pub fn refusal_without_mpi(var: impl Fn(&str) -> Option<String>) -> Option<Strin
 mod tests {
     use super::*;
 
-    fn env(pairs: &[(&str, &str)]) -> impl Fn(&str) -> Option<String> + '_ {
+    fn env<'a>(pairs: &'a [(&'a str, &'a str)]) -> impl Fn(&str) -> Option<String> + 'a {
         move |name| {
             (pairs.iter())
                 .find(|(k, _)| *k == name)
@@ -51,7 +52,10 @@ mod tests {
     fn several_copies_under_any_launcher_are_refused_one_is_not() {
         for var in WORLD_SIZE_VARIABLES {
             let why = refusal_without_mpi(env(&[(var, "3")])).expect(var);
-            assert!(why.contains(&format!("{var}=3")) && why.contains("--features mpi"), "{why}");
+            assert!(
+                why.contains(&format!("{var}=3")) && why.contains("--features mpi"),
+                "{why}"
+            );
             assert_eq!(refusal_without_mpi(env(&[(var, "1")])), None, "{var}");
         }
         assert_eq!(refusal_without_mpi(env(&[])), None);
