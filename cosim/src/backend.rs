@@ -9,6 +9,7 @@ use physics_ode::{Observation, Plant, PlantConfig, RobotSpec};
 use serde::{Deserialize, Serialize};
 
 use crate::controller::{CosimController, NativeController};
+use crate::error::CosimError;
 use crate::episode::{Episode, StepResult};
 use crate::fmu::{ControllerFmu, FmuError};
 use crate::plant::{self, camera_for};
@@ -29,25 +30,6 @@ pub enum ControllerKind {
     Fmu,
     /// The same controller crate, in-process (no FMI calls).
     Native,
-}
-
-/// The co-simulation's errors that are not an FMU's.
-#[derive(Debug, thiserror::Error)]
-pub enum CosimError {
-    /// The camera settings are invalid.
-    #[error("camera: {0}")]
-    Camera(physics_ode::vision::VisionError),
-    /// The plant refused the world or its settings.
-    #[error("cannot build the plant for world {world}: {cause}")]
-    Plant {
-        /// The world.
-        world: String,
-        /// The plant's error.
-        cause: physics_ode::PlantError,
-    },
-    /// The parameter vector does not fit the controller of the configuration.
-    #[error("parameter vector: {0}")]
-    Params(::controller::ConfigError),
 }
 
 /// Where the controller comes from.

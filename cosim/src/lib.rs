@@ -57,6 +57,8 @@
 //!   [`CosimRunner`];
 //! - [`episode`] — one episode: set up, stepped (the loop above), finished; the plant behind
 //!   [`CosimPlant`], so a plant FMU (or yours) can take the ODE plant's place;
+//! - [`error`] — what cannot be simulated (camera settings, the plant's refusal, a parameter
+//!   vector that does not fit);
 //! - [`controller`] — the controller side: [`CosimController`], the FMU instance or
 //!   [`NativeController`];
 //! - [`fmi_master`] — what both FMU masters share: the archive check, the variable lookup, one
@@ -70,6 +72,7 @@
 pub mod backend;
 pub mod controller;
 pub mod episode;
+pub mod error;
 pub mod fmi_master;
 pub mod fmu;
 pub mod plant;
@@ -79,7 +82,8 @@ pub mod settings;
 pub mod spec;
 pub mod world;
 
-pub use backend::{ControllerKind, CosimBackend, CosimError, CosimRunner, DEFAULT_FMU_PATH};
+pub use backend::{ControllerKind, CosimBackend, CosimRunner, DEFAULT_FMU_PATH};
+pub use error::CosimError;
 pub use controller::{CosimController, NativeController, StepFailure};
 pub use episode::{CosimPlant, Episode, StepResult};
 pub use plant::{camera_for, terrain_for};

@@ -3,7 +3,7 @@
 
 use physics_ode::{CameraSpec, Plant, PlantConfig, RobotSpec, TerrainSpec};
 
-use crate::backend::CosimError;
+use crate::error::CosimError;
 use crate::settings::Sensor;
 use crate::spec::EpisodeSpec;
 use crate::world::World;

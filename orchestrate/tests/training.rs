@@ -97,7 +97,10 @@ fn a_run_fills_its_directory() {
     assert_eq!(archive.entries.last().unwrap().fitness, report.best_fitness);
 
     let svg = read(&dir, RunDir::PLOT);
-    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4);
+    assert!(svg.starts_with("<svg"));
+    for series in ["max", "mean", "min", "best so far"] {
+        assert!(svg.lines().any(|l| l.trim() == series), "fitness.svg lacks `{series}`");
+    }
     let summary = read(&dir, RunDir::SUMMARY);
     assert!(
         summary.contains("status:        finished") && summary.contains("slope / gyro"),
