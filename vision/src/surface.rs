@@ -47,35 +47,28 @@ pub trait Surface: Send + Sync {
     }
 }
 
-impl<S: Surface + ?Sized> Surface for &S {
-    fn height_at(&self, x: f64, y: f64) -> f64 {
-        (**self).height_at(x, y)
-    }
-    fn raycast(&self, origin: Point, dir: Vector, max_t: f64) -> Option<RayHit> {
-        (**self).raycast(origin, dir, max_t)
-    }
-    fn as_height_grid(&self) -> Option<&HeightGrid> {
-        (**self).as_height_grid()
-    }
-    fn as_flat(&self) -> Option<f64> {
-        (**self).as_flat()
-    }
+/// A reference to a surface, or a box holding one, is that surface: every method forwards,
+/// the defaults included (a wrapped grid or plane keeps the camera's fast paths).
+macro_rules! forward_surface {
+    ($($pointer:ty),+) => {$(
+        impl<S: Surface + ?Sized> Surface for $pointer {
+            fn height_at(&self, x: f64, y: f64) -> f64 {
+                (**self).height_at(x, y)
+            }
+            fn raycast(&self, origin: Point, dir: Vector, max_t: f64) -> Option<RayHit> {
+                (**self).raycast(origin, dir, max_t)
+            }
+            fn as_height_grid(&self) -> Option<&HeightGrid> {
+                (**self).as_height_grid()
+            }
+            fn as_flat(&self) -> Option<f64> {
+                (**self).as_flat()
+            }
+        }
+    )+};
 }
 
-impl<S: Surface + ?Sized> Surface for Box<S> {
-    fn height_at(&self, x: f64, y: f64) -> f64 {
-        (**self).height_at(x, y)
-    }
-    fn raycast(&self, origin: Point, dir: Vector, max_t: f64) -> Option<RayHit> {
-        (**self).raycast(origin, dir, max_t)
-    }
-    fn as_height_grid(&self) -> Option<&HeightGrid> {
-        (**self).as_height_grid()
-    }
-    fn as_flat(&self) -> Option<f64> {
-        (**self).as_flat()
-    }
-}
+forward_surface!(&S, Box<S>);
 
 /// The plant's ground, whichever shape it is (enum dispatch: the renderer's per-pixel ray
 /// cast is a direct call).
