@@ -22,22 +22,15 @@
 //! something. `grid0` is the height grid with its border at 0, as the plant
 //! builds it, which the camera rasterizes.
 
+mod common;
+
+use common::cpu_seconds;
 use std::hint::black_box;
 use std::time::Instant;
 
 use vision::demo::{demo_height_grid, plant_like_height_grid, WalkingPath};
 use vision::geometry::{Plane, Profile};
 use vision::{Camera, CameraSpec, DenseFlow, Image, Surface, Texture, TextureSpec};
-
-/// CPU time of this thread in seconds, from Linux's schedstat (time spent
-/// running, not waiting for a core: the machine may be busy with other
-/// work); wall time elsewhere.
-fn cpu_seconds(wall0: Instant) -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
-        .map_or_else(|| wall0.elapsed().as_secs_f64(), |ns| ns * 1e-9)
-}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let wall0 = Instant::now();

@@ -7,19 +7,14 @@
 //! Prints, per setting, the best-of-5 CPU time per frame pair (streaming) and the rms error
 //! of the per-quadrant mean flow (pixels per frame).
 
+mod common;
+
+use common::cpu_seconds;
 use std::time::Instant;
 
 use vision::demo::{demo_height_grid, true_flow, WalkingPath};
 use vision::sensor::Parts;
 use vision::{Camera, CameraSpec, DenseFlow, FlowParams, Image, Texture, TextureSpec};
-
-/// CPU time of this thread in seconds (Linux schedstat; wall time elsewhere).
-fn cpu_seconds(wall0: Instant) -> f64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
-        .map_or_else(|| wall0.elapsed().as_secs_f64(), |ns| ns * 1e-9)
-}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let wall0 = Instant::now();
