@@ -111,18 +111,33 @@ fn setup() -> (Camera, Texture, Parts) {
     (cam, tex, parts)
 }
 
-fn measured(
+/// The part means of the flow measured between renders at poses `a` and `b`, and of the
+/// geometric truth between them (both printed, for a failing run's log).
+fn measured_and_true(
     cam: &Camera,
     tex: &Texture,
     parts: &Parts,
     surface: &dyn vision::Surface,
     a: &Pose,
     b: &Pose,
-) -> Vec<f64> {
+) -> (Vec<f64>, Vec<f64>) {
     let mut flow = DenseFlow::new(cam.width(), cam.height(), cam.spec().flow.clone()).unwrap();
     let ia = cam.render(surface, tex, a).unwrap();
     let ib = cam.render(surface, tex, b).unwrap();
-    part_means(parts, flow.compute(&ia, &ib).unwrap())
+    let m = part_means(parts, flow.compute(&ia, &ib).unwrap());
+    let t = part_means(parts, &true_flow(cam, surface, a, b));
+    println!("measured {m:.4?}\ntruth    {t:.4?}");
+    (m, t)
+}
+
+/// Every measured value within 0.03 px plus `relative` of the true one.
+fn assert_near_truth(m: &[f64], t: &[f64], relative: f64) {
+    for (i, (mi, ti)) in m.iter().zip(t).enumerate() {
+        assert!(
+            (mi - ti).abs() < 0.03 + relative * ti.abs(),
+            "value {i}: measured {mi} vs true {ti}"
+        );
+    }
 }
 
 #[test]
@@ -132,9 +147,7 @@ fn forward_motion_over_flat_ground_expands_downward_and_outward() {
     let a = Pose::translation(0.0, 0.0, 0.17);
     // One frame at 0.35 m/s and 50 Hz.
     let b = Pose::translation(0.007, 0.0, 0.17);
-    let m = measured(&cam, &tex, &parts, &g, &a, &b);
-    let t = part_means(&parts, &true_flow(&cam, &g, &a, &b));
-    println!("measured {m:.4?}\ntruth    {t:.4?}");
+    let (m, t) = measured_and_true(&cam, &tex, &parts, &g, &a, &b);
     // Parts: 0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right.
     for k in 0..4 {
         assert!(m[2 * k + 1] > 0.0, "part {k} flows down");
@@ -145,12 +158,7 @@ fn forward_motion_over_flat_ground_expands_downward_and_outward() {
         m[5] > 2.0 * m[1] && m[7] > 2.0 * m[3],
         "lower parts (nearer ground) flow faster"
     );
-    for (i, (mi, ti)) in m.iter().zip(&t).enumerate() {
-        assert!(
-            (mi - ti).abs() < 0.03 + 0.1 * ti.abs(),
-            "value {i}: measured {mi} vs true {ti}"
-        );
-    }
+    assert_near_truth(&m, &t, 0.1);
 }
 
 #[test]
@@ -161,9 +169,7 @@ fn yaw_about_the_camera_gives_uniform_horizontal_flow() {
     let up = cam.orientation(&a) * Vector::z_axis();
     let angle = 0.012; // rad per frame: 0.6 rad/s at 50 Hz
     let b = rotate_about_camera(&cam, &a, &Rotation::from_axis_angle(&up, angle));
-    let m = measured(&cam, &tex, &parts, &g, &a, &b);
-    let t = part_means(&parts, &true_flow(&cam, &g, &a, &b));
-    println!("measured {m:.4?}\ntruth    {t:.4?}");
+    let (m, t) = measured_and_true(&cam, &tex, &parts, &g, &a, &b);
     let us: Vec<f64> = (0..4).map(|k| m[2 * k]).collect();
     let mean_u = us.iter().sum::<f64>() / 4.0;
     // Turning left moves the scene to the right in the image, by ~f * angle.
@@ -180,12 +186,7 @@ fn yaw_about_the_camera_gives_uniform_horizontal_flow() {
             m[2 * k + 1]
         );
     }
-    for (i, (mi, ti)) in m.iter().zip(&t).enumerate() {
-        assert!(
-            (mi - ti).abs() < 0.03 + 0.05 * ti.abs(),
-            "value {i}: measured {mi} vs true {ti}"
-        );
-    }
+    assert_near_truth(&m, &t, 0.05);
 }
 
 #[test]
@@ -198,9 +199,7 @@ fn trunk_yaw_gives_same_signed_horizontal_flow_everywhere() {
         &a,
         &Rotation::from_axis_angle(&Vector::z_axis(), -0.012),
     );
-    let m = measured(&cam, &tex, &parts, &g, &a, &b);
-    let t = part_means(&parts, &true_flow(&cam, &g, &a, &b));
-    println!("measured {m:.4?}\ntruth    {t:.4?}");
+    let (m, t) = measured_and_true(&cam, &tex, &parts, &g, &a, &b);
     for k in 0..4 {
         assert!(
             m[2 * k] < -0.3,
@@ -209,12 +208,7 @@ fn trunk_yaw_gives_same_signed_horizontal_flow_everywhere() {
         // The camera is pitched, so a trunk yaw also rolls the image a little.
         assert!(m[2 * k + 1].abs() < 0.4 * m[2 * k].abs());
     }
-    for (i, (mi, ti)) in m.iter().zip(&t).enumerate() {
-        assert!(
-            (mi - ti).abs() < 0.03 + 0.05 * ti.abs(),
-            "value {i}: measured {mi} vs true {ti}"
-        );
-    }
+    assert_near_truth(&m, &t, 0.05);
 }
 
 #[test]
