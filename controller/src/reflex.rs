@@ -244,49 +244,56 @@ mod tests {
     use crate::cpg::FEEDBACK_LEN;
     use crate::params::Gains;
 
-    fn sensors(roll_rate: f64, pitch_rate: f64, contacts: [bool; 4]) -> ReflexSensors {
-        ReflexSensors {
-            roll_rate,
-            pitch_rate,
-            contacts,
+    /// The paper's gait and a CPG at its start: what every test feeds the reflexes.
+    struct PaperGait {
+        gait: GaitParams,
+        cpg: Cpg,
+    }
+
+    impl PaperGait {
+        fn new() -> Self {
+            let gait = GaitParams::paper();
+            let cpg = Cpg::new(&gait, Gains::DEFAULT);
+            Self { gait, cpg }
+        }
+
+        /// `r.feedback` over `dt` at lambda = 2 with the given rates and contacts.
+        fn feedback(
+            &self,
+            r: &mut Reflex,
+            dt: f64,
+            [roll_rate, pitch_rate]: [f64; 2],
+            contacts: [bool; 4],
+            out: &mut Feedback,
+        ) {
+            let sensors = ReflexSensors {
+                roll_rate,
+                pitch_rate,
+                contacts,
+            };
+            r.feedback(dt, &sensors, &self.cpg, &self.gait, 2.0, out);
         }
     }
 
     #[test]
     fn zero_gains_on_the_gait_give_zero_feedback() {
-        let gait = GaitParams::paper();
-        let cpg = Cpg::new(&gait, Gains::DEFAULT);
+        let paper = PaperGait::new();
         let mut r = Reflex::new(ReflexGains::ZERO);
         let mut out = [1.0; FEEDBACK_LEN];
-        r.feedback(
-            0.006,
-            &sensors(0.3, -0.2, [false; 4]),
-            &cpg,
-            &gait,
-            2.0,
-            &mut out,
-        );
+        paper.feedback(&mut r, 0.006, [0.3, -0.2], [false; 4], &mut out);
         assert!(out.iter().all(|&v| v == 0.0), "{out:?}");
     }
 
     #[test]
     fn attitude_estimate_is_the_leaky_integral() {
         // A constant rate w settles at w tau; after one time constant it reaches 1 - 1/e of it.
-        let gait = GaitParams::paper();
-        let cpg = Cpg::new(&gait, Gains::DEFAULT);
+        let paper = PaperGait::new();
         let mut r = Reflex::new(ReflexGains::ZERO);
         let mut out = [0.0; FEEDBACK_LEN];
         let dt = 0.006;
         let steps = (ATTITUDE_TIME_CONSTANT_S / dt).round() as usize;
         for _ in 0..steps {
-            r.feedback(
-                dt,
-                &sensors(0.0, 0.5, [true; 4]),
-                &cpg,
-                &gait,
-                2.0,
-                &mut out,
-            );
+            paper.feedback(&mut r, dt, [0.0, 0.5], [true; 4], &mut out);
         }
         let t = steps as f64 * dt;
         let expected =
@@ -297,9 +304,8 @@ mod tests {
 
     #[test]
     fn reflexes_drive_the_designed_slots_with_the_designed_signs() {
-        let gait = GaitParams::paper();
-        let cpg = Cpg::new(&gait, Gains::DEFAULT);
-        let stance = cpg.stance();
+        let paper = PaperGait::new();
+        let stance = paper.cpg.stance();
         let gains = ReflexGains {
             pitch_hip: 1.0,
             pitch_knee: 1.0,
@@ -312,14 +318,7 @@ mod tests {
         // nose down and left side up, no foot on the ground
         r.set_attitude([0.1, 0.1]);
         let mut out = [0.0; FEEDBACK_LEN];
-        r.feedback(
-            1e-9,
-            &sensors(0.0, 0.0, [false; 4]),
-            &cpg,
-            &gait,
-            2.0,
-            &mut out,
-        );
+        paper.feedback(&mut r, 1e-9, [0.0, 0.0], [false; 4], &mut out);
         for leg in Leg::ALL {
             let f = &out[leg.index() * FEEDBACK_PER_LEG..][..FEEDBACK_PER_LEG];
             assert!(f[F_HO] > 0.0, "nose down protracts every hip");
@@ -338,14 +337,7 @@ mod tests {
             assert_eq!([f[0], f[1], f[5]], [0.0; 3], "unused slots stay zero");
         }
         // every foot touches the ground: the swinging legs stumble, |F| clamped to 1
-        r.feedback(
-            1e-9,
-            &sensors(0.0, 0.0, [true; 4]),
-            &cpg,
-            &gait,
-            2.0,
-            &mut out,
-        );
+        paper.feedback(&mut r, 1e-9, [0.0, 0.0], [true; 4], &mut out);
         for leg in Leg::ALL {
             let kr = out[leg.index() * FEEDBACK_PER_LEG + F_KR];
             assert_eq!(kr, if stance[leg.index()] { 0.0 } else { 1.0 });
