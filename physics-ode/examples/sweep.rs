@@ -19,23 +19,14 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 fn main() {
-    if let Err(e) = run() {
-        eprintln!("sweep: {e}");
-        std::process::exit(2);
-    }
+    exit_on_error("sweep", run());
 }
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mode = args.first().cloned().unwrap_or_default();
-    let runs: usize = arg(&args, "--runs")
-        .map(|s| s.parse().map_err(|e| format!("--runs: {e}")))
-        .transpose()?
-        .unwrap_or(20);
-    let seed: u64 = arg(&args, "--seed")
-        .map(|s| s.parse().map_err(|e| format!("--seed: {e}")))
-        .transpose()?
-        .unwrap_or(1);
+    let runs: usize = parsed(&args, "--runs", 20)?;
+    let seed: u64 = parsed(&args, "--seed", 1)?;
     let spec = robot_spec(&args)?;
     let ccfg = controller_config(&args)?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -83,10 +74,7 @@ fn run() -> Result<(), String> {
             }
         }
         "heightmap" => {
-            let seconds: f64 = arg(&args, "--seconds")
-                .map(|s| s.parse().map_err(|e| format!("--seconds: {e}")))
-                .transpose()?
-                .unwrap_or(20.0);
+            let seconds: f64 = parsed(&args, "--seconds", 20.0)?;
             println!("run h_max_m map_seed distance_m status");
             let (mut reach2, mut total) = (0, 0.0);
             for r in 0..runs {

@@ -23,35 +23,19 @@ use std::fs::File;
 use std::io::BufWriter;
 
 fn main() {
-    if let Err(e) = run() {
-        eprintln!("walk: {e}");
-        std::process::exit(2);
-    }
+    exit_on_error("walk", run());
 }
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let world = parse_world(&arg(&args, "--world").unwrap_or_else(|| "flat".into()))?;
-    let seconds: f64 = arg(&args, "--seconds")
-        .map(|s| s.parse().map_err(|e| format!("--seconds: {e}")))
-        .transpose()?
-        .unwrap_or(30.0);
+    let seconds: f64 = parsed(&args, "--seconds", 30.0)?;
     let mut pc = PlantConfig::default();
-    if let Some(s) = arg(&args, "--start-x") {
-        pc.start_x = s.parse().map_err(|e| format!("--start-x: {e}"))?;
-    }
-    if let Some(s) = arg(&args, "--dt") {
-        pc.dt = s.parse().map_err(|e| format!("--dt: {e}"))?;
-    }
-    if let Some(s) = arg(&args, "--iterations") {
-        pc.iterations = s.parse().map_err(|e| format!("--iterations: {e}"))?;
-    }
-    if let Some(s) = arg(&args, "--sor-w") {
-        pc.sor_w = s.parse().map_err(|e| format!("--sor-w: {e}"))?;
-    }
-    if let Some(s) = arg(&args, "--seed") {
-        pc.seed = s.parse().map_err(|e| format!("--seed: {e}"))?;
-    }
+    pc.start_x = parsed(&args, "--start-x", pc.start_x)?;
+    pc.dt = parsed(&args, "--dt", pc.dt)?;
+    pc.iterations = parsed(&args, "--iterations", pc.iterations)?;
+    pc.sor_w = parsed(&args, "--sor-w", pc.sor_w)?;
+    pc.seed = parsed(&args, "--seed", pc.seed)?;
     if let Some(j) = arg(&args, "--camera-spec") {
         pc.camera = Some(serde_json::from_str(&j).map_err(|e| format!("--camera-spec: {e}"))?);
     }

@@ -1,7 +1,10 @@
-//! Shared by the examples: argument parsing, world names, spec overrides, the open-loop CPG.
+//! Shared by the examples: argument parsing, the error exit, world names, spec overrides, the
+//! open-loop CPG.
 #![allow(dead_code)]
 
 use physics_ode::{RobotSpec, TerrainSpec};
+use std::fmt::Display;
+use std::str::FromStr;
 
 /// Control step of the orchestrator (s): 167 Hz as in the paper.
 pub const CONTROL_DT: f64 = 0.006;
@@ -11,6 +14,25 @@ pub fn arg(args: &[String], name: &str) -> Option<String> {
     args.iter()
         .position(|a| a == name)
         .and_then(|i| args.get(i + 1).cloned())
+}
+
+/// `--name value` parsed as a `T`, or `default` when the option is absent; a value that does
+/// not parse is an error naming the option.
+pub fn parsed<T: FromStr>(args: &[String], name: &str, default: T) -> Result<T, String>
+where
+    T::Err: Display,
+{
+    arg(args, name).map_or(Ok(default), |s| {
+        s.parse().map_err(|e| format!("{name}: {e}"))
+    })
+}
+
+/// Runs an example's body: an error is printed under the example's name, with exit status 2.
+pub fn exit_on_error(example: &str, result: Result<(), String>) {
+    if let Err(e) = result {
+        eprintln!("{example}: {e}");
+        std::process::exit(2);
+    }
 }
 
 /// Whether a flag is present.
@@ -93,9 +115,7 @@ pub fn controller_config(args: &[String]) -> Result<controller::ControllerConfig
     if let Some(s) = arg(args, "--knee-offset") {
         cfg.gait.knee_offset = list4(&s)?;
     }
-    if let Some(s) = arg(args, "--psi-hk") {
-        cfg.gait.psi_hk = s.parse().map_err(|e| format!("--psi-hk: {e}"))?;
-    }
+    cfg.gait.psi_hk = parsed(args, "--psi-hk", cfg.gait.psi_hk)?;
     Ok(cfg)
 }
 
