@@ -26,6 +26,25 @@ fn cpu_seconds(wall0: Instant) -> f64 {
         .map_or_else(|| wall0.elapsed().as_secs_f64(), |ns| ns * 1e-9)
 }
 
+/// Drives `plant` with the paper's open-loop CPG at the control step for `seconds` (or until
+/// the episode ends). Before each step `probe` does its own work on the plant; its values and
+/// the gyro's are summed into a black box so that the reading is not optimised away.
+fn drive(plant: &mut Plant, seconds: f64, mut probe: impl FnMut(&Plant) -> f64) {
+    let mut policy = open_loop(&controller::ControllerConfig::paper_open_loop());
+    let mut sum = 0.0;
+    for _ in 0..(seconds / CONTROL_DT).round() as usize {
+        sum += probe(plant);
+        let obs = plant.observe();
+        sum += obs.gyro[0];
+        plant.set_targets(policy(&obs));
+        plant.advance(CONTROL_DT);
+        if *plant.status() != Status::Running {
+            break;
+        }
+    }
+    std::hint::black_box(sum);
+}
+
 /// The gyro-only episode with a stand-alone `CameraSensor` sampled by this loop at the
 /// plant's frame times (at control steps, so the frame times differ slightly from the plant's
 /// own camera): returns (CPU seconds in physics, CPU seconds in the camera, simulated
@@ -50,31 +69,19 @@ fn split_episode(
         0,
     )
     .expect("camera");
-    let mut ctl =
-        controller::Controller::new(&controller::ControllerConfig::paper_open_loop()).unwrap();
     let mut camera_s = 0.0;
-    let mut sum = 0.0;
-    for _ in 0..(seconds / CONTROL_DT).round() as usize {
-        if sensor.is_due(plant.time()) {
-            // Wall time for these short intervals: the schedstat CPU clock only advances at
-            // scheduler ticks (4 ms), far coarser than a frame.
-            let c0 = Instant::now();
-            let pose = plant.trunk_pose();
-            if let Ok(v) = sensor.sample(plant.time(), &pose) {
-                sum += v[0];
-            }
-            camera_s += c0.elapsed().as_secs_f64();
+    drive(&mut plant, seconds, |plant| {
+        if !sensor.is_due(plant.time()) {
+            return 0.0;
         }
-        let obs = plant.observe();
-        sum += obs.gyro[0];
-        plant.set_targets(ctl.targets().into());
-        ctl.step(CONTROL_DT, &[], false).expect("CPG step");
-        plant.advance(CONTROL_DT);
-        if *plant.status() != Status::Running {
-            break;
-        }
-    }
-    std::hint::black_box(sum);
+        // Wall time for these short intervals: the schedstat CPU clock only advances at
+        // scheduler ticks (4 ms), far coarser than a frame.
+        let c0 = Instant::now();
+        let pose = plant.trunk_pose();
+        let v = sensor.sample(plant.time(), &pose).map_or(0.0, |v| v[0]);
+        camera_s += c0.elapsed().as_secs_f64();
+        v
+    });
     let total = cpu_seconds(wall0) - t0;
     (total - camera_s, camera_s, plant.time())
 }
@@ -89,23 +96,9 @@ fn episode(
 ) -> (f64, f64, u64) {
     let t0 = cpu_seconds(wall0);
     let mut plant = Plant::new(spec, world, pc).expect("plant");
-    let mut ctl =
-        controller::Controller::new(&controller::ControllerConfig::paper_open_loop()).unwrap();
-    let mut sum = 0.0;
-    for _ in 0..(seconds / CONTROL_DT).round() as usize {
-        let obs = plant.observe();
-        sum += obs.gyro[0];
-        if let Some(f) = plant.flow() {
-            sum += f[0];
-        }
-        plant.set_targets(ctl.targets().into());
-        ctl.step(CONTROL_DT, &[], false).expect("CPG step");
-        plant.advance(CONTROL_DT);
-        if *plant.status() != Status::Running {
-            break;
-        }
-    }
-    std::hint::black_box(sum);
+    drive(&mut plant, seconds, |plant| {
+        plant.flow().map_or(0.0, |f| f[0])
+    });
     let frames = plant.camera().map_or(0, |c| c.frames());
     (cpu_seconds(wall0) - t0, plant.time(), frames)
 }
@@ -113,14 +106,8 @@ fn episode(
 fn main() -> Result<(), String> {
     let wall0 = Instant::now();
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let seconds: f64 = arg(&args, "--seconds")
-        .map(|s| s.parse().map_err(|e| format!("--seconds: {e}")))
-        .transpose()?
-        .unwrap_or(10.0);
-    let repeats: usize = arg(&args, "--repeats")
-        .map(|s| s.parse().map_err(|e| format!("--repeats: {e}")))
-        .transpose()?
-        .unwrap_or(5);
+    let seconds: f64 = parsed(&args, "--seconds", 10.0)?;
+    let repeats: usize = parsed(&args, "--repeats", 5)?;
     let cam: CameraSpec = match arg(&args, "--spec") {
         Some(j) => serde_json::from_str(&j).map_err(|e| format!("--spec: {e}"))?,
         None => CameraSpec::default(),
