@@ -1,10 +1,12 @@
 //! The trunk camera as a plant sensor: frames at the camera period, values held in between,
 //! flow that follows the walk, seeds, and a camera below the terrain ending the episode.
+
+mod common;
+
+use common::*;
 use physics_ode::{
     CameraSpec, FallReason, Plant, PlantConfig, PlantError, RobotSpec, Status, TerrainSpec,
 };
-
-const CONTROL_DT: f64 = 0.006;
 
 fn camera_config(seed: u64) -> PlantConfig {
     PlantConfig {
@@ -31,12 +33,7 @@ fn walk(p: &mut Plant, seconds: f64) -> Vec<(f64, u64, Vec<f64>)> {
 
 #[test]
 fn no_camera_no_flow() {
-    let p = Plant::new(
-        &RobotSpec::default(),
-        &TerrainSpec::Flat,
-        &PlantConfig::default(),
-    )
-    .unwrap();
+    let p = plant_on(&TerrainSpec::Flat);
     assert!(p.flow().is_none() && p.camera().is_none());
 }
 

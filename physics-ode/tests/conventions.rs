@@ -1,6 +1,10 @@
 //! The plant maps the controller's joint conventions exactly.
+
+mod common;
+
+use common::*;
 use physics_ode::geometry::Vector;
-use physics_ode::{Plant, PlantConfig, RobotSpec, TerrainSpec};
+use physics_ode::{Plant, TerrainSpec};
 
 fn feet_in_trunk(p: &Plant) -> [Vector; 4] {
     let trunk = p.trunk_pose();
@@ -8,13 +12,29 @@ fn feet_in_trunk(p: &Plant) -> [Vector; 4] {
         .map(|f| trunk.inverse_transform_point(&f).coords)
 }
 
+// Feet in the order of `Plant::foot_positions`, and the trunk frame's axes.
+const LF: usize = 0;
+const RF: usize = 1;
+const RH: usize = 3;
+const X: usize = 0;
+const Y: usize = 1;
+const Z: usize = 2;
+
+/// Asserts that foot `foot` moved along trunk axis `axis` by more than `shift` (m) in the
+/// direction of its sign.
+fn assert_moved(before: &[Vector; 4], after: &[Vector; 4], foot: usize, axis: usize, shift: f64) {
+    let (b, a) = (before[foot][axis], after[foot][axis]);
+    let moved = if shift > 0.0 {
+        a > b + shift
+    } else {
+        a < b + shift
+    };
+    let name = ["LF", "RF", "LH", "RH"][foot];
+    assert!(moved, "{name} foot {} {b} -> {a}", ["x", "y", "z"][axis]);
+}
+
 fn run_with(targets: [f64; 12], secs: f64) -> (Plant, [Vector; 4]) {
-    let mut p = Plant::new(
-        &RobotSpec::default(),
-        &TerrainSpec::Flat,
-        &PlantConfig::default(),
-    )
-    .unwrap();
+    let mut p = plant_on(&TerrainSpec::Flat);
     p.advance(0.3);
     let before = feet_in_trunk(&p);
     p.set_targets(targets.into());
@@ -29,18 +49,8 @@ fn positive_hip_moves_the_foot_forward() {
     t[9] = -0.3; // RH hip
     let (mut p, before) = run_with(t, 0.4);
     let after = feet_in_trunk(&p);
-    assert!(
-        after[0][0] > before[0][0] + 0.03,
-        "LF foot x {} -> {}",
-        before[0][0],
-        after[0][0]
-    );
-    assert!(
-        after[3][0] < before[3][0] - 0.03,
-        "RH foot x {} -> {}",
-        before[3][0],
-        after[3][0]
-    );
+    assert_moved(&before, &after, LF, X, 0.03);
+    assert_moved(&before, &after, RH, X, -0.03);
     let q = p.observe().joints;
     assert!(
         (q[0] - 0.3).abs() < 0.05 && (q[9] + 0.3).abs() < 0.05,
@@ -54,12 +64,7 @@ fn knee_command_flexes_and_lifts_the_foot() {
     t[1] = 0.8; // LF knee
     let (mut p, before) = run_with(t, 0.4);
     let after = feet_in_trunk(&p);
-    assert!(
-        after[0][2] > before[0][2] + 0.03,
-        "LF foot z {} -> {}",
-        before[0][2],
-        after[0][2]
-    );
+    assert_moved(&before, &after, LF, Z, 0.03);
     let q = p.observe().joints;
     assert!((q[1] - 0.8).abs() < 0.05, "measured knee u {}", q[1]);
 }
@@ -71,18 +76,8 @@ fn positive_abduction_is_outward_on_both_sides() {
     t[5] = 0.2; // RF abduction
     let (mut p, before) = run_with(t, 0.4);
     let after = feet_in_trunk(&p);
-    assert!(
-        after[0][1] > before[0][1] + 0.02,
-        "LF foot y {} -> {}",
-        before[0][1],
-        after[0][1]
-    );
-    assert!(
-        after[1][1] < before[1][1] - 0.02,
-        "RF foot y {} -> {}",
-        before[1][1],
-        after[1][1]
-    );
+    assert_moved(&before, &after, LF, Y, 0.02);
+    assert_moved(&before, &after, RF, Y, -0.02);
     let q = p.observe().joints;
     assert!(
         (q[2] - 0.2).abs() < 0.05 && (q[5] - 0.2).abs() < 0.05,

@@ -1,4 +1,8 @@
 //! The trunk held on a prescribed trajectory (`Plant::hold_trunk`): the in-air probe's plant.
+
+mod common;
+
+use common::*;
 use physics_ode::geometry::{Point, Vector};
 use physics_ode::{
     FallReason, HeldPose, Plant, PlantConfig, RobotSpec, Status, TerrainSpec, TrunkHold,
@@ -93,12 +97,7 @@ fn held_trunk_pitching_at_a_constant_rate_reads_that_rate_on_the_gyro() {
 
 #[test]
 fn holding_carries_the_legs_and_a_bad_pose_ends_the_episode() {
-    let mut p = Plant::new(
-        &RobotSpec::default(),
-        &TerrainSpec::Flat,
-        &PlantConfig::default(),
-    )
-    .unwrap();
+    let mut p = plant_on(&TerrainSpec::Flat);
     let o = p.observe();
     let feet = p.foot_positions();
     let up = o.position + Vector::new(0.0, 0.0, 0.4);

@@ -1,28 +1,13 @@
 //! The paper's open-loop gait (controller crate, feedback off) walks this model.
-use physics_ode::{
-    run_episode, Joints, Observation, Plant, PlantConfig, RobotSpec, Status, TerrainSpec,
-};
 
-const CONTROL_DT: f64 = 0.006;
+mod common;
 
-fn open_loop() -> impl FnMut(&Observation) -> Joints {
-    let mut ctl =
-        controller::Controller::new(&controller::ControllerConfig::paper_open_loop()).unwrap();
-    move |_| {
-        let t = ctl.targets();
-        ctl.step(CONTROL_DT, &[], false).unwrap();
-        t.into()
-    }
-}
+use common::*;
+use physics_ode::{run_episode, Status, TerrainSpec};
 
 #[test]
 fn open_loop_cpg_walks_30_s_on_flat_ground() {
-    let mut p = Plant::new(
-        &RobotSpec::default(),
-        &TerrainSpec::Flat,
-        &PlantConfig::default(),
-    )
-    .unwrap();
+    let mut p = plant_on(&TerrainSpec::Flat);
     let s = run_episode(&mut p, 30.0, CONTROL_DT, open_loop(), |_| {});
     assert_eq!(s.status, Status::Running, "{s:?}");
     assert!(s.duration > 29.9);
@@ -45,12 +30,7 @@ fn open_loop_cpg_walks_30_s_on_flat_ground() {
 
 #[test]
 fn open_loop_cpg_crosses_a_gentle_slope_to_the_finish_line() {
-    let mut p = Plant::new(
-        &RobotSpec::default(),
-        &TerrainSpec::slope_training(0.2),
-        &PlantConfig::default(),
-    )
-    .unwrap();
+    let mut p = plant_on(&TerrainSpec::slope_training(0.2));
     let s = run_episode(&mut p, 30.0, CONTROL_DT, open_loop(), |_| {});
     assert_eq!(s.status, Status::Finished, "{s:?}");
     assert!(s.distance >= 3.9);
@@ -58,12 +38,7 @@ fn open_loop_cpg_crosses_a_gentle_slope_to_the_finish_line() {
 
 #[test]
 fn trajectory_csv_has_a_row_per_control_step() {
-    let mut p = Plant::new(
-        &RobotSpec::default(),
-        &TerrainSpec::heightmap(0.04, 2),
-        &PlantConfig::default(),
-    )
-    .unwrap();
+    let mut p = plant_on(&TerrainSpec::heightmap(0.04, 2));
     let mut w = physics_ode::TrajectoryWriter::new(Vec::new()).unwrap();
     run_episode(&mut p, 0.6, CONTROL_DT, open_loop(), |o| {
         w.write(o).unwrap()
