@@ -437,9 +437,21 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
+    use std::ops::Range;
 
     fn unit(x: f64, y: f64, z: f64) -> Vector {
         Vector::new(x, y, z).normalize()
+    }
+
+    /// A point drawn uniformly from the box of the three coordinate ranges (x, y, z, drawn
+    /// in that order).
+    fn random_point(rng: &mut ChaCha8Rng, [x, y, z]: [Range<f64>; 3]) -> Point {
+        Point::new(rng.gen_range(x), rng.gen_range(y), rng.gen_range(z))
+    }
+
+    /// The direction of a vector drawn as [`random_point`] draws a point.
+    fn random_unit(rng: &mut ChaCha8Rng, [x, y, z]: [Range<f64>; 3]) -> Vector {
+        unit(rng.gen_range(x), rng.gen_range(y), rng.gen_range(z))
     }
 
     #[test]
@@ -475,19 +487,11 @@ mod tests {
         let p = Profile::new(vec![(0.5, 0.0), (1.0, -0.2), (1.5, -0.1), (2.5, -0.3)]).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         for k in 0..5000 {
-            let o = Point::new(
-                rng.gen_range(-0.5..3.5),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(0.0..0.4),
-            );
+            let o = random_point(&mut rng, [-0.5..3.5, -1.0..1.0, 0.0..0.4]);
             let d = if k % 10 == 0 {
                 Vector::new(0.0, 0.3, -1.0) // no x component
             } else {
-                unit(
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..1.0),
-                    rng.gen_range(-1.0..-0.05),
-                )
+                random_unit(&mut rng, [-1.0..1.0, -1.0..1.0, -1.0..-0.05])
             };
             let hit = p.raycast(o, d, 100.0).expect("downward rays hit");
             assert!(
@@ -515,16 +519,8 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
         let mut n_grid = 0;
         for _ in 0..20_000 {
-            let o = Point::new(
-                rng.gen_range(-1.0..7.5),
-                rng.gen_range(-1.5..1.5),
-                rng.gen_range(0.07..0.4),
-            );
-            let d = unit(
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..1.0),
-                rng.gen_range(-1.0..-0.05),
-            );
+            let o = random_point(&mut rng, [-1.0..7.5, -1.5..1.5, 0.07..0.4]);
+            let d = random_unit(&mut rng, [-1.0..1.0, -1.0..1.0, -1.0..-0.05]);
             let hit = g.raycast(o, d, 50.0).expect("a downward ray hits");
             let ground = g.height_at(hit.point.x, hit.point.y);
             let on_wall = hit.normal.z == 0.0;
@@ -574,16 +570,8 @@ mod tests {
         let mut compared = 0;
         for _ in 0..300 {
             // Rays from a camera-like height that land well inside the grid.
-            let o = Point::new(
-                rng.gen_range(0.0..5.5),
-                rng.gen_range(-0.7..0.7),
-                rng.gen_range(0.07..0.3),
-            );
-            let d = unit(
-                rng.gen_range(0.2..1.0),
-                rng.gen_range(-0.3..0.3),
-                rng.gen_range(-1.0..-0.1),
-            );
+            let o = random_point(&mut rng, [0.0..5.5, -0.7..0.7, 0.07..0.3]);
+            let d = random_unit(&mut rng, [0.2..1.0, -0.3..0.3, -1.0..-0.1]);
             let mut best = f64::INFINITY;
             for iy in 0..g.ny() - 1 {
                 for ix in 0..g.nx() - 1 {
