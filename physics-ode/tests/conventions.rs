@@ -33,6 +33,17 @@ fn assert_moved(before: &[Vector; 4], after: &[Vector; 4], foot: usize, axis: us
     assert!(moved, "{name} foot {} {b} -> {a}", ["x", "y", "z"][axis]);
 }
 
+/// Asserts that every joint given a non-zero target has reached it within 0.05 rad.
+fn assert_commands_reached(p: &mut Plant, targets: &[f64; 12]) {
+    let q = p.observe().joints;
+    for (i, &target) in targets.iter().enumerate().filter(|(_, &t)| t != 0.0) {
+        assert!(
+            (q[i] - target).abs() < 0.05,
+            "joint {i}: target {target}, measured {q:?}"
+        );
+    }
+}
+
 fn run_with(targets: [f64; 12], secs: f64) -> (Plant, [Vector; 4]) {
     let mut p = plant_on(&TerrainSpec::Flat);
     p.advance(0.3);
@@ -51,11 +62,7 @@ fn positive_hip_moves_the_foot_forward() {
     let after = feet_in_trunk(&p);
     assert_moved(&before, &after, LF, X, 0.03);
     assert_moved(&before, &after, RH, X, -0.03);
-    let q = p.observe().joints;
-    assert!(
-        (q[0] - 0.3).abs() < 0.05 && (q[9] + 0.3).abs() < 0.05,
-        "measured {q:?}"
-    );
+    assert_commands_reached(&mut p, &t);
 }
 
 #[test]
@@ -65,8 +72,7 @@ fn knee_command_flexes_and_lifts_the_foot() {
     let (mut p, before) = run_with(t, 0.4);
     let after = feet_in_trunk(&p);
     assert_moved(&before, &after, LF, Z, 0.03);
-    let q = p.observe().joints;
-    assert!((q[1] - 0.8).abs() < 0.05, "measured knee u {}", q[1]);
+    assert_commands_reached(&mut p, &t);
 }
 
 #[test]
@@ -78,9 +84,5 @@ fn positive_abduction_is_outward_on_both_sides() {
     let after = feet_in_trunk(&p);
     assert_moved(&before, &after, LF, Y, 0.02);
     assert_moved(&before, &after, RF, Y, -0.02);
-    let q = p.observe().joints;
-    assert!(
-        (q[2] - 0.2).abs() < 0.05 && (q[5] - 0.2).abs() < 0.05,
-        "measured {q:?}"
-    );
+    assert_commands_reached(&mut p, &t);
 }
