@@ -2,6 +2,10 @@
 //! `Plant::body_poses`) are the simulated robot's: they join at the joints, the feet are the
 //! collision spheres, and reading them changes nothing.
 
+mod common;
+
+use common::*;
+
 use physics_ode::geometry::{Point, Vector};
 use physics_ode::{BodyPart, Joints, Plant, PlantConfig, Primitive, RobotSpec, TerrainSpec};
 
@@ -11,7 +15,7 @@ fn trotting(secs: f64, yaw: f64) -> Plant {
         start_yaw: yaw,
         ..PlantConfig::default()
     };
-    let mut p = Plant::new(&RobotSpec::default(), &TerrainSpec::Flat, &cfg).unwrap();
+    let mut p = plant(&TerrainSpec::Flat, &cfg);
     let steps = (secs / 0.006).round() as usize;
     for k in 0..steps {
         let phase = 2.0 * std::f64::consts::PI * 2.0 * k as f64 * 0.006;

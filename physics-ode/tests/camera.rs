@@ -39,12 +39,7 @@ fn no_camera_no_flow() {
 
 #[test]
 fn walking_forward_gives_held_flow_that_expands_downward() {
-    let mut p = Plant::new(
-        &RobotSpec::default(),
-        &TerrainSpec::heightmap(0.04, 3),
-        &camera_config(1),
-    )
-    .unwrap();
+    let mut p = plant(&TerrainSpec::heightmap(0.04, 3), &camera_config(1));
     assert_eq!(p.camera().unwrap().frames(), 1, "frame 0 at t = 0");
     assert!(p.flow().unwrap().iter().all(|&v| v == 0.0));
     let trace = walk(&mut p, 4.0);
@@ -85,12 +80,7 @@ fn walking_forward_gives_held_flow_that_expands_downward() {
 #[test]
 fn same_seed_same_flow_other_seed_other_texture() {
     let run = |seed| {
-        let mut p = Plant::new(
-            &RobotSpec::default(),
-            &TerrainSpec::Flat,
-            &camera_config(seed),
-        )
-        .unwrap();
+        let mut p = plant(&TerrainSpec::Flat, &camera_config(seed));
         walk(&mut p, 0.5)
     };
     let (a, b, c) = (run(4), run(4), run(5));
@@ -109,7 +99,7 @@ fn camera_below_the_terrain_ends_the_episode_as_fallen() {
         }),
         ..PlantConfig::default()
     };
-    let mut p = Plant::new(&RobotSpec::default(), &TerrainSpec::Flat, &cfg).unwrap();
+    let mut p = plant(&TerrainSpec::Flat, &cfg);
     match p.status().clone() {
         Status::Fallen(FallReason::CameraBelowTerrain { camera_z, ground_z }) => {
             assert!(camera_z < ground_z + 1e-12, "{camera_z} vs {ground_z}");
@@ -132,7 +122,7 @@ fn camera_below_the_terrain_ends_the_episode_as_fallen() {
         start_height: 0.05,
         ..PlantConfig::default()
     };
-    let mut p = Plant::new(&RobotSpec::default(), &TerrainSpec::Flat, &cfg).unwrap();
+    let mut p = plant(&TerrainSpec::Flat, &cfg);
     assert_eq!(
         *p.status(),
         Status::Running,

@@ -4,9 +4,7 @@ mod common;
 
 use common::*;
 use physics_ode::geometry::{Point, Vector};
-use physics_ode::{
-    FallReason, HeldPose, Plant, PlantConfig, RobotSpec, Status, TerrainSpec, TrunkHold,
-};
+use physics_ode::{FallReason, HeldPose, Plant, PlantConfig, Status, TerrainSpec, TrunkHold};
 
 /// A plant whose feet hang 0.5 m above flat ground.
 fn in_air() -> Plant {
@@ -14,7 +12,7 @@ fn in_air() -> Plant {
         start_height: 0.5,
         ..PlantConfig::default()
     };
-    Plant::new(&RobotSpec::default(), &TerrainSpec::Flat, &cfg).unwrap()
+    plant(&TerrainSpec::Flat, &cfg)
 }
 
 /// Trotting-like joint targets at time t, so that the legs swing while the trunk is held.

@@ -1,13 +1,13 @@
 //! Physical behaviour of the plant: free fall, weight through the contacts, fall detection,
 //! determinism (fresh plants, parallel threads).
+
+mod common;
+
+use common::*;
 use physics_ode::geometry::Vector;
 use physics_ode::{
     plant::GRAVITY, FallReason, Joints, Plant, PlantConfig, RobotSpec, Status, TerrainSpec,
 };
-
-fn plant(terrain: &TerrainSpec, cfg: &PlantConfig) -> Plant {
-    Plant::new(&RobotSpec::default(), terrain, cfg).unwrap()
-}
 
 #[test]
 fn free_fall_follows_g_t2_over_2() {

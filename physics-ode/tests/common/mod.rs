@@ -6,9 +6,14 @@ use physics_ode::{Joints, Observation, Plant, PlantConfig, RobotSpec, TerrainSpe
 /// Control step of the orchestrator (s): 167 Hz as in the paper.
 pub const CONTROL_DT: f64 = 0.006;
 
+/// The default robot on `terrain` with the plant configuration `cfg`.
+pub fn plant(terrain: &TerrainSpec, cfg: &PlantConfig) -> Plant {
+    Plant::new(&RobotSpec::default(), terrain, cfg).unwrap()
+}
+
 /// The default robot with the default plant configuration on `terrain`.
 pub fn plant_on(terrain: &TerrainSpec) -> Plant {
-    Plant::new(&RobotSpec::default(), terrain, &PlantConfig::default()).unwrap()
+    plant(terrain, &PlantConfig::default())
 }
 
 /// The paper's open-loop CPG (controller crate, feedback off) as an episode policy at the
