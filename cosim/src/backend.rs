@@ -9,8 +9,8 @@ use physics_ode::{Observation, Plant, PlantConfig, RobotSpec};
 use serde::{Deserialize, Serialize};
 
 use crate::controller::{CosimController, NativeController};
-use crate::error::CosimError;
 use crate::episode::{Episode, StepResult};
+use crate::error::CosimError;
 use crate::fmu::{ControllerFmu, FmuError};
 use crate::plant::{self, camera_for};
 use crate::plant_fmu;

@@ -83,9 +83,9 @@ pub mod spec;
 pub mod world;
 
 pub use backend::{ControllerKind, CosimBackend, CosimRunner, DEFAULT_FMU_PATH};
-pub use error::CosimError;
 pub use controller::{CosimController, NativeController, StepFailure};
 pub use episode::{CosimPlant, Episode, StepResult};
+pub use error::CosimError;
 pub use plant::{camera_for, terrain_for};
 pub use recorder::EpisodeRecorder;
 pub use settings::{EpisodeSettings, NetworkSettings, Sensor};

@@ -2,7 +2,7 @@
 //! scale: every step runs, the report's numbers are those of the run directories and result
 //! files, and a resumed campaign redoes nothing.
 
-mod support;
+use crate::support;
 
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;

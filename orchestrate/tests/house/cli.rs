@@ -2,7 +2,7 @@
 
 use std::process::Command;
 
-mod support;
+use crate::support;
 
 use support::orchestrate;
 

@@ -6,7 +6,7 @@
 //! These tests need `chromium` on the PATH (`make system-deps` installs it, as for CI): without
 //! it they fail, naming the package.
 
-mod support;
+use crate::support;
 
 use std::path::Path;
 

@@ -1,7 +1,7 @@
 //! The co-simulation master with the real plant: FMU against native controller, determinism
 //! across workers and resume, falls, broken controllers, and FMUs that must be refused.
 
-mod support;
+use crate::support;
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};

@@ -1,7 +1,7 @@
 //! Training runs end to end on a fake simulation: the run directory, determinism across
 //! workers, stop and resume, errors.
 
-mod support;
+use crate::support;
 
 use experiments::Pool;
 use std::path::Path;
@@ -99,7 +99,10 @@ fn a_run_fills_its_directory() {
     let svg = read(&dir, RunDir::PLOT);
     assert!(svg.starts_with("<svg"));
     for series in ["max", "mean", "min", "best so far"] {
-        assert!(svg.lines().any(|l| l.trim() == series), "fitness.svg lacks `{series}`");
+        assert!(
+            svg.lines().any(|l| l.trim() == series),
+            "fitness.svg lacks `{series}`"
+        );
     }
     let summary = read(&dir, RunDir::SUMMARY);
     assert!(
