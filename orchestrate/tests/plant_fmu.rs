@@ -5,7 +5,7 @@
 //! whose trimesh collider keeps a process-wide cache, and each copy serialises only its own
 //! plants' use of it (a process runs one kind of plant, in-process or FMU, not both at once).
 
-use crate::support;
+mod support;
 
 use cosim::CosimBackend;
 use cosim::World;
