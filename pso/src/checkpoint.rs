@@ -152,13 +152,7 @@ impl Checkpoint {
             source,
         };
         let json = serde_json::to_vec(self).map_err(|e| write_err(std::io::Error::other(e)))?;
-        let tmp = temp_path(path);
-        let mut file = fs::File::create(&tmp).map_err(write_err)?;
-        file.write_all(&json).map_err(write_err)?;
-        file.sync_all().map_err(write_err)?;
-        drop(file);
-        fs::rename(&tmp, path).map_err(write_err)?;
-        Ok(())
+        write_atomically(path, &json)
     }
 
     /// Reads and checks a checkpoint (format, version, shape of the state); a problem names the
@@ -215,6 +209,22 @@ impl Checkpoint {
             }),
         }
     }
+}
+
+/// Writes `bytes` to `path` atomically: to `<path>.tmp` in the same directory, flushed to disk,
+/// then renamed over `path` (both checkpoint kinds write this way).
+pub(crate) fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PsoError> {
+    let write_err = |source| PsoError::CheckpointWrite {
+        path: path.to_path_buf(),
+        source,
+    };
+    let tmp = temp_path(path);
+    let mut file = fs::File::create(&tmp).map_err(write_err)?;
+    file.write_all(bytes).map_err(write_err)?;
+    file.sync_all().map_err(write_err)?;
+    drop(file);
+    fs::rename(&tmp, path).map_err(write_err)?;
+    Ok(())
 }
 
 fn temp_path(path: &Path) -> PathBuf {

@@ -3,11 +3,11 @@
 //! keeps writing its own [`crate::Checkpoint`].)
 
 use std::fs;
-use std::io::Write;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use crate::checkpoint::write_atomically;
 use crate::error::PsoError;
 use crate::optimizer::Optimizer;
 
@@ -58,15 +58,7 @@ impl<O: Optimizer> StateCheckpoint<O> {
             optimizer,
         };
         let json = serde_json::to_vec(&out).map_err(|e| write_err(std::io::Error::other(e)))?;
-        let mut tmp = path.as_os_str().to_os_string();
-        tmp.push(".tmp");
-        let tmp = std::path::PathBuf::from(tmp);
-        let mut file = fs::File::create(&tmp).map_err(write_err)?;
-        file.write_all(&json).map_err(write_err)?;
-        file.sync_all().map_err(write_err)?;
-        drop(file);
-        fs::rename(&tmp, path).map_err(write_err)?;
-        Ok(())
+        write_atomically(path, &json)
     }
 
     /// Reads a checkpoint and checks its header, its optimizer kind (`kind`) and the shape of
