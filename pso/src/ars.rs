@@ -258,22 +258,19 @@ impl Optimizer for Ars {
                 self.config.top
             );
         }
-        let mut best = (!self.history.is_empty())
-            .then(|| (std::mem::take(&mut self.best_position), self.best_fitness));
         let fitness: Vec<f64> = plus.iter().chain(minus).copied().collect();
         let positions: Vec<Vec<f64>> = asked.into_iter().flatten().collect();
-        optimizer::update_best(&mut best, &positions, &fitness, self.config.direction);
-        (self.best_position, self.best_fitness) = best.expect("at least one evaluation");
         let aux: Vec<Vec<f64>> = evaluated.into_iter().flat_map(|e| e.aux).collect();
         let evaluations = self.evaluations() + fitness.len() as u64;
-        self.history.push(IterationStats::of(
-            iteration,
+        Ok(optimizer::record_iteration(
+            &mut self.history,
+            (&mut self.best_position, &mut self.best_fitness),
+            self.config.direction,
+            &positions,
             &fitness,
             &aux,
-            self.best_fitness,
             evaluations,
-        ));
-        Ok(self.history.last().expect("just pushed"))
+        ))
     }
 
     fn history(&self) -> &[IterationStats] {

@@ -297,6 +297,32 @@ pub(crate) fn update_best(
     }
 }
 
+/// The end of a tell of ARS and sep-CMA-ES: folds the iteration's evaluations (`fitness[k]` at
+/// `positions[k]`, in order) into the best so far `best` (position, fitness; ignored before the
+/// first iteration), then appends the iteration's record, `evaluations` in all, and returns it.
+pub(crate) fn record_iteration<'h>(
+    history: &'h mut Vec<IterationStats>,
+    best: (&mut Vec<f64>, &mut f64),
+    direction: Direction,
+    positions: &[Vec<f64>],
+    fitness: &[f64],
+    aux: &[Vec<f64>],
+    evaluations: u64,
+) -> &'h IterationStats {
+    let (best_position, best_fitness) = best;
+    let mut running = (!history.is_empty()).then(|| (std::mem::take(best_position), *best_fitness));
+    update_best(&mut running, positions, fitness, direction);
+    (*best_position, *best_fitness) = running.expect("at least one evaluation");
+    history.push(IterationStats::of(
+        history.len(),
+        fitness,
+        aux,
+        *best_fitness,
+        evaluations,
+    ));
+    history.last().expect("just pushed")
+}
+
 /// Checks that every row of `rows` has `dim` finite values.
 pub(crate) fn check_rows<'a>(
     dim: usize,

@@ -378,19 +378,16 @@ impl Optimizer for SepCma {
         if self.sigma * widest > SIGMA_MAX {
             self.sigma = SIGMA_MAX / widest;
         }
-        let mut best = (!self.history.is_empty())
-            .then(|| (std::mem::take(&mut self.best_position), self.best_fitness));
-        optimizer::update_best(&mut best, &candidates, &fitness, self.config.direction);
-        (self.best_position, self.best_fitness) = best.expect("at least one evaluation");
         let evaluations = self.evaluations() + (lambda + reevaluated) as u64;
-        self.history.push(IterationStats::of(
-            iteration,
+        Ok(optimizer::record_iteration(
+            &mut self.history,
+            (&mut self.best_position, &mut self.best_fitness),
+            self.config.direction,
+            &candidates,
             &fitness,
             &aux,
-            self.best_fitness,
             evaluations,
-        ));
-        Ok(self.history.last().expect("just pushed"))
+        ))
     }
 
     fn history(&self) -> &[IterationStats] {
