@@ -1,5 +1,6 @@
 //! The driver: runs any [`Optimizer`] on a [`Problem`] (worker threads) or an [`Executor`],
-//! with checkpoints, a stop flag and observers, exactly as the [`crate::Solver`] runs the PSO.
+//! with checkpoints, a stop flag and observers. The [`crate::Solver`] is a driver of the
+//! [`crate::Pso`] that writes its own [`crate::Checkpoint`] format.
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -31,9 +32,14 @@ pub struct Driver<'o, O> {
     workers: usize,
     problem_tag: String,
     checkpoint: Option<PathBuf>,
+    write_checkpoint: CheckpointWriter<O>,
     stop: Option<Arc<AtomicBool>>,
     observers: Vec<Box<dyn Observer + 'o>>,
 }
+
+/// Writes the checkpoint of `optimizer` on the problem tagged `problem` to `path`.
+pub(crate) type CheckpointWriter<O> =
+    fn(path: &Path, problem: &str, optimizer: &O) -> Result<(), PsoError>;
 
 impl<'o, O: Optimizer> Driver<'o, O> {
     /// Runs `optimizer` until it has done `iterations` iterations, on one worker thread until
@@ -45,9 +51,17 @@ impl<'o, O: Optimizer> Driver<'o, O> {
             workers: 1,
             problem_tag: String::new(),
             checkpoint: None,
+            write_checkpoint: StateCheckpoint::save,
             stop: None,
             observers: Vec::new(),
         }
+    }
+
+    /// Writes checkpoints with `write` instead of as a [`StateCheckpoint`] (the
+    /// [`crate::Solver`]'s own format).
+    pub(crate) fn with_checkpoint_writer(mut self, write: CheckpointWriter<O>) -> Self {
+        self.write_checkpoint = write;
+        self
     }
 
     /// Evaluates on `workers` threads in [`Driver::run`] (at least 1; never changes a result).
@@ -84,6 +98,25 @@ impl<'o, O: Optimizer> Driver<'o, O> {
     /// The optimizer (after a run: its final state).
     pub fn optimizer(&self) -> &O {
         &self.optimizer
+    }
+
+    /// The problem tag ([`Driver::with_problem_tag`]).
+    pub(crate) fn problem_tag(&self) -> &str {
+        &self.problem_tag
+    }
+
+    /// Replaces the optimizer (a fresh one, or one read from a checkpoint).
+    pub(crate) fn set_optimizer(&mut self, optimizer: O) {
+        self.optimizer = optimizer;
+    }
+
+    /// Continues with `optimizer`, restored from `checkpoint`: with no checkpoint path set, new
+    /// checkpoints go back to `checkpoint`.
+    pub(crate) fn continue_from(&mut self, optimizer: O, checkpoint: &Path) {
+        if self.checkpoint.is_none() {
+            self.checkpoint = Some(checkpoint.to_path_buf());
+        }
+        self.optimizer = optimizer;
     }
 
     /// Gives the optimizer back.
@@ -127,9 +160,6 @@ impl<'o, O: Optimizer> Driver<'o, O> {
     fn restore(&mut self, checkpoint: &Path) -> Result<(), PsoError> {
         let saved = StateCheckpoint::<O>::load(checkpoint, self.optimizer.kind())?;
         saved.check_matches(checkpoint, &self.problem_tag, &self.optimizer)?;
-        if self.checkpoint.is_none() {
-            self.checkpoint = Some(checkpoint.to_path_buf());
-        }
         log::info!(
             "resuming {} from {} at iteration {} of {}",
             self.optimizer.kind(),
@@ -137,7 +167,7 @@ impl<'o, O: Optimizer> Driver<'o, O> {
             saved.optimizer.next_iteration(),
             self.iterations
         );
-        self.optimizer = saved.optimizer;
+        self.continue_from(saved.optimizer, checkpoint);
         Ok(())
     }
 
@@ -171,6 +201,7 @@ impl<'o, O: Optimizer> Driver<'o, O> {
                 problem_tag: &self.problem_tag,
                 observers: &mut self.observers,
                 checkpoint: self.checkpoint.as_deref(),
+                write_checkpoint: self.write_checkpoint,
                 stop: self.stop.as_deref(),
                 started: Instant::now(),
             };
@@ -203,6 +234,7 @@ struct Session<'s, 'o, O> {
     problem_tag: &'s str,
     observers: &'s mut Vec<Box<dyn Observer + 'o>>,
     checkpoint: Option<&'s Path>,
+    write_checkpoint: CheckpointWriter<O>,
     stop: Option<&'s AtomicBool>,
     started: Instant,
     start_iteration: usize,
@@ -215,7 +247,7 @@ impl<O: Optimizer> Session<'_, '_, O> {
             let evaluated = self.optimizer.ask().evaluate_on(executor)?;
             let stats = self.optimizer.tell(evaluated)?.clone();
             if let Some(path) = self.checkpoint {
-                StateCheckpoint::save(path, self.problem_tag, &*self.optimizer)?;
+                (self.write_checkpoint)(path, self.problem_tag, &*self.optimizer)?;
             }
             self.notify(&stats)?;
             if self.stop.is_some_and(|f| f.load(Ordering::SeqCst))

@@ -1,6 +1,5 @@
 //! The constriction PSO (noise-resistant or not) as an [`Optimizer`]: [`Pso`]. The
-//! [`crate::Solver`] runs the same ask and tell functions, so both paths give the same run bit
-//! for bit.
+//! [`crate::Solver`] drives this optimizer too, so both paths give the same run bit for bit.
 
 use serde::{Deserialize, Serialize};
 
@@ -126,7 +125,7 @@ impl Optimizer for Pso {
 
 /// Iteration `state.next_iteration`'s positions, and with noise-resistant PSO the personal
 /// bests in the same block (particle indices n..2n, so their episodes have seeds of their own).
-pub(crate) fn ask(config: &PsoConfig, state: &SwarmState) -> Ask {
+fn ask(config: &PsoConfig, state: &SwarmState) -> Ask {
     let mut positions = state.positions.clone();
     if config.reevaluate_bests && state.next_iteration > 0 {
         positions.extend(state.best_positions.iter().cloned());
@@ -140,7 +139,7 @@ pub(crate) fn ask(config: &PsoConfig, state: &SwarmState) -> Ask {
 
 /// Folds the results of [`ask`] into the bests (re-evaluations first), records the iteration
 /// and moves the swarm.
-pub(crate) fn tell<'s>(
+fn tell<'s>(
     config: &PsoConfig,
     space: &SearchSpace,
     state: &'s mut SwarmState,

@@ -1,17 +1,19 @@
-//! The solver: runs a [`Problem`] on a swarm, with checkpoints, a stop flag and observers.
+//! The solver: runs a [`Problem`] on a swarm, with checkpoints, a stop flag and observers: a
+//! [`Driver`] of the [`Pso`] that keeps the solver's own [`Checkpoint`] format (older checkpoints
+//! keep loading).
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
-use std::time::Instant;
 
 use crate::checkpoint::{Checkpoint, RunFingerprint};
 use crate::config::{PsoConfig, SearchSpace};
+use crate::driver::Driver;
 use crate::error::PsoError;
 use crate::executor::Executor;
-use crate::observer::{IterationStats, Observer, Progress, RunStart};
-use crate::particle_swarm;
-use crate::pool::with_threads;
+use crate::observer::{IterationStats, Observer};
+use crate::optimizer::Optimizer;
+use crate::particle_swarm::Pso;
 use crate::problem::Problem;
 use crate::swarm::SwarmState;
 
@@ -55,73 +57,65 @@ pub struct RunResult {
 /// assert!(result.best_fitness < 1e-6);
 /// ```
 pub struct Solver<'o> {
-    config: PsoConfig,
-    space: SearchSpace,
-    problem_tag: String,
-    checkpoint: Option<PathBuf>,
-    stop: Option<Arc<AtomicBool>>,
-    observers: Vec<Box<dyn Observer + 'o>>,
+    driver: Driver<'o, Pso>,
 }
 
 impl<'o> Solver<'o> {
     /// A solver for `config` on `space`; both are validated here.
     pub fn new(config: PsoConfig, space: SearchSpace) -> Result<Self, PsoError> {
-        config.validate()?;
-        Ok(Solver {
-            config,
-            space,
-            problem_tag: String::new(),
-            checkpoint: None,
-            stop: None,
-            observers: Vec::new(),
-        })
+        let (iterations, workers) = (config.iterations, config.workers);
+        let driver = Driver::new(Pso::new(config, space)?, iterations)
+            .with_workers(workers)
+            .with_checkpoint_writer(write_checkpoint);
+        Ok(Solver { driver })
     }
 
     /// Writes a checkpoint to `path` after every iteration.
     pub fn with_checkpoint(mut self, path: impl Into<PathBuf>) -> Self {
-        self.checkpoint = Some(path.into());
+        self.driver = self.driver.with_checkpoint(path);
         self
     }
 
     /// Stops after the iteration during which `flag` becomes true (after its checkpoint).
     pub fn with_stop_flag(mut self, flag: Arc<AtomicBool>) -> Self {
-        self.stop = Some(flag);
+        self.driver = self.driver.with_stop_flag(flag);
         self
     }
 
     /// Adds an observer (pass `&mut obs` to keep ownership).
     pub fn with_observer(mut self, observer: impl Observer + 'o) -> Self {
-        self.observers.push(Box::new(observer));
+        self.driver = self.driver.with_observer(observer);
         self
     }
 
     /// Describes the problem in the checkpoint fingerprint, so that resuming a run with another
     /// problem (another experiment, sensor, world list) is refused.
     pub fn with_problem_tag(mut self, tag: impl Into<String>) -> Self {
-        self.problem_tag = tag.into();
+        self.driver = self.driver.with_problem_tag(tag);
         self
     }
 
     /// The settings.
     pub fn config(&self) -> &PsoConfig {
-        &self.config
+        self.driver.optimizer().config()
     }
 
     /// The fingerprint this solver writes into its checkpoints.
     pub fn fingerprint(&self) -> RunFingerprint {
-        RunFingerprint::new(&self.config, &self.space, &self.problem_tag)
+        let pso = self.driver.optimizer();
+        RunFingerprint::new(pso.config(), pso.space(), self.driver.problem_tag())
     }
 
     /// Runs from a fresh swarm on `config.workers` threads.
     pub fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, PsoError> {
-        let state = SwarmState::initial(&self.config, &self.space);
-        self.on_threads(problem, state)
+        self.restart()?;
+        self.driver.run(problem)
     }
 
     /// Runs from a fresh swarm, every batch evaluated by `executor`.
     pub fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, PsoError> {
-        let state = SwarmState::initial(&self.config, &self.space);
-        self.drive(state, |iterations, state| iterations.run(executor, state))
+        self.restart()?;
+        self.driver.run_on(executor)
     }
 
     /// Continues the run saved in `checkpoint` (which must match this solver's settings; only
@@ -132,8 +126,8 @@ impl<'o> Solver<'o> {
         problem: &P,
         checkpoint: &Path,
     ) -> Result<RunResult, PsoError> {
-        let state = self.restore(checkpoint)?;
-        self.on_threads(problem, state)
+        self.restore(checkpoint)?;
+        self.driver.run(problem)
     }
 
     /// [`Solver::resume`] with every batch evaluated by `executor`.
@@ -142,160 +136,40 @@ impl<'o> Solver<'o> {
         executor: &mut dyn Executor,
         checkpoint: &Path,
     ) -> Result<RunResult, PsoError> {
-        let state = self.restore(checkpoint)?;
-        self.drive(state, |iterations, state| iterations.run(executor, state))
+        self.restore(checkpoint)?;
+        self.driver.run_on(executor)
     }
 
-    /// The state saved in `checkpoint`, checked against this solver's settings.
-    fn restore(&mut self, checkpoint: &Path) -> Result<SwarmState, PsoError> {
+    /// Starts the driver's PSO again from the initial swarm.
+    fn restart(&mut self) -> Result<(), PsoError> {
+        let pso = self.driver.optimizer();
+        let fresh = Pso::new(pso.config().clone(), pso.space().clone())?;
+        self.driver.set_optimizer(fresh);
+        Ok(())
+    }
+
+    /// Continues the driver's PSO from the state saved in `checkpoint`, checked against this
+    /// solver's settings.
+    fn restore(&mut self, checkpoint: &Path) -> Result<(), PsoError> {
         let saved = Checkpoint::load(checkpoint)?;
         saved.check_matches(checkpoint, &self.fingerprint())?;
-        if self.checkpoint.is_none() {
-            self.checkpoint = Some(checkpoint.to_path_buf());
-        }
         log::info!(
             "resuming from {} at iteration {} of {}",
             checkpoint.display(),
             saved.state.next_iteration,
-            self.config.iterations
+            self.config().iterations
         );
-        Ok(saved.state)
-    }
-
-    /// Drives `state` on worker threads (started only when there is something to evaluate).
-    fn on_threads<P: Problem>(
-        &mut self,
-        problem: &P,
-        state: SwarmState,
-    ) -> Result<RunResult, PsoError> {
-        let workers = self.config.workers.min(self.config.particles);
-        self.drive(state, |iterations, state| {
-            with_threads(problem, workers, |threads| iterations.run(threads, state))
-        })
-    }
-
-    /// Tells the observers, runs the iterations left with `iterate` (skipped when none are),
-    /// and tells the observers how it ended.
-    fn drive(
-        &mut self,
-        mut state: SwarmState,
-        iterate: impl FnOnce(&mut Iterations<'_, 'o>, &mut SwarmState) -> Result<RunStatus, PsoError>,
-    ) -> Result<RunResult, PsoError> {
-        let start = RunStart {
-            config: &self.config,
-            space: &self.space,
-            start_iteration: state.next_iteration,
-            history: &state.history,
-        };
-        for o in &mut self.observers {
-            o.on_start(&start).map_err(|source| PsoError::Observer {
-                iteration: None,
-                source,
-            })?;
-        }
-        let mut status = RunStatus::Finished;
-        if state.next_iteration < self.config.iterations {
-            let mut iterations = Iterations {
-                fingerprint: self.fingerprint(),
-                config: &self.config,
-                space: &self.space,
-                observers: &mut self.observers,
-                checkpoint: self.checkpoint.as_deref(),
-                stop: self.stop.as_deref(),
-                started: Instant::now(),
-                start_iteration: state.next_iteration,
-            };
-            status = iterate(&mut iterations, &mut state)?;
-        }
-        let result = RunResult {
-            status,
-            best_position: state.best_position().to_vec(),
-            best_fitness: state.best_fitness(),
-            history: state.history.clone(),
-            evaluations: state.evaluations,
-            state,
-        };
-        for o in &mut self.observers {
-            o.on_finish(&result).map_err(|source| PsoError::Observer {
-                iteration: None,
-                source,
-            })?;
-        }
-        Ok(result)
-    }
-}
-
-/// The iterations of one session of a run, with the solver's settings borrowed.
-struct Iterations<'s, 'o> {
-    config: &'s PsoConfig,
-    space: &'s SearchSpace,
-    fingerprint: RunFingerprint,
-    observers: &'s mut Vec<Box<dyn Observer + 'o>>,
-    checkpoint: Option<&'s Path>,
-    stop: Option<&'s AtomicBool>,
-    started: Instant,
-    start_iteration: usize,
-}
-
-impl Iterations<'_, '_> {
-    /// Iterates until the configured count, or until a stop is requested.
-    fn run(
-        &mut self,
-        executor: &mut dyn Executor,
-        state: &mut SwarmState,
-    ) -> Result<RunStatus, PsoError> {
-        while state.next_iteration < self.config.iterations {
-            let stats = self.iterate(executor, state)?;
-            self.notify(state, &stats)?;
-            if self.stop.is_some_and(|f| f.load(Ordering::SeqCst))
-                && state.next_iteration < self.config.iterations
-            {
-                log::info!(
-                    "stop requested: stopping after iteration {}",
-                    stats.iteration
-                );
-                return Ok(RunStatus::Stopped {
-                    next_iteration: state.next_iteration,
-                });
-            }
-        }
-        Ok(RunStatus::Finished)
-    }
-
-    /// One iteration: evaluate, update the bests, move the swarm, write the checkpoint (the
-    /// [`crate::Pso`] optimizer's ask and tell, on this solver's state).
-    fn iterate(
-        &self,
-        executor: &mut dyn Executor,
-        state: &mut SwarmState,
-    ) -> Result<IterationStats, PsoError> {
-        let evaluated = particle_swarm::ask(self.config, state).evaluate_on(executor)?;
-        let stats = particle_swarm::tell(self.config, self.space, state, evaluated)?.clone();
-        if let Some(path) = self.checkpoint {
-            // Cloning the state to write it keeps the borrow simple; a checkpoint is rare next
-            // to the evaluations it protects.
-            Checkpoint::new(self.fingerprint.clone(), state.clone()).save(path)?;
-        }
-        Ok(stats)
-    }
-
-    /// Shows the iteration to every observer.
-    fn notify(&mut self, state: &SwarmState, stats: &IterationStats) -> Result<(), PsoError> {
-        let progress = Progress {
-            stats,
-            total_iterations: self.config.iterations,
-            start_iteration: self.start_iteration,
-            elapsed: self.started.elapsed(),
-            best_position: state.best_position(),
-            recommendation: state.best_position(),
-        };
-        for o in self.observers.iter_mut() {
-            o.on_iteration(&progress)
-                .map_err(|source| PsoError::Observer {
-                    iteration: Some(stats.iteration),
-                    source,
-                })?;
-        }
+        let pso = self.driver.optimizer();
+        let restored = Pso::from_state(pso.config().clone(), pso.space().clone(), saved.state)?;
+        self.driver.continue_from(restored, checkpoint);
         Ok(())
     }
+}
+
+/// The solver's checkpoint: the swarm with the run's [`RunFingerprint`].
+fn write_checkpoint(path: &Path, problem: &str, pso: &Pso) -> Result<(), PsoError> {
+    let fingerprint = RunFingerprint::new(pso.config(), pso.space(), problem);
+    // Cloning the state to write it keeps the borrow simple; a checkpoint is rare next to the
+    // evaluations it protects.
+    Checkpoint::new(fingerprint, pso.state().clone()).save(path)
 }
