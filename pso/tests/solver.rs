@@ -1,9 +1,12 @@
 //! Behaviour of the solver as a user sees it: convergence, determinism across worker counts,
 //! checkpoint and resume, bounds, errors.
 
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+mod common;
+
+use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, Mutex};
+
+use common::{assert_identical, bits, history_bits, noise, StopAt, TempDir};
 
 use pso::benchmarks::{rastrigin, sphere};
 use pso::{
@@ -11,30 +14,6 @@ use pso::{
     Problem, Progress, PsoConfig, PsoError, RunResult, RunStart, RunStatus, SearchSpace, Solver,
     Topology,
 };
-use rand_chacha::rand_core::RngCore;
-
-/// A fresh directory under the system temp dir, removed on drop.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(name: &str) -> Self {
-        static COUNTER: AtomicUsize = AtomicUsize::new(0);
-        let n = COUNTER.fetch_add(1, Ordering::SeqCst);
-        let dir = std::env::temp_dir().join(format!("pso-test-{}-{name}-{n}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
-    }
-    fn path(&self, file: &str) -> PathBuf {
-        self.0.join(file)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
 
 /// A noisy Rastrigin whose noise comes from the evaluation context, with a worker that keeps
 /// state (its own evaluation count) which must NOT leak into the result, and sleeps a little
@@ -52,8 +31,7 @@ impl Problem for NoisyProblem {
         if (*worker).is_multiple_of(7) {
             std::thread::sleep(std::time::Duration::from_micros(200));
         }
-        let noise = (ctx.rng(0).next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        Ok(rastrigin(x) + 0.1 * noise)
+        Ok(rastrigin(x) + 0.1 * noise(ctx))
     }
 }
 
@@ -63,38 +41,6 @@ fn config(particles: usize, iterations: usize, seed: u64) -> PsoConfig {
         iterations,
         seed,
         ..PsoConfig::default()
-    }
-}
-
-fn bits(values: &[f64]) -> Vec<u64> {
-    values.iter().map(|v| v.to_bits()).collect()
-}
-
-fn history_bits(h: &[IterationStats]) -> Vec<[u64; 5]> {
-    h.iter()
-        .map(|s| {
-            [
-                s.iteration as u64,
-                s.min.to_bits(),
-                s.mean.to_bits(),
-                s.max.to_bits(),
-                s.best_so_far.to_bits(),
-            ]
-        })
-        .collect()
-}
-
-/// Two results are the same run, bit for bit.
-fn assert_identical(a: &RunResult, b: &RunResult) {
-    assert_eq!(history_bits(&a.history), history_bits(&b.history));
-    assert_eq!(bits(&a.best_position), bits(&b.best_position));
-    assert_eq!(a.best_fitness.to_bits(), b.best_fitness.to_bits());
-    assert_eq!(a.evaluations, b.evaluations);
-    for (x, y) in a.state.positions.iter().zip(&b.state.positions) {
-        assert_eq!(bits(x), bits(y));
-    }
-    for (x, y) in a.state.velocities.iter().zip(&b.state.velocities) {
-        assert_eq!(bits(x), bits(y));
     }
 }
 
@@ -166,21 +112,6 @@ fn one_and_three_workers_give_bit_identical_runs() {
         .run(&NoisyProblem)
         .unwrap();
     assert_ne!(history_bits(&one.history), history_bits(&other.history));
-}
-
-/// Raises the stop flag once iteration `at` has been observed.
-struct StopAt {
-    at: usize,
-    flag: Arc<AtomicBool>,
-}
-
-impl Observer for StopAt {
-    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
-        if p.stats.iteration == self.at {
-            self.flag.store(true, Ordering::SeqCst);
-        }
-        Ok(())
-    }
 }
 
 #[test]
@@ -676,7 +607,7 @@ impl Problem for RecordingProblem {
         x: &[f64],
         ctx: EvalContext,
     ) -> Result<(f64, Vec<f64>), Self::Error> {
-        let noise = (ctx.rng(0).next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let noise = noise(ctx);
         let f = sphere(x) + noise;
         self.seen
             .lock()
