@@ -8,7 +8,9 @@ mod common;
 use std::collections::HashMap;
 use std::sync::Mutex;
 
-use common::{assert_identical, bits, check_bounds, check_determinism, noise, Noisy, TempDir};
+use common::{
+    assert_identical, bits, check_bounds, check_determinism, noise, ContextFn, Noisy, TempDir,
+};
 use pso::benchmarks::sphere;
 use pso::{
     Ars, ArsConfig, BoxError, Direction, Driver, EvalContext, FnProblem, IterationStats, Observer,
@@ -168,17 +170,7 @@ fn common_random_numbers_make_the_steps_direction_blind_to_the_pairs_world() {
     // and theta moves in exactly the direction it takes on the bare function (only the
     // length changes, through sigma_R). Were the members evaluated in different contexts,
     // the offsets would swamp the differences.
-    struct Worlds;
-    impl Problem for Worlds {
-        type Worker = ();
-        type Error = std::convert::Infallible;
-        fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-            Ok(())
-        }
-        fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-            Ok(sphere(x) + 1000.0 * noise(ctx))
-        }
-    }
+    let worlds_problem = ContextFn(|x: &[f64], ctx| sphere(x) + 1000.0 * noise(ctx));
     let step = |problem: &dyn Fn(&mut Driver<'_, Ars>) -> RunResult| {
         let mut d = Driver::new(ars(8, 8, 2, 6), 1);
         problem(&mut d);
@@ -188,7 +180,7 @@ fn common_random_numbers_make_the_steps_direction_blind_to_the_pairs_world() {
         t.iter().map(|v| v / norm).collect::<Vec<f64>>()
     };
     let plain = step(&|d| d.run(&FnProblem::new(sphere)).unwrap());
-    let worlds = step(&|d| d.run(&Worlds).unwrap());
+    let worlds = step(&|d| d.run(&worlds_problem).unwrap());
     for (a, b) in plain.iter().zip(&worlds) {
         assert!((a - b).abs() < 1e-9, "{plain:?} vs {worlds:?}");
     }

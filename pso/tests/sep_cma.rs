@@ -4,9 +4,9 @@
 
 mod common;
 
-use common::{check_bounds, check_determinism, noise};
+use common::{check_bounds, check_determinism, noise, ContextFn};
 use pso::benchmarks::{rosenbrock, sphere};
-use pso::{Driver, EvalContext, FnProblem, Problem, SearchSpace, SepCma, SepCmaConfig};
+use pso::{Driver, FnProblem, SearchSpace, SepCma, SepCmaConfig};
 
 fn sep_cma(dim: usize, seed: u64, noise_handling: bool) -> SepCma {
     let config = SepCmaConfig {
@@ -50,21 +50,11 @@ fn uncertainty_handling_raises_sigma_on_noise_only() {
     assert_eq!(r.evaluations, 60 * 12);
     // Pure noise: the ranking is random, the measure turns positive, sigma grows where plain
     // sep-CMA-ES lets it shrink.
-    struct PureNoise;
-    impl Problem for PureNoise {
-        type Worker = ();
-        type Error = std::convert::Infallible;
-        fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-            Ok(())
-        }
-        fn evaluate(&self, _: &mut (), _x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-            Ok(noise(ctx))
-        }
-    }
+    let pure_noise = ContextFn(|_: &[f64], ctx| noise(ctx));
     let mut with = Driver::new(sep_cma(8, 2, true), 40);
-    with.run(&PureNoise).unwrap();
+    with.run(&pure_noise).unwrap();
     let mut without = Driver::new(sep_cma(8, 2, false), 40);
-    without.run(&PureNoise).unwrap();
+    without.run(&pure_noise).unwrap();
     assert!(with.optimizer().noise_measure() > 0.0);
     assert!(
         with.optimizer().sigma() > 2.0 * without.optimizer().sigma(),

@@ -42,6 +42,21 @@ pub fn noise(ctx: EvalContext) -> f64 {
     (ctx.rng(0).next_u64() >> 11) as f64 / (1u64 << 53) as f64
 }
 
+/// A problem from a function of the position and the evaluation context (what
+/// [`pso::FnProblem`] is for a function of the position alone).
+pub struct ContextFn<F>(pub F);
+
+impl<F: Fn(&[f64], EvalContext) -> f64 + Sync> Problem for ContextFn<F> {
+    type Worker = ();
+    type Error = std::convert::Infallible;
+    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
+        Ok((self.0)(x, ctx))
+    }
+}
+
 /// Rastrigin plus noise from the evaluation context, with a stateful worker that sleeps
 /// unevenly (threads interleave differently from run to run) and one auxiliary figure.
 pub struct Noisy;
