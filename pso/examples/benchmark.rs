@@ -10,10 +10,12 @@
 //! `--iterations N`, `--seeds N` (seeds 0..N), `--workers N`, `--ring RADIUS` (ring topology
 //! instead of global best), `--boundary reflect|periodic` (default reflect), `--lower X --upper X` (override the function's usual box).
 
+mod common;
+
 use std::process::ExitCode;
 use std::time::Instant;
 
-use pso::{benchmarks, Boundary, FnProblem, PsoConfig, SearchSpace, Solver, Topology};
+use pso::{Boundary, FnProblem, PsoConfig, SearchSpace, Solver, Topology};
 
 struct Args {
     function: String,
@@ -41,23 +43,17 @@ fn parse() -> Result<Args, String> {
         lower: None,
         upper: None,
     };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
-        fn num<T: std::str::FromStr>(flag: &str, v: String) -> Result<T, String> {
-            v.parse()
-                .map_err(|_| format!("{flag}: `{v}` is not a valid number"))
-        }
-        match flag.as_str() {
-            "--function" => a.function = value()?,
-            "--dim" => a.dim = num(&flag, value()?)?,
-            "--particles" => a.particles = num(&flag, value()?)?,
-            "--iterations" => a.iterations = num(&flag, value()?)?,
-            "--seeds" => a.seeds = num(&flag, value()?)?,
-            "--workers" => a.workers = num(&flag, value()?)?,
-            "--ring" => a.ring = Some(num(&flag, value()?)?),
+    common::each_option(|flag, value| {
+        match flag {
+            "--function" => a.function = value.text()?,
+            "--dim" => a.dim = value.num()?,
+            "--particles" => a.particles = value.num()?,
+            "--iterations" => a.iterations = value.num()?,
+            "--seeds" => a.seeds = value.num()?,
+            "--workers" => a.workers = value.num()?,
+            "--ring" => a.ring = Some(value.num()?),
             "--boundary" => {
-                a.periodic = match value()?.as_str() {
+                a.periodic = match value.text()?.as_str() {
                     "reflect" => false,
                     "periodic" => true,
                     other => {
@@ -67,14 +63,15 @@ fn parse() -> Result<Args, String> {
                     }
                 }
             }
-            "--lower" => a.lower = Some(num(&flag, value()?)?),
-            "--upper" => a.upper = Some(num(&flag, value()?)?),
+            "--lower" => a.lower = Some(value.num()?),
+            "--upper" => a.upper = Some(value.num()?),
             "--help" | "-h" => {
                 return Err("see the doc comment of pso/examples/benchmark.rs".into())
             }
             other => return Err(format!("unknown option `{other}` (try --help)")),
         }
-    }
+        Ok(())
+    })?;
     Ok(a)
 }
 
@@ -86,13 +83,12 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
-    let Some(bench) = benchmarks::by_name(&args.function) else {
-        let names: Vec<_> = benchmarks::ALL.iter().map(|b| b.name).collect();
-        eprintln!(
-            "benchmark: unknown function `{}`; one of {names:?}",
-            args.function
-        );
-        return ExitCode::FAILURE;
+    let bench = match common::benchmark(&args.function) {
+        Ok(b) => b,
+        Err(e) => {
+            eprintln!("benchmark: {e}");
+            return ExitCode::FAILURE;
+        }
     };
     let (lower, upper) = (
         args.lower.unwrap_or(bench.lower),
@@ -127,15 +123,7 @@ fn main() -> ExitCode {
             }
         }
     }
-    let mut sorted = best.clone();
-    sorted.sort_by(f64::total_cmp);
-    let median = if sorted.is_empty() {
-        f64::NAN
-    } else if sorted.len() % 2 == 1 {
-        sorted[sorted.len() / 2]
-    } else {
-        0.5 * (sorted[sorted.len() / 2 - 1] + sorted[sorted.len() / 2])
-    };
+    let median = common::median(&best);
     let out = serde_json::json!({
         "function": bench.name,
         "dim": args.dim,

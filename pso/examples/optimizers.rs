@@ -21,6 +21,8 @@
 //! the PSO (40 particles) fills the box. sep-CMA-ES: sigma 0.2 of the width, its default
 //! population. ARS: 16 directions, the best 8, step 0.02 and noise 0.01 of the width.
 
+mod common;
+
 use std::process::ExitCode;
 
 use pso::benchmarks::{self, Benchmark};
@@ -51,28 +53,23 @@ fn parse() -> Result<Args, String> {
         noise: 0.0,
         json: false,
     };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or(format!("{flag} needs a value"));
-        fn num<T: std::str::FromStr>(flag: &str, v: String) -> Result<T, String> {
-            v.parse()
-                .map_err(|_| format!("{flag}: `{v}` is not a valid number"))
-        }
-        let list = |v: String| v.split(',').map(str::to_string).collect::<Vec<_>>();
-        match flag.as_str() {
-            "--dim" => a.dim = num(&flag, value()?)?,
-            "--budget" => a.budget = num(&flag, value()?)?,
-            "--seeds" => a.seeds = num(&flag, value()?)?,
-            "--functions" => a.functions = list(value()?),
-            "--optimizers" => a.optimizers = list(value()?),
-            "--noise" => a.noise = num(&flag, value()?)?,
+    let list = |v: String| v.split(',').map(str::to_string).collect::<Vec<_>>();
+    common::each_option(|flag, value| {
+        match flag {
+            "--dim" => a.dim = value.num()?,
+            "--budget" => a.budget = value.num()?,
+            "--seeds" => a.seeds = value.num()?,
+            "--functions" => a.functions = list(value.text()?),
+            "--optimizers" => a.optimizers = list(value.text()?),
+            "--noise" => a.noise = value.num()?,
             "--json" => a.json = true,
             "--help" | "-h" => {
                 return Err("see the doc comment of pso/examples/optimizers.rs".into())
             }
             other => return Err(format!("unknown option `{other}` (try --help)")),
         }
-    }
+        Ok(())
+    })?;
     if let Some(o) = a
         .optimizers
         .iter()
@@ -185,16 +182,6 @@ fn run(
     }
 }
 
-fn median(values: &[f64]) -> f64 {
-    let mut v = values.to_vec();
-    v.sort_by(f64::total_cmp);
-    match v.len() {
-        0 => f64::NAN,
-        n if n % 2 == 1 => v[n / 2],
-        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
-    }
-}
-
 fn main() -> ExitCode {
     let args = match parse() {
         Ok(a) => a,
@@ -215,10 +202,12 @@ fn main() -> ExitCode {
         );
     }
     for function in &args.functions {
-        let Some(bench) = benchmarks::by_name(function) else {
-            let names: Vec<_> = benchmarks::ALL.iter().map(|b| b.name).collect();
-            eprintln!("optimizers: unknown function `{function}`; one of {names:?}");
-            return ExitCode::FAILURE;
+        let bench = match common::benchmark(function) {
+            Ok(b) => b,
+            Err(e) => {
+                eprintln!("optimizers: {e}");
+                return ExitCode::FAILURE;
+            }
         };
         for name in &args.optimizers {
             let mut per_seed = Vec::new();
@@ -253,9 +242,9 @@ fn main() -> ExitCode {
                     "{:<11} {:<11} {:>12.4e} {:>12.4e} {:>12.4e}",
                     bench.name,
                     name,
-                    median(&at(0)),
-                    median(&at(1)),
-                    median(&at(2))
+                    common::median(&at(0)),
+                    common::median(&at(1)),
+                    common::median(&at(2))
                 );
             }
         }
