@@ -225,16 +225,7 @@ pub(crate) fn dimension_scale(
             .map(|(lo, hi)| hi - lo)
             .collect()
     });
-    if scale.len() != space.dimension() {
-        return Err(PsoError::InvalidConfig {
-            field: "scale",
-            reason: format!(
-                "has {} values for {} dimensions",
-                scale.len(),
-                space.dimension()
-            ),
-        });
-    }
+    check_length(space, "scale", &scale)?;
     if let Some(d) = scale.iter().position(|s| !s.is_finite() || *s < 0.0) {
         return Err(PsoError::InvalidConfig {
             field: "scale",
@@ -249,16 +240,7 @@ pub(crate) fn dimension_scale(
 
 /// Checks a start point: one finite value per dimension, inside the bounds.
 pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), PsoError> {
-    if start.len() != space.dimension() {
-        return Err(PsoError::InvalidConfig {
-            field: "start",
-            reason: format!(
-                "has {} values for {} dimensions",
-                start.len(),
-                space.dimension()
-            ),
-        });
-    }
+    check_length(space, "start", start)?;
     for (d, &x) in start.iter().enumerate() {
         let (lo, hi) = (space.lower()[d], space.upper()[d]);
         if !(lo..=hi).contains(&x) {
@@ -267,6 +249,21 @@ pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), PsoE
                 reason: format!("dimension {d}: {x} is not inside the bounds [{lo}, {hi}]"),
             });
         }
+    }
+    Ok(())
+}
+
+/// Checks that the setting `field` has one value per dimension of `space`.
+fn check_length(space: &SearchSpace, field: &'static str, values: &[f64]) -> Result<(), PsoError> {
+    if values.len() != space.dimension() {
+        return Err(PsoError::InvalidConfig {
+            field,
+            reason: format!(
+                "has {} values for {} dimensions",
+                values.len(),
+                space.dimension()
+            ),
+        });
     }
     Ok(())
 }
