@@ -52,10 +52,11 @@ FUNCTIONS = {"sphere": sphere, "rastrigin": rastrigin, "rosenbrock": rosenbrock}
 BOUNDARIES = {"reflect": "reflective", "periodic": "periodic"}
 
 
-@pytest.fixture(scope="module")
-def benchmark_binary():
+def release_example(name):
+    """Builds the `pso` crate's example `name` (release) and returns its binary, in the target
+    directory cargo reports. test_sep_cmaes_peer.py builds its example through this too."""
     subprocess.run(
-        ["cargo", "build", "--release", "-q", "-p", "pso", "--example", "benchmark"],
+        ["cargo", "build", "--release", "-q", "-p", "pso", "--example", name],
         cwd=REPO,
         check=True,
     )
@@ -67,9 +68,14 @@ def benchmark_binary():
         text=True,
     )
     target = pathlib.Path(json.loads(meta.stdout)["target_directory"])
-    binary = target / "release" / "examples" / "benchmark"
+    binary = target / "release" / "examples" / name
     assert binary.exists(), binary
     return binary
+
+
+@pytest.fixture(scope="module")
+def benchmark_binary():
+    return release_example("benchmark")
 
 
 def ours(binary, function, boundary):

@@ -25,14 +25,14 @@ wider than the noise-free one's purpose needs because the two re-evaluate differ
 """
 
 import json
-import pathlib
 import subprocess
 
 import cma
 import numpy as np
 import pytest
 
-REPO = pathlib.Path(__file__).resolve().parents[2]
+from test_pso_benchmarks import release_example
+
 DIM, BUDGET, SEEDS = 30, 20_000, 5
 TOLERANCE_RATIO, TOLERANCE_ABS = 10.0, 1e-12
 
@@ -51,22 +51,7 @@ FUNCTIONS = {"sphere": sphere, "rosenbrock": rosenbrock}
 
 @pytest.fixture(scope="module")
 def example_binary():
-    subprocess.run(
-        ["cargo", "build", "--release", "-q", "-p", "pso", "--example", "optimizers"],
-        cwd=REPO,
-        check=True,
-    )
-    meta = subprocess.run(
-        ["cargo", "metadata", "--format-version", "1", "--no-deps"],
-        cwd=REPO,
-        check=True,
-        capture_output=True,
-        text=True,
-    )
-    target = pathlib.Path(json.loads(meta.stdout)["target_directory"])
-    binary = target / "release" / "examples" / "optimizers"
-    assert binary.exists(), binary
-    return binary
+    return release_example("optimizers")
 
 
 def ours(binary, function, noise=0.0):
