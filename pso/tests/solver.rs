@@ -6,7 +6,7 @@ mod common;
 use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, Mutex};
 
-use common::{assert_identical, bits, history_bits, noise, StopAt, TempDir};
+use common::{assert_identical, bits, history_bits, noise, Recording, StopAt, TempDir};
 
 use pso::benchmarks::{rastrigin, sphere};
 use pso::{
@@ -184,35 +184,14 @@ fn resuming_with_more_iterations_extends_the_run_exactly() {
     assert_identical(&long, &extended);
 }
 
-/// Records every evaluated position.
-struct Recording<F> {
-    f: F,
-    seen: Mutex<Vec<Vec<f64>>>,
-}
-
-impl<F: Fn(&[f64]) -> f64 + Sync> Problem for Recording<F> {
-    type Worker = ();
-    type Error = std::convert::Infallible;
-    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-        Ok(())
-    }
-    fn evaluate(&self, _: &mut (), x: &[f64], _: EvalContext) -> Result<f64, Self::Error> {
-        self.seen.lock().unwrap().push(x.to_vec());
-        Ok((self.f)(x))
-    }
-}
-
 #[test]
 fn bounds_keep_every_evaluated_particle_inside() {
-    // The optimum of this function lies far outside the box, so the swarm presses against the
-    // upper bounds all run long; large coefficients make it overshoot often.
+    // The optimum of Recording's function lies far outside the box, so the swarm presses
+    // against the upper bounds all run long; large coefficients make it overshoot often.
     let lower = vec![-1.0, 0.0, 10.0];
     let upper = vec![1.0, 0.5, 10.001];
     for boundary in [Boundary::Reflect, Boundary::Periodic] {
-        let problem = Recording {
-            f: |x: &[f64]| -x.iter().sum::<f64>(),
-            seen: Mutex::new(Vec::new()),
-        };
+        let problem = Recording::default();
         let cfg = PsoConfig {
             boundary,
             chi: 1.0,
