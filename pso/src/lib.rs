@@ -33,8 +33,9 @@
 //! - [`particle_swarm`] — the PSO as an optimizer, [`Pso`];
 //! - [`ars`] — Augmented Random Search, [`Ars`], [`ArsConfig`];
 //! - [`sep_cma`] — sep-CMA-ES with uncertainty handling, [`SepCma`], [`SepCmaConfig`];
-//! - [`solver`] — the PSO's own driver, [`Solver`] (`run`, `resume`, and `run_on`/`resume_on`
-//!   an executor), [`RunResult`], [`RunStatus`];
+//! - [`solver`] — the PSO's first interface, [`Solver`] (`run`, `resume`, and `run_on`/`resume_on`
+//!   an executor): a [`Driver`] of the [`Pso`] that writes [`Checkpoint`]s; [`RunResult`],
+//!   [`RunStatus`];
 //! - [`executor`] — the seam every optimizer hands its batches to: [`Executor`], [`Batch`],
 //!   [`Evaluated`]; worker threads ([`with_threads`], [`Threads`]) are the built-in one;
 //! - [`swarm`] — [`SwarmState`] and the update rules (velocity, reflection, bests);
