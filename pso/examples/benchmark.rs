@@ -76,20 +76,13 @@ fn parse() -> Result<Args, String> {
 }
 
 fn main() -> ExitCode {
-    let args = match parse() {
-        Ok(a) => a,
-        Err(e) => {
-            eprintln!("benchmark: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
-    let bench = match common::benchmark(&args.function) {
-        Ok(b) => b,
-        Err(e) => {
-            eprintln!("benchmark: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
+    common::exit_on_error("benchmark", benchmark)
+}
+
+/// The runs of every seed, printed as one JSON object.
+fn benchmark() -> Result<(), String> {
+    let args = parse()?;
+    let bench = common::benchmark(&args.function)?;
     let (lower, upper) = (
         args.lower.unwrap_or(bench.lower),
         args.upper.unwrap_or(bench.upper),
@@ -114,14 +107,9 @@ fn main() -> ExitCode {
         };
         let run = SearchSpace::uniform(args.dim, lower, upper)
             .and_then(|space| Solver::new(config, space))
-            .and_then(|mut solver| solver.run(&FnProblem::new(bench.f)));
-        match run {
-            Ok(r) => best.push(r.best_fitness),
-            Err(e) => {
-                eprintln!("benchmark: {e}");
-                return ExitCode::FAILURE;
-            }
-        }
+            .and_then(|mut solver| solver.run(&FnProblem::new(bench.f)))
+            .map_err(|e| e.to_string())?;
+        best.push(run.best_fitness);
     }
     let median = common::median(&best);
     let out = serde_json::json!({
@@ -142,5 +130,5 @@ fn main() -> ExitCode {
         "seconds": started.elapsed().as_secs_f64(),
     });
     println!("{out}");
-    ExitCode::SUCCESS
+    Ok(())
 }

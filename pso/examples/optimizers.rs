@@ -183,13 +183,12 @@ fn run(
 }
 
 fn main() -> ExitCode {
-    let args = match parse() {
-        Ok(a) => a,
-        Err(e) => {
-            eprintln!("optimizers: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
+    common::exit_on_error("optimizers", compare)
+}
+
+/// Every optimizer on every function, printed as a table or JSON objects.
+fn compare() -> Result<(), String> {
+    let args = parse()?;
     let budgets = [args.budget / 10, args.budget / 3, args.budget];
     if !args.json {
         println!(
@@ -202,23 +201,13 @@ fn main() -> ExitCode {
         );
     }
     for function in &args.functions {
-        let bench = match common::benchmark(function) {
-            Ok(b) => b,
-            Err(e) => {
-                eprintln!("optimizers: {e}");
-                return ExitCode::FAILURE;
-            }
-        };
+        let bench = common::benchmark(function)?;
         for name in &args.optimizers {
             let mut per_seed = Vec::new();
             for seed in 0..args.seeds {
-                match run(name, bench, &args, seed, &budgets) {
-                    Ok(r) => per_seed.push(r),
-                    Err(e) => {
-                        eprintln!("optimizers: {name} on {function}: {e}");
-                        return ExitCode::FAILURE;
-                    }
-                }
+                let r = run(name, bench, &args, seed, &budgets)
+                    .map_err(|e| format!("{name} on {function}: {e}"))?;
+                per_seed.push(r);
             }
             let at = |i: usize| per_seed.iter().map(|(v, _)| v[i]).collect::<Vec<f64>>();
             if args.json {
@@ -249,5 +238,5 @@ fn main() -> ExitCode {
             }
         }
     }
-    ExitCode::SUCCESS
+    Ok(())
 }

@@ -1,5 +1,6 @@
 //! Shared by the examples: the `--flag value` command line, the benchmark lookup, the median.
 
+use std::process::ExitCode;
 use std::str::FromStr;
 
 use pso::benchmarks::{self, Benchmark};
@@ -49,6 +50,18 @@ pub fn benchmark(name: &str) -> Result<Benchmark, String> {
         let names: Vec<_> = benchmarks::ALL.iter().map(|b| b.name).collect();
         format!("unknown function `{name}`; one of {names:?}")
     })
+}
+
+/// Runs an example's body: an error is printed under the example's name, with a failing exit
+/// status.
+pub fn exit_on_error(name: &str, body: impl FnOnce() -> Result<(), String>) -> ExitCode {
+    match body() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{name}: {e}");
+            ExitCode::FAILURE
+        }
+    }
 }
 
 /// The median (NaN for no values).
