@@ -82,30 +82,6 @@ fn the_pso_driver_resumes_bit_for_bit_too() {
 /// Positions by (iteration, particle) of their evaluation context.
 type PositionsByContext = HashMap<(usize, usize), Vec<Vec<f64>>>;
 
-/// Records, per evaluation context, the positions evaluated with it.
-#[derive(Default)]
-struct ByContext {
-    seen: Mutex<PositionsByContext>,
-}
-
-impl Problem for ByContext {
-    type Worker = ();
-    type Error = std::convert::Infallible;
-    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-        Ok(())
-    }
-    fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-        self.seen
-            .lock()
-            .unwrap()
-            .entry((ctx.iteration, ctx.particle))
-            .or_default()
-            .push(x.to_vec());
-        // A "world" drawn from the context: common to both members of a pair.
-        Ok(sphere(x) + 10.0 * noise(ctx))
-    }
-}
-
 fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
     let config = ArsConfig {
         directions,
@@ -121,10 +97,20 @@ fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
 
 #[test]
 fn ars_evaluates_each_antithetic_pair_in_one_context_and_pairs_in_contexts_of_their_own() {
-    let problem = ByContext::default();
+    // Records, per evaluation context, the positions evaluated with it.
+    let seen = Mutex::new(PositionsByContext::new());
+    let problem = ContextFn(|x: &[f64], ctx: EvalContext| {
+        seen.lock()
+            .unwrap()
+            .entry((ctx.iteration, ctx.particle))
+            .or_default()
+            .push(x.to_vec());
+        // A "world" drawn from the context: common to both members of a pair.
+        sphere(x) + 10.0 * noise(ctx)
+    });
     let mut driver = Driver::new(ars(6, 3, 1, 4), 5).with_workers(2);
     driver.run(&problem).unwrap();
-    let seen = problem.seen.into_inner().unwrap();
+    let seen = seen.into_inner().unwrap();
     // 5 iterations x 6 directions, each context used by exactly two positions.
     assert_eq!(seen.len(), 5 * 6);
     for ((iteration, k), xs) in &seen {
