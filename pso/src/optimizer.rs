@@ -225,16 +225,7 @@ pub(crate) fn dimension_scale(
             .map(|(lo, hi)| hi - lo)
             .collect()
     });
-    if scale.len() != space.dimension() {
-        return Err(PsoError::InvalidConfig {
-            field: "scale",
-            reason: format!(
-                "has {} values for {} dimensions",
-                scale.len(),
-                space.dimension()
-            ),
-        });
-    }
+    check_length(space, "scale", &scale)?;
     if let Some(d) = scale.iter().position(|s| !s.is_finite() || *s < 0.0) {
         return Err(PsoError::InvalidConfig {
             field: "scale",
@@ -249,16 +240,7 @@ pub(crate) fn dimension_scale(
 
 /// Checks a start point: one finite value per dimension, inside the bounds.
 pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), PsoError> {
-    if start.len() != space.dimension() {
-        return Err(PsoError::InvalidConfig {
-            field: "start",
-            reason: format!(
-                "has {} values for {} dimensions",
-                start.len(),
-                space.dimension()
-            ),
-        });
-    }
+    check_length(space, "start", start)?;
     for (d, &x) in start.iter().enumerate() {
         let (lo, hi) = (space.lower()[d], space.upper()[d]);
         if !(lo..=hi).contains(&x) {
@@ -267,6 +249,21 @@ pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), PsoE
                 reason: format!("dimension {d}: {x} is not inside the bounds [{lo}, {hi}]"),
             });
         }
+    }
+    Ok(())
+}
+
+/// Checks that the setting `field` has one value per dimension of `space`.
+fn check_length(space: &SearchSpace, field: &'static str, values: &[f64]) -> Result<(), PsoError> {
+    if values.len() != space.dimension() {
+        return Err(PsoError::InvalidConfig {
+            field,
+            reason: format!(
+                "has {} values for {} dimensions",
+                values.len(),
+                space.dimension()
+            ),
+        });
     }
     Ok(())
 }
@@ -295,6 +292,32 @@ pub(crate) fn update_best(
             *best = Some((x.clone(), f));
         }
     }
+}
+
+/// The end of a tell of ARS and sep-CMA-ES: folds the iteration's evaluations (`fitness[k]` at
+/// `positions[k]`, in order) into the best so far `best` (position, fitness; ignored before the
+/// first iteration), then appends the iteration's record, `evaluations` in all, and returns it.
+pub(crate) fn record_iteration<'h>(
+    history: &'h mut Vec<IterationStats>,
+    best: (&mut Vec<f64>, &mut f64),
+    direction: Direction,
+    positions: &[Vec<f64>],
+    fitness: &[f64],
+    aux: &[Vec<f64>],
+    evaluations: u64,
+) -> &'h IterationStats {
+    let (best_position, best_fitness) = best;
+    let mut running = (!history.is_empty()).then(|| (std::mem::take(best_position), *best_fitness));
+    update_best(&mut running, positions, fitness, direction);
+    (*best_position, *best_fitness) = running.expect("at least one evaluation");
+    history.push(IterationStats::of(
+        history.len(),
+        fitness,
+        aux,
+        *best_fitness,
+        evaluations,
+    ));
+    history.last().expect("just pushed")
 }
 
 /// Checks that every row of `rows` has `dim` finite values.

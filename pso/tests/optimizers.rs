@@ -8,7 +8,9 @@ mod common;
 use std::collections::HashMap;
 use std::sync::Mutex;
 
-use common::{assert_identical, bits, check_bounds, check_determinism, noise, Noisy, TempDir};
+use common::{
+    assert_identical, bits, check_bounds, check_determinism, noise, ContextFn, Noisy, TempDir,
+};
 use pso::benchmarks::sphere;
 use pso::{
     Ars, ArsConfig, BoxError, Direction, Driver, EvalContext, FnProblem, IterationStats, Observer,
@@ -80,30 +82,6 @@ fn the_pso_driver_resumes_bit_for_bit_too() {
 /// Positions by (iteration, particle) of their evaluation context.
 type PositionsByContext = HashMap<(usize, usize), Vec<Vec<f64>>>;
 
-/// Records, per evaluation context, the positions evaluated with it.
-#[derive(Default)]
-struct ByContext {
-    seen: Mutex<PositionsByContext>,
-}
-
-impl Problem for ByContext {
-    type Worker = ();
-    type Error = std::convert::Infallible;
-    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-        Ok(())
-    }
-    fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-        self.seen
-            .lock()
-            .unwrap()
-            .entry((ctx.iteration, ctx.particle))
-            .or_default()
-            .push(x.to_vec());
-        // A "world" drawn from the context: common to both members of a pair.
-        Ok(sphere(x) + 10.0 * noise(ctx))
-    }
-}
-
 fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
     let config = ArsConfig {
         directions,
@@ -119,10 +97,20 @@ fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
 
 #[test]
 fn ars_evaluates_each_antithetic_pair_in_one_context_and_pairs_in_contexts_of_their_own() {
-    let problem = ByContext::default();
+    // Records, per evaluation context, the positions evaluated with it.
+    let seen = Mutex::new(PositionsByContext::new());
+    let problem = ContextFn(|x: &[f64], ctx: EvalContext| {
+        seen.lock()
+            .unwrap()
+            .entry((ctx.iteration, ctx.particle))
+            .or_default()
+            .push(x.to_vec());
+        // A "world" drawn from the context: common to both members of a pair.
+        sphere(x) + 10.0 * noise(ctx)
+    });
     let mut driver = Driver::new(ars(6, 3, 1, 4), 5).with_workers(2);
     driver.run(&problem).unwrap();
-    let seen = problem.seen.into_inner().unwrap();
+    let seen = seen.into_inner().unwrap();
     // 5 iterations x 6 directions, each context used by exactly two positions.
     assert_eq!(seen.len(), 5 * 6);
     for ((iteration, k), xs) in &seen {
@@ -168,17 +156,7 @@ fn common_random_numbers_make_the_steps_direction_blind_to_the_pairs_world() {
     // and theta moves in exactly the direction it takes on the bare function (only the
     // length changes, through sigma_R). Were the members evaluated in different contexts,
     // the offsets would swamp the differences.
-    struct Worlds;
-    impl Problem for Worlds {
-        type Worker = ();
-        type Error = std::convert::Infallible;
-        fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-            Ok(())
-        }
-        fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-            Ok(sphere(x) + 1000.0 * noise(ctx))
-        }
-    }
+    let worlds_problem = ContextFn(|x: &[f64], ctx| sphere(x) + 1000.0 * noise(ctx));
     let step = |problem: &dyn Fn(&mut Driver<'_, Ars>) -> RunResult| {
         let mut d = Driver::new(ars(8, 8, 2, 6), 1);
         problem(&mut d);
@@ -188,7 +166,7 @@ fn common_random_numbers_make_the_steps_direction_blind_to_the_pairs_world() {
         t.iter().map(|v| v / norm).collect::<Vec<f64>>()
     };
     let plain = step(&|d| d.run(&FnProblem::new(sphere)).unwrap());
-    let worlds = step(&|d| d.run(&Worlds).unwrap());
+    let worlds = step(&|d| d.run(&worlds_problem).unwrap());
     for (a, b) in plain.iter().zip(&worlds) {
         assert!((a - b).abs() < 1e-9, "{plain:?} vs {worlds:?}");
     }
