@@ -1,5 +1,7 @@
 //! Checkpoints: the full state of a run after an iteration, as JSON, written atomically and
-//! checked on load against the run that wants to resume from it.
+//! checked on load against the run that wants to resume from it. The previous checkpoint is
+//! kept beside the newest (`<name>.prev`), so a newest one torn by a crash or damaged on disk
+//! costs one iteration, not the run.
 
 use std::fs;
 use std::io::Write;
@@ -144,26 +146,62 @@ impl Checkpoint {
     }
 
     /// Writes the checkpoint to `path` atomically: to `<path>.tmp` in the same directory,
-    /// flushed to disk, then renamed over `path`. A crash at any moment leaves either the old
-    /// or the new checkpoint, never half of one.
+    /// flushed to disk, then renamed over `path`, after the checkpoint there was renamed to
+    /// `<path>.prev` ([`previous_path`]). A crash at any moment leaves the old or the new
+    /// checkpoint whole, never half of one; a file damaged later still leaves the other.
     pub fn save(&self, path: &Path) -> Result<(), PsoError> {
         let write_err = |source| PsoError::CheckpointWrite {
             path: path.to_path_buf(),
             source,
         };
         let json = serde_json::to_vec(self).map_err(|e| write_err(std::io::Error::other(e)))?;
-        let tmp = temp_path(path);
+        let json = with_checksum(&json);
+        let tmp = sibling(path, ".tmp");
         let mut file = fs::File::create(&tmp).map_err(write_err)?;
         file.write_all(&json).map_err(write_err)?;
         file.sync_all().map_err(write_err)?;
         drop(file);
+        if path.exists() {
+            fs::rename(path, previous_path(path)).map_err(write_err)?;
+        }
         fs::rename(&tmp, path).map_err(write_err)?;
+        // The renames are durable once the directory is (Linux: fsync of the directory).
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            if let Ok(d) = fs::File::open(dir) {
+                let _ = d.sync_all();
+            }
+        }
         Ok(())
     }
 
-    /// Reads and checks a checkpoint (format, version, shape of the state); a problem names the
-    /// file and the fix.
+    /// Reads and checks the checkpoint at `path` ([`Self::load_file`]); if it is missing,
+    /// truncated or corrupt and the previous one (`<path>.prev`) is sound, logs a warning
+    /// naming the bad file and returns the previous one (the run then repeats one iteration,
+    /// which gives the same result: runs are deterministic). Otherwise the error names `path`.
     pub fn load(path: &Path) -> Result<Self, PsoError> {
+        let newest = match Self::load_file(path) {
+            Ok(cp) => return Ok(cp),
+            Err(e) => e,
+        };
+        let prev = previous_path(path);
+        if !prev.exists() {
+            return Err(newest);
+        }
+        match Self::load_file(&prev) {
+            Ok(cp) => {
+                log::warn!(
+                    "{newest}; resuming from the previous checkpoint {} instead (one iteration is repeated)",
+                    prev.display()
+                );
+                Ok(cp)
+            }
+            Err(_) => Err(newest),
+        }
+    }
+
+    /// Reads and checks one checkpoint file (format, version, shape of the state); a problem
+    /// names the file and the fix.
+    pub fn load_file(path: &Path) -> Result<Self, PsoError> {
         let bytes = fs::read(path).map_err(|source| PsoError::CheckpointRead {
             path: path.to_path_buf(),
             source,
@@ -172,6 +210,7 @@ impl Checkpoint {
             path: path.to_path_buf(),
             reason,
         };
+        let bytes = verify_checksum(&bytes).map_err(corrupt)?;
         // Read the header first, so that a file of another kind or version says so instead of
         // failing on some missing field.
         #[derive(Deserialize)]
@@ -217,11 +256,53 @@ impl Checkpoint {
     }
 }
 
-fn temp_path(path: &Path) -> PathBuf {
+/// Where [`Checkpoint::save`] keeps the checkpoint before the newest: `<path>.prev`.
+pub fn previous_path(path: &Path) -> PathBuf {
+    sibling(path, ".prev")
+}
+
+/// `path` with `suffix` appended to its file name.
+fn sibling(path: &Path, suffix: &str) -> PathBuf {
     let mut name = path
         .file_name()
         .map(|n| n.to_os_string())
         .unwrap_or_else(|| "checkpoint".into());
-    name.push(".tmp");
+    name.push(suffix);
     path.with_file_name(name)
+}
+
+/// The start of a checksummed checkpoint: `{"crc32":"` 8 hex digits `",` then the rest of the
+/// checkpoint's JSON object. The file stays JSON (readers ignore the extra field), and files
+/// without it (written before checksums) still load.
+const CHECKSUM_KEY: &[u8] = br#"{"crc32":""#;
+const CHECKSUM_LEN: usize = CHECKSUM_KEY.len() + 8 + 2;
+
+/// `json` (an object) with the CRC-32 of its own bytes as its first field.
+fn with_checksum(json: &[u8]) -> Vec<u8> {
+    let mut out = format!(r#"{{"crc32":"{:08x}","#, crc32fast::hash(json)).into_bytes();
+    out.extend_from_slice(&json[1..]);
+    out
+}
+
+/// The checkpoint's own JSON from a file's bytes, its checksum (if it has one) verified: a
+/// flipped or lost byte anywhere is caught, not only where it breaks the JSON.
+fn verify_checksum(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, String> {
+    if !bytes.starts_with(CHECKSUM_KEY) {
+        return Ok(bytes.into());
+    }
+    let tail = bytes.get(CHECKSUM_KEY.len()..CHECKSUM_LEN);
+    let written = tail
+        .filter(|t| t.ends_with(b"\",") && t.len() == 10)
+        .and_then(|t| std::str::from_utf8(&t[..8]).ok())
+        .and_then(|h| u32::from_str_radix(h, 16).ok())
+        .ok_or("its `crc32` field is malformed")?;
+    let mut json = b"{".to_vec();
+    json.extend_from_slice(&bytes[CHECKSUM_LEN..]);
+    let actual = crc32fast::hash(&json);
+    if actual != written {
+        return Err(format!(
+            "its checksum does not match its contents (crc32 {actual:08x}, written {written:08x}): the file was truncated or damaged"
+        ));
+    }
+    Ok(json.into())
 }

@@ -232,6 +232,87 @@ fn resume_from_an_iteration_k_checkpoint_equals_the_uninterrupted_run() {
     );
 }
 
+/// Records the warnings logged by the pso crate (the test binary's logger).
+struct Warnings(Mutex<Vec<String>>);
+
+impl log::Log for Warnings {
+    fn enabled(&self, m: &log::Metadata) -> bool {
+        m.level() <= log::Level::Warn
+    }
+    fn log(&self, r: &log::Record) {
+        if self.enabled(r.metadata()) {
+            self.0.lock().unwrap().push(r.args().to_string());
+        }
+    }
+    fn flush(&self) {}
+}
+
+static WARNINGS: Warnings = Warnings(Mutex::new(Vec::new()));
+
+#[test]
+fn a_torn_or_damaged_newest_checkpoint_resumes_from_the_previous_one_with_the_same_result() {
+    let _ = log::set_logger(&WARNINGS).map(|()| log::set_max_level(log::LevelFilter::Warn));
+    let dir = TempDir::new("torn");
+    let space = SearchSpace::uniform(4, -5.12, 5.12).unwrap();
+    let full = Solver::new(config(9, 16, 5), space.clone())
+        .unwrap()
+        .run(&NoisyProblem)
+        .unwrap();
+    type Damage = fn(&mut Vec<u8>);
+    let damages: [(&str, Damage); 3] = [
+        ("truncated", |b| b.truncate(b.len() / 3)),
+        // A digit changed in the middle: still JSON, caught by the checksum only.
+        ("corrupted", |b| {
+            let k = (b.len() / 2..b.len())
+                .find(|&k| b[k].is_ascii_digit())
+                .unwrap();
+            b[k] = if b[k] == b'7' { b'3' } else { b'7' };
+        }),
+        ("zeroed", |b| {
+            let n = b.len();
+            b[n / 4..n / 2].fill(0);
+        }),
+    ];
+    for (what, damage) in damages {
+        let path = dir.path(&format!("{what}.json"));
+        let flag = Arc::new(AtomicBool::new(false));
+        let stopped = Solver::new(config(9, 16, 5), space.clone())
+            .unwrap()
+            .with_checkpoint(&path)
+            .with_stop_flag(flag.clone())
+            .with_observer(StopAt {
+                at: 7,
+                flag: flag.clone(),
+            })
+            .run(&NoisyProblem)
+            .unwrap();
+        assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 8 });
+        let mut bytes = std::fs::read(&path).unwrap();
+        damage(&mut bytes);
+        std::fs::write(&path, &bytes).unwrap();
+        // Only the previous checkpoint is sound: the run repeats iteration 7.
+        assert_eq!(
+            Checkpoint::load(&path).unwrap().state.next_iteration,
+            7,
+            "{what}"
+        );
+        let resumed = Solver::new(config(9, 16, 5), space.clone())
+            .unwrap()
+            .resume(&NoisyProblem, &path)
+            .unwrap();
+        assert_eq!(resumed.status, RunStatus::Finished, "{what}");
+        assert_identical(&full, &resumed);
+        let file = format!("{what}.json");
+        let warned = WARNINGS.0.lock().unwrap().clone();
+        assert!(
+            warned
+                .iter()
+                .any(|w| w.contains(&file) && w.contains(&format!("{file}.prev"))),
+            "{what}: no warning naming the damaged file and the previous one: {warned:?}"
+        );
+    }
+}
+
 #[test]
 fn resuming_with_more_iterations_extends_the_run_exactly() {
     let dir = TempDir::new("extend");
@@ -376,6 +457,8 @@ fn corrupt_checkpoints_are_refused_with_the_file_named() {
         .unwrap();
     let good = std::fs::read_to_string(&path).unwrap();
     let solver = || Solver::new(config(5, 6, 0), space.clone()).unwrap();
+    // Without the previous checkpoint to fall back on (see the test after this one).
+    std::fs::remove_file(pso::checkpoint::previous_path(&path)).unwrap();
 
     // Truncated.
     std::fs::write(&path, &good[..good.len() / 2]).unwrap();
@@ -395,6 +478,8 @@ fn corrupt_checkpoints_are_refused_with_the_file_named() {
     // Right format, inconsistent content.
     let mut v: serde_json::Value = serde_json::from_str(&good).unwrap();
     v["state"]["positions"][0] = serde_json::json!([0.0]);
+    // Without its checksum (as files before checksums), so the shape check is what refuses it.
+    v.as_object_mut().unwrap().remove("crc32").unwrap();
     std::fs::write(&path, v.to_string()).unwrap();
     let err = solver().resume(&FnProblem::new(sphere), &path).unwrap_err();
     assert!(err.to_string().contains("`positions` row 0"), "{err}");
