@@ -240,10 +240,10 @@ mod tests {
     }
 
     /// First hit distance of an ODE ray (unit `dir`) on a ground geom.
-    fn ode_ray(ground: &Geom, is_mesh: bool, o: Point, d: Vector) -> Option<f64> {
+    fn ode_ray(ground: &Geom, o: Point, d: Vector) -> Option<f64> {
         let ray = Geom::ray(o, d, 50.0);
         let mut buf = ContactBuffer::new(16);
-        let n = buf.collide(&ray, ground, is_mesh);
+        let n = buf.collide(&ray, ground);
         (0..n).map(|k| buf.depth(k)).reduce(f64::min)
     }
 
@@ -262,16 +262,16 @@ mod tests {
             let surface = t.ground();
             let mesh = t.collision_mesh().map(TriMesh::new);
             let plane = t.is_plane().then(Geom::plane_z0);
-            let (ground, is_mesh) = match (&mesh, &plane) {
-                (Some(m), _) => (&m.geom, true),
-                (None, Some(p)) => (p, false),
+            let ground = match (&mesh, &plane) {
+                (Some(m), _) => &m.geom,
+                (None, Some(p)) => p,
                 (None, None) => unreachable!("every world has a mesh or a plane"),
             };
             let mut worst = 0.0f64;
             for _ in 0..3000 {
                 let (o, d) = probe_ray(&t, &mut r);
                 let ours = surface.raycast(o, d, 50.0).expect("camera ray hits").t;
-                let theirs = ode_ray(ground, is_mesh, o, d).expect("ODE ray hits");
+                let theirs = ode_ray(ground, o, d).expect("ODE ray hits");
                 let p = o + d * ours;
                 assert!(
                     (p.z - t.height_at(p.x, p.y)).abs() < 1e-9,

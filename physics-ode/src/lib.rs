@@ -63,7 +63,7 @@ pub use model::RobotSpec;
 /// stepping a plant on a thread that built none, as an FMU stepped from a master's thread pool).
 pub use ode::ensure_thread;
 pub use plant::{FallReason, Observation, Plant, PlantConfig, PlantError, Status};
-pub use terrain::{Terrain, TerrainError, TerrainSpec};
+pub use terrain::{Extent, Terrain, TerrainError, TerrainSpec, FLAT_HALF_EXTENT};
 /// The camera crate itself (dumps, flow fields, images).
 pub use vision;
 /// The camera's spec and texture types, so users of the plant need not depend on `vision`.

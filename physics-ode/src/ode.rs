@@ -20,13 +20,21 @@ use geometry::{Orientation, Point, Rotation, Vector};
 use std::os::raw::c_int;
 use std::sync::{Mutex, Once};
 
-/// Serialises every trimesh operation of the process.
+/// Serialises every trimesh collision of the process, whichever copy of this crate makes it.
 ///
 /// Debian's ODE 0.16 is built without `ODE_EXT_mt_collisions` (see `dGetConfiguration()`):
-/// the trimesh colliders keep their working memory in ONE process-wide cache, whatever
-/// per-thread data is allocated. Two plants colliding with their own meshes in parallel
-/// threads then race on it (observed: bit-different trajectories on height maps only). Plane
-/// collisions are stateless and need no lock.
+/// the trimesh colliders keep their working memory in ONE process-wide cache
+/// (`g_ccTrimeshCollidersCache`), whatever per-thread data is allocated, so ODE's per-thread
+/// collision data cannot help. Two plants colliding with their own meshes in parallel threads
+/// race on it (observed: bit-different trajectories on height maps only); plane collisions are
+/// stateless and need no lock. A lock in this crate alone is not enough when libode is shared
+/// by several copies of the crate (the plant FMU beside the in-process plant, two extractions
+/// of the FMU): each copy would lock only its own plants. So the lock is shared through
+/// libode's own process-wide state: the first copy to initialise ODE's hooks
+/// ([`install_process_hooks`]) replaces libode's trimesh colliders (`dSetColliderOverride`)
+/// with ones that take this copy's lock, and every copy's collisions then run through them.
+/// Mesh building and destruction touch only their own objects; they take the local lock as
+/// before.
 static TRIMESH_LOCK: Mutex<()> = Mutex::new(());
 
 fn trimesh_lock() -> std::sync::MutexGuard<'static, ()> {
@@ -61,12 +69,244 @@ thread_local! {
 /// the first call; every entry point that creates ODE objects calls it.
 pub fn ensure_thread() {
     INIT.call_once(|| {
-        // SAFETY: called exactly once per process, before any other ODE call.
+        // SAFETY: called once per copy of this crate, before its other ODE calls; libode counts
+        // the calls of several copies.
         unsafe { sys::dInitODE2(0) };
-        // ODE's error/debug handlers print and abort; we keep ODE's defaults: our own checks
-        // (NaN and explosion detection) run before ODE could get into such states.
+        install_process_hooks();
     });
     THREAD.with(|_| {});
+}
+
+// ---------------------------------------------------------------------------------------------
+// libode's process-wide hooks: its message handlers and its trimesh colliders.
+//
+// ODE reports problems through three process-wide handlers (ode/error.h, error.cpp):
+// `dMessage` (a warning; returns to its caller), `dDebug` (an internal error or a failed
+// assertion: `abort()` right after the handler returns) and `dError` (`exit(1)` after it).
+// A handler must not return for the last two if the process is to live, but the only ways out
+// of ODE's call are a longjmp or an unwind through ODE's C++ frames, both of which leave libode's
+// process-wide state (the collider cache above, a world's step arena, its threading job list)
+// half-updated for every other instance in the process. So the plant keeps ODE away from such
+// states instead (bounded parameters, start poses on the terrain, targets clamped, bodies that
+// leave the terrain or speed up without bound end the episode before the next ODE call), and
+// the handlers here:
+// - record a `dMessage` for the plant stepping on this thread ([`take_ode_report`]), which
+//   ends its episode with the message (the plant FMU answers fmi2Error, naming it);
+// - for `dDebug`/`dError`, which no accepted input should reach, write ODE's message to the
+//   log and to stderr (naming this crate and the plant's last step) before ODE ends the
+//   process, so the master's user learns why: the least damage possible once ODE has given up.
+// Each copy of the crate installs its handlers and passes every message on to the handlers it
+// found (those of the copy installed before), so the copy whose plant is stepping sees it.
+// ---------------------------------------------------------------------------------------------
+
+thread_local! {
+    /// ODE's first message during the current plant call on this thread.
+    static ODE_REPORT: std::cell::RefCell<Option<String>> = const { std::cell::RefCell::new(None) };
+}
+
+/// The handlers found before this copy installed its own (another copy's, or none).
+static PREVIOUS_HANDLERS: std::sync::OnceLock<[sys::dMessageFunction; 3]> =
+    std::sync::OnceLock::new();
+
+unsafe extern "C" {
+    // SAFETY (declaration): C's vsnprintf; `ap` is the va_list ODE passed to the handler, of
+    // bindgen's type for that parameter.
+    fn vsnprintf(
+        buf: *mut std::os::raw::c_char,
+        n: usize,
+        fmt: *const std::os::raw::c_char,
+        ap: *mut sys::__va_list_tag,
+    ) -> c_int;
+    // libode's own trimesh colliders (C++ functions with C-compatible signatures, exported
+    // under their mangled names), called by the locked replacements below.
+    #[link_name = "_Z11dCollideSTLP6dxGeomS0_iP12dContactGeomi"]
+    fn ode_collide_sphere_trimesh(
+        mesh: sys::dGeomID,
+        other: sys::dGeomID,
+        flags: c_int,
+        contact: *mut sys::dContactGeom,
+        skip: c_int,
+    ) -> c_int;
+    #[link_name = "_Z11dCollideBTLP6dxGeomS0_iP12dContactGeomi"]
+    fn ode_collide_box_trimesh(
+        mesh: sys::dGeomID,
+        other: sys::dGeomID,
+        flags: c_int,
+        contact: *mut sys::dContactGeom,
+        skip: c_int,
+    ) -> c_int;
+    #[link_name = "_Z11dCollideRTLP6dxGeomS0_iP12dContactGeomi"]
+    fn ode_collide_ray_trimesh(
+        mesh: sys::dGeomID,
+        other: sys::dGeomID,
+        flags: c_int,
+        contact: *mut sys::dContactGeom,
+        skip: c_int,
+    ) -> c_int;
+}
+
+/// Which of ODE's three handlers.
+#[derive(Clone, Copy)]
+enum Severity {
+    Error = 0,
+    Debug = 1,
+    Message = 2,
+}
+
+/// Formats ODE's message, records it, logs it and passes it on.
+///
+/// # Safety
+/// Called by libode only, with its `errnum`, format string and the va_list of its arguments.
+unsafe fn report(
+    severity: Severity,
+    errnum: c_int,
+    msg: *const std::os::raw::c_char,
+    ap: *mut sys::__va_list_tag,
+) {
+    let mut buf = [0 as std::os::raw::c_char; 512];
+    let text = if msg.is_null() {
+        String::from("(no message)")
+    } else {
+        // SAFETY: `msg` and `ap` are ODE's format and arguments; vsnprintf writes at most
+        // buf.len() bytes, NUL-terminated.
+        unsafe { vsnprintf(buf.as_mut_ptr(), buf.len(), msg, ap) };
+        // SAFETY: NUL-terminated by vsnprintf (or all zeros).
+        unsafe { std::ffi::CStr::from_ptr(buf.as_ptr()) }
+            .to_string_lossy()
+            .into_owned()
+    };
+    let kind = ["ODE error", "ODE internal error", "ODE message"][severity as usize];
+    let line = format!("{kind} {errnum}: {text}");
+    match severity {
+        Severity::Message => {
+            log::warn!("{line}");
+            ODE_REPORT.with(|r| {
+                r.borrow_mut().get_or_insert(line);
+            });
+        }
+        Severity::Error | Severity::Debug => {
+            log::error!("{line}");
+            eprintln!(
+                "physics-ode: {line}. ODE ends the process after this message (its contract for                  errors and failed internal checks); the plant's parameter and state bounds should                  have kept it from this state: please report it with the parameters of the episode"
+            );
+        }
+    }
+    // Pass it on without arguments (they are consumed): `%` escaped, so nothing is read.
+    let previous = PREVIOUS_HANDLERS.get().and_then(|h| h[severity as usize]);
+    if let Some(previous) = previous {
+        let plain = std::ffi::CString::new(text.replace('%', "%%")).unwrap_or_default();
+        // SAFETY: another copy's handler (or the master's), called as libode calls it; its
+        // format has no conversions, so it reads nothing from `ap`.
+        unsafe { previous(errnum, plain.as_ptr(), ap) };
+    }
+}
+
+unsafe extern "C" fn on_error(
+    errnum: c_int,
+    msg: *const std::os::raw::c_char,
+    ap: *mut sys::__va_list_tag,
+) {
+    // SAFETY: libode's arguments (see `report`).
+    unsafe { report(Severity::Error, errnum, msg, ap) }
+}
+
+unsafe extern "C" fn on_debug(
+    errnum: c_int,
+    msg: *const std::os::raw::c_char,
+    ap: *mut sys::__va_list_tag,
+) {
+    // SAFETY: libode's arguments (see `report`).
+    unsafe { report(Severity::Debug, errnum, msg, ap) }
+}
+
+unsafe extern "C" fn on_message(
+    errnum: c_int,
+    msg: *const std::os::raw::c_char,
+    ap: *mut sys::__va_list_tag,
+) {
+    // SAFETY: libode's arguments (see `report`).
+    unsafe { report(Severity::Message, errnum, msg, ap) }
+}
+
+macro_rules! locked_collider {
+    ($name:ident, $collide:ident) => {
+        /// A libode trimesh collider under [`TRIMESH_LOCK`] (installed by `install_process_hooks`).
+        unsafe extern "C" fn $name(
+            mesh: sys::dGeomID,
+            other: sys::dGeomID,
+            flags: c_int,
+            contact: *mut sys::dContactGeom,
+            skip: c_int,
+        ) -> c_int {
+            let _guard = trimesh_lock();
+            // SAFETY: libode's own collider with the arguments libode passed to its override.
+            unsafe { $collide(mesh, other, flags, contact, skip) }
+        }
+    };
+}
+locked_collider!(locked_sphere_trimesh, ode_collide_sphere_trimesh);
+locked_collider!(locked_box_trimesh, ode_collide_box_trimesh);
+locked_collider!(locked_ray_trimesh, ode_collide_ray_trimesh);
+
+/// Installs this copy's message handlers (chained to those found) and, if no copy of this crate
+/// has installed hooks yet (libode's error handler is still unset), the locked trimesh
+/// colliders; then pins this copy in memory, since libode now calls into it.
+///
+/// Two copies initialising in the same instant could both find the handler unset; the colliders
+/// of the later one then win, and only collisions already under way in the other's at that
+/// instant would overlap: the window is a few instructions at the start of the process's first
+/// two plants, and plant-fmu's `tests/shared_libode.rs` runs its copies after one another's start.
+fn install_process_hooks() {
+    // SAFETY: plain reads and writes of libode's handler slots and collider table, after
+    // dInitODE2 (which fills the table); the functions installed live as long as the process
+    // (this copy is pinned below).
+    unsafe {
+        let previous = [
+            sys::dGetErrorHandler(),
+            sys::dGetDebugHandler(),
+            sys::dGetMessageHandler(),
+        ];
+        let first = previous.iter().all(Option::is_none);
+        let _ = PREVIOUS_HANDLERS.set(previous);
+        sys::dSetErrorHandler(Some(on_error));
+        sys::dSetDebugHandler(Some(on_debug));
+        sys::dSetMessageHandler(Some(on_message));
+        if first {
+            let mesh = sys::dTriMeshClass as c_int;
+            sys::dSetColliderOverride(
+                mesh,
+                sys::dSphereClass as c_int,
+                Some(locked_sphere_trimesh),
+            );
+            sys::dSetColliderOverride(mesh, sys::dBoxClass as c_int, Some(locked_box_trimesh));
+            sys::dSetColliderOverride(mesh, sys::dRayClass as c_int, Some(locked_ray_trimesh));
+        }
+        pin_this_object();
+    }
+}
+
+/// Keeps the shared object holding this code loaded for the life of the process
+/// (`RTLD_NODELETE`): a master that unloads one plant FMU must not unmap the handlers and
+/// colliders libode calls for the others. A no-op in an executable.
+fn pin_this_object() {
+    let mut info: libc::Dl_info = unsafe { std::mem::zeroed() };
+    let here = install_process_hooks as *const std::ffi::c_void;
+    // SAFETY: dladdr fills `info` for an address of this object; dlopen with RTLD_NOLOAD only
+    // takes another reference to an object already loaded (the handle is kept on purpose).
+    unsafe {
+        if libc::dladdr(here, &mut info) != 0 && !info.dli_fname.is_null() {
+            let _ = libc::dlopen(
+                info.dli_fname,
+                libc::RTLD_NOW | libc::RTLD_NOLOAD | libc::RTLD_NODELETE,
+            );
+        }
+    }
+}
+
+/// ODE's first `dMessage` on this thread since the last call, if any (the plant takes it after
+/// each of its ODE calls).
+pub(crate) fn take_ode_report() -> Option<String> {
+    ODE_REPORT.with(|r| r.borrow_mut().take())
 }
 
 /// A body handle (valid while its [`World`] lives).
@@ -608,15 +848,14 @@ impl ContactBuffer {
     }
 
     /// Collides `a` with `b`, keeping at most the buffer's size of contact points; returns
-    /// how many. `b_is_mesh` must say whether `b` is a triangle mesh (then the trimesh lock is
-    /// taken).
-    pub(crate) fn collide(&mut self, a: &Geom, b: &Geom, b_is_mesh: bool) -> usize {
+    /// how many. A triangle mesh's collision takes the process's trimesh lock inside libode
+    /// (see [`TRIMESH_LOCK`]).
+    pub(crate) fn collide(&mut self, a: &Geom, b: &Geom) -> usize {
         let out = &mut self.records;
         self.count = 0;
         if out.is_empty() {
             return 0;
         }
-        let _guard = b_is_mesh.then(trimesh_lock);
         // SAFETY: the contact buffer holds out.len() dContact records; ODE writes the
         // dContactGeom at the start of each record, `skip` bytes apart (see design doc
         // section 8).
@@ -730,6 +969,55 @@ pub(crate) fn make_random_vector(v: &mut [f64], a: f64) {
 mod tests {
     use super::*;
     use geometry::rotation_from_roll_pitch_yaw;
+
+    #[test]
+    fn odes_messages_are_recorded_for_the_plant_on_this_thread() {
+        ensure_thread();
+        let _ = take_ode_report();
+        // SAFETY: ODE's variadic dMessage with a format and its one argument.
+        unsafe { sys::dMessage(3, c"test %d (%s)".as_ptr(), 42 as c_int, c"x".as_ptr()) };
+        assert_eq!(
+            take_ode_report().as_deref(),
+            Some("ODE message 3: test 42 (x)")
+        );
+        assert_eq!(take_ode_report(), None);
+        // Another thread's messages are its own.
+        std::thread::spawn(|| {
+            ensure_thread();
+            // SAFETY: as above.
+            unsafe { sys::dMessage(4, c"elsewhere".as_ptr()) };
+        })
+        .join()
+        .unwrap();
+        assert_eq!(take_ode_report(), None);
+    }
+
+    /// ODE ends the process after `dDebug` (its contract): the handler's message, naming the
+    /// problem, reaches stderr first. Run in a child process (this test binary again).
+    #[test]
+    fn an_internal_error_of_ode_is_reported_before_ode_ends_the_process() {
+        const CHILD: &str = "PHYSICS_ODE_TEST_CALL_DDEBUG";
+        if std::env::var_os(CHILD).is_some() {
+            ensure_thread();
+            // SAFETY: ODE's variadic dDebug; it does not return.
+            unsafe { sys::dDebug(7, c"boom %d".as_ptr(), 3 as c_int) };
+        }
+        let out = std::process::Command::new(std::env::current_exe().unwrap())
+            .args([
+                "--exact",
+                "ode::tests::an_internal_error_of_ode_is_reported_before_ode_ends_the_process",
+                "--nocapture",
+            ])
+            .env(CHILD, "1")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{stderr}");
+        assert!(
+            stderr.contains("physics-ode: ODE internal error 7: boom 3. ODE ends the process"),
+            "{stderr}"
+        );
+    }
 
     /// ODE's own verdict on the conversions: a rotation handed to ODE and read back is the
     /// same rotation (to ODE's renormalisation through its quaternion), it turns vectors as

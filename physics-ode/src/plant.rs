@@ -11,6 +11,8 @@
 //! | non-finite body state | any NaN/inf position or velocity of any body |
 //! | exploding body | linear speed > `max_speed` (20 m/s) or angular speed > `max_angular_speed` (200 rad/s) |
 //! | fell through the ground | trunk centre more than 0.5 m below the ground under it |
+//! | left the terrain | trunk centre outside the terrain's box ([`Terrain::extent`]) |
+//! | ODE reported a problem | a `dMessage` of libode during the step (see `ode.rs`) |
 //! | trunk contact | the trunk box touches the ground |
 //! | tilt | angle between the trunk's up axis and the terrain's reference normal > `fall_tilt` (1.0 rad = 57 deg); not checked while the trunk is held ([`Plant::hold_trunk`]) |
 //!
@@ -138,6 +140,17 @@ pub enum FallReason {
     },
     /// The camera could not render a frame for another reason (the message says which).
     Camera(String),
+    /// The trunk centre left the terrain's box ([`Terrain::extent`]): there is no ground
+    /// there (or, on flat worlds, no more than the plant promises to simulate).
+    LeftTerrain {
+        /// Trunk centre x (m).
+        x: f64,
+        /// Trunk centre y (m).
+        y: f64,
+    },
+    /// libode reported a problem during the step (its message); the world may be inaccurate
+    /// from here on, so the episode ends.
+    Ode(String),
 }
 
 impl std::fmt::Display for FallReason {
@@ -161,6 +174,13 @@ impl std::fmt::Display for FallReason {
                  {ground_z:.3} m)"
             ),
             FallReason::Camera(m) => write!(f, "the camera failed: {m}"),
+            FallReason::LeftTerrain { x, y } => {
+                write!(
+                    f,
+                    "the trunk left the terrain (at x = {x:.2} m, y = {y:.2} m)"
+                )
+            }
+            FallReason::Ode(m) => write!(f, "ODE reported a problem: {m}"),
         }
     }
 }
@@ -265,6 +285,7 @@ impl Plant {
         spec.validate()?;
         validate_config(cfg)?;
         let terrain = Terrain::new(terrain)?;
+        validate_start(cfg, &terrain)?;
         ode::ensure_thread();
         if !INTERPOSITION_CHECKED.swap(true, Ordering::Relaxed) && !rng::interposition_active() {
             log::error!(
@@ -449,9 +470,9 @@ impl Plant {
     fn collide(&mut self) {
         self.trunk_touch = false;
         self.contact_forces.clear();
-        let grounds: [Option<(&Geom, bool)>; 2] = [
-            self.ground_mesh.as_ref().map(|m| (&m.geom, true)),
-            self.ground_plane.as_ref().map(|g| (g, false)),
+        let grounds: [Option<&Geom>; 2] = [
+            self.ground_mesh.as_ref().map(|m| &m.geom),
+            self.ground_plane.as_ref(),
         ];
         let s = &self.spec;
         let surface = ContactSurface {
@@ -465,8 +486,8 @@ impl Plant {
             } else {
                 (&self.robot.trunk_geom, self.robot.trunk)
             };
-            for &(g, is_mesh) in grounds.iter().flatten() {
-                let n = self.contacts_scratch.collide(geom, g, is_mesh);
+            for &g in grounds.iter().flatten() {
+                let n = self.contacts_scratch.collide(geom, g);
                 if n > 0 && gi == 4 {
                     self.trunk_touch = true;
                 }
@@ -492,10 +513,16 @@ impl Plant {
             return;
         }
         self.apply_servos();
+        let _ = ode::take_ode_report();
         self.collide();
         rng::set_seed(self.ode_seed);
         self.world.quick_step(self.cfg.dt);
         self.ode_seed = rng::seed();
+        if let Some(message) = ode::take_ode_report() {
+            self.contact_group.empty();
+            self.fall(FallReason::Ode(message));
+            return;
+        }
         self.contacts = [false; 4];
         self.foot_forces = [0.0; 4];
         for (foot, force) in self.contact_forces.forces().filter(|(gi, _)| *gi < 4) {
@@ -600,6 +627,10 @@ impl Plant {
             return;
         }
         let p = self.robot.trunk.position();
+        if !self.terrain.extent().contains(p.x, p.y, 0.0) {
+            self.fall(FallReason::LeftTerrain { x: p.x, y: p.y });
+            return;
+        }
         if p.z < self.terrain.height_at(p.x, p.y) - 0.5 {
             self.fall(FallReason::FellThroughGround);
             return;
@@ -813,10 +844,32 @@ fn gaussian(r: &mut ChaCha8Rng) -> f64 {
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
+/// Shortest physics step (s): 1/150 of the default; below it an episode's steps only cost time
+/// (and a 1e-300 s step would never finish a single control step).
+pub const MIN_DT: f64 = 1e-5;
+/// Longest physics step (s): the explicit stability bound of the stiffest element (see
+/// [`PlantConfig::dt`]) with margin.
+pub const MAX_DT: f64 = 0.01;
+/// How far (m) the start position must lie inside the terrain's box: the robot's footprint
+/// (0.3 m long, 0.25 m wide) with room to take a step.
+pub const START_MARGIN: f64 = 0.5;
+
+/// The start position must be on the terrain, with room for the robot.
+fn validate_start(c: &PlantConfig, terrain: &Terrain) -> Result<(), PlantError> {
+    let extent = terrain.extent();
+    if extent.contains(c.start_x, c.start_y, START_MARGIN) {
+        return Ok(());
+    }
+    Err(PlantError::Config(format!(
+        "the start (start_x = {} m, start_y = {} m) is off this terrain's ground, which spans          {extent}; start at least {START_MARGIN} m inside it",
+        c.start_x, c.start_y
+    )))
+}
+
 fn validate_config(c: &PlantConfig) -> Result<(), PlantError> {
     let e = |m: String| Err(PlantError::Config(m));
-    if !(c.dt.is_finite() && c.dt > 0.0 && c.dt <= 0.01) {
-        return e(format!("dt = {} s must be in (0, 0.01]", c.dt));
+    if !(c.dt.is_finite() && (MIN_DT..=MAX_DT).contains(&c.dt)) {
+        return e(format!("dt = {} s must be in [{MIN_DT}, {MAX_DT}]", c.dt));
     }
     if c.iterations == 0 || c.iterations > 1000 {
         return e(format!("iterations = {} must be in 1..=1000", c.iterations));
@@ -833,8 +886,15 @@ fn validate_config(c: &PlantConfig) -> Result<(), PlantError> {
     if !(c.gyro_noise.is_finite() && c.gyro_noise >= 0.0) {
         return e(format!("gyro_noise = {} must be >= 0", c.gyro_noise));
     }
-    if !(c.start_x.is_finite() && c.start_y.is_finite() && c.start_yaw.is_finite()) {
-        return e("start_x/start_y/start_yaw must be finite".into());
+    if !(c.start_x.is_finite() && c.start_y.is_finite()) {
+        return e("start_x/start_y must be finite".into());
+    }
+    let turn = std::f64::consts::TAU;
+    if !(-turn..=turn).contains(&c.start_yaw) {
+        return e(format!(
+            "start_yaw = {} rad must be in [-2 pi, 2 pi]",
+            c.start_yaw
+        ));
     }
     if !(c.start_height.is_finite() && (0.0..=100.0).contains(&c.start_height)) {
         return e(format!(
@@ -861,5 +921,69 @@ mod tests {
     #[test]
     fn interposed_generator_reaches_libode() {
         assert!(rng::interposition_active());
+    }
+
+    #[test]
+    fn a_start_off_the_terrain_or_a_step_too_small_is_refused_by_name() {
+        let build = |terrain: &TerrainSpec, cfg: PlantConfig| {
+            Plant::new(&RobotSpec::default(), terrain, &cfg).map(|_| ())
+        };
+        for (terrain, x) in [
+            (TerrainSpec::Flat, 1e6),
+            (TerrainSpec::Flat, 1e308),
+            (TerrainSpec::slope_training(0.3), 10.0),
+            (TerrainSpec::heightmap(0.05, 1), -60.0),
+        ] {
+            let cfg = PlantConfig {
+                start_x: x,
+                ..PlantConfig::default()
+            };
+            let e = build(&terrain, cfg).unwrap_err().to_string();
+            assert!(
+                e.contains("start_x") && e.contains("off this terrain"),
+                "{e}"
+            );
+        }
+        for dt in [1e-300, 0.0, 0.05] {
+            let e = build(
+                &TerrainSpec::Flat,
+                PlantConfig {
+                    dt,
+                    ..PlantConfig::default()
+                },
+            )
+            .unwrap_err()
+            .to_string();
+            assert!(e.contains("dt = "), "{e}");
+        }
+        let e = build(
+            &TerrainSpec::Flat,
+            PlantConfig {
+                start_yaw: 1e300,
+                ..PlantConfig::default()
+            },
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("start_yaw"), "{e}");
+    }
+
+    #[test]
+    fn a_robot_that_leaves_the_terrain_ends_its_episode() {
+        // A height map: no finish line before the end of its ground.
+        let terrain = TerrainSpec::heightmap(0.05, 3);
+        let end = Terrain::new(&terrain).unwrap().extent().x.1;
+        let cfg = PlantConfig {
+            start_x: end - START_MARGIN - 0.05,
+            ..PlantConfig::default()
+        };
+        let mut plant = Plant::new(&RobotSpec::default(), &terrain, &cfg).unwrap();
+        plant.set_trunk_velocity(Vector::new(15.0, 0.0, 0.0));
+        plant.advance(0.5);
+        assert!(
+            matches!(plant.status(), Status::Fallen(FallReason::LeftTerrain { x, .. }) if *x > end),
+            "{:?}",
+            plant.status()
+        );
     }
 }

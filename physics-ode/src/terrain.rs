@@ -223,6 +223,36 @@ pub enum TerrainError {
     Surface(#[from] SurfaceError),
 }
 
+/// Half-size (m) of the square of a flat world that counts as its ground ([`Terrain::extent`]).
+pub const FLAT_HALF_EXTENT: f64 = 1000.0;
+
+/// An axis-aligned box of the ground plane: x and y ranges (m), inclusive.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extent {
+    /// Lowest and highest x.
+    pub x: (f64, f64),
+    /// Lowest and highest y.
+    pub y: (f64, f64),
+}
+
+impl Extent {
+    /// Whether (x, y) lies at least `margin` inside the box (false for non-finite points).
+    pub fn contains(&self, x: f64, y: f64, margin: f64) -> bool {
+        (self.x.0 + margin..=self.x.1 - margin).contains(&x)
+            && (self.y.0 + margin..=self.y.1 - margin).contains(&y)
+    }
+}
+
+impl std::fmt::Display for Extent {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "x in [{}, {}] m, y in [{}, {}] m",
+            self.x.0, self.x.1, self.y.0, self.y.1
+        )
+    }
+}
+
 /// A built terrain: its ground, its finish line and the spec it came from.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Terrain {
@@ -298,9 +328,40 @@ impl Terrain {
             Ground::Grid(g) => Some(g.mesh_with_skirt(SKIRT)),
             Ground::Profile(p) => {
                 // From behind the start (x = 0) to past the slope's end and the finish line.
+                let Extent { x, y } = self.extent();
+                Some(p.mesh(x.0, x.1, y.0, y.1))
+            }
+        }
+    }
+
+    /// The box (x range, y range, m) over which the world has ground: the collision mesh's
+    /// extent on slopes and height maps; on flat worlds, whose plane is infinite,
+    /// +-[`FLAT_HALF_EXTENT`] around the origin, so that no body is ever simulated where
+    /// double precision and ODE's solver would lose the robot's millimetres. A robot that
+    /// leaves it has left the world (the plant ends the episode).
+    pub fn extent(&self) -> Extent {
+        match &self.ground {
+            Ground::Plane(_) => Extent {
+                x: (-FLAT_HALF_EXTENT, FLAT_HALF_EXTENT),
+                y: (-FLAT_HALF_EXTENT, FLAT_HALF_EXTENT),
+            },
+            Ground::Grid(g) => {
+                let (cx, cy) = (
+                    (g.origin().0 + g.x_max()) / 2.0,
+                    (g.origin().1 + g.y_max()) / 2.0,
+                );
+                Extent {
+                    x: (cx - SKIRT, cx + SKIRT),
+                    y: (cy - SKIRT, cy + SKIRT),
+                }
+            }
+            Ground::Profile(p) => {
                 let last = p.points()[p.points().len() - 1].0;
                 let end = self.finish.unwrap_or(last).max(last) + SLOPE_MARGIN;
-                Some(p.mesh(-SLOPE_MARGIN, end, -SLOPE_HALF_WIDTH, SLOPE_HALF_WIDTH))
+                Extent {
+                    x: (-SLOPE_MARGIN, end),
+                    y: (-SLOPE_HALF_WIDTH, SLOPE_HALF_WIDTH),
+                }
             }
         }
     }

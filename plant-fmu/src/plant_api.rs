@@ -115,9 +115,55 @@ pub enum ParamsError {
     /// physics-ode refused the world or the settings (the message names the field).
     #[error("cannot build the plant: {0}")]
     Plant(#[from] PlantError),
+    /// A communication step that would take more work than one call may.
+    #[error("a step of {h} s is {steps} physics steps of physics.dt = {dt} s with {iterations} solver iterations each and {frames} camera frames; one fmi2DoStep may take at most {MAX_SOLVER_ITERATIONS_PER_CALL} solver iterations (100000 physics steps at the default 20) and {MAX_CAMERA_FRAMES_PER_CALL} camera frames, so that no call takes unbounded time: make the step shorter")]
+    StepTooLong {
+        /// The communication step (s).
+        h: f64,
+        /// Its physics steps.
+        steps: f64,
+        /// The physics step (s).
+        dt: f64,
+        /// Solver iterations per physics step.
+        iterations: i32,
+        /// Camera frames it would take.
+        frames: f64,
+    },
+    /// libode reported a problem during the step; the episode has ended.
+    #[error("the simulation failed: {0}; the episode has ended (fall_reason 10): fmi2Reset starts a new one")]
+    Ode(String),
 }
 
+/// Most QuickStep iterations (physics steps x `physics.iterations`) one `fmi2DoStep` may
+/// take: 100 000 physics steps at the default 20 iterations, about 3 s of this machine.
+pub const MAX_SOLVER_ITERATIONS_PER_CALL: f64 = 2.0e6;
+/// Most camera frames one `fmi2DoStep` may render (40 s at the default 50 Hz).
+pub const MAX_CAMERA_FRAMES_PER_CALL: f64 = 2000.0;
+
 impl PlantParams {
+    /// Whether one `fmi2DoStep` of `h` seconds stays within the bounds of work per call
+    /// ([`MAX_SOLVER_ITERATIONS_PER_CALL`], [`MAX_CAMERA_FRAMES_PER_CALL`]).
+    pub fn check_step(&self, h: f64) -> Result<(), ParamsError> {
+        let steps = (h / self.dt).round();
+        let frames = if self.camera_on {
+            (h * self.camera_rate_hz).ceil()
+        } else {
+            0.0
+        };
+        if steps * f64::from(self.iterations) <= MAX_SOLVER_ITERATIONS_PER_CALL
+            && frames <= MAX_CAMERA_FRAMES_PER_CALL
+        {
+            return Ok(());
+        }
+        Err(ParamsError::StepTooLong {
+            h,
+            steps,
+            dt: self.dt,
+            iterations: self.iterations,
+            frames,
+        })
+    }
+
     /// The world.
     pub fn terrain(&self) -> Result<TerrainSpec, ParamsError> {
         let [angle, run_up, length, finish] = self.slope;
@@ -246,7 +292,7 @@ impl PlantParams {
 pub const STATUS_CODES: [&str; 3] = ["running", "fallen", "finished"];
 
 /// Fall reasons of the `fall_reason` output, by code (0: not fallen).
-pub const FALL_REASONS: [&str; 9] = [
+pub const FALL_REASONS: [&str; 11] = [
     "none",
     "trunk touched the ground",
     "tilted past the fall angle",
@@ -256,6 +302,8 @@ pub const FALL_REASONS: [&str; 9] = [
     "fell through the ground",
     "camera below the terrain",
     "camera failed",
+    "left the terrain's ground",
+    "ODE reported a problem (fmi2DoStep failed, naming it)",
 ];
 
 fn fall_code(reason: &FallReason) -> i32 {
@@ -268,6 +316,8 @@ fn fall_code(reason: &FallReason) -> i32 {
         FallReason::FellThroughGround => 6,
         FallReason::CameraBelowTerrain { .. } => 7,
         FallReason::Camera(_) => 8,
+        FallReason::LeftTerrain { .. } => 9,
+        FallReason::Ode(_) => 10,
     }
 }
 
@@ -350,12 +400,17 @@ impl Episode {
     }
 
     /// Holds `targets` for `h` seconds of physics steps (none once the episode has ended), then
-    /// observes. Steps on any thread: ODE's per-thread data are made on first use.
-    pub fn step(&mut self, targets: &[f64; 12], h: f64) {
+    /// observes. Steps on any thread: ODE's per-thread data are made on first use. A problem
+    /// libode reported during these steps ends the episode and is the error.
+    pub fn step(&mut self, targets: &[f64; 12], h: f64) -> Result<(), ParamsError> {
         physics_ode::ensure_thread();
         self.plant.set_targets((*targets).into());
         self.plant.advance(h);
         self.observe();
+        match self.plant.status() {
+            Status::Fallen(FallReason::Ode(message)) => Err(ParamsError::Ode(message.clone())),
+            _ => Ok(()),
+        }
     }
 
     /// Reads the sensors (fresh gyro noise). A blown-up simulation ends the episode as fallen;
