@@ -95,6 +95,20 @@ pub enum FmiError {
         /// Highest allowed.
         hi: i32,
     },
+    /// A Real outside its declared range.
+    #[error("{func}: `{name}` = {value} is outside its range [{lo}, {hi}] (the min and max of modelDescription.xml)")]
+    RealOutOfRange {
+        /// The FMI function.
+        func: &'static str,
+        /// The variable.
+        name: String,
+        /// The value.
+        value: f64,
+        /// Lowest allowed.
+        lo: f64,
+        /// Highest allowed.
+        hi: f64,
+    },
     /// A NULL array with a non-zero length.
     #[error("{what} is NULL but {n} elements were announced")]
     NullArray {

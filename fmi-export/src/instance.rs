@@ -348,6 +348,7 @@ impl<M: Model> Instance<M> {
                 return Err(FmiError::PastStopTime { end: t + h, stop });
             }
         }
+        self.model.check_step(h).map_err(model_err("fmi2DoStep"))?;
         match self.model.do_step(h) {
             Ok(()) => {
                 // Follow the master's clock, so rounding in its time arithmetic never accumulates.
@@ -445,7 +446,8 @@ impl<M: Model> Instance<M> {
     }
 }
 
-/// The value rules every setter obeys: Reals finite, Integers within their declared range.
+/// The value rules every setter obeys: Reals finite and within their declared range, Integers
+/// within theirs.
 fn check_value<M: Model>(
     v: &Variable<M>,
     value: Value,
@@ -457,6 +459,16 @@ fn check_value<M: Model>(
             name: v.name.clone(),
             value: x,
         }),
+        Value::Real(x) => match v.bounds {
+            Some((lo, hi)) if !(lo..=hi).contains(&x) => Err(FmiError::RealOutOfRange {
+                func,
+                name: v.name.clone(),
+                value: x,
+                lo,
+                hi,
+            }),
+            _ => Ok(()),
+        },
         Value::Integer(i) => match v.range() {
             Some((lo, hi)) if !(lo..=hi).contains(&i) => Err(FmiError::OutOfRange {
                 func,

@@ -74,6 +74,12 @@ pub trait Model: Sized + 'static {
         Ok(())
     }
 
+    /// Whether a step of `h` seconds (positive, finite) can be taken; an error refuses the
+    /// `fmi2DoStep` and changes nothing (e.g. a step that would take too long).
+    fn check_step(&self, _h: f64) -> Result<(), Self::Error> {
+        Ok(())
+    }
+
     /// `fmi2DoStep` from the FMU's time by `h` seconds with the inputs held. An error puts the
     /// instance into the error state.
     fn do_step(&mut self, h: f64) -> Result<(), Self::Error>;

@@ -104,9 +104,15 @@ fn scalar_variable<M: Model>(x: &mut String, k: usize, v: &Variable<M>, model: &
         .unwrap_or_default();
     // Inputs and parameters start at what the model holds; outputs are calculated.
     let start = v.is_settable().then(|| v.get(model));
+    let mut real_attributes = unit;
+    if let Some((lo, hi)) = v.bounds {
+        let _ = write!(real_attributes, r#" min="{}" max="{}""#, real(lo), real(hi));
+    }
     let element = match (v.kind(), start) {
-        (Kind::Real, Some(Value::Real(s))) => format!(r#"<Real{unit} start="{}"/>"#, real(s)),
-        (Kind::Real, _) => format!("<Real{unit}/>"),
+        (Kind::Real, Some(Value::Real(s))) => {
+            format!(r#"<Real{real_attributes} start="{}"/>"#, real(s))
+        }
+        (Kind::Real, _) => format!("<Real{real_attributes}/>"),
         (Kind::Integer, start) => {
             let range = v
                 .range()

@@ -101,6 +101,9 @@ pub struct Variable<M: crate::Model> {
     pub index: usize,
     /// What the variable means to a master that looks variables up by role.
     pub role: M::Role,
+    /// For a Real: the allowed values (inclusive), declared as `min`/`max` and enforced by
+    /// every setter ([`Self::within`]).
+    pub bounds: Option<(f64, f64)>,
 }
 
 impl<M: crate::Model> fmt::Debug for Variable<M> {
@@ -133,7 +136,16 @@ impl<M: crate::Model> Variable<M> {
             access,
             index,
             role,
+            bounds: None,
         }
+    }
+
+    /// The same Real row with its allowed values `lo..=hi` (declared `min`/`max`; a setter
+    /// refuses values outside).
+    pub fn within(mut self, lo: f64, hi: f64) -> Self {
+        debug_assert!(self.kind() == Kind::Real && lo <= hi, "{}", self.name);
+        self.bounds = Some((lo, hi));
+        self
     }
 
     /// The base type.

@@ -107,10 +107,15 @@ impl Model for PlantModel {
         self.episode().map(|_| ())
     }
 
+    /// Refuses a step that would take more work than one call may (see
+    /// [`PlantParams::check_step`]).
+    fn check_step(&self, h: f64) -> Result<(), Self::Error> {
+        self.params.check_step(h)
+    }
+
     fn do_step(&mut self, h: f64) -> Result<(), Self::Error> {
         let targets = self.targets;
-        self.episode()?.step(&targets, h);
-        Ok(())
+        self.episode()?.step(&targets, h)
     }
 
     fn reset(&mut self) {

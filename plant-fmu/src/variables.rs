@@ -1,12 +1,17 @@
 //! The plant FMU's variable table: inputs (the 12 joint targets under the controller's output
 //! names), outputs (the controller's sensor inputs under its input names, then the trunk, the
 //! feet, the distance and the episode status) and parameters (world, start, physics, sensors).
-//! Each row reads and writes its value in the [`PlantModel`].
+//! Each row reads and writes its value in the [`PlantModel`], and every input and parameter
+//! declares its range (`min`/`max`), which the setters enforce: the ranges are what the plant
+//! can simulate, and the ones that depend on other parameters (the start on the chosen
+//! terrain) are checked when the plant is built, at `fmi2ExitInitializationMode`.
 
 use crate::model::PlantModel;
 use crate::plant_api::{FALL_REASONS, STATUS_CODES};
 use controller::{joint_targets, InputSet, Leg};
 use fmi_export::{field, Access, Causality};
+use physics_ode::{plant::MAX_DT, plant::MIN_DT, plant::START_MARGIN, FLAT_HALF_EXTENT};
+use std::f64::consts::TAU;
 
 /// One row of the plant's table.
 pub type Variable = fmi_export::Variable<PlantModel>;
@@ -72,6 +77,12 @@ pub(crate) fn table() -> Vec<Variable> {
     t
 }
 
+/// The range a joint target may be set in: a full turn either way for the hip and abduction
+/// angles (rad), +-10 for the knee's flexion command (1 is full flexion). Values inside it but
+/// past the joint's own range are clamped to that range, as a servo stops at its limit (a
+/// controller may command past a stop); values outside it are refused, as a master's bug.
+pub const TARGET_RANGES: [(f64, f64); 3] = [(-TAU, TAU), (-10.0, 10.0), (-TAU, TAU)];
+
 fn targets(t: &mut Vec<Variable>) {
     let access = A::Real {
         get: |m, i| m.targets[i],
@@ -79,15 +90,19 @@ fn targets(t: &mut Vec<Variable>) {
     };
     for (i, name, unit, what) in joint_targets() {
         let description = format!("{what} (held over each step; clamped to the joint's range)");
-        t.push(Variable::new(
-            name,
-            Causality::Input,
-            unit,
-            description,
-            access,
-            i,
-            Role::Target(i),
-        ));
+        let (lo, hi) = TARGET_RANGES[i % 3];
+        t.push(
+            Variable::new(
+                name,
+                Causality::Input,
+                unit,
+                description,
+                access,
+                i,
+                Role::Target(i),
+            )
+            .within(lo, hi),
+        );
     }
 }
 
@@ -279,15 +294,8 @@ fn episode_outputs(t: &mut Vec<Variable>) {
     }
 }
 
-fn parameter(
-    t: &mut Vec<Variable>,
-    name: &str,
-    unit: Option<&'static str>,
-    description: &str,
-    access: A,
-    index: usize,
-) {
-    t.push(Variable::new(
+fn parameter(t: &mut Vec<Variable>, (name, unit, description, access, index, bounds): Row) {
+    let row = Variable::new(
         name,
         Causality::Parameter,
         unit,
@@ -295,50 +303,71 @@ fn parameter(
         access,
         index,
         Role::Parameter,
-    ));
+    );
+    t.push(match bounds {
+        Some((lo, hi)) => row.within(lo, hi),
+        None => row,
+    });
 }
 
-/// A parameter row: name, unit, description, accessors, index.
-type Row = (&'static str, Option<&'static str>, &'static str, A, usize);
+/// A parameter row: name, unit, description, accessors, index, and for a Real its range
+/// (Integers carry theirs in the accessors; Booleans have none).
+type Row = (
+    &'static str,
+    Option<&'static str>,
+    &'static str,
+    A,
+    usize,
+    Option<(f64, f64)>,
+);
+
+/// How far from the origin a start may be on any terrain: inside the flat world's ground
+/// (slopes and height maps are smaller; the plant checks the chosen one's).
+const START_XY: (f64, f64) = (
+    -FLAT_HALF_EXTENT + START_MARGIN,
+    FLAT_HALF_EXTENT - START_MARGIN,
+);
+/// The full range of a 32-bit seed half.
+const SEED: (i32, i32) = (i32::MIN, i32::MAX);
 
 fn world_parameters(t: &mut Vec<Variable>) {
     let rows: [Row; 16] = [
-        ("terrain.kind", None, "the world: 0 flat, 1 slope (flat run-up, descending slope, flat run-out, finish line), 2 height map (10 cm grid of random heights)", field!(Integer, params.terrain_kind, 0, 2), 0),
-        ("terrain.slope.angle", Some("rad"), "slope angle, > 0 going down in +x", field!(Real, params.slope[]), 0),
-        ("terrain.slope.run_up", Some("m"), "x where the slope starts (the robot starts at x = start.x)", field!(Real, params.slope[]), 1),
-        ("terrain.slope.length", Some("m"), "horizontal length of the slope", field!(Real, params.slope[]), 2),
-        ("terrain.slope.finish", Some("m"), "x of the finish line (status becomes finished there)", field!(Real, params.slope[]), 3),
-        ("terrain.heightmap.h_max", Some("m"), "largest height of the random grid (paper: 0.04-0.06)", field!(Real, params.heightmap[]), 0),
-        ("terrain.heightmap.length", Some("m"), "extent of the grid in x, from x_start", field!(Real, params.heightmap[]), 1),
-        ("terrain.heightmap.width", Some("m"), "extent of the grid in y, centred on y = 0", field!(Real, params.heightmap[]), 2),
-        ("terrain.heightmap.x_start", Some("m"), "x where the grid starts (<= 0, behind the robot)", field!(Real, params.heightmap[]), 3),
-        ("terrain.heightmap.flat_until", Some("m"), "grid nodes with x below this stay at 0 (flat start zone)", field!(Real, params.heightmap[]), 4),
-        ("terrain.heightmap.finish", Some("m"), "x of a finish line; 0 = none", field!(Real, params.heightmap[]), 5),
-        ("terrain.heightmap.seed", None, "seed of the random heights, low 32 bits (as a signed Integer)", field!(Integer, params.heightmap_seed[], any), 0),
-        ("terrain.heightmap.seed_high", None, "seed of the random heights, high 32 bits (FMI 2.0 Integers are 32-bit)", field!(Integer, params.heightmap_seed[], any), 1),
-        ("start.x", Some("m"), "start position of the trunk centre in x", field!(Real, params.start[]), 0),
-        ("start.y", Some("m"), "start position in y", field!(Real, params.start[]), 1),
-        ("start.yaw", Some("rad"), "start heading about +z", field!(Real, params.start[]), 2),
+        ("terrain.kind", None, "the world: 0 flat, 1 slope (flat run-up, descending slope, flat run-out, finish line), 2 height map (10 cm grid of random heights)", field!(Integer, params.terrain_kind, 0, 2), 0, None),
+        ("terrain.slope.angle", Some("rad"), "slope angle, > 0 going down in +x", field!(Real, params.slope[]), 0, Some((-1.0, 1.0))),
+        ("terrain.slope.run_up", Some("m"), "x where the slope starts (the robot starts at x = start.x)", field!(Real, params.slope[]), 1, Some((0.3, 50.0))),
+        ("terrain.slope.length", Some("m"), "horizontal length of the slope", field!(Real, params.slope[]), 2, Some((0.1, 40.0))),
+        ("terrain.slope.finish", Some("m"), "x of the finish line (status becomes finished there)", field!(Real, params.slope[]), 3, Some((0.01, 95.0))),
+        ("terrain.heightmap.h_max", Some("m"), "largest height of the random grid (paper: 0.04-0.06)", field!(Real, params.heightmap[]), 0, Some((0.0, 0.3))),
+        ("terrain.heightmap.length", Some("m"), "extent of the grid in x, from x_start", field!(Real, params.heightmap[]), 1, Some((0.5, 20.0))),
+        ("terrain.heightmap.width", Some("m"), "extent of the grid in y, centred on y = 0", field!(Real, params.heightmap[]), 2, Some((0.5, 10.0))),
+        ("terrain.heightmap.x_start", Some("m"), "x where the grid starts (<= 0, behind the robot)", field!(Real, params.heightmap[]), 3, Some((-20.0, 0.0))),
+        ("terrain.heightmap.flat_until", Some("m"), "grid nodes with x below this stay at 0 (flat start zone)", field!(Real, params.heightmap[]), 4, Some((-20.0, 20.0))),
+        ("terrain.heightmap.finish", Some("m"), "x of a finish line; 0 = none", field!(Real, params.heightmap[]), 5, Some((0.0, 100.0))),
+        ("terrain.heightmap.seed", None, "seed of the random heights, low 32 bits (as a signed Integer)", field!(Integer, params.heightmap_seed[], SEED.0, SEED.1), 0, None),
+        ("terrain.heightmap.seed_high", None, "seed of the random heights, high 32 bits (FMI 2.0 Integers are 32-bit)", field!(Integer, params.heightmap_seed[], SEED.0, SEED.1), 1, None),
+        ("start.x", Some("m"), "start position of the trunk centre in x; at least 0.5 m inside the chosen terrain's ground (flat: +-1000 m; slope: from -3 m to 3 m past its end or finish; height map: the grid with its 50 m flat skirt), checked at fmi2ExitInitializationMode", field!(Real, params.start[]), 0, Some(START_XY)),
+        ("start.y", Some("m"), "start position in y, inside the terrain's ground like start.x (slopes are 6 m wide)", field!(Real, params.start[]), 1, Some(START_XY)),
+        ("start.yaw", Some("rad"), "start heading about +z", field!(Real, params.start[]), 2, Some((-TAU, TAU))),
     ];
-    for (name, unit, description, access, index) in rows {
-        parameter(t, name, unit, description, access, index);
+    for row in rows {
+        parameter(t, row);
     }
 }
 
 fn simulation_parameters(t: &mut Vec<Variable>) {
     let rows: [Row; 10] = [
-        ("start.height", Some("m"), "extra height above the standing pose at the start", field!(Real, params.start[]), 3),
-        ("physics.dt", Some("s"), "physics step; each communication step is rounded to whole physics steps", field!(Real, params.dt), 0),
-        ("physics.iterations", None, "QuickStep (PGS) iterations per physics step", field!(Integer, params.iterations, 1, 1000), 0),
-        ("physics.seed", None, "seed of the solver's row shuffle, the sensor noise and the camera texture, low 32 bits", field!(Integer, params.seed[], any), 0),
-        ("physics.seed_high", None, "that seed's high 32 bits (FMI 2.0 Integers are 32-bit)", field!(Integer, params.seed[], any), 1),
-        ("sensors.gyro_noise", Some("rad/s"), "gyro noise: standard deviation of white Gaussian noise per axis", field!(Real, params.gyro_noise), 0),
-        ("camera.on", None, "the trunk camera renders the textured terrain and gives the optical flow outputs", field!(Boolean, params.camera_on), 0),
-        ("camera.rate_hz", Some("Hz"), "camera frame rate in simulated time", field!(Real, params.camera_rate_hz), 0),
-        ("camera.parts", None, "image parts the flow is averaged over (1 or 4; flow[p] of the others stays 0)", field!(Integer, params.camera_parts, 1, 4), 0),
-        ("camera.flow_noise", None, "standard deviation of the noise on each flow value, pixels per frame", field!(Real, params.flow_noise), 0),
+        ("start.height", Some("m"), "extra height above the standing pose at the start", field!(Real, params.start[]), 3, Some((0.0, 100.0))),
+        ("physics.dt", Some("s"), "physics step; each communication step is rounded to whole physics steps", field!(Real, params.dt), 0, Some((MIN_DT, MAX_DT))),
+        ("physics.iterations", None, "QuickStep (PGS) iterations per physics step", field!(Integer, params.iterations, 1, 1000), 0, None),
+        ("physics.seed", None, "seed of the solver's row shuffle, the sensor noise and the camera texture, low 32 bits", field!(Integer, params.seed[], SEED.0, SEED.1), 0, None),
+        ("physics.seed_high", None, "that seed's high 32 bits (FMI 2.0 Integers are 32-bit)", field!(Integer, params.seed[], SEED.0, SEED.1), 1, None),
+        ("sensors.gyro_noise", Some("rad/s"), "gyro noise: standard deviation of white Gaussian noise per axis", field!(Real, params.gyro_noise), 0, Some((0.0, 10.0))),
+        ("camera.on", None, "the trunk camera renders the textured terrain and gives the optical flow outputs", field!(Boolean, params.camera_on), 0, None),
+        ("camera.rate_hz", Some("Hz"), "camera frame rate in simulated time", field!(Real, params.camera_rate_hz), 0, Some((1.0, 500.0))),
+        ("camera.parts", None, "image parts the flow is averaged over (1 or 4; flow[p] of the others stays 0)", field!(Integer, params.camera_parts, 1, 4), 0, None),
+        ("camera.flow_noise", None, "standard deviation of the noise on each flow value, pixels per frame", field!(Real, params.flow_noise), 0, Some((0.0, 100.0))),
     ];
-    for (name, unit, description, access, index) in rows {
-        parameter(t, name, unit, description, access, index);
+    for row in rows {
+        parameter(t, row);
     }
 }

@@ -81,7 +81,9 @@ FMUS = {
         fixed_real="physics.dt",
         fixed_integer="terrain.kind",
         boolean="LF.contact",
-        invalid=("physics.dt", 0.5, 0.001, "dt"),
+        # In its declared range but off the height map's ground: refused when the plant is built.
+        invalid=("start.x", 60.0, 0.0, "off this terrain"),
+        before_invalid={"terrain.kind": 2},
     ),
 }
 

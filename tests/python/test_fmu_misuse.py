@@ -141,6 +141,8 @@ def test_invalid_parameter_is_named_at_initialization(fut, fut_slave):
     name, bad, good, needle = fut.invalid
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
+    for other, value in getattr(fut, "before_invalid", {}).items():
+        s.setInteger([vr[other]], [value])
     s.setReal([vr[name]], [bad])
     with pytest.raises(Exception):
         s.exitInitializationMode()
