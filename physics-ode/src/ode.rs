@@ -224,8 +224,41 @@ unsafe extern "C" fn on_message(
     msg: *const std::os::raw::c_char,
     ap: *mut sys::__va_list_tag,
 ) {
+    // SAFETY: `msg` is ODE's NUL-terminated format (or another copy's query).
+    if errnum == QUERY_ERRNUM && !msg.is_null() && unsafe { std::ffi::CStr::from_ptr(msg) } == QUERY
+    {
+        // SAFETY: only `installed_copy_answers` sends this errnum and text, with `ap` pointing
+        // to its answer byte.
+        unsafe { *(ap as *mut u8) = 1 };
+        return;
+    }
     // SAFETY: libode's arguments (see `report`).
     unsafe { report(Severity::Message, errnum, msg, ap) }
+}
+
+/// A query one copy of this crate sends through libode's message handler slot to learn whether
+/// the handler found there is another copy's (which answers by setting the byte `ap` points to);
+/// a foreign handler only logs the text (it has no conversions, so nothing reads `ap`).
+const QUERY_ERRNUM: c_int = 0x7068_6f64;
+const QUERY: &std::ffi::CStr =
+    c"physics-ode: query between copies of the Oncilla plant in one process (ignore)";
+
+/// Whether `handler` (libode's message handler before this copy's) belongs to a copy of this
+/// crate, which has then installed the process's locked trimesh colliders.
+fn installed_copy_answers(handler: sys::dMessageFunction) -> bool {
+    let Some(handler) = handler else {
+        return false;
+    };
+    let mut answer = 0u8;
+    // SAFETY: called as libode calls a message handler; see QUERY.
+    unsafe {
+        handler(
+            QUERY_ERRNUM,
+            QUERY.as_ptr(),
+            (&mut answer as *mut u8).cast(),
+        )
+    };
+    answer == 1
 }
 
 macro_rules! locked_collider {
@@ -249,10 +282,10 @@ locked_collider!(locked_box_trimesh, ode_collide_box_trimesh);
 locked_collider!(locked_ray_trimesh, ode_collide_ray_trimesh);
 
 /// Installs this copy's message handlers (chained to those found) and, if no copy of this crate
-/// has installed hooks yet (libode's error handler is still unset), the locked trimesh
-/// colliders; then pins this copy in memory, since libode now calls into it.
+/// has installed hooks yet (the message handler found, if any, does not answer as one), the
+/// locked trimesh colliders; then pins this copy in memory, since libode now calls into it.
 ///
-/// Two copies initialising in the same instant could both find the handler unset; the colliders
+/// Two copies initialising in the same instant could both find no copy installed; the colliders
 /// of the later one then win, and only collisions already under way in the other's at that
 /// instant would overlap: the window is a few instructions at the start of the process's first
 /// two plants, and plant-fmu's `tests/shared_libode.rs` runs its copies after one another's start.
@@ -266,7 +299,7 @@ fn install_process_hooks() {
             sys::dGetDebugHandler(),
             sys::dGetMessageHandler(),
         ];
-        let first = previous.iter().all(Option::is_none);
+        let first = !installed_copy_answers(previous[Severity::Message as usize]);
         let _ = PREVIOUS_HANDLERS.set(previous);
         sys::dSetErrorHandler(Some(on_error));
         sys::dSetDebugHandler(Some(on_debug));
@@ -990,6 +1023,22 @@ mod tests {
         .join()
         .unwrap();
         assert_eq!(take_ode_report(), None);
+    }
+
+    #[test]
+    fn a_copy_of_this_crate_answers_the_query_and_a_foreign_handler_does_not() {
+        assert!(installed_copy_answers(Some(on_message)));
+        assert!(!installed_copy_answers(None));
+        unsafe extern "C" fn foreign(
+            _: c_int,
+            msg: *const std::os::raw::c_char,
+            _: *mut sys::__va_list_tag,
+        ) {
+            // SAFETY: the query's NUL-terminated text.
+            let text = unsafe { std::ffi::CStr::from_ptr(msg) };
+            assert_eq!(text, QUERY);
+        }
+        assert!(!installed_copy_answers(Some(foreign)));
     }
 
     /// ODE ends the process after `dDebug` (its contract): the handler's message, naming the
