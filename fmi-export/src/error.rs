@@ -96,7 +96,7 @@ pub enum FmiError {
         hi: i32,
     },
     /// A Real outside its declared range.
-    #[error("{func}: `{name}` = {value} is outside its range [{lo}, {hi}] (the min and max of modelDescription.xml)")]
+    #[error("{func}: `{name}` = {value:?} is outside its range [{lo:?}, {hi:?}] (the min and max of modelDescription.xml)")]
     RealOutOfRange {
         /// The FMI function.
         func: &'static str,

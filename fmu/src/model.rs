@@ -55,7 +55,19 @@ pub enum ControllerFmuError {
     /// A saved state's dynamics cannot be read.
     #[error(transparent)]
     State(#[from] StateError),
+    /// A communication step that would take more integration steps than one call may.
+    #[error("a step of {h} s is {steps} internal integration steps of at most 2 ms; one fmi2DoStep may take at most {MAX_INTERNAL_STEPS_PER_CALL} ({} s), so that no call takes unbounded time: make the step shorter", MAX_INTERNAL_STEPS_PER_CALL * controller::Cpg::MAX_INTERNAL_STEP)]
+    StepTooLong {
+        /// The communication step (s).
+        h: f64,
+        /// Its internal steps.
+        steps: f64,
+    },
 }
+
+/// Most internal RK4 steps one `fmi2DoStep` may take (1000 s of simulated time, well under a
+/// second here; see `examples/bench_step.rs`).
+pub const MAX_INTERNAL_STEPS_PER_CALL: f64 = 5.0e5;
 
 /// The parameters of the FMU: a configuration of the FMU's network shape, the reflex gains and
 /// the input gates.
@@ -213,6 +225,16 @@ impl Model for ControllerModel {
             self.outputs_current = true;
         }
         Ok(())
+    }
+
+    /// Refuses a step of more than [`MAX_INTERNAL_STEPS_PER_CALL`] internal steps.
+    fn check_step(&self, h: f64) -> Result<(), Self::Error> {
+        let steps = (h / controller::Cpg::MAX_INTERNAL_STEP).ceil();
+        if steps <= MAX_INTERNAL_STEPS_PER_CALL {
+            Ok(())
+        } else {
+            Err(ControllerFmuError::StepTooLong { h, steps })
+        }
     }
 
     fn do_step(&mut self, h: f64) -> Result<(), Self::Error> {

@@ -116,7 +116,7 @@ pub enum ParamsError {
     #[error("cannot build the plant: {0}")]
     Plant(#[from] PlantError),
     /// A communication step that would take more work than one call may.
-    #[error("a step of {h} s is {steps} physics steps of physics.dt = {dt} s with {iterations} solver iterations each and {frames} camera frames; one fmi2DoStep may take at most {MAX_SOLVER_ITERATIONS_PER_CALL} solver iterations (100000 physics steps at the default 20) and {MAX_CAMERA_FRAMES_PER_CALL} camera frames, so that no call takes unbounded time: make the step shorter")]
+    #[error("a step of {h} s is {steps} physics steps of physics.dt = {dt} s with {iterations} solver iterations each and {frames} camera frames; one fmi2DoStep may take at most {MAX_PHYSICS_STEPS_PER_CALL} physics steps, {MAX_SOLVER_ITERATIONS_PER_CALL} solver iterations (100000 steps at the default 20) and {MAX_CAMERA_FRAMES_PER_CALL} camera frames, so that no call takes unbounded time: make the step shorter")]
     StepTooLong {
         /// The communication step (s).
         h: f64,
@@ -134,15 +134,19 @@ pub enum ParamsError {
     Ode(String),
 }
 
+/// Most physics steps one `fmi2DoStep` may take (150 s at the default 1.5 ms).
+pub const MAX_PHYSICS_STEPS_PER_CALL: f64 = 1.0e5;
 /// Most QuickStep iterations (physics steps x `physics.iterations`) one `fmi2DoStep` may
-/// take: 100 000 physics steps at the default 20 iterations, about 3 s of this machine.
+/// take: 100 000 physics steps at the default 20 iterations (5.9 s measured here, machine
+/// shared).
 pub const MAX_SOLVER_ITERATIONS_PER_CALL: f64 = 2.0e6;
 /// Most camera frames one `fmi2DoStep` may render (40 s at the default 50 Hz).
 pub const MAX_CAMERA_FRAMES_PER_CALL: f64 = 2000.0;
 
 impl PlantParams {
     /// Whether one `fmi2DoStep` of `h` seconds stays within the bounds of work per call
-    /// ([`MAX_SOLVER_ITERATIONS_PER_CALL`], [`MAX_CAMERA_FRAMES_PER_CALL`]).
+    /// ([`MAX_PHYSICS_STEPS_PER_CALL`], [`MAX_SOLVER_ITERATIONS_PER_CALL`],
+    /// [`MAX_CAMERA_FRAMES_PER_CALL`]).
     pub fn check_step(&self, h: f64) -> Result<(), ParamsError> {
         let steps = (h / self.dt).round();
         let frames = if self.camera_on {
@@ -150,7 +154,8 @@ impl PlantParams {
         } else {
             0.0
         };
-        if steps * f64::from(self.iterations) <= MAX_SOLVER_ITERATIONS_PER_CALL
+        if steps <= MAX_PHYSICS_STEPS_PER_CALL
+            && steps * f64::from(self.iterations) <= MAX_SOLVER_ITERATIONS_PER_CALL
             && frames <= MAX_CAMERA_FRAMES_PER_CALL
         {
             return Ok(());

@@ -135,6 +135,17 @@ def test_bad_steps(fut_slave):
     s.doStep(0.006, 0.006)
 
 
+def test_a_step_of_unbounded_work_is_refused_and_the_instance_steps_on(fut_slave):
+    s, log = fut_slave
+    initialized(s)
+    for h in (1e6, 1e300):
+        with pytest.raises(Exception):
+            s.doStep(0.0, h)
+        assert "make the step shorter" in log.last_error()
+    s.doStep(0.0, 0.006)
+    s.doStep(0.006, 0.006)
+
+
 def test_invalid_parameter_is_named_at_initialization(fut, fut_slave):
     s, log = fut_slave
     vr = fut.vr
