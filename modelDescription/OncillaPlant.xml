@@ -204,16 +204,16 @@
       <Real unit="m" min="0" max="0.3" start="0.05"/>
     </ScalarVariable>
     <!-- index 63 --><ScalarVariable name="terrain.heightmap.length" valueReference="62" description="extent of the grid in x, from x_start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.5" max="20" start="5"/>
+      <Real unit="m" min="0.5" max="100" start="5"/>
     </ScalarVariable>
     <!-- index 64 --><ScalarVariable name="terrain.heightmap.width" valueReference="63" description="extent of the grid in y, centred on y = 0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.5" max="10" start="2"/>
+      <Real unit="m" min="0.5" max="20" start="2"/>
     </ScalarVariable>
     <!-- index 65 --><ScalarVariable name="terrain.heightmap.x_start" valueReference="64" description="x where the grid starts (&lt;= 0, behind the robot)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-20" max="0" start="-0.5"/>
+      <Real unit="m" min="-45" max="0" start="-0.5"/>
     </ScalarVariable>
     <!-- index 66 --><ScalarVariable name="terrain.heightmap.flat_until" valueReference="65" description="grid nodes with x below this stay at 0 (flat start zone)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-20" max="20" start="0.4"/>
+      <Real unit="m" min="-100" max="100" start="0.4"/>
     </ScalarVariable>
     <!-- index 67 --><ScalarVariable name="terrain.heightmap.finish" valueReference="66" description="x of a finish line; 0 = none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100" start="0"/>

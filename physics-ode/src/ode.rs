@@ -187,7 +187,7 @@ unsafe fn report(
         Severity::Error | Severity::Debug => {
             log::error!("{line}");
             eprintln!(
-                "physics-ode: {line}. ODE ends the process after this message (its contract for                  errors and failed internal checks); the plant's parameter and state bounds should                  have kept it from this state: please report it with the parameters of the episode"
+                "physics-ode: {line}. ODE ends the process after this message (its contract for errors and failed internal checks); the plant's parameter and state bounds should have kept it from this state: please report it with the parameters of the episode"
             );
         }
     }

@@ -861,7 +861,7 @@ fn validate_start(c: &PlantConfig, terrain: &Terrain) -> Result<(), PlantError> 
         return Ok(());
     }
     Err(PlantError::Config(format!(
-        "the start (start_x = {} m, start_y = {} m) is off this terrain's ground, which spans          {extent}; start at least {START_MARGIN} m inside it",
+        "the start (start_x = {} m, start_y = {} m) is off this terrain's ground, which spans {extent}; start at least {START_MARGIN} m inside it",
         c.start_x, c.start_y
     )))
 }
