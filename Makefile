@@ -12,7 +12,7 @@ SSP := target/ssp/OncillaClosedLoop.ssp
 # The SSP's controller: the learned slope controller (gyro) of the reference campaign.
 SSP_CONTROLLER := docs/results/reference/runs/slope-gyro-r0/best_params.json
 
-.PHONY: run test deps system-deps venv web fmu ssp fmu-demo rust-test python-test lint bench bench-mpi clean reproduce
+.PHONY: run test deps system-deps venv web fmu ssp fmu-demo rust-test python-test lint bench bench-mpi clean reproduce fuzz
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -80,6 +80,14 @@ lint: system-deps web
 	$(CARGO) clippy -p orchestrator --all-targets --features mpi -- -D warnings
 
 test: deps lint rust-test python-test
+
+## 10,000 seeded random FMI call sequences per FMU (tests/python/fmi_fuzz.py, batches in child
+## processes, 30 s per call): crashes, hangs, non-finite outputs after an accepted step and
+## accepted steps; fails unless the first three are 0 and half the sequences step (make test
+## runs 1,000 per FMU). FUZZ_SEED picks another set of sequences.
+FUZZ_SEED ?= 1
+fuzz: venv fmu
+	$(PY) tests/python/fmi_fuzz.py $(PLANT_FMU) $(FMU) --sequences 10000 --seed $(FUZZ_SEED) --jobs 2 --json runs/fuzz-$(FUZZ_SEED).json
 
 ## Speed: the FMU's step (fmu crate), then the co-simulation (episodes/s, simulated s per wall s,
 ## 1 and 2 workers, FMU vs native controller, plant FMU vs in-process plant), then the closed

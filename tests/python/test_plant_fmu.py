@@ -1,6 +1,6 @@
 """The plant FMU (OncillaPlant.fmu) on its own: its interface meets the controller FMU's name to
-name, instances in threads equal serial runs bit for bit, reset starts over, and random call
-sequences never crash it nor give a non-finite output after an accepted step."""
+name, instances in threads equal serial runs bit for bit, reset starts over (random call
+sequences: test_fmu_fuzz.py; ranges and bounds: test_plant_fmu_bounds.py)."""
 
 import math
 import xml.etree.ElementTree as ET
@@ -152,60 +152,3 @@ def test_worlds_status_and_camera(plant):
     final = status[-1]
     assert final == [2, 0] or (final[0] == 1 and final[1] > 0), final
     assert np.max(np.abs(np.array(flow))) > 0.0
-
-
-def test_fuzz_random_call_sequences_never_crash_nor_give_non_finite_outputs(plant):
-    """Random sequences of FMI calls with random (often absurd) values: every call returns (ok or
-    error), the process survives, and after every accepted fmi2DoStep all outputs are finite."""
-    rng = np.random.default_rng(20261215)
-    vr = plant.vr
-    real_outputs = [v.valueReference for v in plant.md.modelVariables if v.causality == "output" and v.type == "Real"]
-    reals = [v for v in plant.md.modelVariables if v.type == "Real" and v.causality != "output"]
-    integers = [v for v in plant.md.modelVariables if v.type == "Integer"]
-    booleans = [v for v in plant.md.modelVariables if v.type == "Boolean"]
-    wild = [0.0, -0.0, 1e-9, 1.0, -1.0, 1e3, -1e6, 1e300, math.nan, math.inf, -math.inf]
-    accepted_steps = 0
-    for episode in range(40):
-        log = Log()
-        s = make_slave(plant.md, plant.unzipdir, name=f"fuzz{episode}")
-        s.instantiate(loggingOn=False, callbacks=log.callbacks)
-        t = 0.0
-        for _ in range(200):
-            op = rng.integers(0, 10)
-            try:
-                if op == 0:
-                    v = reals[rng.integers(len(reals))]
-                    x = wild[rng.integers(len(wild))] if rng.random() < 0.5 else float(rng.normal(0, 2))
-                    s.setReal([v.valueReference], [x])
-                elif op == 1:
-                    v = integers[rng.integers(len(integers))]
-                    s.setInteger([v.valueReference], [int(rng.integers(-5, 2000))])
-                elif op == 2:
-                    v = booleans[rng.integers(len(booleans))]
-                    s.setBoolean([v.valueReference], [bool(rng.integers(2))])
-                elif op == 3:
-                    s.setupExperiment(startTime=0.0)
-                    s.enterInitializationMode()
-                    s.exitInitializationMode()
-                elif op in (4, 5, 6):
-                    h = STEP if rng.random() < 0.8 else float(rng.choice([0.0, -1.0, 1e-4, 0.05, math.nan]))
-                    s.setReal([vr[n] for n in TARGETS], list(rng.normal(0, 1.5 if rng.random() < 0.9 else 1e4, 12)))
-                    s.doStep(t, h)
-                    t += h
-                    accepted_steps += 1
-                    values = s.getReal(real_outputs)
-                    assert all(math.isfinite(x) for x in values), values
-                elif op == 7:
-                    s.getReal(real_outputs + [int(rng.integers(0, 100000))])
-                elif op == 8:
-                    s.reset()
-                    t = 0.0
-                else:
-                    s.terminate()
-            except AssertionError:
-                raise
-            except Exception:
-                pass  # a refused call: fmi2Error with a log line
-        s.freeInstance()
-    print(f"fuzz: {accepted_steps} accepted steps, all outputs finite")
-    assert accepted_steps > 400
