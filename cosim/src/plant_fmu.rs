@@ -17,7 +17,7 @@ use oncilla_plant::plant_api::{PlantParams, FLOW_VALUES};
 use oncilla_plant::variables::Role;
 use oncilla_plant::PlantModel;
 use physics_ode::geometry::{Point, Vector};
-use physics_ode::{FallReason, Observation, PlantConfig, Status};
+use physics_ode::{Observation, PlantConfig, Status};
 
 use crate::episode::CosimPlant;
 use crate::fmi_master::{
@@ -272,18 +272,6 @@ fn status_of([status, reason]: [i32; 2]) -> Status {
     match status {
         0 => Status::Running,
         2 => Status::Finished,
-        _ => Status::Fallen(match reason {
-            1 => FallReason::TrunkContact,
-            2 => FallReason::Tilt(f64::NAN),
-            3 => FallReason::NonFiniteTarget(0),
-            5 => FallReason::Exploded(f64::NAN),
-            6 => FallReason::FellThroughGround,
-            7 => FallReason::CameraBelowTerrain {
-                camera_z: f64::NAN,
-                ground_z: f64::NAN,
-            },
-            8 => FallReason::Camera("reported by the plant FMU".into()),
-            _ => FallReason::NonFiniteState,
-        }),
+        _ => Status::Fallen(oncilla_plant::plant_api::fall_reason_of(reason)),
     }
 }

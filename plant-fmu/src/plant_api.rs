@@ -311,7 +311,8 @@ pub const FALL_REASONS: [&str; 11] = [
     "ODE reported a problem (fmi2DoStep failed, naming it)",
 ];
 
-fn fall_code(reason: &FallReason) -> i32 {
+/// The `fall_reason` output of a fall (`FALL_REASONS` names each code).
+pub fn fall_code(reason: &FallReason) -> i32 {
     match reason {
         FallReason::TrunkContact => 1,
         FallReason::Tilt(_) => 2,
@@ -323,6 +324,31 @@ fn fall_code(reason: &FallReason) -> i32 {
         FallReason::Camera(_) => 8,
         FallReason::LeftTerrain { .. } => 9,
         FallReason::Ode(_) => 10,
+    }
+}
+
+/// The fall a master reads back from the `fall_reason` output: [`fall_code`]'s inverse, with
+/// the figures the code does not carry (an angle, a position) unknown (NaN) and the message of
+/// a camera or ODE failure in the FMU's log instead.
+pub fn fall_reason_of(code: i32) -> FallReason {
+    let unknown = f64::NAN;
+    match code {
+        1 => FallReason::TrunkContact,
+        2 => FallReason::Tilt(unknown),
+        3 => FallReason::NonFiniteTarget(0),
+        5 => FallReason::Exploded(unknown),
+        6 => FallReason::FellThroughGround,
+        7 => FallReason::CameraBelowTerrain {
+            camera_z: unknown,
+            ground_z: unknown,
+        },
+        8 => FallReason::Camera("reported by the plant FMU (see its log)".into()),
+        9 => FallReason::LeftTerrain {
+            x: unknown,
+            y: unknown,
+        },
+        10 => FallReason::Ode("reported by the plant FMU (see its log)".into()),
+        _ => FallReason::NonFiniteState,
     }
 }
 
@@ -510,5 +536,17 @@ mod tests {
         };
         let e = p.terrain().unwrap_err().to_string();
         assert!(e.contains("terrain.kind = 7"), "{e}");
+    }
+
+    #[test]
+    fn every_fall_code_reads_back_as_its_kind_of_fall() {
+        for code in 1..FALL_REASONS.len() as i32 {
+            assert_eq!(
+                fall_code(&fall_reason_of(code)),
+                code,
+                "{}",
+                FALL_REASONS[code as usize]
+            );
+        }
     }
 }

@@ -1,11 +1,10 @@
 //! `--plant fmu`: the plant FMU (OncillaPlant.fmu, loaded with the FMI importer) in place of the
 //! in-process plant gives bit-identical episodes and the same PSO history.
 //!
-//! The tests take turns: the FMU's copy of physics-ode and this program's share one libode,
-//! whose trimesh collider keeps a process-wide cache, and each copy serialises only its own
-//! plants' use of it (a process runs one kind of plant, in-process or FMU, not both at once).
+//! The FMU's copy of physics-ode and this program's share one libode; they run side by side in
+//! this binary's threads (physics-ode's one trimesh lock for every copy in a process).
 
-mod support;
+use crate::support;
 
 use cosim::CosimBackend;
 use cosim::World;
@@ -14,12 +13,6 @@ use experiments::training::Start;
 use experiments::Backend;
 use physics_ode::Observation;
 use support::{read, train_in, TempDir};
-
-static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-fn one_at_a_time() -> std::sync::MutexGuard<'static, ()> {
-    ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner())
-}
 
 fn with_plant_fmu() -> CosimBackend {
     CosimBackend::native()
@@ -44,7 +37,6 @@ fn reported(o: &Observation) -> Vec<u64> {
 
 #[test]
 fn plant_fmu_episodes_are_bit_identical_to_the_in_process_plant() {
-    let _turn = one_at_a_time();
     let native = CosimBackend::native();
     let fmu = with_plant_fmu();
     for (sensor, world) in [
@@ -85,7 +77,6 @@ fn plant_fmu_episodes_are_bit_identical_to_the_in_process_plant() {
 
 #[test]
 fn pso_over_plant_fmu_instances_gives_the_in_process_history() {
-    let _turn = one_at_a_time();
     let mut cfg = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
     cfg.network.hidden = 4;
     cfg.pso.particles = 4;
