@@ -155,7 +155,7 @@ impl Checkpoint {
             source,
         };
         let json = serde_json::to_vec(self).map_err(|e| write_err(std::io::Error::other(e)))?;
-        write_atomically(path, &with_checksum(&json))
+        write_checksummed(path, &json)
     }
 
     /// Reads and checks the checkpoint at `path` ([`Self::load_file`]); if it is missing,
@@ -163,59 +163,17 @@ impl Checkpoint {
     /// naming the bad file and returns the previous one (the run then repeats one iteration,
     /// which gives the same result: runs are deterministic). Otherwise the error names `path`.
     pub fn load(path: &Path) -> Result<Self, PsoError> {
-        let newest = match Self::load_file(path) {
-            Ok(cp) => return Ok(cp),
-            Err(e) => e,
-        };
-        let prev = previous_path(path);
-        if !prev.exists() {
-            return Err(newest);
-        }
-        match Self::load_file(&prev) {
-            Ok(cp) => {
-                log::warn!(
-                    "{newest}; resuming from the previous checkpoint {} instead (one iteration is repeated)",
-                    prev.display()
-                );
-                Ok(cp)
-            }
-            Err(_) => Err(newest),
-        }
+        load_or_previous(path, Self::load_file)
     }
 
     /// Reads and checks one checkpoint file (format, version, shape of the state); a problem
     /// names the file and the fix.
     pub fn load_file(path: &Path) -> Result<Self, PsoError> {
-        let bytes = fs::read(path).map_err(|source| PsoError::CheckpointRead {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        let bytes = read_checked(path, FORMAT, VERSION)?;
         let corrupt = |reason: String| PsoError::CheckpointCorrupt {
             path: path.to_path_buf(),
             reason,
         };
-        let bytes = verify_checksum(&bytes).map_err(corrupt)?;
-        // Read the header first, so that a file of another kind or version says so instead of
-        // failing on some missing field.
-        #[derive(Deserialize)]
-        struct Header {
-            format: Option<String>,
-            version: Option<u32>,
-        }
-        let header: Header =
-            serde_json::from_slice(&bytes).map_err(|e| corrupt(format!("invalid JSON ({e})")))?;
-        if header.format.as_deref() != Some(FORMAT) {
-            return Err(corrupt(format!(
-                "its `format` is {:?}, expected \"{FORMAT}\"",
-                header.format
-            )));
-        }
-        if header.version != Some(VERSION) {
-            return Err(corrupt(format!(
-                "its `version` is {:?}; this program reads version {VERSION}",
-                header.version
-            )));
-        }
         let cp: Checkpoint = serde_json::from_slice(&bytes).map_err(|e| corrupt(format!("{e}")))?;
         if cp.fingerprint.dimension != cp.fingerprint.space.dimension() {
             return Err(corrupt(
@@ -240,10 +198,77 @@ impl Checkpoint {
     }
 }
 
+/// Loads the checkpoint at `path` with `load`; if that fails and the previous one
+/// (`<path>.prev`) loads, warns naming the bad file and returns the previous one; else the
+/// newest's error (both checkpoint kinds resume this way).
+pub(crate) fn load_or_previous<T>(
+    path: &Path,
+    load: impl Fn(&Path) -> Result<T, PsoError>,
+) -> Result<T, PsoError> {
+    let newest = match load(path) {
+        Ok(cp) => return Ok(cp),
+        Err(e) => e,
+    };
+    let prev = previous_path(path);
+    if !prev.exists() {
+        return Err(newest);
+    }
+    match load(&prev) {
+        Ok(cp) => {
+            log::warn!(
+                "{newest}; resuming from the previous checkpoint {} instead (one iteration is repeated)",
+                prev.display()
+            );
+            Ok(cp)
+        }
+        Err(_) => Err(newest),
+    }
+}
+
+/// The JSON of the checkpoint file at `path`, its checksum (if any) verified and its header
+/// checked to name `format` at `version`, read first so that a file of another kind or version
+/// says so instead of failing on some missing field.
+pub(crate) fn read_checked(path: &Path, format: &str, version: u32) -> Result<Vec<u8>, PsoError> {
+    let bytes = fs::read(path).map_err(|source| PsoError::CheckpointRead {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let corrupt = |reason: String| PsoError::CheckpointCorrupt {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let json = verify_checksum(&bytes).map_err(corrupt)?.into_owned();
+    #[derive(Deserialize)]
+    struct Header {
+        format: Option<String>,
+        version: Option<u32>,
+    }
+    let header: Header =
+        serde_json::from_slice(&json).map_err(|e| corrupt(format!("invalid JSON ({e})")))?;
+    if header.format.as_deref() != Some(format) {
+        return Err(corrupt(format!(
+            "its `format` is {:?}, expected \"{format}\"",
+            header.format
+        )));
+    }
+    if header.version != Some(version) {
+        return Err(corrupt(format!(
+            "its `version` is {:?}; this program reads version {version}",
+            header.version
+        )));
+    }
+    Ok(json)
+}
+
+/// Writes a checkpoint's `json` to `path` with its checksum ([`write_atomically`]).
+pub(crate) fn write_checksummed(path: &Path, json: &[u8]) -> Result<(), PsoError> {
+    write_atomically(path, &with_checksum(json))
+}
+
 /// Writes `bytes` to `path` atomically, keeping the file it replaces as `<path>.prev`: to
 /// `<path>.tmp` in the same directory, flushed to disk, the old file renamed aside, the new one
 /// renamed into place, the directory flushed (both checkpoint kinds write this way).
-pub(crate) fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PsoError> {
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PsoError> {
     let write_err = |source| PsoError::CheckpointWrite {
         path: path.to_path_buf(),
         source,

@@ -2,12 +2,11 @@
 //! atomically, checked on load against the run that resumes from it. (The [`crate::Solver`]
 //! keeps writing its own [`crate::Checkpoint`].)
 
-use std::fs;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::checkpoint::write_atomically;
+use crate::checkpoint::{load_or_previous, read_checked, write_checksummed};
 use crate::error::PsoError;
 use crate::optimizer::Optimizer;
 
@@ -58,40 +57,30 @@ impl<O: Optimizer> StateCheckpoint<O> {
             optimizer,
         };
         let json = serde_json::to_vec(&out).map_err(|e| write_err(std::io::Error::other(e)))?;
-        write_atomically(path, &json)
+        write_checksummed(path, &json)
     }
 
     /// Reads a checkpoint and checks its header, its optimizer kind (`kind`) and the shape of
-    /// the state; a problem names the file and the fix.
+    /// the state; a problem names the file and the fix. A missing, truncated or damaged newest
+    /// checkpoint gives way to the previous one (`<path>.prev`) with a warning, as for the
+    /// swarm's own checkpoint.
     pub fn load(path: &Path, kind: &str) -> Result<Self, PsoError> {
-        let bytes = fs::read(path).map_err(|source| PsoError::CheckpointRead {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        load_or_previous(path, |p| Self::load_file(p, kind))
+    }
+
+    /// [`Self::load`] of one file, without the fallback.
+    pub fn load_file(path: &Path, kind: &str) -> Result<Self, PsoError> {
+        let bytes = read_checked(path, STATE_FORMAT, STATE_VERSION)?;
         let corrupt = |reason: String| PsoError::CheckpointCorrupt {
             path: path.to_path_buf(),
             reason,
         };
         #[derive(Deserialize)]
         struct Header {
-            format: Option<String>,
-            version: Option<u32>,
             kind: Option<String>,
         }
         let header: Header =
             serde_json::from_slice(&bytes).map_err(|e| corrupt(format!("invalid JSON ({e})")))?;
-        if header.format.as_deref() != Some(STATE_FORMAT) {
-            return Err(corrupt(format!(
-                "its `format` is {:?}, expected \"{STATE_FORMAT}\"",
-                header.format
-            )));
-        }
-        if header.version != Some(STATE_VERSION) {
-            return Err(corrupt(format!(
-                "its `version` is {:?}; this program reads version {STATE_VERSION}",
-                header.version
-            )));
-        }
         if header.kind.as_deref() != Some(kind) {
             return Err(PsoError::CheckpointMismatch {
                 path: path.to_path_buf(),

@@ -136,8 +136,9 @@ impl Observer for StopAt {
     }
 }
 
-/// 1 vs 2 threads, an executor of its own, and a stop + resume (on another thread count) all
-/// give the uninterrupted run, bit for bit; the final checkpoints agree.
+/// 1 vs 2 threads, an executor of its own, a stop + resume (on another thread count) and a
+/// resume from a torn newest checkpoint all give the uninterrupted run, bit for bit; the final
+/// checkpoints agree.
 pub fn check_determinism<O: Optimizer + Clone>(fresh: impl Fn() -> O, iterations: usize) {
     let dir = TempDir::new("determinism");
     let one = Driver::new(fresh(), iterations).run(&Noisy).unwrap();
@@ -178,6 +179,23 @@ pub fn check_determinism<O: Optimizer + Clone>(fresh: impl Fn() -> O, iterations
         std::fs::read(&cut).unwrap(),
         "final checkpoints differ"
     );
+
+    // A torn newest checkpoint gives way to the previous one: the run repeats an iteration and
+    // ends where the uninterrupted one does.
+    let torn = dir.path("torn.json");
+    let flag = Arc::new(AtomicBool::new(false));
+    Driver::new(fresh(), iterations)
+        .with_checkpoint(&torn)
+        .with_stop_flag(flag.clone())
+        .with_observer(StopAt { at, flag })
+        .run(&Noisy)
+        .unwrap();
+    let bytes = std::fs::read(&torn).unwrap();
+    std::fs::write(&torn, &bytes[..bytes.len() / 3]).unwrap();
+    let resumed = Driver::new(fresh(), iterations)
+        .resume(&Noisy, &torn)
+        .unwrap();
+    assert_identical(&one, &resumed);
 }
 
 /// Evaluates each batch backwards on the calling thread with a worker that has a history,
