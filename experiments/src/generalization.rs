@@ -27,7 +27,7 @@ pub fn evaluate_in_worlds<B: Backend>(
     seed: u64,
 ) -> anyhow::Result<Vec<WorldResult>> {
     let jobs = world_jobs(params, worlds, seed);
-    run_jobs(backend, pool, config, &jobs, config.pso.workers)
+    run_jobs(backend, pool, config, &jobs)
 }
 
 /// `n` held-out test worlds of `config` (its `test.distribution`) drawn from `seed` on the test
@@ -157,7 +157,7 @@ pub fn test_against_open_loop<B: Backend>(
     let open = backend.open_loop_params(config);
     let mut jobs = world_jobs(params, worlds, seed);
     jobs.extend(world_jobs(&open, worlds, seed));
-    let mut results = run_jobs(backend, pool, &cfg, &jobs, cfg.pso.workers)?;
+    let mut results = run_jobs(backend, pool, &cfg, &jobs)?;
     let open_loop = results.split_off(worlds.len());
     Ok(Generalization {
         closed_loop: results,

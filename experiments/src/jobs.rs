@@ -78,19 +78,19 @@ pub fn world_jobs<'p>(params: &'p [f64], worlds: &[World], seed: u64) -> Vec<Job
         .collect()
 }
 
-/// Runs every job of `jobs` with the settings of `config` where `pool` says (`threads`
-/// worker threads of this process, or the dispatcher's ranks and threads) and returns their
-/// results in job order. The first runner error stops the others and is returned.
+/// Runs every job of `jobs` with the settings of `config` where `pool` says (the
+/// configuration's `pso.workers` threads of this process, or the dispatcher's ranks and
+/// threads) and returns their results in job order. The first runner error stops the others
+/// and is returned.
 pub fn run_jobs<B: Backend>(
     backend: &B,
     pool: &Pool,
     config: &RunConfig,
     jobs: &[Job<'_>],
-    threads: usize,
 ) -> anyhow::Result<Vec<WorldResult>> {
     match pool {
         Pool::Dispatch(d) => d.run_jobs(config, jobs),
-        Pool::Threads => run_on_threads(backend, config, jobs, threads),
+        Pool::Threads => run_on_threads(backend, config, jobs, config.pso.workers),
     }
 }
 

@@ -159,7 +159,7 @@ pub fn validate_candidates<B: Backend>(
         .iter()
         .flat_map(|(_, _, p)| world_jobs(p, &worlds, seed))
         .collect();
-    let results = run_jobs(backend, pool, config, &jobs, config.pso.workers)?;
+    let results = run_jobs(backend, pool, config, &jobs)?;
     let mut scored: Vec<ValidatedCandidate> = candidates
         .into_iter()
         .zip(results.chunks(worlds.len().max(1)))
