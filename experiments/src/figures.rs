@@ -13,6 +13,9 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::fmt::Display;
 
+/// The size of the charts a run directory holds (`fitness.svg`, `generalization.svg`), px.
+pub const RUN_CHART_SIZE: (u32, u32) = (760, 440);
+
 /// One line (or point set) of a chart.
 #[derive(Clone, Debug)]
 pub struct Series {

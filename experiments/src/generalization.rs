@@ -11,7 +11,7 @@ use crate::config::RunConfig;
 use cosim::World;
 
 use crate::backend::{Backend, WorldResult};
-use crate::figures::{Chart, FigureError, Series, Style};
+use crate::figures::{Chart, FigureError, Series, Style, RUN_CHART_SIZE};
 use crate::jobs::{run_jobs, world_jobs, Pool};
 use crate::rundir::{serde_name, write_atomic};
 use crate::worlds::WorldStream;
@@ -323,7 +323,7 @@ pub fn generalization_svg(g: &Generalization, title: &str) -> Result<String, Fig
         y_range: Some((0.0, 1.05 * farthest)),
         x_range: Some(x_range),
     }
-    .svg(760, 440)
+    .svg(RUN_CHART_SIZE.0, RUN_CHART_SIZE.1)
 }
 
 #[cfg(test)]

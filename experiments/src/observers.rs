@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use pso::{BoxError, IterationStats, Observer, Progress, RunStart};
 
-use crate::figures::{Chart, FigureError, Series, Style};
+use crate::figures::{Chart, FigureError, Series, Style, RUN_CHART_SIZE};
 use crate::rundir::write_atomic;
 
 /// The PSO's columns of `history.csv`, then [`crate::fitness::EvaluationFigures::NAMES`].
@@ -148,11 +148,8 @@ pub fn fitness_svg(history: &[IterationStats], title: &str) -> Result<String, Fi
         ],
         ..Chart::default()
     }
-    .svg(FITNESS_SVG_SIZE.0, FITNESS_SVG_SIZE.1)
+    .svg(RUN_CHART_SIZE.0, RUN_CHART_SIZE.1)
 }
-
-/// The size of `fitness.svg`, px.
-const FITNESS_SVG_SIZE: (u32, u32) = (760, 440);
 
 /// The first iteration whose best-so-far equals the final best.
 pub fn best_iteration(history: &[IterationStats]) -> Option<usize> {
