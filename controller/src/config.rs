@@ -60,6 +60,33 @@ pub struct ControllerConfig {
     /// comes from these gains and `weights` must be empty. Needs the gyro and contact inputs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reflex: Option<ReflexGains>,
+    /// How the controller was made, when it was trained (`best_params.json`): read by the
+    /// orchestrator's commands to test it as it was trained; the controller itself ignores it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trained: Option<TrainingRecord>,
+}
+
+/// What a trained controller's parameter file says of its training. Strings rather than the
+/// orchestrator's types, so that this crate (and the FMU) need not know them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrainingRecord {
+    /// The experiment preset (`flat`, `slope`, `heightmap`).
+    pub experiment: String,
+    /// The sensor set (`gyro`, `gyro+phase`, ...).
+    pub sensor: String,
+    /// The optimizer (`pso`, `ars`, `sep-cma-es`).
+    pub optimizer: String,
+    /// The run seed.
+    pub seed: u64,
+    /// Evaluations of the training.
+    pub evaluations: u64,
+    /// Episodes of the training (evaluations x episodes per evaluation).
+    pub training_episodes: u64,
+    /// Episodes spent choosing among candidates on validation worlds.
+    pub validation_episodes: u64,
+    /// Its training fitness (Eq. 19, mean over an evaluation's episodes).
+    pub fitness: f64,
 }
 
 impl Default for ControllerConfig {
@@ -107,6 +134,7 @@ impl ControllerConfig {
             network: NetworkConfig::default(),
             weights: Vec::new(),
             reflex: None,
+            trained: None,
         }
     }
 

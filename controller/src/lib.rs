@@ -30,7 +30,7 @@ pub mod oscillator;
 pub mod params;
 pub mod reflex;
 
-pub use config::{ControllerConfig, NetworkConfig};
+pub use config::{ControllerConfig, NetworkConfig, TrainingRecord};
 pub use controller::{Controller, FeedbackSwitch};
 pub use cpg::{Cpg, CpgState, Feedback, LegOffsets, FEEDBACK_LEN, STATE_LEN};
 pub use error::{ConfigError, StepError};

@@ -74,6 +74,19 @@ impl Sensor {
         }
     }
 
+    /// The sensor whose controller `cfg` is (the reflexes, or the network's input set with its
+    /// image parts), if any sensor's is.
+    pub fn of_controller(cfg: &ControllerConfig) -> Option<Sensor> {
+        if cfg.reflex.is_some() {
+            return Some(Sensor::Reflex);
+        }
+        let flow_parts = cfg.network.inputs.flow_parts;
+        Sensor::ALL
+            .into_iter()
+            .filter(|s| *s != Sensor::Reflex)
+            .find(|s| s.input_set(flow_parts) == cfg.network.inputs)
+    }
+
     /// Whether the plant needs its camera (the flow is an input).
     pub fn uses_camera(self) -> bool {
         matches!(self, Sensor::Camera | Sensor::Both)

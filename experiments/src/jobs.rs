@@ -67,13 +67,24 @@ pub struct Job<'p> {
 /// The jobs of `params` in `worlds`, episode `w` with seed `mix(seed, w)` (so a world's episode
 /// is the same whichever list of jobs it is part of).
 pub fn world_jobs<'p>(params: &'p [f64], worlds: &[World], seed: u64) -> Vec<Job<'p>> {
+    world_jobs_from(params, worlds, 0, seed)
+}
+
+/// [`world_jobs`] of a part of a world list: `worlds` are the list's worlds `first..`, and
+/// world `first + w` gets the seed it has in the whole list.
+pub fn world_jobs_from<'p>(
+    params: &'p [f64],
+    worlds: &[World],
+    first: usize,
+    seed: u64,
+) -> Vec<Job<'p>> {
     worlds
         .iter()
         .enumerate()
         .map(|(w, world)| Job {
             params,
             world: world.clone(),
-            seed: seeds::mix(&[seed, w as u64]),
+            seed: seeds::mix(&[seed, (first + w) as u64]),
         })
         .collect()
 }

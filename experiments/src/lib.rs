@@ -54,5 +54,5 @@ pub mod validation;
 pub mod worlds;
 
 pub use backend::{episode_spec, Backend, WorldResult};
-pub use config::RunConfig;
+pub use config::{OptimizerName, RunConfig};
 pub use jobs::{Dispatch, Pool};

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use anyhow::{bail, Context};
 
-use crate::config::RunConfig;
+use crate::config::{Experiment, RunConfig, Sensor};
 use crate::rundir::serde_name;
 
 /// A parameter file as [`load_param_file`] read it.
@@ -71,6 +71,49 @@ fn controller_file(path: &Path, value: serde_json::Value) -> anyhow::Result<Para
         params: cfg.param_vector(),
         controller: Some(cfg),
     })
+}
+
+/// What a parameter file says of how to test its controller: the settings `evaluate`,
+/// `validate` and `generalize` take from it unless told otherwise.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Described {
+    /// The experiment it was trained in (from its training record).
+    pub experiment: Option<Experiment>,
+    /// The sensor its network reads (from the network's inputs, or its record).
+    pub sensor: Option<Sensor>,
+    /// The network's hidden neurons.
+    pub hidden: Option<usize>,
+    /// The camera's image regions, when the network reads the flow.
+    pub flow_regions: Option<usize>,
+}
+
+impl Described {
+    /// What the file at `path` says (nothing for a bare vector); an unreadable file is an
+    /// error naming it.
+    pub fn read(path: &Path) -> anyhow::Result<Self> {
+        let Some(cfg) = load_param_file(path)?.controller else {
+            return Ok(Described::default());
+        };
+        let record = cfg.trained.as_ref();
+        fn parse<T: serde::de::DeserializeOwned>(path: &Path, what: &str, name: &str) -> Option<T> {
+            serde_json::from_value(serde_json::Value::String(name.to_string()))
+                .map_err(|_| {
+                    log::warn!(
+                        "{}: unknown {what} `{name}` in its training record",
+                        path.display()
+                    )
+                })
+                .ok()
+        }
+        let flow = cfg.network.inputs.flow_parts;
+        Ok(Described {
+            experiment: record.and_then(|r| parse(path, "experiment", &r.experiment)),
+            sensor: Sensor::of_controller(&cfg)
+                .or_else(|| record.and_then(|r| parse(path, "sensor", &r.sensor))),
+            hidden: cfg.reflex.is_none().then_some(cfg.network.hidden),
+            flow_regions: (flow > 0).then_some(flow),
+        })
+    }
 }
 
 /// Reads a parameter file for `cfg`, checking that its network is the one `cfg` trains (the

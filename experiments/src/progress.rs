@@ -55,8 +55,9 @@ pub struct ProgressReporter {
 }
 
 impl ProgressReporter {
-    /// The observer of a swarm of `particles`, shown as `display` says.
-    pub fn new(particles: usize, display: ProgressDisplay) -> Self {
+    /// The observer of a run, shown as `display` says (the evaluations per iteration are
+    /// the run's, told at its start).
+    pub fn new(display: ProgressDisplay) -> Self {
         let bar = display.draws_bar().then(|| {
             let b = ProgressBar::with_draw_target(None, ProgressDrawTarget::stderr());
             b.set_style(
@@ -69,8 +70,8 @@ impl ProgressReporter {
             b
         });
         ProgressReporter {
-            particles,
-            per_iteration: particles as u64,
+            particles: 0,
+            per_iteration: 0,
             evaluations_before: 0,
             bar,
         }
@@ -96,6 +97,7 @@ impl ProgressReporter {
 
 impl Observer for ProgressReporter {
     fn on_start(&mut self, start: &RunStart<'_>) -> Result<(), BoxError> {
+        self.particles = start.config.particles;
         self.per_iteration =
             self.particles as u64 * if start.config.reevaluate_bests { 2 } else { 1 };
         self.evaluations_before = start.history.last().map_or(0, |s| s.evaluations);
@@ -110,7 +112,7 @@ impl Observer for ProgressReporter {
             }
         } else {
             log::info!(
-                "PSO: {} particles, iterations {}..{} of {}",
+                "{} evaluations in iteration 0, iterations {}..{} of {}",
                 start.config.particles,
                 start.start_iteration,
                 start.config.iterations,

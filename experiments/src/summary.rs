@@ -11,6 +11,9 @@ pub struct Summary {
     pub worlds: Vec<String>,
     /// The chosen controller and its validation score (none: the PSO's best, unvalidated).
     pub validation: Option<String>,
+    /// The optimizer and its evaluations per iteration: `None` for the PSO (its particles are
+    /// `particles`), e.g. `Some(("ars", 32))`.
+    pub optimizer: Option<(String, usize)>,
     /// Particles x iterations done / configured.
     pub particles: usize,
     /// Iterations done.
@@ -38,17 +41,30 @@ impl Summary {
         s += &format!("status:        {}\n", self.status);
         s += &format!("experiment:    {}\n", self.experiment);
         s += &format!("worlds:        {}\n", self.worlds.join("; "));
-        s += &format!(
-            "swarm:         {} particles x {}/{} iterations, {} parameters, seed {}\n",
-            self.particles, self.iterations_done, self.iterations, self.dimension, self.seed
-        );
+        match &self.optimizer {
+            None => {
+                s += &format!(
+                    "swarm:         {} particles x {}/{} iterations, {} parameters, seed {}\n",
+                    self.particles, self.iterations_done, self.iterations, self.dimension, self.seed
+                )
+            }
+            Some((name, per_iteration)) => {
+                s += &format!(
+                    "search:        {name}, {per_iteration} evaluations x {}/{} iterations, {} parameters, seed {}\n",
+                    self.iterations_done, self.iterations, self.dimension, self.seed
+                )
+            }
+        }
         s += &format!("best fitness:  {}\n", self.best_fitness);
         if let Some(i) = self.best_iteration {
             s += &format!("first reached: iteration {i}\n");
         }
         match &self.validation {
             Some(v) => s += &format!("chosen:        {v}\n"),
-            None => s += "chosen:        the PSO's best (not validated)\n",
+            None if self.optimizer.is_none() => {
+                s += "chosen:        the PSO's best (not validated)\n"
+            }
+            None => s += "chosen:        the optimizer's recommendation (not validated)\n",
         }
         s += &format!(
             "evaluations:   {} ({:.1} s this session)\n",

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::Context;
-use pso::{EvalContext, Problem, RunStatus, Solver};
+use pso::{Ars, Driver, EvalContext, Optimizer, Problem, RunStatus, Search, SepCma, Solver};
 
 use std::path::Path;
 
@@ -14,7 +14,7 @@ use cosim::EpisodeRunner;
 use pso::{PsoError, RunResult};
 
 use crate::backend::Backend;
-use crate::config::RunConfig;
+use crate::config::{OptimizerName, RunConfig};
 use crate::fitness::{mean_fitness, EpisodeScore, EvaluationFigures};
 use crate::jobs::{run_one, Job, Pool};
 use crate::observers::{best_iteration, FitnessPlot, HistoryCsv};
@@ -22,8 +22,8 @@ use crate::progress::{ProgressDisplay, ProgressReporter};
 use crate::rundir::{resume_command, serde_name, RunDir};
 use crate::summary::Summary;
 use crate::validation::{
-    validate_candidates, validation_candidates, validation_csv, ArchiveObserver, BestArchive,
-    ValidatedCandidate,
+    validate_candidates, validation_candidates, validation_csv, ArchiveObserver, Archived,
+    BestArchive, ValidatedCandidate,
 };
 
 /// An episode runner failed (wraps its `anyhow` error for the `pso` crate).
@@ -127,11 +127,12 @@ pub enum Start {
     Resume,
 }
 
-/// Runs (or resumes) the PSO of `config` with `backend`, writing everything into `dir`:
+/// Runs (or resumes) the optimizer of `config` with `backend`, writing everything into `dir`:
 /// `config.toml` first, then after every iteration the checkpoint, `history.csv` and
 /// `fitness.svg`, and at the end (finished or stopped) `best_params.json` and `summary.txt`.
 /// A finished run with validation worlds chooses its controller among the validation
-/// candidates (`validation.csv`); `pso_best_params.json` keeps the PSO's own best.
+/// candidates (`validation.csv`); `pso_best_params.json` keeps the optimizer's own choice
+/// (the PSO's best, ARS's theta, sep-CMA-ES's mean).
 pub fn train<B: Backend>(
     backend: &B,
     pool: &Pool,
@@ -152,15 +153,42 @@ pub fn train<B: Backend>(
         config.parameter_count()
     );
     dir.write_config(config)?;
-    let mut solver = observed_solver(config, space, dir, stop, progress)?;
     let problem = TrainingProblem::new(backend, config);
     let started = Instant::now();
     let resume_from = (start == Start::Resume).then(|| dir.file(RunDir::CHECKPOINT));
-    let result = run_swarm(&mut solver, &problem, pool, config, resume_from.as_deref())?;
-    let pso_best = backend.best_params_document(config, &result.best_position, result.best_fitness);
+    let run = Run {
+        problem: &problem,
+        pool,
+        config,
+        dir,
+        stop,
+        progress,
+        resume: resume_from.as_deref(),
+    };
+    let (iterations, workers) = (config.pso.iterations, config.pso.workers);
+    let open_loop = || backend.open_loop_params(config);
+    let (result, recommendation) = match config.optimizer {
+        OptimizerName::Pso => {
+            let result = run.search(Solver::new(config.pso_config(), space)?)?;
+            let best = result.best_position.clone();
+            (result, best)
+        }
+        OptimizerName::Ars => {
+            let ars = Ars::new(config.ars_config(), space, open_loop(), None)?;
+            run.driver(Driver::new(ars, iterations).with_workers(workers))?
+        }
+        OptimizerName::SepCmaEs => {
+            let cma = SepCma::new(config.sep_cma_config(), space, open_loop(), None)?;
+            run.driver(Driver::new(cma, iterations).with_workers(workers))?
+        }
+    };
+    let own_choice = described(
+        backend.best_params_document(config, &recommendation, result.best_fitness),
+        training_record(config, &result, result.best_fitness, 0),
+    );
     dir.write(
         RunDir::PSO_BEST_PARAMS,
-        &serde_json::to_vec_pretty(&pso_best)?,
+        &serde_json::to_vec_pretty(&own_choice)?,
     )?;
     let validated = match result.status {
         RunStatus::Finished if config.validation.worlds > 0 => {
@@ -168,12 +196,16 @@ pub fn train<B: Backend>(
         }
         _ => None,
     };
-    let (chosen, chosen_fitness) = match &validated {
-        Some(v) => (&v.position, v.training_fitness),
-        None => (&result.best_position, result.best_fitness),
+    let (chosen, chosen_fitness, validation_episodes) = match &validated {
+        Some((v, episodes)) => (&v.position, v.training_fitness, *episodes),
+        None => (&recommendation, result.best_fitness, 0),
     };
-    dir.write_best_params(&backend.best_params_document(config, chosen, chosen_fitness))?;
-    let summary = summary(config, dir, &result, validated.as_ref(), started.elapsed());
+    let validated = validated.as_ref().map(|(v, _)| v);
+    dir.write_best_params(&described(
+        backend.best_params_document(config, chosen, chosen_fitness),
+        training_record(config, &result, chosen_fitness, validation_episodes),
+    ))?;
+    let summary = summary(config, dir, &result, validated, started.elapsed());
     dir.write_summary(&summary.text())?;
     Ok(TrainingReport {
         status: result.status,
@@ -184,41 +216,127 @@ pub fn train<B: Backend>(
     })
 }
 
-/// The solver of `config` with the run directory's checkpoint and observers: progress,
-/// `history.csv`, `fitness.svg`, `best_history.json`.
-fn observed_solver<'o>(
-    config: &RunConfig,
-    space: pso::SearchSpace,
-    dir: &RunDir,
+/// One training session's surroundings: the problem, where it runs, the run directory and
+/// how progress shows.
+struct Run<'r, B> {
+    problem: &'r TrainingProblem<'r, B>,
+    pool: &'r Pool,
+    config: &'r RunConfig,
+    dir: &'r RunDir,
     stop: Arc<AtomicBool>,
     progress: ProgressDisplay,
-) -> anyhow::Result<Solver<'o>> {
-    let title = format!(
-        "{} / {}: fitness per iteration",
-        serde_name(&config.experiment),
-        serde_name(&config.sensor)
-    );
-    Ok(Solver::new(config.pso_config(), space)?
-        .with_problem_tag(config.problem_tag())
-        .with_checkpoint(dir.file(RunDir::CHECKPOINT))
-        .with_stop_flag(stop)
-        .with_observer(ProgressReporter::new(config.pso.particles, progress))
-        .with_observer(HistoryCsv::new(dir.file(RunDir::HISTORY)))
-        .with_observer(FitnessPlot::new(dir.file(RunDir::PLOT), title))
-        .with_observer(ArchiveObserver::new(dir.file(RunDir::BEST_HISTORY))))
+    resume: Option<&'r Path>,
+}
+
+impl<B: Backend> Run<'_, B> {
+    /// Runs `driver`'s optimizer; returns the result and the optimizer's recommendation.
+    fn driver<O: Optimizer>(&self, driver: Driver<'_, O>) -> anyhow::Result<(RunResult, Vec<f64>)> {
+        let mut driver = self.observed(driver);
+        let result = self.run_search(&mut driver)?;
+        Ok((result, driver.optimizer().recommendation().to_vec()))
+    }
+
+    /// Runs the PSO's `solver`.
+    fn search(&self, solver: Solver<'_>) -> anyhow::Result<RunResult> {
+        let mut solver = self.observed(solver);
+        Ok(self.run_search(&mut solver)?)
+    }
+
+    /// `search` with the run directory's checkpoint and observers: progress, `history.csv`,
+    /// `fitness.svg`, `best_history.json`.
+    fn observed<'o, S: Search<'o>>(&self, search: S) -> S {
+        let config = self.config;
+        let title = format!(
+            "{} / {}: fitness per iteration",
+            serde_name(&config.experiment),
+            serde_name(&config.sensor)
+        );
+        search
+            .with_problem_tag(config.problem_tag())
+            .with_checkpoint(self.dir.file(RunDir::CHECKPOINT))
+            .with_stop_flag(self.stop.clone())
+            .with_observer(ProgressReporter::new(self.progress))
+            .with_observer(HistoryCsv::new(self.dir.file(RunDir::HISTORY)))
+            .with_observer(FitnessPlot::new(self.dir.file(RunDir::PLOT), title))
+            .with_observer(ArchiveObserver::new(
+                self.dir.file(RunDir::BEST_HISTORY),
+                archived(config),
+            ))
+    }
+
+    /// Runs `search` (fresh, or resumed from the checkpoint) where the pool says: the
+    /// dispatcher's ranks and threads, or `config.pso.workers` threads of this process.
+    fn run_search<'o, S: Search<'o>>(&self, search: &mut S) -> Result<RunResult, PsoError> {
+        match (self.pool, self.resume) {
+            (Pool::Dispatch(d), None) => search.run_on(&mut *d.swarm_executor(self.config)),
+            (Pool::Dispatch(d), Some(path)) => {
+                search.resume_on(&mut *d.swarm_executor(self.config), path)
+            }
+            (Pool::Threads, None) => search.run(self.problem),
+            (Pool::Threads, Some(path)) => search.resume(self.problem, path),
+        }
+    }
+}
+
+/// How a controller of this run was made: what its parameter file records.
+fn training_record(
+    config: &RunConfig,
+    result: &RunResult,
+    fitness: f64,
+    validation_episodes: u64,
+) -> controller::TrainingRecord {
+    let episodes_per_evaluation = config.training_worlds(0).len() as u64;
+    controller::TrainingRecord {
+        experiment: serde_name(&config.experiment),
+        sensor: serde_name(&config.sensor),
+        optimizer: config.optimizer.to_string(),
+        seed: config.pso.seed,
+        evaluations: result.evaluations,
+        training_episodes: result.evaluations * episodes_per_evaluation,
+        validation_episodes,
+        fitness,
+    }
+}
+
+/// `document` (a parameter file) with its training `record`, when it is an object.
+fn described(
+    mut document: serde_json::Value,
+    record: controller::TrainingRecord,
+) -> serde_json::Value {
+    if let Some(map) = document.as_object_mut() {
+        map.insert(
+            "trained".to_string(),
+            serde_json::to_value(record).expect("plain data serializes"),
+        );
+    }
+    document
+}
+
+/// What the run's archive keeps: the PSO's best so far, the others' recommendation.
+fn archived(config: &RunConfig) -> Archived {
+    match config.optimizer {
+        OptimizerName::Pso => Archived::BestSoFar,
+        OptimizerName::Ars | OptimizerName::SepCmaEs => Archived::Recommendation,
+    }
 }
 
 /// The validation step of a finished run: its candidates scored on the validation worlds,
-/// written as `validation.csv`; returns the chosen one (none without candidates).
+/// written as `validation.csv`; returns the chosen one (none without candidates) and the
+/// validation episodes spent.
 fn choose_controller<B: Backend>(
     backend: &B,
     pool: &Pool,
     config: &RunConfig,
     dir: &RunDir,
     swarm: &pso::SwarmState,
-) -> anyhow::Result<Option<ValidatedCandidate>> {
+) -> anyhow::Result<Option<(ValidatedCandidate, u64)>> {
     let archive = BestArchive::load(&dir.file(RunDir::BEST_HISTORY))?;
-    let candidates = validation_candidates(&archive, swarm, config.validation.candidates);
+    let candidates = validation_candidates(
+        &archive,
+        swarm,
+        config.validation.candidates,
+        archived(config),
+    );
     log::info!(
         "choosing the controller: {} candidates on {} validation worlds",
         candidates.len(),
@@ -227,7 +345,8 @@ fn choose_controller<B: Backend>(
     let scored = validate_candidates(backend, pool, config, candidates)
         .context("validating the candidates")?;
     dir.write(RunDir::VALIDATION, validation_csv(&scored).as_bytes())?;
-    Ok(scored.into_iter().next())
+    let episodes = (scored.len() * config.validation.worlds) as u64;
+    Ok(scored.into_iter().next().map(|v| (v, episodes)))
 }
 
 /// The facts of `summary.txt`.
@@ -264,6 +383,13 @@ fn summary(
                 config.validation.worlds
             )
         }),
+        optimizer: match config.optimizer {
+            OptimizerName::Pso => None,
+            other => Some((
+                serde_name(&other),
+                (result.evaluations / result.history.len().max(1) as u64) as usize,
+            )),
+        },
         particles: config.pso.particles,
         iterations_done: result.history.len(),
         iterations: config.pso.iterations,
@@ -286,21 +412,4 @@ fn training_world_lines(config: &RunConfig) -> Vec<String> {
         ));
     }
     lines
-}
-
-/// Runs `solver` on `problem` (fresh, or resumed from checkpoint `resume`) where `pool`
-/// says: the dispatcher's ranks and threads, or `config.pso.workers` threads of this process.
-fn run_swarm<B: Backend>(
-    solver: &mut Solver<'_>,
-    problem: &TrainingProblem<'_, B>,
-    pool: &Pool,
-    config: &RunConfig,
-    resume: Option<&Path>,
-) -> Result<RunResult, PsoError> {
-    match (pool, resume) {
-        (Pool::Dispatch(d), None) => solver.run_on(&mut *d.swarm_executor(config)),
-        (Pool::Dispatch(d), Some(path)) => solver.resume_on(&mut *d.swarm_executor(config), path),
-        (Pool::Threads, None) => solver.run(problem),
-        (Pool::Threads, Some(path)) => solver.resume(problem, path),
-    }
 }

@@ -11,10 +11,10 @@ use clap::{Args, Parser, Subcommand};
 use cosim::{ControllerKind, CosimBackend, World, DEFAULT_FMU_PATH};
 use distributed::Dispatcher;
 use experiments::bench::BenchSetup;
-use experiments::config::{ConfigLayers, Experiment, RunConfig, Sensor, TestSet};
+use experiments::config::{ConfigLayers, Experiment, OptimizerName, RunConfig, Sensor, TestSet};
 use experiments::evaluation::{self, EvaluationRequest, ReplayRequest};
 use experiments::generalization::generalize_into;
-use experiments::params_file::load_params_for;
+use experiments::params_file::{load_params_for, Described};
 use experiments::progress::ProgressDisplay;
 use experiments::rundir::{serde_name, utc_stamp, RunDir};
 use experiments::stop::EXIT_INTERRUPTED;
@@ -28,7 +28,7 @@ use pso::RunStatus;
 #[derive(Parser, Debug)]
 #[command(name = "orchestrate", version, args_conflicts_with_subcommands = true)]
 struct Cli {
-    /// Run (or resume) a PSO training run.
+    /// Run (or resume) a training run (the PSO, ARS or sep-CMA-ES: --optimizer).
     #[arg(long)]
     pso: bool,
     #[command(flatten)]
@@ -90,6 +90,10 @@ struct TrainArgs {
     /// Network input [default: gyro].
     #[arg(long, value_enum)]
     sensor: Option<Sensor>,
+    /// The optimizer (preset: pso); its settings are the file's `[pso]`, `[ars]` or
+    /// `[sep_cma]` (see `orchestrate config`).
+    #[arg(long, value_enum)]
+    optimizer: Option<OptimizerName>,
     /// Swarm size (preset: 100).
     #[arg(long)]
     particles: Option<usize>,
@@ -336,6 +340,30 @@ impl PresetArgs {
     fn layers(&self) -> ConfigLayers {
         ConfigLayers::preset(self.experiment, self.sensor).file(self.config.as_deref())
     }
+
+    /// The layers for testing the controller in `params`: the experiment and sensor it was
+    /// trained with unless the flags say otherwise, and its network's shape over the file.
+    fn layers_for(&self, params: &Path) -> anyhow::Result<ConfigLayers> {
+        let described = Described::read(params)?;
+        let experiment = self.experiment.or(described.experiment);
+        let sensor = self.sensor.or(described.sensor);
+        for (what, flag, file) in [
+            (
+                "experiment",
+                self.experiment.is_none(),
+                described.experiment.is_some(),
+            ),
+            ("sensor", self.sensor.is_none(), described.sensor.is_some()),
+        ] {
+            if flag && file {
+                log::info!("{}: the {what} is the parameter file's", params.display());
+            }
+        }
+        Ok(ConfigLayers::preset(experiment, sensor)
+            .file(self.config.as_deref())
+            .set("network.hidden", described.hidden)
+            .set("network.flow_regions", described.flow_regions))
+    }
 }
 
 impl TrainArgs {
@@ -343,6 +371,7 @@ impl TrainArgs {
     fn fresh_config(&self) -> anyhow::Result<RunConfig> {
         let cfg = ConfigLayers::preset(self.experiment, self.sensor)
             .file(self.config.as_deref())
+            .set("optimizer", self.optimizer)
             .set("pso.particles", self.particles)
             .set("pso.iterations", self.iterations)
             .set("pso.workers", self.workers)
@@ -357,6 +386,7 @@ impl TrainArgs {
         let fixed = [
             ("--experiment", self.experiment.is_some()),
             ("--sensor", self.sensor.is_some()),
+            ("--optimizer", self.optimizer.is_some()),
             ("--particles", self.particles.is_some()),
             ("--seed", self.seed.is_some()),
             ("--out", self.out.is_some()),
@@ -400,11 +430,10 @@ fn train(args: TrainArgs, pool: &Pool) -> anyhow::Result<ExitCode> {
     };
     let stop = install_stop_handler()?;
     log::info!(
-        "run directory {}: {} parameters, {} particles x {} iterations, {} workers, {}",
+        "run directory {}: {} parameters, {}, {} workers, {}",
         dir.path().display(),
         config.parameter_count(),
-        config.pso.particles,
-        config.pso.iterations,
+        config.search_description(),
         config.pso.workers,
         backend.describe()
     );
@@ -448,7 +477,7 @@ fn run(cli: Cli, dispatcher: Option<Arc<Dispatcher>>) -> anyhow::Result<ExitCode
 
 impl EvaluateCmd {
     fn run(self) -> anyhow::Result<ExitCode> {
-        let cfg = self.preset.layers().resolve()?;
+        let cfg = self.preset.layers_for(&self.params)?.resolve()?;
         let request = EvaluationRequest {
             world: self.world,
             seed: self.seed,
@@ -473,7 +502,7 @@ impl EvaluateCmd {
 
 impl ValidateCmd {
     fn run(self, pool: &Pool) -> anyhow::Result<ExitCode> {
-        let cfg = self.preset.layers().resolve()?;
+        let cfg = self.preset.layers_for(&self.params)?.resolve()?;
         let params = load_params_for(&self.params, &cfg)?;
         let source = self.params.display().to_string();
         print!(
@@ -488,7 +517,7 @@ impl GeneralizeCmd {
     fn run(self, pool: &Pool) -> anyhow::Result<ExitCode> {
         let cfg = self
             .preset
-            .layers()
+            .layers_for(&self.params)?
             .set("test.worlds", self.worlds)
             .set("test.start_offset_m", self.start_offset)
             .resolve()?;

@@ -17,7 +17,7 @@ use support::{orchestrate, TempDir};
 const BIN: &str = env!("CARGO_BIN_EXE_orchestrate");
 
 /// Short episodes and a small validation, so that a run takes seconds.
-const SHORT: &str = "[episode]\nduration_s = 2.0\n[validation]\nworlds = 3\ncandidates = 2\n";
+const SHORT: &str = "[episode]\nduration_s = 2.0\n[validation]\nworlds = 3\ncandidates = 2\n[ars]\ndirections = 2\ntop = 1\n[sep_cma]\npopulation = 4\n";
 
 /// A small noise-resistant slope run of the native controller (real plant, uneven episodes).
 fn train_args(out: &str, iterations: usize) -> Vec<String> {
@@ -168,7 +168,13 @@ fn spawn_quiet(mut c: Command) -> Child {
 
 /// The run `run` started on 2 ranks x 1 thread, past its first iteration's checkpoint.
 fn running(dir: &TempDir, run: &str) -> Child {
-    let args = with_workers(train_args(run, 4), 1);
+    running_args(dir, run, train_args(run, 4))
+}
+
+/// The run `run` of `args` started on 2 ranks x 1 thread, past its first iteration's
+/// checkpoint.
+fn running_args(dir: &TempDir, run: &str, args: Vec<String>) -> Child {
+    let args = with_workers(args, 1);
     let mut job = spawn_quiet(mpirun_command(2, &args, &dir.join("")));
     wait_for_first_iteration(&mut job, &dir.join(run));
     job
@@ -182,10 +188,12 @@ fn resume_args(run: &str, workers: usize) -> Vec<String> {
 
 /// The reference: the uninterrupted run on threads only, in `dir/name`.
 fn reference(dir: &TempDir, name: &str, iterations: usize) -> PathBuf {
-    let (code, _, err) = orchestrate(
-        &strs(&with_workers(train_args(name, iterations), 2)),
-        &dir.join(""),
-    );
+    reference_of(dir, name, train_args(name, iterations))
+}
+
+/// The reference of the run of `args` (which name `dir/name`): uninterrupted, threads only.
+fn reference_of(dir: &TempDir, name: &str, args: Vec<String>) -> PathBuf {
+    let (code, _, err) = orchestrate(&strs(&with_workers(args, 2)), &dir.join(""));
     assert_eq!(code, 0, "{err}");
     dir.join(name)
 }
@@ -263,6 +271,44 @@ fn a_rank_that_dies_is_named_and_the_resumed_run_loses_nothing() {
     let (code, _, err) = mpirun(1, &resume_args("dead", 2), &dir.join(""));
     assert_eq!(code, 0, "{err}");
     assert_same_run(&whole, &dir.join("dead"));
+}
+
+/// [`train_args`] trained by `optimizer` (`[ars]` and `[sep_cma]` of [`SHORT`]).
+fn optimizer_args(out: &str, iterations: usize, optimizer: &str) -> Vec<String> {
+    let mut args = train_args(out, iterations);
+    args.extend(["--optimizer".to_string(), optimizer.to_string()]);
+    args
+}
+
+#[test]
+fn ars_and_sep_cma_es_on_ranks_equal_threads_and_a_killed_rank_loses_nothing() {
+    let dir = setup("optimizers");
+    for optimizer in ["ars", "sep-cma-es"] {
+        let whole = reference_of(
+            &dir,
+            &format!("{optimizer}-threads"),
+            optimizer_args(&format!("{optimizer}-threads"), 4, optimizer),
+        );
+        let ranks = format!("{optimizer}-ranks");
+        let args = with_workers(optimizer_args(&ranks, 4, optimizer), 1);
+        let (code, _, err) = mpirun(2, &args, &dir.join(""));
+        assert_eq!(code, 0, "{optimizer} on 2 ranks: {err}");
+        assert!(err.contains("MPI: 2 rank(s)"), "{err}");
+        assert_same_run(&whole, &dir.join(&ranks));
+
+        let dead = format!("{optimizer}-dead");
+        let job = running_args(&dir, &dead, optimizer_args(&dead, 4, optimizer));
+        let (victim, _) = *ranks_of(&job)
+            .iter()
+            .find(|(_, rank)| *rank == 1)
+            .expect("rank 1 is running");
+        signal(victim, "KILL");
+        let (code, _, err) = text(&job.wait_with_output().unwrap());
+        assert_ne!(code, 0, "{optimizer}: {err}");
+        let (code, _, err) = orchestrate(&strs(&resume_args(&dead, 2)), &dir.join(""));
+        assert_eq!(code, 0, "{optimizer}: {err}");
+        assert_same_run(&whole, &dir.join(&dead));
+    }
 }
 
 /// A directory with the two working directories `a` and `b` of [`two_programs`].

@@ -36,6 +36,7 @@
 //! - [`solver`] — the PSO's first interface, [`Solver`] (`run`, `resume`, and `run_on`/`resume_on`
 //!   an executor): a [`Driver`] of the [`Pso`] that writes [`Checkpoint`]s; [`RunResult`],
 //!   [`RunStatus`];
+//! - [`search`] — [`Search`]: the [`Solver`] and every [`Driver`] set up and run alike;
 //! - [`executor`] — the seam every optimizer hands its batches to: [`Executor`], [`Batch`],
 //!   [`Evaluated`]; worker threads ([`with_threads`], [`Threads`]) are the built-in one;
 //! - [`swarm`] — [`SwarmState`] and the update rules (velocity, reflection, bests);
@@ -60,6 +61,7 @@ pub mod optimizer;
 pub mod particle_swarm;
 mod pool;
 pub mod problem;
+pub mod search;
 pub mod seed;
 pub mod sep_cma;
 pub mod solver;
@@ -77,6 +79,7 @@ pub use optimizer::{Ask, Optimizer};
 pub use particle_swarm::Pso;
 pub use pool::{with_threads, Threads};
 pub use problem::{EvalContext, FnProblem, Problem};
+pub use search::Search;
 pub use sep_cma::{SepCma, SepCmaConfig};
 pub use solver::{RunResult, RunStatus, Solver};
 pub use state_checkpoint::StateCheckpoint;

@@ -71,6 +71,85 @@ pub struct PsoSettings {
     pub reevaluate_bests: bool,
 }
 
+/// The optimizer that learns the feedback (`optimizer = "pso" | "ars" | "sep-cma-es"`). Every
+/// one reads its run seed, iteration count and worker threads from `[pso]`
+/// (`pso.seed`, `pso.iterations`, `pso.workers`), and its own settings from its section.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+#[serde(rename_all = "kebab-case")]
+pub enum OptimizerName {
+    /// The noise-resistant PSO (`[pso]`), the paper's optimizer.
+    #[default]
+    Pso,
+    /// Augmented Random Search V2-t (`[ars]`): antithetic pairs on common worlds, from the
+    /// open loop.
+    Ars,
+    /// sep-CMA-ES with uncertainty handling (`[sep_cma]`), from the open loop.
+    SepCmaEs,
+}
+
+impl std::fmt::Display for OptimizerName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            OptimizerName::Pso => "pso",
+            OptimizerName::Ars => "ars",
+            OptimizerName::SepCmaEs => "sep-cma-es",
+        })
+    }
+}
+
+/// ARS's settings (`[ars]`; see `pso::ars`). An iteration costs `2 directions` evaluations.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ArsSettings {
+    /// Directions per iteration, N.
+    pub directions: usize,
+    /// Directions used in a step, b (1..=N).
+    pub top: usize,
+    /// Step size alpha.
+    pub step: f64,
+    /// Exploration noise nu, in units of each parameter's bound width.
+    pub noise: f64,
+}
+
+impl Default for ArsSettings {
+    /// What worked best on slope / gyro here: 16 directions, the best 8, step and noise 0.05.
+    fn default() -> Self {
+        let c = pso::ArsConfig::default();
+        ArsSettings {
+            directions: c.directions,
+            top: c.top,
+            step: c.step,
+            noise: c.noise,
+        }
+    }
+}
+
+/// sep-CMA-ES's settings (`[sep_cma]`; see `pso::sep_cma`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SepCmaSettings {
+    /// Candidates per iteration, lambda (0: 4 + floor(3 ln n)).
+    pub population: usize,
+    /// Initial step size sigma_0, in units of each parameter's bound width.
+    pub sigma: f64,
+    /// Uncertainty handling: a few candidates re-evaluated each iteration, sigma raised when
+    /// the noise reorders them.
+    pub noise_handling: bool,
+}
+
+impl Default for SepCmaSettings {
+    /// sigma_0 = ARS's noise (a weight of bound width 20 starts with a spread of 1), the
+    /// default population, uncertainty handling on (episodes are noisy).
+    fn default() -> Self {
+        SepCmaSettings {
+            population: 0,
+            sigma: pso::ArsConfig::default().noise,
+            noise_handling: true,
+        }
+    }
+}
+
 /// The topology's name in the config file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -93,12 +172,16 @@ pub struct WorldDraw {
     pub per_evaluation: usize,
 }
 
-/// How the final controller is chosen once the swarm is done.
+/// How the final controller is chosen once the search is done.
 ///
 /// The PSO's best-so-far is the best of thousands of noisy scores, so partly a lucky draw;
-/// with `worlds > 0` the last `candidates` distinct best-so-far vectors and the best personal
-/// bests are scored again on `worlds` validation worlds (a stream of their own, disjoint from
-/// training and test) and the best of them there becomes `best_params.json`.
+/// with `worlds > 0` the `candidates` (the last distinct best-so-far vectors and the best
+/// personal bests; for ARS and sep-CMA-ES the recommendations of the run's second half) are
+/// scored again on validation worlds (a stream of their own, disjoint from training and test)
+/// and the best of them there becomes `best_params.json`. With `racing`, the candidates race
+/// by successive halving: all on the first worlds, the better half on the next ones, ..., the
+/// last two on all `worlds`, so that episodes go where the choice is still open (8 candidates
+/// on 40 worlds cost what 8 on 20 cost without racing).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ValidationSettings {
@@ -106,6 +189,10 @@ pub struct ValidationSettings {
     pub worlds: usize,
     /// Candidates scored on them.
     pub candidates: usize,
+    /// Successive halving instead of every candidate on every world (off in files that do
+    /// not say, so older runs keep their meaning).
+    #[serde(default)]
+    pub racing: bool,
 }
 
 /// The held-out test of a trained controller (`generalize`, the report): worlds from the test
@@ -189,7 +276,7 @@ impl Protocol {
                 distribution: flat.clone(),
                 per_evaluation: 2,
             },
-            validation_worlds: 4,
+            validation_worlds: 8,
             test: TestSettings {
                 distribution: flat,
                 calibrated: None,
@@ -212,7 +299,7 @@ impl Protocol {
                 distribution: slope([0.3, 0.5], [3.9, 5.4]),
                 per_evaluation: 4,
             },
-            validation_worlds: 20,
+            validation_worlds: 40,
             test: TestSettings {
                 distribution: slope([0.3, 0.5], [5.0, 5.0]),
                 calibrated: Some(slope(CALIBRATED_SLOPE_RAD, [5.0, 5.0])),
@@ -232,7 +319,7 @@ impl Protocol {
                 distribution: maps([0.04, 0.07], 2.0),
                 per_evaluation: 6,
             },
-            validation_worlds: 20,
+            validation_worlds: 40,
             test: TestSettings {
                 distribution: maps([0.04, 0.06], 2.9),
                 calibrated: Some(maps(CALIBRATED_MAP_M, 2.9)),
@@ -252,8 +339,17 @@ pub struct RunConfig {
     pub experiment: Experiment,
     /// The network's input.
     pub sensor: Sensor,
-    /// PSO settings.
+    /// The optimizer (default: the PSO).
+    #[serde(default)]
+    pub optimizer: OptimizerName,
+    /// PSO settings; `seed`, `iterations` and `workers` serve every optimizer.
     pub pso: PsoSettings,
+    /// ARS settings (used with `optimizer = "ars"`).
+    #[serde(default)]
+    pub ars: ArsSettings,
+    /// sep-CMA-ES settings (used with `optimizer = "sep-cma-es"`).
+    #[serde(default)]
+    pub sep_cma: SepCmaSettings,
     /// Network shape.
     pub network: NetworkSettings,
     /// Episode timing.
@@ -291,13 +387,16 @@ impl RunConfig {
     ///   and beta = 1; 2 episodes per evaluation with random start offsets; 10 s;
     /// - every experiment: noise-resistant PSO (every personal best re-evaluated each
     ///   iteration, scored by the mean of its evaluations), and the final controller is the
-    ///   best of 8 candidates on 20 validation worlds (flat: 4).
+    ///   best of 8 candidates raced on up to 40 validation worlds (flat: 8).
     pub fn preset(experiment: Experiment, sensor: Sensor) -> Self {
         let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
         let protocol = Protocol::of(experiment);
         RunConfig {
             experiment,
             sensor,
+            optimizer: OptimizerName::default(),
+            ars: ArsSettings::default(),
+            sep_cma: SepCmaSettings::default(),
             pso: PsoSettings {
                 particles: 100,
                 iterations: 300,
@@ -324,6 +423,7 @@ impl RunConfig {
             validation: ValidationSettings {
                 worlds: protocol.validation_worlds,
                 candidates: 8,
+                racing: true,
             },
             test: protocol.test,
         }
@@ -435,6 +535,52 @@ impl RunConfig {
             seed: p.seed,
             workers: p.workers,
             reevaluate_bests: p.reevaluate_bests,
+        }
+    }
+
+    /// The search in a few words, e.g. "ars: 16 directions (best 8) x 37 iterations".
+    pub fn search_description(&self) -> String {
+        let iterations = self.pso.iterations;
+        match self.optimizer {
+            OptimizerName::Pso => format!(
+                "pso: {} particles x {iterations} iterations",
+                self.pso.particles
+            ),
+            OptimizerName::Ars => format!(
+                "ars: {} directions (best {}) x {iterations} iterations",
+                self.ars.directions, self.ars.top
+            ),
+            OptimizerName::SepCmaEs => format!(
+                "sep-cma-es: {} candidates x {iterations} iterations",
+                self.sep_cma_config().lambda(self.parameter_count())
+            ),
+        }
+    }
+
+    /// The `pso` crate's ARS configuration of `[ars]`, with the run's seed, maximizing.
+    pub fn ars_config(&self) -> pso::ArsConfig {
+        let a = &self.ars;
+        pso::ArsConfig {
+            directions: a.directions,
+            top: a.top,
+            step: a.step,
+            noise: a.noise,
+            seed: self.pso.seed,
+            direction: pso::Direction::Maximize,
+            normalize_states: false,
+        }
+    }
+
+    /// The `pso` crate's sep-CMA-ES configuration of `[sep_cma]`, with the run's seed,
+    /// maximizing.
+    pub fn sep_cma_config(&self) -> pso::SepCmaConfig {
+        let c = &self.sep_cma;
+        pso::SepCmaConfig {
+            population: c.population,
+            sigma: c.sigma,
+            seed: self.pso.seed,
+            direction: pso::Direction::Maximize,
+            noise_handling: c.noise_handling,
         }
     }
 
@@ -577,7 +723,7 @@ mod tests {
             };
             assert!((0.3..=0.5).contains(&angle_rad) && (3.9..=5.4).contains(&course_m));
         }
-        assert_eq!(c.validation_worlds().len(), 20);
+        assert_eq!(c.validation_worlds().len(), 40);
         // The paper's own worlds stay available for its protocol to the letter.
         assert_eq!(
             RunConfig::paper_worlds(Experiment::Slope)[2],

@@ -20,6 +20,7 @@ impl RunConfig {
     /// Checks every value; the error names the key and the fix.
     pub fn validate(&self) -> Result<(), ConfigError> {
         self.check_swarm()?;
+        self.check_optimizer()?;
         self.check_episode()?;
         self.check_fitness()?;
         self.check_world_sources()?;
@@ -28,6 +29,24 @@ impl RunConfig {
             if let Err(m) = w.validate() {
                 return invalid(&format!("worlds[{i}]"), m);
             }
+        }
+        Ok(())
+    }
+
+    /// `[ars]` and `[sep_cma]` (checked whichever optimizer is chosen, so that a file is either
+    /// valid or not, whatever `--optimizer` says).
+    fn check_optimizer(&self) -> Result<(), ConfigError> {
+        let named = |section: &str, e: pso::PsoError| match e {
+            pso::PsoError::InvalidConfig { field, reason } => {
+                invalid(&format!("{section}.{field}"), reason)
+            }
+            other => invalid(section, other.to_string()),
+        };
+        if let Err(e) = self.ars_config().validate() {
+            return named("ars", e);
+        }
+        if let Err(e) = self.sep_cma_config().validate() {
+            return named("sep_cma", e);
         }
         Ok(())
     }

@@ -283,6 +283,79 @@ fn validate_reproduces_the_runs_validation_score() {
         out.contains(&format!("validation fitness {reported} ")),
         "{out} vs {csv}"
     );
+    // The parameter file says how it was made: 2 particles, then 2 more with their 2 bests
+    // re-evaluated (the noise-resistant PSO), of 1 drawn slope each; then the validation's
+    // candidates on 2 worlds each.
+    let params: controller::ControllerConfig =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("run/best_params.json")).unwrap())
+            .unwrap();
+    let record = params.trained.expect("a training record");
+    let candidates = csv.lines().count() as u64 - 1;
+    assert_eq!(
+        (
+            record.experiment.as_str(),
+            record.sensor.as_str(),
+            record.optimizer.as_str()
+        ),
+        ("slope", "gyro", "pso")
+    );
+    assert_eq!((record.evaluations, record.training_episodes), (6, 6));
+    assert_eq!(record.validation_episodes, 2 * candidates);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `generalize` (and `evaluate`, `validate`) test a controller as its file describes it: a
+/// gyro+phase network of 3 hidden neurons trained on height maps needs no flags.
+#[test]
+fn a_parameter_file_says_which_experiment_sensor_and_network_it_needs() {
+    let dir = tempdir("described");
+    let mut cfg = cosim::Sensor::GyroPhase.base_controller(3, 4);
+    cfg.trained = Some(controller::TrainingRecord {
+        experiment: "heightmap".into(),
+        sensor: "gyro+phase".into(),
+        optimizer: "ars".into(),
+        seed: 1,
+        evaluations: 0,
+        training_episodes: 0,
+        validation_episodes: 0,
+        fitness: 0.0,
+    });
+    std::fs::write(dir.join("p.json"), serde_json::to_string(&cfg).unwrap()).unwrap();
+    std::fs::write(dir.join("short.toml"), "[episode]\nduration_s = 1.0\n").unwrap();
+    let (code, out, err) = orchestrate(
+        &[
+            "generalize",
+            "p.json",
+            "--worlds",
+            "1",
+            "--config",
+            "short.toml",
+            "--out",
+            "gen",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
+    assert!(csv.contains("heightmap"), "{csv}\n{out}");
+    // A flag still wins, and a sensor that does not fit the file is refused with the fix.
+    let (code, _, err) = orchestrate(
+        &[
+            "evaluate",
+            "p.json",
+            "--world",
+            "flat:0.1",
+            "--sensor",
+            "gyro",
+            "--controller",
+            "native",
+        ],
+        &dir,
+    );
+    assert_eq!(code, 1);
+    assert!(err.contains("p.json") && err.contains("--sensor"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

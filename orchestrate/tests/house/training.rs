@@ -9,7 +9,7 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use cosim::World;
-use experiments::config::{Experiment, RunConfig, Sensor};
+use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
 use experiments::progress::ProgressDisplay;
 use experiments::rundir::RunDir;
 use experiments::training::{self, Start};
@@ -80,19 +80,27 @@ fn a_run_fills_its_directory() {
     assert_eq!(pso_best["params"].as_array().unwrap().len(), 68);
     assert_eq!(pso_best["fitness"].as_f64().unwrap(), report.best_fitness);
     // best_params.json is the validation's choice: the first row of validation.csv, whose
-    // validation fitness is the highest.
+    // validation fitness is the highest of the race's finalists (those that played every
+    // validation world; the candidate knocked out after 2 worlds comes last).
     assert_eq!(
         params_file::load_params(&dir.join(RunDir::BEST_PARAMS)).unwrap(),
         report.best_params
     );
     let validation = read(&dir, RunDir::VALIDATION);
-    let scores: Vec<f64> = validation
+    let rows: Vec<(f64, usize)> = validation
         .lines()
         .skip(1)
-        .map(|l| l.split(',').nth(3).unwrap().parse().unwrap())
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            (cells[3].parse().unwrap(), cells[5].parse().unwrap())
+        })
         .collect();
-    assert_eq!(scores.len(), 3, "{validation}");
-    assert!(scores.iter().all(|&v| v <= scores[0]), "{validation}");
+    assert_eq!(
+        rows.iter().map(|r| r.1).collect::<Vec<_>>(),
+        [3, 3, 2],
+        "{validation}"
+    );
+    assert!(rows[1].0 <= rows[0].0, "{validation}");
     let archive = validation::BestArchive::load(&dir.join(RunDir::BEST_HISTORY)).unwrap();
     assert_eq!(archive.entries.last().unwrap().fitness, report.best_fitness);
 
@@ -161,6 +169,103 @@ fn stop_then_resume_equals_the_uninterrupted_run() {
     ] {
         assert_eq!(read(&full, f), read(&cut, f), "{f} differs");
     }
+}
+
+/// [`small_config`] trained by `optimizer` with small iterations: ARS with 3 directions (6
+/// evaluations), sep-CMA-ES with 5 candidates (and its re-evaluations).
+fn small_config_of(optimizer: OptimizerName, workers: usize) -> RunConfig {
+    let mut c = small_config(workers);
+    c.optimizer = optimizer;
+    c.ars.directions = 3;
+    c.ars.top = 2;
+    c.sep_cma.population = 5;
+    c
+}
+
+/// What a run directory holds that must not depend on how (or in how many sessions) it ran.
+const RUN_FILES: [&str; 7] = [
+    RunDir::HISTORY,
+    RunDir::BEST_PARAMS,
+    RunDir::PSO_BEST_PARAMS,
+    RunDir::BEST_HISTORY,
+    RunDir::VALIDATION,
+    RunDir::CHECKPOINT,
+    RunDir::PLOT,
+];
+
+#[test]
+fn ars_and_sep_cma_es_runs_are_the_same_on_one_or_two_workers_and_after_a_resume() {
+    for optimizer in [OptimizerName::Ars, OptimizerName::SepCmaEs] {
+        let tmp = TempDir::new(&format!("optimizer-{optimizer}"));
+        let (one, two, cut) = (tmp.join("one"), tmp.join("two"), tmp.join("cut"));
+        let report = run(&small_config_of(optimizer, 1), &one, Start::Fresh, false);
+        run(&small_config_of(optimizer, 2), &two, Start::Fresh, false);
+        let stopped = run(&small_config_of(optimizer, 2), &cut, Start::Fresh, true);
+        assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 1 });
+        let (_, mut cfg) = RunDir::open_for_resume(&cut).unwrap();
+        assert_eq!(cfg.optimizer, optimizer, "config.toml keeps the optimizer");
+        cfg.pso.workers = 1;
+        run(&cfg, &cut, Start::Resume, false);
+        for f in RUN_FILES {
+            assert_eq!(
+                read(&one, f),
+                read(&two, f),
+                "{optimizer}: {f} differs (1 vs 2 workers)"
+            );
+            assert_eq!(
+                read(&one, f),
+                read(&cut, f),
+                "{optimizer}: {f} differs after a resume"
+            );
+        }
+        let summary = read(&one, RunDir::SUMMARY);
+        assert!(
+            summary.contains(&format!("search:        {optimizer}, ")),
+            "{summary}"
+        );
+        // The candidates: recommendations spread over the run's second half (the last one
+        // included), then the best single evaluation.
+        let validation = read(&one, RunDir::VALIDATION);
+        for source in [
+            "recommendation after iteration 5",
+            "recommendation after iteration 3",
+            "personal best of particle 0",
+        ] {
+            assert!(
+                validation.contains(source),
+                "{optimizer}: no {source}: {validation}"
+            );
+        }
+        assert_eq!(report.status, RunStatus::Finished);
+        let history = read(&one, RunDir::HISTORY);
+        assert_eq!(history.lines().count(), 1 + cfg.pso.iterations, "{history}");
+    }
+}
+
+#[test]
+fn resuming_with_another_optimizer_is_refused_naming_both() {
+    let tmp = TempDir::new("optimizer-mismatch");
+    let dir = tmp.join("run");
+    run(
+        &small_config_of(OptimizerName::Ars, 1),
+        &dir,
+        Start::Fresh,
+        true,
+    );
+    let cfg = small_config_of(OptimizerName::SepCmaEs, 1);
+    let rd = RunDir::open_for_resume(&dir).unwrap().0;
+    let err = training::train(
+        &FakeSimulation::new(&cfg),
+        &Pool::Threads,
+        &cfg,
+        &rd,
+        Start::Resume,
+        Arc::new(AtomicBool::new(false)),
+        ProgressDisplay::Log,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("ars") && err.contains("sep-cma-es"), "{err}");
 }
 
 #[test]
