@@ -19,6 +19,7 @@
 //! - [`training`] — the PSO problem and the training run;
 //! - [`validation`] — choosing the final controller among the run's best vectors;
 //! - [`generalization`] — held-out tests against the open loop (paper Fig. 10 and 12);
+//! - [`curves`] — held-out learning curves of finished runs, the sample-efficiency figure;
 //! - [`evaluation`] — `evaluate`: one episode, its trajectory CSV and 3-D replay;
 //! - [`probe`] — the in-air probe of the paper's Fig. 8;
 //! - [`bench`](mod@bench) — episodes/s and simulated s per wall s, for N workers;
@@ -36,6 +37,7 @@
 pub mod backend;
 pub mod bench;
 pub mod config;
+pub mod curves;
 pub mod display;
 pub mod evaluation;
 pub mod figures;

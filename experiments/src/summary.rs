@@ -28,6 +28,8 @@ pub struct Summary {
     pub best_iteration: Option<usize>,
     /// Evaluations (particles x iterations done).
     pub evaluations: u64,
+    /// Episodes of the training and of the validation.
+    pub episodes: (u64, u64),
     /// Wall-clock time of this session, s.
     pub elapsed_s: f64,
     /// Run seed.
@@ -69,6 +71,10 @@ impl Summary {
         s += &format!(
             "evaluations:   {} ({:.1} s this session)\n",
             self.evaluations, self.elapsed_s
+        );
+        s += &format!(
+            "episodes:      {} training + {} validation\n",
+            self.episodes.0, self.episodes.1
         );
         s
     }

@@ -201,11 +201,12 @@ pub fn train<B: Backend>(
         None => (&recommendation, result.best_fitness, 0),
     };
     let validated = validated.as_ref().map(|(v, _)| v);
+    let record = training_record(config, &result, chosen_fitness, validation_episodes);
+    let summary = summary(config, dir, &result, validated, &record, started.elapsed());
     dir.write_best_params(&described(
         backend.best_params_document(config, chosen, chosen_fitness),
-        training_record(config, &result, chosen_fitness, validation_episodes),
+        record,
     ))?;
-    let summary = summary(config, dir, &result, validated, started.elapsed());
     dir.write_summary(&summary.text())?;
     Ok(TrainingReport {
         status: result.status,
@@ -355,6 +356,7 @@ fn summary(
     dir: &RunDir,
     result: &pso::RunResult,
     validated: Option<&ValidatedCandidate>,
+    record: &controller::TrainingRecord,
     elapsed: std::time::Duration,
 ) -> Summary {
     let status = match result.status {
@@ -397,6 +399,7 @@ fn summary(
         best_fitness: result.best_fitness,
         best_iteration: best_iteration(&result.history),
         evaluations: result.evaluations,
+        episodes: (record.training_episodes, record.validation_episodes),
         elapsed_s: elapsed.as_secs_f64(),
         seed: config.pso.seed,
     }

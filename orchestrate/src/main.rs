@@ -12,6 +12,7 @@ use cosim::{ControllerKind, CosimBackend, World, DEFAULT_FMU_PATH};
 use distributed::Dispatcher;
 use experiments::bench::BenchSetup;
 use experiments::config::{ConfigLayers, Experiment, OptimizerName, RunConfig, Sensor, TestSet};
+use experiments::curves;
 use experiments::evaluation::{self, EvaluationRequest, ReplayRequest};
 use experiments::generalization::generalize_into;
 use experiments::params_file::{load_params_for, Described};
@@ -130,6 +131,10 @@ enum Command {
     Validate(ValidateCmd),
     /// Run a parameter vector and the open loop in N held-out worlds (paper Fig. 10 / 12).
     Generalize(GeneralizeCmd),
+    /// Held-out learning curves of finished (or stopped) runs: each run's archived vector at a
+    /// few iterations against the open loop, one line per optimizer against training episodes
+    /// (curves.csv, curves.svg); resumable.
+    Curve(CurveCmd),
     /// Run the paper's experiments as one campaign (a checked-in TOML: experiments x sensors x
     /// repetitions at a scale) and write REPORT.md with its figures; resumable.
     Reproduce(ReproduceCmd),
@@ -198,6 +203,33 @@ struct GeneralizeCmd {
     out: Option<PathBuf>,
     #[command(flatten)]
     preset: PresetArgs,
+    #[command(flatten)]
+    sim: SimArgs,
+}
+
+#[derive(Args, Debug)]
+struct CurveCmd {
+    /// Run directories (of one experiment; any optimizers).
+    #[arg(required = true)]
+    runs: Vec<PathBuf>,
+    /// Points per run, spread evenly from the first iteration to the last.
+    #[arg(long, default_value_t = 4)]
+    points: usize,
+    /// Held-out worlds per point.
+    #[arg(long, default_value_t = 100)]
+    worlds: usize,
+    /// Seed of the worlds and episodes (the test stream: never a training world).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Which test distribution (as for `generalize`).
+    #[arg(long, value_enum, default_value_t = TestSet::Paper)]
+    set: TestSet,
+    /// Directory for curves.csv, curves.svg and the points kept per run.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// The chart's title [default: the directory's name].
+    #[arg(long)]
+    title: Option<String>,
     #[command(flatten)]
     sim: SimArgs,
 }
@@ -468,10 +500,11 @@ fn run(cli: Cli, dispatcher: Option<Arc<Dispatcher>>) -> anyhow::Result<ExitCode
         Some(Command::Evaluate(cmd)) => cmd.run(),
         Some(Command::Validate(cmd)) => cmd.run(pool),
         Some(Command::Generalize(cmd)) => cmd.run(pool),
+        Some(Command::Curve(cmd)) => cmd.run(pool),
         Some(Command::Reproduce(cmd)) => cmd.run(pool),
         Some(Command::Bench(cmd)) => cmd.run(dispatcher),
         None if cli.pso => train(cli.train, pool),
-        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, validate, generalize, reproduce, bench); see --help"),
+        None => bail!("nothing to do: give --pso to train, or a subcommand (config, evaluate, validate, generalize, curve, reproduce, bench); see --help"),
     }
 }
 
@@ -549,6 +582,28 @@ impl GeneralizeCmd {
             "{}",
             generalize_into(&backend, pool, &cfg, &params, seed, &out)?
         );
+        Ok(ExitCode::SUCCESS)
+    }
+}
+
+impl CurveCmd {
+    fn run(self, pool: &Pool) -> anyhow::Result<ExitCode> {
+        let request = curves::CurveRequest {
+            points: self.points,
+            worlds: self.worlds,
+            seed: self.seed,
+            set: self.set,
+        };
+        let backend = self.sim.backend()?;
+        let points = curves::runs_curves(&backend, pool, &self.runs, &request, &self.out)?;
+        let title = self.title.unwrap_or_else(|| {
+            self.out
+                .file_name()
+                .map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+        });
+        curves::write_curves(&self.out, &title, &points)?;
+        print!("{}", curves::curves_table(&points));
+        println!("curves in {}", self.out.display());
         Ok(ExitCode::SUCCESS)
     }
 }
@@ -712,7 +767,8 @@ fn mpi_main(cli: Cli) -> ExitCode {
     let (sim, workers) = match &cli.command {
         Some(Command::Evaluate(EvaluateCmd { sim, .. }))
         | Some(Command::Validate(ValidateCmd { sim, .. }))
-        | Some(Command::Generalize(GeneralizeCmd { sim, .. })) => (Some(sim.clone()), None),
+        | Some(Command::Generalize(GeneralizeCmd { sim, .. }))
+        | Some(Command::Curve(CurveCmd { sim, .. })) => (Some(sim.clone()), None),
         Some(Command::Reproduce(cmd)) => (Some(cmd.sim.clone()), cmd.workers),
         Some(Command::Bench(cmd)) if cmd.mpi.mpi => {
             let sim = SimArgs {

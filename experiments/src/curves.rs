@@ -1,0 +1,378 @@
+//! Held-out learning curves of finished runs (`orchestrate curve`): what a run had learned after
+//! a few of its iterations, tested on the held-out worlds, against its budget in evaluations and
+//! in episodes, one line per optimizer (the mean of its runs): the sample-efficiency figure.
+//!
+//! A point is the run's archived vector after that iteration (`best_history.json`: the PSO's
+//! best so far, ARS's theta, sep-CMA-ES's mean), before any validation, so the curve shows the
+//! search itself. The open loop is tested once per run, in the same worlds with the same seeds.
+//! Wall time is not an axis of its own: every evaluation is the same number of episodes of the
+//! same simulation whatever the optimizer, so the episode axis orders the optimizers as a wall
+//! clock on a quiet machine would (the optimizers' own arithmetic is microseconds per iteration).
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use anyhow::Context;
+use serde::{Deserialize, Serialize};
+
+use crate::backend::Backend;
+use crate::config::{RunConfig, TestSet};
+use crate::figures::{Chart, Series, Style, RUN_CHART_SIZE};
+use crate::generalization::{evaluate_in_worlds, test_worlds, Generalization, TestFigures};
+use crate::jobs::Pool;
+use crate::rundir::{serde_name, write_atomic, RunDir};
+use crate::validation::BestArchive;
+
+/// One point of a run's held-out learning curve.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CurvePoint {
+    /// The run directory's name.
+    pub run: String,
+    /// Its optimizer.
+    pub optimizer: String,
+    /// The iteration after which the vector was archived.
+    pub iteration: usize,
+    /// Evaluations up to and including that iteration.
+    pub evaluations: u64,
+    /// Training episodes up to and including that iteration.
+    pub episodes: u64,
+    /// The held-out test of the vector (against the open loop).
+    pub figures: TestFigures,
+}
+
+/// The held-out curve of the run in `run_dir` at `points` iterations spread evenly from the
+/// first to the last one done, on `worlds` worlds of the test set `set` drawn from `seed`.
+pub fn run_curve<B: Backend>(
+    backend: &B,
+    pool: &Pool,
+    run_dir: &Path,
+    points: usize,
+    worlds: usize,
+    seed: u64,
+    set: TestSet,
+) -> anyhow::Result<Vec<CurvePoint>> {
+    let config = RunConfig::from_resolved_file(&run_dir.join(RunDir::CONFIG))
+        .with_context(|| format!("{} is not a run directory", run_dir.display()))?;
+    let config = set.apply(&config).with_context(|| {
+        format!(
+            "the {} configuration has no test.calibrated distribution",
+            serde_name(&config.experiment)
+        )
+    })?;
+    let archive = BestArchive::load(&run_dir.join(RunDir::BEST_HISTORY))?;
+    let evaluations = evaluations_per_iteration(&run_dir.join(RunDir::HISTORY))?;
+    anyhow::ensure!(
+        !evaluations.is_empty() && !archive.entries.is_empty(),
+        "{} has no iteration done yet",
+        run_dir.display()
+    );
+    let test = test_worlds(&config, worlds, seed);
+    let episode_config = config.for_test_episodes();
+    let open_loop = evaluate_in_worlds(
+        backend,
+        pool,
+        &episode_config,
+        &backend.open_loop_params(&config),
+        &test,
+        seed,
+    )?;
+    let episodes_per_evaluation = config.training_worlds(0).len() as u64;
+    let name = run_dir.file_name().map_or_else(
+        || run_dir.display().to_string(),
+        |n| n.to_string_lossy().into(),
+    );
+    let mut out = Vec::new();
+    for iteration in spread(evaluations.len(), points) {
+        let Some(entry) = archive.at(iteration) else {
+            continue;
+        };
+        log::info!("{name}: held-out test of the vector after iteration {iteration}");
+        let closed_loop =
+            evaluate_in_worlds(backend, pool, &episode_config, &entry.position, &test, seed)?;
+        let g = Generalization {
+            closed_loop,
+            open_loop: open_loop.clone(),
+        };
+        out.push(CurvePoint {
+            run: name.clone(),
+            optimizer: config.optimizer.to_string(),
+            iteration,
+            evaluations: evaluations[iteration],
+            episodes: evaluations[iteration] * episodes_per_evaluation,
+            figures: g.figures(&config.test.success_m),
+        });
+    }
+    Ok(out)
+}
+
+/// What a curve was measured on: a run's points are kept (in `points/RUN.json` of the output
+/// directory) and measured again only when one of these changes, so a stopped `orchestrate
+/// curve` goes on where it stopped.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CurveRequest {
+    /// Points per run.
+    pub points: usize,
+    /// Held-out worlds per point.
+    pub worlds: usize,
+    /// Seed of the held-out worlds and episodes.
+    pub seed: u64,
+    /// The test set.
+    pub set: TestSet,
+}
+
+#[derive(Serialize, Deserialize)]
+struct KeptCurve {
+    request: CurveRequest,
+    iterations_done: usize,
+    points: Vec<CurvePoint>,
+}
+
+/// The curves of every run in `runs`, each measured once for `request` and kept in
+/// `out/points/`.
+pub fn runs_curves<B: Backend>(
+    backend: &B,
+    pool: &Pool,
+    runs: &[std::path::PathBuf],
+    request: &CurveRequest,
+    out: &Path,
+) -> anyhow::Result<Vec<CurvePoint>> {
+    let kept_dir = out.join("points");
+    std::fs::create_dir_all(&kept_dir)
+        .with_context(|| format!("cannot create {}", kept_dir.display()))?;
+    let mut all = Vec::new();
+    for run in runs {
+        let name = run
+            .file_name()
+            .with_context(|| format!("{} names no run directory", run.display()))?
+            .to_string_lossy()
+            .into_owned();
+        let iterations_done = evaluations_per_iteration(&run.join(RunDir::HISTORY))?.len();
+        let kept_path = kept_dir.join(format!("{name}.json"));
+        let kept: Option<KeptCurve> = std::fs::read(&kept_path)
+            .ok()
+            .and_then(|b| serde_json::from_slice(&b).ok())
+            .filter(|k: &KeptCurve| k.request == *request && k.iterations_done == iterations_done);
+        let points = match kept {
+            Some(k) => k.points,
+            None => {
+                let points = run_curve(
+                    backend,
+                    pool,
+                    run,
+                    request.points,
+                    request.worlds,
+                    request.seed,
+                    request.set,
+                )?;
+                let kept = KeptCurve {
+                    request: request.clone(),
+                    iterations_done,
+                    points,
+                };
+                write_atomic(&kept_path, &serde_json::to_vec_pretty(&kept)?)
+                    .with_context(|| format!("cannot write {}", kept_path.display()))?;
+                kept.points
+            }
+        };
+        all.extend(points);
+    }
+    Ok(all)
+}
+
+/// `n` iterations of `0..len` spread evenly, the first and the last included.
+fn spread(len: usize, n: usize) -> Vec<usize> {
+    let last = len.saturating_sub(1);
+    if n <= 1 {
+        return vec![last];
+    }
+    let mut its: Vec<usize> = (0..n).map(|k| k * last / (n - 1)).collect();
+    its.dedup();
+    its
+}
+
+/// The `evaluations` column of a `history.csv`: evaluations done after each iteration.
+fn evaluations_per_iteration(path: &Path) -> anyhow::Result<Vec<u64>> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut lines = text.lines();
+    let column = lines
+        .next()
+        .and_then(|h| h.split(',').position(|c| c == "evaluations"))
+        .with_context(|| format!("{} has no `evaluations` column", path.display()))?;
+    lines
+        .map(|l| {
+            l.split(',')
+                .nth(column)
+                .and_then(|v| v.parse().ok())
+                .with_context(|| format!("{}: a row without evaluations: {l}", path.display()))
+        })
+        .collect()
+}
+
+/// `curves.csv`: every point of every run.
+pub fn curves_csv(points: &[CurvePoint]) -> String {
+    let mut s = String::from(
+        "run,optimizer,iteration,evaluations,episodes,success_distance_m,success_closed,success_open,closed_at_least_open,distance_closed_m,distance_open_m\n",
+    );
+    for p in points {
+        let f = &p.figures;
+        let (d, c, o) = f.success.first().copied().unwrap_or((f64::NAN, 0.0, 0.0));
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{d},{c},{o},{},{},{}",
+            p.run,
+            p.optimizer,
+            p.iteration,
+            p.evaluations,
+            p.episodes,
+            f.closed_at_least_open,
+            f.distance_m.0,
+            f.distance_m.1
+        );
+    }
+    s
+}
+
+/// Every point as a table: one row per optimizer and budget, the mean of its runs there and
+/// their range.
+pub fn curves_table(points: &[CurvePoint]) -> String {
+    let mut rows: Vec<(&str, u64)> = points
+        .iter()
+        .map(|p| (p.optimizer.as_str(), p.episodes))
+        .collect();
+    rows.sort_unstable();
+    rows.dedup();
+    let mut s = format!(
+        "{:<12} {:>9} {:>12} {:>5} {:>22} {:>10} {:>10}\n",
+        "optimizer",
+        "episodes",
+        "evaluations",
+        "runs",
+        "success % mean (range)",
+        "open %",
+        ">= open %"
+    );
+    for (optimizer, episodes) in rows {
+        let at: Vec<&CurvePoint> = points
+            .iter()
+            .filter(|p| p.optimizer == optimizer && p.episodes == episodes)
+            .collect();
+        let pct = |f: &dyn Fn(&CurvePoint) -> f64| -> Vec<f64> {
+            at.iter().map(|p| 100.0 * f(p)).collect()
+        };
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        let closed = pct(&|p| p.figures.success.first().map_or(f64::NAN, |s| s.1));
+        let open = pct(&|p| p.figures.success.first().map_or(f64::NAN, |s| s.2));
+        let at_least = pct(&|p| p.figures.closed_at_least_open);
+        let (lo, hi) = closed
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        let _ = writeln!(
+            s,
+            "{optimizer:<12} {episodes:>9} {:>12} {:>5} {:>22} {:>10.0} {:>10.0}",
+            at[0].evaluations,
+            at.len(),
+            format!("{:.0} ({lo:.0}-{hi:.0})", mean(&closed)),
+            mean(&open),
+            mean(&at_least)
+        );
+    }
+    s
+}
+
+/// The sample-efficiency chart: held-out success (%) against training episodes, one line per
+/// optimizer through the means of its runs at each point (runs of one optimizer and
+/// configuration share their points), and the open loop.
+pub fn curves_chart(title: &str, points: &[CurvePoint]) -> Chart {
+    let mut optimizers: Vec<&str> = Vec::new();
+    for p in points {
+        if !optimizers.contains(&p.optimizer.as_str()) {
+            optimizers.push(&p.optimizer);
+        }
+    }
+    let mean_line = |pick: fn(&CurvePoint) -> f64, of: &str| {
+        let mut xs: Vec<u64> = points
+            .iter()
+            .filter(|p| p.optimizer == of)
+            .map(|p| p.episodes)
+            .collect();
+        xs.sort_unstable();
+        xs.dedup();
+        xs.into_iter()
+            .map(|x| {
+                let ys: Vec<f64> = points
+                    .iter()
+                    .filter(|p| p.optimizer == of && p.episodes == x)
+                    .map(pick)
+                    .collect();
+                (x as f64, 100.0 * ys.iter().sum::<f64>() / ys.len() as f64)
+            })
+            .collect::<Vec<_>>()
+    };
+    let closed = |p: &CurvePoint| p.figures.success.first().map_or(f64::NAN, |s| s.1);
+    let open = |p: &CurvePoint| p.figures.success.first().map_or(f64::NAN, |s| s.2);
+    let runs_of = |of: &str| {
+        let mut runs: Vec<&str> = points
+            .iter()
+            .filter(|p| p.optimizer == of)
+            .map(|p| p.run.as_str())
+            .collect();
+        runs.dedup();
+        runs.len()
+    };
+    let mut series: Vec<Series> = optimizers
+        .iter()
+        .map(|&o| Series {
+            label: format!("{o} (mean of {} runs)", runs_of(o)),
+            points: mean_line(closed, o),
+            style: Style::Line,
+        })
+        .collect();
+    if let Some(&first) = optimizers.first() {
+        let level = mean_line(open, first).first().map_or(f64::NAN, |p| p.1);
+        let xs: Vec<f64> = points.iter().map(|p| p.episodes as f64).collect();
+        let (lo, hi) = xs
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        series.push(Series {
+            label: "open loop".into(),
+            points: vec![(lo, level), (hi, level)],
+            style: Style::DashedLine,
+        });
+    }
+    Chart {
+        title: title.to_string(),
+        x_label: "training episodes".into(),
+        y_label: "held-out success (%)".into(),
+        series,
+        y_range: Some((0.0, 100.0)),
+        ..Chart::default()
+    }
+}
+
+/// Writes `curves.csv` and `curves.svg` of `points` into `dir`.
+pub fn write_curves(dir: &Path, title: &str, points: &[CurvePoint]) -> anyhow::Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let csv = dir.join("curves.csv");
+    write_atomic(&csv, curves_csv(points).as_bytes())
+        .with_context(|| format!("cannot write {}", csv.display()))?;
+    let svg = dir.join("curves.svg");
+    let chart = curves_chart(title, points).svg(RUN_CHART_SIZE.0, RUN_CHART_SIZE.1)?;
+    write_atomic(&svg, chart.as_bytes()).with_context(|| format!("cannot write {}", svg.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spread_takes_the_first_and_the_last() {
+        assert_eq!(spread(37, 4), vec![0, 12, 24, 36]);
+        assert_eq!(spread(3, 5), vec![0, 1, 2]);
+        assert_eq!(spread(10, 1), vec![9]);
+    }
+}
