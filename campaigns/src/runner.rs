@@ -25,7 +25,7 @@ use crate::spec::{
 use cosim::World;
 use experiments::generalization::{self, Generalization};
 use experiments::progress::ProgressDisplay;
-use experiments::rundir::{load_json, save_json, serde_name, write_atomic, RunDir};
+use experiments::rundir::{create_dir, load_json, save_file, save_json, serde_name, RunDir};
 use experiments::training::{self, Start};
 use experiments::validation::BestArchive;
 
@@ -405,8 +405,7 @@ impl<'a> CampaignRunner<'a> {
         let controller = cfg.controller_for(&params)?;
         let trace =
             experiments::probe::run_probe(&controller, &experiments::probe::ProbeSpec::default())?;
-        write_atomic(&csv, trace.csv().as_bytes())
-            .with_context(|| format!("cannot write {}", csv.display()))
+        save_file(&csv, trace.csv().as_bytes())
     }
 }
 
@@ -445,12 +444,10 @@ impl CampaignRunner<'_> {
         let (page, x_at) = self.fig9_replay(&cfg, &params, &world, seed)?;
         let times = snapshot_times(&world, &x_at);
         let html = self.dir.path().join("results").join("fig9-replay.html");
-        write_atomic(&html, page.to_html().as_bytes())
-            .with_context(|| format!("cannot write {}", html.display()))?;
+        save_file(&html, page.to_html().as_bytes())?;
         let tmp = self.dir.path().join("results").join("fig9-snapshots");
         let figures = self.dir.path().join("figures");
-        std::fs::create_dir_all(&figures)
-            .with_context(|| format!("cannot create {}", figures.display()))?;
+        create_dir(&figures)?;
         // One at a time: two times may coincide (a place never reached).
         for (&t, name) in times.iter().zip(["before", "on", "after"]) {
             let files = replay::browser::snapshots(&chromium, &html, &[t], &tmp.join(name))?;

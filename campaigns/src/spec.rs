@@ -16,7 +16,7 @@ use anyhow::Context;
 use serde::{Deserialize, Serialize};
 
 use experiments::config::{ConfigLayers, Experiment, RunConfig, Sensor};
-use experiments::rundir::{serde_name, write_atomic};
+use experiments::rundir::{create_dir, save_file, serde_name};
 /// A campaign: what to train and test, at which scale.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -231,8 +231,7 @@ impl CampaignDir {
             root.display(),
             root.display()
         );
-        std::fs::create_dir_all(root)
-            .with_context(|| format!("cannot create {}", root.display()))?;
+        create_dir(root)?;
         let mut spec = spec.clone();
         for e in &mut spec.experiments {
             if let Some(c) = &mut e.config {
@@ -240,8 +239,7 @@ impl CampaignDir {
                     .with_context(|| format!("cannot resolve {}", c.display()))?;
             }
         }
-        write_atomic(&file, toml::to_string_pretty(&spec)?.as_bytes())
-            .with_context(|| format!("cannot write {}", file.display()))?;
+        save_file(&file, toml::to_string_pretty(&spec)?.as_bytes())?;
         Ok(Self::new(root))
     }
 

@@ -14,7 +14,7 @@ use replay::TrackRecorder;
 use crate::backend::{episode_spec, Backend, WorldResult};
 use crate::config::RunConfig;
 use crate::fitness::{score, EpisodeScore, FitnessWeights};
-use crate::rundir::write_atomic;
+use crate::rundir::{create_dir, save_file};
 
 /// What to run and write.
 #[derive(Debug, Clone)]
@@ -211,15 +211,13 @@ fn draw_replay(
     let html = match (&request.page, &request.snapshots) {
         (Some(p), _) => p.clone(),
         (None, Some((_, dir))) => {
-            std::fs::create_dir_all(dir)
-                .with_context(|| format!("cannot create {}", dir.display()))?;
+            create_dir(dir)?;
             dir.join("replay.html")
         }
         (None, None) => anyhow::bail!("a replay needs a page or a snapshot directory"),
     };
     let page = replay::Replay::new(page.title, page.subtitle, page.world, scene, tracks);
-    write_atomic(&html, page.to_html().as_bytes())
-        .with_context(|| format!("cannot write {}", html.display()))?;
+    save_file(&html, page.to_html().as_bytes())?;
     let size = std::fs::metadata(&html).map_or(0, |m| m.len());
     let mut drawn = vec![Drawn::Page(html.clone(), size)];
     if let Some((times, dir)) = &request.snapshots {

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use pso::{BoxError, IterationStats, Observer, Progress, RunStart};
 
 use crate::figures::{Chart, FigureError, Series, Style, RUN_CHART_SIZE};
-use crate::rundir::write_atomic;
+use crate::rundir::save_file;
 
 /// The PSO's columns of `history.csv`, then [`crate::fitness::EvaluationFigures::NAMES`].
 pub const PSO_COLUMNS: [&str; 6] = [
@@ -73,8 +73,8 @@ impl HistoryCsv {
 
 impl Observer for HistoryCsv {
     fn on_start(&mut self, start: &RunStart<'_>) -> Result<(), BoxError> {
-        write_atomic(&self.path, history_csv(start.history).as_bytes())
-            .map_err(|e| format!("cannot write {}: {e}", self.path.display()))?;
+        save_file(&self.path, history_csv(start.history).as_bytes())
+            .map_err(|e| format!("{e:#}"))?;
         Ok(())
     }
 
@@ -116,8 +116,7 @@ impl Observer for FitnessPlot {
     fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
         self.history.push(p.stats.clone());
         match fitness_svg(&self.history, &self.title) {
-            Ok(svg) => write_atomic(&self.path, svg.as_bytes())
-                .map_err(|e| format!("cannot write {}: {e}", self.path.display()))?,
+            Ok(svg) => save_file(&self.path, svg.as_bytes()).map_err(|e| format!("{e:#}"))?,
             // No finite fitness yet (every episode blew up): nothing to draw, the run goes on.
             Err(e) => log::debug!("fitness.svg not drawn: {e}"),
         }

@@ -224,15 +224,25 @@ pub fn utc_stamp(t: SystemTime) -> String {
     )
 }
 
+/// [`write_atomic`] with an error that names the file ("cannot write PATH"), as every result
+/// file of a run, a test or a campaign is written.
+pub fn save_file(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    use anyhow::Context;
+    write_atomic(path, bytes).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Creates `dir` and its parents, with an error that names it ("cannot create DIR").
+pub fn create_dir(dir: &Path) -> anyhow::Result<()> {
+    use anyhow::Context;
+    fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))
+}
+
 /// Writes `value` as JSON to `path` (atomically, creating the folder).
 pub fn save_json<T: Serialize>(path: &Path, value: &T) -> anyhow::Result<()> {
-    use anyhow::Context;
     if let Some(parent) = path.parent() {
-        fs::create_dir_all(parent)
-            .with_context(|| format!("cannot create {}", parent.display()))?;
+        create_dir(parent)?;
     }
-    write_atomic(path, &serde_json::to_vec(value)?)
-        .with_context(|| format!("cannot write {}", path.display()))
+    save_file(path, &serde_json::to_vec(value)?)
 }
 
 /// Reads the JSON at `path`, none if there is no such file.
