@@ -5,19 +5,17 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use anyhow::Context;
-
 use crate::spec::{
     learning_curve_iterations, test_seed, CampaignDir, CampaignSpec, CampaignStatus, FlatTraces,
     RunKey,
 };
 use experiments::config::{Experiment, Sensor, TestSet};
 use experiments::figures::{
-    grouped_bars_svg, grouped_bars_with_points_svg, stacked_svg, Chart, Series, Style,
+    grouped_bars_with_points_svg, stacked_svg, Chart, FigureError, Series, Style,
 };
 use experiments::generalization::world_x;
 use experiments::generalization::{relative_change, Generalization, TestFigures};
-use experiments::rundir::{load_json, serde_name, write_atomic, RunDir};
+use experiments::rundir::{create_dir, load_json, save_file, serde_name, RunDir};
 
 /// The paper's numbers the report puts next to ours (Section III).
 pub mod paper {
@@ -54,8 +52,7 @@ pub fn write_report(
     dir: &CampaignDir,
     status: CampaignStatus,
 ) -> anyhow::Result<()> {
-    std::fs::create_dir_all(dir.path().join("figures"))
-        .with_context(|| format!("cannot create {}/figures", dir.path().display()))?;
+    create_dir(&dir.path().join("figures"))?;
     let runs = read_runs(spec, dir)?;
     let sessions: Vec<f64> = load_json(&dir.result(crate::spec::WALL_TIME))?.unwrap_or_default();
     let mut md = header(spec, status, &runs, &sessions);
@@ -71,7 +68,7 @@ pub fn write_report(
     md += &snapshot_section(spec, dir)?;
     md += FOOTER;
     let path = dir.report();
-    write_atomic(&path, md.as_bytes()).with_context(|| format!("cannot write {}", path.display()))
+    save_file(&path, md.as_bytes())
 }
 
 fn read_runs(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<Vec<RunData>> {
@@ -537,17 +534,21 @@ fn protocol_line(spec: &CampaignSpec, e: Experiment, sensor: Sensor) -> Option<S
     ))
 }
 
+/// A test's success at each success distance, `D m: CLOSED / OPEN %`.
+fn success_cells(f: &TestFigures) -> Vec<String> {
+    f.success
+        .iter()
+        .map(|(d, c, o)| format!("{d} m: {:.0} / {:.0} %", 100.0 * c, 100.0 * o))
+        .collect()
+}
+
 /// One row per run of experiment `e` and test set: the held-out test's figures.
 fn results_table(e: Experiment, runs: &[RunData]) -> String {
     let mut s = String::from("| sensor | repetition | best training fitness | set | success (closed / open) | closed >= open | better | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for r in runs.iter().filter(|r| r.key.experiment == e) {
         let best = r.history.last("best_so_far");
         for (set, f, _) in &r.tests {
-            let success: Vec<String> = f
-                .success
-                .iter()
-                .map(|(d, c, o)| format!("{d} m: {:.0} / {:.0} %", 100.0 * c, 100.0 * o))
-                .collect();
+            let success = success_cells(f);
             let _ = writeln!(
                 s,
                 "| {} | {} | {best:.3} | {} | {} | {:.0} % | {:.0} % | {:.2} / {:.2} m | {:.4} / {:.4} rad | {:.4} / {:.4} rad |",
@@ -569,11 +570,16 @@ fn results_table(e: Experiment, runs: &[RunData]) -> String {
     s
 }
 
-fn save_svg(dir: &CampaignDir, file: &str, svg: anyhow::Result<String>) -> anyhow::Result<String> {
+/// Writes `svg` (a figure, or why it could not be drawn) to `figures/{file}` and returns the
+/// report's link to it.
+fn save_svg(
+    dir: &CampaignDir,
+    file: &str,
+    svg: Result<String, FigureError>,
+) -> anyhow::Result<String> {
     let svg = svg?;
     let path = dir.figure(file);
-    write_atomic(&path, svg.as_bytes())
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    save_file(&path, svg.as_bytes())?;
     Ok(format!("![{file}](figures/{file})\n\n"))
 }
 
@@ -605,12 +611,12 @@ fn run_figures(
     s += &save_svg(
         dir,
         &format!("fitness-{tag}.svg"),
-        fitness_chart(&tag, &mine).svg(720, 400).map_err(Into::into),
+        fitness_chart(&tag, &mine).svg(720, 400),
     )?;
     s += &save_svg(
         dir,
         &format!("angles-{tag}.svg"),
-        angles_chart(&tag, first).svg(720, 360).map_err(Into::into),
+        angles_chart(&tag, first).svg(720, 360),
     )?;
     for (set, _, g) in &first.tests {
         let chart = generalization_chart(
@@ -623,7 +629,7 @@ fn run_figures(
         s += &save_svg(
             dir,
             &format!("test-{tag}-{}.svg", serde_name(set)),
-            chart.svg(720, 400).map_err(Into::into),
+            chart.svg(720, 400),
         )?;
     }
     Ok(s)
@@ -734,26 +740,56 @@ fn success_bars(
     if categories.is_empty() {
         return Ok(String::new());
     }
-    let title = format!(
-        "{}: held-out success, closed vs open loop (mean over repetitions)",
-        serde_name(&e)
-    );
-    let labels = ["closed loop".to_string(), "open loop".to_string()];
-    save_svg(
-        dir,
-        &format!("success-{}.svg", serde_name(&e)),
-        grouped_bars_svg(
+    SUCCESS_BARS.save(dir, e, &categories, &values, &[])
+}
+
+/// How a figure of held-out success (%) on one terrain looks: bars per category in two
+/// series, optionally with the values behind each bar as dots.
+struct SuccessBars {
+    /// The file name's start: the figure is `figures/{file}-{terrain}.svg`.
+    file: &'static str,
+    /// The title after the terrain's name.
+    what: &'static str,
+    /// The legend.
+    series: [&'static str; 2],
+    /// Width and height, px.
+    size: (u32, u32),
+}
+
+/// [`success_bars`]' figure.
+const SUCCESS_BARS: SuccessBars = SuccessBars {
+    file: "success",
+    what: "held-out success, closed vs open loop (mean over repetitions)",
+    series: ["closed loop", "open loop"],
+    size: (720, 400),
+};
+
+impl SuccessBars {
+    /// Draws the figure of terrain `e` into `dir` and returns the report's link to it:
+    /// `values[s][c]` is series s, category c; `points[s][c]` the values behind that bar, or
+    /// `points` is empty.
+    fn save(
+        &self,
+        dir: &CampaignDir,
+        e: Experiment,
+        categories: &[String],
+        values: &[Vec<f64>],
+        points: &[Vec<Vec<f64>>],
+    ) -> anyhow::Result<String> {
+        let title = format!("{}: {}", serde_name(&e), self.what);
+        let labels = self.series.map(String::from);
+        let svg = grouped_bars_with_points_svg(
             &title,
             "success (%)",
-            &categories,
+            categories,
             &labels,
-            &values,
+            values,
+            points,
             Some((0.0, 100.0)),
-            720,
-            400,
-        )
-        .map_err(Into::into),
-    )
+            self.size,
+        );
+        save_svg(dir, &format!("{}-{}.svg", self.file, serde_name(&e)), svg)
+    }
 }
 
 /// The feedbacks compared by [`inputs_section`], in its order: the learned network on its input
@@ -931,27 +967,16 @@ fn input_bars(
     if values.iter().flatten().all(|v| !v.is_finite()) {
         return Ok(String::new());
     }
-    let title = format!(
-        "{}: held-out success by feedback (bars: mean, dots: repetitions)",
-        serde_name(&e)
-    );
-    let labels = ["paper's test set".to_string(), "calibrated set".to_string()];
-    save_svg(
-        dir,
-        &format!("inputs-{}.svg", serde_name(&e)),
-        grouped_bars_with_points_svg(
-            &title,
-            "success (%)",
-            &categories,
-            &labels,
-            &values,
-            &points,
-            Some((0.0, 100.0)),
-            (760, 400),
-        )
-        .map_err(Into::into),
-    )
+    INPUT_BARS.save(dir, e, &categories, &values, &points)
 }
+
+/// [`input_bars`]' figure.
+const INPUT_BARS: SuccessBars = SuccessBars {
+    file: "inputs",
+    what: "held-out success by feedback (bars: mean, dots: repetitions)",
+    series: ["paper's test set", "calibrated set"],
+    size: (760, 400),
+};
 
 /// The reflex gains the PSO chose for each repetition of the reflex baseline on `e`.
 fn reflex_gains_table(
@@ -1043,11 +1068,7 @@ fn learning_curve_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Res
             y_range: Some((0.0, 100.0)),
             ..Chart::default()
         };
-        s += &save_svg(
-            dir,
-            "learning-curve.svg",
-            chart.svg(720, 400).map_err(Into::into),
-        )?;
+        s += &save_svg(dir, "learning-curve.svg", chart.svg(720, 400))?;
     }
     Ok(s)
 }
@@ -1077,11 +1098,7 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
                 None,
             )?;
             let f = g.figures(&cfg.test.success_m);
-            let success: Vec<String> = f
-                .success
-                .iter()
-                .map(|(d, c, o)| format!("{d} m: {:.0} / {:.0} %", 100.0 * c, 100.0 * o))
-                .collect();
+            let success = success_cells(&f);
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {:.0} % | {:+.0} % | {:+.0} % | {:+.0} % |",
@@ -1123,11 +1140,7 @@ fn flat_trajectory_section(dir: &CampaignDir) -> anyhow::Result<String> {
         ..Chart::default()
     };
     let mut s = String::from("## Flat ground over time\n\nOne held-out flat episode with the flat gyro controller (repetition 0) and the open loop:\n\n");
-    s += &save_svg(
-        dir,
-        "fig6-flat.svg",
-        phase.svg(600, 500).map_err(Into::into),
-    )?;
+    s += &save_svg(dir, "fig6-flat.svg", phase.svg(600, 500))?;
     Ok(s)
 }
 
@@ -1178,7 +1191,7 @@ fn probe_section(dir: &CampaignDir) -> anyhow::Result<String> {
     s += &save_svg(
         dir,
         "fig8-probe.svg",
-        stacked_svg("in-air probe (paper Fig. 8)", &panels, 720, 220).map_err(Into::into),
+        stacked_svg("in-air probe (paper Fig. 8)", &panels, 720, 220),
     )?;
     Ok(s)
 }

@@ -6,6 +6,7 @@
 //! so no font files are needed. Series colours come from the Okabe-Ito palette, by series index.
 
 use plotters::backend::SVGBackend;
+use plotters::chart::MeshStyle;
 use plotters::coord::ranged1d::{AsRangedCoord, KeyPointHint, NoDefaultFormatting, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -174,17 +175,12 @@ impl Chart {
         let mut ctx = axes(&plot, &self.title, xr.0..xr.1, yr.0..yr.1)?;
         let x_tick = |v: &f64| tick_label(*v, xr);
         let y_tick = |v: &f64| tick_label(*v, yr);
-        ctx.configure_mesh()
-            .x_desc(self.x_label.as_str())
+        let mut mesh = ctx.configure_mesh();
+        mesh.x_desc(self.x_label.as_str())
             .y_desc(self.y_label.as_str())
             .x_label_formatter(&x_tick)
-            .y_label_formatter(&y_tick)
-            .label_style((FONT, TICK_SIZE))
-            .axis_desc_style((FONT, LABEL_SIZE))
-            .max_light_lines(1)
-            .light_line_style(LIGHT_GRID)
-            .draw()
-            .map_err(draw_err(&self.title))?;
+            .y_label_formatter(&y_tick);
+        draw_mesh(&mut mesh, &self.title)?;
         for (i, s) in self.series.iter().enumerate() {
             draw_series(&mut ctx, s, colour(i), xr, yr).map_err(draw_err(&self.title))?;
         }
@@ -242,6 +238,24 @@ fn axes<'a, 'b, X: AsRangedCoord, Y: AsRangedCoord>(
         .x_label_area_size(45)
         .y_label_area_size(65)
         .build_cartesian_2d(x, y)
+        .map_err(draw_err(title))
+}
+
+/// Draws `mesh` (axes, ticks, grid; labelled by the caller) in the house style: tick and
+/// axis-label fonts, one light grid line between labelled ones.
+fn draw_mesh<X, Y, XT, YT>(
+    mesh: &mut MeshStyle<'_, '_, X, Y, SVGBackend<'_>>,
+    title: &str,
+) -> Result<(), FigureError>
+where
+    X: Ranged<ValueType = XT> + ValueFormatter<XT>,
+    Y: Ranged<ValueType = YT> + ValueFormatter<YT>,
+{
+    mesh.label_style((FONT, TICK_SIZE))
+        .axis_desc_style((FONT, LABEL_SIZE))
+        .max_light_lines(1)
+        .light_line_style(LIGHT_GRID)
+        .draw()
         .map_err(draw_err(title))
 }
 
@@ -548,16 +562,11 @@ pub fn grouped_bars_with_points_svg(
         let plot = legend_split(root, &entries, title)?;
         let mut ctx = axes(&plot, title, CategoryAxis(categories), yr.0..yr.1)?;
         let y_tick = |v: &f64| tick_label(*v, yr);
-        ctx.configure_mesh()
-            .disable_x_mesh()
+        let mut mesh = ctx.configure_mesh();
+        mesh.disable_x_mesh()
             .y_desc(y_label)
-            .y_label_formatter(&y_tick)
-            .label_style((FONT, TICK_SIZE))
-            .axis_desc_style((FONT, LABEL_SIZE))
-            .max_light_lines(1)
-            .light_line_style(LIGHT_GRID)
-            .draw()
-            .map_err(draw_err(title))?;
+            .y_label_formatter(&y_tick);
+        draw_mesh(&mut mesh, title)?;
         ctx.draw_series(bar_rects(values, yr))
             .map_err(draw_err(title))?;
         ctx.draw_series(bar_points(values.len(), points, yr))

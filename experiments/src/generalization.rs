@@ -4,7 +4,6 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::Context;
 use serde::{Deserialize, Serialize};
 
 use crate::config::RunConfig;
@@ -13,7 +12,7 @@ use cosim::World;
 use crate::backend::{Backend, WorldResult};
 use crate::figures::{Chart, FigureError, Series, Style, RUN_CHART_SIZE};
 use crate::jobs::{run_jobs, world_jobs, Pool};
-use crate::rundir::{serde_name, write_atomic};
+use crate::rundir::{create_dir, save_file, serde_name};
 use crate::worlds::WorldStream;
 
 /// Runs `params` once in each of `worlds` (episode `w` with seed `mix(seed, w)`), on the
@@ -143,30 +142,9 @@ fn share(r: &[WorldResult], f: impl Fn(&WorldResult) -> bool) -> f64 {
     }
 }
 
-/// The held-out test: `params` and the open loop in `worlds`, the same episode seeds for both,
-/// with the configuration's test start offset.
-pub fn test_against_open_loop<B: Backend>(
-    backend: &B,
-    pool: &Pool,
-    config: &RunConfig,
-    params: &[f64],
-    worlds: &[World],
-    seed: u64,
-) -> anyhow::Result<Generalization> {
-    let cfg = config.for_test_episodes();
-    let open = backend.open_loop_params(config);
-    let mut jobs = world_jobs(params, worlds, seed);
-    jobs.extend(world_jobs(&open, worlds, seed));
-    let mut results = run_jobs(backend, pool, &cfg, &jobs)?;
-    let open_loop = results.split_off(worlds.len());
-    Ok(Generalization {
-        closed_loop: results,
-        open_loop,
-    })
-}
-
 /// The paper's generalization test: `params` and the open loop in `n` held-out worlds of the
-/// configuration's test distribution.
+/// configuration's test distribution, the same episode seeds for both, with the
+/// configuration's test start offset.
 pub fn generalize<B: Backend>(
     backend: &B,
     pool: &Pool,
@@ -176,7 +154,16 @@ pub fn generalize<B: Backend>(
     seed: u64,
 ) -> anyhow::Result<Generalization> {
     let worlds = test_worlds(config, n, seed);
-    test_against_open_loop(backend, pool, config, params, &worlds, seed)
+    let cfg = config.for_test_episodes();
+    let open = backend.open_loop_params(config);
+    let mut jobs = world_jobs(params, &worlds, seed);
+    jobs.extend(world_jobs(&open, &worlds, seed));
+    let mut results = run_jobs(backend, pool, &cfg, &jobs)?;
+    let open_loop = results.split_off(worlds.len());
+    Ok(Generalization {
+        closed_loop: results,
+        open_loop,
+    })
 }
 
 /// The files of a held-out test in a directory.
@@ -206,7 +193,7 @@ pub fn generalize_into<B: Backend>(
     seed: u64,
     dir: &Path,
 ) -> anyhow::Result<GeneralizationReport> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    create_dir(dir)?;
     let g = generalize(backend, pool, config, params, config.test.worlds, seed)?;
     let title = format!(
         "{} / {}: {} held-out worlds ({}), closed vs open loop",
@@ -222,8 +209,7 @@ pub fn generalize_into<B: Backend>(
         (json, serde_json::to_string_pretty(&g)?),
     ];
     for (path, text) in texts {
-        write_atomic(&path, text.as_bytes())
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        save_file(&path, text.as_bytes())?;
     }
     Ok(GeneralizationReport {
         figures: g.figures(&config.test.success_m),
