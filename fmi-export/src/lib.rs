@@ -11,7 +11,8 @@
 //! - [`logger`]: the master's logger and the log categories.
 //! - [`resources`]: `fmuResourceLocation` URIs.
 //! - [`model_description`]: `modelDescription.xml` from the table.
-//! - [`package`]: the `.fmu` archive.
+//! - [`package`]: the `.fmu` archive; [`packager`] (feature `packager`): the packagers' command
+//!   line.
 //! - [`error`]: why a call was refused ([`FmiError`]).
 //! - [`fmi2`]: the FMI 2.0 C types.
 
@@ -25,6 +26,8 @@ pub mod logger;
 pub mod model;
 pub mod model_description;
 pub mod package;
+#[cfg(feature = "packager")]
+pub mod packager;
 pub mod resources;
 pub mod snapshot;
 pub mod variable;
