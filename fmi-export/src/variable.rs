@@ -118,15 +118,12 @@ impl<M: crate::Model> fmt::Debug for Variable<M> {
 }
 
 impl<M: crate::Model> Variable<M> {
-    /// A row.
+    /// A row of `causality`: what it is (name, unit, description), and how it is reached (the
+    /// accessors, their index, and the variable's role for a master).
     pub fn new(
-        name: impl Into<String>,
         causality: Causality,
-        unit: Option<&'static str>,
-        description: impl Into<String>,
-        access: Access<M>,
-        index: usize,
-        role: M::Role,
+        (name, unit, description): (impl Into<String>, Option<&'static str>, impl Into<String>),
+        (access, index, role): (Access<M>, usize, M::Role),
     ) -> Self {
         Variable {
             name: name.into(),

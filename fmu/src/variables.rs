@@ -278,30 +278,34 @@ struct Table {
 /// The accessors of the controller model.
 type A = Access<ControllerModel>;
 
+/// What a row is: name, unit, description.
+type Described = (String, Option<&'static str>, String);
+
+/// A real parameter with one value: name, unit, description, accessors.
+type Scalar = (&'static str, Option<&'static str>, &'static str, A);
+
 impl Table {
-    fn push(&mut self, v: Variable) {
-        self.rows.push(v);
+    /// A row of `causality` reached through `access` at `index`.
+    fn push(&mut self, causality: Causality, what: Described, reach: (A, usize, Slot)) {
+        self.rows.push(Variable::new(causality, what, reach));
     }
 
-    fn real_param(
-        &mut self,
-        name: String,
-        unit: Option<&'static str>,
-        description: String,
-        access: A,
-        index: usize,
-    ) {
+    /// The next real parameter (its [`Slot::RealParam`] counts them).
+    fn real_param(&mut self, what: Described, access: A, index: usize) {
         let k = self.reals;
         self.reals += 1;
-        self.push(Variable::new(
-            name,
+        self.push(
             Causality::Parameter,
-            unit,
-            description,
-            access,
-            index,
-            Slot::RealParam(k),
-        ));
+            what,
+            (access, index, Slot::RealParam(k)),
+        );
+    }
+
+    /// One real parameter per row of `rows`.
+    fn scalars(&mut self, rows: &[Scalar]) {
+        for &(name, unit, description, access) in rows {
+            self.real_param((name.into(), unit, description.into()), access, 0);
+        }
     }
 }
 
@@ -328,15 +332,11 @@ fn outputs(t: &mut Table) {
         set: None,
     };
     for (i, name, unit, what) in joint_targets() {
-        t.push(Variable::new(
-            name,
+        t.push(
             Causality::Output,
-            unit,
-            what,
-            target,
-            i,
-            Slot::Target(i),
-        ));
+            (name, unit, what),
+            (target, i, Slot::Target(i)),
+        );
     }
     let phase = A::Real {
         get: |m, i| m.outputs.phases[i],
@@ -344,15 +344,13 @@ fn outputs(t: &mut Table) {
     };
     for leg in Leg::ALL {
         let i = leg.index();
-        t.push(Variable::new(
-            format!("{}.phase", leg.name()),
+        let what = format!("hip oscillator phase of {} in [0, 2 pi)", leg.name());
+        let name = format!("{}.phase", leg.name());
+        t.push(
             Causality::Output,
-            Some("rad"),
-            format!("hip oscillator phase of {} in [0, 2 pi)", leg.name()),
-            phase,
-            i,
-            Slot::Phase(i),
-        ));
+            (name, Some("rad"), what),
+            (phase, i, Slot::Phase(i)),
+        );
     }
 }
 
@@ -370,15 +368,11 @@ fn inputs(t: &mut Table) {
     for group in InputSet::EVERY4.groups().filter(|g| g.is_sensor()) {
         for (k, name) in group.names().into_iter().enumerate() {
             let (access, unit, description) = describe_input(group, k, real, boolean);
-            t.push(Variable::new(
-                name,
+            t.push(
                 Causality::Input,
-                unit,
-                description,
-                access,
-                i,
-                Slot::Input(i),
-            ));
+                (name, unit, description),
+                (access, i, Slot::Input(i)),
+            );
             i += 1;
         }
     }
@@ -386,15 +380,13 @@ fn inputs(t: &mut Table) {
         get: |m, _| m.feedback_on,
         set: Some(|m, _, v| m.feedback_on = v),
     };
-    t.push(Variable::new(
-        "feedback_on",
+    let what = "sensory feedback switch: false runs the open-loop CPG";
+    let name = "feedback_on".to_string();
+    t.push(
         Causality::Input,
-        None,
-        "sensory feedback switch: false runs the open-loop CPG",
-        switch,
-        0,
-        Slot::FeedbackSwitch,
-    ));
+        (name, None, what.into()),
+        (switch, 0, Slot::FeedbackSwitch),
+    );
 }
 
 /// Access, unit and description of input `k` of a sensor group.
@@ -443,69 +435,29 @@ fn discrete_parameters(t: &mut Table) {
         set: Some(|m, _, v| m.params.cfg.gait.pattern = PATTERNS[v as usize]),
         range: Some((0, PATTERNS.len() as i32 - 1)),
     };
-    t.push(Variable::new(
-        "gait.pattern",
-        Causality::Parameter,
-        None,
-        "inter-limb pattern: 0 trot, 1 pace, 2 bound, 3 walk, 4 pronk",
-        pattern,
-        0,
-        Slot::Pattern,
-    ));
-    // The gates: a table rather than logic, one row per input group and the reflex switch.
-    let gates: [(&str, &str, A, Slot); 5] = [
-        (
-            "nn.use_gyro",
-            "the gyro inputs feed the network",
-            field!(Boolean, params.gates.gyro),
-            Slot::UseGyro,
-        ),
-        (
-            "nn.use_flow",
-            "the optical flow inputs feed the network",
-            field!(Boolean, params.gates.flow),
-            Slot::UseFlow,
-        ),
-        (
-            "nn.use_contacts",
-            "the foot contact and foot force inputs feed the network",
-            field!(Boolean, params.gates.contacts),
-            Slot::UseContacts,
-        ),
-        (
-            "nn.use_phase",
-            "the CPG's hip phases (sin, cos of each) feed the network",
-            field!(Boolean, params.gates.phase),
-            Slot::UsePhase,
-        ),
-        (
-            "reflex.on",
-            "the hand-designed reflexes (reflex.*; gyro and contact inputs) replace the network",
-            field!(Boolean, params.gates.reflex),
-            Slot::UseReflex,
-        ),
+    // The pattern, then the gates: a table rather than logic, one row per input group and the
+    // reflex switch.
+    #[rustfmt::skip]
+    let rows: [(&str, &str, A, Slot); 6] = [
+        ("gait.pattern", "inter-limb pattern: 0 trot, 1 pace, 2 bound, 3 walk, 4 pronk", pattern, Slot::Pattern),
+        ("nn.use_gyro", "the gyro inputs feed the network", field!(Boolean, params.gates.gyro), Slot::UseGyro),
+        ("nn.use_flow", "the optical flow inputs feed the network", field!(Boolean, params.gates.flow), Slot::UseFlow),
+        ("nn.use_contacts", "the foot contact and foot force inputs feed the network", field!(Boolean, params.gates.contacts), Slot::UseContacts),
+        ("nn.use_phase", "the CPG's hip phases (sin, cos of each) feed the network", field!(Boolean, params.gates.phase), Slot::UsePhase),
+        ("reflex.on", "the hand-designed reflexes (reflex.*; gyro and contact inputs) replace the network", field!(Boolean, params.gates.reflex), Slot::UseReflex),
     ];
-    for (name, description, access, slot) in gates {
-        t.push(Variable::new(
-            name,
-            Causality::Parameter,
-            None,
-            description,
-            access,
-            0,
-            slot,
-        ));
+    for (name, description, access, slot) in rows {
+        let what = (name.to_string(), None, description.to_string());
+        t.push(Causality::Parameter, what, (access, 0, slot));
     }
 }
 
 fn sensor_parameters(t: &mut Table) {
-    t.real_param(
-        "nn.body_weight".into(),
-        Some("N"),
-        "the robot's weight: the foot forces reach the network divided by it".into(),
-        field!(Real, params.cfg.network.body_weight_n),
-        0,
-    );
+    #[rustfmt::skip]
+    let rows: [Scalar; 1] = [
+        ("nn.body_weight", Some("N"), "the robot's weight: the foot forces reach the network divided by it", field!(Real, params.cfg.network.body_weight_n)),
+    ];
+    t.scalars(&rows);
 }
 
 fn reflex_parameters(t: &mut Table) {
@@ -523,9 +475,7 @@ fn reflex_parameters(t: &mut Table) {
         .enumerate()
     {
         t.real_param(
-            format!("reflex.{name}"),
-            None,
-            description.into(),
+            (format!("reflex.{name}"), None, description.into()),
             access,
             k,
         );
@@ -534,68 +484,37 @@ fn reflex_parameters(t: &mut Table) {
 
 /// The gait's rows (one per parameter, a table rather than logic: its length is its rows').
 fn gait_parameters(t: &mut Table) {
-    let scalars: [(&str, Option<&'static str>, &str, A); 5] = [
-        (
-            "gait.frequency_hz",
-            Some("Hz"),
-            "oscillation frequency (Eq. 2: omega = 2 pi f)",
-            field!(Real, params.cfg.gait.frequency_hz),
-        ),
-        (
-            "gait.duty",
-            None,
-            "virtual duty factor d of the phase filter (Eq. 3), fraction of the cycle in stance",
-            field!(Real, params.cfg.gait.duty),
-        ),
-        (
-            "gait.hip_amplitude",
-            Some("rad"),
-            "hip amplitude, mu_h = amplitude^2 (Eq. 1)",
-            field!(Real, params.cfg.gait.hip_amplitude),
-        ),
-        (
-            "gait.knee_stance_amplitude",
-            None,
-            "knee stance peak amplitude (unitless flexion), mu_k1 = amplitude^2 (Eq. 4)",
-            field!(Real, params.cfg.gait.knee_stance_amplitude),
-        ),
-        (
-            "gait.knee_swing_amplitude",
-            None,
-            "knee swing peak amplitude (unitless flexion), mu_k2 = amplitude^2 (Eq. 5)",
-            field!(Real, params.cfg.gait.knee_swing_amplitude),
-        ),
+    #[rustfmt::skip]
+    let scalars: [Scalar; 5] = [
+        ("gait.frequency_hz", Some("Hz"), "oscillation frequency (Eq. 2: omega = 2 pi f)", field!(Real, params.cfg.gait.frequency_hz)),
+        ("gait.duty", None, "virtual duty factor d of the phase filter (Eq. 3), fraction of the cycle in stance", field!(Real, params.cfg.gait.duty)),
+        ("gait.hip_amplitude", Some("rad"), "hip amplitude, mu_h = amplitude^2 (Eq. 1)", field!(Real, params.cfg.gait.hip_amplitude)),
+        ("gait.knee_stance_amplitude", None, "knee stance peak amplitude (unitless flexion), mu_k1 = amplitude^2 (Eq. 4)", field!(Real, params.cfg.gait.knee_stance_amplitude)),
+        ("gait.knee_swing_amplitude", None, "knee swing peak amplitude (unitless flexion), mu_k2 = amplitude^2 (Eq. 5)", field!(Real, params.cfg.gait.knee_swing_amplitude)),
     ];
-    for (name, unit, description, access) in scalars {
-        t.real_param(name.into(), unit, description.into(), access, 0);
+    t.scalars(&scalars);
+    // One row per leg each: name, unit, description of the leg's, accessors.
+    type PerLeg = (&'static str, Option<&'static str>, fn(&str) -> String, A);
+    #[rustfmt::skip]
+    let offsets: [PerLeg; 2] = [
+        ("gait.hip_offset", Some("rad"), |leg| format!("hip offset o_h of {leg} (positive = protraction)"), field!(Real, params.cfg.gait.hip_offset[])),
+        ("gait.knee_offset", None, |leg| format!("knee offset o_k of {leg} (unitless flexion)"), field!(Real, params.cfg.gait.knee_offset[])),
+    ];
+    for (name, unit, describe, access) in offsets {
+        for leg in Leg::ALL {
+            let i = leg.index();
+            t.real_param(
+                (format!("{name}[{}]", i + 1), unit, describe(leg.name())),
+                access,
+                i,
+            );
+        }
     }
-    for leg in Leg::ALL {
-        let i = leg.index();
-        t.real_param(
-            format!("gait.hip_offset[{}]", i + 1),
-            Some("rad"),
-            format!("hip offset o_h of {} (positive = protraction)", leg.name()),
-            field!(Real, params.cfg.gait.hip_offset[]),
-            i,
-        );
-    }
-    for leg in Leg::ALL {
-        let i = leg.index();
-        t.real_param(
-            format!("gait.knee_offset[{}]", i + 1),
-            None,
-            format!("knee offset o_k of {} (unitless flexion)", leg.name()),
-            field!(Real, params.cfg.gait.knee_offset[]),
-            i,
-        );
-    }
-    t.real_param(
-        "gait.psi_hk".into(),
-        Some("rad"),
-        "phase shift between hip and knee: phi_k = phi_L + psi_hk".into(),
-        field!(Real, params.cfg.gait.psi_hk),
-        0,
-    );
+    #[rustfmt::skip]
+    let last: [Scalar; 1] = [
+        ("gait.psi_hk", Some("rad"), "phase shift between hip and knee: phi_k = phi_L + psi_hk", field!(Real, params.cfg.gait.psi_hk)),
+    ];
+    t.scalars(&last);
 }
 
 fn gain_parameters(t: &mut Table) {
@@ -617,13 +536,12 @@ fn gain_parameters(t: &mut Table) {
         }),
     };
     for k in 0..Gains::NAMES.len() {
-        t.real_param(
+        let what = (
             format!("gains.{}", Gains::NAMES[k]),
             gain_units[k],
             gain_descriptions[k].into(),
-            access,
-            k,
         );
+        t.real_param(what, access, k);
     }
 }
 
@@ -632,13 +550,9 @@ fn weight_parameters(t: &mut Table) {
     let inputs = InputSet::EVERY4.names();
     for h in 0..FMU_HIDDEN {
         for (i, input) in inputs.iter().enumerate() {
-            t.real_param(
-                format!("nn.W1[{},{}]", h + 1, i + 1),
-                None,
-                format!("weight from input {input} to hidden neuron {}", h + 1),
-                access,
-                h * FMU_NETWORK_INPUTS + i,
-            );
+            let name = format!("nn.W1[{},{}]", h + 1, i + 1);
+            let what = format!("weight from input {input} to hidden neuron {}", h + 1);
+            t.real_param((name, None, what), access, h * FMU_NETWORK_INPUTS + i);
         }
     }
     let w2 = FMU_NETWORK_INPUTS * FMU_HIDDEN;
@@ -646,16 +560,12 @@ fn weight_parameters(t: &mut Table) {
         let leg = Leg::ALL[o / FEEDBACK_PER_LEG].name();
         let what = FEEDBACK_NAMES[o % FEEDBACK_PER_LEG];
         for h in 0..FMU_HIDDEN {
-            t.real_param(
-                format!("nn.W2[{},{}]", o + 1, h + 1),
-                None,
-                format!(
-                    "weight from hidden neuron {} to feedback {leg}.{what}",
-                    h + 1
-                ),
-                access,
-                w2 + o * FMU_HIDDEN + h,
+            let name = format!("nn.W2[{},{}]", o + 1, h + 1);
+            let description = format!(
+                "weight from hidden neuron {} to feedback {leg}.{what}",
+                h + 1
             );
+            t.real_param((name, None, description), access, w2 + o * FMU_HIDDEN + h);
         }
     }
 }

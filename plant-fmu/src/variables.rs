@@ -91,18 +91,12 @@ fn targets(t: &mut Vec<Variable>) {
     for (i, name, unit, what) in joint_targets() {
         let description = format!("{what} (held over each step; clamped to the joint's range)");
         let (lo, hi) = TARGET_RANGES[i % 3];
-        t.push(
-            Variable::new(
-                name,
-                Causality::Input,
-                unit,
-                description,
-                access,
-                i,
-                Role::Target(i),
-            )
-            .within(lo, hi),
+        let row = Variable::new(
+            Causality::Input,
+            (name, unit, description),
+            (access, i, Role::Target(i)),
         );
+        t.push(row.within(lo, hi));
     }
 }
 
@@ -122,15 +116,7 @@ fn sensors(t: &mut Vec<Variable>) {
             };
             (flow, i - 3, None, format!("optical flow of image part {part}, {axis}, pixels per frame, held between camera frames (0 without a camera)"))
         };
-        t.push(Variable::new(
-            name,
-            Causality::Output,
-            unit,
-            description,
-            access,
-            index,
-            Role::Sensor(i),
-        ));
+        out(t, name, unit, description, (access, index, Role::Sensor(i)));
     }
 }
 
@@ -140,16 +126,12 @@ fn out(
     name: String,
     unit: Option<&'static str>,
     description: String,
-    (access, index, role): (A, usize, Role),
+    reach: (A, usize, Role),
 ) {
     t.push(Variable::new(
-        name,
         Causality::Output,
-        unit,
-        description,
-        access,
-        index,
-        role,
+        (name, unit, description),
+        reach,
     ));
 }
 
@@ -296,13 +278,9 @@ fn episode_outputs(t: &mut Vec<Variable>) {
 
 fn parameter(t: &mut Vec<Variable>, (name, unit, description, access, index, bounds): Row) {
     let row = Variable::new(
-        name,
         Causality::Parameter,
-        unit,
-        description,
-        access,
-        index,
-        Role::Parameter,
+        (name, unit, description),
+        (access, index, Role::Parameter),
     );
     t.push(match bounds {
         Some((lo, hi)) => row.within(lo, hi),
