@@ -17,7 +17,7 @@
 use crate::sys;
 use geometry::nalgebra::{Matrix3, Quaternion};
 use geometry::{Orientation, Point, Rotation, Vector};
-use std::os::raw::c_int;
+use std::os::raw::{c_char, c_int};
 use std::sync::{Mutex, Once};
 
 /// Serialises every trimesh collision of the process, whichever copy of this crate makes it.
@@ -108,41 +108,12 @@ thread_local! {
 static PREVIOUS_HANDLERS: std::sync::OnceLock<[sys::dMessageFunction; 3]> =
     std::sync::OnceLock::new();
 
+/// The va_list of a message handler, of bindgen's type for that parameter.
+type VaList = *mut sys::__va_list_tag;
+
 unsafe extern "C" {
-    // SAFETY (declaration): C's vsnprintf; `ap` is the va_list ODE passed to the handler, of
-    // bindgen's type for that parameter.
-    fn vsnprintf(
-        buf: *mut std::os::raw::c_char,
-        n: usize,
-        fmt: *const std::os::raw::c_char,
-        ap: *mut sys::__va_list_tag,
-    ) -> c_int;
-    // libode's own trimesh colliders (C++ functions with C-compatible signatures, exported
-    // under their mangled names), called by the locked replacements below.
-    #[link_name = "_Z11dCollideSTLP6dxGeomS0_iP12dContactGeomi"]
-    fn ode_collide_sphere_trimesh(
-        mesh: sys::dGeomID,
-        other: sys::dGeomID,
-        flags: c_int,
-        contact: *mut sys::dContactGeom,
-        skip: c_int,
-    ) -> c_int;
-    #[link_name = "_Z11dCollideBTLP6dxGeomS0_iP12dContactGeomi"]
-    fn ode_collide_box_trimesh(
-        mesh: sys::dGeomID,
-        other: sys::dGeomID,
-        flags: c_int,
-        contact: *mut sys::dContactGeom,
-        skip: c_int,
-    ) -> c_int;
-    #[link_name = "_Z11dCollideRTLP6dxGeomS0_iP12dContactGeomi"]
-    fn ode_collide_ray_trimesh(
-        mesh: sys::dGeomID,
-        other: sys::dGeomID,
-        flags: c_int,
-        contact: *mut sys::dContactGeom,
-        skip: c_int,
-    ) -> c_int;
+    // SAFETY (declaration): C's vsnprintf; `ap` is the va_list ODE passed to the handler.
+    fn vsnprintf(buf: *mut c_char, n: usize, fmt: *const c_char, ap: VaList) -> c_int;
 }
 
 /// Which of ODE's three handlers.
@@ -157,13 +128,8 @@ enum Severity {
 ///
 /// # Safety
 /// Called by libode only, with its `errnum`, format string and the va_list of its arguments.
-unsafe fn report(
-    severity: Severity,
-    errnum: c_int,
-    msg: *const std::os::raw::c_char,
-    ap: *mut sys::__va_list_tag,
-) {
-    let mut buf = [0 as std::os::raw::c_char; 512];
+unsafe fn report(severity: Severity, errnum: c_int, msg: *const c_char, ap: VaList) {
+    let mut buf = [0 as c_char; 512];
     let text = if msg.is_null() {
         String::from("(no message)")
     } else {
@@ -201,29 +167,17 @@ unsafe fn report(
     }
 }
 
-unsafe extern "C" fn on_error(
-    errnum: c_int,
-    msg: *const std::os::raw::c_char,
-    ap: *mut sys::__va_list_tag,
-) {
+unsafe extern "C" fn on_error(errnum: c_int, msg: *const c_char, ap: VaList) {
     // SAFETY: libode's arguments (see `report`).
     unsafe { report(Severity::Error, errnum, msg, ap) }
 }
 
-unsafe extern "C" fn on_debug(
-    errnum: c_int,
-    msg: *const std::os::raw::c_char,
-    ap: *mut sys::__va_list_tag,
-) {
+unsafe extern "C" fn on_debug(errnum: c_int, msg: *const c_char, ap: VaList) {
     // SAFETY: libode's arguments (see `report`).
     unsafe { report(Severity::Debug, errnum, msg, ap) }
 }
 
-unsafe extern "C" fn on_message(
-    errnum: c_int,
-    msg: *const std::os::raw::c_char,
-    ap: *mut sys::__va_list_tag,
-) {
+unsafe extern "C" fn on_message(errnum: c_int, msg: *const c_char, ap: VaList) {
     // SAFETY: `msg` is ODE's NUL-terminated format (or another copy's query).
     if errnum == QUERY_ERRNUM && !msg.is_null() && unsafe { std::ffi::CStr::from_ptr(msg) } == QUERY
     {
@@ -261,14 +215,26 @@ fn installed_copy_answers(handler: sys::dMessageFunction) -> bool {
     answer == 1
 }
 
+/// A geom and a contact buffer as ODE's colliders take them.
+type GeomId = sys::dGeomID;
+type ContactGeoms = *mut sys::dContactGeom;
+
+/// Declares libode's own trimesh collider `$collide` (a C++ function with a C-compatible
+/// signature, exported under its mangled name `$symbol`) and `$name`, the same collider under
+/// [`TRIMESH_LOCK`], which `install_process_hooks` installs in its place.
 macro_rules! locked_collider {
-    ($name:ident, $collide:ident) => {
+    ($name:ident, $collide:ident, $symbol:literal) => {
+        unsafe extern "C" {
+            #[link_name = $symbol]
+            fn $collide(_: GeomId, _: GeomId, _: c_int, _: ContactGeoms, _: c_int) -> c_int;
+        }
+
         /// A libode trimesh collider under [`TRIMESH_LOCK`] (installed by `install_process_hooks`).
         unsafe extern "C" fn $name(
-            mesh: sys::dGeomID,
-            other: sys::dGeomID,
+            mesh: GeomId,
+            other: GeomId,
             flags: c_int,
-            contact: *mut sys::dContactGeom,
+            contact: ContactGeoms,
             skip: c_int,
         ) -> c_int {
             let _guard = trimesh_lock();
@@ -277,9 +243,21 @@ macro_rules! locked_collider {
         }
     };
 }
-locked_collider!(locked_sphere_trimesh, ode_collide_sphere_trimesh);
-locked_collider!(locked_box_trimesh, ode_collide_box_trimesh);
-locked_collider!(locked_ray_trimesh, ode_collide_ray_trimesh);
+locked_collider!(
+    locked_sphere_trimesh,
+    ode_collide_sphere_trimesh,
+    "_Z11dCollideSTLP6dxGeomS0_iP12dContactGeomi"
+);
+locked_collider!(
+    locked_box_trimesh,
+    ode_collide_box_trimesh,
+    "_Z11dCollideBTLP6dxGeomS0_iP12dContactGeomi"
+);
+locked_collider!(
+    locked_ray_trimesh,
+    ode_collide_ray_trimesh,
+    "_Z11dCollideRTLP6dxGeomS0_iP12dContactGeomi"
+);
 
 /// Installs this copy's message handlers (chained to those found) and, if no copy of this crate
 /// has installed hooks yet (the message handler found, if any, does not answer as one), the
@@ -439,14 +417,14 @@ impl World {
     }
 
     pub(crate) fn hinge(&self, b1: Body, b2: Body, anchor: Point, axis: Vector) -> Joint {
-        // SAFETY: valid world and bodies of this world.
-        unsafe {
-            let j = sys::dJointCreateHinge(self.id, std::ptr::null_mut());
-            sys::dJointAttach(j, b1.0, b2.0);
-            sys::dJointSetHingeAnchor(j, anchor.x, anchor.y, anchor.z);
-            sys::dJointSetHingeAxis(j, axis.x, axis.y, axis.z);
-            Joint(j)
-        }
+        self.joint(
+            sys::dJointCreateHinge,
+            (b1, b2),
+            &[
+                (sys::dJointSetHingeAnchor, anchor.coords),
+                (sys::dJointSetHingeAxis, axis),
+            ],
+        )
     }
 
     pub(crate) fn universal(
@@ -457,29 +435,53 @@ impl World {
         axis1: Vector,
         axis2: Vector,
     ) -> Joint {
-        // SAFETY: valid world and bodies of this world.
-        unsafe {
-            let j = sys::dJointCreateUniversal(self.id, std::ptr::null_mut());
-            sys::dJointAttach(j, b1.0, b2.0);
-            sys::dJointSetUniversalAnchor(j, anchor.x, anchor.y, anchor.z);
-            sys::dJointSetUniversalAxis1(j, axis1.x, axis1.y, axis1.z);
-            sys::dJointSetUniversalAxis2(j, axis2.x, axis2.y, axis2.z);
-            Joint(j)
-        }
+        self.joint(
+            sys::dJointCreateUniversal,
+            (b1, b2),
+            &[
+                (sys::dJointSetUniversalAnchor, anchor.coords),
+                (sys::dJointSetUniversalAxis1, axis1),
+                (sys::dJointSetUniversalAxis2, axis2),
+            ],
+        )
     }
 
     /// A massless rod between two anchor points (ODE's "DBall": constant distance).
     pub(crate) fn rod(&self, b1: Body, b2: Body, a1: Point, a2: Point) -> Joint {
-        // SAFETY: valid world and bodies of this world.
+        self.joint(
+            sys::dJointCreateDBall,
+            (b1, b2),
+            &[
+                (sys::dJointSetDBallAnchor1, a1.coords),
+                (sys::dJointSetDBallAnchor2, a2.coords),
+            ],
+        )
+    }
+
+    /// A joint made by `create` (one of ODE's `dJointCreate*`), attached to `b1` and `b2`,
+    /// then each setter of `settings` (the type's `dJointSet*Anchor` / `*Axis`) called with
+    /// its point or direction, in order.
+    fn joint(
+        &self,
+        create: unsafe extern "C" fn(sys::dWorldID, sys::dJointGroupID) -> sys::dJointID,
+        (b1, b2): (Body, Body),
+        settings: &[(JointSetter, Vector)],
+    ) -> Joint {
+        // SAFETY: valid world and bodies of this world; `create` makes a joint of the type
+        // whose setters `settings` holds.
         unsafe {
-            let j = sys::dJointCreateDBall(self.id, std::ptr::null_mut());
+            let j = create(self.id, std::ptr::null_mut());
             sys::dJointAttach(j, b1.0, b2.0);
-            sys::dJointSetDBallAnchor1(j, a1.x, a1.y, a1.z);
-            sys::dJointSetDBallAnchor2(j, a2.x, a2.y, a2.z);
+            for (set, v) in settings {
+                set(j, v.x, v.y, v.z);
+            }
             Joint(j)
         }
     }
 }
+
+/// An ODE setter of one of a joint's anchors or axes (`dJointSetHingeAnchor`, ...).
+type JointSetter = unsafe extern "C" fn(sys::dJointID, sys::dReal, sys::dReal, sys::dReal);
 
 impl Drop for World {
     fn drop(&mut self) {
@@ -1029,11 +1031,7 @@ mod tests {
     fn a_copy_of_this_crate_answers_the_query_and_a_foreign_handler_does_not() {
         assert!(installed_copy_answers(Some(on_message)));
         assert!(!installed_copy_answers(None));
-        unsafe extern "C" fn foreign(
-            _: c_int,
-            msg: *const std::os::raw::c_char,
-            _: *mut sys::__va_list_tag,
-        ) {
+        unsafe extern "C" fn foreign(_: c_int, msg: *const c_char, _: VaList) {
             // SAFETY: the query's NUL-terminated text.
             let text = unsafe { std::ffi::CStr::from_ptr(msg) };
             assert_eq!(text, QUERY);
