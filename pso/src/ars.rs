@@ -26,13 +26,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Direction, PsoConfig, SearchSpace};
+use crate::config::{Direction, SearchSpace};
 use crate::error::PsoError;
 use crate::executor::Evaluated;
 use crate::observer::IterationStats;
-use crate::optimizer::{self, Ask, Optimizer};
+use crate::optimizer::{self, Ask, Optimizer, SinglePoint, Told};
 use crate::seed;
-use crate::swarm::SwarmState;
 
 /// ARS's settings. [`Default`] is what worked best on slope / gyro here (DESIGN, facts of
 /// 2026-12-22): 16 directions, the best 8, step 0.05, noise 0.05 (the authors' HalfCheetah
@@ -131,8 +130,7 @@ impl Ars {
         scale: Option<Vec<f64>>,
     ) -> Result<Self, PsoError> {
         config.validate()?;
-        optimizer::check_start(&space, &start)?;
-        let scale = optimizer::dimension_scale(&space, scale)?;
+        let scale = optimizer::checked_scale(&space, &start, scale)?;
         Ok(Ars {
             best_fitness: config.direction.worst(),
             config,
@@ -186,23 +184,6 @@ impl Optimizer for Ars {
         "ars"
     }
 
-    fn settings(&self) -> serde_json::Value {
-        serde_json::json!({
-            "config": self.config,
-            "space": self.space,
-            "scale": self.scale,
-            "start": self.start,
-        })
-    }
-
-    fn space(&self) -> &SearchSpace {
-        &self.space
-    }
-
-    fn direction(&self) -> Direction {
-        self.config.direction
-    }
-
     fn ask(&self) -> Ask {
         let deltas = self.directions(self.next_iteration());
         let plus = deltas.iter().map(|d| self.member(d, 1.0)).collect();
@@ -214,7 +195,23 @@ impl Optimizer for Ars {
         }
     }
 
-    fn tell(&mut self, evaluated: Vec<Evaluated>) -> Result<&IterationStats, PsoError> {
+    fn recommendation(&self) -> &[f64] {
+        &self.theta
+    }
+
+    optimizer::single_point_methods!();
+}
+
+impl SinglePoint for Ars {
+    fn evaluations_per_iteration(&self) -> usize {
+        2 * self.config.directions
+    }
+
+    fn own_rows(&self) -> Vec<(&'static str, &[f64])> {
+        vec![("theta", &self.theta[..])]
+    }
+
+    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, PsoError> {
         let iteration = self.next_iteration();
         let n = self.config.directions;
         optimizer::check_blocks(iteration, &evaluated, &[n, n])?;
@@ -261,60 +258,11 @@ impl Optimizer for Ars {
         let fitness: Vec<f64> = plus.iter().chain(minus).copied().collect();
         let positions: Vec<Vec<f64>> = asked.into_iter().flatten().collect();
         let aux: Vec<Vec<f64>> = evaluated.into_iter().flat_map(|e| e.aux).collect();
-        let evaluations = self.evaluations() + fitness.len() as u64;
-        Ok(optimizer::record_iteration(
-            &mut self.history,
-            (&mut self.best_position, &mut self.best_fitness),
-            self.config.direction,
-            &positions,
-            &fitness,
-            &aux,
-            evaluations,
-        ))
-    }
-
-    fn history(&self) -> &[IterationStats] {
-        &self.history
-    }
-
-    fn best_position(&self) -> &[f64] {
-        &self.best_position
-    }
-
-    fn recommendation(&self) -> &[f64] {
-        &self.theta
-    }
-
-    fn check(&self) -> Result<(), String> {
-        self.config.validate().map_err(|e| e.to_string())?;
-        let dim = self.space.dimension();
-        optimizer::check_rows(
-            dim,
-            [
-                ("scale", &self.scale[..]),
-                ("start", &self.start[..]),
-                ("theta", &self.theta[..]),
-                ("best_position", &self.best_position[..]),
-            ],
-        )?;
-        optimizer::check_history(&self.history)
-    }
-
-    fn run_config(&self) -> PsoConfig {
-        PsoConfig {
-            particles: 2 * self.config.directions,
-            seed: self.config.seed,
-            direction: self.config.direction,
-            ..PsoConfig::default()
-        }
-    }
-
-    fn swarm(&self) -> SwarmState {
-        optimizer::one_particle_swarm(
-            &self.theta,
-            &self.best_position,
-            self.best_fitness,
-            &self.history,
-        )
+        Ok(Told {
+            evaluations: fitness.len(),
+            positions,
+            fitness,
+            aux,
+        })
     }
 }

@@ -238,6 +238,17 @@ pub(crate) fn dimension_scale(
     Ok(scale)
 }
 
+/// Checks a start point and returns the per-dimension scale (see [`check_start`],
+/// [`dimension_scale`]), what a single-point optimizer checks before it starts.
+pub(crate) fn checked_scale(
+    space: &SearchSpace,
+    start: &[f64],
+    scale: Option<Vec<f64>>,
+) -> Result<Vec<f64>, PsoError> {
+    check_start(space, start)?;
+    dimension_scale(space, scale)
+}
+
 /// Checks a start point: one finite value per dimension, inside the bounds.
 pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), PsoError> {
     check_length(space, "start", start)?;
@@ -294,26 +305,24 @@ pub(crate) fn update_best(
     }
 }
 
-/// The end of a tell of ARS and sep-CMA-ES: folds the iteration's evaluations (`fitness[k]` at
-/// `positions[k]`, in order) into the best so far `best` (position, fitness; ignored before the
-/// first iteration), then appends the iteration's record, `evaluations` in all, and returns it.
+/// The end of a tell of ARS and sep-CMA-ES: folds the iteration's evaluations (`told`, in
+/// order) into the best so far `best` (position, fitness; ignored before the first
+/// iteration), then appends the iteration's record, `evaluations` in all, and returns it.
 pub(crate) fn record_iteration<'h>(
     history: &'h mut Vec<IterationStats>,
     best: (&mut Vec<f64>, &mut f64),
     direction: Direction,
-    positions: &[Vec<f64>],
-    fitness: &[f64],
-    aux: &[Vec<f64>],
+    told: &Told,
     evaluations: u64,
 ) -> &'h IterationStats {
     let (best_position, best_fitness) = best;
     let mut running = (!history.is_empty()).then(|| (std::mem::take(best_position), *best_fitness));
-    update_best(&mut running, positions, fitness, direction);
+    update_best(&mut running, &told.positions, &told.fitness, direction);
     (*best_position, *best_fitness) = running.expect("at least one evaluation");
     history.push(IterationStats::of(
         history.len(),
-        fitness,
-        aux,
+        &told.fitness,
+        &told.aux,
         *best_fitness,
         evaluations,
     ));
@@ -349,3 +358,113 @@ pub(crate) fn check_history(history: &[IterationStats]) -> Result<(), String> {
         None => Ok(()),
     }
 }
+
+/// What an iteration of a single-point optimizer evaluated, for the record
+/// ([`record_iteration`]): `fitness[k]` at `positions[k]` with `aux[k]`, and how many
+/// evaluations the iteration cost (more than `fitness.len()` when some were re-evaluations).
+pub(crate) struct Told {
+    pub(crate) positions: Vec<Vec<f64>>,
+    pub(crate) fitness: Vec<f64>,
+    pub(crate) aux: Vec<Vec<f64>>,
+    pub(crate) evaluations: usize,
+}
+
+/// A single-point optimizer (ARS, sep-CMA-ES: one search point, and the perturbations of one
+/// iteration around it): what it adds to the [`Optimizer`] methods it shares through
+/// [`single_point_methods`].
+pub(crate) trait SinglePoint {
+    /// The evaluations one iteration asks for.
+    fn evaluations_per_iteration(&self) -> usize;
+
+    /// The state's own vectors, each checked like the shared ones (one finite value per
+    /// dimension), in the order the error names the first bad one.
+    fn own_rows(&self) -> Vec<(&'static str, &[f64])>;
+
+    /// The state's other checks, after the rows.
+    fn check_own(&self) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// The algorithm's update from the results of its ask (checked here); what was evaluated.
+    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, PsoError>;
+}
+
+/// The [`Optimizer`] methods ARS and sep-CMA-ES share, for a [`SinglePoint`] type with the
+/// fields `config` (with `seed`, `direction` and `validate`), `space`, `scale` (per-dimension
+/// units), `start`, `best_position`, `best_fitness` and `history`. What makes two runs the
+/// same run is their configuration, space, scale and start; a tell is the algorithm's step,
+/// then the iteration's record; the PSO-shaped views are a swarm of one particle at the
+/// recommendation.
+macro_rules! single_point_methods {
+    () => {
+        fn settings(&self) -> serde_json::Value {
+            serde_json::json!({
+                "config": self.config,
+                "space": self.space,
+                "scale": self.scale,
+                "start": self.start,
+            })
+        }
+
+        fn space(&self) -> &$crate::SearchSpace {
+            &self.space
+        }
+
+        fn direction(&self) -> $crate::Direction {
+            self.config.direction
+        }
+
+        fn tell(
+            &mut self,
+            evaluated: Vec<$crate::Evaluated>,
+        ) -> Result<&$crate::IterationStats, $crate::PsoError> {
+            let told = $crate::optimizer::SinglePoint::step(self, evaluated)?;
+            let evaluations = self.evaluations() + told.evaluations as u64;
+            Ok($crate::optimizer::record_iteration(
+                &mut self.history,
+                (&mut self.best_position, &mut self.best_fitness),
+                self.config.direction,
+                &told,
+                evaluations,
+            ))
+        }
+
+        fn history(&self) -> &[$crate::IterationStats] {
+            &self.history
+        }
+
+        fn best_position(&self) -> &[f64] {
+            &self.best_position
+        }
+
+        fn check(&self) -> Result<(), String> {
+            use $crate::optimizer::SinglePoint;
+            self.config.validate().map_err(|e| e.to_string())?;
+            let shared = [("scale", &self.scale[..]), ("start", &self.start[..])];
+            let best = [("best_position", &self.best_position[..])];
+            let rows = shared.into_iter().chain(self.own_rows()).chain(best);
+            $crate::optimizer::check_rows(self.space.dimension(), rows)?;
+            self.check_own()?;
+            $crate::optimizer::check_history(&self.history)
+        }
+
+        fn run_config(&self) -> $crate::PsoConfig {
+            $crate::PsoConfig {
+                particles: $crate::optimizer::SinglePoint::evaluations_per_iteration(self),
+                seed: self.config.seed,
+                direction: self.config.direction,
+                ..$crate::PsoConfig::default()
+            }
+        }
+
+        fn swarm(&self) -> $crate::SwarmState {
+            $crate::optimizer::one_particle_swarm(
+                self.recommendation(),
+                &self.best_position,
+                self.best_fitness,
+                &self.history,
+            )
+        }
+    };
+}
+pub(crate) use single_point_methods;

@@ -32,13 +32,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Direction, PsoConfig, SearchSpace};
+use crate::config::{Direction, SearchSpace};
 use crate::error::PsoError;
 use crate::executor::Evaluated;
 use crate::observer::IterationStats;
-use crate::optimizer::{self, Ask, Optimizer};
+use crate::optimizer::{self, Ask, Optimizer, SinglePoint, Told};
 use crate::seed;
-use crate::swarm::SwarmState;
 
 /// The largest step `sigma sqrt(C_dd)`, in units of the per-dimension scale.
 const SIGMA_MAX: f64 = 1e3;
@@ -190,8 +189,7 @@ impl SepCma {
         scale: Option<Vec<f64>>,
     ) -> Result<Self, PsoError> {
         config.validate()?;
-        optimizer::check_start(&space, &start)?;
-        let scale = optimizer::dimension_scale(&space, scale)?;
+        let scale = optimizer::checked_scale(&space, &start, scale)?;
         let n = space.dimension();
         Ok(SepCma {
             sigma: config.sigma,
@@ -272,23 +270,6 @@ impl Optimizer for SepCma {
         "sep-cma-es"
     }
 
-    fn settings(&self) -> serde_json::Value {
-        serde_json::json!({
-            "config": self.config,
-            "space": self.space,
-            "scale": self.scale,
-            "start": self.start,
-        })
-    }
-
-    fn space(&self) -> &SearchSpace {
-        &self.space
-    }
-
-    fn direction(&self) -> Direction {
-        self.config.direction
-    }
-
     fn ask(&self) -> Ask {
         let (mut block, reevaluated) = self.sample(self.next_iteration());
         block.extend_from_within(..reevaluated);
@@ -299,7 +280,39 @@ impl Optimizer for SepCma {
         }
     }
 
-    fn tell(&mut self, evaluated: Vec<Evaluated>) -> Result<&IterationStats, PsoError> {
+    fn recommendation(&self) -> &[f64] {
+        &self.mean
+    }
+
+    optimizer::single_point_methods!();
+}
+
+impl SinglePoint for SepCma {
+    fn evaluations_per_iteration(&self) -> usize {
+        self.lambda() + self.sample(self.next_iteration()).1
+    }
+
+    fn own_rows(&self) -> Vec<(&'static str, &[f64])> {
+        vec![
+            ("mean", &self.mean[..]),
+            ("variances", &self.variances[..]),
+            ("path_sigma", &self.path_sigma[..]),
+            ("path_c", &self.path_c[..]),
+        ]
+    }
+
+    fn check_own(&self) -> Result<(), String> {
+        // 0 is reachable: a long run on a deterministic function shrinks sigma to underflow.
+        if !(0.0..=SIGMA_MAX).contains(&self.sigma) {
+            return Err(format!(
+                "`sigma` is {}, outside [0, {SIGMA_MAX}]",
+                self.sigma
+            ));
+        }
+        Ok(())
+    }
+
+    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, PsoError> {
         let iteration = self.next_iteration();
         let (candidates, reevaluated) = self.sample(iteration);
         let lambda = candidates.len();
@@ -378,72 +391,12 @@ impl Optimizer for SepCma {
         if self.sigma * widest > SIGMA_MAX {
             self.sigma = SIGMA_MAX / widest;
         }
-        let evaluations = self.evaluations() + (lambda + reevaluated) as u64;
-        Ok(optimizer::record_iteration(
-            &mut self.history,
-            (&mut self.best_position, &mut self.best_fitness),
-            self.config.direction,
-            &candidates,
-            &fitness,
-            &aux,
-            evaluations,
-        ))
-    }
-
-    fn history(&self) -> &[IterationStats] {
-        &self.history
-    }
-
-    fn best_position(&self) -> &[f64] {
-        &self.best_position
-    }
-
-    fn recommendation(&self) -> &[f64] {
-        &self.mean
-    }
-
-    fn check(&self) -> Result<(), String> {
-        self.config.validate().map_err(|e| e.to_string())?;
-        optimizer::check_rows(
-            self.space.dimension(),
-            [
-                ("scale", &self.scale[..]),
-                ("start", &self.start[..]),
-                ("mean", &self.mean[..]),
-                ("variances", &self.variances[..]),
-                ("path_sigma", &self.path_sigma[..]),
-                ("path_c", &self.path_c[..]),
-                ("best_position", &self.best_position[..]),
-            ],
-        )?;
-        // 0 is reachable: a long run on a deterministic function shrinks sigma to underflow.
-        if !(0.0..=SIGMA_MAX).contains(&self.sigma) {
-            return Err(format!(
-                "`sigma` is {}, outside [0, {SIGMA_MAX}]",
-                self.sigma
-            ));
-        }
-        optimizer::check_history(&self.history)
-    }
-
-    fn run_config(&self) -> PsoConfig {
-        let lambda = self.lambda();
-        let reevaluated = self.sample(self.next_iteration()).1;
-        PsoConfig {
-            particles: lambda + reevaluated,
-            seed: self.config.seed,
-            direction: self.config.direction,
-            ..PsoConfig::default()
-        }
-    }
-
-    fn swarm(&self) -> SwarmState {
-        optimizer::one_particle_swarm(
-            &self.mean,
-            &self.best_position,
-            self.best_fitness,
-            &self.history,
-        )
+        Ok(Told {
+            evaluations: lambda + reevaluated,
+            positions: candidates,
+            fitness,
+            aux,
+        })
     }
 }
 
