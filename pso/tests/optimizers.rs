@@ -9,7 +9,8 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 
 use common::{
-    assert_identical, bits, check_bounds, check_determinism, noise, ContextFn, Noisy, TempDir,
+    assert_identical, bits, check_bounds, check_determinism, noise, ContextFn, Crash, Noisy,
+    StopAt, TempDir,
 };
 use pso::benchmarks::sphere;
 use pso::{
@@ -353,13 +354,13 @@ impl Observer for Watch {
 fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
     let dir = TempDir::new("observer");
     let path = dir.path("cp.json");
-    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let (flag, stop) = StopAt::flag(2);
     let mut seen = Watch::default();
     let first = Driver::new(ars(5, 2, 0, 3), 8)
         .with_checkpoint(&path)
-        .with_stop_flag(flag.clone())
+        .with_stop_flag(flag)
         .with_observer(&mut seen)
-        .with_observer(common::StopAt { at: 2, flag })
+        .with_observer(stop)
         .run(&Noisy)
         .unwrap();
     assert_eq!(first.status, pso::RunStatus::Stopped { next_iteration: 3 });
@@ -386,10 +387,6 @@ fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
 /// below 3: theta has moved little from theta_0 = 3 by then, so that is one member of the pair,
 /// in the `+` or the `-` block depending on the sign of delta.
 struct FailsOnePairMember;
-
-#[derive(Debug, thiserror::Error)]
-#[error("simulator crashed")]
-struct Crash;
 
 impl Problem for FailsOnePairMember {
     type Worker = ();

@@ -3,10 +3,12 @@
 
 mod common;
 
-use std::sync::atomic::AtomicBool;
-use std::sync::{Arc, Mutex};
+use std::sync::Mutex;
 
-use common::{assert_identical, bits, history_bits, noise, Recording, StopAt, TempDir};
+use common::{
+    assert_identical, bits, history_bits, noise, Backwards, Crash, Noisy, Recording, StopAt,
+    TempDir,
+};
 
 use pso::benchmarks::{rastrigin, sphere};
 use pso::{
@@ -14,26 +16,6 @@ use pso::{
     Problem, Progress, PsoConfig, PsoError, RunResult, RunStart, RunStatus, SearchSpace, Solver,
     Topology,
 };
-
-/// A noisy Rastrigin whose noise comes from the evaluation context, with a worker that keeps
-/// state (its own evaluation count) which must NOT leak into the result, and sleeps a little
-/// unevenly so that threads interleave differently from run to run.
-struct NoisyProblem;
-
-impl Problem for NoisyProblem {
-    type Worker = u64;
-    type Error = std::convert::Infallible;
-    fn make_worker(&self, _index: usize) -> Result<u64, Self::Error> {
-        Ok(0)
-    }
-    fn evaluate(&self, worker: &mut u64, x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-        *worker += 1;
-        if (*worker).is_multiple_of(7) {
-            std::thread::sleep(std::time::Duration::from_micros(200));
-        }
-        Ok(rastrigin(x) + 0.1 * noise(ctx))
-    }
-}
 
 fn config(particles: usize, iterations: usize, seed: u64) -> PsoConfig {
     PsoConfig {
@@ -100,7 +82,7 @@ fn one_and_three_workers_give_bit_identical_runs() {
         };
         Solver::new(cfg, space.clone())
             .unwrap()
-            .run(&NoisyProblem)
+            .run(&Noisy)
             .unwrap()
     };
     let one = run(1);
@@ -109,7 +91,7 @@ fn one_and_three_workers_give_bit_identical_runs() {
     // And the seed matters.
     let other = Solver::new(config(23, 40, 8), space.clone())
         .unwrap()
-        .run(&NoisyProblem)
+        .run(&Noisy)
         .unwrap();
     assert_ne!(history_bits(&one.history), history_bits(&other.history));
 }
@@ -122,20 +104,17 @@ fn resume_from_an_iteration_k_checkpoint_equals_the_uninterrupted_run() {
     let full = Solver::new(config(15, 30, 3), space.clone())
         .unwrap()
         .with_checkpoint(&full_path)
-        .run(&NoisyProblem)
+        .run(&Noisy)
         .unwrap();
 
     let cut_path = dir.path("cut.json");
-    let flag = Arc::new(AtomicBool::new(false));
+    let (flag, stop) = StopAt::flag(11);
     let stopped = Solver::new(config(15, 30, 3), space.clone())
         .unwrap()
         .with_checkpoint(&cut_path)
-        .with_stop_flag(flag.clone())
-        .with_observer(StopAt {
-            at: 11,
-            flag: flag.clone(),
-        })
-        .run(&NoisyProblem)
+        .with_stop_flag(flag)
+        .with_observer(stop)
+        .run(&Noisy)
         .unwrap();
     assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 12 });
     assert_eq!(stopped.history.len(), 12);
@@ -152,7 +131,7 @@ fn resume_from_an_iteration_k_checkpoint_equals_the_uninterrupted_run() {
         space,
     )
     .unwrap()
-    .resume(&NoisyProblem, &cut_path)
+    .resume(&Noisy, &cut_path)
     .unwrap();
     assert_eq!(resumed.status, RunStatus::Finished);
     assert_identical(&full, &resumed);
@@ -187,7 +166,7 @@ fn a_torn_or_damaged_newest_checkpoint_resumes_from_the_previous_one_with_the_sa
     let space = SearchSpace::uniform(4, -5.12, 5.12).unwrap();
     let full = Solver::new(config(9, 16, 5), space.clone())
         .unwrap()
-        .run(&NoisyProblem)
+        .run(&Noisy)
         .unwrap();
     type Damage = fn(&mut Vec<u8>);
     let damages: [(&str, Damage); 3] = [
@@ -206,16 +185,13 @@ fn a_torn_or_damaged_newest_checkpoint_resumes_from_the_previous_one_with_the_sa
     ];
     for (what, damage) in damages {
         let path = dir.path(&format!("{what}.json"));
-        let flag = Arc::new(AtomicBool::new(false));
+        let (flag, stop) = StopAt::flag(7);
         let stopped = Solver::new(config(9, 16, 5), space.clone())
             .unwrap()
             .with_checkpoint(&path)
-            .with_stop_flag(flag.clone())
-            .with_observer(StopAt {
-                at: 7,
-                flag: flag.clone(),
-            })
-            .run(&NoisyProblem)
+            .with_stop_flag(flag)
+            .with_observer(stop)
+            .run(&Noisy)
             .unwrap();
         assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 8 });
         let mut bytes = std::fs::read(&path).unwrap();
@@ -229,7 +205,7 @@ fn a_torn_or_damaged_newest_checkpoint_resumes_from_the_previous_one_with_the_sa
         );
         let resumed = Solver::new(config(9, 16, 5), space.clone())
             .unwrap()
-            .resume(&NoisyProblem, &path)
+            .resume(&Noisy, &path)
             .unwrap();
         assert_eq!(resumed.status, RunStatus::Finished, "{what}");
         assert_identical(&full, &resumed);
@@ -252,15 +228,15 @@ fn resuming_with_more_iterations_extends_the_run_exactly() {
     Solver::new(config(10, 15, 4), space.clone())
         .unwrap()
         .with_checkpoint(&path)
-        .run(&NoisyProblem)
+        .run(&Noisy)
         .unwrap();
     let extended = Solver::new(config(10, 25, 4), space.clone())
         .unwrap()
-        .resume(&NoisyProblem, &path)
+        .resume(&Noisy, &path)
         .unwrap();
     let long = Solver::new(config(10, 25, 4), space)
         .unwrap()
-        .run(&NoisyProblem)
+        .run(&Noisy)
         .unwrap();
     assert_identical(&long, &extended);
 }
@@ -478,10 +454,6 @@ struct Failing {
     mode: &'static str,
 }
 
-#[derive(Debug, thiserror::Error)]
-#[error("simulator crashed")]
-struct Crash;
-
 impl Problem for Failing {
     type Worker = ();
     type Error = Crash;
@@ -595,14 +567,14 @@ fn observers_see_every_iteration_and_the_restored_history() {
     let dir = TempDir::new("observer");
     let path = dir.path("cp.json");
     let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-    let flag = Arc::new(AtomicBool::new(false));
+    let (flag, stop) = StopAt::flag(2);
     let mut seen = Collect::default();
     let first = Solver::new(config(4, 8, 0), space.clone())
         .unwrap()
         .with_checkpoint(&path)
-        .with_stop_flag(flag.clone())
+        .with_stop_flag(flag)
         .with_observer(&mut seen)
-        .with_observer(StopAt { at: 2, flag })
+        .with_observer(stop)
         .run(&FnProblem::new(sphere))
         .unwrap();
     assert_eq!(first.status, RunStatus::Stopped { next_iteration: 3 });
@@ -748,12 +720,12 @@ fn noise_resistant_runs_are_the_same_on_any_workers_and_after_a_resume() {
         .run(&fresh())
         .unwrap();
     let cut = dir.path("cut.json");
-    let flag = Arc::new(AtomicBool::new(false));
+    let (flag, stop) = StopAt::flag(4);
     Solver::new(noise_resistant(7, 10, 3), space.clone())
         .unwrap()
         .with_checkpoint(&cut)
-        .with_stop_flag(flag.clone())
-        .with_observer(StopAt { at: 4, flag })
+        .with_stop_flag(flag)
+        .with_observer(stop)
         .run(&fresh())
         .unwrap();
     let resumed = Solver::new(noise_resistant(7, 10, 2), space.clone())
@@ -777,30 +749,6 @@ fn noise_resistant_runs_are_the_same_on_any_workers_and_after_a_resume() {
     assert!(e.contains("reevaluate_bests"), "{e}");
 }
 
-/// An executor that evaluates each batch backwards on the calling thread, with a worker that
-/// has already evaluated other positions: what a remote process with its own history does.
-struct Backwards {
-    worker: u64,
-    batches: usize,
-}
-
-impl pso::Executor for Backwards {
-    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, PsoError> {
-        self.batches += 1;
-        let n = batch.positions.len();
-        let mut out = pso::Evaluated {
-            fitness: vec![0.0; n],
-            aux: vec![Vec::new(); n],
-        };
-        for k in (0..n).rev() {
-            out.fitness[k] = NoisyProblem
-                .evaluate(&mut self.worker, &batch.positions[k], batch.context(k))
-                .unwrap();
-        }
-        Ok(out)
-    }
-}
-
 #[test]
 fn any_executor_gives_the_threads_run_and_resumes_it() {
     let space = SearchSpace::uniform(6, -5.12, 5.12).unwrap();
@@ -811,12 +759,9 @@ fn any_executor_gives_the_threads_run_and_resumes_it() {
     };
     let threads = Solver::new(cfg.clone(), space.clone())
         .unwrap()
-        .run(&NoisyProblem)
+        .run(&Noisy)
         .unwrap();
-    let mut backwards = Backwards {
-        worker: 0,
-        batches: 0,
-    };
+    let mut backwards = Backwards::default();
     let other = Solver::new(cfg.clone(), space.clone())
         .unwrap()
         .run_on(&mut backwards)
@@ -825,13 +770,13 @@ fn any_executor_gives_the_threads_run_and_resumes_it() {
     assert_identical(&threads, &other);
     // Stopped on threads, resumed on the other executor.
     let dir = TempDir::new("executor");
-    let flag = Arc::new(AtomicBool::new(false));
+    let (flag, stop) = StopAt::flag(4);
     let stopped = Solver::new(cfg.clone(), space.clone())
         .unwrap()
         .with_checkpoint(dir.path("cp.json"))
-        .with_stop_flag(flag.clone())
-        .with_observer(StopAt { at: 4, flag })
-        .run(&NoisyProblem)
+        .with_stop_flag(flag)
+        .with_observer(stop)
+        .run(&Noisy)
         .unwrap();
     assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 5 });
     let resumed = Solver::new(cfg, space)

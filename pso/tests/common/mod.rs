@@ -127,6 +127,19 @@ pub struct StopAt {
     pub flag: Arc<AtomicBool>,
 }
 
+impl StopAt {
+    /// A stop flag for a run, and the observer that raises it after iteration `at`.
+    pub fn flag(at: usize) -> (Arc<AtomicBool>, StopAt) {
+        let flag = Arc::new(AtomicBool::new(false));
+        (flag.clone(), StopAt { at, flag })
+    }
+}
+
+/// A problem's error: the simulator crashed.
+#[derive(Debug, thiserror::Error)]
+#[error("simulator crashed")]
+pub struct Crash;
+
 impl Observer for StopAt {
     fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
         if p.stats.iteration == self.at {
@@ -149,19 +162,19 @@ pub fn check_determinism<O: Optimizer + Clone>(fresh: impl Fn() -> O, iterations
         .run(&Noisy)
         .unwrap();
     assert_identical(&one, &two);
-    let mut backwards = Backwards { worker: 0 };
+    let mut backwards = Backwards::default();
     let other = Driver::new(fresh(), iterations)
         .run_on(&mut backwards)
         .unwrap();
     assert_identical(&one, &other);
 
     let cut = dir.path("cut.json");
-    let flag = Arc::new(AtomicBool::new(false));
     let at = iterations / 2;
+    let (flag, stop) = StopAt::flag(at);
     let stopped = Driver::new(fresh(), iterations)
         .with_checkpoint(&cut)
-        .with_stop_flag(flag.clone())
-        .with_observer(StopAt { at, flag })
+        .with_stop_flag(flag)
+        .with_observer(stop)
         .run(&Noisy)
         .unwrap();
     assert_eq!(
@@ -183,11 +196,11 @@ pub fn check_determinism<O: Optimizer + Clone>(fresh: impl Fn() -> O, iterations
     // A torn newest checkpoint gives way to the previous one: the run repeats an iteration and
     // ends where the uninterrupted one does.
     let torn = dir.path("torn.json");
-    let flag = Arc::new(AtomicBool::new(false));
+    let (flag, stop) = StopAt::flag(at);
     Driver::new(fresh(), iterations)
         .with_checkpoint(&torn)
-        .with_stop_flag(flag.clone())
-        .with_observer(StopAt { at, flag })
+        .with_stop_flag(flag)
+        .with_observer(stop)
         .run(&Noisy)
         .unwrap();
     let bytes = std::fs::read(&torn).unwrap();
@@ -198,14 +211,18 @@ pub fn check_determinism<O: Optimizer + Clone>(fresh: impl Fn() -> O, iterations
     assert_identical(&one, &resumed);
 }
 
-/// Evaluates each batch backwards on the calling thread with a worker that has a history,
-/// through `Executor::evaluate_all`'s default (one batch after the other).
+/// Evaluates each batch backwards on the calling thread with a worker that has a history
+/// (what a remote process with its own history does), through `Executor::evaluate_all`'s
+/// default (one batch after the other); counts the batches.
+#[derive(Default)]
 pub struct Backwards {
     pub worker: u64,
+    pub batches: usize,
 }
 
 impl pso::Executor for Backwards {
     fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, PsoError> {
+        self.batches += 1;
         let n = batch.positions.len();
         let mut out = pso::Evaluated {
             fitness: vec![0.0; n],
