@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 
 mod support;
 
-use support::{orchestrate, TempDir};
+use support::{assert_mentions, orchestrate_args, TempDir};
 
 const BIN: &str = env!("CARGO_BIN_EXE_orchestrate");
 
@@ -72,10 +72,6 @@ fn mpirun(ranks: usize, args: &[String], cwd: &Path) -> (i32, String, String) {
             .output()
             .expect("mpirun is installed (make deps)"),
     )
-}
-
-fn strs(args: &[String]) -> Vec<&str> {
-    args.iter().map(String::as_str).collect()
 }
 
 fn setup(name: &str) -> TempDir {
@@ -182,10 +178,8 @@ fn resume_args(run: &str, workers: usize) -> Vec<String> {
 
 /// The reference: the uninterrupted run on threads only, in `dir/name`.
 fn reference(dir: &TempDir, name: &str, iterations: usize) -> PathBuf {
-    let (code, _, err) = orchestrate(
-        &strs(&with_workers(train_args(name, iterations), 2)),
-        &dir.join(""),
-    );
+    let (code, _, err) =
+        orchestrate_args(with_workers(train_args(name, iterations), 2), dir.path());
     assert_eq!(code, 0, "{err}");
     dir.join(name)
 }
@@ -241,7 +235,7 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
     let (code, out, err) = text(&job.wait_with_output().unwrap());
     assert_eq!(code, 130, "{out}\n{err}");
     assert!(iterations_done(&dir.join("usr1")) < 4);
-    let (code, _, err) = orchestrate(&strs(&resume_args("usr1", 2)), &dir.join(""));
+    let (code, _, err) = orchestrate_args(resume_args("usr1", 2), dir.path());
     assert_eq!(code, 0, "{err}");
     assert_same_run(&whole, &dir.join("usr1"));
 }
@@ -258,7 +252,7 @@ fn a_rank_that_dies_is_named_and_the_resumed_run_loses_nothing() {
     signal(victim, "KILL");
     let (code, _, err) = text(&job.wait_with_output().unwrap());
     assert_ne!(code, 0);
-    assert!(err.contains("rank 1") && err.contains("signal 9"), "{err}");
+    assert_mentions(&err, &["rank 1", "signal 9"]);
     // The last checkpoint is whole: the run continues from it, on one rank.
     let (code, _, err) = mpirun(1, &resume_args("dead", 2), &dir.join(""));
     assert_eq!(code, 0, "{err}");
@@ -358,7 +352,7 @@ fn generalize_and_validate_across_ranks_equal_threads() {
         .map(String::from)
         .to_vec()
     };
-    let (code, _, err) = orchestrate(&strs(&args("threads")), &dir.join(""));
+    let (code, _, err) = orchestrate_args(args("threads"), dir.path());
     assert_eq!(code, 0, "{err}");
     let (code, _, err) = mpirun(3, &args("ranks"), &dir.join(""));
     assert_eq!(code, 0, "{err}");
@@ -379,7 +373,7 @@ fn generalize_and_validate_across_ranks_equal_threads() {
         "native",
     ]
     .map(String::from);
-    let (code, threads, err) = orchestrate(&strs(&validate), &dir.join(""));
+    let (code, threads, err) = orchestrate_args(&validate, dir.path());
     assert_eq!(code, 0, "{err}");
     let (code, ranks, err) = mpirun(2, &validate, &dir.join(""));
     assert_eq!(code, 0, "{err}");
@@ -425,11 +419,9 @@ fn a_rank_with_another_fmu_is_refused() {
     };
     let (code, _, err) = two_programs(&dir, (BIN, &args(&packaged)), (BIN, &args(&other)));
     assert_ne!(code, 0);
-    assert!(
-        err.contains("refusing to start: rank 1")
-            && err.contains("a different FMU")
-            && err.contains("Other.fmu"),
-        "{err}"
+    assert_mentions(
+        &err,
+        &["refusing to start: rank 1", "a different FMU", "Other.fmu"],
     );
 }
 
@@ -457,7 +449,7 @@ fn a_campaign_across_ranks_with_runs_side_by_side_writes_the_results_of_threads(
         .map(String::from)
         .to_vec()
     };
-    let (code, _, err) = orchestrate(&strs(&args("threads", 2)), &dir.join(""));
+    let (code, _, err) = orchestrate_args(args("threads", 2), dir.path());
     assert_eq!(code, 0, "{err}");
     // Both repetitions side by side on the ranks.
     let mut side_by_side = args("ranks", 1);

@@ -45,23 +45,16 @@ fn drive(plant: &mut Plant, seconds: f64, mut probe: impl FnMut(&Plant) -> f64) 
     std::hint::black_box(sum);
 }
 
-/// The gyro-only episode with a stand-alone `CameraSensor` sampled by this loop at the
+/// The gyro-only episode `run` with a stand-alone `CameraSensor` sampled by this loop at the
 /// plant's frame times (at control steps, so the frame times differ slightly from the plant's
 /// own camera): returns (CPU seconds in physics, CPU seconds in the camera, simulated
 /// seconds). Shows how much of the camera's cost is its own work and how much is the
 /// physics running slower after it (caches). The camera's share is wall time per frame (see
 /// below), so on a loaded machine the split is rougher than the totals.
-fn split_episode(
-    spec: &RobotSpec,
-    world: &TerrainSpec,
-    pc: &PlantConfig,
-    cam: &CameraSpec,
-    seconds: f64,
-    wall0: Instant,
-) -> (f64, f64, f64) {
-    let t0 = cpu_seconds(wall0);
-    let mut plant = Plant::new(spec, world, pc).expect("plant");
-    let terrain = physics_ode::Terrain::new(world).expect("terrain");
+fn split_episode(run: &Episode<'_>, cam: &CameraSpec) -> (f64, f64, f64) {
+    let t0 = cpu_seconds(run.wall0);
+    let mut plant = run.plant();
+    let terrain = physics_ode::Terrain::new(run.world).expect("terrain");
     let mut sensor = physics_ode::CameraSensor::new(
         &terrain,
         cam.clone(),
@@ -70,7 +63,7 @@ fn split_episode(
     )
     .expect("camera");
     let mut camera_s = 0.0;
-    drive(&mut plant, seconds, |plant| {
+    drive(&mut plant, run.seconds, |plant| {
         if !sensor.is_due(plant.time()) {
             return 0.0;
         }
@@ -82,25 +75,36 @@ fn split_episode(
         camera_s += c0.elapsed().as_secs_f64();
         v
     });
-    let total = cpu_seconds(wall0) - t0;
+    let total = cpu_seconds(run.wall0) - t0;
     (total - camera_s, camera_s, plant.time())
 }
 
-/// One episode; returns (CPU seconds, simulated seconds, camera frames).
-fn episode(
-    spec: &RobotSpec,
-    world: &TerrainSpec,
-    pc: &PlantConfig,
+/// An episode to time: the robot, its world and the plant's settings, for `seconds`; `wall0`
+/// is the program's start (the clock where schedstat is missing).
+struct Episode<'a> {
+    spec: &'a RobotSpec,
+    world: &'a TerrainSpec,
+    pc: &'a PlantConfig,
     seconds: f64,
     wall0: Instant,
-) -> (f64, f64, u64) {
-    let t0 = cpu_seconds(wall0);
-    let mut plant = Plant::new(spec, world, pc).expect("plant");
-    drive(&mut plant, seconds, |plant| {
-        plant.flow().map_or(0.0, |f| f[0])
-    });
-    let frames = plant.camera().map_or(0, |c| c.frames());
-    (cpu_seconds(wall0) - t0, plant.time(), frames)
+}
+
+impl Episode<'_> {
+    /// A new plant for the episode (its construction is part of the cost timed).
+    fn plant(&self) -> Plant {
+        Plant::new(self.spec, self.world, self.pc).expect("plant")
+    }
+
+    /// Runs the episode; returns (CPU seconds, simulated seconds, camera frames).
+    fn time(&self) -> (f64, f64, u64) {
+        let t0 = cpu_seconds(self.wall0);
+        let mut plant = self.plant();
+        drive(&mut plant, self.seconds, |plant| {
+            plant.flow().map_or(0.0, |f| f[0])
+        });
+        let frames = plant.camera().map_or(0, |c| c.frames());
+        (cpu_seconds(self.wall0) - t0, plant.time(), frames)
+    }
 }
 
 fn main() -> Result<(), String> {
@@ -134,15 +138,26 @@ fn main() -> Result<(), String> {
         let (mut best_g, mut best_c) = (f64::INFINITY, f64::INFINITY);
         let (mut sim_g, mut sim_c, mut frames) = (0.0, 0.0, 0);
         let (mut best_phys, mut best_cam) = (f64::INFINITY, f64::INFINITY);
+        let gyro_only = Episode {
+            spec: &spec,
+            world: &world,
+            pc: &gyro,
+            seconds,
+            wall0,
+        };
+        let with_camera = Episode {
+            pc: &camera,
+            ..gyro_only
+        };
         for _ in 0..repeats {
-            let (phys, cam_s, sim) = split_episode(&spec, &world, &gyro, &cam, seconds, wall0);
+            let (phys, cam_s, sim) = split_episode(&gyro_only, &cam);
             best_phys = best_phys.min(phys / sim);
             best_cam = best_cam.min(cam_s / sim);
-            let (cpu, sim, _) = episode(&spec, &world, &gyro, seconds, wall0);
+            let (cpu, sim, _) = gyro_only.time();
             if cpu / sim < best_g {
                 (best_g, sim_g) = (cpu / sim, sim);
             }
-            let (cpu, sim, n) = episode(&spec, &world, &camera, seconds, wall0);
+            let (cpu, sim, n) = with_camera.time();
             if cpu / sim < best_c {
                 (best_c, sim_c, frames) = (cpu / sim, sim, n);
             }

@@ -104,13 +104,12 @@ impl Executor for Local {
     }
 }
 
-/// One run: the noise-free value at the recommendation after each budget of `budgets`
-/// (iterations that would overshoot a budget do not count for it), and the evaluations done.
+/// One run on a benchmark with noise of amplitude `noise`: the noise-free value at the
+/// recommendation after each budget of `budgets` (iterations that would overshoot a budget do
+/// not count for it), and the evaluations done.
 fn curve<O: Optimizer>(
     mut optimizer: O,
-    bench: Benchmark,
-    noise: f64,
-    budgets: &[u64],
+    (bench, noise, budgets): (Benchmark, f64, &[u64]),
 ) -> Result<(Vec<f64>, u64), PsoError> {
     let mut local = Local { f: bench.f, noise };
     let last = *budgets.last().expect("at least one budget");
@@ -142,6 +141,7 @@ fn run(
     let space = SearchSpace::uniform(args.dim, bench.lower, bench.upper)?;
     let start = vec![bench.lower + 0.25 * (bench.upper - bench.lower); args.dim];
     let noisy = args.noise > 0.0;
+    let task = (bench, args.noise, budgets);
     match name {
         "pso" => {
             let config = PsoConfig {
@@ -150,7 +150,7 @@ fn run(
                 reevaluate_bests: noisy,
                 ..PsoConfig::default()
             };
-            curve(Pso::new(config, space)?, bench, args.noise, budgets)
+            curve(Pso::new(config, space)?, task)
         }
         "ars" => {
             let config = ArsConfig {
@@ -159,12 +159,7 @@ fn run(
                 seed,
                 ..ArsConfig::default()
             };
-            curve(
-                Ars::new(config, space, start, None)?,
-                bench,
-                args.noise,
-                budgets,
-            )
+            curve(Ars::new(config, space, start, None)?, task)
         }
         _ => {
             let config = SepCmaConfig {
@@ -172,12 +167,7 @@ fn run(
                 noise_handling: noisy,
                 ..SepCmaConfig::default()
             };
-            curve(
-                SepCma::new(config, space, start, None)?,
-                bench,
-                args.noise,
-                budgets,
-            )
+            curve(SepCma::new(config, space, start, None)?, task)
         }
     }
 }

@@ -9,8 +9,8 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 
 use common::{
-    assert_identical, bits, check_bounds, check_determinism, noise, ContextFn, Crash, Noisy,
-    StopAt, TempDir,
+    assert_identical, benchmark_box, bits, check_bounds, check_determinism, noise, ContextFn,
+    Crash, Noisy, StopAt, TempDir,
 };
 use pso::benchmarks::sphere;
 use pso::{
@@ -92,8 +92,8 @@ fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
         seed,
         ..ArsConfig::default()
     };
-    let space = SearchSpace::uniform(dim, -5.12, 5.12).unwrap();
-    Ars::new(config, space, vec![3.0; dim], None).unwrap()
+    let (space, start) = benchmark_box(dim);
+    Ars::new(config, space, start, None).unwrap()
 }
 
 #[test]
@@ -223,15 +223,14 @@ fn ars_is_the_same_run_on_any_threads_executor_and_after_a_resume() {
 
 #[test]
 fn ars_keeps_every_evaluated_position_and_theta_in_the_bounds() {
-    check_bounds("ars", |problem, space, start| {
-        let big_steps = ArsConfig {
-            step: 0.5,
-            noise: 0.5,
-            ..ArsConfig::default()
-        };
-        let mut d = Driver::new(Ars::new(big_steps, space, start, None).unwrap(), 30);
-        d.run(problem).unwrap();
-        d.optimizer().theta().to_vec()
+    let big_steps = ArsConfig {
+        step: 0.5,
+        noise: 0.5,
+        ..ArsConfig::default()
+    };
+    // ARS's recommendation is theta.
+    check_bounds("ars", |space, start| {
+        Ars::new(big_steps.clone(), space, start, None).unwrap()
     });
 }
 
@@ -290,31 +289,20 @@ fn checkpoints_of_another_optimizer_or_setting_are_refused_by_name() {
 
 #[test]
 fn bad_ars_settings_name_the_setting() {
-    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-    let e = Ars::new(
-        ArsConfig {
-            top: 20,
-            ..ArsConfig::default()
-        },
-        space.clone(),
-        vec![0.0; 2],
-        None,
-    )
-    .unwrap_err()
-    .to_string();
+    // Why ARS refuses the default settings changed by `change`, this start and scale.
+    let refusal = |change: fn(&mut ArsConfig), start: Vec<f64>, scale| {
+        let mut config = ArsConfig::default();
+        change(&mut config);
+        let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+        Ars::new(config, space, start, scale)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = refusal(|c| c.top = 20, vec![0.0; 2], None);
     assert!(e.contains("`top`") && e.contains("1..=16"), "{e}");
-    let e = Ars::new(ArsConfig::default(), space.clone(), vec![0.0, 2.0], None)
-        .unwrap_err()
-        .to_string();
+    let e = refusal(|_| (), vec![0.0, 2.0], None);
     assert!(e.contains("`start`") && e.contains("dimension 1"), "{e}");
-    let e = Ars::new(
-        ArsConfig::default(),
-        space,
-        vec![0.0; 2],
-        Some(vec![1.0, -1.0]),
-    )
-    .unwrap_err()
-    .to_string();
+    let e = refusal(|_| (), vec![0.0; 2], Some(vec![1.0, -1.0]));
     assert!(e.contains("`scale`") && e.contains("dimension 1"), "{e}");
 }
 

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{check_bounds, check_determinism, noise, ContextFn};
+use common::{benchmark_box, check_bounds, check_determinism, noise, ContextFn};
 use pso::benchmarks::{rosenbrock, sphere};
 use pso::{Driver, FnProblem, SearchSpace, SepCma, SepCmaConfig};
 
@@ -14,8 +14,8 @@ fn sep_cma(dim: usize, seed: u64, noise_handling: bool) -> SepCma {
         noise_handling,
         ..SepCmaConfig::default()
     };
-    let space = SearchSpace::uniform(dim, -5.12, 5.12).unwrap();
-    SepCma::new(config, space, vec![3.0; dim], None).unwrap()
+    let (space, start) = benchmark_box(dim);
+    SepCma::new(config, space, start, None).unwrap()
 }
 
 #[test]
@@ -72,53 +72,33 @@ fn sep_cma_es_is_the_same_run_on_any_threads_executor_and_after_a_resume() {
 
 #[test]
 fn sep_cma_es_keeps_every_candidate_and_the_mean_in_the_bounds() {
-    check_bounds("sep-cma-es", |problem, space, start| {
-        let config = SepCmaConfig {
-            sigma: 1.0,
-            noise_handling: true,
-            ..SepCmaConfig::default()
-        };
-        let mut d = Driver::new(SepCma::new(config, space, start, None).unwrap(), 30);
-        d.run(problem).unwrap();
-        d.optimizer().mean().to_vec()
+    let wide = SepCmaConfig {
+        sigma: 1.0,
+        noise_handling: true,
+        ..SepCmaConfig::default()
+    };
+    // sep-CMA-ES's recommendation is its mean.
+    check_bounds("sep-cma-es", |space, start| {
+        SepCma::new(wide.clone(), space, start, None).unwrap()
     });
 }
 
 #[test]
 fn bad_sep_cma_es_settings_name_the_setting() {
-    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-    let e = SepCma::new(
-        SepCmaConfig::default(),
-        space.clone(),
-        vec![0.0; 2],
-        Some(vec![1.0]),
-    )
-    .unwrap_err()
-    .to_string();
+    // Why sep-CMA-ES refuses the default settings changed by `change`, with this scale.
+    let refusal = |change: fn(&mut SepCmaConfig), scale| {
+        let mut config = SepCmaConfig::default();
+        change(&mut config);
+        let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+        SepCma::new(config, space, vec![0.0; 2], scale)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = refusal(|_| (), Some(vec![1.0]));
     assert!(e.contains("`scale`"), "{e}");
-    let e = SepCma::new(
-        SepCmaConfig {
-            sigma: -1.0,
-            ..SepCmaConfig::default()
-        },
-        space.clone(),
-        vec![0.0; 2],
-        None,
-    )
-    .unwrap_err()
-    .to_string();
+    let e = refusal(|c| c.sigma = -1.0, None);
     assert!(e.contains("`sigma`"), "{e}");
-    let e = SepCma::new(
-        SepCmaConfig {
-            population: 2,
-            ..SepCmaConfig::default()
-        },
-        space,
-        vec![0.0; 2],
-        None,
-    )
-    .unwrap_err()
-    .to_string();
+    let e = refusal(|c| c.population = 2, None);
     assert!(
         e.contains("`population`") && e.contains("at least 4"),
         "{e}"

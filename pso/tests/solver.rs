@@ -3,6 +3,7 @@
 
 mod common;
 
+use std::path::Path;
 use std::sync::Mutex;
 
 use common::{
@@ -26,13 +27,47 @@ fn config(particles: usize, iterations: usize, seed: u64) -> PsoConfig {
     }
 }
 
+/// `config` on `workers` threads.
+fn on_threads(workers: usize, config: PsoConfig) -> PsoConfig {
+    PsoConfig { workers, ..config }
+}
+
+/// `config` maximizing.
+fn maximizing(config: PsoConfig) -> PsoConfig {
+    PsoConfig {
+        direction: Direction::Maximize,
+        ..config
+    }
+}
+
+/// The whole run of `config` on `space` with `problem`.
+fn solve(config: PsoConfig, space: SearchSpace, problem: &impl Problem) -> RunResult {
+    Solver::new(config, space).unwrap().run(problem).unwrap()
+}
+
+/// [`solve`] with its checkpoint at `path`, stopped after iteration `stop_after` if given.
+fn solve_checkpointed(
+    config: PsoConfig,
+    space: SearchSpace,
+    problem: &impl Problem,
+    path: &Path,
+    stop_after: Option<usize>,
+) -> RunResult {
+    let solver = Solver::new(config, space).unwrap().with_checkpoint(path);
+    let mut solver = match stop_after {
+        Some(at) => {
+            let (flag, stop) = StopAt::flag(at);
+            solver.with_stop_flag(flag).with_observer(stop)
+        }
+        None => solver,
+    };
+    solver.run(problem).unwrap()
+}
+
 #[test]
 fn converges_on_sphere_and_improves_monotonically() {
     let space = SearchSpace::uniform(10, -5.12, 5.12).unwrap();
-    let result = Solver::new(config(30, 200, 1), space)
-        .unwrap()
-        .run(&FnProblem::new(sphere))
-        .unwrap();
+    let result = solve(config(30, 200, 1), space, &FnProblem::new(sphere));
     assert_eq!(result.status, RunStatus::Finished);
     assert!(result.best_fitness < 1e-6, "best {}", result.best_fitness);
     assert!((result.best_fitness - sphere(&result.best_position)).abs() < 1e-15);
@@ -56,15 +91,9 @@ fn ring_topology_converges_too() {
         ..config(30, 300, 2)
     };
     let space = SearchSpace::uniform(10, -5.12, 5.12).unwrap();
-    let ring = Solver::new(cfg, space.clone())
-        .unwrap()
-        .run(&FnProblem::new(sphere))
-        .unwrap();
+    let ring = solve(cfg, space.clone(), &FnProblem::new(sphere));
     assert!(ring.best_fitness < 1e-6, "best {}", ring.best_fitness);
-    let global = Solver::new(config(30, 300, 2), space)
-        .unwrap()
-        .run(&FnProblem::new(sphere))
-        .unwrap();
+    let global = solve(config(30, 300, 2), space, &FnProblem::new(sphere));
     assert_ne!(
         bits(&ring.best_position),
         bits(&global.best_position),
@@ -80,19 +109,13 @@ fn one_and_three_workers_give_bit_identical_runs() {
             workers,
             ..config(23, 40, 7)
         };
-        Solver::new(cfg, space.clone())
-            .unwrap()
-            .run(&Noisy)
-            .unwrap()
+        solve(cfg, space.clone(), &Noisy)
     };
     let one = run(1);
     let three = run(3);
     assert_identical(&one, &three);
     // And the seed matters.
-    let other = Solver::new(config(23, 40, 8), space.clone())
-        .unwrap()
-        .run(&Noisy)
-        .unwrap();
+    let other = solve(config(23, 40, 8), space.clone(), &Noisy);
     assert_ne!(history_bits(&one.history), history_bits(&other.history));
 }
 
@@ -101,21 +124,16 @@ fn resume_from_an_iteration_k_checkpoint_equals_the_uninterrupted_run() {
     let dir = TempDir::new("resume");
     let space = SearchSpace::uniform(6, -5.12, 5.12).unwrap();
     let full_path = dir.path("full.json");
-    let full = Solver::new(config(15, 30, 3), space.clone())
-        .unwrap()
-        .with_checkpoint(&full_path)
-        .run(&Noisy)
-        .unwrap();
+    let full = solve_checkpointed(config(15, 30, 3), space.clone(), &Noisy, &full_path, None);
 
     let cut_path = dir.path("cut.json");
-    let (flag, stop) = StopAt::flag(11);
-    let stopped = Solver::new(config(15, 30, 3), space.clone())
-        .unwrap()
-        .with_checkpoint(&cut_path)
-        .with_stop_flag(flag)
-        .with_observer(stop)
-        .run(&Noisy)
-        .unwrap();
+    let stopped = solve_checkpointed(
+        config(15, 30, 3),
+        space.clone(),
+        &Noisy,
+        &cut_path,
+        Some(11),
+    );
     assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 12 });
     assert_eq!(stopped.history.len(), 12);
     let saved = Checkpoint::load(&cut_path).unwrap();
@@ -123,16 +141,10 @@ fn resume_from_an_iteration_k_checkpoint_equals_the_uninterrupted_run() {
     assert!(!dir.path("cut.json.tmp").exists(), "temp file left behind");
 
     // Resume with another worker count: still the same run.
-    let resumed = Solver::new(
-        PsoConfig {
-            workers: 2,
-            ..config(15, 30, 3)
-        },
-        space,
-    )
-    .unwrap()
-    .resume(&Noisy, &cut_path)
-    .unwrap();
+    let resumed = Solver::new(on_threads(2, config(15, 30, 3)), space)
+        .unwrap()
+        .resume(&Noisy, &cut_path)
+        .unwrap();
     assert_eq!(resumed.status, RunStatus::Finished);
     assert_identical(&full, &resumed);
     // The final checkpoints agree too.
@@ -164,10 +176,7 @@ fn a_torn_or_damaged_newest_checkpoint_resumes_from_the_previous_one_with_the_sa
     let _ = log::set_logger(&WARNINGS).map(|()| log::set_max_level(log::LevelFilter::Warn));
     let dir = TempDir::new("torn");
     let space = SearchSpace::uniform(4, -5.12, 5.12).unwrap();
-    let full = Solver::new(config(9, 16, 5), space.clone())
-        .unwrap()
-        .run(&Noisy)
-        .unwrap();
+    let full = solve(config(9, 16, 5), space.clone(), &Noisy);
     type Damage = fn(&mut Vec<u8>);
     let damages: [(&str, Damage); 3] = [
         ("truncated", |b| b.truncate(b.len() / 3)),
@@ -185,14 +194,7 @@ fn a_torn_or_damaged_newest_checkpoint_resumes_from_the_previous_one_with_the_sa
     ];
     for (what, damage) in damages {
         let path = dir.path(&format!("{what}.json"));
-        let (flag, stop) = StopAt::flag(7);
-        let stopped = Solver::new(config(9, 16, 5), space.clone())
-            .unwrap()
-            .with_checkpoint(&path)
-            .with_stop_flag(flag)
-            .with_observer(stop)
-            .run(&Noisy)
-            .unwrap();
+        let stopped = solve_checkpointed(config(9, 16, 5), space.clone(), &Noisy, &path, Some(7));
         assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 8 });
         let mut bytes = std::fs::read(&path).unwrap();
         damage(&mut bytes);
@@ -225,19 +227,12 @@ fn resuming_with_more_iterations_extends_the_run_exactly() {
     let dir = TempDir::new("extend");
     let space = SearchSpace::uniform(4, -5.12, 5.12).unwrap();
     let path = dir.path("cp.json");
-    Solver::new(config(10, 15, 4), space.clone())
-        .unwrap()
-        .with_checkpoint(&path)
-        .run(&Noisy)
-        .unwrap();
+    solve_checkpointed(config(10, 15, 4), space.clone(), &Noisy, &path, None);
     let extended = Solver::new(config(10, 25, 4), space.clone())
         .unwrap()
         .resume(&Noisy, &path)
         .unwrap();
-    let long = Solver::new(config(10, 25, 4), space)
-        .unwrap()
-        .run(&Noisy)
-        .unwrap();
+    let long = solve(config(10, 25, 4), space, &Noisy);
     assert_identical(&long, &extended);
 }
 
@@ -257,7 +252,7 @@ fn bounds_keep_every_evaluated_particle_inside() {
             ..config(20, 60, 5)
         };
         let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
-        let result = Solver::new(cfg, space).unwrap().run(&problem).unwrap();
+        let result = solve(cfg, space, &problem);
         let seen = problem.seen.into_inner().unwrap();
         assert_eq!(seen.len(), 20 * 60);
         for x in &seen {
@@ -278,10 +273,11 @@ fn bounds_keep_every_evaluated_particle_inside() {
     }
     // With the anchor's coefficients, reflection lets the swarm settle against the bound.
     let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
-    let r = Solver::new(config(20, 100, 5), space)
-        .unwrap()
-        .run(&FnProblem::new(|x: &[f64]| -x.iter().sum::<f64>()))
-        .unwrap();
+    let r = solve(
+        config(20, 100, 5),
+        space,
+        &FnProblem::new(|x: &[f64]| -x.iter().sum::<f64>()),
+    );
     assert!(
         r.best_position[0] > 0.999 && r.best_position[1] > 0.499,
         "{:?}",
@@ -292,18 +288,9 @@ fn bounds_keep_every_evaluated_particle_inside() {
 #[test]
 fn maximize_mirrors_minimize_exactly() {
     let space = SearchSpace::uniform(5, -5.12, 5.12).unwrap();
-    let min = Solver::new(config(12, 50, 9), space.clone())
-        .unwrap()
-        .run(&FnProblem::new(rastrigin))
-        .unwrap();
-    let cfg = PsoConfig {
-        direction: Direction::Maximize,
-        ..config(12, 50, 9)
-    };
-    let max = Solver::new(cfg, space)
-        .unwrap()
-        .run(&FnProblem::new(|x: &[f64]| -rastrigin(x)))
-        .unwrap();
+    let min = solve(config(12, 50, 9), space.clone(), &FnProblem::new(rastrigin));
+    let cfg = maximizing(config(12, 50, 9));
+    let max = solve(cfg, space, &FnProblem::new(|x: &[f64]| -rastrigin(x)));
     // Same decisions step by step: the same positions, with the fitness negated.
     assert_eq!(bits(&min.best_position), bits(&max.best_position));
     assert_eq!(min.best_fitness, -max.best_fitness);
@@ -320,14 +307,8 @@ fn maximize_mirrors_minimize_exactly() {
 #[test]
 fn maximize_finds_a_maximum() {
     let space = SearchSpace::uniform(3, -2.0, 2.0).unwrap();
-    let cfg = PsoConfig {
-        direction: Direction::Maximize,
-        ..config(20, 100, 10)
-    };
-    let r = Solver::new(cfg, space)
-        .unwrap()
-        .run(&FnProblem::new(|x: &[f64]| 5.0 - sphere(x)))
-        .unwrap();
+    let cfg = maximizing(config(20, 100, 10));
+    let r = solve(cfg, space, &FnProblem::new(|x: &[f64]| 5.0 - sphere(x)));
     assert!((r.best_fitness - 5.0).abs() < 1e-8, "{}", r.best_fitness);
 }
 
@@ -336,11 +317,13 @@ fn corrupt_checkpoints_are_refused_with_the_file_named() {
     let dir = TempDir::new("corrupt");
     let space = SearchSpace::uniform(3, -1.0, 1.0).unwrap();
     let path = dir.path("checkpoint.json");
-    Solver::new(config(5, 3, 0), space.clone())
-        .unwrap()
-        .with_checkpoint(&path)
-        .run(&FnProblem::new(sphere))
-        .unwrap();
+    solve_checkpointed(
+        config(5, 3, 0),
+        space.clone(),
+        &FnProblem::new(sphere),
+        &path,
+        None,
+    );
     let good = std::fs::read_to_string(&path).unwrap();
     let solver = || Solver::new(config(5, 6, 0), space.clone()).unwrap();
     // Without the previous checkpoint to fall back on (see the test after this one).
@@ -435,17 +418,11 @@ fn mismatched_checkpoints_name_the_differing_setting() {
         "{e}"
     );
     // Only iterations and workers differ: accepted.
-    let ok = Solver::new(
-        PsoConfig {
-            workers: 2,
-            ..config(5, 6, 0)
-        },
-        space,
-    )
-    .unwrap()
-    .with_problem_tag("slope/gyro")
-    .resume(&FnProblem::new(sphere), &path)
-    .unwrap();
+    let ok = Solver::new(on_threads(2, config(5, 6, 0)), space)
+        .unwrap()
+        .with_problem_tag("slope/gyro")
+        .resume(&FnProblem::new(sphere), &path)
+        .unwrap();
     assert_eq!(ok.history.len(), 6);
 }
 
@@ -481,10 +458,7 @@ impl Problem for Failing {
 fn broken_workers_stop_the_run_with_a_clear_error() {
     let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
     let run = |mode| {
-        let cfg = PsoConfig {
-            workers: 2,
-            ..config(6, 5, 0)
-        };
+        let cfg = on_threads(2, config(6, 5, 0));
         Solver::new(cfg, space.clone())
             .unwrap()
             .run(&Failing { mode })
@@ -520,16 +494,12 @@ fn broken_workers_stop_the_run_with_a_clear_error() {
 fn a_failed_episode_scored_by_the_problem_does_not_stop_the_run() {
     // Maximizing a distance: the problem scores a "fall" (here: x0 > 0.5) as 0.
     let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-    let cfg = PsoConfig {
-        direction: Direction::Maximize,
-        ..config(10, 30, 0)
-    };
-    let r = Solver::new(cfg, space)
-        .unwrap()
-        .run(&FnProblem::new(
-            |x: &[f64]| if x[0] > 0.5 { 0.0 } else { 2.0 + x[0] },
-        ))
-        .unwrap();
+    let cfg = maximizing(config(10, 30, 0));
+    let r = solve(
+        cfg,
+        space,
+        &FnProblem::new(|x: &[f64]| if x[0] > 0.5 { 0.0 } else { 2.0 + x[0] }),
+    );
     assert_eq!(r.status, RunStatus::Finished);
     assert!(
         r.best_fitness > 2.49 && r.best_fitness <= 2.5,
@@ -671,10 +641,7 @@ fn reevaluated_bests_score_the_mean_of_all_their_evaluations() {
     let problem = RecordingProblem {
         seen: Mutex::new(Default::default()),
     };
-    let r = Solver::new(noise_resistant(6, 12, 2), space)
-        .unwrap()
-        .run(&problem)
-        .unwrap();
+    let r = solve(noise_resistant(6, 12, 2), space, &problem);
     assert_eq!(r.evaluations, 6 + 11 * 12);
     let seen = problem.seen.lock().unwrap();
     let mut reevaluated = 0;
@@ -715,10 +682,7 @@ fn noise_resistant_runs_are_the_same_on_any_workers_and_after_a_resume() {
     let fresh = || RecordingProblem {
         seen: Mutex::new(Default::default()),
     };
-    let one = Solver::new(noise_resistant(7, 10, 1), space.clone())
-        .unwrap()
-        .run(&fresh())
-        .unwrap();
+    let one = solve(noise_resistant(7, 10, 1), space.clone(), &fresh());
     let cut = dir.path("cut.json");
     let (flag, stop) = StopAt::flag(4);
     Solver::new(noise_resistant(7, 10, 3), space.clone())
@@ -736,11 +700,7 @@ fn noise_resistant_runs_are_the_same_on_any_workers_and_after_a_resume() {
     assert_eq!(one.state.best_evaluations, resumed.state.best_evaluations);
     // A plain run's checkpoint is refused by a noise-resistant solver, naming the setting.
     let plain = dir.path("plain.json");
-    Solver::new(config(7, 2, 4), space.clone())
-        .unwrap()
-        .with_checkpoint(&plain)
-        .run(&fresh())
-        .unwrap();
+    solve_checkpointed(config(7, 2, 4), space.clone(), &fresh(), &plain, None);
     let e = Solver::new(noise_resistant(7, 4, 1), space)
         .unwrap()
         .resume(&fresh(), &plain)
@@ -757,10 +717,7 @@ fn any_executor_gives_the_threads_run_and_resumes_it() {
         reevaluate_bests: true,
         ..config(11, 12, 5)
     };
-    let threads = Solver::new(cfg.clone(), space.clone())
-        .unwrap()
-        .run(&Noisy)
-        .unwrap();
+    let threads = solve(cfg.clone(), space.clone(), &Noisy);
     let mut backwards = Backwards::default();
     let other = Solver::new(cfg.clone(), space.clone())
         .unwrap()
@@ -770,14 +727,13 @@ fn any_executor_gives_the_threads_run_and_resumes_it() {
     assert_identical(&threads, &other);
     // Stopped on threads, resumed on the other executor.
     let dir = TempDir::new("executor");
-    let (flag, stop) = StopAt::flag(4);
-    let stopped = Solver::new(cfg.clone(), space.clone())
-        .unwrap()
-        .with_checkpoint(dir.path("cp.json"))
-        .with_stop_flag(flag)
-        .with_observer(stop)
-        .run(&Noisy)
-        .unwrap();
+    let stopped = solve_checkpointed(
+        cfg.clone(),
+        space.clone(),
+        &Noisy,
+        &dir.path("cp.json"),
+        Some(4),
+    );
     assert_eq!(stopped.status, RunStatus::Stopped { next_iteration: 5 });
     let resumed = Solver::new(cfg, space)
         .unwrap()

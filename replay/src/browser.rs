@@ -8,7 +8,6 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context};
@@ -118,7 +117,7 @@ impl Chromium {
     }
 
     fn run(&self, args: &[String]) -> anyhow::Result<BrowserRun> {
-        let profile = Profile::new()?;
+        let profile = profile()?;
         let started = Instant::now();
         let mut child = Command::new(&self.exe)
             .args([
@@ -137,7 +136,7 @@ impl Chromium {
                 "--enable-logging=stderr",
                 "--v=0",
             ])
-            .arg(format!("--user-data-dir={}", profile.0.display()))
+            .arg(format!("--user-data-dir={}", profile.path().display()))
             .args(args)
             .stdin(Stdio::null())
             .stdout(Stdio::piped())
@@ -196,27 +195,12 @@ fn tail(log: &str) -> String {
 }
 
 /// A fresh, empty Chromium profile directory, removed on drop.
-struct Profile(PathBuf);
-
-impl Profile {
-    fn new() -> anyhow::Result<Profile> {
-        static N: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!(
-            "orchestrate-chromium-{}-{}",
-            std::process::id(),
-            N.fetch_add(1, Ordering::SeqCst)
-        ));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir)
-            .with_context(|| format!("cannot create {}", dir.display()))?;
-        Ok(Profile(dir))
-    }
-}
-
-impl Drop for Profile {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
+fn profile() -> anyhow::Result<tempfile::TempDir> {
+    let tmp = std::env::temp_dir();
+    tempfile::Builder::new()
+        .prefix("orchestrate-chromium-")
+        .tempdir_in(&tmp)
+        .with_context(|| format!("cannot create a Chromium profile in {}", tmp.display()))
 }
 
 /// The page's console messages in a Chromium log (`--enable-logging=stderr`): the quoted text

@@ -64,23 +64,18 @@ class FmuUnderTest:
         self.__dict__.update(names)
 
 
+# The example variable of each kind an FMU under test names, in this order.
+KINDS = ("output", "input", "fixed_real", "fixed_integer", "boolean")
+
 FMUS = {
     "controller": dict(
         path=FMU,
-        output="LF.hip",
-        input="gyro_x",
-        fixed_real="gait.duty",
-        fixed_integer="gait.pattern",
-        boolean="feedback_on",
+        **dict(zip(KINDS, ["LF.hip", "gyro_x", "gait.duty", "gait.pattern", "feedback_on"])),
         invalid=("gait.duty", 1.5, 0.6, "gait.duty"),
     ),
     "plant": dict(
         path=PLANT_FMU,
-        output="trunk.x",
-        input="LF.hip",
-        fixed_real="physics.dt",
-        fixed_integer="terrain.kind",
-        boolean="LF.contact",
+        **dict(zip(KINDS, ["trunk.x", "LF.hip", "physics.dt", "terrain.kind", "LF.contact"])),
         # In its declared range but off the height map's ground: refused when the plant is built.
         invalid=("start.x", 60.0, 0.0, "off this terrain"),
         before_invalid={"terrain.kind": 2},

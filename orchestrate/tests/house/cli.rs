@@ -4,22 +4,13 @@ use std::process::Command;
 
 use crate::support;
 
-use support::orchestrate;
-
-fn tempdir(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("orchestrate-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use support::{assert_mentions, orchestrate, TempDir};
 
 #[test]
 fn config_prints_a_preset_that_reads_back() {
-    let dir = tempdir("config");
-    let (code, out, err) = orchestrate(
-        &["config", "--experiment", "heightmap", "--sensor", "both"],
-        &dir,
-    );
+    let tmp = TempDir::new("cli-config");
+    let dir = tmp.path();
+    let (code, out, err) = orchestrate("config --experiment heightmap --sensor both", dir);
     assert_eq!(code, 0, "{err}");
     let path = dir.join("c.toml");
     std::fs::write(&path, &out).unwrap();
@@ -30,67 +21,46 @@ fn config_prints_a_preset_that_reads_back() {
         "six new maps per evaluation"
     );
     assert_eq!(cfg.inputs(), 11);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn bad_input_gets_a_clear_error() {
-    let dir = tempdir("errors");
-    std::fs::write(dir.join("bad.toml"), "[pso]\nparticles = 0\n").unwrap();
-    let (code, _, err) = orchestrate(&["--pso", "--config", "bad.toml"], &dir);
+    let tmp = TempDir::new("cli-errors");
+    let dir = tmp.path();
+    tmp.write("bad.toml", "[pso]\nparticles = 0\n");
+    let (code, _, err) = orchestrate("--pso --config bad.toml", dir);
     assert_eq!(code, 1);
     assert!(err.contains("`pso.particles` is 0"), "{err}");
-    let (code, _, err) = orchestrate(&["--pso", "--resume", "nowhere"], &dir);
+    let (code, _, err) = orchestrate("--pso --resume nowhere", dir);
     assert_eq!(code, 1);
     assert!(err.contains("not a run directory"), "{err}");
-    let (code, _, err) = orchestrate(&["--pso", "--resume", "nowhere", "--seed", "3"], &dir);
+    let (code, _, err) = orchestrate("--pso --resume nowhere --seed 3", dir);
     assert_eq!(code, 1);
     assert!(
         err.contains("--seed cannot be changed when resuming"),
         "{err}"
     );
-    let (code, _, err) = orchestrate(&[], &dir);
+    let (code, _, err) = orchestrate("", dir);
     assert_eq!(code, 1);
     assert!(err.contains("nothing to do"), "{err}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
-    let dir = tempdir("missing-fmu");
+    let tmp = TempDir::new("cli-missing-fmu");
+    let dir = tmp.path();
     let (code, _, err) = orchestrate(
-        &[
-            "--pso",
-            "--experiment",
-            "flat",
-            "--particles",
-            "4",
-            "--fmu",
-            "nowhere/Controller.fmu",
-        ],
-        &dir,
+        "--pso --experiment flat --particles 4 --fmu nowhere/Controller.fmu",
+        dir,
     );
     assert_eq!(code, 1);
-    assert!(
-        err.contains("nowhere/Controller.fmu") && err.contains("make fmu"),
-        "{err}"
-    );
+    assert_mentions(&err, &["nowhere/Controller.fmu", "make fmu"]);
     assert!(!dir.join("runs").exists());
     // A camera that cannot be built is refused before anything runs, whatever the controller.
-    std::fs::write(dir.join("k3.toml"), "[network]\nflow_regions = 3\n").unwrap();
+    tmp.write("k3.toml", "[network]\nflow_regions = 3\n");
     let (code, _, err) = orchestrate(
-        &[
-            "--pso",
-            "--experiment",
-            "flat",
-            "--sensor",
-            "camera",
-            "--controller",
-            "native",
-            "--config",
-            "k3.toml",
-        ],
-        &dir,
+        "--pso --experiment flat --sensor camera --controller native --config k3.toml",
+        dir,
     );
     assert_eq!(code, 1);
     assert!(
@@ -98,27 +68,18 @@ fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
         "{err}"
     );
     assert!(!dir.join("runs").exists());
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn evaluate_and_generalize_run_the_real_plant() {
-    let dir = tempdir("evaluate");
+    let tmp = TempDir::new("cli-evaluate");
+    let dir = tmp.path();
     let open = serde_json::to_string(&controller::ControllerConfig::paper_open_loop()).unwrap();
-    std::fs::write(dir.join("open.json"), open).unwrap();
-    std::fs::write(dir.join("short.toml"), "[episode]\nduration_s = 2.0\n").unwrap();
+    tmp.write("open.json", open);
+    tmp.write("short.toml", "[episode]\nduration_s = 2.0\n");
     let (code, out, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            "flat:0.3",
-            "--controller",
-            "native",
-            "--csv",
-            "traj.csv",
-        ],
-        &dir,
+        "evaluate open.json --world flat:0.3 --controller native --csv traj.csv",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("reached the finish line"), "{out}");
@@ -141,18 +102,8 @@ fn evaluate_and_generalize_run_the_real_plant() {
     );
 
     let (code, out, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            "slope:0.4",
-            "--json",
-            "--config",
-            "short.toml",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "evaluate open.json --world slope:0.4 --json --config short.toml --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     let r: experiments::WorldResult = serde_json::from_str(&out).unwrap();
@@ -162,46 +113,17 @@ fn evaluate_and_generalize_run_the_real_plant() {
     );
 
     let (code, out, err) = orchestrate(
-        &[
-            "generalize",
-            "open.json",
-            "--worlds",
-            "2",
-            "--config",
-            "short.toml",
-            "--out",
-            "gen",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "generalize open.json --worlds 2 --config short.toml --out gen --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
-    assert!(
-        out.contains("success at 5 m:") && out.contains("gen"),
-        "{out}"
-    );
+    assert_mentions(&out, &["success at 5 m:", "gen"]);
     let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3);
     // A held-out episode is evaluate's with the row's world and seed, so it can be replayed
     // (`evaluate --world W --seed S --replay out.html`).
     let row: Vec<&str> = csv.lines().nth(2).unwrap().split(',').collect();
-    let (code, out, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            row[1],
-            "--seed",
-            row[3],
-            "--json",
-            "--config",
-            "short.toml",
-            "--controller",
-            "native",
-        ],
-        &dir,
-    );
+    let (code, out, err) = orchestrate(&format!("evaluate open.json --world {} --seed {} --json --config short.toml --controller native", row[1], row[3]), dir);
     assert_eq!(code, 0, "{err}");
     let r: experiments::WorldResult = serde_json::from_str(&out).unwrap();
     assert_eq!(r.score.rho.to_string(), row[4], "{row:?}");
@@ -211,51 +133,23 @@ fn evaluate_and_generalize_run_the_real_plant() {
 
     // A parameter file of another network shape is refused with the fix.
     let (code, _, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            "flat",
-            "--sensor",
-            "both",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "evaluate open.json --world flat --sensor both --controller native",
+        dir,
     );
     assert_eq!(code, 1);
-    assert!(
-        err.contains("open.json") && err.contains("--sensor"),
-        "{err}"
-    );
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_mentions(&err, &["open.json", "--sensor"]);
 }
 
 /// A run's reported validation fitness is what `orchestrate validate` computes again from its
 /// best_params.json and config.toml.
 #[test]
 fn validate_reproduces_the_runs_validation_score() {
-    let dir = tempdir("validate");
-    std::fs::write(
-        dir.join("tiny.toml"),
-        "[episode]\nduration_s = 1.0\n[validation]\nworlds = 2\ncandidates = 2\n[draw]\nper_evaluation = 1\n[draw.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_m = [3.9, 5.4]\n",
-    )
-    .unwrap();
+    let tmp = TempDir::new("cli-validate");
+    let dir = tmp.path();
+    tmp.write("tiny.toml", "[episode]\nduration_s = 1.0\n[validation]\nworlds = 2\ncandidates = 2\n[draw]\nper_evaluation = 1\n[draw.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_m = [3.9, 5.4]\n");
     let (code, _, err) = orchestrate(
-        &[
-            "--pso",
-            "--particles",
-            "2",
-            "--iterations",
-            "2",
-            "--config",
-            "tiny.toml",
-            "--out",
-            "run",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "--pso --particles 2 --iterations 2 --config tiny.toml --out run --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     let csv = std::fs::read_to_string(dir.join("run/validation.csv")).unwrap();
@@ -268,39 +162,27 @@ fn validate_reproduces_the_runs_validation_score() {
         .unwrap()
         .to_string();
     let (code, out, err) = orchestrate(
-        &[
-            "validate",
-            "run/best_params.json",
-            "--config",
-            "run/config.toml",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "validate run/best_params.json --config run/config.toml --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     assert!(
         out.contains(&format!("validation fitness {reported} ")),
         "{out} vs {csv}"
     );
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// SIGTERM (what a cluster scheduler sends before it kills a job) stops a campaign after the
 /// running iteration's checkpoint; `reproduce --resume` finishes it.
 #[test]
 fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
-    let dir = tempdir("sigterm");
-    std::fs::write(
-        dir.join("short.toml"),
+    let tmp = TempDir::new("cli-sigterm");
+    let dir = tmp.path();
+    tmp.write(
+        "short.toml",
         "[episode]\nduration_s = 1.0\n[validation]\nworlds = 1\ncandidates = 1\n",
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("c.toml"),
-        "scale = \"t\"\nparticles = 2\niterations = 400\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n",
-    )
-    .unwrap();
+    );
+    tmp.write("c.toml", "scale = \"t\"\nparticles = 2\niterations = 400\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n");
     let child = Command::new(env!("CARGO_BIN_EXE_orchestrate"))
         .args([
             "reproduce",
@@ -311,7 +193,7 @@ fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
             "--controller",
             "native",
         ])
-        .current_dir(&dir)
+        .current_dir(dir)
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -344,16 +226,12 @@ fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
     // resume may change (the run's checkpoint stays valid).
     let spec = std::fs::read_to_string(dir.join("camp/campaign.toml")).unwrap();
     let spec = spec.replace("iterations = 400", &format!("iterations = {}", done + 1));
-    std::fs::write(dir.join("camp/campaign.toml"), spec).unwrap();
-    let (code, out, err) = orchestrate(
-        &["reproduce", "--resume", "camp", "--controller", "native"],
-        &dir,
-    );
+    tmp.write("camp/campaign.toml", spec);
+    let (code, out, err) = orchestrate("reproduce --resume camp --controller native", dir);
     assert_eq!(code, 0, "{out}{err}");
     let history = std::fs::read_to_string(dir.join("camp/runs/flat-gyro-r0/history.csv")).unwrap();
     assert_eq!(history.lines().count() - 1, done + 1);
     assert!(!std::fs::read_to_string(dir.join("camp/REPORT.md"))
         .unwrap()
         .contains("**Incomplete:**"));
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -18,7 +18,7 @@ use experiments::rundir::RunDir;
 use experiments::training::Start;
 use experiments::Backend;
 use pso::RunStatus;
-use support::{read, train_in, TempDir};
+use support::{assert_mentions, read, train_in, TempDir};
 
 /// The FMU `make fmu` packages, found from this crate's directory (the workspace's target/).
 fn packaged_fmu() -> PathBuf {
@@ -27,13 +27,7 @@ fn packaged_fmu() -> PathBuf {
 
 /// A gyro network of 4 hidden neurons, short episodes, noise and a random start.
 fn small_config(workers: usize) -> RunConfig {
-    let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
-    c.network.hidden = 4;
-    c.pso.particles = 4;
-    c.pso.iterations = 2;
-    c.pso.workers = workers;
-    c.pso.seed = 5;
-    c.episode.duration_s = 1.2;
+    let mut c = support::small_slope_config(4, (4, 2), workers, 5, 1.2);
     c.episode.start_offset_m = 0.05;
     c.episode.gyro_noise_rad_s = 0.02;
     c
@@ -305,15 +299,12 @@ fn unusable_fmus_are_refused_with_their_name_and_the_fix() {
     let tmp = TempDir::new("bad-fmus");
     let missing = tmp.join("Missing.fmu");
     let e = load_error(&missing);
-    assert!(e.contains("Missing.fmu") && e.contains("make fmu"), "{e}");
+    assert_mentions(&e, &["Missing.fmu", "make fmu"]);
 
     let not_zip = tmp.join("NotZip.fmu");
     std::fs::write(&not_zip, "hello").unwrap();
     let e = load_error(&not_zip);
-    assert!(
-        e.contains("NotZip.fmu") && e.contains("not a usable FMU"),
-        "{e}"
-    );
+    assert_mentions(&e, &["NotZip.fmu", "not a usable FMU"]);
 
     let md = packaged_model_description();
     assert!(
@@ -324,7 +315,7 @@ fn unusable_fmus_are_refused_with_their_name_and_the_fix() {
     let md3 = md.replacen("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"", 1);
     write_zip(&fmi3, &[("modelDescription.xml", md3.as_bytes())]);
     let e = load_error(&fmi3);
-    assert!(e.contains("Fmi3.fmu") && e.contains("FMI 3.0"), "{e}");
+    assert_mentions(&e, &["Fmi3.fmu", "FMI 3.0"]);
 
     let me = tmp.join("ModelExchange.fmu");
     let start = md.find("<CoSimulation").unwrap();
@@ -336,10 +327,7 @@ fn unusable_fmus_are_refused_with_their_name_and_the_fix() {
     );
     write_zip(&me, &[("modelDescription.xml", md_me.as_bytes())]);
     let e = load_error(&me);
-    assert!(
-        e.contains("ModelExchange.fmu") && e.contains("Co-Simulation"),
-        "{e}"
-    );
+    assert_mentions(&e, &["ModelExchange.fmu", "Co-Simulation"]);
 
     let other = tmp.join("Other.fmu");
     let md_guid = md.replacen(
@@ -349,11 +337,13 @@ fn unusable_fmus_are_refused_with_their_name_and_the_fix() {
     );
     write_zip(&other, &[("modelDescription.xml", md_guid.as_bytes())]);
     let e = load_error(&other);
-    assert!(
-        e.contains("Other.fmu")
-            && e.contains("built from another version; run make fmu")
-            && e.contains("{00000000"),
-        "{e}"
+    assert_mentions(
+        &e,
+        &[
+            "Other.fmu",
+            "built from another version; run make fmu",
+            "{00000000",
+        ],
     );
 
     // A variable renamed: value references are looked up by name, so this is refused.
@@ -362,7 +352,7 @@ fn unusable_fmus_are_refused_with_their_name_and_the_fix() {
     assert_ne!(md_renamed, md);
     write_zip(&renamed, &[("modelDescription.xml", md_renamed.as_bytes())]);
     let e = load_error(&renamed);
-    assert!(e.contains("Renamed.fmu") && e.contains("`LF.knee`"), "{e}");
+    assert_mentions(&e, &["Renamed.fmu", "`LF.knee`"]);
 }
 
 #[test]
@@ -395,12 +385,7 @@ fn an_fmu_call_answering_an_error_status_is_named() {
     let mut c = fmu.instantiate("early").unwrap();
     // Outputs before initialization: the FMU answers fmi2Error (FMI 2.0 state machine).
     let e = c.targets().unwrap_err().to_string();
-    assert!(
-        e.contains("CpgFeedbackController.fmu")
-            && e.contains("`early`")
-            && e.contains("fmi2GetReal"),
-        "{e}"
-    );
+    assert_mentions(&e, &["CpgFeedbackController.fmu", "`early`", "fmi2GetReal"]);
     // The same instance still starts an episode after that.
     c.start(&ControllerConfig::paper_open_loop()).unwrap();
     assert!(c.targets().unwrap().iter().all(|t| t.is_finite()));

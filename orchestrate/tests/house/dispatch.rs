@@ -11,6 +11,8 @@ use experiments::jobs::{run_on_threads, world_jobs};
 use experiments::training::TrainingProblem;
 use experiments::Backend;
 
+use crate::support::assert_mentions;
+
 /// The slope preset with 2 s episodes and a small swarm: real, uneven episodes in seconds.
 fn config() -> RunConfig {
     let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
@@ -75,7 +77,7 @@ fn a_worker_that_cannot_run_fails_the_list_naming_itself() {
     let jobs = world_jobs(&params, &config().validation_worlds(), 1);
     let d = Dispatcher::new(backend, 2, &[], Schedule::Dynamic);
     let e = format!("{:#}", d.run_jobs(&cfg, &jobs).unwrap_err());
-    assert!(e.contains("rank 0, thread") && e.contains("K = 3"), "{e}");
+    assert_mentions(&e, &["rank 0, thread", "K = 3"]);
     // The dispatcher is still usable afterwards.
     assert_eq!(d.run_jobs(&config(), &jobs).unwrap().len(), jobs.len());
 }

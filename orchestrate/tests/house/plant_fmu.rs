@@ -12,7 +12,7 @@ use experiments::config::{Experiment, RunConfig, Sensor};
 use experiments::training::Start;
 use experiments::Backend;
 use physics_ode::Observation;
-use support::{read, train_in, TempDir};
+use support::{assert_mentions, read, train_in, TempDir};
 
 fn with_plant_fmu() -> CosimBackend {
     CosimBackend::native()
@@ -117,20 +117,11 @@ fn unusable_plant_fmus_are_refused_with_their_name() {
     };
     let tmp = TempDir::new("bad-plant-fmu");
     let missing = refuse(&tmp.join("none.fmu"));
-    assert!(
-        missing.contains("none.fmu") && missing.contains("not found"),
-        "{missing}"
-    );
+    assert_mentions(&missing, &["none.fmu", "not found"]);
     // the controller FMU is an FMI 2.0 Co-Simulation FMU, but another model
     let controller = refuse(&support::packaged("CpgFeedbackController.fmu"));
-    assert!(
-        controller.contains("CpgFeedbackController.fmu") && controller.contains("has GUID"),
-        "{controller}"
-    );
+    assert_mentions(&controller, &["CpgFeedbackController.fmu", "has GUID"]);
     std::fs::write(tmp.join("junk.fmu"), b"not a zip").unwrap();
     let junk = refuse(&tmp.join("junk.fmu"));
-    assert!(
-        junk.contains("junk.fmu") && junk.contains("not an FMI 2.0 FMU"),
-        "{junk}"
-    );
+    assert_mentions(&junk, &["junk.fmu", "not an FMI 2.0 FMU"]);
 }

@@ -17,7 +17,7 @@ use experiments::Backend;
 use physics_ode::{FallReason, Status};
 use replay::browser::{file_url, BrowserRun, Chromium};
 use replay::{self, Replay, Scene, Track, TrackRecorder};
-use support::{orchestrate, TempDir};
+use support::{assert_mentions, orchestrate, TempDir};
 
 fn chromium() -> Chromium {
     Chromium::find().unwrap_or_else(|e| panic!("{e:#}"))
@@ -374,10 +374,7 @@ fn assert_both_ends_shown(dom: &str, fallen: &Track) {
     let banner = &dom[dom.find("id=\"banner\"").unwrap()..];
     let banner = &banner[..banner.find("</div>").unwrap()];
     assert!(!banner.contains("hidden"), "{banner}");
-    assert!(
-        banner.contains("fallen: fell: ") && banner.contains("non-finite: "),
-        "{banner}"
-    );
+    assert_mentions(banner, &["fallen: fell: ", "non-finite: "]);
 }
 
 /// A page of `track` alone shows, past its end, the robot at its last finite pose and the
@@ -408,45 +405,29 @@ fn assert_drawn_where_it_ended(mut track: Track, scene: Scene, world: &World, di
     assert!(marker >= 50, "the red X marks the end: {marker} pixels");
 }
 
-/// A parameter file of the slope preset's open loop, in `dir`.
-fn open_loop_file(dir: &TempDir) -> String {
+/// Writes the slope preset's open loop to `open.json` in `dir`.
+fn write_open_loop_file(dir: &TempDir) {
     let cfg = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
     let open = CosimBackend::native().open_loop_params(&cfg);
-    let params = dir.join("open.json");
-    std::fs::write(&params, serde_json::to_string(&open).unwrap()).unwrap();
-    params.to_str().unwrap().to_string()
+    std::fs::write(dir.join("open.json"), serde_json::to_string(&open).unwrap()).unwrap();
 }
 
 #[test]
 fn evaluate_refuses_replay_flags_that_draw_nothing() {
     let dir = TempDir::new("replay-flags");
-    let p = &open_loop_file(&dir);
-    let (code, _, err) = orchestrate(
-        &["evaluate", p, "--world", "flat", "--replay-open"],
-        &dir.join(""),
-    );
+    write_open_loop_file(&dir);
+    let (code, _, err) = orchestrate("evaluate open.json --world flat --replay-open", dir.path());
     assert_eq!(code, 1);
     assert!(
         err.contains("--replay-open overlays the open loop"),
         "{err}"
     );
-    let (code, _, err) = orchestrate(
-        &["evaluate", p, "--world", "flat", "--snapshots", "1"],
-        &dir.join(""),
-    );
+    let (code, _, err) = orchestrate("evaluate open.json --world flat --snapshots 1", dir.path());
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--snapshot-dir"), "{err}");
     let (code, _, err) = orchestrate(
-        &[
-            "evaluate",
-            p,
-            "--world",
-            "flat",
-            "--snapshots=-1",
-            "--snapshot-dir",
-            "s",
-        ],
-        &dir.join(""),
+        "evaluate open.json --world flat --snapshots=-1 --snapshot-dir s",
+        dir.path(),
     );
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("-1 is not a time"), "{err}");
@@ -455,26 +436,9 @@ fn evaluate_refuses_replay_flags_that_draw_nothing() {
 #[test]
 fn evaluate_writes_the_replay_with_the_open_loop_and_snapshots() {
     let dir = TempDir::new("replay-cli");
-    let p = &open_loop_file(&dir);
+    write_open_loop_file(&dir);
     let _browser = one_browser();
-    let (code, out, err) = orchestrate(
-        &[
-            "evaluate",
-            p,
-            "--world",
-            "slope:0.3:3.9",
-            "--controller",
-            "native",
-            "--replay",
-            "r.html",
-            "--replay-open",
-            "--snapshots",
-            "0.5,2",
-            "--snapshot-dir",
-            "snaps",
-        ],
-        &dir.join(""),
-    );
+    let (code, out, err) = orchestrate("evaluate open.json --world slope:0.3:3.9 --controller native --replay r.html --replay-open --snapshots 0.5,2 --snapshot-dir snaps", dir.path());
     assert_eq!(code, 0, "{out}\n{err}");
     assert!(out.contains("replay         r.html"), "{out}");
     let html = std::fs::read_to_string(dir.join("r.html")).unwrap();

@@ -16,22 +16,22 @@ use experiments::generalization::{self, Generalization};
 use experiments::progress::ProgressDisplay;
 use experiments::rundir::{load_json, RunDir};
 use experiments::Pool;
-use support::TempDir;
+use support::{assert_mentions, TempDir};
 
-/// `short.toml`: the experiment configuration of the test campaigns (short episodes, a small
-/// validation).
-fn write_short_episodes(tmp: &TempDir) {
-    std::fs::write(
-        tmp.join("short.toml"),
+/// The campaign `toml` as `file` in `tmp`, beside `short.toml`: the experiment configuration
+/// of the test campaigns (short episodes, a small validation).
+fn campaign_in(tmp: &TempDir, file: &str, toml: &str) -> CampaignSpec {
+    tmp.write(
+        "short.toml",
         "[episode]\nduration_s = 1.5\n[validation]\nworlds = 2\ncandidates = 2\n",
-    )
-    .unwrap();
+    );
+    CampaignSpec::load(&tmp.write(file, toml)).unwrap()
 }
 
 fn tiny_campaign(tmp: &TempDir) -> CampaignSpec {
-    write_short_episodes(tmp);
-    std::fs::write(
-        tmp.join("tiny.toml"),
+    campaign_in(
+        tmp,
+        "tiny.toml",
         r#"
 scale = "tiny"
 particles = 3
@@ -53,8 +53,6 @@ repetitions = 1
 config = "short.toml"
 "#,
     )
-    .unwrap();
-    CampaignSpec::load(&tmp.join("tiny.toml")).unwrap()
 }
 
 fn run(spec: &CampaignSpec, dir: &std::path::Path, backend: &CosimBackend) -> CampaignStatus {
@@ -221,15 +219,12 @@ fn a_tiny_campaign_runs_every_step_and_reports_what_its_files_hold() {
 #[test]
 fn malformed_campaigns_are_refused_with_the_key() {
     let tmp = TempDir::new("bad-campaign");
-    std::fs::write(tmp.join("c.toml"), "scale = \"x\"\nparticles = 0\niterations = 1\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"slope\"\nsensors = [\"gyro\"]\n").unwrap();
+    tmp.write("c.toml", "scale = \"x\"\nparticles = 0\niterations = 1\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"slope\"\nsensors = [\"gyro\"]\n");
     let e = format!("{:#}", CampaignSpec::load(&tmp.join("c.toml")).unwrap_err());
-    assert!(
-        e.contains("`particles` is 0") && e.contains("c.toml"),
-        "{e}"
-    );
-    std::fs::write(tmp.join("d.toml"), "scale = \"x\"\nparticles = 2\niterations = 1\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"hill\"\nsensors = [\"gyro\"]\n").unwrap();
+    assert_mentions(&e, &["`particles` is 0", "c.toml"]);
+    tmp.write("d.toml", "scale = \"x\"\nparticles = 2\niterations = 1\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"hill\"\nsensors = [\"gyro\"]\n");
     let e = format!("{:#}", CampaignSpec::load(&tmp.join("d.toml")).unwrap_err());
-    assert!(e.contains("hill") && e.contains("slope"), "{e}");
+    assert_mentions(&e, &["hill", "slope"]);
 }
 
 /// A campaign comparing the network's input sets with the reflexes gets the comparison
@@ -238,9 +233,9 @@ fn malformed_campaigns_are_refused_with_the_key() {
 #[test]
 fn an_inputs_campaign_reports_each_feedback_against_gyro_only_and_the_reflexes() {
     let tmp = TempDir::new("inputs-campaign");
-    write_short_episodes(&tmp);
-    std::fs::write(
-        tmp.join("inputs.toml"),
+    let spec = campaign_in(
+        &tmp,
+        "inputs.toml",
         r#"
 scale = "tiny"
 particles = 2
@@ -253,9 +248,7 @@ experiment = "heightmap"
 sensors = ["gyro", "all", "reflex"]
 config = "short.toml"
 "#,
-    )
-    .unwrap();
-    let spec = CampaignSpec::load(&tmp.join("inputs.toml")).unwrap();
+    );
     let out = tmp.join("out");
     CampaignDir::create(&out, &spec).unwrap();
     assert_eq!(

@@ -5,27 +5,18 @@ use crate::support;
 
 use experiments::Pool;
 use std::path::Path;
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
 
 use cosim::World;
 use experiments::config::{Experiment, RunConfig, Sensor};
-use experiments::progress::ProgressDisplay;
 use experiments::rundir::RunDir;
 use experiments::training::{self, Start};
 use experiments::{generalization, params_file, validation};
 use pso::RunStatus;
-use support::{read, train_in, FakeSimulation, TempDir};
+use support::{assert_mentions, read, train_in, train_on, FakeSimulation, TempDir};
 
 /// A small slope run: 3 gyro inputs, 2 hidden neurons -> 3*2 + 2*28 + 6 = 68 parameters.
 fn small_config(workers: usize) -> RunConfig {
-    let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
-    c.network.hidden = 2;
-    c.pso.particles = 8;
-    c.pso.iterations = 6;
-    c.pso.workers = workers;
-    c.pso.seed = 11;
-    c.episode.duration_s = 0.6;
+    let mut c = support::small_slope_config(2, (8, 6), workers, 11, 0.6);
     c.fitness.beta_pitch = 1.0;
     c.fitness.beta_roll = 1.0;
     if let Some(d) = &mut c.draw {
@@ -105,10 +96,7 @@ fn a_run_fills_its_directory() {
         );
     }
     let summary = read(&dir, RunDir::SUMMARY);
-    assert!(
-        summary.contains("status:        finished") && summary.contains("slope / gyro"),
-        "{summary}"
-    );
+    assert_mentions(&summary, &["status:        finished", "slope / gyro"]);
     assert!(pso::Checkpoint::load(&dir.join(RunDir::CHECKPOINT)).is_ok());
     // Nothing half-written is left.
     let leftovers: Vec<_> = std::fs::read_dir(&dir)
@@ -125,14 +113,22 @@ fn one_and_two_workers_write_identical_results() {
     let (a, b) = (tmp.join("one"), tmp.join("two"));
     run(&small_config(1), &a, Start::Fresh, false);
     run(&small_config(2), &b, Start::Fresh, false);
-    for f in [
-        RunDir::HISTORY,
-        RunDir::BEST_PARAMS,
-        RunDir::BEST_HISTORY,
-        RunDir::VALIDATION,
-        RunDir::PLOT,
-    ] {
-        assert_eq!(read(&a, f), read(&b, f), "{f} differs");
+    assert_same_files(&a, &b, &RESULTS);
+}
+
+/// The files of a run directory that hold its results.
+const RESULTS: [&str; 5] = [
+    RunDir::HISTORY,
+    RunDir::BEST_PARAMS,
+    RunDir::BEST_HISTORY,
+    RunDir::VALIDATION,
+    RunDir::PLOT,
+];
+
+/// Asserts that the run directories `a` and `b` hold the same `files`, byte for byte.
+fn assert_same_files(a: &Path, b: &Path, files: &[&str]) {
+    for f in files {
+        assert_eq!(read(a, f), read(b, f), "{f} differs");
     }
 }
 
@@ -150,17 +146,9 @@ fn stop_then_resume_equals_the_uninterrupted_run() {
     let (_, mut cfg) = RunDir::open_for_resume(&cut).unwrap();
     cfg.pso.workers = 1;
     run(&cfg, &cut, Start::Resume, false);
-    for f in [
-        RunDir::HISTORY,
-        RunDir::BEST_PARAMS,
-        RunDir::PSO_BEST_PARAMS,
-        RunDir::BEST_HISTORY,
-        RunDir::VALIDATION,
-        RunDir::CHECKPOINT,
-        RunDir::PLOT,
-    ] {
-        assert_eq!(read(&full, f), read(&cut, f), "{f} differs");
-    }
+    assert_same_files(&full, &cut, &RESULTS);
+    // A resumed run also ends with the uninterrupted one's checkpoint and PSO best.
+    assert_same_files(&full, &cut, &[RunDir::CHECKPOINT, RunDir::PSO_BEST_PARAMS]);
 }
 
 #[test]
@@ -172,23 +160,10 @@ fn resuming_with_another_problem_is_refused() {
     cfg.draw.as_mut().unwrap().per_evaluation = 1;
     let sim = FakeSimulation::new(&cfg);
     let rd = RunDir::open_for_resume(&dir).unwrap().0;
-    let err = training::train(
-        &sim,
-        &Pool::Threads,
-        &cfg,
-        &rd,
-        Start::Resume,
-        Arc::new(AtomicBool::new(false)),
-        ProgressDisplay::Log,
-    )
-    .unwrap_err()
-    .to_string();
-    assert!(
-        err.contains("different run")
-            && err.contains("`problem`")
-            && err.contains("checkpoint.json"),
-        "{err}"
-    );
+    let err = train_on(&sim, &cfg, &rd, Start::Resume, false)
+        .unwrap_err()
+        .to_string();
+    assert_mentions(&err, &["different run", "`problem`", "checkpoint.json"]);
 }
 
 #[test]
@@ -198,21 +173,9 @@ fn a_broken_runner_stops_the_run_with_its_message_and_a_fall_does_not() {
     let mut sim = FakeSimulation::new(&cfg);
     sim.fail_on_call = Some(30);
     let rd = RunDir::create(&tmp.join("run")).unwrap();
-    let err = training::train(
-        &sim,
-        &Pool::Threads,
-        &cfg,
-        &rd,
-        Start::Fresh,
-        Arc::new(AtomicBool::new(false)),
-        ProgressDisplay::Log,
-    )
-    .unwrap_err();
+    let err = train_on(&sim, &cfg, &rd, Start::Fresh, false).unwrap_err();
     let msg = format!("{err:#}");
-    assert!(
-        msg.contains("refused fmi2DoStep") && msg.contains("episode in world"),
-        "{msg}"
-    );
+    assert_mentions(&msg, &["refused fmi2DoStep", "episode in world"]);
     assert!(msg.contains("evaluation of particle"), "{msg}");
 
     // A robot that falls is scored (about half the distance), not an error.
@@ -244,18 +207,12 @@ fn a_directory_with_a_run_is_not_overwritten() {
     let dir = tmp.join("run");
     run(&small_config(1), &dir, Start::Fresh, true);
     let err = RunDir::create(&dir).unwrap_err().to_string();
-    assert!(
-        err.contains("already holds a run") && err.contains("--resume"),
-        "{err}"
-    );
+    assert_mentions(&err, &["already holds a run", "--resume"]);
     std::fs::write(tmp.join("file"), "x").unwrap();
     let err = RunDir::open_for_resume(&tmp.join("nothing-here"))
         .unwrap_err()
         .to_string();
-    assert!(
-        err.contains("not a run directory") && err.contains("config.toml"),
-        "{err}"
-    );
+    assert_mentions(&err, &["not a run directory", "config.toml"]);
 }
 
 #[test]

@@ -10,15 +10,44 @@ use std::sync::Arc;
 
 use cosim::World;
 use cosim::{EpisodeOutcome, EpisodeRunner, EpisodeSpec};
-use experiments::config::RunConfig;
+use experiments::config::{Experiment, RunConfig, Sensor};
 use experiments::fitness::EpisodeRecorder;
 use experiments::progress::ProgressDisplay;
 use experiments::rundir::RunDir;
 use experiments::training::{self, Start};
 use experiments::Backend;
 
-/// Runs the `orchestrate` binary in `cwd`: (exit code, stdout, stderr).
-pub fn orchestrate(args: &[&str], cwd: &Path) -> (i32, String, String) {
+/// The slope / gyro preset shrunk for a test: a network of `hidden` neurons, a swarm of
+/// `particles` for `iterations` on `workers` threads from run seed `seed`, episodes of
+/// `duration_s`.
+pub fn small_slope_config(
+    hidden: usize,
+    (particles, iterations): (usize, usize),
+    workers: usize,
+    seed: u64,
+    duration_s: f64,
+) -> RunConfig {
+    let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    c.network.hidden = hidden;
+    c.pso.particles = particles;
+    c.pso.iterations = iterations;
+    c.pso.workers = workers;
+    c.pso.seed = seed;
+    c.episode.duration_s = duration_s;
+    c
+}
+
+/// Runs the `orchestrate` binary in `cwd` with the words of `line` (split at white space) as its
+/// arguments: (exit code, stdout, stderr).
+pub fn orchestrate(line: &str, cwd: &Path) -> (i32, String, String) {
+    orchestrate_args(line.split_whitespace(), cwd)
+}
+
+/// [`orchestrate`] with the arguments one by one.
+pub fn orchestrate_args(
+    args: impl IntoIterator<Item = impl AsRef<std::ffi::OsStr>>,
+    cwd: &Path,
+) -> (i32, String, String) {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_orchestrate"))
         .args(args)
         .current_dir(cwd)
@@ -47,31 +76,30 @@ pub fn packaged(file: &str) -> PathBuf {
 }
 
 /// A directory under the system's temp dir, removed on drop.
-pub struct TempDir(PathBuf);
+pub struct TempDir(tempfile::TempDir);
 
 impl TempDir {
-    /// A new empty directory named after the test, the process and a counter.
+    /// A new empty directory named after the test.
     pub fn new(name: &str) -> Self {
-        static N: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!(
-            "orchestrator-test-{}-{name}-{}",
-            std::process::id(),
-            N.fetch_add(1, Ordering::SeqCst)
-        ));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        TempDir(dir)
+        let prefix = format!("orchestrator-test-{name}-");
+        TempDir(tempfile::Builder::new().prefix(&prefix).tempdir().unwrap())
     }
 
     /// A path inside the directory.
     pub fn join(&self, p: &str) -> PathBuf {
-        self.0.join(p)
+        self.0.path().join(p)
     }
-}
 
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
+    /// The directory.
+    pub fn path(&self) -> &Path {
+        self.0.path()
+    }
+
+    /// Writes `contents` to `file` in the directory; returns its path.
+    pub fn write(&self, file: &str, contents: impl AsRef<[u8]>) -> PathBuf {
+        let path = self.join(file);
+        std::fs::write(&path, contents).unwrap();
+        path
     }
 }
 
@@ -88,16 +116,38 @@ pub fn train_in<B: Backend>(
         Start::Fresh => RunDir::create(dir).unwrap(),
         Start::Resume => RunDir::open_for_resume(dir).unwrap().0,
     };
+    train_on(backend, config, &rd, start, stop).unwrap()
+}
+
+/// [`training::train`] of `config` with `backend` into `rd`, on this process's threads and
+/// without a progress bar; with `stop` the run stops after its first iteration's checkpoint.
+pub fn train_on<B: Backend>(
+    backend: &B,
+    config: &RunConfig,
+    rd: &RunDir,
+    start: Start,
+    stop: bool,
+) -> anyhow::Result<training::TrainingReport> {
+    let stop = Arc::new(AtomicBool::new(stop));
     training::train(
         backend,
         &Pool::Threads,
         config,
-        &rd,
+        rd,
         start,
-        Arc::new(AtomicBool::new(stop)),
+        stop,
         ProgressDisplay::Log,
     )
-    .unwrap()
+}
+
+/// Asserts that `text` contains every one of `parts` (and shows `text` when one is missing).
+pub fn assert_mentions(text: &str, parts: &[&str]) {
+    let missing: Vec<&str> = parts
+        .iter()
+        .copied()
+        .filter(|p| !text.contains(p))
+        .collect();
+    assert!(missing.is_empty(), "{missing:?} not in: {text}");
 }
 
 /// A file of a run directory, as text.

@@ -258,16 +258,27 @@ impl Problem for Recording {
     }
 }
 
-/// Runs `run` on a box whose optimum lies outside it (above every upper bound) and checks
-/// that every evaluated position and the result (`run`'s return) stay inside, that the search
-/// did press against the bounds, and that it climbed.
-pub fn check_bounds(name: &str, run: impl Fn(&Recording, SearchSpace, Vec<f64>) -> Vec<f64>) {
+/// The benchmarks' box of `dim` dimensions, [-5.12, 5.12] each, and a start at 3 in each.
+pub fn benchmark_box(dim: usize) -> (SearchSpace, Vec<f64>) {
+    (
+        SearchSpace::uniform(dim, -5.12, 5.12).unwrap(),
+        vec![3.0; dim],
+    )
+}
+
+/// Runs the optimizer `make` builds on a space from a start for 30 iterations, on a box whose
+/// optimum lies outside it (above every upper bound), and checks that every evaluated position
+/// and the recommendation stay inside, that the search did press against the bounds, and that
+/// it climbed.
+pub fn check_bounds<O: Optimizer>(name: &str, make: impl Fn(SearchSpace, Vec<f64>) -> O) {
     let lower = vec![-1.0, 0.0, 10.0];
     let upper = vec![1.0, 0.5, 10.001];
     let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
     let inside = |x: &[f64]| (0..3).all(|d| (lower[d]..=upper[d]).contains(&x[d]));
     let problem = Recording::default();
-    let result = run(&problem, space, vec![0.0, 0.25, 10.0005]);
+    let mut driver = Driver::new(make(space, vec![0.0, 0.25, 10.0005]), 30);
+    driver.run(&problem).unwrap();
+    let result = driver.optimizer().recommendation().to_vec();
     let seen = problem.seen.into_inner().unwrap();
     assert!(
         seen.iter().all(|x| inside(x)),
