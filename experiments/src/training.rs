@@ -346,7 +346,8 @@ fn choose_controller<B: Backend>(
     let scored = validate_candidates(backend, pool, config, candidates)
         .context("validating the candidates")?;
     dir.write(RunDir::VALIDATION, validation_csv(&scored).as_bytes())?;
-    let episodes = (scored.len() * config.validation.worlds) as u64;
+    // A race plays the candidates it knocks out on fewer worlds than the winner.
+    let episodes = scored.iter().map(|v| v.validation_worlds as u64).sum();
     Ok(scored.into_iter().next().map(|v| (v, episodes)))
 }
 

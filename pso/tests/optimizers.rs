@@ -9,7 +9,8 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 
 use common::{
-    assert_identical, bits, check_bounds, check_determinism, noise, ContextFn, Noisy, TempDir,
+    assert_identical, benchmark_box, bits, check_bounds, check_determinism, noise, ContextFn,
+    Crash, Noisy, StopAt, TempDir,
 };
 use pso::benchmarks::sphere;
 use pso::{
@@ -91,8 +92,8 @@ fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
         seed,
         ..ArsConfig::default()
     };
-    let space = SearchSpace::uniform(dim, -5.12, 5.12).unwrap();
-    Ars::new(config, space, vec![3.0; dim], None).unwrap()
+    let (space, start) = benchmark_box(dim);
+    Ars::new(config, space, start, None).unwrap()
 }
 
 #[test]
@@ -222,15 +223,14 @@ fn ars_is_the_same_run_on_any_threads_executor_and_after_a_resume() {
 
 #[test]
 fn ars_keeps_every_evaluated_position_and_theta_in_the_bounds() {
-    check_bounds("ars", |problem, space, start| {
-        let big_steps = ArsConfig {
-            step: 0.5,
-            noise: 0.5,
-            ..ArsConfig::default()
-        };
-        let mut d = Driver::new(Ars::new(big_steps, space, start, None).unwrap(), 30);
-        d.run(problem).unwrap();
-        d.optimizer().theta().to_vec()
+    let big_steps = ArsConfig {
+        step: 0.5,
+        noise: 0.5,
+        ..ArsConfig::default()
+    };
+    // ARS's recommendation is theta.
+    check_bounds("ars", |space, start| {
+        Ars::new(big_steps.clone(), space, start, None).unwrap()
     });
 }
 
@@ -289,31 +289,20 @@ fn checkpoints_of_another_optimizer_or_setting_are_refused_by_name() {
 
 #[test]
 fn bad_ars_settings_name_the_setting() {
-    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-    let e = Ars::new(
-        ArsConfig {
-            top: 20,
-            ..ArsConfig::default()
-        },
-        space.clone(),
-        vec![0.0; 2],
-        None,
-    )
-    .unwrap_err()
-    .to_string();
+    // Why ARS refuses the default settings changed by `change`, this start and scale.
+    let refusal = |change: fn(&mut ArsConfig), start: Vec<f64>, scale| {
+        let mut config = ArsConfig::default();
+        change(&mut config);
+        let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+        Ars::new(config, space, start, scale)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = refusal(|c| c.top = 20, vec![0.0; 2], None);
     assert!(e.contains("`top`") && e.contains("1..=16"), "{e}");
-    let e = Ars::new(ArsConfig::default(), space.clone(), vec![0.0, 2.0], None)
-        .unwrap_err()
-        .to_string();
+    let e = refusal(|_| (), vec![0.0, 2.0], None);
     assert!(e.contains("`start`") && e.contains("dimension 1"), "{e}");
-    let e = Ars::new(
-        ArsConfig::default(),
-        space,
-        vec![0.0; 2],
-        Some(vec![1.0, -1.0]),
-    )
-    .unwrap_err()
-    .to_string();
+    let e = refusal(|_| (), vec![0.0; 2], Some(vec![1.0, -1.0]));
     assert!(e.contains("`scale`") && e.contains("dimension 1"), "{e}");
 }
 
@@ -353,13 +342,13 @@ impl Observer for Watch {
 fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
     let dir = TempDir::new("observer");
     let path = dir.path("cp.json");
-    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let (flag, stop) = StopAt::flag(2);
     let mut seen = Watch::default();
     let first = Driver::new(ars(5, 2, 0, 3), 8)
         .with_checkpoint(&path)
-        .with_stop_flag(flag.clone())
+        .with_stop_flag(flag)
         .with_observer(&mut seen)
-        .with_observer(common::StopAt { at: 2, flag })
+        .with_observer(stop)
         .run(&Noisy)
         .unwrap();
     assert_eq!(first.status, pso::RunStatus::Stopped { next_iteration: 3 });
@@ -386,10 +375,6 @@ fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
 /// below 3: theta has moved little from theta_0 = 3 by then, so that is one member of the pair,
 /// in the `+` or the `-` block depending on the sign of delta.
 struct FailsOnePairMember;
-
-#[derive(Debug, thiserror::Error)]
-#[error("simulator crashed")]
-struct Crash;
 
 impl Problem for FailsOnePairMember {
     type Worker = ();

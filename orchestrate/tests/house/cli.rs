@@ -4,22 +4,13 @@ use std::process::Command;
 
 use crate::support;
 
-use support::orchestrate;
-
-fn tempdir(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("orchestrate-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use support::{assert_mentions, orchestrate, TempDir};
 
 #[test]
 fn config_prints_a_preset_that_reads_back() {
-    let dir = tempdir("config");
-    let (code, out, err) = orchestrate(
-        &["config", "--experiment", "heightmap", "--sensor", "both"],
-        &dir,
-    );
+    let tmp = TempDir::new("cli-config");
+    let dir = tmp.path();
+    let (code, out, err) = orchestrate("config --experiment heightmap --sensor both", dir);
     assert_eq!(code, 0, "{err}");
     let path = dir.join("c.toml");
     std::fs::write(&path, &out).unwrap();
@@ -30,67 +21,46 @@ fn config_prints_a_preset_that_reads_back() {
         "six new maps per evaluation"
     );
     assert_eq!(cfg.inputs(), 11);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn bad_input_gets_a_clear_error() {
-    let dir = tempdir("errors");
-    std::fs::write(dir.join("bad.toml"), "[pso]\nparticles = 0\n").unwrap();
-    let (code, _, err) = orchestrate(&["--pso", "--config", "bad.toml"], &dir);
+    let tmp = TempDir::new("cli-errors");
+    let dir = tmp.path();
+    tmp.write("bad.toml", "[pso]\nparticles = 0\n");
+    let (code, _, err) = orchestrate("--pso --config bad.toml", dir);
     assert_eq!(code, 1);
     assert!(err.contains("`pso.particles` is 0"), "{err}");
-    let (code, _, err) = orchestrate(&["--pso", "--resume", "nowhere"], &dir);
+    let (code, _, err) = orchestrate("--pso --resume nowhere", dir);
     assert_eq!(code, 1);
     assert!(err.contains("not a run directory"), "{err}");
-    let (code, _, err) = orchestrate(&["--pso", "--resume", "nowhere", "--seed", "3"], &dir);
+    let (code, _, err) = orchestrate("--pso --resume nowhere --seed 3", dir);
     assert_eq!(code, 1);
     assert!(
         err.contains("--seed cannot be changed when resuming"),
         "{err}"
     );
-    let (code, _, err) = orchestrate(&[], &dir);
+    let (code, _, err) = orchestrate("", dir);
     assert_eq!(code, 1);
     assert!(err.contains("nothing to do"), "{err}");
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
-    let dir = tempdir("missing-fmu");
+    let tmp = TempDir::new("cli-missing-fmu");
+    let dir = tmp.path();
     let (code, _, err) = orchestrate(
-        &[
-            "--pso",
-            "--experiment",
-            "flat",
-            "--particles",
-            "4",
-            "--fmu",
-            "nowhere/Controller.fmu",
-        ],
-        &dir,
+        "--pso --experiment flat --particles 4 --fmu nowhere/Controller.fmu",
+        dir,
     );
     assert_eq!(code, 1);
-    assert!(
-        err.contains("nowhere/Controller.fmu") && err.contains("make fmu"),
-        "{err}"
-    );
+    assert_mentions(&err, &["nowhere/Controller.fmu", "make fmu"]);
     assert!(!dir.join("runs").exists());
     // A camera that cannot be built is refused before anything runs, whatever the controller.
-    std::fs::write(dir.join("k3.toml"), "[network]\nflow_regions = 3\n").unwrap();
+    tmp.write("k3.toml", "[network]\nflow_regions = 3\n");
     let (code, _, err) = orchestrate(
-        &[
-            "--pso",
-            "--experiment",
-            "flat",
-            "--sensor",
-            "camera",
-            "--controller",
-            "native",
-            "--config",
-            "k3.toml",
-        ],
-        &dir,
+        "--pso --experiment flat --sensor camera --controller native --config k3.toml",
+        dir,
     );
     assert_eq!(code, 1);
     assert!(
@@ -98,27 +68,18 @@ fn a_missing_fmu_is_named_and_nothing_is_left_behind() {
         "{err}"
     );
     assert!(!dir.join("runs").exists());
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn evaluate_and_generalize_run_the_real_plant() {
-    let dir = tempdir("evaluate");
+    let tmp = TempDir::new("cli-evaluate");
+    let dir = tmp.path();
     let open = serde_json::to_string(&controller::ControllerConfig::paper_open_loop()).unwrap();
-    std::fs::write(dir.join("open.json"), open).unwrap();
-    std::fs::write(dir.join("short.toml"), "[episode]\nduration_s = 2.0\n").unwrap();
+    tmp.write("open.json", open);
+    tmp.write("short.toml", "[episode]\nduration_s = 2.0\n");
     let (code, out, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            "flat:0.3",
-            "--controller",
-            "native",
-            "--csv",
-            "traj.csv",
-        ],
-        &dir,
+        "evaluate open.json --world flat:0.3 --controller native --csv traj.csv",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("reached the finish line"), "{out}");
@@ -141,18 +102,8 @@ fn evaluate_and_generalize_run_the_real_plant() {
     );
 
     let (code, out, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            "slope:0.4",
-            "--json",
-            "--config",
-            "short.toml",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "evaluate open.json --world slope:0.4 --json --config short.toml --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     let r: experiments::WorldResult = serde_json::from_str(&out).unwrap();
@@ -162,46 +113,17 @@ fn evaluate_and_generalize_run_the_real_plant() {
     );
 
     let (code, out, err) = orchestrate(
-        &[
-            "generalize",
-            "open.json",
-            "--worlds",
-            "2",
-            "--config",
-            "short.toml",
-            "--out",
-            "gen",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "generalize open.json --worlds 2 --config short.toml --out gen --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
-    assert!(
-        out.contains("success at 5 m:") && out.contains("gen"),
-        "{out}"
-    );
+    assert_mentions(&out, &["success at 5 m:", "gen"]);
     let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3);
     // A held-out episode is evaluate's with the row's world and seed, so it can be replayed
     // (`evaluate --world W --seed S --replay out.html`).
     let row: Vec<&str> = csv.lines().nth(2).unwrap().split(',').collect();
-    let (code, out, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            row[1],
-            "--seed",
-            row[3],
-            "--json",
-            "--config",
-            "short.toml",
-            "--controller",
-            "native",
-        ],
-        &dir,
-    );
+    let (code, out, err) = orchestrate(&format!("evaluate open.json --world {} --seed {} --json --config short.toml --controller native", row[1], row[3]), dir);
     assert_eq!(code, 0, "{err}");
     let r: experiments::WorldResult = serde_json::from_str(&out).unwrap();
     assert_eq!(r.score.rho.to_string(), row[4], "{row:?}");
@@ -211,51 +133,23 @@ fn evaluate_and_generalize_run_the_real_plant() {
 
     // A parameter file of another network shape is refused with the fix.
     let (code, _, err) = orchestrate(
-        &[
-            "evaluate",
-            "open.json",
-            "--world",
-            "flat",
-            "--sensor",
-            "both",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "evaluate open.json --world flat --sensor both --controller native",
+        dir,
     );
     assert_eq!(code, 1);
-    assert!(
-        err.contains("open.json") && err.contains("--sensor"),
-        "{err}"
-    );
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_mentions(&err, &["open.json", "--sensor"]);
 }
 
 /// A run's reported validation fitness is what `orchestrate validate` computes again from its
 /// best_params.json and config.toml.
 #[test]
 fn validate_reproduces_the_runs_validation_score() {
-    let dir = tempdir("validate");
-    std::fs::write(
-        dir.join("tiny.toml"),
-        "[episode]\nduration_s = 1.0\n[validation]\nworlds = 2\ncandidates = 2\n[draw]\nper_evaluation = 1\n[draw.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_m = [3.9, 5.4]\n",
-    )
-    .unwrap();
+    let tmp = TempDir::new("cli-validate");
+    let dir = tmp.path();
+    tmp.write("tiny.toml", "[episode]\nduration_s = 1.0\n[validation]\nworlds = 4\ncandidates = 3\n[draw]\nper_evaluation = 1\n[draw.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_m = [3.9, 5.4]\n");
     let (code, _, err) = orchestrate(
-        &[
-            "--pso",
-            "--particles",
-            "2",
-            "--iterations",
-            "2",
-            "--config",
-            "tiny.toml",
-            "--out",
-            "run",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "--pso --particles 2 --iterations 2 --config tiny.toml --out run --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     let csv = std::fs::read_to_string(dir.join("run/validation.csv")).unwrap();
@@ -268,15 +162,8 @@ fn validate_reproduces_the_runs_validation_score() {
         .unwrap()
         .to_string();
     let (code, out, err) = orchestrate(
-        &[
-            "validate",
-            "run/best_params.json",
-            "--config",
-            "run/config.toml",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "validate run/best_params.json --config run/config.toml --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     assert!(
@@ -284,13 +171,17 @@ fn validate_reproduces_the_runs_validation_score() {
         "{out} vs {csv}"
     );
     // The parameter file says how it was made: 2 particles, then 2 more with their 2 bests
-    // re-evaluated (the noise-resistant PSO), of 1 drawn slope each; then the validation's
-    // candidates on 2 worlds each.
+    // re-evaluated (the noise-resistant PSO), of 1 drawn slope each; then the validation's race:
+    // 3 candidates on 2 of the 4 worlds, the better 2 on all 4.
     let params: controller::ControllerConfig =
         serde_json::from_str(&std::fs::read_to_string(dir.join("run/best_params.json")).unwrap())
             .unwrap();
     let record = params.trained.expect("a training record");
-    let candidates = csv.lines().count() as u64 - 1;
+    let played: u64 = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.rsplit(',').next().unwrap().parse::<u64>().unwrap())
+        .sum();
     assert_eq!(
         (
             record.experiment.as_str(),
@@ -300,15 +191,57 @@ fn validate_reproduces_the_runs_validation_score() {
         ("slope", "gyro", "pso")
     );
     assert_eq!((record.evaluations, record.training_episodes), (6, 6));
-    assert_eq!(record.validation_episodes, 2 * candidates);
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!((record.validation_episodes, played), (10, 10), "{csv}");
+    assert_mentions(
+        &std::fs::read_to_string(dir.join("run/summary.txt")).unwrap(),
+        &[&format!("episodes:      6 training + {played} validation")],
+    );
+
+    // Its held-out learning curve: the archived best after iterations 0 and 1, tested in 2
+    // worlds against the open loop; asked again, it is read back, not measured again.
+    let curve = "curve run --points 2 --worlds 2 --out curve --controller native";
+    let (code, out, err) = orchestrate(curve, dir);
+    assert_eq!(code, 0, "{err}");
+    assert_mentions(&out, &["pso", "curves in curve"]);
+    let csv = std::fs::read_to_string(dir.join("curve/curves.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    let columns: Vec<(&str, &str, &str, &str)> =
+        rows.iter().map(|r| (r[1], r[2], r[3], r[4])).collect();
+    assert_eq!(
+        columns,
+        [("pso", "0", "2", "2"), ("pso", "1", "6", "6")],
+        "{csv}"
+    );
+    assert!(rows.iter().all(|r| r[0] == "run"), "{csv}");
+    assert!(std::fs::read_to_string(dir.join("curve/curves.svg"))
+        .unwrap()
+        .contains("</svg>"));
+    let kept_path = dir.join("curve/points/run.json");
+    let mut kept: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&kept_path).unwrap()).unwrap();
+    for point in kept["points"].as_array_mut().unwrap() {
+        point["figures"]["closed_at_least_open"] = serde_json::json!(0.25);
+    }
+    std::fs::write(&kept_path, kept.to_string()).unwrap();
+    let (code, _, err) = orchestrate(curve, dir);
+    assert_eq!(code, 0, "{err}");
+    let again = std::fs::read_to_string(dir.join("curve/curves.csv")).unwrap();
+    assert!(
+        again.contains(",0.25"),
+        "the kept points were measured again:\n{again}"
+    );
 }
 
 /// `generalize` (and `evaluate`, `validate`) test a controller as its file describes it: a
 /// gyro+phase network of 3 hidden neurons trained on height maps needs no flags.
 #[test]
 fn a_parameter_file_says_which_experiment_sensor_and_network_it_needs() {
-    let dir = tempdir("described");
+    let tmp = TempDir::new("cli-described");
+    let dir = tmp.path();
     let mut cfg = cosim::Sensor::GyroPhase.base_controller(3, 4);
     cfg.trained = Some(controller::TrainingRecord {
         experiment: "heightmap".into(),
@@ -320,60 +253,35 @@ fn a_parameter_file_says_which_experiment_sensor_and_network_it_needs() {
         validation_episodes: 0,
         fitness: 0.0,
     });
-    std::fs::write(dir.join("p.json"), serde_json::to_string(&cfg).unwrap()).unwrap();
-    std::fs::write(dir.join("short.toml"), "[episode]\nduration_s = 1.0\n").unwrap();
+    tmp.write("p.json", serde_json::to_string(&cfg).unwrap());
+    tmp.write("short.toml", "[episode]\nduration_s = 1.0\n");
     let (code, out, err) = orchestrate(
-        &[
-            "generalize",
-            "p.json",
-            "--worlds",
-            "1",
-            "--config",
-            "short.toml",
-            "--out",
-            "gen",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "generalize p.json --worlds 1 --config short.toml --out gen --controller native",
+        dir,
     );
     assert_eq!(code, 0, "{err}");
     let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
     assert!(csv.contains("heightmap"), "{csv}\n{out}");
     // A flag still wins, and a sensor that does not fit the file is refused with the fix.
     let (code, _, err) = orchestrate(
-        &[
-            "evaluate",
-            "p.json",
-            "--world",
-            "flat:0.1",
-            "--sensor",
-            "gyro",
-            "--controller",
-            "native",
-        ],
-        &dir,
+        "evaluate p.json --world flat:0.1 --sensor gyro --controller native",
+        dir,
     );
     assert_eq!(code, 1);
-    assert!(err.contains("p.json") && err.contains("--sensor"), "{err}");
-    let _ = std::fs::remove_dir_all(&dir);
+    assert_mentions(&err, &["p.json", "--sensor"]);
 }
 
 /// SIGTERM (what a cluster scheduler sends before it kills a job) stops a campaign after the
 /// running iteration's checkpoint; `reproduce --resume` finishes it.
 #[test]
 fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
-    let dir = tempdir("sigterm");
-    std::fs::write(
-        dir.join("short.toml"),
+    let tmp = TempDir::new("cli-sigterm");
+    let dir = tmp.path();
+    tmp.write(
+        "short.toml",
         "[episode]\nduration_s = 1.0\n[validation]\nworlds = 1\ncandidates = 1\n",
-    )
-    .unwrap();
-    std::fs::write(
-        dir.join("c.toml"),
-        "scale = \"t\"\nparticles = 2\niterations = 400\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n",
-    )
-    .unwrap();
+    );
+    tmp.write("c.toml", "scale = \"t\"\nparticles = 2\niterations = 400\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\nconfig = \"short.toml\"\n");
     let child = Command::new(env!("CARGO_BIN_EXE_orchestrate"))
         .args([
             "reproduce",
@@ -384,7 +292,7 @@ fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
             "--controller",
             "native",
         ])
-        .current_dir(&dir)
+        .current_dir(dir)
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())
         .spawn()
@@ -417,16 +325,12 @@ fn sigterm_stops_a_campaign_cleanly_and_resume_finishes_it() {
     // resume may change (the run's checkpoint stays valid).
     let spec = std::fs::read_to_string(dir.join("camp/campaign.toml")).unwrap();
     let spec = spec.replace("iterations = 400", &format!("iterations = {}", done + 1));
-    std::fs::write(dir.join("camp/campaign.toml"), spec).unwrap();
-    let (code, out, err) = orchestrate(
-        &["reproduce", "--resume", "camp", "--controller", "native"],
-        &dir,
-    );
+    tmp.write("camp/campaign.toml", spec);
+    let (code, out, err) = orchestrate("reproduce --resume camp --controller native", dir);
     assert_eq!(code, 0, "{out}{err}");
     let history = std::fs::read_to_string(dir.join("camp/runs/flat-gyro-r0/history.csv")).unwrap();
     assert_eq!(history.lines().count() - 1, done + 1);
     assert!(!std::fs::read_to_string(dir.join("camp/REPORT.md"))
         .unwrap()
         .contains("**Incomplete:**"));
-    let _ = std::fs::remove_dir_all(&dir);
 }
