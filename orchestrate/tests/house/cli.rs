@@ -148,7 +148,7 @@ fn validate_reproduces_the_runs_validation_score() {
     let dir = tmp.path();
     tmp.write("tiny.toml", "[episode]\nduration_s = 1.0\n[validation]\nworlds = 4\ncandidates = 3\n[draw]\nper_evaluation = 1\n[draw.distribution]\nkind = \"slope\"\nangle_rad = [0.3, 0.5]\ncourse_m = [3.9, 5.4]\n");
     let (code, _, err) = orchestrate(
-        "--pso --particles 2 --iterations 2 --config tiny.toml --out run --controller native",
+        "--pso --particles 3 --iterations 2 --config tiny.toml --out run --controller native",
         dir,
     );
     assert_eq!(code, 0, "{err}");
@@ -170,7 +170,7 @@ fn validate_reproduces_the_runs_validation_score() {
         out.contains(&format!("validation fitness {reported} ")),
         "{out} vs {csv}"
     );
-    // The parameter file says how it was made: 2 particles, then 2 more with their 2 bests
+    // The parameter file says how it was made: 3 particles, then 3 more with their 3 bests
     // re-evaluated (the noise-resistant PSO), of 1 drawn slope each; then the validation's race:
     // 3 candidates on 2 of the 4 worlds, the better 2 on all 4.
     let params: controller::ControllerConfig =
@@ -190,11 +190,11 @@ fn validate_reproduces_the_runs_validation_score() {
         ),
         ("slope", "gyro", "pso")
     );
-    assert_eq!((record.evaluations, record.training_episodes), (6, 6));
+    assert_eq!((record.evaluations, record.training_episodes), (9, 9));
     assert_eq!((record.validation_episodes, played), (10, 10), "{csv}");
     assert_mentions(
         &std::fs::read_to_string(dir.join("run/summary.txt")).unwrap(),
-        &[&format!("episodes:      6 training + {played} validation")],
+        &[&format!("episodes:      9 training + {played} validation")],
     );
 
     // Its held-out learning curve: the archived best after iterations 0 and 1, tested in 2
@@ -213,7 +213,7 @@ fn validate_reproduces_the_runs_validation_score() {
         rows.iter().map(|r| (r[1], r[2], r[3], r[4])).collect();
     assert_eq!(
         columns,
-        [("pso", "0", "2", "2"), ("pso", "1", "6", "6")],
+        [("pso", "0", "3", "3"), ("pso", "1", "9", "9")],
         "{csv}"
     );
     assert!(rows.iter().all(|r| r[0] == "run"), "{csv}");
