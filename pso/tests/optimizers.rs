@@ -10,12 +10,12 @@ use std::sync::Mutex;
 
 use common::{
     assert_identical, benchmark_box, bits, check_bounds, check_determinism, noise, ContextFn,
-    Crash, Noisy, StopAt, TempDir,
+    Crash, Noisy, StopAt, TempDir, Watch,
 };
 use pso::benchmarks::sphere;
 use pso::{
-    Ars, ArsConfig, BoxError, Direction, Driver, EvalContext, FnProblem, IterationStats, Observer,
-    Problem, Progress, Pso, PsoConfig, PsoError, RunResult, SearchSpace, Solver,
+    Ars, ArsConfig, Direction, Driver, EvalContext, FnProblem, Problem, Pso, PsoConfig, PsoError,
+    RunResult, SearchSpace, Solver,
 };
 
 fn pso_config(workers: usize, reevaluate_bests: bool) -> PsoConfig {
@@ -29,28 +29,17 @@ fn pso_config(workers: usize, reevaluate_bests: bool) -> PsoConfig {
     }
 }
 
-/// Collects every iteration an observer sees.
-#[derive(Default)]
-struct Seen(Vec<IterationStats>);
-
-impl Observer for Seen {
-    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
-        self.0.push(p.stats.clone());
-        Ok(())
-    }
-}
-
 #[test]
 fn the_pso_through_the_driver_is_the_solvers_run_bit_for_bit() {
     let space = SearchSpace::uniform(5, -5.12, 5.12).unwrap();
     for reevaluate in [false, true] {
-        let mut by_solver = Seen::default();
+        let mut by_solver = Watch::default();
         let solver = Solver::new(pso_config(2, reevaluate), space.clone())
             .unwrap()
             .with_observer(&mut by_solver)
             .run(&Noisy)
             .unwrap();
-        let mut by_driver = Seen::default();
+        let mut by_driver = Watch::default();
         let pso = Pso::new(pso_config(1, reevaluate), space.clone()).unwrap();
         let mut driver = Driver::new(pso, 25)
             .with_workers(3)
@@ -59,8 +48,8 @@ fn the_pso_through_the_driver_is_the_solvers_run_bit_for_bit() {
         assert_identical(&solver, &driven);
         assert_eq!(&solver.state, driver.optimizer().state());
         drop(driver);
-        assert_eq!(by_solver.0, by_driver.0);
-        assert_eq!(by_driver.0.len(), 25);
+        assert_eq!(by_solver.iterations, by_driver.iterations);
+        assert_eq!(by_driver.iterations.len(), 25);
         let expected = if reevaluate { 13 + 24 * 26 } else { 13 * 25 };
         assert_eq!(driven.evaluations, expected);
     }
@@ -306,38 +295,6 @@ fn bad_ars_settings_name_the_setting() {
     assert!(e.contains("`scale`") && e.contains("dimension 1"), "{e}");
 }
 
-/// What an observer sees of a run: starts (first iteration, restored history, the run's shape)
-/// and every iteration.
-#[derive(Default)]
-struct Watch {
-    starts: Vec<(usize, usize, usize, usize)>,
-    iterations: Vec<IterationStats>,
-    recommendation: Vec<f64>,
-    finished: usize,
-}
-
-impl Observer for Watch {
-    fn on_start(&mut self, s: &pso::RunStart<'_>) -> Result<(), BoxError> {
-        self.starts.push((
-            s.start_iteration,
-            s.history.len(),
-            s.config.particles,
-            s.config.iterations,
-        ));
-        Ok(())
-    }
-    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
-        assert_eq!(p.total_iterations, 8);
-        self.iterations.push(p.stats.clone());
-        self.recommendation = p.recommendation.to_vec();
-        Ok(())
-    }
-    fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
-        self.finished += 1;
-        Ok(())
-    }
-}
-
 #[test]
 fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
     let dir = TempDir::new("observer");
@@ -363,6 +320,7 @@ fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
     assert_eq!(seen.starts, vec![(0, 0, 10, 8), (3, 3, 10, 8)]);
     assert_eq!(seen.finished, 2);
     assert_eq!(seen.iterations, second.history);
+    assert!(seen.totals.iter().all(|&total| total == 8));
     assert_eq!(second.evaluations, 8 * 10);
     // The auxiliary figure (the noise in [0, 1)) is averaged over both members of every pair.
     assert!(second

@@ -3,19 +3,19 @@
 
 mod common;
 
+use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Mutex;
 
 use common::{
-    assert_identical, bits, history_bits, noise, Backwards, Crash, Noisy, Recording, StopAt,
-    TempDir,
+    assert_identical, bits, history_bits, noise, recording, Backwards, ContextFn, Crash, Noisy,
+    StopAt, TempDir, Watch,
 };
 
 use pso::benchmarks::{rastrigin, sphere};
 use pso::{
-    Boundary, BoxError, Checkpoint, Direction, EvalContext, FnProblem, IterationStats, Observer,
-    Problem, Progress, PsoConfig, PsoError, RunResult, RunStart, RunStatus, SearchSpace, Solver,
-    Topology,
+    Boundary, BoxError, Checkpoint, Direction, EvalContext, FnProblem, Observer, Problem, Progress,
+    PsoConfig, PsoError, RunResult, RunStatus, SearchSpace, Solver, Topology,
 };
 
 fn config(particles: usize, iterations: usize, seed: u64) -> PsoConfig {
@@ -238,12 +238,12 @@ fn resuming_with_more_iterations_extends_the_run_exactly() {
 
 #[test]
 fn bounds_keep_every_evaluated_particle_inside() {
-    // The optimum of Recording's function lies far outside the box, so the swarm presses
+    // The optimum of `recording`'s function lies far outside the box, so the swarm presses
     // against the upper bounds all run long; large coefficients make it overshoot often.
     let lower = vec![-1.0, 0.0, 10.0];
     let upper = vec![1.0, 0.5, 10.001];
     for boundary in [Boundary::Reflect, Boundary::Periodic] {
-        let problem = Recording::default();
+        let seen = Mutex::default();
         let cfg = PsoConfig {
             boundary,
             chi: 1.0,
@@ -252,8 +252,8 @@ fn bounds_keep_every_evaluated_particle_inside() {
             ..config(20, 60, 5)
         };
         let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
-        let result = solve(cfg, space, &problem);
-        let seen = problem.seen.into_inner().unwrap();
+        let result = solve(cfg, space, &recording(&seen));
+        let seen: Vec<Vec<f64>> = seen.into_inner().unwrap();
         assert_eq!(seen.len(), 20 * 60);
         for x in &seen {
             for d in 0..3 {
@@ -508,37 +508,13 @@ fn a_failed_episode_scored_by_the_problem_does_not_stop_the_run() {
     );
 }
 
-/// Collects what the observer sees.
-#[derive(Default)]
-struct Collect {
-    starts: Vec<(usize, usize)>,
-    iterations: Vec<IterationStats>,
-    finished: usize,
-}
-
-impl Observer for Collect {
-    fn on_start(&mut self, s: &RunStart<'_>) -> Result<(), BoxError> {
-        self.starts.push((s.start_iteration, s.history.len()));
-        Ok(())
-    }
-    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
-        assert_eq!(p.total_iterations, 8);
-        self.iterations.push(p.stats.clone());
-        Ok(())
-    }
-    fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
-        self.finished += 1;
-        Ok(())
-    }
-}
-
 #[test]
 fn observers_see_every_iteration_and_the_restored_history() {
     let dir = TempDir::new("observer");
     let path = dir.path("cp.json");
     let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
     let (flag, stop) = StopAt::flag(2);
-    let mut seen = Collect::default();
+    let mut seen = Watch::default();
     let first = Solver::new(config(4, 8, 0), space.clone())
         .unwrap()
         .with_checkpoint(&path)
@@ -553,8 +529,9 @@ fn observers_see_every_iteration_and_the_restored_history() {
         .with_observer(&mut seen)
         .resume(&FnProblem::new(sphere), &path)
         .unwrap();
-    assert_eq!(seen.starts, vec![(0, 0), (3, 3)]);
+    assert_eq!(seen.starts, vec![(0, 0, 4, 8), (3, 3, 4, 8)]);
     assert_eq!(seen.finished, 2);
+    assert!(seen.totals.iter().all(|&total| total == 8));
     assert_eq!(
         seen.iterations
             .iter()
@@ -592,37 +569,18 @@ fn a_failing_observer_stops_the_run_after_the_checkpoint() {
     assert_eq!(Checkpoint::load(&path).unwrap().state.next_iteration, 1);
 }
 
-/// A noisy problem that records every evaluation (position bits -> fitness values), returns one
-/// auxiliary figure (the noise itself), and whose fitness does not depend on the worker.
-struct RecordingProblem {
-    seen: Mutex<std::collections::HashMap<Vec<u64>, Vec<f64>>>,
-}
+/// Every evaluation's fitness values by the bits of its position.
+type Evaluations = Mutex<HashMap<Vec<u64>, Vec<f64>>>;
 
-impl Problem for RecordingProblem {
-    type Worker = ();
-    type Error = std::convert::Infallible;
-    fn make_worker(&self, _index: usize) -> Result<(), Self::Error> {
-        Ok(())
-    }
-    fn evaluate(&self, w: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-        self.evaluate_aux(w, x, ctx).map(|(f, _)| f)
-    }
-    fn evaluate_aux(
-        &self,
-        _w: &mut (),
-        x: &[f64],
-        ctx: EvalContext,
-    ) -> Result<(f64, Vec<f64>), Self::Error> {
+/// A noisy problem that records every evaluation into `seen`, returns one auxiliary figure
+/// (the noise itself), and whose fitness does not depend on the worker.
+fn recording_noisy(seen: &Evaluations) -> impl Problem + '_ {
+    ContextFn(move |x: &[f64], ctx: EvalContext| {
         let noise = noise(ctx);
         let f = sphere(x) + noise;
-        self.seen
-            .lock()
-            .unwrap()
-            .entry(bits(x))
-            .or_default()
-            .push(f);
-        Ok((f, vec![noise, 2.0 * noise]))
-    }
+        seen.lock().unwrap().entry(bits(x)).or_default().push(f);
+        (f, vec![noise, 2.0 * noise])
+    })
 }
 
 fn noise_resistant(particles: usize, iterations: usize, workers: usize) -> PsoConfig {
@@ -638,12 +596,10 @@ fn noise_resistant(particles: usize, iterations: usize, workers: usize) -> PsoCo
 #[test]
 fn reevaluated_bests_score_the_mean_of_all_their_evaluations() {
     let space = SearchSpace::uniform(3, -2.0, 2.0).unwrap();
-    let problem = RecordingProblem {
-        seen: Mutex::new(Default::default()),
-    };
-    let r = solve(noise_resistant(6, 12, 2), space, &problem);
+    let seen = Evaluations::default();
+    let r = solve(noise_resistant(6, 12, 2), space, &recording_noisy(&seen));
     assert_eq!(r.evaluations, 6 + 11 * 12);
-    let seen = problem.seen.lock().unwrap();
+    let seen = seen.lock().unwrap();
     let mut reevaluated = 0;
     for (p, f) in r.state.best_positions.iter().zip(&r.state.best_fitness) {
         let evals = &seen[&bits(p)];
@@ -679,9 +635,8 @@ fn reevaluated_bests_score_the_mean_of_all_their_evaluations() {
 fn noise_resistant_runs_are_the_same_on_any_workers_and_after_a_resume() {
     let dir = TempDir::new("reeval");
     let space = SearchSpace::uniform(4, -2.0, 2.0).unwrap();
-    let fresh = || RecordingProblem {
-        seen: Mutex::new(Default::default()),
-    };
+    let seen = Evaluations::default();
+    let fresh = || recording_noisy(&seen);
     let one = solve(noise_resistant(7, 10, 1), space.clone(), &fresh());
     let cut = dir.path("cut.json");
     let (flag, stop) = StopAt::flag(4);

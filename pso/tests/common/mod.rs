@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 use pso::benchmarks::rastrigin;
 use pso::{
     BoxError, Driver, EvalContext, IterationStats, Observer, Optimizer, Problem, Progress,
-    PsoError, RunResult, RunStatus, SearchSpace,
+    PsoError, RunResult, RunStart, RunStatus, SearchSpace,
 };
 use rand_chacha::rand_core::RngCore;
 
@@ -43,17 +43,46 @@ pub fn noise(ctx: EvalContext) -> f64 {
 }
 
 /// A problem from a function of the position and the evaluation context (what
-/// [`pso::FnProblem`] is for a function of the position alone).
+/// [`pso::FnProblem`] is for a function of the position alone), returning a fitness or a
+/// fitness with its auxiliary figures ([`Scored`]).
 pub struct ContextFn<F>(pub F);
 
-impl<F: Fn(&[f64], EvalContext) -> f64 + Sync> Problem for ContextFn<F> {
+/// What a [`ContextFn`]'s function returns: so that recording and aux-returning problems are
+/// closures too, rather than a `Problem` impl each.
+pub trait Scored {
+    /// The fitness and the auxiliary figures.
+    fn scored(self) -> (f64, Vec<f64>);
+}
+
+impl Scored for f64 {
+    /// No auxiliary figures, as [`Problem::evaluate_aux`]'s default gives.
+    fn scored(self) -> (f64, Vec<f64>) {
+        (self, Vec::new())
+    }
+}
+
+impl Scored for (f64, Vec<f64>) {
+    fn scored(self) -> (f64, Vec<f64>) {
+        self
+    }
+}
+
+impl<R: Scored, F: Fn(&[f64], EvalContext) -> R + Sync> Problem for ContextFn<F> {
     type Worker = ();
     type Error = std::convert::Infallible;
     fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
         Ok(())
     }
-    fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-        Ok((self.0)(x, ctx))
+    fn evaluate(&self, w: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
+        self.evaluate_aux(w, x, ctx).map(|(f, _)| f)
+    }
+    fn evaluate_aux(
+        &self,
+        _: &mut (),
+        x: &[f64],
+        ctx: EvalContext,
+    ) -> Result<(f64, Vec<f64>), Self::Error> {
+        Ok((self.0)(x, ctx).scored())
     }
 }
 
@@ -149,6 +178,40 @@ impl Observer for StopAt {
     }
 }
 
+/// What an observer sees of a run: its starts (first iteration, restored history, the run's
+/// particles and iterations), every iteration with the run's total, the latest
+/// recommendation, and how many runs finished.
+#[derive(Default)]
+pub struct Watch {
+    pub starts: Vec<(usize, usize, usize, usize)>,
+    pub iterations: Vec<IterationStats>,
+    pub totals: Vec<usize>,
+    pub recommendation: Vec<f64>,
+    pub finished: usize,
+}
+
+impl Observer for Watch {
+    fn on_start(&mut self, s: &RunStart<'_>) -> Result<(), BoxError> {
+        self.starts.push((
+            s.start_iteration,
+            s.history.len(),
+            s.config.particles,
+            s.config.iterations,
+        ));
+        Ok(())
+    }
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        self.iterations.push(p.stats.clone());
+        self.totals.push(p.total_iterations);
+        self.recommendation = p.recommendation.to_vec();
+        Ok(())
+    }
+    fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
+        self.finished += 1;
+        Ok(())
+    }
+}
+
 /// 1 vs 2 threads, an executor of its own, a stop + resume (on another thread count) and a
 /// resume from a torn newest checkpoint all give the uninterrupted run, bit for bit; the final
 /// checkpoints agree.
@@ -239,23 +302,13 @@ impl pso::Executor for Backwards {
     }
 }
 
-/// Records every evaluated position.
-#[derive(Default)]
-pub struct Recording {
-    pub seen: Mutex<Vec<Vec<f64>>>,
-}
-
-impl Problem for Recording {
-    type Worker = ();
-    type Error = std::convert::Infallible;
-    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-        Ok(())
-    }
-    fn evaluate(&self, _: &mut (), x: &[f64], _: EvalContext) -> Result<f64, Self::Error> {
-        self.seen.lock().unwrap().push(x.to_vec());
+/// A problem that records every evaluated position into `seen`.
+pub fn recording(seen: &Mutex<Vec<Vec<f64>>>) -> impl Problem + '_ {
+    ContextFn(move |x: &[f64], _: EvalContext| {
+        seen.lock().unwrap().push(x.to_vec());
         // The optimum lies far outside the box, above every upper bound.
-        Ok(-x.iter().sum::<f64>())
-    }
+        -x.iter().sum::<f64>()
+    })
 }
 
 /// The benchmarks' box of `dim` dimensions, [-5.12, 5.12] each, and a start at 3 in each.
@@ -275,11 +328,11 @@ pub fn check_bounds<O: Optimizer>(name: &str, make: impl Fn(SearchSpace, Vec<f64
     let upper = vec![1.0, 0.5, 10.001];
     let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
     let inside = |x: &[f64]| (0..3).all(|d| (lower[d]..=upper[d]).contains(&x[d]));
-    let problem = Recording::default();
+    let seen = Mutex::default();
     let mut driver = Driver::new(make(space, vec![0.0, 0.25, 10.0005]), 30);
-    driver.run(&problem).unwrap();
+    driver.run(&recording(&seen)).unwrap();
     let result = driver.optimizer().recommendation().to_vec();
-    let seen = problem.seen.into_inner().unwrap();
+    let seen: Vec<Vec<f64>> = seen.into_inner().unwrap();
     assert!(
         seen.iter().all(|x| inside(x)),
         "{name}: a position left the box"
