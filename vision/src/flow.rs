@@ -203,32 +203,13 @@ const LANES: usize = 8;
 /// a copy of the loop with the tap count known at compile time (fully unrolled).
 #[inline]
 fn convolve_row(out: &mut [f32], p: &[f32], k: &[f32]) {
+    // Tap j of a row starts j pixels into the padded row.
     match k.len() {
         7 => {
             let k7: &[f32; 7] = k.try_into().expect("7 taps");
-            convolve_row_impl(out, p, k7)
+            convolve_taps(out, p, k7.iter().copied().zip(0..))
         }
-        _ => convolve_row_impl(out, p, k),
-    }
-}
-
-#[inline(always)]
-fn convolve_row_impl(out: &mut [f32], p: &[f32], k: &[f32]) {
-    let n = out.len();
-    let mut x = 0;
-    while x + LANES <= n {
-        let mut acc = [0.0f32; LANES];
-        for (j, &kj) in k.iter().enumerate() {
-            let s = &p[x + j..x + j + LANES];
-            for l in 0..LANES {
-                acc[l] += kj * s[l];
-            }
-        }
-        out[x..x + LANES].copy_from_slice(&acc);
-        x += LANES;
-    }
-    for (xi, o) in out.iter_mut().enumerate().skip(x) {
-        *o = k.iter().enumerate().map(|(j, &kj)| kj * p[xi + j]).sum();
+        _ => convolve_taps(out, p, k.iter().copied().zip(0..)),
     }
 }
 
@@ -240,24 +221,27 @@ fn convolve_rows(out: &mut [f32], src: &[f32], starts: &[usize], k: &[f32]) {
         7 => {
             let k7: &[f32; 7] = k.try_into().expect("7 taps");
             let s7: &[usize; 7] = starts.try_into().expect("7 rows");
-            convolve_rows_impl(out, src, s7, k7)
+            convolve_taps(out, src, k7.iter().copied().zip(s7.iter().copied()))
         }
         6 => {
             let k6: &[f32; 6] = k.try_into().expect("6 taps");
             let s6: &[usize; 6] = starts.try_into().expect("6 rows");
-            convolve_rows_impl(out, src, s6, k6)
+            convolve_taps(out, src, k6.iter().copied().zip(s6.iter().copied()))
         }
-        _ => convolve_rows_impl(out, src, starts, k),
+        _ => convolve_taps(out, src, k.iter().copied().zip(starts.iter().copied())),
     }
 }
 
+/// The loop of both passes: `out[x] = sum over taps (k, start) of k * src[start + x]`, the
+/// taps summed in their order, in blocks of [`LANES`] and then one by one. A row's taps start
+/// at 0, 1, 2, ... of its padded copy, a column's at the offsets of its rows.
 #[inline(always)]
-fn convolve_rows_impl(out: &mut [f32], src: &[f32], starts: &[usize], k: &[f32]) {
+fn convolve_taps(out: &mut [f32], src: &[f32], taps: impl Iterator<Item = (f32, usize)> + Clone) {
     let n = out.len();
     let mut x = 0;
     while x + LANES <= n {
         let mut acc = [0.0f32; LANES];
-        for (&kj, &st) in k.iter().zip(starts) {
+        for (kj, st) in taps.clone() {
             let s = &src[st + x..st + x + LANES];
             for l in 0..LANES {
                 acc[l] += kj * s[l];
@@ -267,11 +251,7 @@ fn convolve_rows_impl(out: &mut [f32], src: &[f32], starts: &[usize], k: &[f32])
         x += LANES;
     }
     for (xi, o) in out.iter_mut().enumerate().skip(x) {
-        *o = k
-            .iter()
-            .zip(starts)
-            .map(|(&kj, &st)| kj * src[st + xi])
-            .sum();
+        *o = taps.clone().map(|(kj, st)| kj * src[st + xi]).sum();
     }
 }
 
