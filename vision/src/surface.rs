@@ -454,6 +454,21 @@ mod tests {
         unit(rng.gen_range(x), rng.gen_range(y), rng.gen_range(z))
     }
 
+    /// Dense sampling of the ray from `o` along `d`, at `samples - 1` points before its hit at
+    /// `t`, stays above the ground of `height`.
+    fn assert_above_ground_before_hit(
+        o: Point,
+        d: Vector,
+        t: f64,
+        samples: usize,
+        height: impl Fn(&Point) -> f64,
+    ) {
+        for j in 1..samples {
+            let q = o + d * (t * j as f64 / samples as f64);
+            assert!(q.z >= height(&q) - 1e-9, "ray passed through the ground");
+        }
+    }
+
     #[test]
     fn flat_ground_hit_is_exact() {
         let g = Plane { z: 0.0 };
@@ -498,13 +513,7 @@ mod tests {
                 (hit.point.z - p.height_at(hit.point.x)).abs() < 1e-9,
                 "{o:?} {d:?} {hit:?}"
             );
-            for j in 1..100 {
-                let q = o + d * (hit.t * j as f64 / 100.0);
-                assert!(
-                    q.z >= p.height_at(q.x) - 1e-9,
-                    "ray passed through the ground"
-                );
-            }
+            assert_above_ground_before_hit(o, d, hit.t, 100, |q| p.height_at(q.x));
         }
     }
 
@@ -533,14 +542,7 @@ mod tests {
             if g.contains(hit.point.x, hit.point.y) && !on_wall {
                 n_grid += 1;
             }
-            // Dense sampling along the ray before the hit stays above ground.
-            for k in 1..200 {
-                let p = o + d * (hit.t * k as f64 / 200.0);
-                assert!(
-                    p.z >= g.height_at(p.x, p.y) - 1e-9,
-                    "ray passed through the ground"
-                );
-            }
+            assert_above_ground_before_hit(o, d, hit.t, 200, |q| g.height_at(q.x, q.y));
         }
         assert!(n_grid > 5000, "most rays land on the grid ({n_grid})");
     }
