@@ -72,31 +72,42 @@ fn shift_errors(params: FlowParams) -> (f64, f64) {
     (worst_interior, worst_part)
 }
 
+/// [`shift_errors`] of `params` below `interior` px and `part` of the part-mean tolerance.
+fn assert_shift_errors_below(params: FlowParams, interior: f64, part: f64) {
+    let (worst_interior, worst_part) = shift_errors(params);
+    assert!(
+        worst_interior < interior,
+        "interior mean error {worst_interior} px"
+    );
+    assert!(
+        worst_part < part,
+        "part-mean error {worst_part} of tolerance (0.02 px + 5% of the shift)"
+    );
+}
+
 #[test]
 fn full_resolution_solve_recovers_shifts_to_sub_pixel_accuracy() {
     // The full-resolution configuration: level 0 needs the pre-smoothing.
-    let (interior, part) = shift_errors(FlowParams {
-        finest_level: 0,
-        presmooth_sigma: 1.0,
-        ..FlowParams::default()
-    });
-    assert!(interior < 0.03, "interior mean error {interior} px");
-    assert!(
-        part < 1.0,
-        "part-mean error {part} of tolerance (0.02 px + 5% of the shift)"
+    assert_shift_errors_below(
+        FlowParams {
+            finest_level: 0,
+            presmooth_sigma: 1.0,
+            ..FlowParams::default()
+        },
+        0.03,
+        1.0,
     );
 }
 
 #[test]
 fn half_resolution_solve_stays_sub_pixel() {
-    let (interior, part) = shift_errors(FlowParams {
-        finest_level: 1,
-        ..FlowParams::default()
-    });
-    assert!(interior < 0.06, "interior mean error {interior} px");
-    assert!(
-        part < 1.6,
-        "part-mean error {part} of tolerance (0.02 px + 5% of the shift)"
+    assert_shift_errors_below(
+        FlowParams {
+            finest_level: 1,
+            ..FlowParams::default()
+        },
+        0.06,
+        1.6,
     );
 }
 
@@ -130,6 +141,18 @@ fn measured_and_true(
     (m, t)
 }
 
+/// [`measured_and_true`] for one frame over flat ground, from the trunk standing at the
+/// origin (pose `a`) to the pose `motion` makes of the camera and `a`; with the camera.
+fn one_frame_over_flat_ground(
+    motion: impl FnOnce(&Camera, &Pose) -> Pose,
+) -> (Camera, Vec<f64>, Vec<f64>) {
+    let (cam, tex, parts) = setup();
+    let a = Pose::translation(0.0, 0.0, 0.17);
+    let b = motion(&cam, &a);
+    let (m, t) = measured_and_true(&cam, &tex, &parts, &Plane::default(), &a, &b);
+    (cam, m, t)
+}
+
 /// Every measured value within 0.03 px plus `relative` of the true one.
 fn assert_near_truth(m: &[f64], t: &[f64], relative: f64) {
     for (i, (mi, ti)) in m.iter().zip(t).enumerate() {
@@ -142,12 +165,8 @@ fn assert_near_truth(m: &[f64], t: &[f64], relative: f64) {
 
 #[test]
 fn forward_motion_over_flat_ground_expands_downward_and_outward() {
-    let (cam, tex, parts) = setup();
-    let g = Plane::default();
-    let a = Pose::translation(0.0, 0.0, 0.17);
     // One frame at 0.35 m/s and 50 Hz.
-    let b = Pose::translation(0.007, 0.0, 0.17);
-    let (m, t) = measured_and_true(&cam, &tex, &parts, &g, &a, &b);
+    let (_, m, t) = one_frame_over_flat_ground(|_, _| Pose::translation(0.007, 0.0, 0.17));
     // Parts: 0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right.
     for k in 0..4 {
         assert!(m[2 * k + 1] > 0.0, "part {k} flows down");
@@ -163,13 +182,11 @@ fn forward_motion_over_flat_ground_expands_downward_and_outward() {
 
 #[test]
 fn yaw_about_the_camera_gives_uniform_horizontal_flow() {
-    let (cam, tex, parts) = setup();
-    let g = Plane::default();
-    let a = Pose::translation(0.0, 0.0, 0.17);
-    let up = cam.orientation(&a) * Vector::z_axis();
     let angle = 0.012; // rad per frame: 0.6 rad/s at 50 Hz
-    let b = rotate_about_camera(&cam, &a, &Rotation::from_axis_angle(&up, angle));
-    let (m, t) = measured_and_true(&cam, &tex, &parts, &g, &a, &b);
+    let (cam, m, t) = one_frame_over_flat_ground(|cam, a| {
+        let up = cam.orientation(a) * Vector::z_axis();
+        rotate_about_camera(cam, a, &Rotation::from_axis_angle(&up, angle))
+    });
     let us: Vec<f64> = (0..4).map(|k| m[2 * k]).collect();
     let mean_u = us.iter().sum::<f64>() / 4.0;
     // Turning left moves the scene to the right in the image, by ~f * angle.
@@ -191,15 +208,13 @@ fn yaw_about_the_camera_gives_uniform_horizontal_flow() {
 
 #[test]
 fn trunk_yaw_gives_same_signed_horizontal_flow_everywhere() {
-    let (cam, tex, parts) = setup();
-    let g = Plane::default();
-    let a = Pose::translation(0.0, 0.0, 0.17);
-    let b = rotate_about_camera(
-        &cam,
-        &a,
-        &Rotation::from_axis_angle(&Vector::z_axis(), -0.012),
-    );
-    let (m, t) = measured_and_true(&cam, &tex, &parts, &g, &a, &b);
+    let (_, m, t) = one_frame_over_flat_ground(|cam, a| {
+        rotate_about_camera(
+            cam,
+            a,
+            &Rotation::from_axis_angle(&Vector::z_axis(), -0.012),
+        )
+    });
     for k in 0..4 {
         assert!(
             m[2 * k] < -0.3,
