@@ -75,6 +75,16 @@ unsafe fn slice_mut<'a, T>(
     }
 }
 
+/// The out-argument `what` (one value the function writes), or why it cannot be written.
+unsafe fn out<'a, T>(p: *mut T, what: &'static str) -> Result<&'a mut T, FmiError> {
+    if p.is_null() {
+        Err(FmiError::NullPointer(what))
+    } else {
+        // SAFETY: non-NULL and, by the FMI contract, one writable `T`.
+        Ok(unsafe { &mut *p })
+    }
+}
+
 fn panic_text(panic: &(dyn std::any::Any + Send)) -> String {
     panic
         .downcast_ref::<String>()
@@ -338,9 +348,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
     // SAFETY: FMI contract (module docs).
     unsafe {
         with_instance::<M>(c, "fmi2GetFMUstate", |i| {
-            if state.is_null() {
-                return Err(FmiError::NullPointer("FMUstate"));
-            }
+            let state = out(state, "FMUstate")?;
             let snapshot = i.snapshot()?;
             let existing = *state as *mut StateBox;
             if !existing.is_null() && (*existing).magic == STATE_MAGIC {
@@ -396,9 +404,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     unsafe {
         with_instance::<M>(c, FUNC, |i| {
             let s = state_ref(state)?;
-            if size.is_null() {
-                return Err(FmiError::NullPointer("size"));
-            }
+            let size = out(size, "size")?;
             *size = i.serialize(FUNC, &s.snapshot)?.len();
             Ok(Fmi2Status::Ok)
         })
@@ -441,9 +447,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     // SAFETY: FMI contract (module docs).
     unsafe {
         with_instance::<M>(c, "fmi2DeSerializeFMUstate", |i| {
-            if state.is_null() {
-                return Err(FmiError::NullPointer("FMUstate"));
-            }
+            let state = out(state, "FMUstate")?;
             let blob = slice(bytes as *const u8, size, "serializedState")?;
             let snapshot = i.deserialize(blob)?;
             *state = Box::into_raw(Box::new(StateBox {
@@ -494,9 +498,7 @@ unsafe fn status<M: Model, T>(
             if kind != wanted {
                 return Err(FmiError::Unsupported { func, why });
             }
-            if value.is_null() {
-                return Err(FmiError::NullPointer("value"));
-            }
+            let value = out(value, "value")?;
             *value = read(i);
             Ok(Fmi2Status::Ok)
         })
