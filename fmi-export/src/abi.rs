@@ -568,8 +568,9 @@ pub fn put_boolean(v: Value) -> Fmi2Boolean {
 }
 
 /// Exports every FMI 2.0 common and Co-Simulation function, unmangled, for model `$model`
-/// (one invocation per shared library). Each export is one line: the generic function of
-/// [`crate::abi`] that checks its pointers and catches panics.
+/// (one invocation per shared library). Each export is one entry: the generic function of
+/// [`crate::abi`] that checks its pointers and catches panics, or the reason it is
+/// unsupported.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
@@ -591,354 +592,210 @@ macro_rules! export_fmi2 {
             pub extern "C" fn fmi2GetVersion() -> *const c_char {
                 abi::get_version()
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: Fmi2String,
-                kind: c_int,
-                guid: Fmi2String,
-                resources: Fmi2String,
-                functions: *const Fmi2CallbackFunctions,
-                _visible: Fmi2Boolean,
-                logging_on: Fmi2Boolean,
-            ) -> Fmi2Component {
-                // SAFETY: the master's arguments, checked inside.
-                unsafe { abi::instantiate::<M>(name, kind, guid, resources, functions, logging_on) }
-            }
-            #[no_mangle]
-            // SAFETY (all below): the FMI 2.0 contract of `abi` (pointers from the master or from us).
-            pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-                unsafe { abi::free_instance::<M>(c) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: Fmi2Component,
-                on: Fmi2Boolean,
-                n: usize,
-                categories: *const Fmi2String,
-            ) -> Fmi2Status {
-                unsafe { abi::set_debug_logging::<M>(c, on, n, categories) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: Fmi2Component,
-                _tolerance_defined: Fmi2Boolean,
-                _tolerance: Fmi2Real,
-                start: Fmi2Real,
-                stop_defined: Fmi2Boolean,
-                stop: Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe { abi::setup_experiment::<M>(c, start, stop_defined, stop) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-                unsafe {
-                    abi::transition::<M>(
-                        c,
-                        "fmi2EnterInitializationMode",
-                        Instance::enter_initialization_mode,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-                unsafe {
-                    abi::transition::<M>(
-                        c,
-                        "fmi2ExitInitializationMode",
-                        Instance::exit_initialization_mode,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-                unsafe { abi::transition::<M>(c, "fmi2Terminate", Instance::terminate) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
-                unsafe { abi::transition::<M>(c, "fmi2Reset", Instance::reset) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                value: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::get::<M, _>(c, "fmi2GetReal", Kind::Real, vr, n, value, abi::put_real)
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                value: *mut Fmi2Integer,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::get::<M, _>(
-                        c,
-                        "fmi2GetInteger",
-                        Kind::Integer,
-                        vr,
-                        n,
-                        value,
-                        abi::put_integer,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                value: *mut Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::get::<M, _>(
-                        c,
-                        "fmi2GetBoolean",
-                        Kind::Boolean,
-                        vr,
-                        n,
-                        value,
-                        abi::put_boolean,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                _value: *mut Fmi2String,
-            ) -> Fmi2Status {
-                unsafe { abi::strings::<M>(c, "fmi2GetString", vr, n, false) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                value: *const Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe { abi::set::<M, _>(c, "fmi2SetReal", Kind::Real, vr, n, value, Value::Real) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                value: *const Fmi2Integer,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::set::<M, _>(
-                        c,
-                        "fmi2SetInteger",
-                        Kind::Integer,
-                        vr,
-                        n,
-                        value,
-                        Value::Integer,
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                value: *const Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::set::<M, _>(c, "fmi2SetBoolean", Kind::Boolean, vr, n, value, |b| {
-                        Value::Boolean(b != FMI2_FALSE)
-                    })
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: Fmi2Component,
-                vr: *const Fmi2ValueReference,
-                n: usize,
-                _value: *const Fmi2String,
-            ) -> Fmi2Status {
-                unsafe { abi::strings::<M>(c, "fmi2SetString", vr, n, true) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: Fmi2Component,
-                state: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { abi::get_fmu_state::<M>(c, state) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: Fmi2Component,
-                state: Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { abi::set_fmu_state::<M>(c, state) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: Fmi2Component,
-                state: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { abi::free_fmu_state::<M>(c, state) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: Fmi2Component,
-                state: Fmi2FmuState,
-                size: *mut usize,
-            ) -> Fmi2Status {
-                unsafe { abi::serialized_fmu_state_size::<M>(c, state, size) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: Fmi2Component,
-                state: Fmi2FmuState,
-                bytes: *mut Fmi2Byte,
-                size: usize,
-            ) -> Fmi2Status {
-                unsafe { abi::serialize_fmu_state::<M>(c, state, bytes, size) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: Fmi2Component,
-                bytes: *const Fmi2Byte,
-                size: usize,
-                state: *mut Fmi2FmuState,
-            ) -> Fmi2Status {
-                unsafe { abi::deserialize_fmu_state::<M>(c, bytes, size, state) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: Fmi2Component,
-                _u: *const Fmi2ValueReference,
-                _nu: usize,
-                _k: *const Fmi2ValueReference,
-                _nk: usize,
-                _dk: *const Fmi2Real,
-                _du: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi2GetDirectionalDerivative",
-                        "providesDirectionalDerivative=\"false\"",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: Fmi2Component,
-                _vr: *const Fmi2ValueReference,
-                _n: usize,
-                _order: *const Fmi2Integer,
-                _value: *const Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi2SetRealInputDerivatives",
-                        "canInterpolateInputs=\"false\"",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: Fmi2Component,
-                _vr: *const Fmi2ValueReference,
-                _n: usize,
-                _order: *const Fmi2Integer,
-                _value: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi2GetRealOutputDerivatives",
-                        "maxOutputDerivativeOrder=\"0\"",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: Fmi2Component,
-                t: Fmi2Real,
-                h: Fmi2Real,
-                _no_prior_state: Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe { abi::do_step::<M>(c, t, h) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi2CancelStep",
-                        "fmi2DoStep never returns fmi2Pending",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: Fmi2Component,
-                _kind: c_int,
-                _value: *mut Fmi2Status,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi2GetStatus",
-                        "fmi2DoStep never returns fmi2Pending",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: Fmi2Component,
-                kind: c_int,
-                value: *mut Fmi2Real,
-            ) -> Fmi2Status {
-                unsafe { abi::get_real_status::<M>(c, kind, value) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: Fmi2Component,
-                _kind: c_int,
-                _value: *mut Fmi2Integer,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi2GetIntegerStatus",
-                        "FMI 2.0 defines no integer status",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: Fmi2Component,
-                kind: c_int,
-                value: *mut Fmi2Boolean,
-            ) -> Fmi2Status {
-                unsafe { abi::get_boolean_status::<M>(c, kind, value) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: Fmi2Component,
-                _kind: c_int,
-                _value: *mut Fmi2String,
-            ) -> Fmi2Status {
-                unsafe {
-                    abi::unsupported::<M>(
-                        c,
-                        "fmi2GetStringStatus",
-                        "fmi2DoStep never returns fmi2Pending",
-                    )
-                }
-            }
+
+            $crate::__export_fmi2! { functions {
+                fn fmi2Instantiate(
+                    name: Fmi2String,
+                    kind: c_int,
+                    guid: Fmi2String,
+                    resources: Fmi2String,
+                    functions: *const Fmi2CallbackFunctions,
+                    _visible: Fmi2Boolean,
+                    logging_on: Fmi2Boolean,
+                ) -> Fmi2Component
+                    => abi::instantiate::<M>(name, kind, guid, resources, functions, logging_on);
+                fn fmi2FreeInstance(c: Fmi2Component) => abi::free_instance::<M>(c);
+                fn fmi2SetDebugLogging(
+                    c: Fmi2Component,
+                    on: Fmi2Boolean,
+                    n: usize,
+                    categories: *const Fmi2String,
+                ) -> Fmi2Status => abi::set_debug_logging::<M>(c, on, n, categories);
+                fn fmi2SetupExperiment(
+                    c: Fmi2Component,
+                    _tolerance_defined: Fmi2Boolean,
+                    _tolerance: Fmi2Real,
+                    start: Fmi2Real,
+                    stop_defined: Fmi2Boolean,
+                    stop: Fmi2Real,
+                ) -> Fmi2Status => abi::setup_experiment::<M>(c, start, stop_defined, stop);
+                fn fmi2GetString(
+                    c: Fmi2Component,
+                    vr: *const Fmi2ValueReference,
+                    n: usize,
+                    _value: *mut Fmi2String,
+                ) -> Fmi2Status => abi::strings::<M>(c, "fmi2GetString", vr, n, false);
+                fn fmi2SetString(
+                    c: Fmi2Component,
+                    vr: *const Fmi2ValueReference,
+                    n: usize,
+                    _value: *const Fmi2String,
+                ) -> Fmi2Status => abi::strings::<M>(c, "fmi2SetString", vr, n, true);
+                fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status
+                    => abi::get_fmu_state::<M>(c, state);
+                fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status
+                    => abi::set_fmu_state::<M>(c, state);
+                fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status
+                    => abi::free_fmu_state::<M>(c, state);
+                fn fmi2SerializedFMUstateSize(
+                    c: Fmi2Component,
+                    state: Fmi2FmuState,
+                    size: *mut usize,
+                ) -> Fmi2Status => abi::serialized_fmu_state_size::<M>(c, state, size);
+                fn fmi2SerializeFMUstate(
+                    c: Fmi2Component,
+                    state: Fmi2FmuState,
+                    bytes: *mut Fmi2Byte,
+                    size: usize,
+                ) -> Fmi2Status => abi::serialize_fmu_state::<M>(c, state, bytes, size);
+                fn fmi2DeSerializeFMUstate(
+                    c: Fmi2Component,
+                    bytes: *const Fmi2Byte,
+                    size: usize,
+                    state: *mut Fmi2FmuState,
+                ) -> Fmi2Status => abi::deserialize_fmu_state::<M>(c, bytes, size, state);
+                fn fmi2DoStep(
+                    c: Fmi2Component,
+                    t: Fmi2Real,
+                    h: Fmi2Real,
+                    _no_prior_state: Fmi2Boolean,
+                ) -> Fmi2Status => abi::do_step::<M>(c, t, h);
+                fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real)
+                    -> Fmi2Status => abi::get_real_status::<M>(c, kind, value);
+                fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean)
+                    -> Fmi2Status => abi::get_boolean_status::<M>(c, kind, value);
+            } }
+
+            // The mode changes: the instance method each one runs.
+            $crate::__export_fmi2! { transitions M {
+                fmi2EnterInitializationMode => Instance::enter_initialization_mode;
+                fmi2ExitInitializationMode => Instance::exit_initialization_mode;
+                fmi2Terminate => Instance::terminate;
+                fmi2Reset => Instance::reset;
+            } }
+
+            // The getter and setter of each variable kind: its C type, and its conversions
+            // from and to a `Value`.
+            $crate::__export_fmi2! { values M {
+                fmi2GetReal, fmi2SetReal: Fmi2Real, Kind::Real, abi::put_real, Value::Real;
+                fmi2GetInteger, fmi2SetInteger:
+                    Fmi2Integer, Kind::Integer, abi::put_integer, Value::Integer;
+                fmi2GetBoolean, fmi2SetBoolean: Fmi2Boolean, Kind::Boolean, abi::put_boolean, |b| {
+                    Value::Boolean(b != FMI2_FALSE)
+                };
+            } }
+
+            // The functions no model here provides, with the reason they log.
+            $crate::__export_fmi2! { unsupported M {
+                fn fmi2GetDirectionalDerivative(
+                    c: Fmi2Component,
+                    _u: *const Fmi2ValueReference,
+                    _nu: usize,
+                    _k: *const Fmi2ValueReference,
+                    _nk: usize,
+                    _dk: *const Fmi2Real,
+                    _du: *mut Fmi2Real,
+                ) => "providesDirectionalDerivative=\"false\"";
+                fn fmi2SetRealInputDerivatives(
+                    c: Fmi2Component,
+                    _vr: *const Fmi2ValueReference,
+                    _n: usize,
+                    _order: *const Fmi2Integer,
+                    _value: *const Fmi2Real,
+                ) => "canInterpolateInputs=\"false\"";
+                fn fmi2GetRealOutputDerivatives(
+                    c: Fmi2Component,
+                    _vr: *const Fmi2ValueReference,
+                    _n: usize,
+                    _order: *const Fmi2Integer,
+                    _value: *mut Fmi2Real,
+                ) => "maxOutputDerivativeOrder=\"0\"";
+                fn fmi2CancelStep(c: Fmi2Component) => "fmi2DoStep never returns fmi2Pending";
+                fn fmi2GetStatus(c: Fmi2Component, _kind: c_int, _value: *mut Fmi2Status)
+                    => "fmi2DoStep never returns fmi2Pending";
+                fn fmi2GetIntegerStatus(c: Fmi2Component, _kind: c_int, _value: *mut Fmi2Integer)
+                    => "FMI 2.0 defines no integer status";
+                fn fmi2GetStringStatus(c: Fmi2Component, _kind: c_int, _value: *mut Fmi2String)
+                    => "fmi2DoStep never returns fmi2Pending";
+            } }
         }
+    };
+}
+
+/// The exports of [`export_fmi2!`], written once for every FMI function rather than once per
+/// function: the attribute, the C ABI and the safety argument. Each table's entries:
+/// - `functions { fn NAME(ARGS) -> RET => CALL; }`: the body is `CALL`, into [`crate::abi`];
+/// - `transitions MODEL { NAME => METHOD; }`: [`crate::abi::transition`] to the instance
+///   method `METHOD`;
+/// - `values MODEL { GET, SET: C_TYPE, KIND, PUT, TAKE; }`: the [`crate::abi::get`] and
+///   [`crate::abi::set`] of the variables of one kind, converting with `PUT` and `TAKE`;
+/// - `unsupported MODEL { fn NAME(c: Fmi2Component, ARGS) => REASON; }`:
+///   [`crate::abi::unsupported`].
+///
+/// The functions' names are the names they log under.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_fmi2 {
+    (functions {
+        $(fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? => $call:expr;)*
+    }) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+                // SAFETY: the FMI 2.0 contract of `abi` (pointers from the master or from us),
+                // which is this export's contract too.
+                unsafe { $call }
+            }
+        )*
+    };
+    (transitions $model:ty { $($name:ident => $method:expr;)* }) => {
+        $crate::__export_fmi2! { functions {
+            $(
+                fn $name(c: $crate::fmi2::Fmi2Component) -> $crate::fmi2::Fmi2Status
+                    => $crate::abi::transition::<$model>(c, stringify!($name), $method);
+            )*
+        } }
+    };
+    (values $model:ty {
+        $($get:ident, $set:ident: $c_type:ty, $kind:expr, $put:expr, $take:expr;)*
+    }) => {
+        $crate::__export_fmi2! { functions {
+            $(
+                fn $get(
+                    c: $crate::fmi2::Fmi2Component,
+                    vr: *const $crate::fmi2::Fmi2ValueReference,
+                    n: usize,
+                    value: *mut $c_type,
+                ) -> $crate::fmi2::Fmi2Status
+                    => $crate::abi::get::<$model, _>(
+                        c, stringify!($get), $kind, vr, n, value, $put,
+                    );
+                fn $set(
+                    c: $crate::fmi2::Fmi2Component,
+                    vr: *const $crate::fmi2::Fmi2ValueReference,
+                    n: usize,
+                    value: *const $c_type,
+                ) -> $crate::fmi2::Fmi2Status
+                    => $crate::abi::set::<$model, _>(
+                        c, stringify!($set), $kind, vr, n, value, $take,
+                    );
+            )*
+        } }
+    };
+    (unsupported $model:ty {
+        $(
+            fn $name:ident($c:ident: Fmi2Component $(, $arg:ident: $ty:ty)* $(,)?)
+                => $reason:literal;
+        )*
+    }) => {
+        $crate::__export_fmi2! { functions {
+            $(
+                fn $name(
+                    $c: $crate::fmi2::Fmi2Component
+                    $(, $arg: $ty)*
+                ) -> $crate::fmi2::Fmi2Status
+                    => $crate::abi::unsupported::<$model>($c, stringify!($name), $reason);
+            )*
+        } }
     };
 }
