@@ -454,6 +454,22 @@ mod tests {
         unit(rng.gen_range(x), rng.gen_range(y), rng.gen_range(z))
     }
 
+    /// `n` rays from seed `seed`: each an origin drawn from the box `origins` (as
+    /// [`random_point`] draws), then a direction drawn from the box `directions` (as
+    /// [`random_unit`] draws).
+    fn random_rays(
+        seed: u64,
+        n: usize,
+        origins: [Range<f64>; 3],
+        directions: [Range<f64>; 3],
+    ) -> impl Iterator<Item = (Point, Vector)> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        (0..n).map(move |_| {
+            let o = random_point(&mut rng, origins.clone());
+            (o, random_unit(&mut rng, directions.clone()))
+        })
+    }
+
     /// Dense sampling of the ray from `o` along `d`, at `samples - 1` points before its hit at
     /// `t`, stays above the ground of `height`.
     fn assert_above_ground_before_hit(
@@ -525,11 +541,9 @@ mod tests {
     #[test]
     fn grid_ray_hits_lie_on_height_at() {
         let g = grid();
-        let mut rng = ChaCha8Rng::seed_from_u64(1);
         let mut n_grid = 0;
-        for _ in 0..20_000 {
-            let o = random_point(&mut rng, [-1.0..7.5, -1.5..1.5, 0.07..0.4]);
-            let d = random_unit(&mut rng, [-1.0..1.0, -1.0..1.0, -1.0..-0.05]);
+        let origins = [-1.0..7.5, -1.5..1.5, 0.07..0.4];
+        for (o, d) in random_rays(1, 20_000, origins, [-1.0..1.0, -1.0..1.0, -1.0..-0.05]) {
             let hit = g.raycast(o, d, 50.0).expect("a downward ray hits");
             let ground = g.height_at(hit.point.x, hit.point.y);
             let on_wall = hit.normal.z == 0.0;
@@ -568,12 +582,10 @@ mod tests {
     #[test]
     fn grid_raycast_matches_brute_force_over_all_triangles() {
         let g = grid();
-        let mut rng = ChaCha8Rng::seed_from_u64(2);
         let mut compared = 0;
-        for _ in 0..300 {
-            // Rays from a camera-like height that land well inside the grid.
-            let o = random_point(&mut rng, [0.0..5.5, -0.7..0.7, 0.07..0.3]);
-            let d = random_unit(&mut rng, [0.2..1.0, -0.3..0.3, -1.0..-0.1]);
+        // Rays from a camera-like height that land well inside the grid.
+        let origins = [0.0..5.5, -0.7..0.7, 0.07..0.3];
+        for (o, d) in random_rays(2, 300, origins, [0.2..1.0, -0.3..0.3, -1.0..-0.1]) {
             let mut best = f64::INFINITY;
             for iy in 0..g.ny() - 1 {
                 for ix in 0..g.nx() - 1 {
