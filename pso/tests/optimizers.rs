@@ -9,8 +9,8 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 
 use common::{
-    assert_identical, benchmark_box, bits, check_bounds, check_determinism, noise, ContextFn,
-    Crash, Noisy, StopAt, TempDir, Watch,
+    assert_identical, bits, check_bounds, check_determinism, noise, on_benchmark_box, refusal,
+    ContextFn, Crash, Noisy, StopAt, TempDir, Watch,
 };
 use pso::benchmarks::sphere;
 use pso::{
@@ -81,8 +81,7 @@ fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
         seed,
         ..ArsConfig::default()
     };
-    let (space, start) = benchmark_box(dim);
-    Ars::new(config, space, start, None).unwrap()
+    on_benchmark_box(config, dim)
 }
 
 #[test]
@@ -218,9 +217,7 @@ fn ars_keeps_every_evaluated_position_and_theta_in_the_bounds() {
         ..ArsConfig::default()
     };
     // ARS's recommendation is theta.
-    check_bounds("ars", |space, start| {
-        Ars::new(big_steps.clone(), space, start, None).unwrap()
-    });
+    check_bounds::<Ars>("ars", big_steps);
 }
 
 #[test]
@@ -278,15 +275,7 @@ fn checkpoints_of_another_optimizer_or_setting_are_refused_by_name() {
 
 #[test]
 fn bad_ars_settings_name_the_setting() {
-    // Why ARS refuses the default settings changed by `change`, this start and scale.
-    let refusal = |change: fn(&mut ArsConfig), start: Vec<f64>, scale| {
-        let mut config = ArsConfig::default();
-        change(&mut config);
-        let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-        Ars::new(config, space, start, scale)
-            .unwrap_err()
-            .to_string()
-    };
+    let refusal = refusal::<Ars>;
     let e = refusal(|c| c.top = 20, vec![0.0; 2], None);
     assert!(e.contains("`top`") && e.contains("1..=16"), "{e}");
     let e = refusal(|_| (), vec![0.0, 2.0], None);

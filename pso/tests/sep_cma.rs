@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{benchmark_box, check_bounds, check_determinism, noise, ContextFn};
+use common::{check_bounds, check_determinism, noise, on_benchmark_box, refusal, ContextFn};
 use pso::benchmarks::{rosenbrock, sphere};
 use pso::{Driver, FnProblem, SearchSpace, SepCma, SepCmaConfig};
 
@@ -14,8 +14,7 @@ fn sep_cma(dim: usize, seed: u64, noise_handling: bool) -> SepCma {
         noise_handling,
         ..SepCmaConfig::default()
     };
-    let (space, start) = benchmark_box(dim);
-    SepCma::new(config, space, start, None).unwrap()
+    on_benchmark_box(config, dim)
 }
 
 #[test]
@@ -78,22 +77,13 @@ fn sep_cma_es_keeps_every_candidate_and_the_mean_in_the_bounds() {
         ..SepCmaConfig::default()
     };
     // sep-CMA-ES's recommendation is its mean.
-    check_bounds("sep-cma-es", |space, start| {
-        SepCma::new(wide.clone(), space, start, None).unwrap()
-    });
+    check_bounds::<SepCma>("sep-cma-es", wide);
 }
 
 #[test]
 fn bad_sep_cma_es_settings_name_the_setting() {
-    // Why sep-CMA-ES refuses the default settings changed by `change`, with this scale.
-    let refusal = |change: fn(&mut SepCmaConfig), scale| {
-        let mut config = SepCmaConfig::default();
-        change(&mut config);
-        let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-        SepCma::new(config, space, vec![0.0; 2], scale)
-            .unwrap_err()
-            .to_string()
-    };
+    // With a valid start: sep-CMA-ES's refusals of the settings and the scale.
+    let refusal = |change, scale| refusal::<SepCma>(change, vec![0.0; 2], scale);
     let e = refusal(|_| (), Some(vec![1.0]));
     assert!(e.contains("`scale`"), "{e}");
     let e = refusal(|c| c.sigma = -1.0, None);

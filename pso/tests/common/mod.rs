@@ -9,8 +9,8 @@ use std::sync::{Arc, Mutex};
 
 use pso::benchmarks::rastrigin;
 use pso::{
-    BoxError, Driver, EvalContext, IterationStats, Observer, Optimizer, Problem, Progress,
-    PsoError, RunResult, RunStart, RunStatus, SearchSpace,
+    Ars, ArsConfig, BoxError, Driver, EvalContext, IterationStats, Observer, Optimizer, Problem,
+    Progress, PsoError, RunResult, RunStart, RunStatus, SearchSpace, SepCma, SepCmaConfig,
 };
 use rand_chacha::rand_core::RngCore;
 
@@ -311,25 +311,75 @@ pub fn recording(seen: &Mutex<Vec<Vec<f64>>>) -> impl Problem + '_ {
     })
 }
 
-/// The benchmarks' box of `dim` dimensions, [-5.12, 5.12] each, and a start at 3 in each.
-pub fn benchmark_box(dim: usize) -> (SearchSpace, Vec<f64>) {
-    (
-        SearchSpace::uniform(dim, -5.12, 5.12).unwrap(),
-        vec![3.0; dim],
-    )
+/// The optimizers built from their settings, a space, a start and an optional scale (ARS and
+/// sep-CMA-ES), so that one piece of test code builds either.
+pub trait FromSettings: Optimizer + Sized {
+    /// The settings.
+    type Config: Default;
+    /// The optimizer's `new`.
+    fn build(
+        config: Self::Config,
+        space: SearchSpace,
+        start: Vec<f64>,
+        scale: Option<Vec<f64>>,
+    ) -> Result<Self, PsoError>;
 }
 
-/// Runs the optimizer `make` builds on a space from a start for 30 iterations, on a box whose
-/// optimum lies outside it (above every upper bound), and checks that every evaluated position
-/// and the recommendation stay inside, that the search did press against the bounds, and that
-/// it climbed.
-pub fn check_bounds<O: Optimizer>(name: &str, make: impl Fn(SearchSpace, Vec<f64>) -> O) {
+/// Implements [`FromSettings`] for optimizers whose `new` takes exactly those arguments.
+macro_rules! from_settings {
+    ($($optimizer:ident: $config:ty),*) => {
+        $(
+            impl FromSettings for $optimizer {
+                type Config = $config;
+                fn build(
+                    config: $config,
+                    space: SearchSpace,
+                    start: Vec<f64>,
+                    scale: Option<Vec<f64>>,
+                ) -> Result<Self, PsoError> {
+                    $optimizer::new(config, space, start, scale)
+                }
+            }
+        )*
+    };
+}
+
+from_settings!(Ars: ArsConfig, SepCma: SepCmaConfig);
+
+/// The optimizer of `config` on the benchmarks' box of `dim` dimensions, [-5.12, 5.12] each,
+/// from a start at 3 in each.
+pub fn on_benchmark_box<O: FromSettings>(config: O::Config, dim: usize) -> O {
+    let space = SearchSpace::uniform(dim, -5.12, 5.12).unwrap();
+    O::build(config, space, vec![3.0; dim], None).unwrap()
+}
+
+/// Why the optimizer refuses its default settings changed by `change`, with this start and
+/// scale on a box of 2 dimensions.
+pub fn refusal<O: FromSettings>(
+    change: fn(&mut O::Config),
+    start: Vec<f64>,
+    scale: Option<Vec<f64>>,
+) -> String {
+    let mut config = O::Config::default();
+    change(&mut config);
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    O::build(config, space, start, scale)
+        .err()
+        .expect("the settings are refused")
+        .to_string()
+}
+
+/// Runs the optimizer of `config` for 30 iterations on a box whose optimum lies outside it
+/// (above every upper bound), and checks that every evaluated position and the recommendation
+/// stay inside, that the search did press against the bounds, and that it climbed.
+pub fn check_bounds<O: FromSettings>(name: &str, config: O::Config) {
     let lower = vec![-1.0, 0.0, 10.0];
     let upper = vec![1.0, 0.5, 10.001];
     let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
     let inside = |x: &[f64]| (0..3).all(|d| (lower[d]..=upper[d]).contains(&x[d]));
     let seen = Mutex::default();
-    let mut driver = Driver::new(make(space, vec![0.0, 0.25, 10.0005]), 30);
+    let start = vec![0.0, 0.25, 10.0005];
+    let mut driver = Driver::new(O::build(config, space, start, None).unwrap(), 30);
     driver.run(&recording(&seen)).unwrap();
     let result = driver.optimizer().recommendation().to_vec();
     let seen: Vec<Vec<f64>> = seen.into_inner().unwrap();
