@@ -176,6 +176,18 @@ fn running_args(dir: &TempDir, run: &str, args: Vec<String>) -> Child {
     job
 }
 
+/// Kills rank 1 of the running `job` and waits for mpirun, which must fail: its stderr.
+fn kill_rank_one(job: Child) -> String {
+    let (victim, _) = *ranks_of(&job)
+        .iter()
+        .find(|(_, rank)| *rank == 1)
+        .expect("rank 1 is running");
+    signal(victim, "KILL");
+    let (code, _, err) = text(&job.wait_with_output().unwrap());
+    assert_ne!(code, 0, "the run survived its rank 1: {err}");
+    err
+}
+
 /// `--resume RUN` with `workers` threads (the controller is not part of the run directory).
 fn resume_args(run: &str, workers: usize) -> Vec<String> {
     let args = ["--pso", "--resume", run, "--controller", "native"];
@@ -254,14 +266,7 @@ fn stopped_runs_resume_on_other_ranks_with_nothing_lost() {
 fn a_rank_that_dies_is_named_and_the_resumed_run_loses_nothing() {
     let dir = setup("death");
     let whole = reference(&dir, "whole", 4);
-    let job = running(&dir, "dead");
-    let (victim, _) = *ranks_of(&job)
-        .iter()
-        .find(|(_, rank)| *rank == 1)
-        .expect("rank 1 is running");
-    signal(victim, "KILL");
-    let (code, _, err) = text(&job.wait_with_output().unwrap());
-    assert_ne!(code, 0);
+    let err = kill_rank_one(running(&dir, "dead"));
     assert_mentions(&err, &["rank 1", "signal 9"]);
     // The last checkpoint is whole: the run continues from it, on one rank.
     let (code, _, err) = mpirun(1, &resume_args("dead", 2), &dir.join(""));
@@ -293,14 +298,11 @@ fn ars_and_sep_cma_es_on_ranks_equal_threads_and_a_killed_rank_loses_nothing() {
         assert_same_run(&whole, &dir.join(&ranks));
 
         let dead = format!("{optimizer}-dead");
-        let job = running_args(&dir, &dead, optimizer_args(&dead, 4, optimizer));
-        let (victim, _) = *ranks_of(&job)
-            .iter()
-            .find(|(_, rank)| *rank == 1)
-            .expect("rank 1 is running");
-        signal(victim, "KILL");
-        let (code, _, err) = text(&job.wait_with_output().unwrap());
-        assert_ne!(code, 0, "{optimizer}: {err}");
+        kill_rank_one(running_args(
+            &dir,
+            &dead,
+            optimizer_args(&dead, 4, optimizer),
+        ));
         let (code, _, err) = orchestrate_args(resume_args(&dead, 2), dir.path());
         assert_eq!(code, 0, "{optimizer}: {err}");
         assert_same_run(&whole, &dir.join(&dead));
