@@ -57,39 +57,11 @@ impl Default for PlantParams {
     fn default() -> Self {
         let pc = PlantConfig::default();
         let cam = CameraSpec::default();
-        let TerrainSpec::Slope {
-            angle,
-            run_up,
-            length,
-            finish,
-        } = TerrainSpec::slope_training(0.4)
-        else {
-            unreachable!("slope_training is a slope")
-        };
-        let TerrainSpec::Heightmap {
-            h_max,
-            seed,
-            length: hm_length,
-            width,
-            x_start,
-            flat_until,
-            finish: hm_finish,
-        } = TerrainSpec::heightmap(0.05, 0)
-        else {
-            unreachable!("heightmap is a height map")
-        };
-        PlantParams {
+        let mut p = PlantParams {
             terrain_kind: 0,
-            slope: [angle, run_up, length, finish],
-            heightmap: [
-                h_max,
-                hm_length,
-                width,
-                x_start,
-                flat_until,
-                hm_finish.unwrap_or(0.0),
-            ],
-            heightmap_seed: split_seed(seed),
+            slope: [0.0; 4],
+            heightmap: [0.0; 6],
+            heightmap_seed: [0; 2],
             start: [pc.start_x, pc.start_y, pc.start_yaw, pc.start_height],
             dt: pc.dt,
             iterations: pc.iterations as i32,
@@ -99,7 +71,13 @@ impl Default for PlantParams {
             camera_rate_hz: cam.rate_hz,
             camera_parts: cam.parts as i32,
             flow_noise: cam.flow_noise_std,
-        }
+        };
+        // The slope's and the height map's parameters as choosing them would set them, then
+        // flat ground chosen.
+        p.set_terrain(&TerrainSpec::slope_training(0.4));
+        p.set_terrain(&TerrainSpec::heightmap(0.05, 0));
+        p.terrain_kind = 0;
+        p
     }
 }
 
