@@ -9,13 +9,13 @@ use std::collections::HashMap;
 use std::sync::Mutex;
 
 use common::{
-    assert_identical, benchmark_box, bits, check_bounds, check_determinism, noise, ContextFn,
-    Crash, Noisy, StopAt, TempDir,
+    assert_identical, bits, check_bounds, check_determinism, noise, on_benchmark_box, refusal,
+    ContextFn, Crash, Noisy, StopAt, TempDir, Watch,
 };
 use pso::benchmarks::sphere;
 use pso::{
-    Ars, ArsConfig, BoxError, Direction, Driver, EvalContext, FnProblem, IterationStats, Observer,
-    Problem, Progress, Pso, PsoConfig, PsoError, RunResult, SearchSpace, Solver,
+    Ars, ArsConfig, Direction, Driver, EvalContext, FnProblem, Problem, Pso, PsoConfig, PsoError,
+    RunResult, SearchSpace, Solver,
 };
 
 fn pso_config(workers: usize, reevaluate_bests: bool) -> PsoConfig {
@@ -29,28 +29,17 @@ fn pso_config(workers: usize, reevaluate_bests: bool) -> PsoConfig {
     }
 }
 
-/// Collects every iteration an observer sees.
-#[derive(Default)]
-struct Seen(Vec<IterationStats>);
-
-impl Observer for Seen {
-    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
-        self.0.push(p.stats.clone());
-        Ok(())
-    }
-}
-
 #[test]
 fn the_pso_through_the_driver_is_the_solvers_run_bit_for_bit() {
     let space = SearchSpace::uniform(5, -5.12, 5.12).unwrap();
     for reevaluate in [false, true] {
-        let mut by_solver = Seen::default();
+        let mut by_solver = Watch::default();
         let solver = Solver::new(pso_config(2, reevaluate), space.clone())
             .unwrap()
             .with_observer(&mut by_solver)
             .run(&Noisy)
             .unwrap();
-        let mut by_driver = Seen::default();
+        let mut by_driver = Watch::default();
         let pso = Pso::new(pso_config(1, reevaluate), space.clone()).unwrap();
         let mut driver = Driver::new(pso, 25)
             .with_workers(3)
@@ -59,8 +48,8 @@ fn the_pso_through_the_driver_is_the_solvers_run_bit_for_bit() {
         assert_identical(&solver, &driven);
         assert_eq!(&solver.state, driver.optimizer().state());
         drop(driver);
-        assert_eq!(by_solver.0, by_driver.0);
-        assert_eq!(by_driver.0.len(), 25);
+        assert_eq!(by_solver.iterations, by_driver.iterations);
+        assert_eq!(by_driver.iterations.len(), 25);
         let expected = if reevaluate { 13 + 24 * 26 } else { 13 * 25 };
         assert_eq!(driven.evaluations, expected);
     }
@@ -92,8 +81,7 @@ fn ars(directions: usize, top: usize, seed: u64, dim: usize) -> Ars {
         seed,
         ..ArsConfig::default()
     };
-    let (space, start) = benchmark_box(dim);
-    Ars::new(config, space, start, None).unwrap()
+    on_benchmark_box(config, dim)
 }
 
 #[test]
@@ -229,9 +217,7 @@ fn ars_keeps_every_evaluated_position_and_theta_in_the_bounds() {
         ..ArsConfig::default()
     };
     // ARS's recommendation is theta.
-    check_bounds("ars", |space, start| {
-        Ars::new(big_steps.clone(), space, start, None).unwrap()
-    });
+    check_bounds::<Ars>("ars", big_steps);
 }
 
 #[test]
@@ -289,53 +275,13 @@ fn checkpoints_of_another_optimizer_or_setting_are_refused_by_name() {
 
 #[test]
 fn bad_ars_settings_name_the_setting() {
-    // Why ARS refuses the default settings changed by `change`, this start and scale.
-    let refusal = |change: fn(&mut ArsConfig), start: Vec<f64>, scale| {
-        let mut config = ArsConfig::default();
-        change(&mut config);
-        let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
-        Ars::new(config, space, start, scale)
-            .unwrap_err()
-            .to_string()
-    };
+    let refusal = refusal::<Ars>;
     let e = refusal(|c| c.top = 20, vec![0.0; 2], None);
     assert!(e.contains("`top`") && e.contains("1..=16"), "{e}");
     let e = refusal(|_| (), vec![0.0, 2.0], None);
     assert!(e.contains("`start`") && e.contains("dimension 1"), "{e}");
     let e = refusal(|_| (), vec![0.0; 2], Some(vec![1.0, -1.0]));
     assert!(e.contains("`scale`") && e.contains("dimension 1"), "{e}");
-}
-
-/// What an observer sees of a run: starts (first iteration, restored history, the run's shape)
-/// and every iteration.
-#[derive(Default)]
-struct Watch {
-    starts: Vec<(usize, usize, usize, usize)>,
-    iterations: Vec<IterationStats>,
-    recommendation: Vec<f64>,
-    finished: usize,
-}
-
-impl Observer for Watch {
-    fn on_start(&mut self, s: &pso::RunStart<'_>) -> Result<(), BoxError> {
-        self.starts.push((
-            s.start_iteration,
-            s.history.len(),
-            s.config.particles,
-            s.config.iterations,
-        ));
-        Ok(())
-    }
-    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
-        assert_eq!(p.total_iterations, 8);
-        self.iterations.push(p.stats.clone());
-        self.recommendation = p.recommendation.to_vec();
-        Ok(())
-    }
-    fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
-        self.finished += 1;
-        Ok(())
-    }
 }
 
 #[test]
@@ -363,6 +309,7 @@ fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
     assert_eq!(seen.starts, vec![(0, 0, 10, 8), (3, 3, 10, 8)]);
     assert_eq!(seen.finished, 2);
     assert_eq!(seen.iterations, second.history);
+    assert!(seen.totals.iter().all(|&total| total == 8));
     assert_eq!(second.evaluations, 8 * 10);
     // The auxiliary figure (the noise in [0, 1)) is averaged over both members of every pair.
     assert!(second

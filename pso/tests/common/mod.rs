@@ -9,8 +9,8 @@ use std::sync::{Arc, Mutex};
 
 use pso::benchmarks::rastrigin;
 use pso::{
-    BoxError, Driver, EvalContext, IterationStats, Observer, Optimizer, Problem, Progress,
-    PsoError, RunResult, RunStatus, SearchSpace,
+    Ars, ArsConfig, BoxError, Driver, EvalContext, IterationStats, Observer, Optimizer, Problem,
+    Progress, PsoError, RunResult, RunStart, RunStatus, SearchSpace, SepCma, SepCmaConfig,
 };
 use rand_chacha::rand_core::RngCore;
 
@@ -43,17 +43,46 @@ pub fn noise(ctx: EvalContext) -> f64 {
 }
 
 /// A problem from a function of the position and the evaluation context (what
-/// [`pso::FnProblem`] is for a function of the position alone).
+/// [`pso::FnProblem`] is for a function of the position alone), returning a fitness or a
+/// fitness with its auxiliary figures ([`Scored`]).
 pub struct ContextFn<F>(pub F);
 
-impl<F: Fn(&[f64], EvalContext) -> f64 + Sync> Problem for ContextFn<F> {
+/// What a [`ContextFn`]'s function returns: so that recording and aux-returning problems are
+/// closures too, rather than a `Problem` impl each.
+pub trait Scored {
+    /// The fitness and the auxiliary figures.
+    fn scored(self) -> (f64, Vec<f64>);
+}
+
+impl Scored for f64 {
+    /// No auxiliary figures, as [`Problem::evaluate_aux`]'s default gives.
+    fn scored(self) -> (f64, Vec<f64>) {
+        (self, Vec::new())
+    }
+}
+
+impl Scored for (f64, Vec<f64>) {
+    fn scored(self) -> (f64, Vec<f64>) {
+        self
+    }
+}
+
+impl<R: Scored, F: Fn(&[f64], EvalContext) -> R + Sync> Problem for ContextFn<F> {
     type Worker = ();
     type Error = std::convert::Infallible;
     fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
         Ok(())
     }
-    fn evaluate(&self, _: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
-        Ok((self.0)(x, ctx))
+    fn evaluate(&self, w: &mut (), x: &[f64], ctx: EvalContext) -> Result<f64, Self::Error> {
+        self.evaluate_aux(w, x, ctx).map(|(f, _)| f)
+    }
+    fn evaluate_aux(
+        &self,
+        _: &mut (),
+        x: &[f64],
+        ctx: EvalContext,
+    ) -> Result<(f64, Vec<f64>), Self::Error> {
+        Ok((self.0)(x, ctx).scored())
     }
 }
 
@@ -149,6 +178,40 @@ impl Observer for StopAt {
     }
 }
 
+/// What an observer sees of a run: its starts (first iteration, restored history, the run's
+/// particles and iterations), every iteration with the run's total, the latest
+/// recommendation, and how many runs finished.
+#[derive(Default)]
+pub struct Watch {
+    pub starts: Vec<(usize, usize, usize, usize)>,
+    pub iterations: Vec<IterationStats>,
+    pub totals: Vec<usize>,
+    pub recommendation: Vec<f64>,
+    pub finished: usize,
+}
+
+impl Observer for Watch {
+    fn on_start(&mut self, s: &RunStart<'_>) -> Result<(), BoxError> {
+        self.starts.push((
+            s.start_iteration,
+            s.history.len(),
+            s.config.particles,
+            s.config.iterations,
+        ));
+        Ok(())
+    }
+    fn on_iteration(&mut self, p: &Progress<'_>) -> Result<(), BoxError> {
+        self.iterations.push(p.stats.clone());
+        self.totals.push(p.total_iterations);
+        self.recommendation = p.recommendation.to_vec();
+        Ok(())
+    }
+    fn on_finish(&mut self, _: &RunResult) -> Result<(), BoxError> {
+        self.finished += 1;
+        Ok(())
+    }
+}
+
 /// 1 vs 2 threads, an executor of its own, a stop + resume (on another thread count) and a
 /// resume from a torn newest checkpoint all give the uninterrupted run, bit for bit; the final
 /// checkpoints agree.
@@ -239,47 +302,87 @@ impl pso::Executor for Backwards {
     }
 }
 
-/// Records every evaluated position.
-#[derive(Default)]
-pub struct Recording {
-    pub seen: Mutex<Vec<Vec<f64>>>,
-}
-
-impl Problem for Recording {
-    type Worker = ();
-    type Error = std::convert::Infallible;
-    fn make_worker(&self, _: usize) -> Result<(), Self::Error> {
-        Ok(())
-    }
-    fn evaluate(&self, _: &mut (), x: &[f64], _: EvalContext) -> Result<f64, Self::Error> {
-        self.seen.lock().unwrap().push(x.to_vec());
+/// A problem that records every evaluated position into `seen`.
+pub fn recording(seen: &Mutex<Vec<Vec<f64>>>) -> impl Problem + '_ {
+    ContextFn(move |x: &[f64], _: EvalContext| {
+        seen.lock().unwrap().push(x.to_vec());
         // The optimum lies far outside the box, above every upper bound.
-        Ok(-x.iter().sum::<f64>())
-    }
+        -x.iter().sum::<f64>()
+    })
 }
 
-/// The benchmarks' box of `dim` dimensions, [-5.12, 5.12] each, and a start at 3 in each.
-pub fn benchmark_box(dim: usize) -> (SearchSpace, Vec<f64>) {
-    (
-        SearchSpace::uniform(dim, -5.12, 5.12).unwrap(),
-        vec![3.0; dim],
-    )
+/// The optimizers built from their settings, a space, a start and an optional scale (ARS and
+/// sep-CMA-ES), so that one piece of test code builds either.
+pub trait FromSettings: Optimizer + Sized {
+    /// The settings.
+    type Config: Default;
+    /// The optimizer's `new`.
+    fn build(
+        config: Self::Config,
+        space: SearchSpace,
+        start: Vec<f64>,
+        scale: Option<Vec<f64>>,
+    ) -> Result<Self, PsoError>;
 }
 
-/// Runs the optimizer `make` builds on a space from a start for 30 iterations, on a box whose
-/// optimum lies outside it (above every upper bound), and checks that every evaluated position
-/// and the recommendation stay inside, that the search did press against the bounds, and that
-/// it climbed.
-pub fn check_bounds<O: Optimizer>(name: &str, make: impl Fn(SearchSpace, Vec<f64>) -> O) {
+/// Implements [`FromSettings`] for optimizers whose `new` takes exactly those arguments.
+macro_rules! from_settings {
+    ($($optimizer:ident: $config:ty),*) => {
+        $(
+            impl FromSettings for $optimizer {
+                type Config = $config;
+                fn build(
+                    config: $config,
+                    space: SearchSpace,
+                    start: Vec<f64>,
+                    scale: Option<Vec<f64>>,
+                ) -> Result<Self, PsoError> {
+                    $optimizer::new(config, space, start, scale)
+                }
+            }
+        )*
+    };
+}
+
+from_settings!(Ars: ArsConfig, SepCma: SepCmaConfig);
+
+/// The optimizer of `config` on the benchmarks' box of `dim` dimensions, [-5.12, 5.12] each,
+/// from a start at 3 in each.
+pub fn on_benchmark_box<O: FromSettings>(config: O::Config, dim: usize) -> O {
+    let space = SearchSpace::uniform(dim, -5.12, 5.12).unwrap();
+    O::build(config, space, vec![3.0; dim], None).unwrap()
+}
+
+/// Why the optimizer refuses its default settings changed by `change`, with this start and
+/// scale on a box of 2 dimensions.
+pub fn refusal<O: FromSettings>(
+    change: fn(&mut O::Config),
+    start: Vec<f64>,
+    scale: Option<Vec<f64>>,
+) -> String {
+    let mut config = O::Config::default();
+    change(&mut config);
+    let space = SearchSpace::uniform(2, -1.0, 1.0).unwrap();
+    O::build(config, space, start, scale)
+        .err()
+        .expect("the settings are refused")
+        .to_string()
+}
+
+/// Runs the optimizer of `config` for 30 iterations on a box whose optimum lies outside it
+/// (above every upper bound), and checks that every evaluated position and the recommendation
+/// stay inside, that the search did press against the bounds, and that it climbed.
+pub fn check_bounds<O: FromSettings>(name: &str, config: O::Config) {
     let lower = vec![-1.0, 0.0, 10.0];
     let upper = vec![1.0, 0.5, 10.001];
     let space = SearchSpace::new(lower.clone(), upper.clone()).unwrap();
     let inside = |x: &[f64]| (0..3).all(|d| (lower[d]..=upper[d]).contains(&x[d]));
-    let problem = Recording::default();
-    let mut driver = Driver::new(make(space, vec![0.0, 0.25, 10.0005]), 30);
-    driver.run(&problem).unwrap();
+    let seen = Mutex::default();
+    let start = vec![0.0, 0.25, 10.0005];
+    let mut driver = Driver::new(O::build(config, space, start, None).unwrap(), 30);
+    driver.run(&recording(&seen)).unwrap();
     let result = driver.optimizer().recommendation().to_vec();
-    let seen = problem.seen.into_inner().unwrap();
+    let seen: Vec<Vec<f64>> = seen.into_inner().unwrap();
     assert!(
         seen.iter().all(|x| inside(x)),
         "{name}: a position left the box"
