@@ -11,6 +11,22 @@ use fmi::fmi2::schema::{Causality as MdCausality, ScalarVariableElement};
 use fmi::traits::FmiImport;
 use fmi_export::{Causality, Kind};
 
+/// A loaded (unpacked, checked) FMU with the value references `R` its master found by name,
+/// shared by all workers: [`crate::fmu::ControllerFmu`], [`crate::plant_fmu::PlantFmu`].
+pub struct LoadedFmu<R> {
+    pub(crate) path: PathBuf,
+    pub(crate) import: Fmi2Import,
+    pub(crate) refs: R,
+}
+
+impl<R> std::fmt::Debug for LoadedFmu<R> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LoadedFmu")
+            .field("path", &self.path)
+            .finish_non_exhaustive()
+    }
+}
+
 /// Why an FMU archive does not hold the model a master expects ([`open_checked`]); each master
 /// words it for its FMU.
 #[derive(Debug)]

@@ -13,7 +13,7 @@ use fmi::traits::FmiImport;
 
 use crate::controller::{CosimController, StepFailure};
 use crate::fmi_master::{
-    find_variable, open_checked, ArchiveProblem, FmiCallError, Slave, StartValues,
+    find_variable, open_checked, ArchiveProblem, FmiCallError, LoadedFmu, Slave, StartValues,
 };
 
 /// Why the controller FMU cannot be used. Every message names the FMU file.
@@ -90,9 +90,10 @@ pub enum FmuError {
     },
 }
 
-/// Value references of the variables the master uses, found by name in the model description.
+/// Value references of the variables the controller FMU's master uses, found by name in the
+/// model description.
 #[derive(Debug, Clone)]
-struct References {
+pub struct References {
     targets: [u32; JOINTS],
     /// The Real sensor inputs: their indices among the [`FMU_INPUTS`] and value references.
     real_inputs: Vec<usize>,
@@ -109,19 +110,7 @@ struct References {
 }
 
 /// A loaded (unpacked, checked) controller FMU, shared by all workers.
-pub struct ControllerFmu {
-    path: PathBuf,
-    import: Fmi2Import,
-    refs: References,
-}
-
-impl std::fmt::Debug for ControllerFmu {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ControllerFmu")
-            .field("path", &self.path)
-            .finish_non_exhaustive()
-    }
-}
+pub type ControllerFmu = LoadedFmu<References>;
 
 /// The GUID this master expects: that of the fmu crate's variable table it was built with.
 pub fn expected_guid() -> String {
@@ -153,7 +142,7 @@ impl ControllerFmu {
             md.model_variables.variables.len(),
             md.guid
         );
-        Ok(ControllerFmu {
+        Ok(LoadedFmu {
             path: p(),
             import,
             refs,

@@ -21,7 +21,7 @@ use physics_ode::{Observation, PlantConfig, Status};
 
 use crate::episode::CosimPlant;
 use crate::fmi_master::{
-    find_variable, open_checked, ArchiveProblem, FmiCallError, Slave, StartValues,
+    find_variable, open_checked, ArchiveProblem, FmiCallError, LoadedFmu, Slave, StartValues,
 };
 use crate::plant::episode_plant;
 use crate::spec::EpisodeSpec;
@@ -58,9 +58,9 @@ pub enum PlantFmuError {
     Call(#[from] FmiCallError),
 }
 
-/// Value references of the variables the master uses, found by name.
+/// Value references of the variables the plant FMU's master uses, found by name.
 #[derive(Debug, Default)]
-struct References {
+pub struct References {
     targets: [u32; 12],
     sensors: [u32; 11],
     reals: Vec<(Role, u32)>,
@@ -70,19 +70,7 @@ struct References {
 }
 
 /// A loaded (unpacked, checked) plant FMU, shared by all workers.
-pub struct PlantFmu {
-    path: PathBuf,
-    import: Fmi2Import,
-    refs: References,
-}
-
-impl std::fmt::Debug for PlantFmu {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("PlantFmu")
-            .field("path", &self.path)
-            .finish_non_exhaustive()
-    }
-}
+pub type PlantFmu = LoadedFmu<References>;
 
 impl PlantFmu {
     /// Unpacks and checks the FMU at `path`.
@@ -103,7 +91,7 @@ impl PlantFmu {
             })
         })?;
         let refs = references(&import).map_err(bad)?;
-        Ok(PlantFmu {
+        Ok(LoadedFmu {
             path: path.to_path_buf(),
             import,
             refs,
