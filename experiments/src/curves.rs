@@ -344,9 +344,20 @@ pub fn curves_chart(title: &str, points: &[CurvePoint]) -> Chart {
             style: Style::DashedLine,
         });
     }
+    // Every optimizer plays the same episodes per evaluation here; say so on the axis.
+    let per_evaluation: Vec<u64> = points
+        .iter()
+        .map(|p| p.episodes / p.evaluations.max(1))
+        .collect();
+    let x_label = match per_evaluation.first() {
+        Some(&k) if per_evaluation.iter().all(|&e| e == k) => {
+            format!("training episodes ({k} per evaluation)")
+        }
+        _ => "training episodes".to_string(),
+    };
     Chart {
         title: title.to_string(),
-        x_label: "training episodes".into(),
+        x_label,
         y_label: "held-out success (%)".into(),
         series,
         y_range: Some((0.0, 100.0)),
