@@ -66,9 +66,11 @@ ssp: fmu
 MPI_ENV := OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 ## The workspace's tests with the `mpi` feature, which adds the multi-rank tests
-## (orchestrate/tests/mpi.rs, under mpirun --oversubscribe).
+## (orchestrate/tests/mpi.rs, under mpirun --oversubscribe). In the release profile, so the
+## tests reuse the dependencies `make fmu` compiled and the binaries the Python tests run
+## instead of building the workspace a second time (plain `cargo test` works as well).
 rust-test: system-deps web fmu
-	$(MPI_ENV) $(CARGO) test --workspace --features orchestrate/mpi
+	$(MPI_ENV) $(CARGO) test --release --workspace --features orchestrate/mpi
 	$(CARGO) run --release -q -p cosim --example closed_loop -- --fmu $(FMU) --plant-fmu $(PLANT_FMU) --params $(SSP_CONTROLLER)
 
 python-test: venv web fmu
