@@ -75,12 +75,11 @@ rust-test: system-deps web fmu
 
 python-test: venv web fmu
 	$(CARGO) build --release -p orchestrate -p experiments --bin orchestrate --example plant_fmu_parameters
-	$(PY) -m pytest -q tests/python
+	$(PY) -m pytest -q -n auto --dist loadfile tests/python
 
 lint: system-deps web
 	$(CARGO) fmt --all -- --check
-	$(CARGO) clippy --workspace --all-targets -- -D warnings
-	$(CARGO) clippy -p orchestrate -p distributed --all-targets --features orchestrate/mpi -- -D warnings
+	$(CARGO) clippy --workspace --all-targets --features orchestrate/mpi -- -D warnings
 
 test: deps lint rust-test python-test
 
