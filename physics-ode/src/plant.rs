@@ -155,8 +155,16 @@ pub enum FallReason {
 
 impl std::fmt::Display for FallReason {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // A fall read back from the plant FMU's `fall_reason` code carries no figures (NaN):
+        // then the reason is named without them.
         match self {
             FallReason::TrunkContact => write!(f, "trunk touched the ground"),
+            FallReason::Tilt(a) if a.is_nan() => {
+                write!(
+                    f,
+                    "trunk tilted past the fall angle from the terrain normal"
+                )
+            }
             FallReason::Tilt(a) => write!(
                 f,
                 "trunk tilted {:.1} deg from the terrain normal",
@@ -166,14 +174,21 @@ impl std::fmt::Display for FallReason {
             FallReason::NonFiniteState => {
                 write!(f, "a body's state is not finite (simulation blew up)")
             }
+            FallReason::Exploded(v) if v.is_nan() => write!(f, "a body exploded"),
             FallReason::Exploded(v) => write!(f, "a body exploded (speed {v:.1})"),
             FallReason::FellThroughGround => write!(f, "the trunk fell through the ground"),
+            FallReason::CameraBelowTerrain { camera_z, .. } if camera_z.is_nan() => {
+                write!(f, "the camera went below the terrain")
+            }
             FallReason::CameraBelowTerrain { camera_z, ground_z } => write!(
                 f,
                 "the camera went below the terrain (camera at z = {camera_z:.3} m, ground at \
                  {ground_z:.3} m)"
             ),
             FallReason::Camera(m) => write!(f, "the camera failed: {m}"),
+            FallReason::LeftTerrain { x, .. } if x.is_nan() => {
+                write!(f, "the trunk left the terrain")
+            }
             FallReason::LeftTerrain { x, y } => {
                 write!(
                     f,

@@ -527,4 +527,16 @@ mod tests {
             );
         }
     }
+
+    #[test]
+    fn a_fall_read_back_is_named_without_the_figures_it_lacks() {
+        for code in 1..FALL_REASONS.len() as i32 {
+            let text = fall_reason_of(code).to_string();
+            assert!(!text.contains("NaN"), "code {code}: {text}");
+        }
+        assert_eq!(
+            fall_reason_of(2).to_string(),
+            "trunk tilted past the fall angle from the terrain normal"
+        );
+    }
 }
