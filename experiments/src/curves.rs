@@ -233,15 +233,76 @@ pub fn curves_csv(points: &[CurvePoint]) -> String {
     s
 }
 
-/// Every point as a table: one row per optimizer and budget, the mean of its runs there and
-/// their range.
+/// The points of one optimizer at one budget: the k-th point of each of its runs. Runs of one
+/// configuration are measured at the same iterations, but their evaluation counts may differ a
+/// little (sep-CMA-ES's uncertainty handling re-evaluates a varying number), so points are
+/// matched by their place in the run, and the budget is the mean of theirs.
+struct Budget<'a> {
+    optimizer: &'a str,
+    points: Vec<&'a CurvePoint>,
+}
+
+impl Budget<'_> {
+    fn mean(&self, f: impl Fn(&CurvePoint) -> f64) -> f64 {
+        self.points.iter().map(|p| f(p)).sum::<f64>() / self.points.len() as f64
+    }
+    fn episodes(&self) -> f64 {
+        self.mean(|p| p.episodes as f64)
+    }
+    fn evaluations(&self) -> f64 {
+        self.mean(|p| p.evaluations as f64)
+    }
+}
+
+/// Held-out success of the closed loop and of the open loop at a point (fractions).
+fn closed_success(p: &CurvePoint) -> f64 {
+    p.figures.success.first().map_or(f64::NAN, |s| s.1)
+}
+fn open_success(p: &CurvePoint) -> f64 {
+    p.figures.success.first().map_or(f64::NAN, |s| s.2)
+}
+
+/// Every optimizer's budgets, optimizers in their order of appearance, budgets in order.
+fn budgets(points: &[CurvePoint]) -> Vec<Budget<'_>> {
+    let mut place: Vec<(&str, usize)> = Vec::new();
+    let mut out: Vec<(usize, Budget)> = Vec::new();
+    let mut optimizers: Vec<&str> = Vec::new();
+    for p in points {
+        if !optimizers.contains(&p.optimizer.as_str()) {
+            optimizers.push(&p.optimizer);
+        }
+        let k = match place.iter_mut().find(|(run, _)| *run == p.run) {
+            Some((_, n)) => {
+                *n += 1;
+                *n
+            }
+            None => {
+                place.push((&p.run, 0));
+                0
+            }
+        };
+        match out
+            .iter_mut()
+            .find(|(i, b)| *i == k && b.optimizer == p.optimizer)
+        {
+            Some((_, b)) => b.points.push(p),
+            None => out.push((
+                k,
+                Budget {
+                    optimizer: &p.optimizer,
+                    points: vec![p],
+                },
+            )),
+        }
+    }
+    out.sort_by_key(|(k, b)| (optimizers.iter().position(|o| *o == b.optimizer), *k));
+    out.into_iter().map(|(_, b)| b).collect()
+}
+
+/// Every point as a table: one row per optimizer and budget (the k-th point of each of its
+/// runs, at the mean of their episodes and evaluations), the mean of its runs there and their
+/// range.
 pub fn curves_table(points: &[CurvePoint]) -> String {
-    let mut rows: Vec<(&str, u64)> = points
-        .iter()
-        .map(|p| (p.optimizer.as_str(), p.episodes))
-        .collect();
-    rows.sort_unstable();
-    rows.dedup();
     let mut s = format!(
         "{:<12} {:>9} {:>12} {:>5} {:>22} {:>10} {:>10}\n",
         "optimizer",
@@ -252,92 +313,55 @@ pub fn curves_table(points: &[CurvePoint]) -> String {
         "open %",
         ">= open %"
     );
-    for (optimizer, episodes) in rows {
-        let at: Vec<&CurvePoint> = points
+    for b in budgets(points) {
+        let (lo, hi) = b
+            .points
             .iter()
-            .filter(|p| p.optimizer == optimizer && p.episodes == episodes)
-            .collect();
-        let pct = |f: &dyn Fn(&CurvePoint) -> f64| -> Vec<f64> {
-            at.iter().map(|p| 100.0 * f(p)).collect()
-        };
-        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-        let closed = pct(&|p| p.figures.success.first().map_or(f64::NAN, |s| s.1));
-        let open = pct(&|p| p.figures.success.first().map_or(f64::NAN, |s| s.2));
-        let at_least = pct(&|p| p.figures.closed_at_least_open);
-        let (lo, hi) = closed
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
+            .map(|p| 100.0 * closed_success(p))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, z), x| {
+                (a.min(x), z.max(x))
             });
         let _ = writeln!(
             s,
-            "{optimizer:<12} {episodes:>9} {:>12} {:>5} {:>22} {:>10.0} {:>10.0}",
-            at[0].evaluations,
-            at.len(),
-            format!("{:.0} ({lo:.0}-{hi:.0})", mean(&closed)),
-            mean(&open),
-            mean(&at_least)
+            "{:<12} {:>9.0} {:>12.0} {:>5} {:>22} {:>10.0} {:>10.0}",
+            b.optimizer,
+            b.episodes(),
+            b.evaluations(),
+            b.points.len(),
+            format!("{:.0} ({lo:.0}-{hi:.0})", 100.0 * b.mean(closed_success)),
+            100.0 * b.mean(open_success),
+            100.0 * b.mean(|p| p.figures.closed_at_least_open)
         );
     }
     s
 }
 
 /// The sample-efficiency chart: held-out success (%) against training episodes, one line per
-/// optimizer through the means of its runs at each point (runs of one optimizer and
-/// configuration share their points), and the open loop.
+/// optimizer through the means of its runs at each budget (see [`curves_table`]), and the open
+/// loop.
 pub fn curves_chart(title: &str, points: &[CurvePoint]) -> Chart {
-    let mut optimizers: Vec<&str> = Vec::new();
-    for p in points {
-        if !optimizers.contains(&p.optimizer.as_str()) {
-            optimizers.push(&p.optimizer);
+    let budgets = budgets(points);
+    let mut lines: Vec<(&str, Series)> = Vec::new();
+    for b in &budgets {
+        let xy = (b.episodes(), 100.0 * b.mean(closed_success));
+        match lines.iter_mut().find(|(o, _)| *o == b.optimizer) {
+            Some((_, line)) => line.points.push(xy),
+            None => lines.push((
+                b.optimizer,
+                Series {
+                    label: format!("{} (mean of {} runs)", b.optimizer, b.points.len()),
+                    points: vec![xy],
+                    style: Style::Line,
+                },
+            )),
         }
     }
-    let mean_line = |pick: fn(&CurvePoint) -> f64, of: &str| {
-        let mut xs: Vec<u64> = points
-            .iter()
-            .filter(|p| p.optimizer == of)
-            .map(|p| p.episodes)
-            .collect();
-        xs.sort_unstable();
-        xs.dedup();
-        xs.into_iter()
-            .map(|x| {
-                let ys: Vec<f64> = points
-                    .iter()
-                    .filter(|p| p.optimizer == of && p.episodes == x)
-                    .map(pick)
-                    .collect();
-                (x as f64, 100.0 * ys.iter().sum::<f64>() / ys.len() as f64)
-            })
-            .collect::<Vec<_>>()
-    };
-    let closed = |p: &CurvePoint| p.figures.success.first().map_or(f64::NAN, |s| s.1);
-    let open = |p: &CurvePoint| p.figures.success.first().map_or(f64::NAN, |s| s.2);
-    let runs_of = |of: &str| {
-        let mut runs: Vec<&str> = points
-            .iter()
-            .filter(|p| p.optimizer == of)
-            .map(|p| p.run.as_str())
-            .collect();
-        runs.dedup();
-        runs.len()
-    };
-    let mut series: Vec<Series> = optimizers
-        .iter()
-        .map(|&o| Series {
-            label: format!("{o} (mean of {} runs)", runs_of(o)),
-            points: mean_line(closed, o),
-            style: Style::Line,
-        })
-        .collect();
-    if let Some(&first) = optimizers.first() {
-        let level = mean_line(open, first).first().map_or(f64::NAN, |p| p.1);
-        let xs: Vec<f64> = points.iter().map(|p| p.episodes as f64).collect();
-        let (lo, hi) = xs
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-                (a.min(x), b.max(x))
-            });
+    let mut series: Vec<Series> = lines.into_iter().map(|(_, line)| line).collect();
+    if let Some(first) = budgets.first() {
+        let level = 100.0 * first.mean(open_success);
+        let xs = points.iter().map(|p| p.episodes as f64);
+        let lo = xs.clone().fold(f64::INFINITY, f64::min);
+        let hi = xs.fold(f64::NEG_INFINITY, f64::max);
         series.push(Series {
             label: "open loop".into(),
             points: vec![(lo, level), (hi, level)],
@@ -379,6 +403,59 @@ pub fn write_curves(dir: &Path, title: &str, points: &[CurvePoint]) -> anyhow::R
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn point(run: &str, optimizer: &str, evaluations: u64, closed: f64) -> CurvePoint {
+        CurvePoint {
+            run: run.into(),
+            optimizer: optimizer.into(),
+            iteration: 0,
+            evaluations,
+            episodes: 4 * evaluations,
+            figures: TestFigures {
+                worlds: 10,
+                success: vec![(5.0, closed, 0.1)],
+                closed_at_least_open: 1.0,
+                closed_better: 1.0,
+                distance_m: (1.0, 1.0),
+                mean_abs_pitch: (0.1, 0.1),
+                mean_abs_roll: (0.1, 0.1),
+                speed_m_s: (0.1, 0.1),
+            },
+        }
+    }
+
+    #[test]
+    fn runs_are_matched_by_the_place_of_their_points_not_by_equal_counts() {
+        // Two sep-CMA-ES runs whose uncertainty handling re-evaluated different numbers.
+        let points = [
+            point("a", "sep-cma-es", 23, 0.1),
+            point("a", "sep-cma-es", 1200, 0.5),
+            point("b", "sep-cma-es", 24, 0.3),
+            point("b", "sep-cma-es", 1208, 0.7),
+            point("c", "pso", 16, 0.0),
+        ];
+        let table = curves_table(&points);
+        let rows: Vec<Vec<&str>> = table
+            .lines()
+            .skip(1)
+            .map(|l| l.split_whitespace().collect())
+            .collect();
+        assert_eq!(rows.len(), 3, "{table}");
+        assert_eq!(
+            rows[0][..6],
+            ["sep-cma-es", "94", "24", "2", "20", "(10-30)"]
+        );
+        assert_eq!(
+            rows[1][..6],
+            ["sep-cma-es", "4816", "1204", "2", "60", "(50-70)"]
+        );
+        assert_eq!(rows[2][..4], ["pso", "64", "16", "1"]);
+        let chart = curves_chart("t", &points);
+        assert_eq!(chart.series[0].points.len(), 2);
+        assert_eq!(chart.series[0].points[1], (4816.0, 60.0));
+        assert_eq!(chart.series[1].points, vec![(64.0, 0.0)]);
+        assert_eq!(chart.series[2].label, "open loop");
+    }
 
     #[test]
     fn spread_takes_the_first_and_the_last() {
