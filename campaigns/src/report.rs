@@ -9,7 +9,7 @@ use crate::spec::{
     learning_curve_iterations, test_seed, CampaignDir, CampaignSpec, CampaignStatus, FlatTraces,
     RunKey,
 };
-use experiments::config::{Experiment, Sensor, TestSet};
+use experiments::config::{Experiment, RunConfig, Sensor, TestSet};
 use experiments::figures::{
     grouped_bars_with_points_svg, stacked_svg, Chart, FigureError, Series, Style,
 };
@@ -493,7 +493,7 @@ fn experiment_section(
     runs: &[RunData],
 ) -> anyhow::Result<String> {
     let mut s = format!("## {}\n\n", serde_name(&e));
-    if let Some(protocol) = protocol_line(spec, e, sensors[0]) {
+    if let Some(protocol) = protocol_line(spec, dir, e, sensors[0]) {
         let _ = writeln!(s, "{protocol}\n");
     }
     s += &results_table(e, runs);
@@ -505,15 +505,25 @@ fn experiment_section(
     Ok(s)
 }
 
-/// How the experiment was posed: its training, validation and test worlds (none if the
-/// campaign cannot build its configuration).
-fn protocol_line(spec: &CampaignSpec, e: Experiment, sensor: Sensor) -> Option<String> {
+/// How the experiment was posed: its training, validation and test worlds, as its first run
+/// recorded them (a preset may have changed since the campaign ran), else as the campaign
+/// builds them now (none if it cannot).
+fn protocol_line(
+    spec: &CampaignSpec,
+    dir: &CampaignDir,
+    e: Experiment,
+    sensor: Sensor,
+) -> Option<String> {
     let key = RunKey {
         experiment: e,
         sensor,
         repetition: 0,
     };
-    let cfg = spec.run_config(&key, None).ok()?;
+    let recorded = RunConfig::from_resolved_file(&dir.run_dir(&key).join(RunDir::CONFIG)).ok();
+    let cfg = match recorded {
+        Some(cfg) => cfg,
+        None => spec.run_config(&key, None).ok()?,
+    };
     let draw = cfg.draw.as_ref().map_or("none".into(), |d| {
         format!(
             "{} per evaluation from {}",

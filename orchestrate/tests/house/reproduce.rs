@@ -297,3 +297,47 @@ config = "short.toml"
     let svg = std::fs::read_to_string(out.join("figures/inputs-heightmap.svg")).unwrap();
     assert!(svg.contains("<circle"), "a dot per repetition");
 }
+
+/// `dst` as a copy of the directory tree `src`.
+fn copy_tree(src: &std::path::Path, dst: &std::path::Path) {
+    std::fs::create_dir_all(dst).unwrap();
+    for entry in std::fs::read_dir(src).unwrap() {
+        let entry = entry.unwrap();
+        let to = dst.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_tree(&entry.path(), &to);
+        } else {
+            std::fs::copy(entry.path(), &to).unwrap();
+        }
+    }
+}
+
+/// The checked-in reports are what `--report-only` writes from their directories, byte for
+/// byte, even after a preset changed (the protocol line describes the runs as they were made).
+#[test]
+fn the_checked_in_reports_regenerate_byte_for_byte() {
+    let results = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/results");
+    for name in ["reference", "inputs"] {
+        let tmp = TempDir::new(&format!("regenerate-{name}"));
+        let copy = tmp.join(name);
+        copy_tree(&results.join(name), &copy);
+        let line = format!("reproduce --resume {} --report-only", copy.display());
+        let (code, _, err) = support::orchestrate(&line, tmp.path());
+        assert_eq!(code, 0, "{err}");
+        let want = std::fs::read_to_string(results.join(name).join("REPORT.md")).unwrap();
+        let got = std::fs::read_to_string(copy.join("REPORT.md")).unwrap();
+        assert!(
+            want == got,
+            "{name}/REPORT.md is not what --report-only writes now"
+        );
+        for entry in std::fs::read_dir(results.join(name).join("figures")).unwrap() {
+            let entry = entry.unwrap();
+            let got = std::fs::read(copy.join("figures").join(entry.file_name())).unwrap();
+            assert!(
+                std::fs::read(entry.path()).unwrap() == got,
+                "{name}/figures/{:?} changed",
+                entry.file_name()
+            );
+        }
+    }
+}
