@@ -80,7 +80,7 @@ fn read_runs(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<Vec<RunDa
         for set in TestSet::ALL {
             let name = format!("test-{}-{}", key.name(), serde_name(&set));
             if let Some(g) = load_json::<Generalization>(&dir.result(&name))? {
-                let cfg = spec.run_config(&key, None)?;
+                let cfg = config_as_run(spec, dir, &key)?;
                 tests.push((set, g.figures(&cfg.test.success_m), g));
             }
         }
@@ -505,9 +505,21 @@ fn experiment_section(
     Ok(s)
 }
 
-/// How the experiment was posed: its training, validation and test worlds, as its first run
-/// recorded them (a preset may have changed since the campaign ran), else as the campaign
-/// builds them now (none if it cannot).
+/// The configuration run `key` was made with, as its `config.toml` recorded it (a preset may
+/// have changed since the campaign ran), else as the campaign builds it now.
+fn config_as_run(
+    spec: &CampaignSpec,
+    dir: &CampaignDir,
+    key: &RunKey,
+) -> anyhow::Result<RunConfig> {
+    match RunConfig::from_resolved_file(&dir.run_dir(key).join(RunDir::CONFIG)) {
+        Ok(cfg) => Ok(cfg),
+        Err(_) => spec.run_config(key, None),
+    }
+}
+
+/// How the experiment was posed: its training, validation and test worlds (none if the
+/// campaign cannot build its configuration).
 fn protocol_line(
     spec: &CampaignSpec,
     dir: &CampaignDir,
@@ -519,11 +531,7 @@ fn protocol_line(
         sensor,
         repetition: 0,
     };
-    let recorded = RunConfig::from_resolved_file(&dir.run_dir(&key).join(RunDir::CONFIG)).ok();
-    let cfg = match recorded {
-        Some(cfg) => cfg,
-        None => spec.run_config(&key, None).ok()?,
-    };
+    let cfg = config_as_run(spec, dir, &key).ok()?;
     let draw = cfg.draw.as_ref().map_or("none".into(), |d| {
         format!(
             "{} per evaluation from {}",
@@ -1038,7 +1046,7 @@ fn learning_curve_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Res
         .into_iter()
         .filter(|k| k.repetition == 0 && k.sensor == Sensor::Gyro)
     {
-        let cfg = spec.run_config(&key, None)?;
+        let cfg = config_as_run(spec, dir, &key)?;
         let mut pts = Vec::new();
         for it in learning_curve_iterations(spec) {
             let Some(g) =
@@ -1099,13 +1107,14 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
             let Some(g) = load_json::<Generalization>(&dir.result(&name))? else {
                 continue;
             };
-            let cfg = spec.run_config(
+            let cfg = config_as_run(
+                spec,
+                dir,
                 &RunKey {
                     experiment: to,
                     sensor: Sensor::Gyro,
                     repetition: 0,
                 },
-                None,
             )?;
             let f = g.figures(&cfg.test.success_m);
             let success = success_cells(&f);
