@@ -316,12 +316,5 @@ pub struct FlatTraces {
 
 /// The iterations of the learning curve: evenly spread from 0 to the last.
 pub fn learning_curve_iterations(spec: &CampaignSpec) -> Vec<usize> {
-    let n = spec.learning_curve_points;
-    let last = spec.iterations.saturating_sub(1);
-    if n <= 1 {
-        return vec![last];
-    }
-    let mut its: Vec<usize> = (0..n).map(|k| k * last / (n - 1)).collect();
-    its.dedup();
-    its
+    experiments::curves::spread(spec.iterations, spec.learning_curve_points)
 }

@@ -7,7 +7,8 @@
 //! search itself. The open loop is tested once per run, in the same worlds with the same seeds.
 //! Wall time is not an axis of its own: every evaluation is the same number of episodes of the
 //! same simulation whatever the optimizer, so the episode axis orders the optimizers as a wall
-//! clock on a quiet machine would (the optimizers' own arithmetic is microseconds per iteration).
+//! clock on a quiet machine would (the optimizers' own arithmetic, a few vectors per iteration,
+//! is nothing beside an episode).
 
 use std::fmt::Write as _;
 use std::path::Path;
@@ -40,17 +41,21 @@ pub struct CurvePoint {
     pub figures: TestFigures,
 }
 
-/// The held-out curve of the run in `run_dir` at `points` iterations spread evenly from the
-/// first to the last one done, on `worlds` worlds of the test set `set` drawn from `seed`.
+/// The held-out curve of the run in `run_dir` at `request.points` iterations spread evenly
+/// from the first to the last one done, on `request.worlds` worlds of the test set
+/// `request.set` drawn from `request.seed`.
 pub fn run_curve<B: Backend>(
     backend: &B,
     pool: &Pool,
     run_dir: &Path,
-    points: usize,
-    worlds: usize,
-    seed: u64,
-    set: TestSet,
+    request: &CurveRequest,
 ) -> anyhow::Result<Vec<CurvePoint>> {
+    let CurveRequest {
+        points,
+        worlds,
+        seed,
+        set,
+    } = *request;
     let config = RunConfig::from_resolved_file(&run_dir.join(RunDir::CONFIG))
         .with_context(|| format!("{} is not a run directory", run_dir.display()))?;
     let config = set.apply(&config).with_context(|| {
@@ -108,7 +113,7 @@ pub fn run_curve<B: Backend>(
 /// What a curve was measured on: a run's points are kept (in `points/RUN.json` of the output
 /// directory) and measured again only when one of these changes, so a stopped `orchestrate
 /// curve` goes on where it stopped.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CurveRequest {
     /// Points per run.
     pub points: usize,
@@ -155,17 +160,9 @@ pub fn runs_curves<B: Backend>(
         let points = match kept {
             Some(k) => k.points,
             None => {
-                let points = run_curve(
-                    backend,
-                    pool,
-                    run,
-                    request.points,
-                    request.worlds,
-                    request.seed,
-                    request.set,
-                )?;
+                let points = run_curve(backend, pool, run, request)?;
                 let kept = KeptCurve {
-                    request: request.clone(),
+                    request: *request,
                     iterations_done,
                     points,
                 };
@@ -179,8 +176,9 @@ pub fn runs_curves<B: Backend>(
     Ok(all)
 }
 
-/// `n` iterations of `0..len` spread evenly, the first and the last included.
-fn spread(len: usize, n: usize) -> Vec<usize> {
+/// `n` iterations of `0..len` spread evenly, the first and the last included (also the
+/// iterations of a campaign's learning curve).
+pub fn spread(len: usize, n: usize) -> Vec<usize> {
     let last = len.saturating_sub(1);
     if n <= 1 {
         return vec![last];
