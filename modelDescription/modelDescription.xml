@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CpgFeedbackController" guid="{4cef3916-77ec-0eda-b158-42d8aec7ac68}" description="CPG with neural-network sensory feedback for the Oncilla quadruped (Learning Robot Gait Stability using Neural Networks as Sensory Feedback Function for Central Pattern Generators)" version="0.1.0" generationTool="cpg-feedback fmu package 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CpgFeedbackController" guid="{2010cd2f-d4a0-4009-49af-86cc9368d905}" description="CPG with neural-network sensory feedback for the Oncilla quadruped (Learning Robot Gait Stability using Neural Networks as Sensory Feedback Function for Central Pattern Generators)" version="0.1.0" generationTool="cpg-feedback fmu package 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CpgFeedbackController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -2202,6 +2202,168 @@
     </ScalarVariable>
     <!-- index 729 --><ScalarVariable name="nn.W2[28,12]" valueReference="728" description="weight from hidden neuron 12 to feedback RH.abd.Fo" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 730 --><ScalarVariable name="nn.input_offset[1]" valueReference="729" description="subtracted from input gyro_x (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 731 --><ScalarVariable name="nn.input_offset[2]" valueReference="730" description="subtracted from input gyro_y (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 732 --><ScalarVariable name="nn.input_offset[3]" valueReference="731" description="subtracted from input gyro_z (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 733 --><ScalarVariable name="nn.input_offset[4]" valueReference="732" description="subtracted from input flow[1].x (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 734 --><ScalarVariable name="nn.input_offset[5]" valueReference="733" description="subtracted from input flow[1].y (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 735 --><ScalarVariable name="nn.input_offset[6]" valueReference="734" description="subtracted from input flow[2].x (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 736 --><ScalarVariable name="nn.input_offset[7]" valueReference="735" description="subtracted from input flow[2].y (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 737 --><ScalarVariable name="nn.input_offset[8]" valueReference="736" description="subtracted from input flow[3].x (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 738 --><ScalarVariable name="nn.input_offset[9]" valueReference="737" description="subtracted from input flow[3].y (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 739 --><ScalarVariable name="nn.input_offset[10]" valueReference="738" description="subtracted from input flow[4].x (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 740 --><ScalarVariable name="nn.input_offset[11]" valueReference="739" description="subtracted from input flow[4].y (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 741 --><ScalarVariable name="nn.input_offset[12]" valueReference="740" description="subtracted from input LF.contact (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 742 --><ScalarVariable name="nn.input_offset[13]" valueReference="741" description="subtracted from input RF.contact (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 743 --><ScalarVariable name="nn.input_offset[14]" valueReference="742" description="subtracted from input LH.contact (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 744 --><ScalarVariable name="nn.input_offset[15]" valueReference="743" description="subtracted from input RH.contact (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 745 --><ScalarVariable name="nn.input_offset[16]" valueReference="744" description="subtracted from input LF.force (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 746 --><ScalarVariable name="nn.input_offset[17]" valueReference="745" description="subtracted from input RF.force (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 747 --><ScalarVariable name="nn.input_offset[18]" valueReference="746" description="subtracted from input LH.force (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 748 --><ScalarVariable name="nn.input_offset[19]" valueReference="747" description="subtracted from input RH.force (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 749 --><ScalarVariable name="nn.input_offset[20]" valueReference="748" description="subtracted from input LF.phase.sin (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 750 --><ScalarVariable name="nn.input_offset[21]" valueReference="749" description="subtracted from input LF.phase.cos (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 751 --><ScalarVariable name="nn.input_offset[22]" valueReference="750" description="subtracted from input RF.phase.sin (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 752 --><ScalarVariable name="nn.input_offset[23]" valueReference="751" description="subtracted from input RF.phase.cos (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 753 --><ScalarVariable name="nn.input_offset[24]" valueReference="752" description="subtracted from input LH.phase.sin (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 754 --><ScalarVariable name="nn.input_offset[25]" valueReference="753" description="subtracted from input LH.phase.cos (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 755 --><ScalarVariable name="nn.input_offset[26]" valueReference="754" description="subtracted from input RH.phase.sin (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 756 --><ScalarVariable name="nn.input_offset[27]" valueReference="755" description="subtracted from input RH.phase.cos (in its units) before the network reads it" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 757 --><ScalarVariable name="nn.input_scale[1]" valueReference="756" description="input gyro_x, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 758 --><ScalarVariable name="nn.input_scale[2]" valueReference="757" description="input gyro_y, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 759 --><ScalarVariable name="nn.input_scale[3]" valueReference="758" description="input gyro_z, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 760 --><ScalarVariable name="nn.input_scale[4]" valueReference="759" description="input flow[1].x, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 761 --><ScalarVariable name="nn.input_scale[5]" valueReference="760" description="input flow[1].y, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 762 --><ScalarVariable name="nn.input_scale[6]" valueReference="761" description="input flow[2].x, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 763 --><ScalarVariable name="nn.input_scale[7]" valueReference="762" description="input flow[2].y, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 764 --><ScalarVariable name="nn.input_scale[8]" valueReference="763" description="input flow[3].x, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 765 --><ScalarVariable name="nn.input_scale[9]" valueReference="764" description="input flow[3].y, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 766 --><ScalarVariable name="nn.input_scale[10]" valueReference="765" description="input flow[4].x, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 767 --><ScalarVariable name="nn.input_scale[11]" valueReference="766" description="input flow[4].y, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 768 --><ScalarVariable name="nn.input_scale[12]" valueReference="767" description="input LF.contact, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 769 --><ScalarVariable name="nn.input_scale[13]" valueReference="768" description="input RF.contact, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 770 --><ScalarVariable name="nn.input_scale[14]" valueReference="769" description="input LH.contact, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 771 --><ScalarVariable name="nn.input_scale[15]" valueReference="770" description="input RH.contact, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 772 --><ScalarVariable name="nn.input_scale[16]" valueReference="771" description="input LF.force, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 773 --><ScalarVariable name="nn.input_scale[17]" valueReference="772" description="input RF.force, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 774 --><ScalarVariable name="nn.input_scale[18]" valueReference="773" description="input LH.force, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 775 --><ScalarVariable name="nn.input_scale[19]" valueReference="774" description="input RH.force, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 776 --><ScalarVariable name="nn.input_scale[20]" valueReference="775" description="input LF.phase.sin, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 777 --><ScalarVariable name="nn.input_scale[21]" valueReference="776" description="input LF.phase.cos, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 778 --><ScalarVariable name="nn.input_scale[22]" valueReference="777" description="input RF.phase.sin, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 779 --><ScalarVariable name="nn.input_scale[23]" valueReference="778" description="input RF.phase.cos, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 780 --><ScalarVariable name="nn.input_scale[24]" valueReference="779" description="input LH.phase.sin, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 781 --><ScalarVariable name="nn.input_scale[25]" valueReference="780" description="input LH.phase.cos, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 782 --><ScalarVariable name="nn.input_scale[26]" valueReference="781" description="input RH.phase.sin, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <!-- index 783 --><ScalarVariable name="nn.input_scale[27]" valueReference="782" description="input RH.phase.cos, less its offset, is divided by this before the network reads it (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -4,7 +4,7 @@
 use crate::cpg::{FEEDBACK_NAMES, FEEDBACK_PER_LEG};
 use crate::error::ConfigError;
 use crate::gait::{GaitParams, Leg};
-use crate::network::{FeedbackNetwork, InputSet};
+use crate::network::{FeedbackNetwork, InputNormalization, InputSet};
 use crate::params::{Gains, ParamSpec, WEIGHT_BOUNDS, WEIGHT_INIT_RANGE};
 use crate::reflex::ReflexGains;
 use serde::{Deserialize, Serialize};
@@ -56,6 +56,10 @@ pub struct ControllerConfig {
     /// means all zeros (the open loop).
     #[serde(default)]
     pub weights: Vec<f64>,
+    /// What the network's first layer reads of its inputs ([`InputNormalization`]); absent is
+    /// the identity.
+    #[serde(default, skip_serializing_if = "InputNormalization::is_identity")]
+    pub input_normalization: InputNormalization,
     /// The hand-designed reflexes ([`crate::reflex`]) in place of the network: the feedback then
     /// comes from these gains and `weights` must be empty. Needs the gyro and contact inputs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -133,6 +137,7 @@ impl ControllerConfig {
             gains: Gains::DEFAULT,
             network: NetworkConfig::default(),
             weights: Vec::new(),
+            input_normalization: InputNormalization::default(),
             reflex: None,
             trained: None,
         }
@@ -233,6 +238,9 @@ impl ControllerConfig {
             "a weight > 0 N",
         )?;
         if let Some(reflex) = &self.reflex {
+            if !self.input_normalization.is_identity() {
+                return Err(ConfigError::ReflexNormalization);
+            }
             let inputs = self.network.inputs;
             if !(inputs.gyro && inputs.contacts) {
                 return Err(ConfigError::ReflexInputs);
@@ -260,6 +268,34 @@ impl ControllerConfig {
         }
         for (k, &w) in self.weights.iter().enumerate() {
             check_finite(&format!("weights[{k}]"), w)?;
+        }
+        self.validate_normalization()
+    }
+
+    /// The normalization has one offset and one scale per input, finite, the scales > 0.
+    fn validate_normalization(&self) -> Result<(), ConfigError> {
+        let n = &self.input_normalization;
+        if n.is_identity() {
+            return Ok(());
+        }
+        let inputs = self.network.inputs.len();
+        if n.offset.len() != inputs || n.scale.len() != inputs {
+            return Err(ConfigError::NormalizationLength {
+                inputs,
+                offsets: n.offset.len(),
+                scales: n.scale.len(),
+            });
+        }
+        for (k, &o) in n.offset.iter().enumerate() {
+            check_finite(&format!("input_normalization.offset[{k}]"), o)?;
+        }
+        for (k, &s) in n.scale.iter().enumerate() {
+            check_range(
+                &format!("input_normalization.scale[{k}]"),
+                s,
+                s > 0.0,
+                "a scale > 0 (an input's spread)",
+            )?;
         }
         Ok(())
     }

@@ -4,7 +4,7 @@ use crate::config::ControllerConfig;
 use crate::cpg::{Cpg, CpgState, Feedback, FEEDBACK_LEN};
 use crate::error::{ConfigError, StepError};
 use crate::gait::Leg;
-use crate::network::{FeedbackNetwork, InputGroup, InputSet};
+use crate::network::{FeedbackNetwork, InputGroup, InputNormalization, InputSet};
 use crate::reflex::{Reflex, ReflexSensors};
 use crate::JointTargets;
 
@@ -35,6 +35,7 @@ enum FeedbackSource {
     /// The learned network, with its input vector (sensors, then the phases).
     Network {
         network: FeedbackNetwork,
+        normalization: InputNormalization,
         inputs: Vec<f64>,
     },
     /// The hand-designed reflexes.
@@ -87,6 +88,7 @@ impl Controller {
                     config.network.hidden,
                     config.effective_weights(),
                 ),
+                normalization: config.input_normalization.clone(),
                 inputs: vec![0.0; inputs.len()],
             },
         };
@@ -153,6 +155,16 @@ impl Controller {
     /// The oscillators.
     pub fn cpg(&self) -> &Cpg {
         &self.cpg
+    }
+
+    /// What the network read in the last step with the feedback on: the sensors (foot forces
+    /// in body weights), then the phases, after the input normalization. `None` for the
+    /// reflexes; zeros before the first such step.
+    pub fn network_inputs(&self) -> Option<&[f64]> {
+        match &self.source {
+            FeedbackSource::Network { inputs, .. } => Some(inputs),
+            FeedbackSource::Reflex(_) => None,
+        }
     }
 
     /// The reflexes' attitude estimate `[roll, pitch]` (rad); zeros without reflexes.
@@ -224,7 +236,11 @@ impl Controller {
         let layout = self.layout;
         let lambda = self.config.gains.lambda;
         match &mut self.source {
-            FeedbackSource::Network { network, inputs } => {
+            FeedbackSource::Network {
+                network,
+                normalization,
+                inputs,
+            } => {
                 inputs[..sensors.len()].copy_from_slice(sensors);
                 if let Some(c) = layout.contacts {
                     // the group: the legs' contacts, then their forces
@@ -240,6 +256,7 @@ impl Controller {
                         inputs[p + 2 * leg + 1] = cos;
                     }
                 }
+                normalization.apply(inputs);
                 network.evaluate(inputs, lambda, out);
             }
             FeedbackSource::Reflex(reflex) => {

@@ -51,6 +51,19 @@ pub enum ConfigError {
     /// Reflexes configured together with network weights.
     #[error("the configuration has both reflexes and {0} network weights; the reflexes replace the network, so give an empty `weights` list (or remove `reflex`)")]
     ReflexWeights(usize),
+    /// An input normalization whose lists do not match the network's inputs.
+    #[error("`input_normalization` has {offsets} offset(s) and {scales} scale(s) but the network has {inputs} input(s); give one offset and one scale per input (or neither, for none)")]
+    NormalizationLength {
+        /// The network's inputs.
+        inputs: usize,
+        /// Offsets given.
+        offsets: usize,
+        /// Scales given.
+        scales: usize,
+    },
+    /// Reflexes configured with an input normalization.
+    #[error("the reflexes read the sensors in their own units; remove `input_normalization` (it is for the network)")]
+    ReflexNormalization,
     /// A parameter vector of the wrong length.
     #[error("parameter vector has {found} values but this controller needs {expected} (weights or reflex gains, then gamma, w, kappa_r, kappa_phi, kappa_o, lambda)")]
     ParamVectorLength {

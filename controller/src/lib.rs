@@ -35,7 +35,7 @@ pub use controller::{Controller, FeedbackSwitch};
 pub use cpg::{Cpg, CpgState, Feedback, LegOffsets, FEEDBACK_LEN, STATE_LEN};
 pub use error::{ConfigError, StepError};
 pub use gait::{GaitParams, GaitPattern, Leg};
-pub use network::{FeedbackNetwork, InputGroup, InputSet};
+pub use network::{FeedbackNetwork, InputGroup, InputNormalization, InputSet};
 pub use params::{Gains, ParamSpec};
 pub use reflex::{Reflex, ReflexGains};
 

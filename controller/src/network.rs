@@ -185,6 +185,47 @@ impl InputSet {
     }
 }
 
+/// The affine map from the network's inputs to what its first layer reads: input `i` enters
+/// as `(x_i - offset_i) / scale_i` (ARS V2's state normalization, Mania, Guy and Recht 2018).
+///
+/// Training measures it on the open loop's inputs and freezes it in the controller, so the
+/// learned weights `W1` are in units of each input's spread: one perturbation size explores a
+/// gyro rate in rad/s and a foot force in body weights alike. Empty lists are the identity
+/// (the paper's network, and every configuration written before normalization existed).
+/// The map never changes the open loop: with zero weights the feedback stays exactly zero.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputNormalization {
+    /// Subtracted from each input, in the input's units (the open loop's mean).
+    pub offset: Vec<f64>,
+    /// Each centred input is divided by it (the open loop's standard deviation; > 0).
+    pub scale: Vec<f64>,
+}
+
+impl InputNormalization {
+    /// The identity (empty lists).
+    pub fn is_identity(&self) -> bool {
+        self.offset.is_empty() && self.scale.is_empty()
+    }
+
+    /// Offsets and scales for `inputs` inputs, the identity expanded to `0` and `1`.
+    pub fn expanded(&self, inputs: usize) -> (Vec<f64>, Vec<f64>) {
+        if self.is_identity() {
+            (vec![0.0; inputs], vec![1.0; inputs])
+        } else {
+            (self.offset.clone(), self.scale.clone())
+        }
+    }
+
+    /// Replaces `inputs` by what the first layer reads. The identity leaves them untouched
+    /// (and `(x - 0) / 1 == x` bit for bit, so an expanded identity does too).
+    pub fn apply(&self, inputs: &mut [f64]) {
+        for ((x, o), s) in inputs.iter_mut().zip(&self.offset).zip(&self.scale) {
+            *x = (*x - o) / s;
+        }
+    }
+}
+
 /// The neuron activation: `2/(1+exp(-lambda x)) - 1`, odd, in `(-1, 1)`, slope `lambda/2` at 0.
 pub fn activation(x: f64, lambda: f64) -> f64 {
     2.0 / (1.0 + (-lambda * x).exp()) - 1.0

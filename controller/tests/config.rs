@@ -2,8 +2,8 @@
 
 use controller::network::activation;
 use controller::{
-    ConfigError, Controller, ControllerConfig, FeedbackNetwork, InputSet, NetworkConfig,
-    ReflexGains, StepError,
+    ConfigError, Controller, ControllerConfig, FeedbackNetwork, InputNormalization, InputSet,
+    NetworkConfig, ReflexGains, StepError,
 };
 
 #[test]
@@ -179,6 +179,93 @@ fn phase_inputs_are_sin_and_cos_of_the_hip_phase_at_the_start_of_the_step() {
         assert!((c.feedback()[0] - expected).abs() < 1e-15);
         assert!(c.feedback()[1..].iter().all(|&f| f == 0.0));
     }
+}
+
+#[test]
+fn normalized_inputs_reach_the_network_as_offset_and_scaled_values() {
+    let inputs = InputSet {
+        contacts: true,
+        phase: true,
+        ..InputSet::GYRO
+    };
+    let n = inputs.len();
+    let normalization = InputNormalization {
+        offset: (0..n).map(|i| 0.1 * i as f64 - 0.5).collect(),
+        scale: (0..n).map(|i| 0.25 + 0.05 * i as f64).collect(),
+    };
+    let lambda = ControllerConfig::paper_open_loop().gains.lambda;
+    // one path per kind of input: a gyro rate, a force (after the body weight), a phase
+    for column in [1, 3 + 4 + 2, 3 + 8 + 3] {
+        let mut cfg = single_path(inputs, column, 1.5, -2.0);
+        cfg.input_normalization = normalization.clone();
+        let mut plain = Controller::new(&single_path(inputs, column, 1.5, -2.0)).unwrap();
+        let mut c = Controller::new(&cfg).unwrap();
+        let mut sensors = [0.0; 11];
+        sensors[1] = 0.4;
+        sensors[3 + 4 + 2] = 0.3 * cfg.network.body_weight_n;
+        c.step(0.006, &sensors, true).unwrap();
+        plain.step(0.006, &sensors, true).unwrap();
+        let raw = plain.network_inputs().unwrap()[column];
+        let seen = c.network_inputs().unwrap()[column];
+        let expected = (raw - normalization.offset[column]) / normalization.scale[column];
+        assert_eq!(seen, expected, "input {column}");
+        let feedback = activation(-2.0 * activation(1.5 * expected, lambda), lambda);
+        assert!((c.feedback()[0] - feedback).abs() < 1e-15);
+    }
+    // zero weights: still exactly the open loop, whatever the offsets
+    let mut open = ControllerConfig::paper_open_loop();
+    open.network.inputs = inputs;
+    open.input_normalization = normalization.clone();
+    let mut c = Controller::new(&open).unwrap();
+    c.step(0.006, &[0.3; 11], true).unwrap();
+    assert!(c.feedback().iter().all(|&f| f == 0.0));
+}
+
+#[test]
+fn a_bad_normalization_is_refused_naming_what_to_give() {
+    let mut cfg = ControllerConfig::paper_open_loop();
+    cfg.input_normalization = InputNormalization {
+        offset: vec![0.0; 3],
+        scale: vec![1.0; 2],
+    };
+    let e = cfg.validate().unwrap_err();
+    assert!(
+        matches!(
+            e,
+            ConfigError::NormalizationLength {
+                inputs: 3,
+                offsets: 3,
+                scales: 2
+            }
+        ),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("one offset and one scale per input"),
+        "{e}"
+    );
+    cfg.input_normalization.scale = vec![1.0, 0.0, 1.0];
+    let e = cfg.validate().unwrap_err();
+    assert!(
+        e.to_string().contains("input_normalization.scale[1]"),
+        "{e}"
+    );
+    cfg.input_normalization.scale = vec![1.0; 3];
+    cfg.input_normalization.offset[2] = f64::NAN;
+    let e = cfg.validate().unwrap_err();
+    assert!(
+        e.to_string().contains("input_normalization.offset[2]"),
+        "{e}"
+    );
+    let mut reflex = ControllerConfig::reflex_open_loop();
+    reflex.input_normalization = InputNormalization {
+        offset: vec![0.0; 11],
+        scale: vec![1.0; 11],
+    };
+    assert_eq!(reflex.validate(), Err(ConfigError::ReflexNormalization));
+    // a configuration without the field reads as the identity and writes without it
+    let json = serde_json::to_string(&ControllerConfig::paper_open_loop()).unwrap();
+    assert!(!json.contains("input_normalization"));
 }
 
 #[test]

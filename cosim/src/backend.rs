@@ -128,7 +128,7 @@ impl CosimBackend {
             );
         }
         if let Source::Fmu(f) = &self.source {
-            let base = sensor.base_controller(network.hidden, network.flow_regions);
+            let base = sensor.base_controller(network);
             cpg_feedback_controller::variables::embed(&base).map_err(|cause| FmuError::Embed {
                 path: f.path().to_path_buf(),
                 cause,
@@ -231,6 +231,44 @@ impl<'a> CosimRunner<'a> {
         while !episode.is_over() {
             if episode.step()? == StepResult::Moved {
                 on_obs(episode.plant(), episode.observation());
+            }
+        }
+        Ok(episode.finish())
+    }
+}
+
+impl CosimBackend {
+    /// Runs one episode of `params` with the controller in-process and the in-process plant,
+    /// showing `on_inputs` what the network read at every control step
+    /// ([`controller::Controller::network_inputs`]). Whatever this backend's controller and
+    /// plant, the episode is theirs bit for bit (the FMUs run these same crates), so the inputs
+    /// seen here are the ones the backend's episodes feed.
+    pub fn run_showing_network_inputs(
+        &self,
+        params: &[f64],
+        world: &World,
+        spec: &EpisodeSpec,
+        on_inputs: &mut dyn FnMut(&[f64]),
+    ) -> anyhow::Result<EpisodeOutcome> {
+        let config = spec
+            .base_controller()
+            .with_param_vector(params)
+            .map_err(CosimError::Params)?;
+        anyhow::ensure!(
+            config.reflex.is_none(),
+            "the reflexes have no network whose inputs could be shown"
+        );
+        let plant = plant::ode_plant(&self.robot, &self.plant, world, spec)?;
+        let mut native = NativeController::new();
+        let mut episode = Episode::start(plant, &mut native, &config, world, spec)?;
+        while !episode.is_over() {
+            if episode.step()? == StepResult::Moved {
+                let inputs = episode
+                    .controller()
+                    .native()
+                    .and_then(|c| c.network_inputs())
+                    .expect("an in-process controller with a network");
+                on_inputs(inputs);
             }
         }
         Ok(episode.finish())

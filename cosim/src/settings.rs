@@ -2,7 +2,7 @@
 //! network's shape, and the episode's timing, start offset and sensor noise. The experiments'
 //! run configuration holds them as its `sensor`, `[network]` and `[episode]`.
 
-use controller::{ControllerConfig, InputSet, NetworkConfig};
+use controller::{ControllerConfig, InputNormalization, InputSet, NetworkConfig};
 use serde::{Deserialize, Serialize};
 
 /// The feedback's sensory input: what the network reads, or `reflex`, the hand-designed
@@ -98,20 +98,21 @@ impl Sensor {
     }
 
     /// The controller configuration whose learned vector the PSO searches: the paper's
-    /// open-loop gait and default gains, with a network reading this sensor (`flow_regions`
-    /// image parts) through `hidden` neurons, or the reflexes with zero gains. Its parameter
-    /// count is the controller's ([`ControllerConfig::param_count`]: 378 for the gyro and 12
-    /// hidden neurons, 12 for the reflexes).
-    pub fn base_controller(self, hidden: usize, flow_regions: usize) -> ControllerConfig {
+    /// open-loop gait and default gains, with a network of shape `network` reading this
+    /// sensor (through its input normalization), or the reflexes with zero gains. Its
+    /// parameter count is the controller's ([`ControllerConfig::param_count`]: 378 for the
+    /// gyro and 12 hidden neurons, 12 for the reflexes).
+    pub fn base_controller(self, network: &NetworkSettings) -> ControllerConfig {
         if self == Sensor::Reflex {
             return ControllerConfig::reflex_open_loop();
         }
         ControllerConfig {
             network: NetworkConfig {
-                inputs: self.input_set(flow_regions),
-                hidden,
+                inputs: self.input_set(network.flow_regions),
+                hidden: network.hidden,
                 ..NetworkConfig::default()
             },
+            input_normalization: network.input_normalization.clone(),
             ..ControllerConfig::paper_open_loop()
         }
     }
@@ -125,6 +126,16 @@ pub struct NetworkSettings {
     pub hidden: usize,
     /// Camera image regions K the flow is averaged over (paper: 4 quarters, 8 values).
     pub flow_regions: usize,
+    /// Measure the network's input normalization on the open loop before training (ARS V2's
+    /// state normalization, frozen; see [`controller::InputNormalization`]). Default false:
+    /// the paper's network reads the sensors in their own units.
+    #[serde(default)]
+    pub normalize_inputs: bool,
+    /// The normalization the network reads its inputs through: measured by training when
+    /// `normalize_inputs` is set (and then recorded in the run's `config.toml`), or given.
+    /// Absent is the identity.
+    #[serde(default, skip_serializing_if = "InputNormalization::is_identity")]
+    pub input_normalization: InputNormalization,
 }
 
 /// One episode's timing.
@@ -160,6 +171,8 @@ impl Default for NetworkSettings {
         NetworkSettings {
             hidden: 12,
             flow_regions: 4,
+            normalize_inputs: false,
+            input_normalization: InputNormalization::default(),
         }
     }
 }

@@ -30,8 +30,7 @@ impl EpisodeSpec {
     /// The controller configuration whose learned vector the episode runs (see
     /// [`Sensor::base_controller`]).
     pub fn base_controller(&self) -> controller::ControllerConfig {
-        self.sensor
-            .base_controller(self.network.hidden, self.network.flow_regions)
+        self.sensor.base_controller(&self.network)
     }
 }
 

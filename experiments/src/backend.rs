@@ -66,6 +66,22 @@ pub trait Backend: Sync {
     /// baseline `generalize` compares a learned vector with.
     fn open_loop_params(&self, config: &RunConfig) -> Vec<f64>;
 
+    /// Runs one episode of `params` in `world` with randomness `seed`, showing `on_inputs` what
+    /// the network read at every control step (to measure the input normalization). Default:
+    /// refused, for backends whose network cannot be watched.
+    fn run_showing_network_inputs(
+        &self,
+        _config: &RunConfig,
+        _params: &[f64],
+        _world: &World,
+        _seed: u64,
+        _on_inputs: &mut dyn FnMut(&[f64]),
+    ) -> anyhow::Result<()> {
+        anyhow::bail!(
+            "this backend cannot show the network's inputs; network.normalize_inputs needs the co-simulation"
+        )
+    }
+
     /// The document written as `best_params.json` (default: fitness and the raw vector).
     fn best_params_document(
         &self,
@@ -108,6 +124,18 @@ impl Backend for CosimBackend {
 
     fn open_loop_params(&self, config: &RunConfig) -> Vec<f64> {
         config.base_controller().param_vector()
+    }
+
+    fn run_showing_network_inputs(
+        &self,
+        config: &RunConfig,
+        params: &[f64],
+        world: &World,
+        seed: u64,
+        on_inputs: &mut dyn FnMut(&[f64]),
+    ) -> anyhow::Result<()> {
+        let spec = episode_spec(config, seed);
+        CosimBackend::run_showing_network_inputs(self, params, world, &spec, on_inputs).map(|_| ())
     }
 
     /// A `controller::ControllerConfig` (the FMU's parameter file format: package it with

@@ -100,7 +100,7 @@ pub fn run_curve<B: Backend>(
         };
         out.push(CurvePoint {
             run: name.clone(),
-            optimizer: config.optimizer.to_string(),
+            optimizer: config.learner_name(),
             iteration,
             evaluations: evaluations[iteration],
             episodes: evaluations[iteration] * episodes_per_evaluation,

@@ -17,6 +17,7 @@
 //! - [`jobs`] — lists of single episodes on worker threads or a dispatcher (validation,
 //!   held-out tests), scored the one way;
 //! - [`training`] — the PSO problem and the training run;
+//! - [`normalization`] — the network's input normalization, measured on the open loop;
 //! - [`validation`] — choosing the final controller among the run's best vectors;
 //! - [`generalization`] — held-out tests against the open loop (paper Fig. 10 and 12);
 //! - [`curves`] — held-out learning curves of finished runs, the sample-efficiency figure;
@@ -44,6 +45,7 @@ pub mod figures;
 pub mod fitness;
 pub mod generalization;
 pub mod jobs;
+pub mod normalization;
 pub mod observers;
 pub mod params_file;
 pub mod probe;

@@ -118,9 +118,20 @@ impl Described {
 
 /// Reads a parameter file for `cfg`, checking that its network is the one `cfg` trains (the
 /// error names the flags that fix it); a controller file with another gait only warns, as
-/// only its learned vector is used.
-pub fn load_params_for(path: &Path, cfg: &RunConfig) -> anyhow::Result<Vec<f64>> {
+/// only its learned vector is used. A controller file's input normalization becomes `cfg`'s:
+/// its weights are in the units that normalization made.
+pub fn load_params_for(path: &Path, cfg: &mut RunConfig) -> anyhow::Result<Vec<f64>> {
     let file = load_param_file(path)?;
+    if let Some(c) = &file.controller {
+        let normalization = &mut cfg.network.input_normalization;
+        if !normalization.is_identity() && *normalization != c.input_normalization {
+            log::warn!(
+                "{}: the configuration's network.input_normalization is replaced by the parameter file's",
+                path.display()
+            );
+        }
+        *normalization = c.input_normalization.clone();
+    }
     let expected = cfg.base_controller();
     if let Some(c) = &file.controller {
         if c.network != expected.network {

@@ -17,6 +17,7 @@ use crate::backend::Backend;
 use crate::config::{OptimizerName, RunConfig};
 use crate::fitness::{mean_fitness, EpisodeScore, EvaluationFigures};
 use crate::jobs::{run_one, Job, Pool};
+use crate::normalization::with_measured_normalization;
 use crate::observers::{best_iteration, FitnessPlot, HistoryCsv};
 use crate::progress::{ProgressDisplay, ProgressReporter};
 use crate::rundir::{resume_command, serde_name, RunDir};
@@ -143,6 +144,14 @@ pub fn train<B: Backend>(
     progress: ProgressDisplay,
 ) -> anyhow::Result<TrainingReport> {
     config.validate()?;
+    let measured;
+    let config =
+        if config.network.normalize_inputs && config.network.input_normalization.is_identity() {
+            measured = with_measured_normalization(backend, config)?;
+            &measured
+        } else {
+            config
+        };
     let space = backend
         .search_space(config)
         .context("building the search space")?;

@@ -89,6 +89,7 @@ impl Params {
         let mut cfg = self.cfg.clone();
         if self.gates.reflex {
             cfg.weights.clear();
+            cfg.input_normalization = Default::default();
             cfg.reflex = Some(self.reflex);
             return cfg;
         }

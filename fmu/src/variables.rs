@@ -15,8 +15,8 @@
 use crate::model::{ControllerModel, MODEL_IDENTIFIER};
 use controller::cpg::{FEEDBACK_LEN, FEEDBACK_NAMES, FEEDBACK_PER_LEG};
 use controller::{
-    joint_targets, ControllerConfig, Gains, GaitPattern, InputGroup, InputSet, Leg, NetworkConfig,
-    ReflexGains,
+    joint_targets, ControllerConfig, Gains, GaitPattern, InputGroup, InputNormalization, InputSet,
+    Leg, NetworkConfig, ReflexGains,
 };
 use fmi_export::variable::{guid_of, structure_fingerprint};
 use fmi_export::{field, Access};
@@ -219,6 +219,7 @@ pub fn embed(cfg: &ControllerConfig) -> Result<Embedded, EmbedError> {
             ..cfg.network
         },
         weights: full,
+        input_normalization: embed_normalization(cfg),
         reflex: None,
         ..cfg.clone()
     };
@@ -227,6 +228,30 @@ pub fn embed(cfg: &ControllerConfig) -> Result<Embedded, EmbedError> {
         reflex: cfg.reflex.unwrap_or_default(),
         gates,
     })
+}
+
+/// The normalization of `cfg` in the FMU's input slots, always expanded (so that the table's
+/// rows have values to reach): an input the configuration does not read keeps offset 0 and
+/// scale 1.
+fn embed_normalization(cfg: &ControllerConfig) -> InputNormalization {
+    let (mut offset, mut scale) = InputNormalization::default().expanded(FMU_NETWORK_INPUTS);
+    if cfg.reflex.is_none() {
+        let inputs = cfg.network.inputs;
+        let (small_offset, small_scale) = cfg.input_normalization.expanded(inputs.len());
+        let mut i = 0;
+        for group in inputs.groups() {
+            let at = InputSet::EVERY4
+                .group_range(group)
+                .expect("the FMU's network has every group")
+                .start;
+            for c in at..at + group.len() {
+                offset[c] = small_offset[i];
+                scale[c] = small_scale[i];
+                i += 1;
+            }
+        }
+    }
+    InputNormalization { offset, scale }
 }
 
 impl ParamValues {
@@ -323,6 +348,9 @@ pub(crate) fn table() -> Vec<Variable> {
     sensor_parameters(&mut t);
     reflex_parameters(&mut t);
     weight_parameters(&mut t);
+    // Last, so that the value references of every earlier row are those of FMUs built before
+    // the normalization existed.
+    normalization_parameters(&mut t);
     t.rows
 }
 
@@ -567,5 +595,27 @@ fn weight_parameters(t: &mut Table) {
             );
             t.real_param((name, None, description), access, w2 + o * FMU_HIDDEN + h);
         }
+    }
+}
+
+/// One offset and one scale per network input: the network reads `(x - offset) / scale`.
+fn normalization_parameters(t: &mut Table) {
+    let inputs = InputSet::EVERY4.names();
+    let offset: A = field!(Real, params.cfg.input_normalization.offset[]);
+    let scale: A = field!(Real, params.cfg.input_normalization.scale[]);
+    for (i, input) in inputs.iter().enumerate() {
+        let what =
+            format!("subtracted from input {input} (in its units) before the network reads it");
+        t.real_param(
+            (format!("nn.input_offset[{}]", i + 1), None, what),
+            offset,
+            i,
+        );
+    }
+    for (i, input) in inputs.iter().enumerate() {
+        let what = format!(
+            "input {input}, less its offset, is divided by this before the network reads it (> 0)"
+        );
+        t.real_param((format!("nn.input_scale[{}]", i + 1), None, what), scale, i);
     }
 }

@@ -1,6 +1,6 @@
 //! The checked-in model description matches the generator, and the variable table is coherent.
 
-use controller::{Controller, ControllerConfig, InputSet, ReflexGains};
+use controller::{Controller, ControllerConfig, InputNormalization, InputSet, ReflexGains};
 use cpg_feedback_controller::package::model_description_for;
 use cpg_feedback_controller::variables::{
     embed, variables, Causality, ParamValues, Slot, FMU_INPUTS, FMU_NETWORK_INPUTS,
@@ -55,7 +55,7 @@ fn value_references_are_unique_and_names_structured() {
         }
     }
     // 12 targets + 4 phases out; 19 sensors + switch in; 6 discrete; gait 14 + gains 6 + body
-    // weight 1 + reflex 6 + weights
+    // weight 1 + reflex 6 + weights + an offset and a scale per network input
     let outputs = vars
         .iter()
         .filter(|v| v.causality == Causality::Output)
@@ -69,7 +69,7 @@ fn value_references_are_unique_and_names_structured() {
     assert_eq!(FMU_NETWORK_INPUTS, InputSet::EVERY4.len());
     assert_eq!(
         vars.len(),
-        16 + 20 + 6 + 14 + 6 + 1 + 6 + FMU_NETWORK_INPUTS * 12 + 28 * 12
+        16 + 20 + 6 + 14 + 6 + 1 + 6 + FMU_NETWORK_INPUTS * 12 + 28 * 12 + 2 * FMU_NETWORK_INPUTS
     );
 }
 
@@ -144,6 +144,17 @@ fn embedding_a_smaller_configuration_is_bit_identical() {
         cfg.weights = (0..cfg.weight_count())
             .map(|k| 1.5 * (k as f64 * 0.91).cos())
             .collect();
+        configs.push(cfg);
+    }
+    // the same networks reading their inputs through a normalization: the FMU's
+    // nn.input_offset / nn.input_scale slots carry it, bit for bit
+    for k in 0..configs.len() {
+        let mut cfg = configs[k].clone();
+        let n = cfg.network.inputs.len();
+        cfg.input_normalization = InputNormalization {
+            offset: (0..n).map(|i| 0.3 * (i as f64 * 1.7).sin()).collect(),
+            scale: (0..n).map(|i| 0.4 + 0.1 * i as f64).collect(),
+        };
         configs.push(cfg);
     }
     let mut reflex = ControllerConfig::reflex_open_loop();

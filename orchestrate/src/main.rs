@@ -107,6 +107,10 @@ struct TrainArgs {
     /// Run seed (preset: 0).
     #[arg(long)]
     seed: Option<u64>,
+    /// Normalize the network's inputs by their open-loop mean and spread, measured before
+    /// training and frozen in the controller (`[network] normalize_inputs`; preset: off).
+    #[arg(long)]
+    normalize_inputs: bool,
     /// Run directory to create [default: runs/EXPERIMENT-SENSOR-sSEED-TIMESTAMP].
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
@@ -408,6 +412,10 @@ impl TrainArgs {
             .set("pso.iterations", self.iterations)
             .set("pso.workers", self.workers)
             .set("pso.seed", self.seed)
+            .set(
+                "network.normalize_inputs",
+                self.normalize_inputs.then_some(true),
+            )
             .resolve()?;
         Ok(cfg)
     }
@@ -421,6 +429,7 @@ impl TrainArgs {
             ("--optimizer", self.optimizer.is_some()),
             ("--particles", self.particles.is_some()),
             ("--seed", self.seed.is_some()),
+            ("--normalize-inputs", self.normalize_inputs),
             ("--out", self.out.is_some()),
             ("--config", self.config.is_some()),
         ];
@@ -510,7 +519,7 @@ fn run(cli: Cli, dispatcher: Option<Arc<Dispatcher>>) -> anyhow::Result<ExitCode
 
 impl EvaluateCmd {
     fn run(self) -> anyhow::Result<ExitCode> {
-        let cfg = self.preset.layers_for(&self.params)?.resolve()?;
+        let mut cfg = self.preset.layers_for(&self.params)?.resolve()?;
         let request = EvaluationRequest {
             world: self.world,
             seed: self.seed,
@@ -518,7 +527,7 @@ impl EvaluateCmd {
             csv: self.csv,
             replay: self.replay.request()?,
         };
-        let params = load_params_for(&self.params, &cfg)?;
+        let params = load_params_for(&self.params, &mut cfg)?;
         let e = evaluation::evaluate(&self.sim.backend()?, &cfg, &params, &request)?;
         if self.json {
             println!("{}", serde_json::to_string_pretty(&e.result())?);
@@ -535,8 +544,8 @@ impl EvaluateCmd {
 
 impl ValidateCmd {
     fn run(self, pool: &Pool) -> anyhow::Result<ExitCode> {
-        let cfg = self.preset.layers_for(&self.params)?.resolve()?;
-        let params = load_params_for(&self.params, &cfg)?;
+        let mut cfg = self.preset.layers_for(&self.params)?.resolve()?;
+        let params = load_params_for(&self.params, &mut cfg)?;
         let source = self.params.display().to_string();
         print!(
             "{}",
@@ -554,13 +563,13 @@ impl GeneralizeCmd {
             .set("test.worlds", self.worlds)
             .set("test.start_offset_m", self.start_offset)
             .resolve()?;
-        let cfg = self.set.apply(&cfg).with_context(|| {
+        let mut cfg = self.set.apply(&cfg).with_context(|| {
             format!(
                 "the {} configuration has no test.calibrated distribution",
                 serde_name(&cfg.experiment)
             )
         })?;
-        let params = load_params_for(&self.params, &cfg)?;
+        let params = load_params_for(&self.params, &mut cfg)?;
         let backend = self.sim.backend()?;
         backend.check(&cfg)?;
         let seed = self.seed;

@@ -20,9 +20,9 @@
 //! A zero or non-finite `sigma_R` (every reward equal, e.g. every episode fell at once) skips
 //! the step rather than divide by it.
 //!
-//! State normalization (V2's running mean and spread of the policy's inputs) belongs to the
-//! controller, whose inputs the optimizer never sees; [`ArsConfig::normalize_states`] records
-//! the choice for the caller and changes nothing here.
+//! State normalization (V2's mean and spread of the policy's inputs) belongs to the policy,
+//! whose inputs the optimizer never sees: the orchestrator measures it on the open loop and
+//! freezes it in the controller (`network.normalize_inputs`).
 
 use serde::{Deserialize, Serialize};
 
@@ -51,9 +51,6 @@ pub struct ArsConfig {
     pub seed: u64,
     /// Minimize or maximize.
     pub direction: Direction,
-    /// V2's online state normalization, carried for the caller (the controller normalizes its
-    /// inputs); the optimizer itself does not use it.
-    pub normalize_states: bool,
 }
 
 impl Default for ArsConfig {
@@ -65,7 +62,6 @@ impl Default for ArsConfig {
             noise: 0.05,
             seed: 0,
             direction: Direction::Minimize,
-            normalize_states: false,
         }
     }
 }

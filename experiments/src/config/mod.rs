@@ -489,6 +489,17 @@ impl RunConfig {
         c
     }
 
+    /// The optimizer, and `+ normalized inputs` when the network's inputs are normalized: what
+    /// tells runs apart in a sample-efficiency figure.
+    pub fn learner_name(&self) -> String {
+        let normalized = if self.network.normalize_inputs {
+            " + normalized inputs"
+        } else {
+            ""
+        };
+        format!("{}{normalized}", self.optimizer)
+    }
+
     /// Number of network inputs.
     pub fn inputs(&self) -> usize {
         self.sensor.inputs(self.network.flow_regions)
@@ -497,8 +508,7 @@ impl RunConfig {
     /// The controller configuration whose learned vector the PSO searches for this
     /// configuration (see [`Sensor::base_controller`]).
     pub fn base_controller(&self) -> ControllerConfig {
-        self.sensor
-            .base_controller(self.network.hidden, self.network.flow_regions)
+        self.sensor.base_controller(&self.network)
     }
 
     /// The controller configuration of parameter vector `params` (the base controller with
@@ -567,7 +577,6 @@ impl RunConfig {
             noise: a.noise,
             seed: self.pso.seed,
             direction: pso::Direction::Maximize,
-            normalize_states: false,
         }
     }
 

@@ -242,7 +242,10 @@ fn validate_reproduces_the_runs_validation_score() {
 fn a_parameter_file_says_which_experiment_sensor_and_network_it_needs() {
     let tmp = TempDir::new("cli-described");
     let dir = tmp.path();
-    let mut cfg = cosim::Sensor::GyroPhase.base_controller(3, 4);
+    let mut cfg = cosim::Sensor::GyroPhase.base_controller(&cosim::NetworkSettings {
+        hidden: 3,
+        ..Default::default()
+    });
     cfg.trained = Some(controller::TrainingRecord {
         experiment: "heightmap".into(),
         sensor: "gyro+phase".into(),

@@ -184,6 +184,55 @@ fn training_with_the_real_plant_is_identical_for_1_and_2_workers_and_after_resum
     );
 }
 
+/// `network.normalize_inputs`: training measures the open loop's input spreads once, records
+/// them in config.toml and best_params.json, and the FMU runs the normalized network bit for
+/// bit (its nn.input_offset / nn.input_scale carry it); a parameter file brings its
+/// normalization to the commands that test it.
+#[test]
+fn normalized_inputs_are_measured_recorded_and_run_by_the_fmu_bit_for_bit() {
+    let mut cfg = small_config(2);
+    cfg.optimizer = experiments::OptimizerName::Ars;
+    cfg.ars.directions = 2;
+    cfg.ars.top = 1;
+    cfg.network.normalize_inputs = true;
+    let tmp = TempDir::new("normalized");
+    let (native_dir, fmu_dir) = (tmp.join("native"), tmp.join("fmu"));
+    let fmu = CosimBackend::with_fmu(&packaged_fmu()).unwrap();
+    let a = train_in(
+        &CosimBackend::native(),
+        &cfg,
+        &native_dir,
+        Start::Fresh,
+        false,
+    );
+    train_in(&fmu, &cfg, &fmu_dir, Start::Fresh, false);
+    for f in [RunDir::HISTORY, RunDir::BEST_PARAMS] {
+        assert_eq!(
+            read(&native_dir, f),
+            read(&fmu_dir, f),
+            "{f}: the FMU's normalized network differs from the native one"
+        );
+    }
+    let recorded = RunConfig::from_resolved_file(&native_dir.join(RunDir::CONFIG)).unwrap();
+    let n = &recorded.network.input_normalization;
+    assert_eq!((n.offset.len(), n.scale.len()), (3, 3), "{n:?}");
+    // gyro rates of a trotting robot with a random start: spreads of a fraction of a rad/s
+    // to a few rad/s, none left at the identity's 1 exactly
+    for &s in &n.scale {
+        assert!(s > 0.02 && s < 10.0 && s != 1.0, "{n:?}");
+    }
+    assert!(n.offset.iter().all(|o| o.abs() < 2.0), "{n:?}");
+    let file: ControllerConfig =
+        serde_json::from_str(&read(&native_dir, RunDir::BEST_PARAMS)).unwrap();
+    assert_eq!(&file.input_normalization, n);
+    // the file brings its normalization to a configuration that has none
+    let mut plain = small_config(1);
+    let params =
+        params_file::load_params_for(&native_dir.join(RunDir::BEST_PARAMS), &mut plain).unwrap();
+    assert_eq!(params, a.best_params);
+    assert_eq!(&plain.network.input_normalization, n);
+}
+
 #[test]
 fn falls_end_the_episode_and_are_scored() {
     let backend = CosimBackend::native();
