@@ -7,6 +7,7 @@
 //! - [`joints`]: [`Joints`], the twelve joint values (targets and measured positions).
 //! - [`bodies`]: the robot's rigid bodies for drawing: shapes in body frames
 //!   ([`Plant::body_shapes`]) and poses at any step ([`Plant::body_poses`]).
+//! - [`mjcf`]: the same model as MuJoCo XML ([`mjcf::mjcf`]), for a MuJoCo plant.
 //! - [`model`]: the Oncilla model and its numbers ([`RobotSpec`], table in README.md).
 //! - [`terrain`]: flat, slope and height-map worlds ([`TerrainSpec`] -> [`Terrain`]), their
 //!   ground a `geometry` [`geometry::Ground`]: the one surface ODE collides with and the
@@ -40,6 +41,7 @@ pub mod camera;
 pub mod episode;
 pub mod hold;
 pub mod joints;
+pub mod mjcf;
 pub mod model;
 mod ode;
 pub mod plant;

@@ -292,7 +292,7 @@ pub(crate) struct RobotParts {
     pub shapes: Vec<BodyShape>,
 }
 
-fn rod_inertia(m: f64, len: f64, r: f64, e: Vector) -> [f64; 6] {
+pub(crate) fn rod_inertia(m: f64, len: f64, r: f64, e: Vector) -> [f64; 6] {
     let ia = 0.5 * m * r * r;
     let ip = m * (3.0 * r * r + len * len) / 12.0;
     // I = ip (1 - e e^T) + ia e e^T
