@@ -2,6 +2,9 @@
 <mujoco model="oncilla">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.0015" gravity="0 0 -9.81" integrator="implicitfast"/>
+  <default>
+    <joint solreflimit="0.003 1"/>
+  </default>
   <custom>
     <numeric name="oncilla.knee_min" data="0.9599310885968813"/>
     <numeric name="oncilla.knee_max" data="2.181661564992912"/>
@@ -12,6 +15,11 @@
     <numeric name="oncilla.abd_speed" data="6"/>
     <numeric name="oncilla.foot_radius" data="0.012"/>
     <numeric name="oncilla.total_mass" data="5.1"/>
+    <numeric name="oncilla.femur_length" data="0.07"/>
+    <numeric name="oncilla.tibia_length" data="0.075"/>
+    <numeric name="oncilla.distal_length" data="0.06"/>
+    <numeric name="oncilla.hip_range" data="0.9"/>
+    <numeric name="oncilla.abd_range" data="0.25"/>
   </custom>
   <worldbody>
     <geom name="floor" type="plane" size="0 0 1" contype="0" conaffinity="1" friction="1 0.005 0.0001" solref="0.003 1"/>

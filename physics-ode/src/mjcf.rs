@@ -43,7 +43,7 @@ pub struct MjcfOptions {
     /// of error or 3 rad/s of speed error; stiffer made no difference to the gait but costs
     /// stability of the explicitly integrated kp at this step.
     pub servo_kv: f64,
-    /// Contact `solref` time constant (s): 2 steps, the smallest MuJoCo integrates stably
+    /// Contact and joint-stop `solref` time constant (s): 2 steps, the smallest MuJoCo integrates stably
     /// (MuJoCo's rule), so the contact is as stiff as this step permits, as ODE's nearly rigid
     /// contact (1.3e6 N/m) is.
     pub contact_timeconst: f64,
@@ -68,7 +68,7 @@ impl Default for MjcfOptions {
 
 /// The numbers of `spec` that a MuJoCo plant reads from the model's `custom` fields (see the
 /// module doc), as (field name, value).
-pub fn plant_numbers(spec: &RobotSpec) -> [(&'static str, f64); 9] {
+pub fn plant_numbers(spec: &RobotSpec) -> [(&'static str, f64); 14] {
     [
         ("knee_min", spec.knee_min),
         ("knee_max", spec.knee_max),
@@ -79,6 +79,12 @@ pub fn plant_numbers(spec: &RobotSpec) -> [(&'static str, f64); 9] {
         ("abd_speed", spec.abd_speed),
         ("foot_radius", spec.foot_radius),
         ("total_mass", spec.total_mass()),
+        // For checks of the model MuJoCo compiles against the table.
+        ("femur_length", spec.femur_length),
+        ("tibia_length", spec.tibia_length),
+        ("distal_length", spec.distal_length),
+        ("hip_range", spec.hip_range),
+        ("abd_range", spec.abd_range),
     ]
 }
 
@@ -110,6 +116,13 @@ pub fn mjcf(spec: &RobotSpec, opts: &MjcfOptions) -> String {
         "  <option timestep=\"{}\" gravity=\"0 0 -{}\" integrator=\"implicitfast\"/>",
         opts.timestep,
         crate::plant::GRAVITY
+    );
+    // Every joint stop (the hip's and abduction's ranges, the knee's, the cable) as stiff as
+    // the step permits, as ODE's nearly rigid stops are; see `contact_timeconst`.
+    let _ = writeln!(
+        x,
+        "  <default>\n    <joint solreflimit=\"{} {}\"/>\n  </default>",
+        opts.contact_timeconst, opts.contact_dampratio
     );
     let _ = writeln!(x, "  <custom>");
     for (name, value) in plant_numbers(s) {
