@@ -52,6 +52,14 @@ fmu: system-deps
 	./target/release/package --out $(FMU)
 	./target/release/package-plant --out $(PLANT_FMU)
 
+## The MuJoCo plant as an FMU (pythonfmu): the plant of mujoco-plant/ with OncillaPlant.fmu's
+## variables; it runs in the master's Python, which needs the venv's mujoco.
+MUJOCO_FMU := target/fmu/OncillaMujoco.fmu
+$(MUJOCO_FMU): $(VENV)/.installed mujoco-plant/OncillaMujoco.py mujoco-plant/oncilla_mujoco.py mujoco-plant/oncilla.xml mujoco-plant/build_fmu.py
+	$(PY) mujoco-plant/build_fmu.py --out $@
+
+fmu: $(MUJOCO_FMU)
+
 ## The closed loop as an SSP archive (ssp/SystemStructure.ssd with both FMUs and the plant's
 ## parameter bindings ssp/plant.ssv), for fmpy, fmucontainer, libcosim or any SSP 1.0 tool.
 ssp: fmu

@@ -241,3 +241,22 @@ def test_open_loop_walks_forward_at_the_ode_plants_speed():
     assert status_ode == 0 and status_mj == 0
     assert d_ode > 1.0 and d_mj > 1.0
     assert 1 / 1.5 < d_mj / d_ode < 1.5
+
+
+def test_slope_world_is_the_ode_plants_profile():
+    """The slope world's ground, found by casting rays down onto MuJoCo's geoms, is the ODE
+    plant's profile: flat to the run-up, down at the angle over the length, flat after; the
+    robot starts 1 mm above it and stands."""
+    p = om.MujocoPlant({"terrain.kind": 1, "terrain.slope.angle": 0.3, "terrain.slope.run_up": 0.5, "terrain.slope.length": 1.0})
+    m, d = p.model, p.data
+    geomid = np.zeros(1, dtype=np.int32)
+    robot = m.body("trunk").id
+    for x in [-2.5, 0.0, 0.49, 0.51, 1.0, 1.49, 1.51, 4.0]:
+        for y in [-2.0, 0.7]:
+            top = 1.0
+            dist = mujoco.mj_ray(m, d, np.array([x, y, top]), np.array([0.0, 0.0, -1.0]), None, 1, robot, geomid)
+            expected = 0.0 if x < 0.5 else -(min(x, 1.5) - 0.5) * math.tan(0.3)
+            assert abs((top - dist) - expected) < 1e-9, (x, y, top - dist, expected)
+    assert p.get("trunk.z") == pytest.approx(m.qpos0[2], abs=1e-12)
+    p.do_step(1.0)
+    assert p.status == om.RUNNING and all(p.get(f"{leg}.contact") for leg in LEGS)

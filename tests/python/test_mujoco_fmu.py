@@ -1,0 +1,102 @@
+"""OncillaMujoco.fmu (the MuJoCo plant by pythonfmu): fmpy validates it; its variables have the
+names, causalities, types and units of OncillaPlant.fmu's; and the controller FMU drives it by
+name, giving the trajectory of the MuJoCo plant stepped in process, bit for bit."""
+
+import sys
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.validation import validate_fmu
+
+from conftest import Log, PLANT_FMU, ROOT, initialized, make_slave, need
+
+sys.path.insert(0, str(ROOT / "mujoco-plant"))
+import oncilla_mujoco as om  # noqa: E402
+
+MUJOCO_FMU = ROOT / "target" / "fmu" / "OncillaMujoco.fmu"
+STEP = 0.006
+
+
+@pytest.fixture(scope="module")
+def mujoco_fmu():
+    path = need(MUJOCO_FMU, "run `make fmu` to package OncillaMujoco.fmu")
+    return path, read_model_description(str(path))
+
+
+def test_fmpy_validates_it(mujoco_fmu):
+    path, md = mujoco_fmu
+    assert validate_fmu(str(path)) == []
+    assert md.fmiVersion == "2.0" and md.coSimulation.modelIdentifier == "OncillaMujoco"
+
+
+def test_same_names_types_and_units_as_the_ode_plant_fmu(mujoco_fmu):
+    _, md = mujoco_fmu
+    ode = {v.name: v for v in read_model_description(str(need(PLANT_FMU, "run `make fmu`"))).modelVariables}
+    mine = {v.name: v for v in md.modelVariables}
+    # everything the plant FMU offers except the height map's and the camera's parameters
+    missing = {n for n in ode if n not in mine}
+    assert all(n.startswith(("terrain.heightmap.", "camera.")) for n in missing), missing
+    assert {n for n in mine if n not in ode} == set()
+    for name, v in mine.items():
+        o = ode[name]
+        assert (v.causality, v.type, v.unit, v.variability) == (o.causality, o.type, o.unit, o.variability), name
+        if v.causality == "parameter":
+            assert float(v.start) == float(o.start), name
+    # the controller's inputs and outputs meet it name to name
+    assert all(mine[t].causality == "input" for t in om.TARGETS)
+    for name in ["gyro_x", "gyro_y", "gyro_z", "LF.contact", "RH.force", "trunk.pitch", "distance", "status"]:
+        assert mine[name].causality == "output", name
+
+
+def test_the_controller_drives_it_by_name_as_the_plant_in_process(mujoco_fmu):
+    path, md = mujoco_fmu
+    ctl_path = need(ROOT / "target/fmu/CpgFeedbackController.fmu", "run `make fmu`")
+    cmd = read_model_description(str(ctl_path))
+    c = {v.name: v.valueReference for v in cmd.modelVariables}
+    p = {v.name: v.valueReference for v in md.modelVariables}
+    sensors = [n for n in c if n in p and p[n] is not None and n not in om.TARGETS]
+    reals = [n for n in sensors if n not in ("LF.contact", "RF.contact", "LH.contact", "RH.contact")]
+    bools = [n for n in sensors if n not in reals]
+    assert len(reals) == 15 and len(bools) == 4
+
+    def run(plant_fmu):
+        ctl = make_slave(cmd, extract(str(ctl_path)), name="ctl")
+        ctl.instantiate(loggingOn=False, callbacks=Log().callbacks)
+        initialized(ctl)
+        if plant_fmu:
+            s = make_slave(md, extract(str(path)), name="mj")
+            s.instantiate(loggingOn=False, callbacks=Log().callbacks)
+            s.setReal([p["terrain.slope.angle"], p["sensors.gyro_noise"]], [0.3, 0.02])
+            s.setInteger([p["terrain.kind"], p["physics.seed"]], [1, 7])
+            initialized(s)
+            get = lambda names: s.getReal([p[n] for n in names])  # noqa: E731
+            get_bool = lambda names: s.getBoolean([p[n] for n in names])  # noqa: E731
+            put = lambda th: s.setReal([p[n] for n in om.TARGETS], th)  # noqa: E731
+            step = lambda t: s.doStep(t, STEP)  # noqa: E731
+        else:
+            pl = om.MujocoPlant({"terrain.kind": 1, "terrain.slope.angle": 0.3, "sensors.gyro_noise": 0.02, "physics.seed": 7})
+            get = get_bool = lambda names: [pl.get(n) for n in names]  # noqa: E731
+            put = pl.set_targets
+            step = lambda t: pl.do_step(STEP)  # noqa: E731
+        rows = []
+        for k in range(300):
+            theta = ctl.getReal([c[n] for n in om.TARGETS])
+            r, b = get(reals), get_bool(bools)
+            put(theta)
+            ctl.setReal([c[n] for n in reals], r)
+            ctl.setBoolean([c[n] for n in bools], b)
+            ctl.doStep(k * STEP, STEP)
+            step(k * STEP)
+            rows.append(get(["trunk.x", "trunk.z", "trunk.pitch", "gyro_y", "LF.force"]) + [int(x) for x in get_bool(bools)])
+        if plant_fmu:
+            s.terminate()
+            s.freeInstance()
+        ctl.terminate()
+        ctl.freeInstance()
+        return rows
+
+    through_fmu, in_process = run(True), run(False)
+    assert through_fmu == in_process
+    # it walked (so the comparison above means something) and the gyro noise is on
+    assert through_fmu[-1][0] > 0.3 and through_fmu[-1][1] > 0.15
+    assert len({row[3] for row in through_fmu}) == len(through_fmu)
