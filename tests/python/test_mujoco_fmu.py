@@ -100,3 +100,68 @@ def test_the_controller_drives_it_by_name_as_the_plant_in_process(mujoco_fmu):
     # it walked (so the comparison above means something) and the gyro noise is on
     assert through_fmu[-1][0] > 0.3 and through_fmu[-1][1] > 0.15
     assert len({row[3] for row in through_fmu}) == len(through_fmu)
+
+
+def test_libcosim_runs_the_checked_in_ssd_with_the_mujoco_plant_swapped_in(mujoco_fmu, tmp_path):
+    """The checked-in SSD, its plant component's source pointed at OncillaMujoco.fmu, and its
+    bindings (ssp/plant.ssv: a 0.4 rad slope) less the height-map and camera parameters the
+    MuJoCo plant does not have: libcosim connects the controller FMU to it by name and runs the
+    slope episode as the in-process MuJoCo plant does under the same coupling, bit for bit."""
+    import zipfile
+
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    import ssp_support as S
+    from conftest import FMU
+
+    path, _ = mujoco_fmu
+    ssd = S.SSD.read_text()
+    assert ssd.count('source="resources/OncillaPlant.fmu"') == 1
+    params = {k: v for k, v in S.read_ssv(S.SSV).items() if not k.startswith(("terrain.heightmap.", "camera."))}
+    assert params["terrain.kind"] == 1 and params["terrain.slope.angle"] == 0.4
+    ssp = tmp_path / "mujoco.ssp"
+    with zipfile.ZipFile(ssp, "w") as z:
+        z.writestr("SystemStructure.ssd", ssd.replace("resources/OncillaPlant.fmu", "resources/OncillaMujoco.fmu"))
+        z.write(FMU, "resources/CpgFeedbackController.fmu")
+        z.write(path, "resources/OncillaMujoco.fmu")
+        z.writestr("resources/plant.ssv", S.ssv_text(params))
+    ex = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=int(round(STEP * 1e9)))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    idx = {s.name.decode(): s.index for s in ex.slave_infos()}
+    refs = {v.name.decode(): v.reference for v in ex.slave_variables(idx["plant"])}
+    names = ["trunk.x", "trunk.z", "trunk.pitch", "gyro_y"]
+    cosim = []
+    for _ in range(333):
+        assert ex.step()
+        cosim.append(obs.last_real_values(idx["plant"], [refs[n] for n in names]))
+
+    # the same coupling in process: both step with the other's outputs at t_k, and the step
+    # size as libcosim gives it (the difference of the step's ends in integer nanoseconds
+    # converted to seconds, which is not always 0.006 to the last bit; the controller's RK4
+    # integrates over it)
+    cmd = read_model_description(str(FMU))
+    c = {v.name: v.valueReference for v in cmd.modelVariables}
+    ctl = make_slave(cmd, extract(str(FMU)), name="ctl")
+    ctl.instantiate(loggingOn=False, callbacks=Log().callbacks)
+    initialized(ctl)
+    plant = om.MujocoPlant(params)
+    sensors = ["gyro_x", "gyro_y", "gyro_z"] + om.FLOW + [f"{leg}.force" for leg in om.LEGS]
+    contacts = [f"{leg}.contact" for leg in om.LEGS]
+    local = []
+    for k in range(333):
+        theta = ctl.getReal([c[n] for n in om.TARGETS])
+        r, b = [plant.get(n) for n in sensors], [plant.get(n) for n in contacts]
+        plant.set_targets(theta)
+        ctl.setReal([c[n] for n in sensors], r)
+        ctl.setBoolean([c[n] for n in contacts], b)
+        ns = round(STEP * 1e9)
+        ctl.doStep(k * ns / 1e9, (k + 1) * ns / 1e9 - k * ns / 1e9)
+        plant.do_step(STEP)
+        local.append([plant.get(n) for n in names])
+    ctl.terminate()
+    ctl.freeInstance()
+    assert cosim == local
+    # it walked onto the slope's start, 1 m ahead, in those 2 s
+    assert cosim[-1][0] > 0.8 + params["start.x"]
