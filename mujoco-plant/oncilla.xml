@@ -4,6 +4,7 @@
   <option timestep="0.0015" gravity="0 0 -9.81" integrator="implicitfast"/>
   <default>
     <joint solreflimit="0.003 1"/>
+    <equality solref="0.003 1"/>
   </default>
   <custom>
     <numeric name="oncilla.knee_min" data="0.9599310885968813"/>

@@ -9,7 +9,7 @@
 //! | trunk box, its mass and box inertia | body `trunk` with a free joint, an explicit `inertial`, a box geom (its ground contact is a fall) |
 //! | universal hip joint (axis 1 = x abduction on the trunk, axis 2 = y protraction on the femur) | two hinges in the femur body, abduction first: MuJoCo composes a body's joints in order, so the second axis turns with the first, as a universal joint's |
 //! | femur, tibia, distal segment: thin rods | bodies with the rods' masses and inertias (`fullinertia`, the ODE plant's `rod_inertia`); capsules for drawing only (they collide with nothing, as in ODE) |
-//! | pantograph rod (DBall) keeping the distal segment parallel to the femur | a joint `equality`: ankle angle = knee angle (the ankle's axis is the knee's reversed). Both constraints define the same one-degree-of-freedom motion of the leg, and an ideal constraint's forces follow from that motion alone, so the massless rod and the coupling give the same dynamics |
+//! | pantograph rod (DBall) keeping the distal segment parallel to the femur | a joint `equality`: ankle angle = knee angle (the ankle's axis is the knee's reversed). Both constraints define the same one-degree-of-freedom motion of the leg, and an ideal constraint's forces follow from that motion alone, so the massless rod and the coupling give the same dynamics. MuJoCo's constraints are soft: at the stiffest `solref` the coupling still gives way by up to 0.07 rad under the walking loads (ODE's rod: under 1 mm) |
 //! | knee spring with preload and damping | joint `stiffness`, `springref` = -preload / stiffness (so the torque at full extension is the preload), `damping` |
 //! | knee stop at full extension and full flexion | the knee's `range` [0, knee_max - knee_min] |
 //! | one-way cable as a moving joint stop | not expressible as a static MJCF element: the plant moves the knee's lower range bound to the cable's end point every step (MuJoCo reads `jnt_range` at every step), at `knee_speed`, exactly as the ODE plant moves its joint stop |
@@ -43,7 +43,7 @@ pub struct MjcfOptions {
     /// of error or 3 rad/s of speed error; stiffer made no difference to the gait but costs
     /// stability of the explicitly integrated kp at this step.
     pub servo_kv: f64,
-    /// Contact and joint-stop `solref` time constant (s): 2 steps, the smallest MuJoCo integrates stably
+    /// Contact, joint-stop and pantograph-coupling `solref` time constant (s): 2 steps, the smallest MuJoCo integrates stably
     /// (MuJoCo's rule), so the contact is as stiff as this step permits, as ODE's nearly rigid
     /// contact (1.3e6 N/m) is.
     pub contact_timeconst: f64,
@@ -117,12 +117,15 @@ pub fn mjcf(spec: &RobotSpec, opts: &MjcfOptions) -> String {
         opts.timestep,
         crate::plant::GRAVITY
     );
-    // Every joint stop (the hip's and abduction's ranges, the knee's, the cable) as stiff as
-    // the step permits, as ODE's nearly rigid stops are; see `contact_timeconst`.
+    // Every joint stop (the hip's and abduction's ranges, the knee's, the cable) and the
+    // pantograph's coupling as stiff as the step permits, as ODE's nearly rigid stops and rod
+    // are; see `contact_timeconst`. (With MuJoCo's default equality solref, 20 ms, the
+    // coupling gave way by up to 1.5 rad and the robot fell on 0.15 rad slopes.)
     let _ = writeln!(
         x,
-        "  <default>\n    <joint solreflimit=\"{} {}\"/>\n  </default>",
-        opts.contact_timeconst, opts.contact_dampratio
+        "  <default>\n    <joint solreflimit=\"{tc} {dr}\"/>\n    <equality solref=\"{tc} {dr}\"/>\n  </default>",
+        tc = opts.contact_timeconst,
+        dr = opts.contact_dampratio
     );
     let _ = writeln!(x, "  <custom>");
     for (name, value) in plant_numbers(s) {

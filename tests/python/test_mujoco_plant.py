@@ -1,7 +1,8 @@
 """The Oncilla in MuJoCo (mujoco-plant/): the generated MJCF loads and MuJoCo compiles it to the
 model table's masses, lengths and limits; the robot stands at the ODE plant's height; the
 MuJoCo plant keeps the plant FMU's conventions; and the controller FMU's open loop walks it
-forward on flat ground at the ODE plant's speed (within a factor of 1.5), without falling."""
+forward on flat ground at the ODE plant's speed (within a factor of 1.5), without falling, its
+legs' pantographs closed."""
 
 import math
 import pathlib
@@ -221,6 +222,10 @@ class MujocoAdapter:
 
     def step(self, t):
         self.p.do_step(STEP)
+        # how far the pantograph's coupling gives way (ankle angle - knee angle, rad)
+        q, m = self.p.data.qpos, self.p.model
+        gap = max(abs(q[m.joint(f"{leg}.ankle").qposadr[0]] - q[m.joint(f"{leg}.knee").qposadr[0]]) for leg in LEGS)
+        self.pantograph_gap = max(getattr(self, "pantograph_gap", 0.0), gap)
 
     def status(self):
         return self.p.status
@@ -233,14 +238,18 @@ def test_open_loop_walks_forward_at_the_ode_plants_speed():
     d_ode, yaw_ode, status_ode = walk(ode)
     ode.s.terminate()
     ode.s.freeInstance()
-    d_mj, yaw_mj, status_mj = walk(MujocoAdapter())
+    mj = MujocoAdapter()
+    d_mj, yaw_mj, status_mj = walk(mj)
     print(
         f"open loop, 10 s flat: ODE {d_ode / 10:.3f} m/s (yaw {yaw_ode:+.2f} rad), "
-        f"MuJoCo {d_mj / 10:.3f} m/s (yaw {yaw_mj:+.2f} rad), ratio {d_mj / d_ode:.3f}"
+        f"MuJoCo {d_mj / 10:.3f} m/s (yaw {yaw_mj:+.2f} rad), ratio {d_mj / d_ode:.3f}; "
+        f"pantograph gives way by at most {mj.pantograph_gap:.3f} rad"
     )
     assert status_ode == 0 and status_mj == 0
     assert d_ode > 1.0 and d_mj > 1.0
     assert 1 / 1.5 < d_mj / d_ode < 1.5
+    # the legs stay pantographs while walking: the distal segment within 0.1 rad of parallel
+    assert mj.pantograph_gap < 0.1
 
 
 def test_slope_world_is_the_ode_plants_profile():
