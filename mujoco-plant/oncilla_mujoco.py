@@ -25,9 +25,12 @@ Contact parameters (in the MJCF, `physics_ode::mjcf::MjcfOptions`): the ODE plan
 nearly rigid (ERP 0.2, CFM 1e-4 at 1.5 ms: a 1.3e6 N/m spring), which MuJoCo's soft contacts
 cannot be at this step; `solref` = (3 ms, 1) is the stiffest MuJoCo integrates stably at the
 1.5 ms step (its time constant at least two steps), critically damped, with MuJoCo's default
-`solimp`. The foot friction is the table's Coulomb coefficient (1.0) on MuJoCo's default pyramid
-cone. Nothing was tuned to make the gait match the ODE plant's: these are the values chosen
-before the first walk (the closed-loop test compares the two engines with them).
+`solimp`. The joint stops and the pantograph's coupling have the same `solref`, for the same
+reason (ODE's are rigid too; with MuJoCo's default 20 ms the coupling gave way by 1.5 rad). The
+foot friction is the table's Coulomb coefficient (1.0) on MuJoCo's default pyramid cone. Nothing
+was tuned to make the gait match the ODE plant's: these are the values chosen before the first
+walk, and `sensitivity.py` shows what other choices give. (A `physics.dt` above 1.5 ms makes
+MuJoCo raise the time constants to two steps: its `refsafe` rule.)
 
 Not modelled: the trunk camera (the flow outputs are 0, as the ODE plant's with the camera off);
 `physics.iterations` is accepted for the interface but MuJoCo's Newton solver iterates to its own

@@ -1,5 +1,5 @@
 //! The Oncilla as a MuJoCo model: [`mjcf`] writes the MJCF XML of a [`RobotSpec`], so the
-//! ODE plant ([`crate::model::build`]) and a MuJoCo plant are made from one table and a change
+//! ODE plant (`model::build`) and a MuJoCo plant are made from one table and a change
 //! of the table changes both. Plain text: building it needs no MuJoCo.
 //!
 //! How each element of the ODE model is mapped (the model's module doc describes the ODE side):
@@ -15,7 +15,7 @@
 //! | one-way cable as a moving joint stop | not expressible as a static MJCF element: the plant moves the knee's lower range bound to the cable's end point every step (MuJoCo reads `jnt_range` at every step), at `knee_speed`, exactly as the ODE plant moves its joint stop |
 //! | hip and abduction servos: velocity motors, commanded speed = gain x error clamped at the speed limit, torque clamped at the limit | `position` actuators with kp = gain x kv and kv = [`MjcfOptions::servo_kv`]: force = kv (gain x error - joint speed), which is the velocity servo's law with a finite velocity stiffness kv instead of a rigid constraint (kv is integrated implicitly); `forcerange` = the torque limit, `ctrlrange` = the joint's range (the ODE plant clamps targets to it). The speed limit is the plant's: it clamps the control to within speed / gain of the joint |
 //! | foot spheres, Coulomb friction | sphere geoms at the distal segments' ends with `friction` = foot friction (the floor has the same, MuJoCo takes the larger) |
-//! | contact ERP/CFM | `solref` (time constant, damping ratio) of [`MjcfOptions`]: ODE's contact is a spring of ERP / (dt CFM) = 1.3e6 N/m, far stiffer than MuJoCo's explicit-free soft contacts may be at this step; see the options |
+//! | contact ERP/CFM | `solref` (time constant, damping ratio) of [`MjcfOptions`]: ODE's contact is a spring of ERP / (dt CFM) = 1.3e6 N/m, far stiffer than MuJoCo's soft contacts can be at this step; see the options |
 //!
 //! Joint coordinates are the controller's conventions ([`crate::joints`]) wherever the joint
 //! is one the controller commands: hip positive = foot forward, abduction positive = outward on
@@ -40,8 +40,9 @@ pub struct MjcfOptions {
     pub timestep: f64,
     /// Servo velocity stiffness (N m s/rad): the torque per rad/s of speed error. 1.0 gives
     /// kp = gain x 1 = 100 N m/rad at the default gain: the 3 N m limit is reached at 0.03 rad
-    /// of error or 3 rad/s of speed error; stiffer made no difference to the gait but costs
-    /// stability of the explicitly integrated kp at this step.
+    /// of error or 3 rad/s of speed error. A stiffer servo is nearer ODE's rigid motor but its
+    /// kp, integrated explicitly, nearer the step's stability limit; the open loop's speed moves
+    /// by about +-8 % for kv x0.5 and x2 (`mujoco-plant/sensitivity.py`).
     pub servo_kv: f64,
     /// Contact, joint-stop and pantograph-coupling `solref` time constant (s): 2 steps, the smallest MuJoCo integrates stably
     /// (MuJoCo's rule), so the contact is as stiff as this step permits, as ODE's nearly rigid
