@@ -42,7 +42,7 @@ pub struct MjcfOptions {
     /// kp = gain x 1 = 100 N m/rad at the default gain: the 3 N m limit is reached at 0.03 rad
     /// of error or 3 rad/s of speed error. A stiffer servo is nearer ODE's rigid motor but its
     /// kp, integrated explicitly, nearer the step's stability limit; the open loop's speed moves
-    /// by about +-8 % for kv x0.5 and x2 (`mujoco-plant/sensitivity.py`).
+    /// by +7 % and -9 % for kv x0.5 and x2 (`mujoco-plant/sensitivity.py`).
     pub servo_kv: f64,
     /// Contact, joint-stop and pantograph-coupling `solref` time constant (s): 2 steps, the smallest MuJoCo integrates stably
     /// (MuJoCo's rule), so the contact is as stiff as this step permits, as ODE's nearly rigid
