@@ -165,3 +165,28 @@ def test_libcosim_runs_the_checked_in_ssd_with_the_mujoco_plant_swapped_in(mujoc
     assert cosim == local
     # it walked onto the slope's start, 1 m ahead, in those 2 s
     assert cosim[-1][0] > 0.8 + params["start.x"]
+
+
+@pytest.mark.parametrize(
+    "integers, reals, needle",
+    [
+        ({"terrain.kind": 1}, {"start.x": 60.0}, "off this terrain's ground"),
+        ({"terrain.kind": 2}, {}, "only flat (0) and slope (1) worlds"),
+    ],
+)
+def test_a_world_it_cannot_build_is_refused_at_initialization_naming_why(mujoco_fmu, integers, reals, needle):
+    """As the plant FMU refuses a start off the terrain at fmi2ExitInitializationMode; pythonfmu
+    reports the plant's exception as fmi2Fatal (the plant FMU: fmi2Error)."""
+    path, md = mujoco_fmu
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    log = Log()
+    s = make_slave(md, extract(str(path)), name="bad")
+    s.instantiate(loggingOn=True, callbacks=log.callbacks)
+    s.setInteger([vr[n] for n in integers], list(integers.values()))
+    if reals:
+        s.setReal([vr[n] for n in reals], list(reals.values()))
+    s.setupExperiment(startTime=0)
+    s.enterInitializationMode()
+    with pytest.raises(Exception, match="fmi2ExitInitializationMode failed"):
+        s.exitInitializationMode()
+    assert any(needle in m[3] for m in log.messages), log.messages
