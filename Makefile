@@ -12,7 +12,7 @@ SSP := target/ssp/OncillaClosedLoop.ssp
 # The SSP's controller: the learned slope controller (gyro) of the reference campaign.
 SSP_CONTROLLER := docs/results/reference/runs/slope-gyro-r0/best_params.json
 
-.PHONY: run test deps system-deps venv web fmu ssp fmu-demo rust-test python-test lint bench bench-mpi clean reproduce fuzz
+.PHONY: run test deps system-deps venv web fmu mujoco-fmu ssp fmu-demo rust-test python-test lint bench bench-mpi clean reproduce fuzz
 
 ## Install the Debian packages the build needs (skipped when all are present).
 system-deps:
@@ -53,12 +53,13 @@ fmu: system-deps
 	./target/release/package-plant --out $(PLANT_FMU)
 
 ## The MuJoCo plant as an FMU (pythonfmu): the plant of mujoco-plant/ with OncillaPlant.fmu's
-## variables; it runs in the master's Python, which needs the venv's mujoco.
+## variables; it runs in the master's Python, which needs the venv's mujoco. Its own target,
+## not part of `fmu`, so that `make run` needs no Python.
 MUJOCO_FMU := target/fmu/OncillaMujoco.fmu
 $(MUJOCO_FMU): $(VENV)/.installed mujoco-plant/OncillaMujoco.py mujoco-plant/oncilla_mujoco.py mujoco-plant/oncilla.xml mujoco-plant/build_fmu.py
 	$(PY) mujoco-plant/build_fmu.py --out $@
 
-fmu: $(MUJOCO_FMU)
+mujoco-fmu: venv $(MUJOCO_FMU)
 
 ## The closed loop as an SSP archive (ssp/SystemStructure.ssd with both FMUs and the plant's
 ## parameter bindings ssp/plant.ssv), for fmpy, fmucontainer, libcosim or any SSP 1.0 tool.
@@ -81,7 +82,7 @@ rust-test: system-deps web fmu
 	$(MPI_ENV) $(CARGO) test --release --workspace --features orchestrate/mpi
 	$(CARGO) run --release -q -p cosim --example closed_loop -- --fmu $(FMU) --plant-fmu $(PLANT_FMU) --params $(SSP_CONTROLLER)
 
-python-test: venv web fmu
+python-test: venv web fmu mujoco-fmu
 	$(CARGO) build --release -p orchestrate -p experiments --bin orchestrate --example plant_fmu_parameters
 	$(PY) -m pytest -q -n auto --dist loadfile tests/python
 
