@@ -301,8 +301,14 @@ fn budgets(points: &[CurvePoint]) -> Vec<Budget<'_>> {
 /// runs, at the mean of their episodes and evaluations), the mean of its runs there and their
 /// range.
 pub fn curves_table(points: &[CurvePoint]) -> String {
+    let budgets = budgets(points);
+    // the optimizer column: 12 wide, or as wide as the longest name ("ars + normalized inputs")
+    let width = budgets
+        .iter()
+        .map(|b| b.optimizer.len())
+        .fold(12, usize::max);
     let mut s = format!(
-        "{:<12} {:>9} {:>12} {:>5} {:>22} {:>10} {:>10}\n",
+        "{:<width$} {:>9} {:>12} {:>5} {:>22} {:>10} {:>10}\n",
         "optimizer",
         "episodes",
         "evaluations",
@@ -311,7 +317,7 @@ pub fn curves_table(points: &[CurvePoint]) -> String {
         "open %",
         ">= open %"
     );
-    for b in budgets(points) {
+    for b in budgets {
         let (lo, hi) = b
             .points
             .iter()
@@ -321,7 +327,7 @@ pub fn curves_table(points: &[CurvePoint]) -> String {
             });
         let _ = writeln!(
             s,
-            "{:<12} {:>9.0} {:>12.0} {:>5} {:>22} {:>10.0} {:>10.0}",
+            "{:<width$} {:>9.0} {:>12.0} {:>5} {:>22} {:>10.0} {:>10.0}",
             b.optimizer,
             b.episodes(),
             b.evaluations(),

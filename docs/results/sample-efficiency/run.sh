@@ -50,8 +50,29 @@ runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/cma-s? "$out"/pso-s?)
 for set in paper calibrated; do
   "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
     --out "$out/curve-$set" --title "$experiment, held-out $set set (100 worlds)"
+  # the held-out test of each run's chosen controller; its printed figures kept beside it
   for r in "${runs[@]}"; do
-    [ -f "$r/gen-$set/generalization.csv" ] ||
-      "$bin" generalize "$r/best_params.json" --worlds 100 --set $set --controller native --out "$r/gen-$set"
+    [ -f "$r/gen-$set/summary.txt" ] && continue
+    "$bin" generalize "$r/best_params.json" --worlds 100 --set $set --controller native --out "$r/gen-$set" > "$r/gen-$set.txt"
+    mv "$r/gen-$set.txt" "$r/gen-$set/summary.txt"
   done
 done
+
+# chosen.csv: those figures, one row per run and test set (read from what generalize printed)
+learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;; ars-*) echo ars ;;
+  cma-*) echo sep-cma-es ;; pso-*) echo pso ;; esac; }
+{
+  echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct"
+  for r in "${runs[@]}"; do
+    for set in calibrated paper; do
+      awk -v run="$(basename "$r")" -v opt="$(learner "$r")" -v set=$set '
+        /^success at/ && !s { s = 1; split($0, a, /closed loop | %, open loop | % \(| worlds/); c = a[2]; o = a[3]; n = a[4] }
+        /^closed loop >= open loop/ { split($0, b, /in | % of| better in | %$/); ge = b[2]; bt = b[4] }
+        /^distance:/ { match($0, /\([-+0-9.]+ %\)/); d = substr($0, RSTART + 1, RLENGTH - 4) }
+        /^speed:/ { match($0, /\([-+0-9.]+ %\)/); v = substr($0, RSTART + 1, RLENGTH - 4) }
+        END { printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", run, opt, set, n, c, o, ge, bt, d, v }
+      ' "$r/gen-$set/summary.txt"
+    done
+  done
+} > "$out/chosen.csv"
+echo "wrote $out/chosen.csv"
