@@ -75,20 +75,22 @@ ssp: fmu
 MPI_ENV := OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 ## The workspace's tests with the `mpi` feature, which adds the multi-rank tests
-## (orchestrate/tests/mpi.rs, under mpirun --oversubscribe). In the release profile, so the
+## (orchestrate/tests/mpi.rs, under mpirun --oversubscribe), and the `mujoco` feature, which adds
+## the MuJoCo plant (physics-mujoco, built from the venv's mujoco wheel; `--plant mujoco`). In the release profile, so the
 ## tests reuse the dependencies `make fmu` compiled and the binaries the Python tests run
 ## instead of building the workspace a second time (plain `cargo test` works as well).
-rust-test: system-deps web fmu
-	$(MPI_ENV) $(CARGO) test --release --workspace --features orchestrate/mpi
+RUST_FEATURES := orchestrate/mpi,orchestrate/mujoco
+rust-test: system-deps venv web fmu
+	$(MPI_ENV) $(CARGO) test --release --workspace --features $(RUST_FEATURES)
 	$(CARGO) run --release -q -p cosim --example closed_loop -- --fmu $(FMU) --plant-fmu $(PLANT_FMU) --params $(SSP_CONTROLLER)
 
 python-test: venv web fmu mujoco-fmu
 	$(CARGO) build --release -p orchestrate -p experiments --bin orchestrate --example plant_fmu_parameters
 	$(PY) -m pytest -q -n auto --dist loadfile tests/python
 
-lint: system-deps web
+lint: system-deps venv web
 	$(CARGO) fmt --all -- --check
-	$(CARGO) clippy --workspace --all-targets --features orchestrate/mpi -- -D warnings
+	$(CARGO) clippy --workspace --all-targets --features $(RUST_FEATURES) -- -D warnings
 
 test: deps lint rust-test python-test
 

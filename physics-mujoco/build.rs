@@ -23,6 +23,7 @@ fn wheel_dir() -> PathBuf {
     let manifest =
         PathBuf::from(env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
     let lib = manifest.join("../.venv/lib");
+    let lib = lib.canonicalize().unwrap_or(lib);
     println!("cargo:rerun-if-changed={}", lib.display());
     let mut found: Vec<PathBuf> = std::fs::read_dir(&lib)
         .into_iter()

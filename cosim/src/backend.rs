@@ -9,7 +9,7 @@ use physics_ode::{Observation, Plant, PlantConfig, RobotSpec};
 use serde::{Deserialize, Serialize};
 
 use crate::controller::{CosimController, NativeController};
-use crate::episode::{Episode, StepResult};
+use crate::episode::{CosimPlant, Episode, StepResult};
 use crate::error::CosimError;
 use crate::fmu::{ControllerFmu, FmuError};
 use crate::plant::{self, camera_for};
@@ -46,6 +46,8 @@ pub struct CosimBackend {
     source: Source,
     /// The plant FMU, if the plant runs as one (`--plant fmu`); else the in-process plant.
     plant_fmu: Option<Arc<plant_fmu::PlantFmu>>,
+    /// The in-process plant is the MuJoCo one (`--plant mujoco`, feature `mujoco`), not ODE's.
+    mujoco: bool,
     /// The robot.
     pub robot: RobotSpec,
     /// The plant's settings; `seed`, `gyro_noise` and `start_x` are set per episode.
@@ -66,6 +68,7 @@ impl CosimBackend {
         CosimBackend {
             source: Source::Native,
             plant_fmu: None,
+            mujoco: false,
             robot: RobotSpec::default(),
             plant: PlantConfig::default(),
         }
@@ -98,6 +101,23 @@ impl CosimBackend {
         })
     }
 
+    /// With the MuJoCo plant (crate `physics-mujoco`) instead of the ODE plant (same episodes:
+    /// the same worlds, starts and settings; height maps and the camera are refused when an
+    /// episode is built, naming why). Replaces a plant FMU.
+    #[cfg(feature = "mujoco")]
+    pub fn with_mujoco_plant(self) -> Self {
+        CosimBackend {
+            plant_fmu: None,
+            mujoco: true,
+            ..self
+        }
+    }
+
+    /// Whether episodes run in the MuJoCo plant.
+    pub fn is_mujoco(&self) -> bool {
+        self.mujoco
+    }
+
     /// Which controller and plant run, for logs.
     pub fn describe(&self) -> String {
         let controller = match &self.source {
@@ -106,6 +126,7 @@ impl CosimBackend {
         };
         match &self.plant_fmu {
             Some(p) => format!("{controller} and plant FMU {}", p.path().display()),
+            None if self.mujoco => format!("{controller} and the MuJoCo plant"),
             None => controller,
         }
     }
@@ -120,6 +141,11 @@ impl CosimBackend {
         camera_period_s: f64,
     ) -> anyhow::Result<()> {
         camera_for(sensor, camera_period_s, network.flow_regions)?;
+        if self.mujoco && sensor.uses_camera() {
+            anyhow::bail!(
+                "the MuJoCo plant has no camera: train or test the {sensor:?} sensor's networks with --plant native or fmu, or use the gyro"
+            );
+        }
         if sensor.uses_camera() && network.flow_regions != 4 {
             // The loop's input vector is the FMU's: its flow inputs are the 4 image quadrants.
             anyhow::bail!(
@@ -186,26 +212,25 @@ impl<'a> CosimRunner<'a> {
         spec: &EpisodeSpec,
         on_obs: &mut dyn FnMut(&Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
-        let Some(plant) = self.plant_fmu.as_mut() else {
-            return self.run_inspected(params, world, spec, &mut |_, obs| on_obs(obs));
-        };
         let config = spec
             .base_controller()
             .with_param_vector(params)
             .map_err(CosimError::Params)?;
-        plant.start(&plant_fmu::plant_fmu_parameters(
-            &self.backend.plant,
-            world,
-            spec,
-        )?)?;
-        let mut episode = Episode::start(plant, &mut *self.controller, &config, world, spec)?;
-        on_obs(episode.observation());
-        while !episode.is_over() {
-            if episode.step()? == StepResult::Moved {
-                on_obs(episode.observation());
-            }
+        if let Some(plant) = self.plant_fmu.as_mut() {
+            plant.start(&plant_fmu::plant_fmu_parameters(
+                &self.backend.plant,
+                world,
+                spec,
+            )?)?;
+            return drive(plant, &mut *self.controller, &config, world, spec, on_obs);
         }
-        Ok(episode.finish())
+        #[cfg(feature = "mujoco")]
+        if self.backend.mujoco {
+            let b = self.backend;
+            let plant = crate::mujoco::mujoco_plant(&b.robot, &b.plant, world, spec)?;
+            return drive(plant, &mut *self.controller, &config, world, spec, on_obs);
+        }
+        self.run_inspected(params, world, spec, &mut |_, obs| on_obs(obs))
     }
 
     /// As [`Self::run_observed`], also showing the plant itself at every observation (read
@@ -218,8 +243,8 @@ impl<'a> CosimRunner<'a> {
         on_obs: &mut dyn FnMut(&Plant, &Observation),
     ) -> anyhow::Result<EpisodeOutcome> {
         anyhow::ensure!(
-            self.plant_fmu.is_none(),
-            "inspecting the plant's bodies (the 3-D replay) needs the in-process plant: run with --plant native"
+            self.plant_fmu.is_none() && !self.backend.mujoco,
+            "inspecting the plant's bodies (the 3-D replay) needs the in-process ODE plant: run with --plant native"
         );
         let config = spec
             .base_controller()
@@ -235,6 +260,26 @@ impl<'a> CosimRunner<'a> {
         }
         Ok(episode.finish())
     }
+}
+
+/// One episode of `plant` with `controller` started with `config`, showing `on_obs` every
+/// observation.
+fn drive<P: CosimPlant>(
+    plant: P,
+    controller: &mut dyn CosimController,
+    config: &controller::ControllerConfig,
+    world: &World,
+    spec: &EpisodeSpec,
+    on_obs: &mut dyn FnMut(&Observation),
+) -> anyhow::Result<EpisodeOutcome> {
+    let mut episode = Episode::start(plant, controller, config, world, spec)?;
+    on_obs(episode.observation());
+    while !episode.is_over() {
+        if episode.step()? == StepResult::Moved {
+            on_obs(episode.observation());
+        }
+    }
+    Ok(episode.finish())
 }
 
 impl CosimBackend {
@@ -258,21 +303,39 @@ impl CosimBackend {
             config.reflex.is_none(),
             "the reflexes have no network whose inputs could be shown"
         );
-        let plant = plant::ode_plant(&self.robot, &self.plant, world, spec)?;
         let mut native = NativeController::new();
-        let mut episode = Episode::start(plant, &mut native, &config, world, spec)?;
-        while !episode.is_over() {
-            if episode.step()? == StepResult::Moved {
-                let inputs = episode
-                    .controller()
-                    .native()
-                    .and_then(|c| c.network_inputs())
-                    .expect("an in-process controller with a network");
-                on_inputs(inputs);
-            }
+        #[cfg(feature = "mujoco")]
+        if self.mujoco {
+            let plant = crate::mujoco::mujoco_plant(&self.robot, &self.plant, world, spec)?;
+            return show_network_inputs(plant, &mut native, &config, world, spec, on_inputs);
         }
-        Ok(episode.finish())
+        let plant = plant::ode_plant(&self.robot, &self.plant, world, spec)?;
+        show_network_inputs(plant, &mut native, &config, world, spec, on_inputs)
     }
+}
+
+/// One episode of `plant` with the in-process `native` controller, showing `on_inputs` the
+/// network's inputs at every control step.
+fn show_network_inputs<P: CosimPlant>(
+    plant: P,
+    native: &mut NativeController,
+    config: &controller::ControllerConfig,
+    world: &World,
+    spec: &EpisodeSpec,
+    on_inputs: &mut dyn FnMut(&[f64]),
+) -> anyhow::Result<EpisodeOutcome> {
+    let mut episode = Episode::start(plant, native, config, world, spec)?;
+    while !episode.is_over() {
+        if episode.step()? == StepResult::Moved {
+            let inputs = episode
+                .controller()
+                .native()
+                .and_then(|c| c.network_inputs())
+                .expect("an in-process controller with a network");
+            on_inputs(inputs);
+        }
+    }
+    Ok(episode.finish())
 }
 
 impl EpisodeRunner for CosimRunner<'_> {

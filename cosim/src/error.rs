@@ -15,6 +15,15 @@ pub enum CosimError {
         /// The plant's error.
         cause: physics_ode::PlantError,
     },
+    /// The MuJoCo plant refused the world or its settings (feature `mujoco`).
+    #[cfg(feature = "mujoco")]
+    #[error("cannot build the MuJoCo plant for world {world}: {cause}")]
+    MujocoPlant {
+        /// The world.
+        world: String,
+        /// The plant's error.
+        cause: physics_mujoco::MujocoError,
+    },
     /// The parameter vector does not fit the controller of the configuration.
     #[error("parameter vector: {0}")]
     Params(::controller::ConfigError),

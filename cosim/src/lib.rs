@@ -65,7 +65,9 @@
 //!   instance's start-up sequence and its calls' errors;
 //! - [`fmu`] — the controller FMU as this master loads and checks it;
 //! - [`plant`] — the ODE plant of an episode: terrain, camera, start;
-//! - [`plant_fmu`] — the plant FMU as this master loads and drives it.
+//! - [`plant_fmu`] — the plant FMU as this master loads and drives it;
+//! - `mujoco` (feature `mujoco`) — the MuJoCo plant (crate `physics-mujoco`) as a plant of the
+//!   loop ([`CosimBackend::with_mujoco_plant`]).
 
 #![warn(missing_docs)]
 
@@ -75,6 +77,8 @@ pub mod episode;
 pub mod error;
 pub mod fmi_master;
 pub mod fmu;
+#[cfg(feature = "mujoco")]
+pub mod mujoco;
 pub mod plant;
 pub mod plant_fmu;
 pub mod recorder;

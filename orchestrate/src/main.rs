@@ -51,8 +51,9 @@ struct SimArgs {
     /// The controller FMU [default: target/fmu/CpgFeedbackController.fmu, built by `make fmu`].
     #[arg(long, value_name = "FMU")]
     fmu: Option<PathBuf>,
-    /// The plant: in-process (physics-ode) or the plant FMU; both give the same episodes
-    /// [default: native].
+    /// The plant: in-process (physics-ode) or the plant FMU, both giving the same episodes, or
+    /// the same robot in MuJoCo (a build with the feature `mujoco`; flat and slope worlds, gyro
+    /// sensor) [default: native].
     #[arg(long, value_enum)]
     plant: Option<PlantKind>,
     /// The plant FMU for `--plant fmu` [default: target/fmu/OncillaPlant.fmu, built by `make fmu`].
@@ -67,6 +68,9 @@ enum PlantKind {
     Native,
     /// The plant FMU (`OncillaPlant.fmu`), loaded with the FMI 2.0 importer.
     Fmu,
+    /// The MuJoCo plant (crate physics-mujoco) in this process; needs a build with the
+    /// feature `mujoco`.
+    Mujoco,
 }
 
 impl SimArgs {
@@ -74,13 +78,33 @@ impl SimArgs {
     fn backend(&self) -> anyhow::Result<CosimBackend> {
         let kind = self.controller.unwrap_or(ControllerKind::Fmu);
         let mut backend = CosimBackend::new(kind, self.fmu.as_deref())?;
-        if self.plant == Some(PlantKind::Fmu) || self.plant_fmu.is_some() {
+        if self.plant == Some(PlantKind::Mujoco) {
+            anyhow::ensure!(
+                self.plant_fmu.is_none(),
+                "--plant mujoco runs the MuJoCo plant in process: drop --plant-fmu"
+            );
+            backend = with_mujoco(backend)?;
+        } else if self.plant == Some(PlantKind::Fmu) || self.plant_fmu.is_some() {
             let default = PathBuf::from(cosim::plant_fmu::DEFAULT_PLANT_FMU_PATH);
             backend = backend.with_plant_fmu(self.plant_fmu.as_deref().unwrap_or(&default))?;
         }
         log::debug!("simulating with the {}", backend.describe());
         Ok(backend)
     }
+}
+
+/// `backend` with the MuJoCo plant.
+#[cfg(feature = "mujoco")]
+fn with_mujoco(backend: CosimBackend) -> anyhow::Result<CosimBackend> {
+    Ok(backend.with_mujoco_plant())
+}
+
+/// Without the feature: the error that says how to get it.
+#[cfg(not(feature = "mujoco"))]
+fn with_mujoco(_: CosimBackend) -> anyhow::Result<CosimBackend> {
+    anyhow::bail!(
+        "this orchestrate was built without the MuJoCo plant: build it with `cargo build --release -p orchestrate --features mujoco` (needs the Python venv's mujoco wheel: make venv)"
+    )
 }
 
 #[derive(Args, Debug, Default)]
@@ -705,11 +729,12 @@ struct StderrLogger {
 
 impl log::Log for StderrLogger {
     fn enabled(&self, m: &log::Metadata) -> bool {
-        let level = if m.target().starts_with("physics_ode") {
-            self.plant_level
-        } else {
-            self.level
-        };
+        let level =
+            if m.target().starts_with("physics_ode") || m.target().starts_with("physics_mujoco") {
+                self.plant_level
+            } else {
+                self.level
+            };
         m.level() <= level
     }
     fn log(&self, r: &log::Record) {

@@ -5,6 +5,7 @@
 //! - [`cli`] — the command line: configuration, refusals, exit codes;
 //! - [`cosim_loop`] — the controller FMU against the native controller in the ODE plant;
 //! - [`plant_fmu`] — the plant FMU in place of the in-process plant, side by side with it;
+//! - [`mujoco`] — `--plant mujoco`: evaluate and generalize in the MuJoCo plant;
 //! - [`dispatch`] — the MPI layer's dispatcher against worker threads, without MPI;
 //! - [`training`] — training runs, resumes, validation, held-out tests on a test double;
 //! - [`replay_page`] — the 3-D replay page in headless Chromium;
@@ -16,6 +17,7 @@ mod support;
 mod cli;
 mod cosim_loop;
 mod dispatch;
+mod mujoco;
 mod plant_fmu;
 mod replay_page;
 mod reproduce;

@@ -1,0 +1,11 @@
+//! With the feature `mujoco`: a run path to libmujoco (the `mujoco` wheel's directory, which
+//! physics-mujoco's build script passes on as `DEP_MUJOCO_LIB_DIR`) for this crate's tests and
+//! examples, which link it.
+
+fn main() {
+    println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-env-changed=DEP_MUJOCO_LIB_DIR");
+    if let Ok(dir) = std::env::var("DEP_MUJOCO_LIB_DIR") {
+        println!("cargo:rustc-link-arg=-Wl,-rpath,{dir}");
+    }
+}
