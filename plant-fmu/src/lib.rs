@@ -5,7 +5,8 @@
 //!
 //! - [`plant_api`]: the only module that uses physics-ode's API ([`plant_api::Episode`]).
 //! - [`variables`]: the plant's table of FMI variables.
-//! - [`model`]: the plant model ([`PlantModel`], implementing `fmi_export::Model`).
+//! - [`model`]: the plant model ([`PlantModel`], implementing `fmi_export::Model`), generic
+//!   over the physics engine ([`EngineModel`], [`Engine`]) for a second engine's FMU.
 //! - [`package`]: writing `OncillaPlant.fmu` with the libraries the binary needs.
 //!
 //! The shared library itself is built by the package `plant-fmu-binary` (`binary/`), so that
@@ -18,4 +19,4 @@ pub mod package;
 pub mod plant_api;
 pub mod variables;
 
-pub use model::{PlantModel, MODEL_IDENTIFIER};
+pub use model::{Engine, EngineModel, Ode, PlantModel, MODEL_IDENTIFIER};

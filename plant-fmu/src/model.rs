@@ -1,9 +1,46 @@
 //! The plant as an FMI model: the Oncilla in its ODE world behind [`fmi_export::Model`].
+//!
+//! The model is generic over its physics engine ([`Engine`]): [`Ode`] is this crate's
+//! (`OncillaPlant`); another crate can put the same variables, parameters, state machine and
+//! checks over another engine's plant (crate `plant-mujoco-fmu`: `OncillaMujoco`) by naming its
+//! model info and how it builds a plant ([`crate::plant_api::SimPlant`]).
 
-use crate::plant_api::{Episode, Outputs, ParamsError, PlantParams};
+use crate::plant_api::{Episode, Outputs, ParamsError, PlantParams, SimPlant};
 use crate::variables::{table, Role, Variable, UNITS};
 use fmi_export::{Causality, Logger, Model, ModelInfo, StateSupport, Value};
+use physics_ode::{PlantConfig, RobotSpec, TerrainSpec};
+use std::marker::PhantomData;
 use std::path::Path;
+
+/// A physics engine under the plant FMU's table: its FMU's identity and how it builds the
+/// plant of an episode.
+pub trait Engine: 'static {
+    /// The FMU's model info (identifier, description, units: [`UNITS`]).
+    fn info() -> &'static ModelInfo;
+    /// The plant of `spec` on `terrain` with `cfg`, standing at its start.
+    fn build(
+        spec: &RobotSpec,
+        terrain: &TerrainSpec,
+        cfg: &PlantConfig,
+    ) -> Result<Box<dyn SimPlant>, ParamsError>;
+}
+
+/// ODE through physics-ode: `OncillaPlant`.
+pub struct Ode;
+
+impl Engine for Ode {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn build(
+        spec: &RobotSpec,
+        terrain: &TerrainSpec,
+        cfg: &PlantConfig,
+    ) -> Result<Box<dyn SimPlant>, ParamsError> {
+        Ok(Box::new(physics_ode::Plant::new(spec, terrain, cfg)?))
+    }
+}
 
 /// The FMI model identifier (binary and function-prefix name).
 pub const MODEL_IDENTIFIER: &str = "OncillaPlant";
@@ -23,11 +60,15 @@ static INFO: ModelInfo = ModelInfo {
     },
 };
 
-/// The plant FMU's model.
-pub struct PlantModel {
+/// The plant FMU's model in ODE (`OncillaPlant`).
+pub type PlantModel = EngineModel<Ode>;
+
+/// The plant FMU's model, in the engine `E`.
+pub struct EngineModel<E: Engine> {
     pub(crate) params: PlantParams,
     pub(crate) targets: [f64; 12],
     episode: Option<Episode>,
+    engine: PhantomData<E>,
 }
 
 static NO_OUTPUTS: Outputs = Outputs {
@@ -45,13 +86,14 @@ static NO_OUTPUTS: Outputs = Outputs {
     fall_reason: 0,
 };
 
-impl PlantModel {
+impl<E: Engine> EngineModel<E> {
     /// The model with `params` as start values.
     pub fn with_params(params: PlantParams) -> Self {
-        PlantModel {
+        EngineModel {
             params,
             targets: [0.0; 12],
             episode: None,
+            engine: PhantomData,
         }
     }
 
@@ -61,24 +103,24 @@ impl PlantModel {
     }
 
     /// The variable table (see [`crate::variables`]).
-    pub fn table(&self) -> Vec<Variable> {
+    pub fn table(&self) -> Vec<Variable<E>> {
         table()
     }
 
     fn episode(&mut self) -> Result<&mut Episode, ParamsError> {
         if self.episode.is_none() {
-            self.episode = Some(Episode::new(&self.params)?);
+            self.episode = Some(Episode::with_engine(&self.params, E::build)?);
         }
         Ok(self.episode.as_mut().expect("built above"))
     }
 }
 
-impl Model for PlantModel {
+impl<E: Engine> Model for EngineModel<E> {
     type Error = ParamsError;
     type Role = Role;
 
     fn info() -> &'static ModelInfo {
-        &INFO
+        E::info()
     }
 
     fn reference() -> Self {
@@ -90,7 +132,7 @@ impl Model for PlantModel {
         Ok(Self::reference())
     }
 
-    fn variables(&self) -> Vec<Variable> {
+    fn variables(&self) -> Vec<Variable<E>> {
         table()
     }
 

@@ -1,11 +1,58 @@
 //! The one place where this crate uses `physics-ode`'s API: building a plant from the FMU's
 //! parameters, stepping it with the joint targets, and reading its sensors into the FMU's
 //! outputs. Everything else in the crate sees only [`PlantParams`], [`Episode`] and
-//! [`Outputs`].
+//! [`Outputs`]. The plant is behind [`SimPlant`], which physics-ode's [`Plant`] implements and
+//! another engine's plant can (the seam of [`crate::model::Engine`]).
 
 use physics_ode::{
-    CameraSpec, FallReason, Plant, PlantConfig, PlantError, RobotSpec, Status, TerrainSpec,
+    CameraSpec, FallReason, Joints, Observation, Plant, PlantConfig, PlantError, RobotSpec, Status,
+    TerrainSpec,
 };
+
+/// What an episode of the FMU needs from a plant: physics-ode's [`Plant`] API.
+pub trait SimPlant {
+    /// Holds `targets` from now on.
+    fn set_targets(&mut self, targets: Joints);
+    /// Steps for `h` s (whole physics steps; fewer if the episode ends), on the calling
+    /// thread.
+    fn advance(&mut self, h: f64);
+    /// Senses (fresh gyro noise at every call).
+    fn observe(&mut self) -> Observation;
+    /// The latest camera frame's flow (none without a camera).
+    fn flow(&self) -> Option<&[f64]>;
+    /// Forward distance since the start (m).
+    fn distance(&self) -> f64;
+    /// The episode's status.
+    fn status(&self) -> &Status;
+}
+
+impl SimPlant for Plant {
+    fn set_targets(&mut self, targets: Joints) {
+        Plant::set_targets(self, targets);
+    }
+
+    /// ODE's per-thread data are made on first use of a thread.
+    fn advance(&mut self, h: f64) {
+        physics_ode::ensure_thread();
+        Plant::advance(self, h);
+    }
+
+    fn observe(&mut self) -> Observation {
+        Plant::observe(self)
+    }
+
+    fn flow(&self) -> Option<&[f64]> {
+        Plant::flow(self)
+    }
+
+    fn distance(&self) -> f64 {
+        Plant::distance(self)
+    }
+
+    fn status(&self) -> &Status {
+        Plant::status(self)
+    }
+}
 
 /// Gyro axes, flow values (4 image parts x 2), legs: the sizes of the output arrays.
 pub const FLOW_VALUES: usize = 8;
@@ -93,6 +140,9 @@ pub enum ParamsError {
     /// physics-ode refused the world or the settings (the message names the field).
     #[error("cannot build the plant: {0}")]
     Plant(#[from] PlantError),
+    /// Another engine's plant refused the world or the settings (its message).
+    #[error("cannot build the plant: {0}")]
+    Engine(Box<dyn std::error::Error + Send + Sync>),
     /// A communication step that would take more work than one call may.
     #[error("a step of {h} s is {steps} physics steps of physics.dt = {dt} s with {iterations} solver iterations each and {frames} camera frames; one fmi2DoStep may take at most {MAX_PHYSICS_STEPS_PER_CALL} physics steps, {MAX_SOLVER_ITERATIONS_PER_CALL} solver iterations (100000 steps at the default 20) and {MAX_CAMERA_FRAMES_PER_CALL} camera frames, so that no call takes unbounded time: make the step shorter")]
     StepTooLong {
@@ -375,17 +425,28 @@ impl Outputs {
     }
 }
 
+/// How an engine builds the plant of an episode (see [`crate::model::Engine::build`]).
+pub type BuildPlant =
+    fn(&RobotSpec, &TerrainSpec, &PlantConfig) -> Result<Box<dyn SimPlant>, ParamsError>;
+
 /// One episode: the plant built from the parameters, and its latest outputs.
 pub struct Episode {
-    plant: Plant,
+    plant: Box<dyn SimPlant>,
     outputs: Outputs,
 }
 
 impl Episode {
-    /// Builds the robot standing at its start on the parameters' world and takes the
+    /// Builds the robot standing at its start on the parameters' world in ODE and takes the
     /// observation at t = 0.
     pub fn new(params: &PlantParams) -> Result<Episode, ParamsError> {
-        let plant = Plant::new(
+        Self::with_engine(params, |spec, terrain, cfg| {
+            Ok(Box::new(Plant::new(spec, terrain, cfg)?))
+        })
+    }
+
+    /// As [`Self::new`], the plant built by `build` (another engine's).
+    pub fn with_engine(params: &PlantParams, build: BuildPlant) -> Result<Episode, ParamsError> {
+        let plant = build(
             &RobotSpec::default(),
             &params.terrain()?,
             &params.plant_config(),
@@ -409,10 +470,9 @@ impl Episode {
     }
 
     /// Holds `targets` for `h` seconds of physics steps (none once the episode has ended), then
-    /// observes. Steps on any thread: ODE's per-thread data are made on first use. A problem
+    /// observes. Steps on any thread (ODE's per-thread data are made on first use). A problem
     /// libode reported during these steps ends the episode and is the error.
     pub fn step(&mut self, targets: &[f64; 12], h: f64) -> Result<(), ParamsError> {
-        physics_ode::ensure_thread();
         self.plant.set_targets((*targets).into());
         self.plant.advance(h);
         self.observe();

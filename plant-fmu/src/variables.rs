@@ -1,22 +1,22 @@
 //! The plant FMU's variable table: inputs (the 12 joint targets under the controller's output
 //! names), outputs (the controller's sensor inputs under its input names, then the trunk, the
 //! feet, the distance and the episode status) and parameters (world, start, physics, sensors).
-//! Each row reads and writes its value in the [`PlantModel`], and every input and parameter
+//! Each row reads and writes its value in the model ([`EngineModel`]), and every input and parameter
 //! declares its range (`min`/`max`), which the setters enforce: the ranges are what the plant
 //! can simulate, and the ones that depend on other parameters (the start on the chosen
 //! terrain) are checked when the plant is built, at `fmi2ExitInitializationMode`.
 
-use crate::model::PlantModel;
+use crate::model::{Engine, EngineModel, Ode};
 use crate::plant_api::{FALL_REASONS, STATUS_CODES};
 use controller::{joint_targets, InputSet, Leg};
 use fmi_export::{field, Access, Causality};
 use physics_ode::{plant::MAX_DT, plant::MIN_DT, plant::START_MARGIN, FLAT_HALF_EXTENT};
 use std::f64::consts::TAU;
 
-/// One row of the plant's table.
-pub type Variable = fmi_export::Variable<PlantModel>;
+/// One row of the plant's table (of the plant in `E`'s engine).
+pub type Variable<E = Ode> = fmi_export::Variable<EngineModel<E>>;
 
-type A = Access<PlantModel>;
+type A<E> = Access<EngineModel<E>>;
 
 /// What a variable means to a master that looks variables up by role.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,12 +62,12 @@ pub const UNITS: [(&str, &[(&str, i32)]); 7] = [
 ];
 
 /// A Real output read by `get`.
-fn output(get: fn(&PlantModel, usize) -> f64) -> A {
-    A::Real { get, set: None }
+fn output<E: Engine>(get: fn(&EngineModel<E>, usize) -> f64) -> A<E> {
+    Access::Real { get, set: None }
 }
 
 /// The rows: inputs, outputs, parameters.
-pub(crate) fn table() -> Vec<Variable> {
+pub(crate) fn table<E: Engine>() -> Vec<Variable<E>> {
     let mut t = Vec::new();
     targets(&mut t);
     sensors(&mut t);
@@ -83,9 +83,9 @@ pub(crate) fn table() -> Vec<Variable> {
 /// controller may command past a stop); values outside it are refused, as a master's bug.
 pub const TARGET_RANGES: [(f64, f64); 3] = [(-TAU, TAU), (-10.0, 10.0), (-TAU, TAU)];
 
-fn targets(t: &mut Vec<Variable>) {
-    let access = A::Real {
-        get: |m, i| m.targets[i],
+fn targets<E: Engine>(t: &mut Vec<Variable<E>>) {
+    let access = Access::Real {
+        get: |m: &EngineModel<E>, i| m.targets[i],
         set: Some(|m, i, v| m.targets[i] = v),
     };
     for (i, name, unit, what) in joint_targets() {
@@ -100,7 +100,7 @@ fn targets(t: &mut Vec<Variable>) {
     }
 }
 
-fn sensors(t: &mut Vec<Variable>) {
+fn sensors<E: Engine>(t: &mut Vec<Variable<E>>) {
     let gyro = output(|m, i| m.outputs().gyro[i]);
     let flow = output(|m, i| m.outputs().flow[i]);
     for (i, name) in InputSet::BOTH4.names().into_iter().enumerate() {
@@ -121,12 +121,12 @@ fn sensors(t: &mut Vec<Variable>) {
 }
 
 /// An output row.
-fn out(
-    t: &mut Vec<Variable>,
+fn out<E: Engine>(
+    t: &mut Vec<Variable<E>>,
     name: String,
     unit: Option<&'static str>,
     description: String,
-    reach: (A, usize, Role),
+    reach: (A<E>, usize, Role),
 ) {
     t.push(Variable::new(
         Causality::Output,
@@ -135,13 +135,13 @@ fn out(
     ));
 }
 
-fn observations(t: &mut Vec<Variable>) {
+fn observations<E: Engine>(t: &mut Vec<Variable<E>>) {
     trunk_outputs(t);
     leg_outputs(t);
     episode_outputs(t);
 }
 
-fn trunk_outputs(t: &mut Vec<Variable>) {
+fn trunk_outputs<E: Engine>(t: &mut Vec<Variable<E>>) {
     let position = output(|m, i| m.outputs().position[i]);
     let velocity = output(|m, i| m.outputs().velocity[i]);
     let rpy = output(|m, i| m.outputs().rpy[i]);
@@ -175,7 +175,7 @@ fn trunk_outputs(t: &mut Vec<Variable>) {
     }
 }
 
-fn leg_outputs(t: &mut Vec<Variable>) {
+fn leg_outputs<E: Engine>(t: &mut Vec<Variable<E>>) {
     let joint = output(|m, i| m.outputs().joints[i]);
     for (i, name, unit, _) in joint_targets() {
         let description = format!("{name} joint as measured, in its target's convention");
@@ -187,8 +187,8 @@ fn leg_outputs(t: &mut Vec<Variable>) {
             (joint, i, Role::Joint(i)),
         );
     }
-    let contact = A::Boolean {
-        get: |m, i| m.outputs().contacts[i],
+    let contact = Access::Boolean {
+        get: |m: &EngineModel<E>, i| m.outputs().contacts[i],
         set: None,
     };
     let force = output(|m, i| m.outputs().foot_forces[i]);
@@ -217,7 +217,7 @@ fn leg_outputs(t: &mut Vec<Variable>) {
     }
 }
 
-fn episode_outputs(t: &mut Vec<Variable>) {
+fn episode_outputs<E: Engine>(t: &mut Vec<Variable<E>>) {
     out(
         t,
         "distance".into(),
@@ -232,14 +232,7 @@ fn episode_outputs(t: &mut Vec<Variable>) {
         "simulated time of the physics: physics steps x physics.dt (each step rounded to whole physics steps); it stops when the episode ends".into(),
         (output(|m, _| m.outputs().physics_time), 0, Role::PhysicsTime),
     );
-    type Code = (
-        &'static str,
-        &'static str,
-        &'static [&'static str],
-        fn(&PlantModel, usize) -> i32,
-        Role,
-    );
-    let codes: [Code; 2] = [
+    let codes: [Code<E>; 2] = [
         (
             "status",
             "episode status",
@@ -261,7 +254,7 @@ fn episode_outputs(t: &mut Vec<Variable>) {
             .enumerate()
             .map(|(k, s)| format!("{k} {s}"))
             .collect();
-        let access = A::Integer {
+        let access = Access::Integer {
             get,
             set: None,
             range: None,
@@ -276,7 +269,10 @@ fn episode_outputs(t: &mut Vec<Variable>) {
     }
 }
 
-fn parameter(t: &mut Vec<Variable>, (name, unit, description, access, index, bounds): Row) {
+fn parameter<E: Engine>(
+    t: &mut Vec<Variable<E>>,
+    (name, unit, description, access, index, bounds): Row<E>,
+) {
     let row = Variable::new(
         Causality::Parameter,
         (name, unit, description),
@@ -290,13 +286,22 @@ fn parameter(t: &mut Vec<Variable>, (name, unit, description, access, index, bou
 
 /// A parameter row: name, unit, description, accessors, index, and for a Real its range
 /// (Integers carry theirs in the accessors; Booleans have none).
-type Row = (
+type Row<E> = (
     &'static str,
     Option<&'static str>,
     &'static str,
-    A,
+    A<E>,
     usize,
     Option<(f64, f64)>,
+);
+
+/// An integer code output: name, what it is, the codes' names, accessor, role.
+type Code<E> = (
+    &'static str,
+    &'static str,
+    &'static [&'static str],
+    fn(&EngineModel<E>, usize) -> i32,
+    Role,
 );
 
 /// How far from the origin a start may be on any terrain: inside the flat world's ground
@@ -308,8 +313,8 @@ const START_XY: (f64, f64) = (
 /// The full range of a 32-bit seed half.
 const SEED: (i32, i32) = (i32::MIN, i32::MAX);
 
-fn world_parameters(t: &mut Vec<Variable>) {
-    let rows: [Row; 16] = [
+fn world_parameters<E: Engine>(t: &mut Vec<Variable<E>>) {
+    let rows: [Row<E>; 16] = [
         ("terrain.kind", None, "the world: 0 flat, 1 slope (flat run-up, descending slope, flat run-out, finish line), 2 height map (10 cm grid of random heights)", field!(Integer, params.terrain_kind, 0, 2), 0, None),
         ("terrain.slope.angle", Some("rad"), "slope angle, > 0 going down in +x", field!(Real, params.slope[]), 0, Some((-1.0, 1.0))),
         ("terrain.slope.run_up", Some("m"), "x where the slope starts (the robot starts at x = start.x)", field!(Real, params.slope[]), 1, Some((0.3, 50.0))),
@@ -332,8 +337,8 @@ fn world_parameters(t: &mut Vec<Variable>) {
     }
 }
 
-fn simulation_parameters(t: &mut Vec<Variable>) {
-    let rows: [Row; 10] = [
+fn simulation_parameters<E: Engine>(t: &mut Vec<Variable<E>>) {
+    let rows: [Row<E>; 10] = [
         ("start.height", Some("m"), "extra height above the standing pose at the start", field!(Real, params.start[]), 3, Some((0.0, 100.0))),
         ("physics.dt", Some("s"), "physics step; each communication step is rounded to whole physics steps", field!(Real, params.dt), 0, Some((MIN_DT, MAX_DT))),
         ("physics.iterations", None, "QuickStep (PGS) iterations per physics step", field!(Integer, params.iterations, 1, 1000), 0, None),
