@@ -52,14 +52,14 @@ fmu: system-deps
 	./target/release/package --out $(FMU)
 	./target/release/package-plant --out $(PLANT_FMU)
 
-## The MuJoCo plant as an FMU (pythonfmu): the plant of mujoco-plant/ with OncillaPlant.fmu's
-## variables; it runs in the master's Python, which needs the venv's mujoco. Its own target,
-## not part of `fmu`, so that `make run` needs no Python.
+## The MuJoCo plant as an FMU (plant-fmu/mujoco: the plant FMU's variable table and FMI layer
+## over the MuJoCo plant of physics-mujoco), libmujoco shipped beside its binary. Its own target,
+## not part of `fmu`, so that `make run` and `make fmu` need no Python venv (the build takes
+## MuJoCo's headers and library from the venv's mujoco wheel).
 MUJOCO_FMU := target/fmu/OncillaMujoco.fmu
-$(MUJOCO_FMU): $(VENV)/.installed mujoco-plant/OncillaMujoco.py mujoco-plant/oncilla_mujoco.py mujoco-plant/oncilla.xml mujoco-plant/build_fmu.py
-	$(PY) mujoco-plant/build_fmu.py --out $@
-
-mujoco-fmu: venv $(MUJOCO_FMU)
+mujoco-fmu: system-deps venv
+	$(CARGO) build --release -p plant-mujoco-fmu -p plant-mujoco-fmu-binary --lib --bins
+	./target/release/package-mujoco-plant --out $(MUJOCO_FMU)
 
 ## The closed loop as an SSP archive (ssp/SystemStructure.ssd with both FMUs and the plant's
 ## parameter bindings ssp/plant.ssv), for fmpy, fmucontainer, libcosim or any SSP 1.0 tool.
@@ -94,13 +94,13 @@ lint: system-deps venv web
 
 test: deps lint rust-test python-test
 
-## 10,000 seeded random FMI call sequences per FMU (tests/python/fmi_fuzz.py, batches in child
+## 10,000 seeded random FMI call sequences per FMU (the controller, the ODE and the MuJoCo plant; tests/python/fmi_fuzz.py, batches in child
 ## processes, 30 s per call): crashes, hangs, non-finite outputs after an accepted step and
 ## accepted steps; fails unless the first three are 0 and half the sequences step (make test
 ## runs 1,000 per FMU). FUZZ_SEED picks another set of sequences.
 FUZZ_SEED ?= 1
-fuzz: venv fmu
-	$(PY) tests/python/fmi_fuzz.py $(PLANT_FMU) $(FMU) --sequences 10000 --seed $(FUZZ_SEED) --jobs 2 --json runs/fuzz-$(FUZZ_SEED).json
+fuzz: venv fmu mujoco-fmu
+	$(PY) tests/python/fmi_fuzz.py $(PLANT_FMU) $(MUJOCO_FMU) $(FMU) --sequences 10000 --seed $(FUZZ_SEED) --jobs 2 --json runs/fuzz-$(FUZZ_SEED).json
 
 ## Speed: the FMU's step (fmu crate), then the co-simulation (episodes/s, simulated s per wall s,
 ## 1 and 2 workers, FMU vs native controller, plant FMU vs in-process plant), then the closed

@@ -20,6 +20,7 @@ from fmpy.fmi2 import (
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "CpgFeedbackController.fmu"
 PLANT_FMU = ROOT / "target" / "fmu" / "OncillaPlant.fmu"
+MUJOCO_FMU = ROOT / "target" / "fmu" / "OncillaMujoco.fmu"
 RELEASE = ROOT / "target" / "release"
 
 
@@ -79,6 +80,14 @@ FMUS = {
         # In its declared range but off the height map's ground: refused when the plant is built.
         invalid=("start.x", 60.0, 0.0, "off this terrain"),
         before_invalid={"terrain.kind": 2},
+    ),
+    # The MuJoCo plant over the same FMI layer and table (make mujoco-fmu).
+    "mujoco": dict(
+        path=MUJOCO_FMU,
+        **dict(zip(KINDS, ["trunk.x", "LF.hip", "physics.dt", "terrain.kind", "LF.contact"])),
+        # In its declared range but off the slope's ground (MuJoCo has no height maps).
+        invalid=("start.x", 60.0, 0.0, "off this terrain"),
+        before_invalid={"terrain.kind": 1},
     ),
 }
 

@@ -1,6 +1,8 @@
-"""OncillaMujoco.fmu (the MuJoCo plant by pythonfmu): fmpy validates it; its variables have the
-names, causalities, types and units of OncillaPlant.fmu's; and the controller FMU drives it by
-name, giving the trajectory of the MuJoCo plant stepped in process, bit for bit."""
+"""OncillaMujoco.fmu (the Rust MuJoCo plant of physics-mujoco over the plant FMU's table and FMI
+layer, plant-fmu/mujoco): fmpy validates it; its variables are OncillaPlant.fmu's (names,
+causalities, types, units, start values); and the controller FMU drives it by name in fmpy and
+libcosim, giving the trajectory of the Python MuJoCo plant (mujoco-plant/oncilla_mujoco.py)
+stepped in process, bit for bit: the two ports of the plant run one libmujoco on one MJCF."""
 
 import sys
 
@@ -8,18 +10,17 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import Log, PLANT_FMU, ROOT, initialized, make_slave, need
+from conftest import MUJOCO_FMU, Log, PLANT_FMU, ROOT, initialized, make_slave, need
 
 sys.path.insert(0, str(ROOT / "mujoco-plant"))
 import oncilla_mujoco as om  # noqa: E402
 
-MUJOCO_FMU = ROOT / "target" / "fmu" / "OncillaMujoco.fmu"
 STEP = 0.006
 
 
 @pytest.fixture(scope="module")
 def mujoco_fmu():
-    path = need(MUJOCO_FMU, "run `make fmu` to package OncillaMujoco.fmu")
+    path = need(MUJOCO_FMU, "run `make mujoco-fmu` to package OncillaMujoco.fmu")
     return path, read_model_description(str(path))
 
 
@@ -33,15 +34,15 @@ def test_same_names_types_and_units_as_the_ode_plant_fmu(mujoco_fmu):
     _, md = mujoco_fmu
     ode = {v.name: v for v in read_model_description(str(need(PLANT_FMU, "run `make fmu`"))).modelVariables}
     mine = {v.name: v for v in md.modelVariables}
-    # everything the plant FMU offers except the height map's and the camera's parameters
-    missing = {n for n in ode if n not in mine}
-    assert all(n.startswith(("terrain.heightmap.", "camera.")) for n in missing), missing
-    assert {n for n in mine if n not in ode} == set()
+    # every variable of the plant FMU (the height map's and the camera's parameters too: a
+    # world with them is refused at initialization), at the same value reference
+    assert list(mine) == list(ode)
     for name, v in mine.items():
         o = ode[name]
-        assert (v.causality, v.type, v.unit, v.variability) == (o.causality, o.type, o.unit, o.variability), name
-        if v.causality == "parameter":
-            assert float(v.start) == float(o.start), name
+        assert (v.causality, v.type, v.unit, v.variability, v.valueReference) == (
+            o.causality, o.type, o.unit, o.variability, o.valueReference), name
+        if v.causality in ("parameter", "input"):
+            assert v.start == o.start and (v.min, v.max) == (o.min, o.max), name
     # the controller's inputs and outputs meet it name to name
     assert all(mine[t].causality == "input" for t in om.TARGETS)
     for name in ["gyro_x", "gyro_y", "gyro_z", "LF.contact", "RH.force", "trunk.pitch", "distance", "status"]:
@@ -59,14 +60,14 @@ def test_the_controller_drives_it_by_name_as_the_plant_in_process(mujoco_fmu):
     bools = [n for n in sensors if n not in reals]
     assert len(reals) == 15 and len(bools) == 4
 
-    def run(plant_fmu):
+    def run(plant_fmu, noise):
         ctl = make_slave(cmd, extract(str(ctl_path)), name="ctl")
         ctl.instantiate(loggingOn=False, callbacks=Log().callbacks)
         initialized(ctl)
         if plant_fmu:
             s = make_slave(md, extract(str(path)), name="mj")
             s.instantiate(loggingOn=False, callbacks=Log().callbacks)
-            s.setReal([p["terrain.slope.angle"], p["sensors.gyro_noise"]], [0.3, 0.02])
+            s.setReal([p["terrain.slope.angle"], p["sensors.gyro_noise"]], [0.3, noise])
             s.setInteger([p["terrain.kind"], p["physics.seed"]], [1, 7])
             initialized(s)
             get = lambda names: s.getReal([p[n] for n in names])  # noqa: E731
@@ -74,7 +75,7 @@ def test_the_controller_drives_it_by_name_as_the_plant_in_process(mujoco_fmu):
             put = lambda th: s.setReal([p[n] for n in om.TARGETS], th)  # noqa: E731
             step = lambda t: s.doStep(t, STEP)  # noqa: E731
         else:
-            pl = om.MujocoPlant({"terrain.kind": 1, "terrain.slope.angle": 0.3, "sensors.gyro_noise": 0.02, "physics.seed": 7})
+            pl = om.MujocoPlant({"terrain.kind": 1, "terrain.slope.angle": 0.3, "sensors.gyro_noise": noise, "physics.seed": 7})
             get = get_bool = lambda names: [pl.get(n) for n in names]  # noqa: E731
             put = pl.set_targets
             step = lambda t: pl.do_step(STEP)  # noqa: E731
@@ -95,18 +96,23 @@ def test_the_controller_drives_it_by_name_as_the_plant_in_process(mujoco_fmu):
         ctl.freeInstance()
         return rows
 
-    through_fmu, in_process = run(True), run(False)
+    # Without noise, the Rust plant in the FMU and the Python plant in process are one
+    # simulation (the noise streams differ: ChaCha8 as the ODE plant's, numpy's).
+    through_fmu, in_process = run(True, 0.0), run(False, 0.0)
     assert through_fmu == in_process
-    # it walked (so the comparison above means something) and the gyro noise is on
+    # it walked (so the comparison above means something)
     assert through_fmu[-1][0] > 0.3 and through_fmu[-1][1] > 0.15
-    assert len({row[3] for row in through_fmu}) == len(through_fmu)
+    # the gyro noise is on when set: every reading differs from the noise-free one
+    noisy = run(True, 0.02)
+    assert all(a[3] != b[3] for a, b in zip(noisy, through_fmu))
+    assert len({row[3] for row in noisy}) == len(noisy)
 
 
 def test_libcosim_runs_the_checked_in_ssd_with_the_mujoco_plant_swapped_in(mujoco_fmu, tmp_path):
     """The checked-in SSD, its plant component's source pointed at OncillaMujoco.fmu, and its
-    bindings (ssp/plant.ssv: a 0.4 rad slope) less the height-map and camera parameters the
-    MuJoCo plant does not have: libcosim connects the controller FMU to it by name and runs the
-    slope episode as the in-process MuJoCo plant does under the same coupling, bit for bit."""
+    bindings (ssp/plant.ssv: a 0.4 rad slope, every parameter of the plant FMU): libcosim
+    connects the controller FMU to it by name and runs the slope episode as the in-process
+    Python MuJoCo plant does under the same coupling, bit for bit."""
     import zipfile
 
     from libcosimpy.CosimExecution import CosimExecution
@@ -118,6 +124,7 @@ def test_libcosim_runs_the_checked_in_ssd_with_the_mujoco_plant_swapped_in(mujoc
     path, _ = mujoco_fmu
     ssd = S.SSD.read_text()
     assert ssd.count('source="resources/OncillaPlant.fmu"') == 1
+    # the Python plant has no height-map or camera parameters (their values are unused here)
     params = {k: v for k, v in S.read_ssv(S.SSV).items() if not k.startswith(("terrain.heightmap.", "camera."))}
     assert params["terrain.kind"] == 1 and params["terrain.slope.angle"] == 0.4
     ssp = tmp_path / "mujoco.ssp"
@@ -125,7 +132,7 @@ def test_libcosim_runs_the_checked_in_ssd_with_the_mujoco_plant_swapped_in(mujoc
         z.writestr("SystemStructure.ssd", ssd.replace("resources/OncillaPlant.fmu", "resources/OncillaMujoco.fmu"))
         z.write(FMU, "resources/CpgFeedbackController.fmu")
         z.write(path, "resources/OncillaMujoco.fmu")
-        z.writestr("resources/plant.ssv", S.ssv_text(params))
+        z.write(S.SSV, "resources/plant.ssv")
     ex = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=int(round(STEP * 1e9)))
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
@@ -171,12 +178,12 @@ def test_libcosim_runs_the_checked_in_ssd_with_the_mujoco_plant_swapped_in(mujoc
     "integers, reals, needle",
     [
         ({"terrain.kind": 1}, {"start.x": 60.0}, "off this terrain's ground"),
-        ({"terrain.kind": 2}, {}, "only flat (0) and slope (1) worlds"),
+        ({"terrain.kind": 2}, {}, "does not model height maps"),
     ],
 )
 def test_a_world_it_cannot_build_is_refused_at_initialization_naming_why(mujoco_fmu, integers, reals, needle):
-    """As the plant FMU refuses a start off the terrain at fmi2ExitInitializationMode; pythonfmu
-    reports the plant's exception as fmi2Fatal (the plant FMU: fmi2Error)."""
+    """As the plant FMU refuses a start off the terrain at fmi2ExitInitializationMode, with
+    fmi2Error and the reason in its log; the instance stays usable."""
     path, md = mujoco_fmu
     vr = {v.name: v.valueReference for v in md.modelVariables}
     log = Log()
@@ -190,3 +197,26 @@ def test_a_world_it_cannot_build_is_refused_at_initialization_naming_why(mujoco_
     with pytest.raises(Exception, match="fmi2ExitInitializationMode failed"):
         s.exitInitializationMode()
     assert any(needle in m[3] for m in log.messages), log.messages
+    # a world it can build, and it steps
+    s.setInteger([vr["terrain.kind"]], [0])
+    s.setReal([vr["start.x"]], [0.0])
+    s.exitInitializationMode()
+    s.doStep(0.0, STEP)
+    assert s.getInteger([vr["status"]]) == [0]
+    s.terminate()
+    s.freeInstance()
+
+
+def test_the_camera_is_refused_at_initialization_naming_why(mujoco_fmu):
+    path, md = mujoco_fmu
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    log = Log()
+    s = make_slave(md, extract(str(path)), name="camera")
+    s.instantiate(loggingOn=True, callbacks=log.callbacks)
+    s.setBoolean([vr["camera.on"]], [True])
+    s.setupExperiment(startTime=0)
+    s.enterInitializationMode()
+    with pytest.raises(Exception, match="fmi2ExitInitializationMode failed"):
+        s.exitInitializationMode()
+    assert any("does not model the trunk camera" in m[3] for m in log.messages), log.messages
+    s.freeInstance()
