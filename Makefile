@@ -80,7 +80,7 @@ MPI_ENV := OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 ## tests reuse the dependencies `make fmu` compiled and the binaries the Python tests run
 ## instead of building the workspace a second time (plain `cargo test` works as well).
 RUST_FEATURES := orchestrate/mpi,orchestrate/mujoco
-rust-test: system-deps venv web fmu
+rust-test: system-deps venv web fmu mujoco-fmu
 	$(MPI_ENV) $(CARGO) test --release --workspace --features $(RUST_FEATURES)
 	$(CARGO) run --release -q -p cosim --example closed_loop -- --fmu $(FMU) --plant-fmu $(PLANT_FMU) --params $(SSP_CONTROLLER)
 

@@ -52,6 +52,14 @@ pub(crate) enum ArchiveProblem {
 /// `expected`: the checks both masters (controller and plant FMU) make before looking up a
 /// single variable.
 pub(crate) fn open_checked(path: &Path, expected: &str) -> Result<Fmi2Import, ArchiveProblem> {
+    open_checked_any(path, &[expected])
+}
+
+/// As [`open_checked`], accepting any of the GUIDs `expected` (a table with several models).
+pub(crate) fn open_checked_any(
+    path: &Path,
+    expected: &[&str],
+) -> Result<Fmi2Import, ArchiveProblem> {
     if !path.is_file() {
         return Err(ArchiveProblem::Missing);
     }
@@ -65,10 +73,10 @@ pub(crate) fn open_checked(path: &Path, expected: &str) -> Result<Fmi2Import, Ar
     if md.co_simulation.is_none() {
         return Err(ArchiveProblem::NotCoSimulation);
     }
-    if md.guid != expected {
+    if !expected.contains(&md.guid.as_str()) {
         return Err(ArchiveProblem::GuidMismatch {
             found: md.guid.clone(),
-            expected: expected.to_string(),
+            expected: expected.join(" or "),
         });
     }
     Ok(import)

@@ -1,5 +1,6 @@
-//! The plant FMU (`OncillaPlant.fmu`) as this master loads it (`--plant fmu`): the archive is
-//! checked (FMI 2.0 CS, the GUID of the plant FMU crate this master was built with), every
+//! The plant FMU (`OncillaPlant.fmu`, or `OncillaMujoco.fmu`: the same table over MuJoCo) as
+//! this master loads it (`--plant fmu`, `--plant-fmu PATH`): the archive is checked (FMI 2.0
+//! CS, a GUID of the plant FMU crate's table this master was built with), every
 //! variable of that crate's table is looked up **by name** in the FMU's own model description,
 //! and one instance per worker is reused across episodes with `fmi2Reset`. Each episode sets
 //! the parameters that make the FMU simulate exactly the in-process plant's episode
@@ -21,7 +22,7 @@ use physics_ode::{Observation, PlantConfig, Status};
 
 use crate::episode::CosimPlant;
 use crate::fmi_master::{
-    find_variable, open_checked, ArchiveProblem, FmiCallError, LoadedFmu, Slave, StartValues,
+    find_variable, open_checked_any, ArchiveProblem, FmiCallError, LoadedFmu, Slave, StartValues,
 };
 use crate::plant::episode_plant;
 use crate::spec::EpisodeSpec;
@@ -79,7 +80,9 @@ impl PlantFmu {
             path: path.to_path_buf(),
             problem,
         };
-        let import = open_checked(path, &fmi_export::guid::<PlantModel>()).map_err(|problem| {
+        // OncillaPlant.fmu or OncillaMujoco.fmu: the one table over ODE or MuJoCo.
+        let guids = oncilla_plant::model::table_guids();
+        let import = open_checked_any(path, &[&guids[0], &guids[1]]).map_err(|problem| {
             bad(match problem {
                 ArchiveProblem::Missing => "not found".into(),
                 ArchiveProblem::Unreadable(e) => format!("not an FMI 2.0 FMU ({e})"),

@@ -45,6 +45,19 @@ impl Engine for Ode {
 /// The FMI model identifier (binary and function-prefix name).
 pub const MODEL_IDENTIFIER: &str = "OncillaPlant";
 
+/// The model identifier of the same table over MuJoCo (crate `plant-mujoco-fmu`).
+pub const MUJOCO_MODEL_IDENTIFIER: &str = "OncillaMujoco";
+
+/// The GUIDs of this table's FMUs, OncillaPlant's and OncillaMujoco's: the GUID of a model is
+/// its identifier's and its variables', and both models have this one table, so a master
+/// built with this crate knows both without building the MuJoCo engine.
+pub fn table_guids() -> [String; 2] {
+    let vars = PlantModel::reference().variables();
+    [MODEL_IDENTIFIER, MUJOCO_MODEL_IDENTIFIER].map(|id| {
+        fmi_export::variable::guid_of(fmi_export::variable::structure_fingerprint(id, &vars))
+    })
+}
+
 /// Why FMU states are not offered.
 pub const NO_STATE_REASON: &str = "canGetAndSetFMUstate=\"false\": the ODE world (bodies, joint motors, contact caches) and the camera's previous frame cannot be saved and restored bit-exactly through the plant's API; start over with fmi2Reset instead";
 

@@ -1,5 +1,6 @@
-//! `--plant mujoco`: evaluate and generalize in the MuJoCo plant (feature `mujoco`); without the
-//! feature the option is refused with how to build it.
+//! `--plant mujoco`: evaluate and generalize in the MuJoCo plant (feature `mujoco`), and the same
+//! episodes through OncillaMujoco.fmu as the plant FMU; without the feature `--plant mujoco` is
+//! refused with how to build it.
 
 use crate::support::{assert_mentions, orchestrate, TempDir};
 

@@ -24,7 +24,7 @@ use physics_mujoco::MujocoPlant;
 use physics_ode::{Joints, Observation, PlantConfig, RobotSpec, Status, TerrainSpec};
 
 /// The FMI model identifier.
-pub const MODEL_IDENTIFIER: &str = "OncillaMujoco";
+pub const MODEL_IDENTIFIER: &str = oncilla_plant::model::MUJOCO_MODEL_IDENTIFIER;
 
 /// Why FMU states are not offered.
 pub const NO_STATE_REASON: &str = "canGetAndSetFMUstate=\"false\": the MuJoCo plant's state (MuJoCo's data, the knee cables, the noise stream) is not saved through the plant's API; start over with fmi2Reset instead";

@@ -25,6 +25,14 @@ fn it_has_the_ode_plant_fmus_table_under_its_own_identifier() {
         MujocoModel::info().identifier,
         PlantModel::info().identifier
     );
+    // the GUID a master built with plant-fmu alone expects of it
+    assert_eq!(
+        oncilla_plant::model::table_guids(),
+        [
+            fmi_export::guid::<PlantModel>(),
+            fmi_export::guid::<MujocoModel>()
+        ]
+    );
     let md = oncilla_mujoco::package::mujoco_model_description();
     assert!(md.contains("modelIdentifier=\"OncillaMujoco\""), "{md}");
 }
