@@ -101,7 +101,7 @@ fn main() {
         .header_contents("wrapper.h", "#include <mujoco/mujoco.h>\n")
         .clang_arg(format!("-I{}", include.display()))
         .allowlist_function(
-            "mjs_getError|mj_(parseXMLString|compile|deleteSpec|makeData|deleteData|deleteModel|step|forward|name2id|contactForce|objectVelocity|versionString)",
+            "mjs_getError|mj_(parseXMLString|compile|deleteSpec|makeData|deleteData|deleteModel|step|forward|name2id|contactForce|objectVelocity|versionString|ray)",
         )
         .allowlist_var("mju_user_(error|warning)")
         .allowlist_type("mjModel|mjData|mjContact|mjtObj|mjtWarning|mjtNum")

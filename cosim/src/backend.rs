@@ -102,8 +102,8 @@ impl CosimBackend {
     }
 
     /// With the MuJoCo plant (crate `physics-mujoco`) instead of the ODE plant (same episodes:
-    /// the same worlds, starts and settings; height maps and the camera are refused when an
-    /// episode is built, naming why). Replaces a plant FMU.
+    /// the same worlds, starts and settings; the camera is refused, naming why). Replaces a
+    /// plant FMU.
     #[cfg(feature = "mujoco")]
     pub fn with_mujoco_plant(self) -> Self {
         CosimBackend {

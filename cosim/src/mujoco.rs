@@ -33,7 +33,7 @@ impl CosimPlant for MujocoPlant {
 }
 
 /// The MuJoCo plant of an episode of `spec` in `world`: `robot` on [`episode_plant`]'s terrain
-/// and settings (height maps and the camera are refused, naming why).
+/// and settings (the camera is refused, naming why).
 pub fn mujoco_plant(
     robot: &RobotSpec,
     plant: &PlantConfig,

@@ -58,24 +58,25 @@ fn the_open_loop_walks_in_mujoco_through_the_backend() {
 }
 
 #[test]
-fn what_mujoco_does_not_model_is_refused_by_name() {
+fn height_maps_run_and_what_mujoco_does_not_model_is_refused_by_name() {
     let spec = spec(2);
     let params = spec.base_controller().param_vector();
     let mujoco = CosimBackend::native().with_mujoco_plant();
-    let e = mujoco
+    // a height map it models (its height field: physics-mujoco's tests), the camera not
+    let o = mujoco
         .runner(0)
         .unwrap()
         .run(
             &params,
             &World::HeightMap {
-                h_max_m: 0.05,
+                h_max_m: 0.02,
                 seed: 1,
                 course_m: 5.0,
             },
             &spec,
         )
-        .unwrap_err();
-    assert!(e.to_string().contains("height map"), "{e}");
+        .unwrap();
+    assert!(o.recording.distance_m > 1.0, "{o:?}");
     let e = mujoco
         .check_settings(Sensor::Camera, &NetworkSettings::default(), 0.02)
         .unwrap_err();

@@ -52,8 +52,8 @@ struct SimArgs {
     #[arg(long, value_name = "FMU")]
     fmu: Option<PathBuf>,
     /// The plant: in-process (physics-ode) or the plant FMU, both giving the same episodes, or
-    /// the same robot in MuJoCo (a build with the feature `mujoco`; flat and slope worlds, gyro
-    /// sensor) [default: native].
+    /// the same robot in MuJoCo (a build with the feature `mujoco`; every world, no camera)
+    /// [default: native].
     #[arg(long, value_enum)]
     plant: Option<PlantKind>,
     /// The plant FMU for `--plant fmu` [default: target/fmu/OncillaPlant.fmu, built by `make fmu`].

@@ -314,6 +314,28 @@ impl Sim {
         v
     }
 
+    /// The distance from `from` along the unit vector `dir` to the first geom hit, ignoring
+    /// body `exclude`'s geoms (`None` when nothing is hit).
+    pub fn ray(&self, from: [f64; 3], dir: [f64; 3], exclude: usize) -> Option<f64> {
+        let mut geom: c_int = -1;
+        // SAFETY: model and data are valid; the point and direction are 3 numbers each, `geom`
+        // one int to write; a null geomgroup and normal are allowed (all groups, no normal).
+        let d = unsafe {
+            sys::mj_ray(
+                self.model.as_ptr(),
+                self.data.as_ptr(),
+                from.as_ptr(),
+                dir.as_ptr(),
+                std::ptr::null(),
+                true,
+                exclude as c_int,
+                &mut geom,
+                std::ptr::null_mut(),
+            )
+        };
+        (geom >= 0).then_some(d)
+    }
+
     /// How many times MuJoCo found a non-finite acceleration (and reset the state) so far.
     pub fn bad_qacc_warnings(&self) -> i32 {
         self.d().warning[sys::mjtWarning_mjWARN_BADQACC as usize].number

@@ -19,8 +19,11 @@
 //!
 //! Grounds: flat worlds are MuJoCo's plane at z = 0; a slope world is the plane at the
 //! run-out's level with two boxes whose top faces are the run-up (z = 0) and the slope, the
-//! same surface as `physics_ode`'s profile. Height maps are refused
-//! ([`MujocoError::Unsupported`]), as is the camera.
+//! same surface as `physics_ode`'s profile. A height map is a MuJoCo height field of the same
+//! grid (`physics_ode`'s heights, node for node, over the plane at z = 0 that is the flat skirt
+//! around it); MuJoCo splits each cell into two triangles along the same diagonal as the ODE
+//! plant's mesh ((ix, iy) to (ix + 1, iy + 1)), so the surfaces are the same (tested by casting
+//! rays). The camera is refused ([`MujocoError::Unsupported`]).
 //!
 //! Of [`PlantConfig`], the MuJoCo plant uses the step, the seed (gyro noise), the gyro noise,
 //! the start pose and the fall thresholds; the ODE solver's settings (`iterations`, `sor_w`,
@@ -248,6 +251,15 @@ impl MujocoPlant {
     /// The robot.
     pub fn robot_spec(&self) -> &RobotSpec {
         &self.spec
+    }
+
+    /// The height of the first geom below (x, y) other than the robot's, by a ray cast from
+    /// 10 m above (the ground's height there, as MuJoCo collides with it).
+    pub fn ground_height(&self, x: f64, y: f64) -> Option<f64> {
+        let top = 10.0;
+        self.sim
+            .ray([x, y, top], [0.0, 0.0, -1.0], self.idx.trunk)
+            .map(|d| top - d)
     }
 
     /// Distance travelled along x since the start (m).
@@ -490,6 +502,53 @@ fn validate_config(c: &PlantConfig) -> Result<(), MujocoError> {
     Ok(())
 }
 
+/// `robot` with the height field of `grid` next to its floor (the floor's element ends at
+/// `robot[end..]`'s `/>`, `attrs` are its contact attributes). MuJoCo rows run along y, columns
+/// along x; its compiler scales the elevations to [0, 1] and then by the
+/// field's height, so the field spans the grid's lowest to highest node.
+fn with_height_field(
+    robot: &str,
+    end: usize,
+    attrs: &str,
+    grid: &physics_ode::HeightGrid,
+) -> String {
+    let (nx, ny, s) = (grid.nx(), grid.ny(), grid.spacing());
+    let h = grid.heights();
+    let lo = h.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = h.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let (rx, ry) = ((nx - 1) as f64 * s / 2.0, (ny - 1) as f64 * s / 2.0);
+    let (x0, y0) = grid.origin();
+    // MuJoCo's row 0 is the field's +y edge (image order): the grid's rows from the last.
+    let elevation: Vec<String> = (0..ny)
+        .rev()
+        .flat_map(|iy| h[iy * nx..(iy + 1) * nx].iter())
+        .map(|v| format!("{}", v - lo))
+        .collect();
+    // A field needs a height above 0; a grid all at one level is flat and needs none.
+    let (field, asset) = if hi > lo {
+        (
+            format!(
+                "\n    <geom name=\"ground\" type=\"hfield\" hfield=\"ground\" pos=\"{} {} {lo}\" {attrs}/>",
+                x0 + rx,
+                y0 + ry
+            ),
+            format!(
+                "  <asset>\n    <hfield name=\"ground\" nrow=\"{ny}\" ncol=\"{nx}\" size=\"{rx} {ry} {} {}\" elevation=\"{}\"/>\n  </asset>\n",
+                hi - lo,
+                BOX_THICKNESS,
+                elevation.join(" ")
+            ),
+        )
+    } else {
+        (String::new(), String::new())
+    };
+    let body = format!("{}{field}{}", &robot[..end + 2], &robot[end + 2..]);
+    match body.find("  <worldbody>") {
+        Some(w) => format!("{}{asset}{}", &body[..w], &body[w..]),
+        None => body,
+    }
+}
+
 /// The MJCF `robot` (the generator's, on a floor at z = 0) in the world of `terrain`: the
 /// floor moved to the ground's far level, and a slope's run-up and slope as boxes with the
 /// floor's contact attributes.
@@ -536,9 +595,10 @@ fn world_xml(robot: &str, terrain: &Terrain) -> Result<String, MujocoError> {
             format!("{floor}\n    {run}\n    {slope}")
         }
         TerrainSpec::Heightmap { .. } => {
-            return Err(MujocoError::Unsupported(
-                "height maps yet (flat ground and slopes only)".into(),
-            ))
+            let grid = terrain
+                .height_grid()
+                .ok_or_else(|| MujocoError::Compile("a height map without a grid".into()))?;
+            return Ok(with_height_field(robot, end, attrs, grid));
         }
     };
     Ok(format!("{}{geoms}{}", &robot[..start], &robot[end + 2..]))

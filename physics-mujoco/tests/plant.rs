@@ -248,6 +248,57 @@ fn a_slope_worlds_ground_is_the_terrains_profile() {
 }
 
 #[test]
+fn a_height_map_is_a_height_field_of_the_same_surface() {
+    // The ground MuJoCo collides with, found by rays, is physics_ode's grid: on nodes, on both
+    // triangles of cells, on the flat start zone and the skirt around the grid.
+    let terrain = TerrainSpec::heightmap(0.06, 7);
+    let p = mujoco(&terrain, &PlantConfig::default());
+    let ground = physics_ode::Terrain::new(&terrain).unwrap();
+    let mut worst: f64 = 0.0;
+    let mut highest: f64 = 0.0;
+    for i in 0..2000 {
+        // a low-discrepancy walk over the grid (x -0.5..4.5, y -1..1) and past its edges
+        let (u, v) = ((i as f64 * 0.618_034) % 1.0, (i as f64 * 0.754_878) % 1.0);
+        let (x, y) = (-1.0 + 6.0 * u, -1.5 + 3.0 * v);
+        let want = ground.height_at(x, y);
+        let got = p.ground_height(x, y).unwrap();
+        worst = worst.max((got - want).abs());
+        highest = highest.max(want);
+    }
+    println!("height field: largest difference {worst:e} m, highest node {highest:.4} m");
+    // MuJoCo stores heights as 32-bit floats
+    assert!(worst < 1e-6, "{worst}");
+    assert!(highest > 0.04, "{highest}");
+    // the robot stands on it (the start zone is flat)
+    let mut p = mujoco(&terrain, &PlantConfig::default());
+    p.advance(1.0);
+    assert_eq!(*p.status(), Status::Running);
+    assert!(p.observe().contacts.iter().all(|&c| c));
+    // on 2 cm bumps, the open loop walks 5 s in either engine, as far within x1.5
+    let bumps = TerrainSpec::heightmap(0.02, 1);
+    let targets = open_loop(5.0);
+    let mj = walk!(mujoco(&bumps, &PlantConfig::default()), &targets);
+    let ode = walk!(
+        Plant::new(&RobotSpec::default(), &bumps, &PlantConfig::default()).unwrap(),
+        &targets
+    );
+    println!(
+        "height map 2 cm: open loop 5 s: MuJoCo {:.2} m ({:?}), ODE {:.2} m ({:?})",
+        mj.distance, mj.status, ode.distance, ode.status
+    );
+    assert_eq!(mj.status, Status::Running);
+    let ratio = mj.distance / ode.distance;
+    assert!(
+        mj.distance > 1.0 && (1.0 / 1.5..1.5).contains(&ratio),
+        "{ratio}"
+    );
+    // a grid all at 0 is the flat floor
+    let flat = TerrainSpec::heightmap(0.0, 1);
+    let p = mujoco(&flat, &PlantConfig::default());
+    assert_eq!(p.ground_height(1.0, 0.3), Some(0.0));
+}
+
+#[test]
 fn the_episode_ends_as_the_ode_plants_does() {
     let cfg = PlantConfig::default();
     // a non-finite target, before the step
@@ -287,13 +338,6 @@ fn the_episode_ends_as_the_ode_plants_does() {
 fn what_it_cannot_build_is_refused_by_name() {
     let spec = RobotSpec::default();
     let cfg = PlantConfig::default();
-    let e = MujocoPlant::new(&spec, &TerrainSpec::heightmap(0.05, 1), &cfg)
-        .err()
-        .unwrap();
-    assert!(
-        matches!(e, MujocoError::Unsupported(_)) && e.to_string().contains("height map"),
-        "{e}"
-    );
     let camera = PlantConfig {
         camera: Some(physics_ode::CameraSpec::default()),
         ..cfg.clone()

@@ -34,8 +34,8 @@ def test_same_names_types_and_units_as_the_ode_plant_fmu(mujoco_fmu):
     _, md = mujoco_fmu
     ode = {v.name: v for v in read_model_description(str(need(PLANT_FMU, "run `make fmu`"))).modelVariables}
     mine = {v.name: v for v in md.modelVariables}
-    # every variable of the plant FMU (the height map's and the camera's parameters too: a
-    # world with them is refused at initialization), at the same value reference
+    # every variable of the plant FMU (the camera's parameters too: camera.on is refused at
+    # initialization), at the same value reference
     assert list(mine) == list(ode)
     for name, v in mine.items():
         o = ode[name]
@@ -178,7 +178,7 @@ def test_libcosim_runs_the_checked_in_ssd_with_the_mujoco_plant_swapped_in(mujoc
     "integers, reals, needle",
     [
         ({"terrain.kind": 1}, {"start.x": 60.0}, "off this terrain's ground"),
-        ({"terrain.kind": 2}, {}, "does not model height maps"),
+        ({"terrain.kind": 2}, {"start.x": 60.0}, "off this terrain's ground"),
     ],
 )
 def test_a_world_it_cannot_build_is_refused_at_initialization_naming_why(mujoco_fmu, integers, reals, needle):

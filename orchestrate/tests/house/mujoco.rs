@@ -44,13 +44,13 @@ fn evaluate_and_generalize_run_in_mujoco() {
     let csv = std::fs::read_to_string(dir.join("gen/generalization.csv")).unwrap();
     assert_eq!(csv.lines().count(), 3, "{csv}");
 
-    // what MuJoCo does not model is refused, naming it
-    let (code, _, err) = orchestrate(
-        "evaluate open.json --world heightmap:0.05 --controller native --plant mujoco",
+    // height maps too (as MuJoCo height fields)
+    let (code, out, err) = orchestrate(
+        "evaluate open.json --world heightmap:0.02:1 --controller native --plant mujoco",
         dir,
     );
-    assert_eq!(code, 1);
-    assert_mentions(&err, &["MuJoCo", "height maps"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("distance"), "{out}");
     let (code, _, err) = orchestrate(
         "evaluate open.json --world flat --controller native --plant mujoco --plant-fmu x.fmu",
         dir,

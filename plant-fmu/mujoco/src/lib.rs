@@ -3,7 +3,7 @@
 //! parameters, ranges and step bounds) over the MuJoCo engine ([`Mujoco`]: crate
 //! `physics-mujoco`), on the shared FMI layer (`fmi-export`: its state machine, argument checks
 //! and caught panics). Same variable names, types, units and start values as
-//! `OncillaPlant.fmu`; the worlds MuJoCo does not model (height maps) and the camera are refused
+//! `OncillaPlant.fmu`, every world (height maps as MuJoCo height fields); the camera is refused
 //! at `fmi2ExitInitializationMode`, naming why; `physics.iterations` is accepted and unused
 //! (MuJoCo's Newton solver iterates to its tolerance).
 //!
@@ -31,7 +31,7 @@ pub const NO_STATE_REASON: &str = "canGetAndSetFMUstate=\"false\": the MuJoCo pl
 
 static INFO: ModelInfo = ModelInfo {
     identifier: MODEL_IDENTIFIER,
-    description: "The Oncilla quadruped (5.1 kg, compliant pantograph legs, servos with torque and speed limits) on flat ground or a slope in MuJoCo, the model of OncillaPlant.fmu's table, with its gyro, pose and foot contacts (no camera, no height maps)",
+    description: "The Oncilla quadruped (5.1 kg, compliant pantograph legs, servos with torque and speed limits) on a flat, slope or height-map terrain in MuJoCo, the model of OncillaPlant.fmu's table, with its gyro, pose and foot contacts (no camera)",
     version: env!("CARGO_PKG_VERSION"),
     generation_tool: concat!("cpg-feedback plant-mujoco-fmu package ", env!("CARGO_PKG_VERSION")),
     units: &UNITS,

@@ -48,8 +48,8 @@ pub fn write_fmu(out: &Path, binary: &Path) -> Result<()> {
         resources: Vec::new(),
         documentation: format!(
             "<html><body><h1>{MODEL_IDENTIFIER}</h1><p>The Oncilla quadruped in MuJoCo {}, the \
-             model of OncillaPlant.fmu's table, with OncillaPlant.fmu's variables (flat ground \
-             and slopes; height maps and the camera are refused at initialization; \
+             model of OncillaPlant.fmu's table, with OncillaPlant.fmu's variables (flat ground, \
+             slopes and height maps; the camera is refused at initialization; \
              physics.iterations is unused). binaries/{}/ ships {name} (MuJoCo, Apache 2.0) next \
              to the model's binary. See the project README.</p></body></html>",
             physics_mujoco::version(),

@@ -38,7 +38,7 @@ fn it_has_the_ode_plant_fmus_table_under_its_own_identifier() {
 }
 
 #[test]
-fn it_builds_and_steps_the_mujoco_plant_and_refuses_height_maps() {
+fn it_builds_and_steps_the_mujoco_plant_and_refuses_the_camera() {
     let mut m = MujocoModel::with_params(PlantParams::default());
     m.initialize().unwrap();
     for _ in 0..100 {
@@ -49,6 +49,11 @@ fn it_builds_and_steps_the_mujoco_plant_and_refuses_height_maps() {
         terrain_kind: 2,
         ..PlantParams::default()
     };
+    MujocoModel::with_params(p).initialize().unwrap();
+    let p = PlantParams {
+        camera_on: true,
+        ..PlantParams::default()
+    };
     let e = MujocoModel::with_params(p).initialize().unwrap_err();
-    assert!(e.to_string().contains("height maps"), "{e}");
+    assert!(e.to_string().contains("camera"), "{e}");
 }
