@@ -220,3 +220,38 @@ def test_the_camera_is_refused_at_initialization_naming_why(mujoco_fmu):
         s.exitInitializationMode()
     assert any("does not model the trunk camera" in m[3] for m in log.messages), log.messages
     s.freeInstance()
+
+
+def test_it_ships_libmujoco_and_runs_without_the_python_package(mujoco_fmu, tmp_path):
+    """binaries/linux64/ holds the model's binary and the libmujoco it needs, found through its
+    $ORIGIN run path; in a Python without `mujoco` imported, the library loaded is that copy."""
+    import subprocess
+    import zipfile
+
+    from test_plant_fmu_selfcontained import SYSTEM, dynamic
+
+    path, _ = mujoco_fmu
+    with zipfile.ZipFile(path) as z:
+        z.extractall(tmp_path)
+    binaries = tmp_path / "binaries" / "linux64"
+    shipped = {p.name for p in binaries.iterdir()} - {"OncillaMujoco.so"}
+    assert len(shipped) == 1 and next(iter(shipped)).startswith("libmujoco.so.")
+    needed = set(dynamic(binaries / "OncillaMujoco.so", "NEEDED"))
+    assert shipped <= needed and needed <= SYSTEM | shipped, needed
+    assert dynamic(binaries / "OncillaMujoco.so", "RUNPATH") == ["$ORIGIN"]
+    script = (
+        "import sys, math\n"
+        "from fmpy import extract, read_model_description\n"
+        "from fmpy.fmi2 import FMU2Slave\n"
+        "md = read_model_description(sys.argv[1])\n"
+        "s = FMU2Slave(guid=md.guid, unzipDirectory=extract(sys.argv[1]), modelIdentifier='OncillaMujoco', instanceName='p')\n"
+        "s.instantiate(); s.setupExperiment(startTime=0); s.enterInitializationMode(); s.exitInitializationMode()\n"
+        "for k in range(200): s.doStep(k * 0.006, 0.006)\n"
+        "z = s.getReal([v.valueReference for v in md.modelVariables if v.name == 'trunk.z'])[0]\n"
+        "assert 'mujoco' not in sys.modules and math.isfinite(z) and z > 0.1, z\n"
+        "print([l.split()[-1] for l in open('/proc/self/maps') if 'libmujoco' in l][0])\n"
+    )
+    out = subprocess.run([sys.executable, "-c", script, str(path)], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    loaded = out.stdout.strip()
+    assert "site-packages" not in loaded and loaded.endswith(next(iter(shipped))), loaded
