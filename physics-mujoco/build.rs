@@ -73,7 +73,7 @@ fn main() {
     let header = include.join("mujoco/mujoco.h");
     if !header.is_file() {
         panic!(
-            "MUJOCO_DIR = {} has no include/mujoco/mujoco.h (it should be the `mujoco` wheel's package directory)",
+            "MUJOCO_DIR = {} has no include/mujoco/mujoco.h (it should be the `mujoco` wheel's package directory; unset it to use the workspace venv's, made by `make venv`)",
             dir.display()
         );
     }
