@@ -75,10 +75,11 @@ ssp: fmu
 MPI_ENV := OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 ## The workspace's tests with the `mpi` feature, which adds the multi-rank tests
-## (orchestrate/tests/mpi.rs, under mpirun --oversubscribe), and the `mujoco` feature, which adds
-## the MuJoCo plant (physics-mujoco, built from the venv's mujoco wheel; `--plant mujoco`). In the release profile, so the
-## tests reuse the dependencies `make fmu` compiled and the binaries the Python tests run
-## instead of building the workspace a second time (plain `cargo test` works as well).
+## (orchestrate/tests/mpi.rs, under mpirun --oversubscribe), and the `mujoco` feature, which
+## adds the MuJoCo plant (physics-mujoco, built from the venv's mujoco wheel; `--plant mujoco`).
+## In the release profile, so the tests reuse the dependencies `make fmu` compiled and the
+## binaries the Python tests run instead of building the workspace a second time (plain
+## `cargo test` works as well, without the venv: it skips the MuJoCo crates).
 RUST_FEATURES := orchestrate/mpi,orchestrate/mujoco
 rust-test: system-deps venv web fmu mujoco-fmu
 	$(MPI_ENV) $(CARGO) test --release --workspace --features $(RUST_FEATURES)
@@ -94,10 +95,10 @@ lint: system-deps venv web
 
 test: deps lint rust-test python-test
 
-## 10,000 seeded random FMI call sequences per FMU (the controller, the ODE and the MuJoCo plant; tests/python/fmi_fuzz.py, batches in child
-## processes, 30 s per call): crashes, hangs, non-finite outputs after an accepted step and
-## accepted steps; fails unless the first three are 0 and half the sequences step (make test
-## runs 1,000 per FMU). FUZZ_SEED picks another set of sequences.
+## 10,000 seeded random FMI call sequences per FMU (the controller, the ODE and the MuJoCo
+## plant; tests/python/fmi_fuzz.py, batches in child processes, 30 s per call): crashes, hangs,
+## non-finite outputs after an accepted step and accepted steps; fails unless the first three
+## are 0 and half the sequences step (make test runs 1,000 per FMU). FUZZ_SEED picks another set of sequences.
 FUZZ_SEED ?= 1
 fuzz: venv fmu mujoco-fmu
 	$(PY) tests/python/fmi_fuzz.py $(PLANT_FMU) $(MUJOCO_FMU) $(FMU) --sequences 10000 --seed $(FUZZ_SEED) --jobs 2 --json runs/fuzz-$(FUZZ_SEED).json
