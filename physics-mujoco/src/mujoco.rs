@@ -34,15 +34,21 @@ impl Obj {
 
 static HANDLERS: Once = Once::new();
 
+/// The text of a message MuJoCo passes to a handler.
+fn message(msg: *const c_char) -> String {
+    if msg.is_null() {
+        return "(no message)".into();
+    }
+    // SAFETY: MuJoCo passes a NUL-terminated message, valid for the handler's call (null is
+    // checked above).
+    unsafe { CStr::from_ptr(msg) }
+        .to_string_lossy()
+        .into_owned()
+}
+
 /// MuJoCo's warnings (e.g. a full contact buffer) go to this crate's log.
 unsafe extern "C" fn on_warning(msg: *const c_char) {
-    // SAFETY: MuJoCo passes a NUL-terminated message (or, defensively, null is checked).
-    let text = if msg.is_null() {
-        "(no message)".into()
-    } else {
-        unsafe { CStr::from_ptr(msg) }.to_string_lossy()
-    };
-    log::warn!("MuJoCo: {text}");
+    log::warn!("MuJoCo: {}", message(msg));
 }
 
 /// MuJoCo's fatal errors (its `mju_error`: an internal inconsistency, out of memory) must not
@@ -50,12 +56,7 @@ unsafe extern "C" fn on_warning(msg: *const c_char) {
 /// the process aborts (MuJoCo's own handler would wait for Enter on stdin, then exit). Models
 /// that do not compile never get here: compilation reports them as an error value.
 unsafe extern "C" fn on_error(msg: *const c_char) {
-    // SAFETY: as in `on_warning`.
-    let text = if msg.is_null() {
-        "(no message)".into()
-    } else {
-        unsafe { CStr::from_ptr(msg) }.to_string_lossy()
-    };
+    let text = message(msg);
     log::error!("MuJoCo: fatal error: {text}");
     eprintln!("MuJoCo: fatal error: {text}");
     std::process::abort();
