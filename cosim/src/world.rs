@@ -1,6 +1,6 @@
 //! The worlds an episode runs in, as the co-simulation describes them. The plant crate has its
 //! own terrain type; the co-simulation master maps one onto the other
-//! ([`crate::cosim::terrain_for`]), the slopes as [`World::slope_layout`] describes them.
+//! ([`crate::terrain_for`]), the slopes as [`World::slope_layout`] describes them.
 
 use std::fmt;
 use std::str::FromStr;
