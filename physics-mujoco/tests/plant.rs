@@ -363,3 +363,33 @@ fn what_it_cannot_build_is_refused_by_name() {
         .unwrap();
     assert!(e.to_string().contains("dt"), "{e}");
 }
+
+#[test]
+fn plants_in_parallel_threads_equal_their_serial_runs() {
+    // What a co-simulation's workers do: one plant per episode, on its own thread.
+    let targets = open_loop(3.0);
+    let run = |seed: u64| {
+        let cfg = PlantConfig {
+            seed,
+            gyro_noise: 0.02,
+            ..PlantConfig::default()
+        };
+        let mut p = mujoco(&TerrainSpec::slope_training(0.4), &cfg);
+        let mut trace = Vec::new();
+        for t in &targets {
+            p.set_targets(*t);
+            p.advance(CONTROL_DT);
+            let o = p.observe();
+            trace.push([o.position.x, o.position.z, o.gyro.y].map(f64::to_bits));
+        }
+        trace
+    };
+    let serial: Vec<_> = (0..4).map(run).collect();
+    let parallel: Vec<_> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..4).map(|seed| s.spawn(move || run(seed))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(serial, parallel);
+    // the seed draws the gyro noise: the episodes differ
+    assert_ne!(serial[0], serial[1]);
+}
