@@ -34,11 +34,11 @@ use geometry::{roll_pitch_yaw, Point, Rotation, Vector};
 use nalgebra::Matrix3;
 use physics_ode::mjcf::{mjcf, MjcfOptions};
 use physics_ode::model::LEG_NAMES;
-use physics_ode::plant::{MAX_DT, MIN_DT, START_MARGIN};
+use physics_ode::rules;
 use physics_ode::{
     FallReason, Joints, Observation, PlantConfig, RobotSpec, Status, Terrain, TerrainSpec,
 };
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::mujoco::{Obj, Sim};
@@ -144,13 +144,7 @@ impl MujocoPlant {
         spec.validate()?;
         validate_config(cfg)?;
         let terrain = Terrain::new(terrain)?;
-        let extent = terrain.extent();
-        if !extent.contains(cfg.start_x, cfg.start_y, START_MARGIN) {
-            return Err(MujocoError::Config(format!(
-                "the start (start_x = {} m, start_y = {} m) is off this terrain's ground, which spans {extent}; start at least {START_MARGIN} m inside it",
-                cfg.start_x, cfg.start_y
-            )));
-        }
+        rules::check_start(cfg, &terrain).map_err(MujocoError::Config)?;
         let opts = MjcfOptions {
             timestep: cfg.dt,
             ..opts.clone()
@@ -319,10 +313,8 @@ impl MujocoPlant {
             u[act] = value;
         }
         // The knee cable, wound towards the commanded flexion at its speed limit.
-        let step = s.knee_speed * self.cfg.dt;
         for i in 0..4 {
-            let goal = s.knee_min + t[3 * i + 1].clamp(0.0, 1.0) * (s.knee_max - s.knee_min);
-            self.cable[i] += (goal - self.cable[i]).clamp(-step, step);
+            self.cable[i] = rules::cable_after_step(s, self.cable[i], t[3 * i + 1], self.cfg.dt);
         }
         self.set_cable();
     }
@@ -360,57 +352,34 @@ impl MujocoPlant {
 
     fn check(&mut self) {
         let bad = self.sim.bad_qacc_warnings();
-        let finite = self
-            .sim
-            .qpos()
-            .iter()
-            .chain(self.sim.qvel())
-            .all(|x| x.is_finite());
-        if bad != self.bad_qacc || !finite {
-            self.bad_qacc = bad;
-            self.fall(FallReason::NonFiniteState);
-            return;
-        }
+        let finite = bad == self.bad_qacc
+            && self
+                .sim
+                .qpos()
+                .iter()
+                .chain(self.sim.qvel())
+                .all(|x| x.is_finite());
+        self.bad_qacc = bad;
         let (mut vmax, mut wmax) = (0.0f64, 0.0f64);
         for b in 1..self.sim.nbody() {
             let v = self.sim.body_velocity(b);
             wmax = wmax.max(Vector::new(v[0], v[1], v[2]).norm());
             vmax = vmax.max(Vector::new(v[3], v[4], v[5]).norm());
         }
-        if vmax > self.cfg.max_speed {
-            self.fall(FallReason::Exploded(vmax));
-            return;
-        }
-        if wmax > self.cfg.max_angular_speed {
-            self.fall(FallReason::Exploded(wmax));
-            return;
-        }
         let [x, y, z] = self.sim.xpos(self.idx.trunk);
-        if !self.terrain.extent().contains(x, y, 0.0) {
-            self.fall(FallReason::LeftTerrain { x, y });
-            return;
-        }
-        if z < self.terrain.height_at(x, y) - 0.5 {
-            self.fall(FallReason::FellThroughGround);
-            return;
-        }
-        if self.trunk_touch {
-            self.fall(FallReason::TrunkContact);
-            return;
-        }
-        let up = self.trunk_rotation().matrix().column(2).into_owned();
-        let tilt = up
-            .dot(&self.terrain.reference_normal(x))
-            .clamp(-1.0, 1.0)
-            .acos();
-        if tilt > self.cfg.fall_tilt {
-            self.fall(FallReason::Tilt(tilt));
-            return;
-        }
-        if let Some(f) = self.terrain.finish_line() {
-            if x >= f {
-                self.status = Status::Finished;
-            }
+        let after = rules::AfterStep {
+            finite,
+            max_speed: vmax,
+            max_angular_speed: wmax,
+            trunk_position: Point::new(x, y, z),
+            trunk_rotation: self.trunk_rotation(),
+            trunk_touch: self.trunk_touch,
+            held: false,
+        };
+        match rules::episode_end(&after, &self.terrain, &self.cfg) {
+            Some(Status::Fallen(reason)) => self.fall(reason),
+            Some(status) => self.status = status,
+            None => {}
         }
     }
 
@@ -440,7 +409,7 @@ impl MujocoPlant {
         let mut gyro = w_body;
         if self.cfg.gyro_noise > 0.0 {
             for g in gyro.iter_mut() {
-                *g += self.cfg.gyro_noise * gaussian(&mut self.noise);
+                *g += self.cfg.gyro_noise * rules::gaussian(&mut self.noise);
             }
         }
         let [x, y, z] = self.sim.xpos(self.idx.trunk);
@@ -463,37 +432,9 @@ impl MujocoPlant {
 }
 
 /// Box-Muller, as the ODE plant draws its gyro noise.
-fn gaussian(r: &mut ChaCha8Rng) -> f64 {
-    // u1 in (0, 1] so the log is finite.
-    let u1: f64 = 1.0 - r.gen::<f64>();
-    let u2: f64 = r.gen();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-}
-
+/// The settings every engine checks ([`rules::check_settings`]); MuJoCo has no camera here.
 fn validate_config(c: &PlantConfig) -> Result<(), MujocoError> {
-    let e = |m: String| Err(MujocoError::Config(m));
-    if !(c.dt.is_finite() && (MIN_DT..=MAX_DT).contains(&c.dt)) {
-        return e(format!("dt = {} s must be in [{MIN_DT}, {MAX_DT}]", c.dt));
-    }
-    let finite = [
-        ("gyro_noise", c.gyro_noise),
-        ("start_x", c.start_x),
-        ("start_y", c.start_y),
-        ("start_yaw", c.start_yaw),
-        ("start_height", c.start_height),
-        ("fall_tilt", c.fall_tilt),
-        ("max_speed", c.max_speed),
-        ("max_angular_speed", c.max_angular_speed),
-    ];
-    if let Some((name, v)) = finite.iter().find(|(_, v)| !v.is_finite()) {
-        return e(format!("{name} = {v} must be finite"));
-    }
-    if c.gyro_noise < 0.0 || c.start_height < 0.0 {
-        return e(format!(
-            "gyro_noise = {} and start_height = {} must be >= 0",
-            c.gyro_noise, c.start_height
-        ));
-    }
+    rules::check_settings(c).map_err(MujocoError::Config)?;
     if c.camera.is_some() {
         return Err(MujocoError::Unsupported(
             "the trunk camera (optical flow): use the gyro sensor".into(),

@@ -8,6 +8,8 @@
 //! - [`bodies`]: the robot's rigid bodies for drawing: shapes in body frames
 //!   ([`Plant::body_shapes`]) and poses at any step ([`Plant::body_poses`]).
 //! - [`mjcf`]: the same model as MuJoCo XML ([`mjcf::mjcf`]), for a MuJoCo plant.
+//! - [`rules`]: what every plant follows whatever its engine: valid settings, the knee cable's
+//!   motion, the gyro's noise, when an episode ends.
 //! - [`model`]: the Oncilla model and its numbers ([`RobotSpec`], table in README.md).
 //! - [`terrain`]: flat, slope and height-map worlds ([`TerrainSpec`] -> [`Terrain`]), their
 //!   ground a `geometry` [`geometry::Ground`]: the one surface ODE collides with and the
@@ -46,6 +48,7 @@ pub mod model;
 mod ode;
 pub mod plant;
 pub mod rng;
+pub mod rules;
 mod sys;
 pub mod terrain;
 

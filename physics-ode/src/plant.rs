@@ -32,9 +32,10 @@ use crate::ode::{
     World,
 };
 use crate::rng;
+use crate::rules;
 use crate::terrain::{Terrain, TerrainError, TerrainSpec};
 use geometry::{roll_pitch_yaw, Isometry, Point, Pose, Rotation, Vector};
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -300,7 +301,7 @@ impl Plant {
         spec.validate()?;
         validate_config(cfg)?;
         let terrain = Terrain::new(terrain)?;
-        validate_start(cfg, &terrain)?;
+        rules::check_start(cfg, &terrain).map_err(PlantError::Config)?;
         ode::ensure_thread();
         if !INTERPOSITION_CHECKED.swap(true, Ordering::Relaxed) && !rng::interposition_active() {
             log::error!(
@@ -460,9 +461,7 @@ impl Plant {
                 .set_universal_param(Axis::First, Param::FMax, s.abd_torque);
             // Knee: the servo winds the cable towards the commanded flexion at limited speed;
             // the cable is a one-sided stop (no extension beyond it, flexion always free).
-            let goal = s.knee_angle(t[1]);
-            let step = s.knee_speed * dt;
-            self.cable[i] += (goal - self.cable[i]).clamp(-step, step);
+            self.cable[i] = rules::cable_after_step(s, self.cable[i], t[1], dt);
             let stop = ks * (self.cable[i] - s.knee_min);
             let full = ks * (s.knee_max - s.knee_min);
             // ks < 0: flexion is negative angle, so the cable bounds the angle from above.
@@ -622,51 +621,26 @@ impl Plant {
     }
 
     fn check(&mut self) {
-        let mut vmax: f64 = 0.0;
-        let mut wmax: f64 = 0.0;
+        let (mut finite, mut vmax, mut wmax) = (true, 0.0f64, 0.0f64);
         for b in &self.robot.bodies {
             let (p, v, w) = (b.position(), b.linear_vel(), b.angular_vel());
-            if !(p.iter().chain(&v).chain(&w).all(|x| x.is_finite())) {
-                self.fall(FallReason::NonFiniteState);
-                return;
-            }
+            finite &= p.iter().chain(&v).chain(&w).all(|x| x.is_finite());
             vmax = vmax.max(v.norm());
             wmax = wmax.max(w.norm());
         }
-        if vmax > self.cfg.max_speed {
-            self.fall(FallReason::Exploded(vmax));
-            return;
-        }
-        if wmax > self.cfg.max_angular_speed {
-            self.fall(FallReason::Exploded(wmax));
-            return;
-        }
-        let p = self.robot.trunk.position();
-        if !self.terrain.extent().contains(p.x, p.y, 0.0) {
-            self.fall(FallReason::LeftTerrain { x: p.x, y: p.y });
-            return;
-        }
-        if p.z < self.terrain.height_at(p.x, p.y) - 0.5 {
-            self.fall(FallReason::FellThroughGround);
-            return;
-        }
-        if self.trunk_touch {
-            self.fall(FallReason::TrunkContact);
-            return;
-        }
-        let up = self.robot.trunk.rotation().matrix().column(2).into_owned();
-        let tilt = up
-            .dot(&self.terrain.reference_normal(p.x))
-            .clamp(-1.0, 1.0)
-            .acos();
-        if tilt > self.cfg.fall_tilt && self.hold.is_none() {
-            self.fall(FallReason::Tilt(tilt));
-            return;
-        }
-        if let Some(f) = self.terrain.finish_line() {
-            if p.x >= f {
-                self.status = Status::Finished;
-            }
+        let after = rules::AfterStep {
+            finite,
+            max_speed: vmax,
+            max_angular_speed: wmax,
+            trunk_position: self.robot.trunk.position(),
+            trunk_rotation: self.robot.trunk.rotation(),
+            trunk_touch: self.trunk_touch,
+            held: self.hold.is_some(),
+        };
+        match rules::episode_end(&after, &self.terrain, &self.cfg) {
+            Some(Status::Fallen(reason)) => self.fall(reason),
+            Some(status) => self.status = status,
+            None => {}
         }
     }
 
@@ -698,7 +672,7 @@ impl Plant {
         let mut gyro = w_body;
         if self.cfg.gyro_noise > 0.0 {
             for g in gyro.iter_mut() {
-                *g += self.cfg.gyro_noise * gaussian(&mut self.noise);
+                *g += self.cfg.gyro_noise * rules::gaussian(&mut self.noise);
             }
         }
         Observation {
@@ -852,40 +826,12 @@ fn build_camera(cfg: &PlantConfig, terrain: &Terrain) -> Result<Option<CameraSen
     )?))
 }
 
-fn gaussian(r: &mut ChaCha8Rng) -> f64 {
-    // Box-Muller; u1 in (0, 1] so the log is finite.
-    let u1: f64 = 1.0 - r.gen::<f64>();
-    let u2: f64 = r.gen();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-}
+pub use crate::rules::{MAX_DT, MIN_DT, START_MARGIN};
 
-/// Shortest physics step (s): 1/150 of the default; below it an episode's steps only cost time
-/// (and a 1e-300 s step would never finish a single control step).
-pub const MIN_DT: f64 = 1e-5;
-/// Longest physics step (s): the explicit stability bound of the stiffest element (see
-/// [`PlantConfig::dt`]) with margin.
-pub const MAX_DT: f64 = 0.01;
-/// How far (m) the start position must lie inside the terrain's box: the robot's footprint
-/// (0.3 m long, 0.25 m wide) with room to take a step.
-pub const START_MARGIN: f64 = 0.5;
-
-/// The start position must be on the terrain, with room for the robot.
-fn validate_start(c: &PlantConfig, terrain: &Terrain) -> Result<(), PlantError> {
-    let extent = terrain.extent();
-    if extent.contains(c.start_x, c.start_y, START_MARGIN) {
-        return Ok(());
-    }
-    Err(PlantError::Config(format!(
-        "the start (start_x = {} m, start_y = {} m) is off this terrain's ground, which spans {extent}; start at least {START_MARGIN} m inside it",
-        c.start_x, c.start_y
-    )))
-}
-
+/// The settings every engine checks ([`rules::check_settings`]), then ODE's solver's.
 fn validate_config(c: &PlantConfig) -> Result<(), PlantError> {
+    rules::check_settings(c).map_err(PlantError::Config)?;
     let e = |m: String| Err(PlantError::Config(m));
-    if !(c.dt.is_finite() && (MIN_DT..=MAX_DT).contains(&c.dt)) {
-        return e(format!("dt = {} s must be in [{MIN_DT}, {MAX_DT}]", c.dt));
-    }
     if c.iterations == 0 || c.iterations > 1000 {
         return e(format!("iterations = {} must be in 1..=1000", c.iterations));
     }
@@ -897,34 +843,6 @@ fn validate_config(c: &PlantConfig) -> Result<(), PlantError> {
             "erp = {} must be in (0, 1] and cfm = {} >= 0",
             c.erp, c.cfm
         ));
-    }
-    if !(c.gyro_noise.is_finite() && c.gyro_noise >= 0.0) {
-        return e(format!("gyro_noise = {} must be >= 0", c.gyro_noise));
-    }
-    if !(c.start_x.is_finite() && c.start_y.is_finite()) {
-        return e("start_x/start_y must be finite".into());
-    }
-    let turn = std::f64::consts::TAU;
-    if !(-turn..=turn).contains(&c.start_yaw) {
-        return e(format!(
-            "start_yaw = {} rad must be in [-2 pi, 2 pi]",
-            c.start_yaw
-        ));
-    }
-    if !(c.start_height.is_finite() && (0.0..=100.0).contains(&c.start_height)) {
-        return e(format!(
-            "start_height = {} m must be in [0, 100]",
-            c.start_height
-        ));
-    }
-    if !(c.fall_tilt > 0.0 && c.fall_tilt <= std::f64::consts::PI) {
-        return e(format!(
-            "fall_tilt = {} rad must be in (0, pi]",
-            c.fall_tilt
-        ));
-    }
-    if !(c.max_speed > 0.0 && c.max_angular_speed > 0.0) {
-        return e("max_speed and max_angular_speed must be > 0".into());
     }
     Ok(())
 }
