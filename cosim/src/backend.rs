@@ -113,9 +113,10 @@ impl CosimBackend {
         }
     }
 
-    /// Whether episodes run in the MuJoCo plant.
+    /// Whether episodes run in MuJoCo: the in-process MuJoCo plant, or `OncillaMujoco.fmu` as
+    /// the plant FMU.
     pub fn is_mujoco(&self) -> bool {
-        self.mujoco
+        self.mujoco || self.plant_fmu.as_ref().is_some_and(|p| p.is_mujoco())
     }
 
     /// Which controller and plant run, for logs.

@@ -106,6 +106,12 @@ impl PlantFmu {
         &self.path
     }
 
+    /// Whether it is `OncillaMujoco.fmu` (the table's MuJoCo GUID), not the ODE plant FMU.
+    pub fn is_mujoco(&self) -> bool {
+        use fmi::traits::FmiImport;
+        self.import.model_description().guid == oncilla_plant::model::table_guids()[1]
+    }
+
     /// A new instance named `name` (one per worker thread).
     pub fn instantiate(&self, name: &str) -> Result<PlantFmuInstance<'_>, PlantFmuError> {
         let slave = Slave::instantiate(&self.import, ROLE, &self.path, name).map_err(|e| {

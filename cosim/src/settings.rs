@@ -129,7 +129,9 @@ pub struct NetworkSettings {
     /// Measure the network's input normalization on the open loop before training (ARS V2's
     /// state normalization, frozen; see [`controller::InputNormalization`]). Default false:
     /// the paper's network reads the sensors in their own units.
-    #[serde(default)]
+    // Left out when false, so that a run's checkpoint tag (which serializes these settings)
+    // stays that of a run made before the option existed, and such runs still resume.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub normalize_inputs: bool,
     /// The normalization the network reads its inputs through: measured by training when
     /// `normalize_inputs` is set (and then recorded in the run's `config.toml`), or given.

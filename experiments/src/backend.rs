@@ -54,6 +54,12 @@ pub trait Backend: Sync {
     /// ranges (network weights start near 0). Its layout is the controller's.
     fn search_space(&self, config: &RunConfig) -> anyhow::Result<pso::SearchSpace>;
 
+    /// The physics engine the episodes run in, when it is not ODE's (default: none). A
+    /// training run's checkpoint names it, so that a run is not resumed in another engine.
+    fn other_engine(&self) -> Option<&'static str> {
+        None
+    }
+
     /// Checks, before anything runs, that `config` can be simulated (default: nothing to check).
     fn check(&self, _config: &RunConfig) -> anyhow::Result<()> {
         Ok(())
@@ -101,6 +107,10 @@ pub trait Backend: Sync {
 
 impl Backend for CosimBackend {
     type Runner<'a> = CosimRunner<'a>;
+
+    fn other_engine(&self) -> Option<&'static str> {
+        self.is_mujoco().then_some("MuJoCo")
+    }
 
     fn check(&self, config: &RunConfig) -> anyhow::Result<()> {
         self.check_settings(

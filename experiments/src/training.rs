@@ -165,7 +165,13 @@ pub fn train<B: Backend>(
     let problem = TrainingProblem::new(backend, config);
     let started = Instant::now();
     let resume_from = (start == Start::Resume).then(|| dir.file(RunDir::CHECKPOINT));
+    // ODE runs keep the tag of runs made before a second engine existed.
+    let problem_tag = match backend.other_engine() {
+        Some(engine) => format!("{} in {engine}", config.problem_tag()),
+        None => config.problem_tag(),
+    };
     let run = Run {
+        problem_tag,
         problem: &problem,
         pool,
         config,
@@ -229,6 +235,8 @@ pub fn train<B: Backend>(
 /// One training session's surroundings: the problem, where it runs, the run directory and
 /// how progress shows.
 struct Run<'r, B> {
+    /// What the checkpoint says the problem is (resuming another is refused).
+    problem_tag: String,
     problem: &'r TrainingProblem<'r, B>,
     pool: &'r Pool,
     config: &'r RunConfig,
@@ -262,7 +270,7 @@ impl<B: Backend> Run<'_, B> {
             serde_name(&config.sensor)
         );
         search
-            .with_problem_tag(config.problem_tag())
+            .with_problem_tag(self.problem_tag.clone())
             .with_checkpoint(self.dir.file(RunDir::CHECKPOINT))
             .with_stop_flag(self.stop.clone())
             .with_observer(ProgressReporter::new(self.progress))

@@ -71,3 +71,36 @@ fn plant_mujoco_needs_the_feature() {
     assert_eq!(code, 1);
     assert_mentions(&err, &["--features mujoco", "make venv"]);
 }
+
+/// A run trained in MuJoCo names its engine in the checkpoint: resumed in ODE it is refused
+/// (the run directory does not record the plant, so a forgotten `--plant mujoco` would
+/// otherwise go on in another engine), resumed in MuJoCo it goes on.
+#[cfg(feature = "mujoco")]
+#[test]
+fn a_mujoco_run_resumes_in_mujoco_only() {
+    use crate::support::{small_slope_config, train_in, train_on};
+    use experiments::rundir::RunDir;
+    use experiments::training::Start;
+    let tmp = TempDir::new("mujoco-resume");
+    let dir = tmp.join("run");
+    let mujoco = cosim::CosimBackend::native().with_mujoco_plant();
+    let mut cfg = small_slope_config(2, (2, 2), 1, 3, 0.6);
+    cfg.validation.worlds = 0;
+    let stopped = train_in(&mujoco, &cfg, &dir, Start::Fresh, true);
+    assert_eq!(
+        stopped.status,
+        pso::RunStatus::Stopped { next_iteration: 1 }
+    );
+    let (rd, resumed) = RunDir::open_for_resume(&dir).unwrap();
+    let err = train_on(
+        &cosim::CosimBackend::native(),
+        &resumed,
+        &rd,
+        Start::Resume,
+        false,
+    )
+    .unwrap_err();
+    assert_mentions(&format!("{err:#}"), &["different run", "in MuJoCo"]);
+    let done = train_in(&mujoco, &resumed, &dir, Start::Resume, false);
+    assert_eq!(done.status, pso::RunStatus::Finished);
+}
