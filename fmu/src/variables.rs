@@ -184,15 +184,7 @@ pub fn embed(cfg: &ControllerConfig) -> Result<Embedded, EmbedError> {
         let hidden = cfg.network.hidden;
         let weights = cfg.effective_weights();
         let (w1, w2) = weights.split_at(n_in * hidden);
-        // input column of the small network -> column of the FMU network, group by group
-        let mut column = Vec::with_capacity(n_in);
-        for group in inputs.groups() {
-            let at = full_inputs
-                .group_range(group)
-                .expect("the FMU's network has every group")
-                .start;
-            column.extend(at..at + group.len());
-        }
+        let column = fmu_columns(inputs);
         for h in 0..hidden {
             for (i, &c) in column.iter().enumerate() {
                 full[h * FMU_NETWORK_INPUTS + c] = w1[h * n_in + i];
@@ -238,20 +230,27 @@ fn embed_normalization(cfg: &ControllerConfig) -> InputNormalization {
     if cfg.reflex.is_none() {
         let inputs = cfg.network.inputs;
         let (small_offset, small_scale) = cfg.input_normalization.expanded(inputs.len());
-        let mut i = 0;
-        for group in inputs.groups() {
+        for (i, c) in fmu_columns(inputs).into_iter().enumerate() {
+            offset[c] = small_offset[i];
+            scale[c] = small_scale[i];
+        }
+    }
+    InputNormalization { offset, scale }
+}
+
+/// Input `i` of a network reading `inputs` is input `fmu_columns(inputs)[i]` of the FMU's
+/// network ([`InputSet::EVERY4`]), group by group.
+fn fmu_columns(inputs: InputSet) -> Vec<usize> {
+    inputs
+        .groups()
+        .flat_map(|group| {
             let at = InputSet::EVERY4
                 .group_range(group)
                 .expect("the FMU's network has every group")
                 .start;
-            for c in at..at + group.len() {
-                offset[c] = small_offset[i];
-                scale[c] = small_scale[i];
-                i += 1;
-            }
-        }
-    }
-    InputNormalization { offset, scale }
+            at..at + group.len()
+        })
+        .collect()
 }
 
 impl ParamValues {

@@ -406,12 +406,7 @@ impl MujocoPlant {
     pub fn observe(&mut self) -> Observation {
         let g = &self.sim.sensordata()[self.idx.gyro..self.idx.gyro + 3];
         let w_body = Vector::new(g[0], g[1], g[2]);
-        let mut gyro = w_body;
-        if self.cfg.gyro_noise > 0.0 {
-            for g in gyro.iter_mut() {
-                *g += self.cfg.gyro_noise * rules::gaussian(&mut self.noise);
-            }
-        }
+        let gyro = rules::gyro_reading(w_body, self.cfg.gyro_noise, &mut self.noise);
         let [x, y, z] = self.sim.xpos(self.idx.trunk);
         let v = &self.sim.qvel()[self.idx.free_v..self.idx.free_v + 3];
         Observation {
@@ -431,7 +426,6 @@ impl MujocoPlant {
     }
 }
 
-/// Box-Muller, as the ODE plant draws its gyro noise.
 /// The settings every engine checks ([`rules::check_settings`]); MuJoCo has no camera here.
 fn validate_config(c: &PlantConfig) -> Result<(), MujocoError> {
     rules::check_settings(c).map_err(MujocoError::Config)?;

@@ -669,12 +669,7 @@ impl Plant {
         let t = self.robot.trunk;
         let r = t.rotation();
         let w_body = r.inverse_transform_vector(&t.angular_vel());
-        let mut gyro = w_body;
-        if self.cfg.gyro_noise > 0.0 {
-            for g in gyro.iter_mut() {
-                *g += self.cfg.gyro_noise * rules::gaussian(&mut self.noise);
-            }
-        }
+        let gyro = rules::gyro_reading(w_body, self.cfg.gyro_noise, &mut self.noise);
         Observation {
             time: self.time,
             position: t.position(),

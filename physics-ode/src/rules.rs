@@ -3,7 +3,7 @@
 //! follows its command, the gyro's noise, and when an episode ends. Kept in one place so that
 //! the two engines cannot drift apart on anything but their physics.
 
-use geometry::{Point, Rotation};
+use geometry::{Point, Rotation, Vector};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
@@ -78,8 +78,20 @@ pub fn cable_after_step(spec: &RobotSpec, cable: f64, command: f64, dt: f64) -> 
     cable + (goal - cable).clamp(-step, step)
 }
 
-/// One standard normal draw (Box-Muller) for the gyro's noise.
-pub fn gaussian(r: &mut ChaCha8Rng) -> f64 {
+/// What the gyro reads of the trunk's body-frame rate `w_body`: the rate plus white noise of
+/// standard deviation `noise` (rad/s) per axis, drawn from `rng` (no draw without noise).
+pub fn gyro_reading(w_body: Vector, noise: f64, rng: &mut ChaCha8Rng) -> Vector {
+    let mut gyro = w_body;
+    if noise > 0.0 {
+        for g in gyro.iter_mut() {
+            *g += noise * gaussian(rng);
+        }
+    }
+    gyro
+}
+
+/// One standard normal draw (Box-Muller).
+fn gaussian(r: &mut ChaCha8Rng) -> f64 {
     // u1 in (0, 1] so the log is finite.
     let u1: f64 = 1.0 - r.gen::<f64>();
     let u2: f64 = r.gen();
