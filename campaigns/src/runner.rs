@@ -238,7 +238,7 @@ impl<'a> CampaignRunner<'a> {
             progress,
         )
         .with_context(|| format!("training {}", run.name()))?;
-        Ok(report.status == pso::RunStatus::Finished)
+        Ok(report.status == optim::RunStatus::Finished)
     }
 
     /// The held-out test of `run`'s chosen controller on `set`.

@@ -72,8 +72,8 @@ pub fn workload<B: Backend>(
     config.pso.particles = particles;
     config.validate()?;
     let bounds = backend.search_space(&config)?;
-    let spread = pso::SearchSpace::new(bounds.lower().to_vec(), bounds.upper().to_vec())?;
-    let swarm = pso::SwarmState::initial(&config.pso_config(), &spread);
+    let spread = optim::SearchSpace::new(bounds.lower().to_vec(), bounds.upper().to_vec())?;
+    let swarm = optim::SwarmState::initial(&config.pso_config(), &spread);
     Ok((config, swarm.positions))
 }
 
@@ -88,7 +88,7 @@ pub fn measure(
     rounds: usize,
 ) -> anyhow::Result<Record> {
     let (config, positions) = workload(backend, particles)?;
-    let batch = pso::Batch {
+    let batch = optim::Batch {
         seed: config.pso.seed,
         iteration: 0,
         positions: &positions,
@@ -111,7 +111,7 @@ pub fn measure(
     for _ in 0..rounds.max(1) {
         let problem = TrainingProblem::new(backend, &config);
         let started = Instant::now();
-        pso::with_threads(&problem, slots, |t| pso::Executor::evaluate(t, &batch))?;
+        optim::with_threads(&problem, slots, |t| optim::Executor::evaluate(t, &batch))?;
         let mut cases = vec![Case {
             name: "threads".into(),
             evaluations: positions.len(),

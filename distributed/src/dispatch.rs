@@ -297,7 +297,7 @@ impl Dispatcher {
             .collect()
     }
 
-    /// A [`pso::Executor`] that evaluates a training run's batches of `config` here.
+    /// A [`optim::Executor`] that evaluates a training run's batches of `config` here.
     pub fn executor<'a>(&'a self, config: &'a RunConfig) -> SwarmExecutor<'a> {
         SwarmExecutor {
             dispatcher: self,
@@ -411,7 +411,7 @@ fn local_thread(shared: &Shared, backend: &CosimBackend, k: usize) {
                 ticket.complete(
                     Err(format!(
                         "{who} panicked: {}",
-                        pso::error::panic_message(&*payload)
+                        optim::error::panic_message(&*payload)
                     )),
                     seconds,
                 );
@@ -429,7 +429,7 @@ impl experiments::Dispatch for Dispatcher {
         Dispatcher::run_jobs(self, config, jobs)
     }
 
-    fn swarm_executor<'a>(&'a self, config: &'a RunConfig) -> Box<dyn pso::Executor + 'a> {
+    fn swarm_executor<'a>(&'a self, config: &'a RunConfig) -> Box<dyn optim::Executor + 'a> {
         Box::new(self.executor(config))
     }
 }
@@ -440,18 +440,21 @@ pub struct SwarmExecutor<'a> {
     config: &'a RunConfig,
 }
 
-impl pso::Executor for SwarmExecutor<'_> {
-    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, pso::PsoError> {
+impl optim::Executor for SwarmExecutor<'_> {
+    fn evaluate(
+        &mut self,
+        batch: &optim::Batch<'_>,
+    ) -> Result<optim::Evaluated, optim::OptimError> {
         let works = (0..batch.positions.len())
             .map(|k| Work::particle(batch, k))
             .collect();
         let outcomes =
             self.dispatcher
                 .run(self.config, works)
-                .map_err(|e| pso::PsoError::Executor {
+                .map_err(|e| optim::OptimError::Executor {
                     source: format!("iteration {}: {e:#}", batch.iteration).into(),
                 })?;
-        let mut out = pso::Evaluated::default();
+        let mut out = optim::Evaluated::default();
         for o in outcomes {
             match o {
                 Outcome::Particle { fitness, aux } => {
@@ -459,7 +462,7 @@ impl pso::Executor for SwarmExecutor<'_> {
                     out.aux.push(aux);
                 }
                 Outcome::Episode { .. } => {
-                    return Err(pso::PsoError::Executor {
+                    return Err(optim::OptimError::Executor {
                         source: "a particle got an episode's outcome".into(),
                     })
                 }

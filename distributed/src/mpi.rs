@@ -237,7 +237,7 @@ fn root(
         send(world, r, &ToRank::Shutdown)?;
     }
     pumped?;
-    code.map_err(|p| anyhow::anyhow!("the command panicked: {}", pso::error::panic_message(&*p)))
+    code.map_err(|p| anyhow::anyhow!("the command panicked: {}", optim::error::panic_message(&*p)))
 }
 
 /// Rank 0's side of the handshake: every rank's [`RankInfo`] (index = rank), or none when a
@@ -551,7 +551,7 @@ fn serve_thread(
             }))
             .map_err(|p| {
                 runner = WorkRunner::new(backend, k);
-                format!("thread {k} panicked: {}", pso::error::panic_message(&*p))
+                format!("thread {k} panicked: {}", optim::error::panic_message(&*p))
             })?
             .map_err(|e| format!("thread {k}: {e:#}"))
         });

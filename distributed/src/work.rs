@@ -6,7 +6,7 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use pso::EvalContext;
+use optim::EvalContext;
 use serde::{Deserialize, Serialize};
 
 use cosim::World;
@@ -69,7 +69,7 @@ pub enum Outcome {
 
 impl Work {
     /// The work item of particle `k` of `batch`.
-    pub fn particle(batch: &pso::Batch<'_>, k: usize) -> Self {
+    pub fn particle(batch: &optim::Batch<'_>, k: usize) -> Self {
         let ctx = batch.context(k);
         Work::Particle {
             x: batch.positions[k].clone(),

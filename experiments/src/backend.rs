@@ -52,7 +52,7 @@ pub trait Backend: Sync {
 
     /// The search space for `config`: one dimension per parameter, with bounds and initial
     /// ranges (network weights start near 0). Its layout is the controller's.
-    fn search_space(&self, config: &RunConfig) -> anyhow::Result<pso::SearchSpace>;
+    fn search_space(&self, config: &RunConfig) -> anyhow::Result<optim::SearchSpace>;
 
     /// The physics engine the episodes run in, when it is not ODE's (default: none). A
     /// training run's checkpoint names it, so that a run is not resumed in another engine.
@@ -120,11 +120,11 @@ impl Backend for CosimBackend {
         )
     }
 
-    fn search_space(&self, config: &RunConfig) -> anyhow::Result<pso::SearchSpace> {
+    fn search_space(&self, config: &RunConfig) -> anyhow::Result<optim::SearchSpace> {
         let specs = config.base_controller().param_specs();
         let (lo, hi): (Vec<f64>, Vec<f64>) = specs.iter().map(|s| (s.lower, s.upper)).unzip();
         let (ilo, ihi): (Vec<f64>, Vec<f64>) = specs.iter().map(|s| s.init_range).unzip();
-        Ok(pso::SearchSpace::new(lo, hi)?.with_init_range(ilo, ihi)?)
+        Ok(optim::SearchSpace::new(lo, hi)?.with_init_range(ilo, ihi)?)
     }
 
     fn make_runner(&self, worker: usize, config: &RunConfig) -> anyhow::Result<CosimRunner<'_>> {

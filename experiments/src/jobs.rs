@@ -4,7 +4,7 @@
 //! job index, so the answer never depends on the number of threads.
 //!
 //! Every list of episodes outside the PSO's own evaluations (validation, held-out tests,
-//! `evaluate_in_worlds`) runs through [`run_jobs`]; the PSO's evaluations run on the `pso`
+//! `evaluate_in_worlds`) runs through [`run_jobs`]; the PSO's evaluations run on the `optim`
 //! crate's worker pool, one [`run_one`] per world of a particle's evaluation
 //! ([`crate::training`]).
 //!
@@ -30,7 +30,7 @@ pub trait Dispatch: Send + Sync {
     fn run_jobs(&self, config: &RunConfig, jobs: &[Job<'_>]) -> anyhow::Result<Vec<WorldResult>>;
 
     /// The executor a swarm of `config` hands its batches to.
-    fn swarm_executor<'a>(&'a self, config: &'a RunConfig) -> Box<dyn pso::Executor + 'a>;
+    fn swarm_executor<'a>(&'a self, config: &'a RunConfig) -> Box<dyn optim::Executor + 'a>;
 }
 
 /// Where a command's episodes run: this process's worker threads (`pso.workers` of the

@@ -5,7 +5,7 @@ use std::fs::OpenOptions;
 use std::io::Write;
 use std::path::PathBuf;
 
-use pso::{BoxError, IterationStats, Observer, Progress, RunStart};
+use optim::{BoxError, IterationStats, Observer, Progress, RunStart};
 
 use crate::figures::{Chart, FigureError, Series, Style, RUN_CHART_SIZE};
 use crate::rundir::save_file;

@@ -6,7 +6,7 @@ use std::sync::Mutex;
 use std::time::Duration;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use pso::{BoxError, Observer, Progress, RunResult, RunStart};
+use optim::{BoxError, Observer, Progress, RunResult, RunStart};
 
 /// The bar being drawn, if any, so that log lines are printed above it instead of through it.
 static ACTIVE_BAR: Mutex<Option<ProgressBar>> = Mutex::new(None);
@@ -150,8 +150,8 @@ impl Observer for ProgressReporter {
         if let Some(bar) = &self.bar {
             match result.status {
                 // `finish` would draw the bar full: leave it where the run stopped.
-                pso::RunStatus::Stopped { .. } => bar.abandon(),
-                pso::RunStatus::Finished => bar.finish(),
+                optim::RunStatus::Stopped { .. } => bar.abandon(),
+                optim::RunStatus::Finished => bar.finish(),
             }
             if let Ok(mut active) = ACTIVE_BAR.lock() {
                 *active = None;

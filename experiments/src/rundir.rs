@@ -3,7 +3,7 @@
 //! ```text
 //! RUN_DIR/
 //!   config.toml       the resolved configuration (what `--resume RUN_DIR` reads back)
-//!   checkpoint.json   the swarm after the last finished iteration (`pso` crate format)
+//!   checkpoint.json   the swarm after the last finished iteration (`optim` crate format)
 //!   history.csv       iteration,min,mean,max,best_so_far,evaluations, then the particles'
 //!                     mean |pitch|, |roll|, success share and distance
 //!   best_history.json the global best after every iteration where it changed

@@ -6,12 +6,12 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::Context;
-use pso::{Ars, Driver, EvalContext, Optimizer, Problem, RunStatus, Search, SepCma, Solver};
+use optim::{Ars, Driver, EvalContext, Optimizer, Problem, RunStatus, Search, SepCma, Solver};
 
 use std::path::Path;
 
 use cosim::EpisodeRunner;
-use pso::{PsoError, RunResult};
+use optim::{OptimError, RunResult};
 
 use crate::backend::Backend;
 use crate::config::{OptimizerName, RunConfig};
@@ -27,7 +27,7 @@ use crate::validation::{
     BestArchive, ValidatedCandidate,
 };
 
-/// An episode runner failed (wraps its `anyhow` error for the `pso` crate).
+/// An episode runner failed (wraps its `anyhow` error for the `optim` crate).
 #[derive(Debug, thiserror::Error)]
 #[error("{0:#}")]
 pub struct RunnerError(pub anyhow::Error);
@@ -284,7 +284,7 @@ impl<B: Backend> Run<'_, B> {
 
     /// Runs `search` (fresh, or resumed from the checkpoint) where the pool says: the
     /// dispatcher's ranks and threads, or `config.pso.workers` threads of this process.
-    fn run_search<'o, S: Search<'o>>(&self, search: &mut S) -> Result<RunResult, PsoError> {
+    fn run_search<'o, S: Search<'o>>(&self, search: &mut S) -> Result<RunResult, OptimError> {
         match (self.pool, self.resume) {
             (Pool::Dispatch(d), None) => search.run_on(&mut *d.swarm_executor(self.config)),
             (Pool::Dispatch(d), Some(path)) => {
@@ -346,7 +346,7 @@ fn choose_controller<B: Backend>(
     pool: &Pool,
     config: &RunConfig,
     dir: &RunDir,
-    swarm: &pso::SwarmState,
+    swarm: &optim::SwarmState,
 ) -> anyhow::Result<Option<(ValidatedCandidate, u64)>> {
     let archive = BestArchive::load(&dir.file(RunDir::BEST_HISTORY))?;
     let candidates = validation_candidates(
@@ -372,7 +372,7 @@ fn choose_controller<B: Backend>(
 fn summary(
     config: &RunConfig,
     dir: &RunDir,
-    result: &pso::RunResult,
+    result: &optim::RunResult,
     validated: Option<&ValidatedCandidate>,
     record: &controller::TrainingRecord,
     elapsed: std::time::Duration,

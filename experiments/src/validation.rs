@@ -73,8 +73,8 @@ impl ArchiveObserver {
     }
 }
 
-impl pso::Observer for ArchiveObserver {
-    fn on_start(&mut self, start: &pso::RunStart<'_>) -> Result<(), pso::BoxError> {
+impl optim::Observer for ArchiveObserver {
+    fn on_start(&mut self, start: &optim::RunStart<'_>) -> Result<(), optim::BoxError> {
         self.archive = BestArchive::load(&self.path).map_err(|e| format!("{e:#}"))?;
         self.archive
             .entries
@@ -82,7 +82,7 @@ impl pso::Observer for ArchiveObserver {
         Ok(())
     }
 
-    fn on_iteration(&mut self, p: &pso::Progress<'_>) -> Result<(), pso::BoxError> {
+    fn on_iteration(&mut self, p: &optim::Progress<'_>) -> Result<(), optim::BoxError> {
         let (position, fitness) = match self.archived {
             Archived::BestSoFar => (p.best_position, p.stats.best_so_far),
             Archived::Recommendation => (p.recommendation, p.stats.mean),
@@ -138,7 +138,7 @@ pub struct ValidatedCandidate {
 /// taking the latest ones), then the best single evaluation.
 pub fn validation_candidates(
     archive: &BestArchive,
-    state: &pso::SwarmState,
+    state: &optim::SwarmState,
     n: usize,
     archived: Archived,
 ) -> Vec<(String, f64, Vec<f64>)> {

@@ -22,7 +22,7 @@ use experiments::stop::EXIT_INTERRUPTED;
 use experiments::training::{self, Start};
 use experiments::validation::validate_params;
 use experiments::{Backend, Pool};
-use pso::RunStatus;
+use optim::RunStatus;
 
 /// Learn CPG sensory feedback for the Oncilla quadruped by PSO (the paper "Learning Robot Gait
 /// Stability using Neural Networks as Sensory Feedback Function for Central Pattern Generators").

@@ -1,5 +1,5 @@
 //! How every random stream of a run derives from its seed, in one place below both the
-//! simulator (`cosim`: start offsets, solver seeds) and the optimizer (`pso`: swarms, moves,
+//! simulator (`cosim`: start offsets, solver seeds) and the optimizer (`optim`: swarms, moves,
 //! evaluation seeds), so neither depends on the other for it.
 //!
 //! Nothing random comes from a generator that lives across iterations: every stream is ChaCha8

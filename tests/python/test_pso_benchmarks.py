@@ -1,4 +1,4 @@
-"""The `pso` crate against pyswarms' GlobalBestPSO on 30-D Sphere, Rastrigin and Rosenbrock.
+"""The `optim` crate against pyswarms' GlobalBestPSO on 30-D Sphere, Rastrigin and Rosenbrock.
 
 Both sides run the same algorithm and budget: 50 particles, 1000 iterations (= 50,000
 evaluations, iteration 0 being the initial swarm on both sides), the same box, 20 seeds.
@@ -53,10 +53,10 @@ BOUNDARIES = {"reflect": "reflective", "periodic": "periodic"}
 
 
 def release_example(name):
-    """Builds the `pso` crate's example `name` (release) and returns its binary, in the target
+    """Builds the `optim` crate's example `name` (release) and returns its binary, in the target
     directory cargo reports. test_sep_cmaes_peer.py builds its example through this too."""
     subprocess.run(
-        ["cargo", "build", "--release", "-q", "-p", "pso", "--example", name],
+        ["cargo", "build", "--release", "-q", "-p", "optim", "--example", name],
         cwd=REPO,
         check=True,
     )

@@ -1,10 +1,10 @@
-"""The `pso` crate's sep-CMA-ES against pycma's (`cma`, `CMA_diagonal=True`) at D = 30.
+"""The `optim` crate's sep-CMA-ES against pycma's (`cma`, `CMA_diagonal=True`) at D = 30.
 
 Both sides run the same algorithm from the same start at the same budget: Ros and Hansen's
 separable CMA-ES with its default population (lambda = 4 + floor(3 ln 30) = 14), the mean
 started at lower + 0.25 (upper - lower) in every dimension, sigma_0 = 0.2 of the box's width,
 and 20,000 evaluations (whole iterations only, on both sides). Our example
-(`pso/examples/optimizers.rs --json`) prints the noise-free value at the final mean of each
+(`optim/examples/optimizers.rs --json`) prints the noise-free value at the final mean of each
 seed; pycma's counterpart is the value at its final mean (`result.xfavorite`). pycma handles
 the box with its smooth boundary transformation, ours clamps: the optimum lies inside the box
 on both functions, far from the bounds.

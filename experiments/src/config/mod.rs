@@ -40,7 +40,7 @@ pub const CALIBRATED_SLOPE_RAD: [f64; 2] = [0.25, 0.45];
 /// did (25 %), measured likewise.
 pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
 
-/// PSO settings (the anchor's defaults; see the `pso` crate).
+/// PSO settings (the anchor's defaults; see the `optim` crate).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PsoSettings {
@@ -63,9 +63,9 @@ pub struct PsoSettings {
     /// Neighbours on each side for `ring`.
     pub ring_radius: usize,
     /// `reflect` or `periodic`.
-    pub boundary: pso::Boundary,
+    pub boundary: optim::Boundary,
     /// Re-evaluate every personal best each iteration and score it by the mean of its
-    /// evaluations (noise-resistant PSO, Pugh et al. 2005; see the `pso` crate). Doubles the
+    /// evaluations (noise-resistant PSO, Pugh et al. 2005; see the `optim` crate). Doubles the
     /// cost of an iteration.
     #[serde(default)]
     pub reevaluate_bests: bool,
@@ -98,7 +98,7 @@ impl std::fmt::Display for OptimizerName {
     }
 }
 
-/// ARS's settings (`[ars]`; see `pso::ars`). An iteration costs `2 directions` evaluations.
+/// ARS's settings (`[ars]`; see `optim::ars`). An iteration costs `2 directions` evaluations.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ArsSettings {
@@ -115,7 +115,7 @@ pub struct ArsSettings {
 impl Default for ArsSettings {
     /// What worked best on slope / gyro here: 16 directions, the best 8, step and noise 0.05.
     fn default() -> Self {
-        let c = pso::ArsConfig::default();
+        let c = optim::ArsConfig::default();
         ArsSettings {
             directions: c.directions,
             top: c.top,
@@ -125,7 +125,7 @@ impl Default for ArsSettings {
     }
 }
 
-/// sep-CMA-ES's settings (`[sep_cma]`; see `pso::sep_cma`).
+/// sep-CMA-ES's settings (`[sep_cma]`; see `optim::sep_cma`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SepCmaSettings {
@@ -144,7 +144,7 @@ impl Default for SepCmaSettings {
     fn default() -> Self {
         SepCmaSettings {
             population: 0,
-            sigma: pso::ArsConfig::default().noise,
+            sigma: optim::ArsConfig::default().noise,
             noise_handling: true,
         }
     }
@@ -407,7 +407,7 @@ impl RunConfig {
                 c2: 2.05,
                 topology: TopologyName::Global,
                 ring_radius: 1,
-                boundary: pso::Boundary::Reflect,
+                boundary: optim::Boundary::Reflect,
                 reevaluate_bests: true,
             },
             network: NetworkSettings::default(),
@@ -525,23 +525,23 @@ impl RunConfig {
         self.base_controller().param_count()
     }
 
-    /// The `pso` crate's configuration.
-    pub fn pso_config(&self) -> pso::PsoConfig {
+    /// The `optim` crate's configuration.
+    pub fn pso_config(&self) -> optim::PsoConfig {
         let p = &self.pso;
-        pso::PsoConfig {
+        optim::PsoConfig {
             particles: p.particles,
             iterations: p.iterations,
             chi: p.chi,
             c1: p.c1,
             c2: p.c2,
             topology: match p.topology {
-                TopologyName::Global => pso::Topology::Global,
-                TopologyName::Ring => pso::Topology::Ring {
+                TopologyName::Global => optim::Topology::Global,
+                TopologyName::Ring => optim::Topology::Ring {
                     radius: p.ring_radius,
                 },
             },
             boundary: p.boundary,
-            direction: pso::Direction::Maximize,
+            direction: optim::Direction::Maximize,
             seed: p.seed,
             workers: p.workers,
             reevaluate_bests: p.reevaluate_bests,
@@ -567,28 +567,28 @@ impl RunConfig {
         }
     }
 
-    /// The `pso` crate's ARS configuration of `[ars]`, with the run's seed, maximizing.
-    pub fn ars_config(&self) -> pso::ArsConfig {
+    /// The `optim` crate's ARS configuration of `[ars]`, with the run's seed, maximizing.
+    pub fn ars_config(&self) -> optim::ArsConfig {
         let a = &self.ars;
-        pso::ArsConfig {
+        optim::ArsConfig {
             directions: a.directions,
             top: a.top,
             step: a.step,
             noise: a.noise,
             seed: self.pso.seed,
-            direction: pso::Direction::Maximize,
+            direction: optim::Direction::Maximize,
         }
     }
 
-    /// The `pso` crate's sep-CMA-ES configuration of `[sep_cma]`, with the run's seed,
+    /// The `optim` crate's sep-CMA-ES configuration of `[sep_cma]`, with the run's seed,
     /// maximizing.
-    pub fn sep_cma_config(&self) -> pso::SepCmaConfig {
+    pub fn sep_cma_config(&self) -> optim::SepCmaConfig {
         let c = &self.sep_cma;
-        pso::SepCmaConfig {
+        optim::SepCmaConfig {
             population: c.population,
             sigma: c.sigma,
             seed: self.pso.seed,
-            direction: pso::Direction::Maximize,
+            direction: optim::Direction::Maximize,
             noise_handling: c.noise_handling,
         }
     }
@@ -812,7 +812,7 @@ course_m = 2.0
         assert_eq!(c.sensor, Sensor::Camera);
         assert_eq!(c.pso.particles, 20);
         assert_eq!(c.pso.iterations, 300, "untouched keys keep the preset");
-        assert_eq!(c.pso.boundary, pso::Boundary::Periodic);
+        assert_eq!(c.pso.boundary, optim::Boundary::Periodic);
         assert_eq!((c.fitness.beta_pitch, c.fitness.beta_roll), (0.5, 0.5));
         assert_eq!(
             c.worlds,

@@ -36,8 +36,8 @@ impl RunConfig {
     /// `[ars]` and `[sep_cma]` (checked whichever optimizer is chosen, so that a file is either
     /// valid or not, whatever `--optimizer` says).
     fn check_optimizer(&self) -> Result<(), ConfigError> {
-        let named = |section: &str, e: pso::PsoError| match e {
-            pso::PsoError::InvalidConfig { field, reason } => {
+        let named = |section: &str, e: optim::OptimError| match e {
+            optim::OptimError::InvalidConfig { field, reason } => {
                 invalid(&format!("{section}.{field}"), reason)
             }
             other => invalid(section, other.to_string()),

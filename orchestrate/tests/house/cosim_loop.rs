@@ -17,7 +17,7 @@ use experiments::params_file;
 use experiments::rundir::RunDir;
 use experiments::training::Start;
 use experiments::Backend;
-use pso::RunStatus;
+use optim::RunStatus;
 use support::{assert_mentions, read, train_in, TempDir};
 
 /// The FMU `make fmu` packages, found from this crate's directory (the workspace's target/).

@@ -54,12 +54,12 @@ fn a_swarm_on_the_dispatcher_is_the_swarm_on_threads() {
     let cfg = config();
     let space = backend.search_space(&cfg).unwrap();
     let problem = TrainingProblem::new(&*backend, &cfg);
-    let threads = pso::Solver::new(cfg.pso_config(), space.clone())
+    let threads = optim::Solver::new(cfg.pso_config(), space.clone())
         .unwrap()
         .run(&problem)
         .unwrap();
     let d = Dispatcher::new(backend.clone(), 2, &[], Schedule::Static);
-    let dispatched = pso::Solver::new(cfg.pso_config(), space)
+    let dispatched = optim::Solver::new(cfg.pso_config(), space)
         .unwrap()
         .run_on(&mut d.executor(&cfg))
         .unwrap();

@@ -89,7 +89,7 @@ fn a_mujoco_run_resumes_in_mujoco_only() {
     let stopped = train_in(&mujoco, &cfg, &dir, Start::Fresh, true);
     assert_eq!(
         stopped.status,
-        pso::RunStatus::Stopped { next_iteration: 1 }
+        optim::RunStatus::Stopped { next_iteration: 1 }
     );
     let (rd, resumed) = RunDir::open_for_resume(&dir).unwrap();
     let err = train_on(
@@ -102,5 +102,5 @@ fn a_mujoco_run_resumes_in_mujoco_only() {
     .unwrap_err();
     assert_mentions(&format!("{err:#}"), &["different run", "in MuJoCo"]);
     let done = train_in(&mujoco, &resumed, &dir, Start::Resume, false);
-    assert_eq!(done.status, pso::RunStatus::Finished);
+    assert_eq!(done.status, optim::RunStatus::Finished);
 }

@@ -11,7 +11,7 @@ use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
 use experiments::rundir::RunDir;
 use experiments::training::{self, Start};
 use experiments::{generalization, params_file, validation};
-use pso::RunStatus;
+use optim::RunStatus;
 use support::{assert_mentions, read, train_in, train_on, FakeSimulation, TempDir};
 
 /// A small slope run: 3 gyro inputs, 2 hidden neurons -> 3*2 + 2*28 + 6 = 68 parameters.
@@ -105,7 +105,7 @@ fn a_run_fills_its_directory() {
     }
     let summary = read(&dir, RunDir::SUMMARY);
     assert_mentions(&summary, &["status:        finished", "slope / gyro"]);
-    assert!(pso::Checkpoint::load(&dir.join(RunDir::CHECKPOINT)).is_ok());
+    assert!(optim::Checkpoint::load(&dir.join(RunDir::CHECKPOINT)).is_ok());
     // Nothing half-written is left.
     let leftovers: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()

@@ -228,8 +228,8 @@ impl Backend for FakeSimulation {
         = FakeRunner<'a>
     where
         Self: 'a;
-    fn search_space(&self, _config: &RunConfig) -> anyhow::Result<pso::SearchSpace> {
-        Ok(pso::SearchSpace::uniform(self.dimension, -1.0, 1.0)?
+    fn search_space(&self, _config: &RunConfig) -> anyhow::Result<optim::SearchSpace> {
+        Ok(optim::SearchSpace::uniform(self.dimension, -1.0, 1.0)?
             .with_init_range(vec![-0.05; self.dimension], vec![0.05; self.dimension])?)
     }
     fn make_runner(&self, _worker: usize, _config: &RunConfig) -> anyhow::Result<FakeRunner<'_>> {

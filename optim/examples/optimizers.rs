@@ -5,8 +5,8 @@
 //! `tests/python/test_sep_cmaes_peer.py` reads it).
 //!
 //! ```text
-//! cargo run --release -p pso --example optimizers -- --dim 30 --budget 20000 --seeds 5
-//! cargo run --release -p pso --example optimizers -- --noise 1 --functions sphere,rosenbrock
+//! cargo run --release -p optim --example optimizers -- --dim 30 --budget 20000 --seeds 5
+//! cargo run --release -p optim --example optimizers -- --noise 1 --functions sphere,rosenbrock
 //! ```
 //!
 //! Options: `--dim N`, `--budget EVALUATIONS`, `--seeds N` (seeds 0..N), `--functions a,b`
@@ -15,7 +15,7 @@
 //! PSO then re-evaluates its bests and sep-CMA-ES handles uncertainty), `--json`.
 //!
 //! Every run drives its optimizer by hand, ask and tell on the calling thread: the interface
-//! the [`pso::Driver`] uses.
+//! the [`optim::Driver`] uses.
 //!
 //! Settings: ARS and sep-CMA-ES start at `lower + 0.25 (upper - lower)` in every dimension;
 //! the PSO (40 particles) fills the box. sep-CMA-ES: sigma 0.2 of the width, its default
@@ -25,9 +25,9 @@ mod common;
 
 use std::process::ExitCode;
 
-use pso::benchmarks::{self, Benchmark};
-use pso::{
-    Ars, ArsConfig, Batch, Evaluated, Executor, Optimizer, Pso, PsoConfig, PsoError, SearchSpace,
+use optim::benchmarks::{self, Benchmark};
+use optim::{
+    Ars, ArsConfig, Batch, Evaluated, Executor, OptimError, Optimizer, Pso, PsoConfig, SearchSpace,
     SepCma, SepCmaConfig,
 };
 
@@ -64,7 +64,7 @@ fn parse() -> Result<Args, String> {
             "--noise" => a.noise = value.num()?,
             "--json" => a.json = true,
             "--help" | "-h" => {
-                return Err("see the doc comment of pso/examples/optimizers.rs".into())
+                return Err("see the doc comment of optim/examples/optimizers.rs".into())
             }
             other => return Err(format!("unknown option `{other}` (try --help)")),
         }
@@ -90,10 +90,10 @@ struct Local {
 }
 
 impl Executor for Local {
-    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, OptimError> {
         let fitness = (0..batch.positions.len())
             .map(|k| {
-                let e = pso::seed::normal(&mut batch.context(k).rng(0));
+                let e = optim::seed::normal(&mut batch.context(k).rng(0));
                 (self.f)(&batch.positions[k]) + self.noise * e
             })
             .collect::<Vec<_>>();
@@ -110,7 +110,7 @@ impl Executor for Local {
 fn curve<O: Optimizer>(
     mut optimizer: O,
     (bench, noise, budgets): (Benchmark, f64, &[u64]),
-) -> Result<(Vec<f64>, u64), PsoError> {
+) -> Result<(Vec<f64>, u64), OptimError> {
     let mut local = Local { f: bench.f, noise };
     let last = *budgets.last().expect("at least one budget");
     let mut values = vec![(bench.f)(optimizer.recommendation()); budgets.len()];
@@ -137,7 +137,7 @@ fn run(
     args: &Args,
     seed: u64,
     budgets: &[u64],
-) -> Result<(Vec<f64>, u64), PsoError> {
+) -> Result<(Vec<f64>, u64), OptimError> {
     let space = SearchSpace::uniform(args.dim, bench.lower, bench.upper)?;
     let start = vec![bench.lower + 0.25 * (bench.upper - bench.lower); args.dim];
     let noisy = args.noise > 0.0;

@@ -5,8 +5,8 @@
 mod common;
 
 use common::{check_bounds, check_determinism, noise, on_benchmark_box, refusal, ContextFn};
-use pso::benchmarks::{rosenbrock, sphere};
-use pso::{Driver, FnProblem, SearchSpace, SepCma, SepCmaConfig};
+use optim::benchmarks::{rosenbrock, sphere};
+use optim::{Driver, FnProblem, SearchSpace, SepCma, SepCmaConfig};
 
 fn sep_cma(dim: usize, seed: u64, noise_handling: bool) -> SepCma {
     let config = SepCmaConfig {

@@ -10,7 +10,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{channel, Receiver, Sender};
 use std::sync::Mutex;
 
-use crate::error::{panic_message, BoxError, PsoError};
+use crate::error::{panic_message, BoxError, OptimError};
 use crate::executor::{Batch, Evaluated, Executor};
 use crate::problem::{EvalContext, Problem};
 
@@ -43,13 +43,13 @@ pub struct Threads<'a> {
 }
 
 impl Executor for Threads<'_> {
-    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError> {
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, OptimError> {
         let mut all = self.evaluate_all(std::slice::from_ref(batch))?;
         Ok(all.pop().expect("one batch in, one result out"))
     }
 
     /// Queues every position of every batch at once, so no worker idles between batches.
-    fn evaluate_all(&mut self, batches: &[Batch<'_>]) -> Result<Vec<Evaluated>, PsoError> {
+    fn evaluate_all(&mut self, batches: &[Batch<'_>]) -> Result<Vec<Evaluated>, OptimError> {
         let jobs = self.jobs.as_ref().expect("evaluator is open");
         let mut out = Vec::with_capacity(batches.len());
         let mut pending = 0;
@@ -85,14 +85,14 @@ impl Executor for Threads<'_> {
                     particle,
                     result: Err(source),
                 } => {
-                    return Err(self.fail(PsoError::Evaluation {
+                    return Err(self.fail(OptimError::Evaluation {
                         iteration: batches[block].iteration,
                         particle,
                         source,
                     }))
                 }
                 Message::Panicked { ctx, message } => {
-                    return Err(self.fail(PsoError::WorkerPanic {
+                    return Err(self.fail(OptimError::WorkerPanic {
                         worker,
                         iteration: ctx.map(|c| c.iteration),
                         particle: ctx.map(|c| c.particle),
@@ -110,16 +110,16 @@ impl Threads<'_> {
     /// Waits for every worker's first message: each must exist before the first particle is
     /// handed out, so that a broken setup fails at once with the worker's own error (the first
     /// one, when several fail).
-    fn handshake(&mut self, workers: usize) -> Option<PsoError> {
+    fn handshake(&mut self, workers: usize) -> Option<OptimError> {
         let mut start_error = None;
         for _ in 0..workers {
             match self.results.recv().expect("workers answer the handshake") {
                 (_, Message::Ready) => {}
                 (worker, Message::StartFailed(source)) => {
-                    start_error.get_or_insert(PsoError::WorkerStart { worker, source });
+                    start_error.get_or_insert(OptimError::WorkerStart { worker, source });
                 }
                 (worker, Message::Panicked { message, .. }) => {
-                    start_error.get_or_insert(PsoError::WorkerPanic {
+                    start_error.get_or_insert(OptimError::WorkerPanic {
                         worker,
                         iteration: None,
                         particle: None,
@@ -132,7 +132,7 @@ impl Threads<'_> {
         start_error
     }
 
-    fn fail(&mut self, error: PsoError) -> PsoError {
+    fn fail(&mut self, error: OptimError) -> OptimError {
         // Queued jobs are skipped, and dropping the sender lets idle workers exit.
         self.abort.store(true, Ordering::SeqCst);
         self.jobs = None;
@@ -146,8 +146,8 @@ impl Threads<'_> {
 pub fn with_threads<P, R>(
     problem: &P,
     workers: usize,
-    body: impl FnOnce(&mut Threads<'_>) -> Result<R, PsoError>,
-) -> Result<R, PsoError>
+    body: impl FnOnce(&mut Threads<'_>) -> Result<R, OptimError>,
+) -> Result<R, OptimError>
 where
     P: Problem,
 {

@@ -2,7 +2,7 @@
 //! final best values (the pyswarms comparison in `tests/python/test_pso_benchmarks.py` reads it).
 //!
 //! ```text
-//! cargo run --release -p pso --example benchmark -- \
+//! cargo run --release -p optim --example benchmark -- \
 //!     --function rastrigin --dim 30 --particles 50 --iterations 1000 --seeds 10
 //! ```
 //!
@@ -15,7 +15,7 @@ mod common;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use pso::{Boundary, FnProblem, PsoConfig, SearchSpace, Solver, Topology};
+use optim::{Boundary, FnProblem, PsoConfig, SearchSpace, Solver, Topology};
 
 struct Args {
     function: String,
@@ -66,7 +66,7 @@ fn parse() -> Result<Args, String> {
             "--lower" => a.lower = Some(value.num()?),
             "--upper" => a.upper = Some(value.num()?),
             "--help" | "-h" => {
-                return Err("see the doc comment of pso/examples/benchmark.rs".into())
+                return Err("see the doc comment of optim/examples/benchmark.rs".into())
             }
             other => return Err(format!("unknown option `{other}` (try --help)")),
         }

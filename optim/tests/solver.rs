@@ -12,10 +12,10 @@ use common::{
     StopAt, TempDir, Watch,
 };
 
-use pso::benchmarks::{rastrigin, sphere};
-use pso::{
-    Boundary, BoxError, Checkpoint, Direction, EvalContext, FnProblem, Observer, Problem, Progress,
-    PsoConfig, PsoError, RunResult, RunStatus, SearchSpace, Solver, Topology,
+use optim::benchmarks::{rastrigin, sphere};
+use optim::{
+    Boundary, BoxError, Checkpoint, Direction, EvalContext, FnProblem, Observer, OptimError,
+    Problem, Progress, PsoConfig, RunResult, RunStatus, SearchSpace, Solver, Topology,
 };
 
 fn config(particles: usize, iterations: usize, seed: u64) -> PsoConfig {
@@ -154,7 +154,7 @@ fn resume_from_an_iteration_k_checkpoint_equals_the_uninterrupted_run() {
     );
 }
 
-/// Records the warnings logged by the pso crate (the test binary's logger).
+/// Records the warnings logged by the optim crate (the test binary's logger).
 struct Warnings(Mutex<Vec<String>>);
 
 impl log::Log for Warnings {
@@ -327,12 +327,12 @@ fn corrupt_checkpoints_are_refused_with_the_file_named() {
     let good = std::fs::read_to_string(&path).unwrap();
     let solver = || Solver::new(config(5, 6, 0), space.clone()).unwrap();
     // Without the previous checkpoint to fall back on (see the test after this one).
-    std::fs::remove_file(pso::checkpoint::previous_path(&path)).unwrap();
+    std::fs::remove_file(optim::checkpoint::previous_path(&path)).unwrap();
 
     // Truncated.
     std::fs::write(&path, &good[..good.len() / 2]).unwrap();
     let err = solver().resume(&FnProblem::new(sphere), &path).unwrap_err();
-    assert!(matches!(err, PsoError::CheckpointCorrupt { .. }), "{err}");
+    assert!(matches!(err, OptimError::CheckpointCorrupt { .. }), "{err}");
     let msg = err.to_string();
     assert!(
         msg.contains("checkpoint.json") && msg.contains("start a new run"),
@@ -358,7 +358,7 @@ fn corrupt_checkpoints_are_refused_with_the_file_named() {
         .resume(&FnProblem::new(sphere), &dir.path("nope.json"))
         .unwrap_err();
     assert!(
-        matches!(err, PsoError::CheckpointRead { .. }) && err.to_string().contains("nope.json")
+        matches!(err, OptimError::CheckpointRead { .. }) && err.to_string().contains("nope.json")
     );
 }
 
@@ -700,10 +700,10 @@ fn any_executor_gives_the_threads_run_and_resumes_it() {
 /// An executor that loses a position.
 struct Short;
 
-impl pso::Executor for Short {
-    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, PsoError> {
+impl optim::Executor for Short {
+    fn evaluate(&mut self, batch: &optim::Batch<'_>) -> Result<optim::Evaluated, OptimError> {
         let n = batch.positions.len() - 1;
-        Ok(pso::Evaluated {
+        Ok(optim::Evaluated {
             fitness: vec![1.0; n],
             aux: vec![Vec::new(); n],
         })

@@ -12,9 +12,9 @@ use common::{
     assert_identical, bits, check_bounds, check_determinism, noise, on_benchmark_box, refusal,
     ContextFn, Crash, Noisy, StopAt, TempDir, Watch,
 };
-use pso::benchmarks::sphere;
-use pso::{
-    Ars, ArsConfig, Direction, Driver, EvalContext, FnProblem, Problem, Pso, PsoConfig, PsoError,
+use optim::benchmarks::sphere;
+use optim::{
+    Ars, ArsConfig, Direction, Driver, EvalContext, FnProblem, OptimError, Problem, Pso, PsoConfig,
     RunResult, SearchSpace, Solver,
 };
 
@@ -269,7 +269,7 @@ fn checkpoints_of_another_optimizer_or_setting_are_refused_by_name() {
     let e = Driver::new(pso(), 30)
         .resume(&FnProblem::new(sphere), &solver_cp)
         .unwrap_err();
-    assert!(matches!(e, PsoError::CheckpointCorrupt { .. }), "{e}");
+    assert!(matches!(e, OptimError::CheckpointCorrupt { .. }), "{e}");
     assert!(e.to_string().contains("`format`"), "{e}");
 }
 
@@ -297,7 +297,10 @@ fn observers_see_every_ars_iteration_its_shape_and_the_restored_history() {
         .with_observer(stop)
         .run(&Noisy)
         .unwrap();
-    assert_eq!(first.status, pso::RunStatus::Stopped { next_iteration: 3 });
+    assert_eq!(
+        first.status,
+        optim::RunStatus::Stopped { next_iteration: 3 }
+    );
     let mut resumed = Driver::new(ars(5, 2, 0, 3), 8).with_observer(&mut seen);
     let second = resumed.resume(&Noisy, &path).unwrap();
     let theta = resumed.optimizer().theta().to_vec();

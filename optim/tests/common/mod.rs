@@ -7,10 +7,10 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
-use pso::benchmarks::rastrigin;
-use pso::{
-    Ars, ArsConfig, BoxError, Driver, EvalContext, IterationStats, Observer, Optimizer, Problem,
-    Progress, PsoError, RunResult, RunStart, RunStatus, SearchSpace, SepCma, SepCmaConfig,
+use optim::benchmarks::rastrigin;
+use optim::{
+    Ars, ArsConfig, BoxError, Driver, EvalContext, IterationStats, Observer, OptimError, Optimizer,
+    Problem, Progress, RunResult, RunStart, RunStatus, SearchSpace, SepCma, SepCmaConfig,
 };
 use rand_chacha::rand_core::RngCore;
 
@@ -43,7 +43,7 @@ pub fn noise(ctx: EvalContext) -> f64 {
 }
 
 /// A problem from a function of the position and the evaluation context (what
-/// [`pso::FnProblem`] is for a function of the position alone), returning a fitness or a
+/// [`optim::FnProblem`] is for a function of the position alone), returning a fitness or a
 /// fitness with its auxiliary figures ([`Scored`]).
 pub struct ContextFn<F>(pub F);
 
@@ -283,11 +283,11 @@ pub struct Backwards {
     pub batches: usize,
 }
 
-impl pso::Executor for Backwards {
-    fn evaluate(&mut self, batch: &pso::Batch<'_>) -> Result<pso::Evaluated, PsoError> {
+impl optim::Executor for Backwards {
+    fn evaluate(&mut self, batch: &optim::Batch<'_>) -> Result<optim::Evaluated, OptimError> {
         self.batches += 1;
         let n = batch.positions.len();
-        let mut out = pso::Evaluated {
+        let mut out = optim::Evaluated {
             fitness: vec![0.0; n],
             aux: vec![Vec::new(); n],
         };
@@ -322,7 +322,7 @@ pub trait FromSettings: Optimizer + Sized {
         space: SearchSpace,
         start: Vec<f64>,
         scale: Option<Vec<f64>>,
-    ) -> Result<Self, PsoError>;
+    ) -> Result<Self, OptimError>;
 }
 
 /// Implements [`FromSettings`] for optimizers whose `new` takes exactly those arguments.
@@ -336,7 +336,7 @@ macro_rules! from_settings {
                     space: SearchSpace,
                     start: Vec<f64>,
                     scale: Option<Vec<f64>>,
-                ) -> Result<Self, PsoError> {
+                ) -> Result<Self, OptimError> {
                     $optimizer::new(config, space, start, scale)
                 }
             }

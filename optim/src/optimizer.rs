@@ -11,7 +11,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 use crate::config::{Direction, PsoConfig, SearchSpace};
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::executor::{Batch, Evaluated, Executor};
 use crate::observer::IterationStats;
 use crate::swarm::SwarmState;
@@ -59,10 +59,10 @@ impl Ask {
 
     /// Evaluates every block on `executor` and checks that each result has one fitness value
     /// and one auxiliary row per position.
-    pub fn evaluate_on(&self, executor: &mut dyn Executor) -> Result<Vec<Evaluated>, PsoError> {
+    pub fn evaluate_on(&self, executor: &mut dyn Executor) -> Result<Vec<Evaluated>, OptimError> {
         let results = executor.evaluate_all(&self.batches())?;
         if results.len() != self.blocks.len() {
-            return Err(PsoError::Executor {
+            return Err(OptimError::Executor {
                 source: format!(
                     "the executor returned {} results for {} batches of iteration {}",
                     results.len(),
@@ -74,7 +74,7 @@ impl Ask {
         }
         for (r, positions) in results.iter().zip(&self.blocks) {
             if r.fitness.len() != positions.len() || r.aux.len() != positions.len() {
-                return Err(PsoError::Executor {
+                return Err(OptimError::Executor {
                     source: format!(
                         "the executor returned {} fitness values and {} auxiliary rows for {} positions of iteration {}",
                         r.fitness.len(),
@@ -114,7 +114,7 @@ pub trait Optimizer: Serialize + DeserializeOwned {
     fn ask(&self) -> Ask;
 
     /// Takes the results of [`Optimizer::ask`] and moves to the next iteration.
-    fn tell(&mut self, evaluated: Vec<Evaluated>) -> Result<&IterationStats, PsoError>;
+    fn tell(&mut self, evaluated: Vec<Evaluated>) -> Result<&IterationStats, OptimError>;
 
     /// One record per iteration done.
     fn history(&self) -> &[IterationStats];
@@ -161,9 +161,9 @@ pub trait Optimizer: Serialize + DeserializeOwned {
 }
 
 /// The first NaN of `fitness`, as the crate's error for position `particle` of `iteration`.
-pub(crate) fn refuse_nan(iteration: usize, fitness: &[f64]) -> Result<(), PsoError> {
+pub(crate) fn refuse_nan(iteration: usize, fitness: &[f64]) -> Result<(), OptimError> {
     match fitness.iter().position(|f| f.is_nan()) {
-        Some(particle) => Err(PsoError::NanFitness {
+        Some(particle) => Err(OptimError::NanFitness {
             iteration,
             particle,
         }),
@@ -176,11 +176,11 @@ pub(crate) fn check_blocks(
     iteration: usize,
     evaluated: &[Evaluated],
     sizes: &[usize],
-) -> Result<(), PsoError> {
+) -> Result<(), OptimError> {
     let got: Vec<usize> = evaluated.iter().map(|e| e.fitness.len()).collect();
     let aux_ok = evaluated.iter().zip(sizes).all(|(e, &n)| e.aux.len() == n);
     if got != sizes || !aux_ok {
-        return Err(PsoError::Executor {
+        return Err(OptimError::Executor {
             source: format!(
                 "iteration {iteration} was told results of blocks of {got:?} positions but asked blocks of {sizes:?}"
             )
@@ -216,7 +216,7 @@ pub(crate) fn one_particle_swarm(
 pub(crate) fn dimension_scale(
     space: &SearchSpace,
     scale: Option<Vec<f64>>,
-) -> Result<Vec<f64>, PsoError> {
+) -> Result<Vec<f64>, OptimError> {
     let scale = scale.unwrap_or_else(|| {
         space
             .lower()
@@ -227,7 +227,7 @@ pub(crate) fn dimension_scale(
     });
     check_length(space, "scale", &scale)?;
     if let Some(d) = scale.iter().position(|s| !s.is_finite() || *s < 0.0) {
-        return Err(PsoError::InvalidConfig {
+        return Err(OptimError::InvalidConfig {
             field: "scale",
             reason: format!(
                 "dimension {d} is {}; every scale must be finite and >= 0 (0 freezes the dimension)",
@@ -244,18 +244,18 @@ pub(crate) fn checked_scale(
     space: &SearchSpace,
     start: &[f64],
     scale: Option<Vec<f64>>,
-) -> Result<Vec<f64>, PsoError> {
+) -> Result<Vec<f64>, OptimError> {
     check_start(space, start)?;
     dimension_scale(space, scale)
 }
 
 /// Checks a start point: one finite value per dimension, inside the bounds.
-pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), PsoError> {
+pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), OptimError> {
     check_length(space, "start", start)?;
     for (d, &x) in start.iter().enumerate() {
         let (lo, hi) = (space.lower()[d], space.upper()[d]);
         if !(lo..=hi).contains(&x) {
-            return Err(PsoError::InvalidConfig {
+            return Err(OptimError::InvalidConfig {
                 field: "start",
                 reason: format!("dimension {d}: {x} is not inside the bounds [{lo}, {hi}]"),
             });
@@ -265,9 +265,13 @@ pub(crate) fn check_start(space: &SearchSpace, start: &[f64]) -> Result<(), PsoE
 }
 
 /// Checks that the setting `field` has one value per dimension of `space`.
-fn check_length(space: &SearchSpace, field: &'static str, values: &[f64]) -> Result<(), PsoError> {
+fn check_length(
+    space: &SearchSpace,
+    field: &'static str,
+    values: &[f64],
+) -> Result<(), OptimError> {
     if values.len() != space.dimension() {
-        return Err(PsoError::InvalidConfig {
+        return Err(OptimError::InvalidConfig {
             field,
             reason: format!(
                 "has {} values for {} dimensions",
@@ -386,7 +390,7 @@ pub(crate) trait SinglePoint {
     }
 
     /// The algorithm's update from the results of its ask (checked here); what was evaluated.
-    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, PsoError>;
+    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, OptimError>;
 }
 
 /// The [`Optimizer`] methods ARS and sep-CMA-ES share, for a [`SinglePoint`] type with the
@@ -417,7 +421,7 @@ macro_rules! single_point_methods {
         fn tell(
             &mut self,
             evaluated: Vec<$crate::Evaluated>,
-        ) -> Result<&$crate::IterationStats, $crate::PsoError> {
+        ) -> Result<&$crate::IterationStats, $crate::OptimError> {
             let told = $crate::optimizer::SinglePoint::step(self, evaluated)?;
             let evaluations = self.evaluations() + told.evaluations as u64;
             Ok($crate::optimizer::record_iteration(

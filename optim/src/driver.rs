@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::executor::Executor;
 use crate::observer::{IterationStats, Observer, Progress, RunStart};
 use crate::optimizer::Optimizer;
@@ -19,7 +19,7 @@ use crate::state_checkpoint::StateCheckpoint;
 /// Runs an [`Optimizer`] for a number of iterations; see the module documentation.
 ///
 /// ```
-/// use pso::{benchmarks, Driver, FnProblem, Pso, PsoConfig, SearchSpace};
+/// use optim::{benchmarks, Driver, FnProblem, Pso, PsoConfig, SearchSpace};
 /// let config = PsoConfig { particles: 20, ..PsoConfig::default() };
 /// let space = SearchSpace::uniform(5, -5.12, 5.12).unwrap();
 /// let mut driver = Driver::new(Pso::new(config, space).unwrap(), 100).with_workers(2);
@@ -39,7 +39,7 @@ pub struct Driver<'o, O> {
 
 /// Writes the checkpoint of `optimizer` on the problem tagged `problem` to `path`.
 pub(crate) type CheckpointWriter<O> =
-    fn(path: &Path, problem: &str, optimizer: &O) -> Result<(), PsoError>;
+    fn(path: &Path, problem: &str, optimizer: &O) -> Result<(), OptimError>;
 
 impl<'o, O: Optimizer> Driver<'o, O> {
     /// Runs `optimizer` until it has done `iterations` iterations, on one worker thread until
@@ -125,13 +125,13 @@ impl<'o, O: Optimizer> Driver<'o, O> {
     }
 
     /// Runs the iterations left on worker threads evaluating `problem`.
-    pub fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, PsoError> {
+    pub fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, OptimError> {
         let workers = self.workers.min(self.optimizer.ask().len().max(1));
         self.drive(|session| with_threads(problem, workers, |threads| session.run(threads)))
     }
 
     /// Runs the iterations left, every batch evaluated by `executor`.
-    pub fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, PsoError> {
+    pub fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, OptimError> {
         self.drive(|session| session.run(executor))
     }
 
@@ -142,7 +142,7 @@ impl<'o, O: Optimizer> Driver<'o, O> {
         &mut self,
         problem: &P,
         checkpoint: &Path,
-    ) -> Result<RunResult, PsoError> {
+    ) -> Result<RunResult, OptimError> {
         self.restore(checkpoint)?;
         self.run(problem)
     }
@@ -152,12 +152,12 @@ impl<'o, O: Optimizer> Driver<'o, O> {
         &mut self,
         executor: &mut dyn Executor,
         checkpoint: &Path,
-    ) -> Result<RunResult, PsoError> {
+    ) -> Result<RunResult, OptimError> {
         self.restore(checkpoint)?;
         self.run_on(executor)
     }
 
-    fn restore(&mut self, checkpoint: &Path) -> Result<(), PsoError> {
+    fn restore(&mut self, checkpoint: &Path) -> Result<(), OptimError> {
         let saved = StateCheckpoint::<O>::load(checkpoint, self.optimizer.kind())?;
         saved.check_matches(checkpoint, &self.problem_tag, &self.optimizer)?;
         log::info!(
@@ -175,8 +175,8 @@ impl<'o, O: Optimizer> Driver<'o, O> {
     /// and tells the observers how it ended.
     fn drive(
         &mut self,
-        iterate: impl FnOnce(&mut Session<'_, 'o, O>) -> Result<RunStatus, PsoError>,
-    ) -> Result<RunResult, PsoError> {
+        iterate: impl FnOnce(&mut Session<'_, 'o, O>) -> Result<RunStatus, OptimError>,
+    ) -> Result<RunResult, OptimError> {
         let mut config = self.optimizer.run_config();
         config.iterations = self.iterations;
         config.workers = self.workers;
@@ -187,7 +187,7 @@ impl<'o, O: Optimizer> Driver<'o, O> {
             history: self.optimizer.history(),
         };
         for o in &mut self.observers {
-            o.on_start(&start).map_err(|source| PsoError::Observer {
+            o.on_start(&start).map_err(|source| OptimError::Observer {
                 iteration: None,
                 source,
             })?;
@@ -218,7 +218,7 @@ impl<'o, O: Optimizer> Driver<'o, O> {
         };
         for obs in &mut self.observers {
             obs.on_finish(&result)
-                .map_err(|source| PsoError::Observer {
+                .map_err(|source| OptimError::Observer {
                     iteration: None,
                     source,
                 })?;
@@ -242,7 +242,7 @@ struct Session<'s, 'o, O> {
 
 impl<O: Optimizer> Session<'_, '_, O> {
     /// Iterates until the configured count, or until a stop is requested.
-    fn run(&mut self, executor: &mut dyn Executor) -> Result<RunStatus, PsoError> {
+    fn run(&mut self, executor: &mut dyn Executor) -> Result<RunStatus, OptimError> {
         while self.optimizer.next_iteration() < self.iterations {
             let evaluated = self.optimizer.ask().evaluate_on(executor)?;
             let stats = self.optimizer.tell(evaluated)?.clone();
@@ -266,7 +266,7 @@ impl<O: Optimizer> Session<'_, '_, O> {
     }
 
     /// Shows the iteration to every observer.
-    fn notify(&mut self, stats: &IterationStats) -> Result<(), PsoError> {
+    fn notify(&mut self, stats: &IterationStats) -> Result<(), OptimError> {
         let progress = Progress {
             stats,
             total_iterations: self.iterations,
@@ -277,7 +277,7 @@ impl<O: Optimizer> Session<'_, '_, O> {
         };
         for o in self.observers.iter_mut() {
             o.on_iteration(&progress)
-                .map_err(|source| PsoError::Observer {
+                .map_err(|source| OptimError::Observer {
                     iteration: Some(stats.iteration),
                     source,
                 })?;

@@ -47,7 +47,7 @@ impl EvalContext {
 ///
 /// A failing *evaluation* (a robot that falls, a simulation that explodes) is not an error: the
 /// problem scores it (e.g. as a fallen episode) and returns `Ok`. `Err` means the worker is
-/// broken, and stops the run with [`crate::PsoError::Evaluation`].
+/// broken, and stops the run with [`crate::OptimError::Evaluation`].
 pub trait Problem: Sync {
     /// Per-thread evaluation state.
     type Worker;
@@ -57,7 +57,7 @@ pub trait Problem: Sync {
     /// Creates the worker of thread `index` (0-based).
     fn make_worker(&self, index: usize) -> Result<Self::Worker, Self::Error>;
 
-    /// The fitness of position `x` (NaN is refused with [`crate::PsoError::NanFitness`]).
+    /// The fitness of position `x` (NaN is refused with [`crate::OptimError::NanFitness`]).
     fn evaluate(
         &self,
         worker: &mut Self::Worker,

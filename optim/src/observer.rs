@@ -123,7 +123,7 @@ impl Progress<'_> {
 }
 
 /// Called by the solver around a run. Every method may fail; the error stops the run with
-/// [`crate::PsoError::Observer`] (the checkpoint of the iteration is already on disk).
+/// [`crate::OptimError::Observer`] (the checkpoint of the iteration is already on disk).
 pub trait Observer {
     /// Before the first iteration of this session.
     fn on_start(&mut self, _start: &RunStart<'_>) -> Result<(), BoxError> {

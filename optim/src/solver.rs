@@ -9,7 +9,7 @@ use std::sync::Arc;
 use crate::checkpoint::{Checkpoint, RunFingerprint};
 use crate::config::{PsoConfig, SearchSpace};
 use crate::driver::Driver;
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::executor::Executor;
 use crate::observer::{IterationStats, Observer};
 use crate::optimizer::Optimizer;
@@ -50,7 +50,7 @@ pub struct RunResult {
 /// Runs the constriction PSO; see the crate documentation.
 ///
 /// ```
-/// use pso::{benchmarks, FnProblem, PsoConfig, SearchSpace, Solver};
+/// use optim::{benchmarks, FnProblem, PsoConfig, SearchSpace, Solver};
 /// let config = PsoConfig { particles: 20, iterations: 100, ..PsoConfig::default() };
 /// let space = SearchSpace::uniform(5, -5.12, 5.12).unwrap();
 /// let result = Solver::new(config, space).unwrap().run(&FnProblem::new(benchmarks::sphere)).unwrap();
@@ -62,7 +62,7 @@ pub struct Solver<'o> {
 
 impl<'o> Solver<'o> {
     /// A solver for `config` on `space`; both are validated here.
-    pub fn new(config: PsoConfig, space: SearchSpace) -> Result<Self, PsoError> {
+    pub fn new(config: PsoConfig, space: SearchSpace) -> Result<Self, OptimError> {
         let (iterations, workers) = (config.iterations, config.workers);
         let driver = Driver::new(Pso::new(config, space)?, iterations)
             .with_workers(workers)
@@ -107,13 +107,13 @@ impl<'o> Solver<'o> {
     }
 
     /// Runs from a fresh swarm on `config.workers` threads.
-    pub fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, PsoError> {
+    pub fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, OptimError> {
         self.restart()?;
         self.driver.run(problem)
     }
 
     /// Runs from a fresh swarm, every batch evaluated by `executor`.
-    pub fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, PsoError> {
+    pub fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, OptimError> {
         self.restart()?;
         self.driver.run_on(executor)
     }
@@ -125,7 +125,7 @@ impl<'o> Solver<'o> {
         &mut self,
         problem: &P,
         checkpoint: &Path,
-    ) -> Result<RunResult, PsoError> {
+    ) -> Result<RunResult, OptimError> {
         self.restore(checkpoint)?;
         self.driver.run(problem)
     }
@@ -135,13 +135,13 @@ impl<'o> Solver<'o> {
         &mut self,
         executor: &mut dyn Executor,
         checkpoint: &Path,
-    ) -> Result<RunResult, PsoError> {
+    ) -> Result<RunResult, OptimError> {
         self.restore(checkpoint)?;
         self.driver.run_on(executor)
     }
 
     /// Starts the driver's PSO again from the initial swarm.
-    fn restart(&mut self) -> Result<(), PsoError> {
+    fn restart(&mut self) -> Result<(), OptimError> {
         let pso = self.driver.optimizer();
         let fresh = Pso::new(pso.config().clone(), pso.space().clone())?;
         self.driver.set_optimizer(fresh);
@@ -150,7 +150,7 @@ impl<'o> Solver<'o> {
 
     /// Continues the driver's PSO from the state saved in `checkpoint`, checked against this
     /// solver's settings.
-    fn restore(&mut self, checkpoint: &Path) -> Result<(), PsoError> {
+    fn restore(&mut self, checkpoint: &Path) -> Result<(), OptimError> {
         let saved = Checkpoint::load(checkpoint)?;
         saved.check_matches(checkpoint, &self.fingerprint())?;
         log::info!(
@@ -167,7 +167,7 @@ impl<'o> Solver<'o> {
 }
 
 /// The solver's checkpoint: the swarm with the run's [`RunFingerprint`].
-fn write_checkpoint(path: &Path, problem: &str, pso: &Pso) -> Result<(), PsoError> {
+fn write_checkpoint(path: &Path, problem: &str, pso: &Pso) -> Result<(), OptimError> {
     let fingerprint = RunFingerprint::new(pso.config(), pso.space(), problem);
     // Cloning the state to write it keeps the borrow simple; a checkpoint is rare next to the
     // evaluations it protects.

@@ -3,7 +3,7 @@
 use std::process::ExitCode;
 use std::str::FromStr;
 
-use pso::benchmarks::{self, Benchmark};
+use optim::benchmarks::{self, Benchmark};
 
 /// The value that follows a flag on the command line.
 pub struct Value<'a> {

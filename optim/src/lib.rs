@@ -44,7 +44,7 @@
 //! - [`observer`] — [`Observer`], [`IterationStats`], [`Progress`], [`LogObserver`];
 //! - [`seed`] — how every random stream is derived from the run seed;
 //! - [`benchmarks`] — Sphere, Rastrigin, Rosenbrock, Ackley test functions;
-//! - [`error`] — [`PsoError`].
+//! - [`error`] — [`OptimError`].
 
 #![warn(missing_docs)]
 
@@ -72,7 +72,7 @@ pub use ars::{Ars, ArsConfig};
 pub use checkpoint::{Checkpoint, RunFingerprint};
 pub use config::{Boundary, Direction, PsoConfig, SearchSpace, Topology};
 pub use driver::Driver;
-pub use error::{BoxError, PsoError};
+pub use error::{BoxError, OptimError};
 pub use executor::{Batch, Evaluated, Executor};
 pub use observer::{IterationStats, LogObserver, Observer, Progress, RunStart};
 pub use optimizer::{Ask, Optimizer};

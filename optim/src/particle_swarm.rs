@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::checkpoint::RunFingerprint;
 use crate::config::{Direction, PsoConfig, SearchSpace};
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::executor::Evaluated;
 use crate::observer::IterationStats;
 use crate::optimizer::{Ask, Optimizer};
@@ -22,7 +22,7 @@ pub struct Pso {
 impl Pso {
     /// A fresh swarm for `config` on `space` (validated here). `config.iterations` and
     /// `config.workers` are the [`crate::Driver`]'s business, not the optimizer's.
-    pub fn new(config: PsoConfig, space: SearchSpace) -> Result<Self, PsoError> {
+    pub fn new(config: PsoConfig, space: SearchSpace) -> Result<Self, OptimError> {
         config.validate()?;
         let state = SwarmState::initial(&config, &space);
         Ok(Pso {
@@ -37,11 +37,11 @@ impl Pso {
         config: PsoConfig,
         space: SearchSpace,
         state: SwarmState,
-    ) -> Result<Self, PsoError> {
+    ) -> Result<Self, OptimError> {
         config.validate()?;
         state
             .check_shape(config.particles, &space)
-            .map_err(|reason| PsoError::InvalidConfig {
+            .map_err(|reason| OptimError::InvalidConfig {
                 field: "state",
                 reason,
             })?;
@@ -85,7 +85,7 @@ impl Optimizer for Pso {
         ask(&self.config, &self.state)
     }
 
-    fn tell(&mut self, evaluated: Vec<Evaluated>) -> Result<&IterationStats, PsoError> {
+    fn tell(&mut self, evaluated: Vec<Evaluated>) -> Result<&IterationStats, OptimError> {
         tell(&self.config, &self.space, &mut self.state, evaluated)
     }
 
@@ -144,7 +144,7 @@ fn tell<'s>(
     space: &SearchSpace,
     state: &'s mut SwarmState,
     evaluated: Vec<Evaluated>,
-) -> Result<&'s IterationStats, PsoError> {
+) -> Result<&'s IterationStats, OptimError> {
     let n = state.positions.len();
     let reevaluate = config.reevaluate_bests && state.next_iteration > 0;
     let asked = if reevaluate { 2 * n } else { n };

@@ -6,7 +6,7 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use crate::driver::Driver;
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::executor::Executor;
 use crate::observer::Observer;
 use crate::optimizer::Optimizer;
@@ -25,18 +25,21 @@ pub trait Search<'o>: Sized {
     /// Describes the problem in the checkpoint, so that resuming another problem is refused.
     fn with_problem_tag(self, tag: impl Into<String>) -> Self;
     /// Runs from the start on worker threads evaluating `problem`.
-    fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, PsoError>;
+    fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, OptimError>;
     /// Runs from the start, every batch evaluated by `executor`.
-    fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, PsoError>;
+    fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, OptimError>;
     /// Continues the run saved in `checkpoint` on worker threads evaluating `problem`.
-    fn resume<P: Problem>(&mut self, problem: &P, checkpoint: &Path)
-        -> Result<RunResult, PsoError>;
+    fn resume<P: Problem>(
+        &mut self,
+        problem: &P,
+        checkpoint: &Path,
+    ) -> Result<RunResult, OptimError>;
     /// Continues the run saved in `checkpoint`, every batch evaluated by `executor`.
     fn resume_on(
         &mut self,
         executor: &mut dyn Executor,
         checkpoint: &Path,
-    ) -> Result<RunResult, PsoError>;
+    ) -> Result<RunResult, OptimError>;
 }
 
 /// Implements [`Search`] by forwarding to the type's own methods of the same names.
@@ -55,24 +58,24 @@ macro_rules! forward_search {
             fn with_problem_tag(self, tag: impl Into<String>) -> Self {
                 <$ty>::with_problem_tag(self, tag)
             }
-            fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, PsoError> {
+            fn run<P: Problem>(&mut self, problem: &P) -> Result<RunResult, OptimError> {
                 <$ty>::run(self, problem)
             }
-            fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, PsoError> {
+            fn run_on(&mut self, executor: &mut dyn Executor) -> Result<RunResult, OptimError> {
                 <$ty>::run_on(self, executor)
             }
             fn resume<P: Problem>(
                 &mut self,
                 problem: &P,
                 checkpoint: &Path,
-            ) -> Result<RunResult, PsoError> {
+            ) -> Result<RunResult, OptimError> {
                 <$ty>::resume(self, problem, checkpoint)
             }
             fn resume_on(
                 &mut self,
                 executor: &mut dyn Executor,
                 checkpoint: &Path,
-            ) -> Result<RunResult, PsoError> {
+            ) -> Result<RunResult, OptimError> {
                 <$ty>::resume_on(self, executor, checkpoint)
             }
         }

@@ -7,7 +7,7 @@ pub type BoxError = Box<dyn std::error::Error + Send + Sync + 'static>;
 
 /// Everything that can stop a PSO run. Each message names the thing and the fix.
 #[derive(Debug, thiserror::Error)]
-pub enum PsoError {
+pub enum OptimError {
     /// A configuration or search-space value is out of its domain.
     #[error("invalid PSO setting `{field}`: {reason}")]
     InvalidConfig {

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Boundary, Direction, PsoConfig, SearchSpace, Topology};
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::observer::IterationStats;
 use crate::seed;
 
@@ -77,9 +77,9 @@ impl SwarmState {
     /// Folds re-evaluations of the personal bests (indexed by particle) into their fitness: each
     /// becomes the mean of all the evaluations of its position (noise-resistant PSO). Call
     /// before [`SwarmState::absorb_with_aux`] of the same iteration.
-    pub fn absorb_reevaluations(&mut self, fitness: &[f64]) -> Result<(), PsoError> {
+    pub fn absorb_reevaluations(&mut self, fitness: &[f64]) -> Result<(), OptimError> {
         if let Some(particle) = fitness.iter().position(|f| f.is_nan()) {
-            return Err(PsoError::NanFitness {
+            return Err(OptimError::NanFitness {
                 iteration: self.next_iteration,
                 particle,
             });
@@ -110,7 +110,7 @@ impl SwarmState {
         &mut self,
         fitness: &[f64],
         direction: Direction,
-    ) -> Result<&IterationStats, PsoError> {
+    ) -> Result<&IterationStats, OptimError> {
         self.absorb_with_aux(fitness, &[], direction)
     }
 
@@ -121,10 +121,10 @@ impl SwarmState {
         fitness: &[f64],
         aux: &[Vec<f64>],
         direction: Direction,
-    ) -> Result<&IterationStats, PsoError> {
+    ) -> Result<&IterationStats, OptimError> {
         let iteration = self.next_iteration;
         if let Some(particle) = fitness.iter().position(|f| f.is_nan()) {
-            return Err(PsoError::NanFitness {
+            return Err(OptimError::NanFitness {
                 iteration,
                 particle,
             });

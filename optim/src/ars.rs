@@ -27,7 +27,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Direction, SearchSpace};
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::executor::Evaluated;
 use crate::observer::IterationStats;
 use crate::optimizer::{self, Ask, Optimizer, SinglePoint, Told};
@@ -68,8 +68,8 @@ impl Default for ArsConfig {
 
 impl ArsConfig {
     /// Checks every value; the error names the setting and what would be accepted.
-    pub fn validate(&self) -> Result<(), PsoError> {
-        let bad = |field, reason: String| Err(PsoError::InvalidConfig { field, reason });
+    pub fn validate(&self) -> Result<(), OptimError> {
+        let bad = |field, reason: String| Err(OptimError::InvalidConfig { field, reason });
         if self.directions == 0 {
             return bad("directions", "must be at least 1".into());
         }
@@ -94,7 +94,7 @@ impl ArsConfig {
 /// ARS's whole state; see the module documentation.
 ///
 /// ```
-/// use pso::{benchmarks, Ars, ArsConfig, Driver, FnProblem, SearchSpace};
+/// use optim::{benchmarks, Ars, ArsConfig, Driver, FnProblem, SearchSpace};
 /// let space = SearchSpace::uniform(10, -5.12, 5.12).unwrap();
 /// let config = ArsConfig { step: 0.05, noise: 0.02, ..ArsConfig::default() };
 /// let ars = Ars::new(config, space, vec![3.0; 10], None).unwrap();
@@ -124,7 +124,7 @@ impl Ars {
         space: SearchSpace,
         start: Vec<f64>,
         scale: Option<Vec<f64>>,
-    ) -> Result<Self, PsoError> {
+    ) -> Result<Self, OptimError> {
         config.validate()?;
         let scale = optimizer::checked_scale(&space, &start, scale)?;
         Ok(Ars {
@@ -207,7 +207,7 @@ impl SinglePoint for Ars {
         vec![("theta", &self.theta[..])]
     }
 
-    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, PsoError> {
+    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, OptimError> {
         let iteration = self.next_iteration();
         let n = self.config.directions;
         optimizer::check_blocks(iteration, &evaluated, &[n, n])?;

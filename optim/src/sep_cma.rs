@@ -33,7 +33,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Direction, SearchSpace};
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::executor::Evaluated;
 use crate::observer::IterationStats;
 use crate::optimizer::{self, Ask, Optimizer, SinglePoint, Told};
@@ -73,9 +73,9 @@ impl Default for SepCmaConfig {
 
 impl SepCmaConfig {
     /// Checks every value; the error names the setting and what would be accepted.
-    pub fn validate(&self) -> Result<(), PsoError> {
+    pub fn validate(&self) -> Result<(), OptimError> {
         if self.population != 0 && self.population < 4 {
-            return Err(PsoError::InvalidConfig {
+            return Err(OptimError::InvalidConfig {
                 field: "population",
                 reason: format!(
                     "is {}; must be at least 4 (or 0 for 4 + floor(3 ln n))",
@@ -84,7 +84,7 @@ impl SepCmaConfig {
             });
         }
         if !(self.sigma > 0.0 && self.sigma <= SIGMA_MAX) {
-            return Err(PsoError::InvalidConfig {
+            return Err(OptimError::InvalidConfig {
                 field: "sigma",
                 reason: format!(
                     "is {}; must be > 0 and at most {SIGMA_MAX} (in units of the scale)",
@@ -152,7 +152,7 @@ impl Params {
 /// sep-CMA-ES's whole state; see the module documentation.
 ///
 /// ```
-/// use pso::{benchmarks, Driver, FnProblem, SearchSpace, SepCma, SepCmaConfig};
+/// use optim::{benchmarks, Driver, FnProblem, SearchSpace, SepCma, SepCmaConfig};
 /// let space = SearchSpace::uniform(10, -5.12, 5.12).unwrap();
 /// let cma = SepCma::new(SepCmaConfig::default(), space, vec![3.0; 10], None).unwrap();
 /// let mut driver = Driver::new(cma, 300);
@@ -187,7 +187,7 @@ impl SepCma {
         space: SearchSpace,
         start: Vec<f64>,
         scale: Option<Vec<f64>>,
-    ) -> Result<Self, PsoError> {
+    ) -> Result<Self, OptimError> {
         config.validate()?;
         let scale = optimizer::checked_scale(&space, &start, scale)?;
         let n = space.dimension();
@@ -312,7 +312,7 @@ impl SinglePoint for SepCma {
         Ok(())
     }
 
-    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, PsoError> {
+    fn step(&mut self, evaluated: Vec<Evaluated>) -> Result<Told, OptimError> {
         let iteration = self.next_iteration();
         let (candidates, reevaluated) = self.sample(iteration);
         let lambda = candidates.len();

@@ -4,7 +4,7 @@
 //! is another (the orchestrator's MPI layer), and the swarm cannot tell them apart. Every
 //! optimizer of the crate ([`crate::Optimizer`]) evaluates through this seam.
 
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::problem::EvalContext;
 
 /// One iteration's positions to evaluate; position `k` is particle index `k` of
@@ -46,14 +46,14 @@ pub struct Evaluated {
 /// makes a run's result independent of how (and where) its evaluations were spread.
 pub trait Executor {
     /// Evaluates every position of `batch`.
-    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, PsoError>;
+    fn evaluate(&mut self, batch: &Batch<'_>) -> Result<Evaluated, OptimError>;
 
     /// Evaluates several batches of one iteration (an [`crate::Ask`]'s blocks, e.g. ARS's
     /// `+` and `-` members), returning one [`Evaluated`] per batch, in order. The default
     /// evaluates them one after the other with [`Executor::evaluate`]; an executor that can
     /// keep its workers busy across the batches (the built-in threads) overrides it. Either
     /// way the results are the same.
-    fn evaluate_all(&mut self, batches: &[Batch<'_>]) -> Result<Vec<Evaluated>, PsoError> {
+    fn evaluate_all(&mut self, batches: &[Batch<'_>]) -> Result<Vec<Evaluated>, OptimError> {
         batches.iter().map(|b| self.evaluate(b)).collect()
     }
 }

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::PsoError;
+use crate::error::OptimError;
 
 /// Whether the solver looks for the smallest or the largest fitness.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -117,9 +117,9 @@ impl Default for PsoConfig {
 
 impl PsoConfig {
     /// Checks every value; the error names the setting and what would be accepted.
-    pub fn validate(&self) -> Result<(), PsoError> {
+    pub fn validate(&self) -> Result<(), OptimError> {
         let bad = |field, reason: &str| {
-            Err(PsoError::InvalidConfig {
+            Err(OptimError::InvalidConfig {
                 field,
                 reason: reason.to_string(),
             })
@@ -132,7 +132,7 @@ impl PsoConfig {
         }
         for (field, value) in [("chi", self.chi), ("c1", self.c1), ("c2", self.c2)] {
             if !value.is_finite() || value < 0.0 {
-                return Err(PsoError::InvalidConfig {
+                return Err(OptimError::InvalidConfig {
                     field,
                     reason: format!("is {value}; must be a finite number >= 0 (anchor: chi 0.729, c1 = c2 = 2.05)"),
                 });
@@ -163,7 +163,7 @@ pub struct SearchSpace {
 impl SearchSpace {
     /// A box with per-dimension bounds; initial positions fill the whole box until
     /// [`SearchSpace::with_init_range`] narrows them.
-    pub fn new(lower: Vec<f64>, upper: Vec<f64>) -> Result<Self, PsoError> {
+    pub fn new(lower: Vec<f64>, upper: Vec<f64>) -> Result<Self, OptimError> {
         check_box("lower/upper", &lower, &upper)?;
         Ok(SearchSpace {
             init_lower: lower.clone(),
@@ -174,7 +174,7 @@ impl SearchSpace {
     }
 
     /// The same bounds `[lower, upper]` in each of `dimension` dimensions.
-    pub fn uniform(dimension: usize, lower: f64, upper: f64) -> Result<Self, PsoError> {
+    pub fn uniform(dimension: usize, lower: f64, upper: f64) -> Result<Self, OptimError> {
         Self::new(vec![lower; dimension], vec![upper; dimension])
     }
 
@@ -184,10 +184,10 @@ impl SearchSpace {
         mut self,
         init_lower: Vec<f64>,
         init_upper: Vec<f64>,
-    ) -> Result<Self, PsoError> {
+    ) -> Result<Self, OptimError> {
         check_box("init range", &init_lower, &init_upper)?;
         if init_lower.len() != self.dimension() {
-            return Err(PsoError::InvalidConfig {
+            return Err(OptimError::InvalidConfig {
                 field: "init range",
                 reason: format!(
                     "has {} dimensions but the bounds have {}",
@@ -198,7 +198,7 @@ impl SearchSpace {
         }
         for d in 0..self.dimension() {
             if init_lower[d] < self.lower[d] || init_upper[d] > self.upper[d] {
-                return Err(PsoError::InvalidConfig {
+                return Err(OptimError::InvalidConfig {
                     field: "init range",
                     reason: format!(
                         "dimension {d}: [{}, {}] is not inside the bounds [{}, {}]",
@@ -234,8 +234,8 @@ impl SearchSpace {
     }
 }
 
-fn check_box(field: &'static str, lower: &[f64], upper: &[f64]) -> Result<(), PsoError> {
-    let bad = |reason: String| Err(PsoError::InvalidConfig { field, reason });
+fn check_box(field: &'static str, lower: &[f64], upper: &[f64]) -> Result<(), OptimError> {
+    let bad = |reason: String| Err(OptimError::InvalidConfig { field, reason });
     if lower.is_empty() {
         return bad("the search space needs at least one dimension".into());
     }

@@ -7,7 +7,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::checkpoint::{load_or_previous, read_checked, write_checksummed};
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::optimizer::Optimizer;
 
 /// The `format` field of every optimizer checkpoint.
@@ -44,8 +44,8 @@ impl<O: Optimizer> StateCheckpoint<O> {
     /// Writes `optimizer`'s checkpoint to `path` atomically: to `<path>.tmp` in the same
     /// directory, flushed to disk, then renamed over `path`, so a crash leaves either the old
     /// or the new checkpoint.
-    pub fn save(path: &Path, problem: &str, optimizer: &O) -> Result<(), PsoError> {
-        let write_err = |source| PsoError::CheckpointWrite {
+    pub fn save(path: &Path, problem: &str, optimizer: &O) -> Result<(), OptimError> {
+        let write_err = |source| OptimError::CheckpointWrite {
             path: path.to_path_buf(),
             source,
         };
@@ -64,14 +64,14 @@ impl<O: Optimizer> StateCheckpoint<O> {
     /// the state; a problem names the file and the fix. A missing, truncated or damaged newest
     /// checkpoint gives way to the previous one (`<path>.prev`) with a warning, as for the
     /// swarm's own checkpoint.
-    pub fn load(path: &Path, kind: &str) -> Result<Self, PsoError> {
+    pub fn load(path: &Path, kind: &str) -> Result<Self, OptimError> {
         load_or_previous(path, |p| Self::load_file(p, kind))
     }
 
     /// [`Self::load`] of one file, without the fallback.
-    pub fn load_file(path: &Path, kind: &str) -> Result<Self, PsoError> {
+    pub fn load_file(path: &Path, kind: &str) -> Result<Self, OptimError> {
         let bytes = read_checked(path, STATE_FORMAT, STATE_VERSION)?;
-        let corrupt = |reason: String| PsoError::CheckpointCorrupt {
+        let corrupt = |reason: String| OptimError::CheckpointCorrupt {
             path: path.to_path_buf(),
             reason,
         };
@@ -82,7 +82,7 @@ impl<O: Optimizer> StateCheckpoint<O> {
         let header: Header =
             serde_json::from_slice(&bytes).map_err(|e| corrupt(format!("invalid JSON ({e})")))?;
         if header.kind.as_deref() != Some(kind) {
-            return Err(PsoError::CheckpointMismatch {
+            return Err(OptimError::CheckpointMismatch {
                 path: path.to_path_buf(),
                 difference: format!(
                     "it holds a {:?} optimizer, this run uses {kind:?}",
@@ -96,7 +96,7 @@ impl<O: Optimizer> StateCheckpoint<O> {
     }
 
     /// Checks that this checkpoint was written by the run of `problem` with `now`'s settings.
-    pub fn check_matches(&self, path: &Path, problem: &str, now: &O) -> Result<(), PsoError> {
+    pub fn check_matches(&self, path: &Path, problem: &str, now: &O) -> Result<(), OptimError> {
         let difference =
             first_difference("", &self.optimizer.settings(), &now.settings()).or_else(|| {
                 (self.problem != problem).then(|| {
@@ -108,7 +108,7 @@ impl<O: Optimizer> StateCheckpoint<O> {
             });
         match difference {
             None => Ok(()),
-            Some(difference) => Err(PsoError::CheckpointMismatch {
+            Some(difference) => Err(OptimError::CheckpointMismatch {
                 path: path.to_path_buf(),
                 difference,
             }),

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Boundary, Direction, PsoConfig, SearchSpace, Topology};
-use crate::error::PsoError;
+use crate::error::OptimError;
 use crate::swarm::SwarmState;
 
 /// The `format` field of every checkpoint.
@@ -149,8 +149,8 @@ impl Checkpoint {
     /// flushed to disk, then renamed over `path`, after the checkpoint there was renamed to
     /// `<path>.prev` ([`previous_path`]). A crash at any moment leaves the old or the new
     /// checkpoint whole, never half of one; a file damaged later still leaves the other.
-    pub fn save(&self, path: &Path) -> Result<(), PsoError> {
-        let write_err = |source| PsoError::CheckpointWrite {
+    pub fn save(&self, path: &Path) -> Result<(), OptimError> {
+        let write_err = |source| OptimError::CheckpointWrite {
             path: path.to_path_buf(),
             source,
         };
@@ -162,15 +162,15 @@ impl Checkpoint {
     /// truncated or corrupt and the previous one (`<path>.prev`) is sound, logs a warning
     /// naming the bad file and returns the previous one (the run then repeats one iteration,
     /// which gives the same result: runs are deterministic). Otherwise the error names `path`.
-    pub fn load(path: &Path) -> Result<Self, PsoError> {
+    pub fn load(path: &Path) -> Result<Self, OptimError> {
         load_or_previous(path, Self::load_file)
     }
 
     /// Reads and checks one checkpoint file (format, version, shape of the state); a problem
     /// names the file and the fix.
-    pub fn load_file(path: &Path) -> Result<Self, PsoError> {
+    pub fn load_file(path: &Path) -> Result<Self, OptimError> {
         let bytes = read_checked(path, FORMAT, VERSION)?;
-        let corrupt = |reason: String| PsoError::CheckpointCorrupt {
+        let corrupt = |reason: String| OptimError::CheckpointCorrupt {
             path: path.to_path_buf(),
             reason,
         };
@@ -187,10 +187,10 @@ impl Checkpoint {
     }
 
     /// Checks that this checkpoint was written by the run `now` describes.
-    pub fn check_matches(&self, path: &Path, now: &RunFingerprint) -> Result<(), PsoError> {
+    pub fn check_matches(&self, path: &Path, now: &RunFingerprint) -> Result<(), OptimError> {
         match self.fingerprint.difference(now) {
             None => Ok(()),
-            Some(difference) => Err(PsoError::CheckpointMismatch {
+            Some(difference) => Err(OptimError::CheckpointMismatch {
                 path: path.to_path_buf(),
                 difference,
             }),
@@ -203,8 +203,8 @@ impl Checkpoint {
 /// newest's error (both checkpoint kinds resume this way).
 pub(crate) fn load_or_previous<T>(
     path: &Path,
-    load: impl Fn(&Path) -> Result<T, PsoError>,
-) -> Result<T, PsoError> {
+    load: impl Fn(&Path) -> Result<T, OptimError>,
+) -> Result<T, OptimError> {
     let newest = match load(path) {
         Ok(cp) => return Ok(cp),
         Err(e) => e,
@@ -228,12 +228,12 @@ pub(crate) fn load_or_previous<T>(
 /// The JSON of the checkpoint file at `path`, its checksum (if any) verified and its header
 /// checked to name `format` at `version`, read first so that a file of another kind or version
 /// says so instead of failing on some missing field.
-pub(crate) fn read_checked(path: &Path, format: &str, version: u32) -> Result<Vec<u8>, PsoError> {
-    let bytes = fs::read(path).map_err(|source| PsoError::CheckpointRead {
+pub(crate) fn read_checked(path: &Path, format: &str, version: u32) -> Result<Vec<u8>, OptimError> {
+    let bytes = fs::read(path).map_err(|source| OptimError::CheckpointRead {
         path: path.to_path_buf(),
         source,
     })?;
-    let corrupt = |reason: String| PsoError::CheckpointCorrupt {
+    let corrupt = |reason: String| OptimError::CheckpointCorrupt {
         path: path.to_path_buf(),
         reason,
     };
@@ -261,15 +261,15 @@ pub(crate) fn read_checked(path: &Path, format: &str, version: u32) -> Result<Ve
 }
 
 /// Writes a checkpoint's `json` to `path` with its checksum ([`write_atomically`]).
-pub(crate) fn write_checksummed(path: &Path, json: &[u8]) -> Result<(), PsoError> {
+pub(crate) fn write_checksummed(path: &Path, json: &[u8]) -> Result<(), OptimError> {
     write_atomically(path, &with_checksum(json))
 }
 
 /// Writes `bytes` to `path` atomically, keeping the file it replaces as `<path>.prev`: to
 /// `<path>.tmp` in the same directory, flushed to disk, the old file renamed aside, the new one
 /// renamed into place, the directory flushed (both checkpoint kinds write this way).
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PsoError> {
-    let write_err = |source| PsoError::CheckpointWrite {
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), OptimError> {
+    let write_err = |source| OptimError::CheckpointWrite {
         path: path.to_path_buf(),
         source,
     };
