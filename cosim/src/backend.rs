@@ -284,11 +284,12 @@ fn drive<P: CosimPlant>(
 }
 
 impl CosimBackend {
-    /// Runs one episode of `params` with the controller in-process and the in-process plant,
-    /// showing `on_inputs` what the network read at every control step
+    /// Runs one episode of `params` with the controller in-process and the in-process plant of
+    /// this backend's engine, showing `on_inputs` what the network read at every control step
     /// ([`controller::Controller::network_inputs`]). Whatever this backend's controller and
     /// plant, the episode is theirs bit for bit (the FMUs run these same crates), so the inputs
-    /// seen here are the ones the backend's episodes feed.
+    /// seen here are the ones the backend's episodes feed. A MuJoCo plant FMU needs the
+    /// `mujoco` feature here, since measuring it in ODE would describe another robot's inputs.
     pub fn run_showing_network_inputs(
         &self,
         params: &[f64],
@@ -305,10 +306,16 @@ impl CosimBackend {
             "the reflexes have no network whose inputs could be shown"
         );
         let mut native = NativeController::new();
-        #[cfg(feature = "mujoco")]
-        if self.mujoco {
-            let plant = crate::mujoco::mujoco_plant(&self.robot, &self.plant, world, spec)?;
-            return show_network_inputs(plant, &mut native, &config, world, spec, on_inputs);
+        if self.is_mujoco() {
+            #[cfg(feature = "mujoco")]
+            {
+                let plant = crate::mujoco::mujoco_plant(&self.robot, &self.plant, world, spec)?;
+                return show_network_inputs(plant, &mut native, &config, world, spec, on_inputs);
+            }
+            #[cfg(not(feature = "mujoco"))]
+            anyhow::bail!(
+                "the network's inputs are measured in process, and this build has no MuJoCo plant for the MuJoCo plant FMU's episodes: build with the `mujoco` feature (cargo build --release -p orchestrate --features mujoco, after make venv) or train without normalize_inputs"
+            );
         }
         let plant = plant::ode_plant(&self.robot, &self.plant, world, spec)?;
         show_network_inputs(plant, &mut native, &config, world, spec, on_inputs)

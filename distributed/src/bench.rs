@@ -17,7 +17,7 @@ use super::dispatch::{Dispatcher, Schedule};
 use super::model::{simulate, CampaignShape};
 use super::work::Work;
 use cosim::CosimBackend;
-use experiments::config::{Experiment, RunConfig, Sensor};
+use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
 use experiments::training::TrainingProblem;
 use experiments::Backend;
 
@@ -69,6 +69,7 @@ pub fn workload<B: Backend>(
     particles: usize,
 ) -> anyhow::Result<(RunConfig, Vec<Vec<f64>>)> {
     let mut config = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    config.optimizer = OptimizerName::Pso;
     config.pso.particles = particles;
     config.validate()?;
     let bounds = backend.search_space(&config)?;

@@ -115,11 +115,12 @@ struct TrainArgs {
     /// Network input [default: gyro].
     #[arg(long, value_enum)]
     sensor: Option<Sensor>,
-    /// The optimizer (preset: pso); its settings are the file's `[pso]`, `[ars]` or
-    /// `[sep_cma]` (see `orchestrate config`).
+    /// The optimizer (preset: the experiment's, see `orchestrate config`); its settings are
+    /// the file's `[pso]`, `[ars]` or `[sep_cma]`.
     #[arg(long, value_enum)]
     optimizer: Option<OptimizerName>,
-    /// Swarm size (preset: 100).
+    /// The PSO's swarm size (preset: 100); given without --optimizer (here or in the file), it
+    /// chooses the PSO.
     #[arg(long)]
     particles: Option<usize>,
     /// Iterations, the initial swarm included (preset: 300).

@@ -4,13 +4,14 @@ causalities, types, units, start values); and the controller FMU drives it by na
 libcosim, giving the trajectory of the Python MuJoCo plant (mujoco-plant/oncilla_mujoco.py)
 stepped in process, bit for bit: the two ports of the plant run one libmujoco on one MJCF."""
 
+import subprocess
 import sys
 
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import MUJOCO_FMU, Log, PLANT_FMU, ROOT, initialized, make_slave, need
+from conftest import MUJOCO_FMU, RELEASE, Log, PLANT_FMU, ROOT, initialized, make_slave, need
 
 sys.path.insert(0, str(ROOT / "mujoco-plant"))
 import oncilla_mujoco as om  # noqa: E402
@@ -255,3 +256,23 @@ def test_it_ships_libmujoco_and_runs_without_the_python_package(mujoco_fmu, tmp_
     assert out.returncode == 0, out.stderr
     loaded = out.stdout.strip()
     assert "site-packages" not in loaded and loaded.endswith(next(iter(shipped))), loaded
+
+
+def test_normalized_inputs_are_not_measured_in_ode_for_mujoco_episodes(mujoco_fmu, tmp_path):
+    """Input normalization measures the network's inputs in process. An orchestrate built
+    without the `mujoco` feature (as `make python-test` builds it) has only ODE in process, so
+    with OncillaMujoco.fmu as the plant it refuses, naming the fix, instead of measuring another
+    engine's robot."""
+    subprocess.run(["cargo", "build", "--release", "-q", "-p", "orchestrate"], cwd=ROOT, check=True)
+    orchestrate = need(RELEASE / "orchestrate", "cargo build --release -p orchestrate")
+    (tmp_path / "short.toml").write_text("[episode]\nduration_s = 0.5\n")
+    run = subprocess.run(
+        [str(orchestrate), "--pso", "--experiment", "slope", "--particles", "2", "--iterations", "1",
+         "--normalize-inputs", "--controller", "native", "--plant-fmu", str(mujoco_fmu[0]),
+         "--config", str(tmp_path / "short.toml"), "--out", str(tmp_path / "run")],
+        cwd=tmp_path, capture_output=True, text=True,
+    )
+    assert run.returncode == 1, run.stderr
+    for needle in ("MuJoCo", "mujoco` feature", "normalize_inputs"):
+        assert needle in run.stderr, run.stderr
+    assert not (tmp_path / "run" / "best_params.json").exists()

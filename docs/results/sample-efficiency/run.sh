@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # The sample-efficiency experiments of docs/results/sample-efficiency (issue 18): three
-# optimizers at one budget in evaluations, repeated with seeds; then each run's held-out learning
-# curve (5 points per run, 100 worlds of the paper's and of the calibrated test set, seed 0) and
-# the held-out test of every run's chosen controller (after validation racing).
+# optimizers at one budget in evaluations, repeated with seeds; then the held-out test of every
+# run's chosen controller (after validation racing; 100 worlds of the paper's test set, seed 0)
+# and, on slope / gyro, also of the calibrated test set and each run's held-out learning curve
+# (5 points per run).
 #   slope      slope / gyro, seeds 1-3, about 1,200 evaluations of 4 episodes (~60 min on 2 cores):
 #              ARS with and without normalized inputs, sep-CMA-ES, the 16-particle PSO
-#   heightmap  height map / gyro+phase, seeds 1-2, about 600 evaluations of 6 episodes (~40 min)
+#   heightmap  height map / gyro+phase, seeds 1-3, about 600 evaluations of 6 episodes (~45 min)
+#   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
+#   camera     slope / camera, about 1,200 evaluations of 4 episodes: ARS seeds 1-3, sep-CMA-ES
+#              and the PSO seed 1 (~60 min)
 # Resumable: run it again and it goes on where it stopped (training runs resume from their
-# checkpoints, curve points already measured are kept).
+# checkpoints, curve points and tests already measured are kept).
 #
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
@@ -26,6 +30,7 @@ train() { # NAME ARGS...
   fi
 }
 
+sets="calibrated paper"; curves=yes
 case $experiment in
   slope)
     for s in 1 2 3; do
@@ -35,21 +40,33 @@ case $experiment in
       train cma-s$s "$@" --optimizer sep-cma-es --iterations 52           # 52 x 23 = 1,196 (+4 racing)
       train pso-s$s "$@" --optimizer pso --particles 16 --iterations 39   # 16 + 38 x 32 = 1,232
     done ;;
-  heightmap)
-    for s in 1 2; do
-      set -- --experiment heightmap --sensor gyro+phase --seed $s
+  heightmap|flat)
+    sensor=gyro+phase; [ $experiment = flat ] && sensor=gyro
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      set -- --experiment $experiment --sensor $sensor --seed $s
       train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608 evaluations
       train cma-s$s "$@" --optimizer sep-cma-es --iterations 27           # 27 x 23 = 621
       train pso-s$s "$@" --optimizer pso --particles 16 --iterations 19   # 16 + 18 x 32 = 592
     done ;;
-  *) echo "unknown experiment $experiment: slope or heightmap" >&2; exit 2 ;;
+  camera)
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train ars-s$s --experiment slope --sensor camera --seed $s --optimizer ars --iterations 37
+    done
+    set -- --experiment slope --sensor camera --seed 1
+    train cma-s1 "$@" --optimizer sep-cma-es --iterations 52
+    train pso-s1 "$@" --optimizer pso --particles 16 --iterations 39 ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, flat or camera" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
 runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/cma-s? "$out"/pso-s?)
-for set in paper calibrated; do
-  "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
-    --out "$out/curve-$set" --title "$experiment, held-out $set set (100 worlds)"
+for set in $sets; do
+  if [ $curves = yes ]; then
+    "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
+      --out "$out/curve-$set" --title "$experiment, held-out $set set (100 worlds)"
+  fi
   # the held-out test of each run's chosen controller; its printed figures kept beside it
   for r in "${runs[@]}"; do
     [ -f "$r/gen-$set/summary.txt" ] && continue
@@ -62,15 +79,17 @@ done
 learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;; ars-*) echo ars ;;
   cma-*) echo sep-cma-es ;; pso-*) echo pso ;; esac; }
 {
-  echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct"
+  echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct,pitch_change_pct,roll_change_pct"
   for r in "${runs[@]}"; do
-    for set in calibrated paper; do
+    for set in $sets; do
       awk -v run="$(basename "$r")" -v opt="$(learner "$r")" -v set=$set '
         /^success at/ && !s { s = 1; split($0, a, /closed loop | %, open loop | % \(| worlds/); c = a[2]; o = a[3]; n = a[4] }
         /^closed loop >= open loop/ { split($0, b, /in | % of| better in | %$/); ge = b[2]; bt = b[4] }
         /^distance:/ { match($0, /\([-+0-9.]+ %\)/); d = substr($0, RSTART + 1, RLENGTH - 4) }
         /^speed:/ { match($0, /\([-+0-9.]+ %\)/); v = substr($0, RSTART + 1, RLENGTH - 4) }
-        END { printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", run, opt, set, n, c, o, ge, bt, d, v }
+        /^mean \|pitch\|:/ { match($0, /\([-+0-9.]+ %\)/); p = substr($0, RSTART + 1, RLENGTH - 4) }
+        /^mean \|roll\|:/ { match($0, /\([-+0-9.]+ %\)/); q = substr($0, RSTART + 1, RLENGTH - 4) }
+        END { printf "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n", run, opt, set, n, c, o, ge, bt, d, v, p, q }
       ' "$r/gen-$set/summary.txt"
     done
   done

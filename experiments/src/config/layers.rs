@@ -10,7 +10,9 @@
 //!   or a world distribution): that is a variant of its own and replaces the preset's whole;
 //! - anything else the file gives (a number, a list such as `worlds`) replaces the preset's;
 //! - `fitness.beta` sets both `beta_pitch` and `beta_roll` (the paper has beta_P = beta_R);
-//!   an explicit one wins.
+//!   an explicit one wins;
+//! - a swarm size (`pso.particles`) given over a preset without an `optimizer` chooses the PSO
+//!   (the preset's optimizer may be another; see [`RunConfig::preset`]).
 
 use std::fmt::Display;
 use std::ops::Range;
@@ -19,7 +21,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 use toml_edit::{DocumentMut, Item, Table, TableLike};
 
-use super::{ConfigError, Experiment, RunConfig, Sensor};
+use super::{ConfigError, Experiment, OptimizerName, RunConfig, Sensor};
 
 /// The experiment of a configuration file without one, and of no file.
 pub const DEFAULT_EXPERIMENT: Experiment = Experiment::Slope;
@@ -109,6 +111,9 @@ impl ConfigLayers {
     /// Merges the layers, deserializes the result and validates it.
     pub fn resolve(self) -> Result<RunConfig, ConfigError> {
         let file = self.file.as_deref().map(FileLayer::read).transpose()?;
+        let swarm_without_optimizer = matches!(self.base, Base::Preset(..))
+            && self.names("pso.particles", file.as_ref())
+            && !self.names("optimizer", file.as_ref());
         let mut merged = match (self.base, file.as_ref()) {
             (Base::Resolved(config), _) => to_table(&config),
             (Base::Preset(experiment, sensor), file) => {
@@ -136,6 +141,15 @@ impl ConfigLayers {
             fill(&mut over, merged);
             merged = over;
         }
+        if swarm_without_optimizer {
+            // A swarm size chooses the optimizer it sizes: the presets' default is not the PSO
+            // everywhere, and `--particles 20` meant a PSO run before it was not.
+            set_dotted(
+                &mut merged,
+                "optimizer",
+                OptimizerName::Pso.to_string().into(),
+            );
+        }
         for (key, value) in self.settings {
             let value = value.map_err(|message| ConfigError::Invalid {
                 key: key.to_string(),
@@ -155,7 +169,27 @@ impl ConfigLayers {
     }
 }
 
+impl ConfigLayers {
+    /// Whether the file or a setting gives the dotted `key`.
+    fn names(&self, key: &str, file: Option<&FileLayer>) -> bool {
+        self.settings.iter().any(|(k, _)| *k == key) || file.is_some_and(|f| f.gives(key))
+    }
+}
+
 impl FileLayer {
+    /// Whether the file gives the dotted `key`.
+    fn gives(&self, key: &str) -> bool {
+        let mut parts = key.split('.');
+        let first = parts.next().unwrap_or_default();
+        let mut item = self.table.get(first);
+        for part in parts {
+            item = item
+                .and_then(|i| i.as_table_like())
+                .and_then(|t| t.get(part));
+        }
+        item.is_some()
+    }
+
     fn read(path: &Path) -> Result<Self, ConfigError> {
         let text = super::read(path)?;
         let table = toml_edit::ImDocument::parse(text.clone())

@@ -242,6 +242,9 @@ impl TestSet {
 
 /// What distinguishes the presets of the experiments (see [`RunConfig::preset`]).
 struct Protocol {
+    /// The optimizer that learned the most per episode in this experiment
+    /// (docs/results/sample-efficiency).
+    optimizer: OptimizerName,
     fitness: FitnessWeights,
     duration_s: f64,
     draw: WorldDraw,
@@ -270,6 +273,7 @@ impl Protocol {
     fn flat() -> Self {
         let flat = WorldDistribution::Flat { course_m: None };
         Protocol {
+            optimizer: OptimizerName::SepCmaEs,
             fitness: same_betas(1.0, AngleUnit::Deg),
             duration_s: 10.0,
             draw: WorldDraw {
@@ -293,6 +297,7 @@ impl Protocol {
             course_m,
         };
         Protocol {
+            optimizer: OptimizerName::Ars,
             fitness: same_betas(0.0, AngleUnit::Rad),
             duration_s: 25.0,
             draw: WorldDraw {
@@ -313,6 +318,7 @@ impl Protocol {
     fn height_map() -> Self {
         let maps = |h_max_m, course_m| WorldDistribution::HeightMap { h_max_m, course_m };
         Protocol {
+            optimizer: OptimizerName::SepCmaEs,
             fitness: same_betas(1.0, AngleUnit::Rad),
             duration_s: 12.0,
             draw: WorldDraw {
@@ -339,7 +345,9 @@ pub struct RunConfig {
     pub experiment: Experiment,
     /// The network's input.
     pub sensor: Sensor,
-    /// The optimizer (default: the PSO).
+    /// The optimizer (the preset's is the one that learned the most per episode in the
+    /// experiment, see [`RunConfig::preset`]; a whole configuration without the key, the
+    /// `config.toml` of a run from before the presets chose it, means the PSO).
     #[serde(default)]
     pub optimizer: OptimizerName,
     /// PSO settings; `seed`, `iterations` and `workers` serve every optimizer.
@@ -385,16 +393,21 @@ impl RunConfig {
     /// - flat: Eq. 19 with the angles in degrees (in radians, angles near 0.025 move the fitness
     ///   by 2.5 %, so distance alone decides; in degrees a 1.5 deg mean pitch halves Theta_P)
     ///   and beta = 1; 2 episodes per evaluation with random start offsets; 10 s;
-    /// - every experiment: noise-resistant PSO (every personal best re-evaluated each
-    ///   iteration, scored by the mean of its evaluations), and the final controller is the
-    ///   best of 8 candidates raced on up to 40 validation worlds (flat: 8).
+    /// - the optimizer that learned the most per episode in docs/results/sample-efficiency (3
+    ///   repetitions each at the same budget in episodes, tested on held-out worlds): ARS on
+    ///   slopes, sep-CMA-ES on flat ground and, by a nose, on height maps; the PSO's settings
+    ///   stay the paper's noise-resistant swarm (every personal best re-evaluated each
+    ///   iteration, scored by the mean of its evaluations) for `optimizer = "pso"` or a swarm
+    ///   size given without an optimizer;
+    /// - every experiment: the final controller is the best of 8 candidates raced on up to 40
+    ///   validation worlds (flat: 8).
     pub fn preset(experiment: Experiment, sensor: Sensor) -> Self {
         let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
         let protocol = Protocol::of(experiment);
         RunConfig {
             experiment,
             sensor,
-            optimizer: OptimizerName::default(),
+            optimizer: protocol.optimizer,
             ars: ArsSettings::default(),
             sep_cma: SepCmaSettings::default(),
             pso: PsoSettings {
@@ -919,6 +932,45 @@ course_m = 1.5
             Some(d.per_evaluation),
             preset.draw.as_ref().map(|d| d.per_evaluation)
         );
+    }
+
+    #[test]
+    fn a_swarm_size_without_an_optimizer_chooses_the_pso() {
+        let slope = |layers: ConfigLayers| layers.resolve().unwrap().optimizer;
+        let preset = || ConfigLayers::preset(Some(Experiment::Slope), None);
+        assert_eq!(
+            slope(preset()),
+            OptimizerName::Ars,
+            "the slope preset's own"
+        );
+        assert_eq!(
+            slope(preset().set("pso.particles", Some(20))),
+            OptimizerName::Pso
+        );
+        let sized = write("sized.toml", "[pso]\nparticles = 20\n");
+        assert_eq!(slope(preset().file(Some(&sized))), OptimizerName::Pso);
+        // An optimizer named anywhere wins over the swarm size.
+        assert_eq!(
+            slope(
+                preset()
+                    .file(Some(&sized))
+                    .set("optimizer", Some(OptimizerName::SepCmaEs))
+            ),
+            OptimizerName::SepCmaEs
+        );
+        let named = write("named.toml", "optimizer = \"ars\"\n[pso]\nparticles = 20\n");
+        assert_eq!(slope(preset().file(Some(&named))), OptimizerName::Ars);
+        // A resolved configuration keeps its optimizer, whatever is set over it.
+        let ars = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        assert_eq!(
+            slope(ConfigLayers::over(&ars).set("pso.particles", Some(20))),
+            OptimizerName::Ars
+        );
+        // A whole configuration from before the presets chose an optimizer is a PSO run.
+        let mut old = toml::Value::try_from(&ars).unwrap();
+        old.as_table_mut().unwrap().remove("optimizer");
+        let old: RunConfig = old.try_into().unwrap();
+        assert_eq!(old.optimizer, OptimizerName::Pso);
     }
 
     #[test]

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use cosim::CosimBackend;
 use distributed::{Dispatcher, Schedule};
-use experiments::config::{Experiment, RunConfig, Sensor};
+use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
 use experiments::jobs::{run_on_threads, world_jobs};
 use experiments::training::TrainingProblem;
 use experiments::Backend;
@@ -17,6 +17,7 @@ use crate::support::assert_mentions;
 fn config() -> RunConfig {
     let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
     c.episode.duration_s = 2.0;
+    c.optimizer = OptimizerName::Pso;
     c.pso.particles = 6;
     c.pso.iterations = 3;
     c.pso.workers = 1;

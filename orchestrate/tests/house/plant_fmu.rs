@@ -8,7 +8,7 @@ use crate::support;
 
 use cosim::CosimBackend;
 use cosim::World;
-use experiments::config::{Experiment, RunConfig, Sensor};
+use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
 use experiments::training::Start;
 use experiments::Backend;
 use physics_ode::Observation;
@@ -79,6 +79,7 @@ fn plant_fmu_episodes_are_bit_identical_to_the_in_process_plant() {
 fn pso_over_plant_fmu_instances_gives_the_in_process_history() {
     let mut cfg = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
     cfg.network.hidden = 4;
+    cfg.optimizer = OptimizerName::Pso;
     cfg.pso.particles = 4;
     cfg.pso.iterations = 2;
     cfg.pso.workers = 2;

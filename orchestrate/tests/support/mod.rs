@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use cosim::World;
 use cosim::{EpisodeOutcome, EpisodeRunner, EpisodeSpec};
-use experiments::config::{Experiment, RunConfig, Sensor};
+use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
 use experiments::fitness::EpisodeRecorder;
 use experiments::progress::ProgressDisplay;
 use experiments::rundir::RunDir;
@@ -28,6 +28,7 @@ pub fn small_slope_config(
     duration_s: f64,
 ) -> RunConfig {
     let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    c.optimizer = OptimizerName::Pso;
     c.network.hidden = hidden;
     c.pso.particles = particles;
     c.pso.iterations = iterations;
