@@ -121,9 +121,10 @@ bench-mpi: web fmu
 ## The main job: a small training of the paper's slope experiment (noise-resistant PSO over the
 ## controller FMU in the ODE plant: 20 particles x 16 iterations, 4 new random slopes per
 ## iteration, about 2.5 minutes on 2 cores), then its held-out test on 100 new 5 m slopes against
-## the open loop; prints where the results are. Bigger: make run RUN_PARTICLES=100
-## RUN_ITERATIONS=300 (the paper's scale); RUN_ARGS adds other training flags, e.g.
-## RUN_ARGS="--controller native".
+## the open loop; prints where the results are. The PSO, not the slope preset's ARS: at this
+## budget (about 610 evaluations) it is the winner (docs/results/sample-efficiency, make-run).
+## Bigger: make run RUN_PARTICLES=100 RUN_ITERATIONS=300 (the paper's scale); RUN_ARGS adds
+## other training flags, e.g. RUN_ARGS="--controller native".
 RUN_PARTICLES ?= 20
 RUN_ITERATIONS ?= 16
 RUN_ARGS ?=

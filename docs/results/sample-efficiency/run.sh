@@ -10,6 +10,8 @@
 #   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
 #   camera     slope / camera, about 1,200 evaluations of 4 episodes: ARS seeds 1-3, sep-CMA-ES
 #              and the PSO seed 1 (~60 min)
+#   make-run   slope / gyro at make run's budget, about 610 evaluations: ARS and make run's
+#              20-particle PSO, seeds 1-3 (~25 min)
 # Resumable: run it again and it goes on where it stopped (training runs resume from their
 # checkpoints, curve points and tests already measured are kept).
 #
@@ -57,7 +59,14 @@ case $experiment in
     set -- --experiment slope --sensor camera --seed 1
     train cma-s1 "$@" --optimizer sep-cma-es --iterations 52
     train pso-s1 "$@" --optimizer pso --particles 16 --iterations 39 ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, flat or camera" >&2; exit 2 ;;
+  make-run)  # make run's budget (about 610 evaluations of slope / gyro): ARS against its PSO
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      set -- --experiment slope --sensor gyro --seed $s
+      train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608
+      train pso-s$s "$@" --particles 20 --iterations 16                   # 20 + 15 x 40 = 620
+    done ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, flat, camera or make-run" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
