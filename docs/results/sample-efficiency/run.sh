@@ -64,7 +64,7 @@ case $experiment in
     for s in 1 2 3; do
       set -- --experiment slope --sensor gyro --seed $s
       train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608
-      train pso-s$s "$@" --particles 20 --iterations 16                   # 20 + 15 x 40 = 620
+      train pso-s$s "$@" --optimizer pso --particles 20 --iterations 16   # 20 + 15 x 40 = 620
     done ;;
   *) echo "unknown experiment $experiment: slope, heightmap, flat, camera or make-run" >&2; exit 2 ;;
 esac
