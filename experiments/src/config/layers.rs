@@ -167,9 +167,7 @@ impl ConfigLayers {
         config.validate()?;
         Ok(config)
     }
-}
 
-impl ConfigLayers {
     /// Whether the file or a setting gives the dotted `key`.
     fn names(&self, key: &str, file: Option<&FileLayer>) -> bool {
         self.settings.iter().any(|(k, _)| *k == key) || file.is_some_and(|f| f.gives(key))
