@@ -6,21 +6,17 @@ use std::sync::Arc;
 
 use cosim::CosimBackend;
 use distributed::{Dispatcher, Schedule};
-use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
+use experiments::config::{Experiment, RunConfig, Sensor};
 use experiments::jobs::{run_on_threads, world_jobs};
 use experiments::training::TrainingProblem;
 use experiments::Backend;
 
-use crate::support::assert_mentions;
+use crate::support::{assert_mentions, small_slope_config};
 
 /// The slope preset with 2 s episodes and a small swarm: real, uneven episodes in seconds.
 fn config() -> RunConfig {
-    let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
-    c.episode.duration_s = 2.0;
-    c.optimizer = OptimizerName::Pso;
-    c.pso.particles = 6;
-    c.pso.iterations = 3;
-    c.pso.workers = 1;
+    let preset = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+    let c = small_slope_config(preset.network.hidden, (6, 3), 1, preset.pso.seed, 2.0);
     c.validate().unwrap();
     c
 }

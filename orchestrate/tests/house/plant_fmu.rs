@@ -8,7 +8,7 @@ use crate::support;
 
 use cosim::CosimBackend;
 use cosim::World;
-use experiments::config::{Experiment, OptimizerName, RunConfig, Sensor};
+use experiments::config::{Experiment, RunConfig, Sensor};
 use experiments::training::Start;
 use experiments::Backend;
 use physics_ode::Observation;
@@ -77,14 +77,7 @@ fn plant_fmu_episodes_are_bit_identical_to_the_in_process_plant() {
 
 #[test]
 fn pso_over_plant_fmu_instances_gives_the_in_process_history() {
-    let mut cfg = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
-    cfg.network.hidden = 4;
-    cfg.optimizer = OptimizerName::Pso;
-    cfg.pso.particles = 4;
-    cfg.pso.iterations = 2;
-    cfg.pso.workers = 2;
-    cfg.pso.seed = 5;
-    cfg.episode.duration_s = 1.2;
+    let mut cfg = support::small_slope_config(4, (4, 2), 2, 5, 1.2);
     cfg.episode.start_offset_m = 0.05;
     cfg.episode.gyro_noise_rad_s = 0.02;
     let tmp = TempDir::new("plant-fmu");
