@@ -7,6 +7,11 @@
 //! `beta_P`, `beta_R` the weights of the angle terms (`beta = 0` ignores the angles: the slope
 //! experiment's fitness is the distance alone). A particle's fitness is the mean of `F` over
 //! the worlds it is evaluated in.
+//!
+//! What the optimizer and the validation race maximize is the **objective**: `F`, plus
+//! `finish_bonus_m` for an episode that reached its finish line ([`EpisodeScore::objective`];
+//! the bonus is 0 unless configured, and then the objective is `F`). Held-out tests compare
+//! `F` itself.
 
 pub use cosim::EpisodeRecorder;
 use serde::{Deserialize, Serialize};
@@ -45,6 +50,17 @@ pub struct FitnessWeights {
     /// The angles' unit in Eq. (20)-(21).
     #[serde(default)]
     pub angle_unit: AngleUnit,
+    /// Added to the objective of an episode that reached its finish line, in the units of `F`
+    /// (m when `beta = 0`); 0, the paper's objective, is left out of a written configuration.
+    /// With `F` the distance capped at the finish, an episode that falls 0.3 m before the line
+    /// scores 94 % of one that crosses it, while a held-out test counts only crossings: the
+    /// bonus makes a fall cost what the test charges for it.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub finish_bonus_m: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// One episode's fitness and its factors.
@@ -66,6 +82,18 @@ pub struct EpisodeScore {
     pub duration_s: f64,
     /// The finish line was reached.
     pub finished: bool,
+}
+
+impl EpisodeScore {
+    /// What the optimizer and the validation race maximize: `F`, plus the weights' finish
+    /// bonus when the finish line was reached (module docs).
+    pub fn objective(&self, weights: &FitnessWeights) -> f64 {
+        if self.finished && weights.finish_bonus_m != 0.0 {
+            self.fitness + weights.finish_bonus_m
+        } else {
+            self.fitness
+        }
+    }
 }
 
 /// `Theta = (1 / (1 + mean |angle|))^beta`, Eq. (20)/(21), where `mean |angle|` is
@@ -106,12 +134,13 @@ pub fn score(
     }
 }
 
-/// A particle's fitness: the mean of its episodes' `F` (0 for no episode).
-pub fn mean_fitness(scores: &[EpisodeScore]) -> f64 {
+/// A particle's fitness: the mean of its episodes' objective (0 for no episode), which is the
+/// mean of their `F` unless `weights` has a finish bonus.
+pub fn mean_objective(scores: &[EpisodeScore], weights: &FitnessWeights) -> f64 {
     if scores.is_empty() {
         0.0
     } else {
-        scores.iter().map(|s| s.fitness).sum::<f64>() / scores.len() as f64
+        scores.iter().map(|s| s.objective(weights)).sum::<f64>() / scores.len() as f64
     }
 }
 
@@ -164,11 +193,13 @@ mod tests {
         beta_pitch: 1.0,
         beta_roll: 1.0,
         angle_unit: AngleUnit::Rad,
+        finish_bonus_m: 0.0,
     };
     const BETA0: FitnessWeights = FitnessWeights {
         beta_pitch: 0.0,
         beta_roll: 0.0,
         angle_unit: AngleUnit::Rad,
+        finish_bonus_m: 0.0,
     };
 
     #[test]
@@ -219,6 +250,7 @@ mod tests {
                 beta_pitch: 2.0,
                 beta_roll: 2.0,
                 angle_unit: AngleUnit::Rad,
+                finish_bonus_m: 0.0,
             },
         );
         assert!((s2.theta_roll - 0.64).abs() < 1e-12);
@@ -259,6 +291,41 @@ mod tests {
             .map(|r| score(r, Some(3.9), BETA0))
             .collect();
         // Paper Fig. 7: all three slopes crossed gives 3.9; here (3.9 + 1 + 0) / 3.
-        assert!((mean_fitness(&scores) - 4.9 / 3.0).abs() < 1e-12);
+        assert!((mean_objective(&scores, &BETA0) - 4.9 / 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_finish_bonus_counts_crossings_in_the_objective_but_not_in_f() {
+        let bonus = FitnessWeights {
+            finish_bonus_m: 2.5,
+            ..BETA0
+        };
+        let run = |to: f64| {
+            let mut r = EpisodeRecorder::new();
+            r.record(1.0, to, 0.0, 0.0);
+            score(&r, Some(5.0), bonus)
+        };
+        let (crossed, fell_short) = (run(5.2), run(4.7));
+        assert_eq!((crossed.fitness, fell_short.fitness), (5.0, 4.7));
+        assert_eq!(crossed.objective(&bonus), 7.5);
+        assert_eq!(fell_short.objective(&bonus), 4.7);
+        assert_eq!(
+            crossed.objective(&BETA0),
+            5.0,
+            "no bonus: the objective is F"
+        );
+        assert!((mean_objective(&[crossed, fell_short], &bonus) - 6.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_zero_bonus_is_left_out_of_a_written_configuration() {
+        let text = serde_json::to_string(&BETA0).unwrap();
+        assert!(!text.contains("finish_bonus"), "{text}");
+        let with = FitnessWeights {
+            finish_bonus_m: 1.0,
+            ..BETA0
+        };
+        let text = serde_json::to_string(&with).unwrap();
+        assert_eq!(serde_json::from_str::<FitnessWeights>(&text).unwrap(), with);
     }
 }

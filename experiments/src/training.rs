@@ -15,7 +15,7 @@ use optim::{OptimError, RunResult};
 
 use crate::backend::Backend;
 use crate::config::{OptimizerName, RunConfig};
-use crate::fitness::{mean_fitness, EpisodeScore, EvaluationFigures};
+use crate::fitness::{mean_objective, EpisodeScore, EvaluationFigures};
 use crate::jobs::{run_one, Job, Pool};
 use crate::normalization::with_measured_normalization;
 use crate::observers::{best_iteration, FitnessPlot, HistoryCsv};
@@ -99,7 +99,7 @@ pub fn particle_fitness<R: EpisodeRunner>(
         })
         .collect::<anyhow::Result<Vec<EpisodeScore>>>()?;
     Ok((
-        mean_fitness(&scores),
+        mean_objective(&scores, &config.fitness),
         EvaluationFigures::of(&scores).to_vec(),
     ))
 }

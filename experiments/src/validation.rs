@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::backend::Backend;
 use crate::config::RunConfig;
-use crate::fitness::{mean_fitness, EpisodeScore, EvaluationFigures};
+use crate::fitness::{mean_objective, EpisodeScore, EvaluationFigures, FitnessWeights};
 use crate::jobs::{run_jobs, world_jobs_from, Job, Pool};
 
 /// The global best after every iteration where it changed, in iteration order: the
@@ -217,10 +217,11 @@ pub fn validate_candidates<B: Backend>(
             .map(|r| r.iter().map(|w| w.score.clone()).collect())
             .collect())
     };
+    let weights = &config.fitness;
     let order = if config.validation.racing {
-        race(candidates.len(), worlds.len(), play)?
+        race(candidates.len(), worlds.len(), weights, play)?
     } else {
-        race_of_one_round(candidates.len(), worlds.len(), play)?
+        race_of_one_round(candidates.len(), worlds.len(), weights, play)?
     };
     Ok(order
         .into_iter()
@@ -229,7 +230,7 @@ pub fn validate_candidates<B: Backend>(
             ValidatedCandidate {
                 source,
                 training_fitness,
-                validation_fitness: mean_fitness(&scores),
+                validation_fitness: mean_objective(&scores, weights),
                 validation_success: EvaluationFigures::of(&scores).success,
                 validation_worlds: scores.len(),
                 position,
@@ -247,23 +248,25 @@ fn validation_seed(config: &RunConfig) -> u64 {
 fn race_of_one_round(
     n: usize,
     worlds: usize,
+    weights: &FitnessWeights,
     mut play: impl FnMut(&[usize], usize, usize) -> anyhow::Result<Vec<Vec<EpisodeScore>>>,
 ) -> anyhow::Result<Vec<(usize, Vec<EpisodeScore>)>> {
     let alive: Vec<usize> = (0..n).collect();
     let scores = play(&alive, 0, worlds)?;
-    Ok(ranked(alive.into_iter().zip(scores).collect()))
+    Ok(ranked(alive.into_iter().zip(scores).collect(), weights))
 }
 
 /// Successive halving of `n` candidates on up to `worlds` validation worlds (`play(alive,
 /// from, to)` plays candidates `alive` on worlds `from..to` and returns each one's episode
-/// scores, in the order of `alive`): while more than
-/// one is left, the `s` left play on worlds up to `worlds / 2^(ceil(log2 s) - 1)` and the
-/// better half (by mean fitness over every world played, the same worlds for all) goes on;
-/// the last two play all worlds. Returns every candidate with its scores, the winner first,
-/// then the others by how far they got and their fitness there.
+/// scores, in the order of `alive`): while more than one is left, the `s` left play on worlds
+/// up to `worlds / 2^(ceil(log2 s) - 1)` and the better half (by mean objective under
+/// `weights`, [`EpisodeScore::objective`], over every world played, the same worlds for all)
+/// goes on; the last two play all worlds. Returns every candidate with its scores, the winner first,
+/// then the others by how far they got and their objective there.
 pub fn race(
     n: usize,
     worlds: usize,
+    weights: &FitnessWeights,
     mut play: impl FnMut(&[usize], usize, usize) -> anyhow::Result<Vec<Vec<EpisodeScore>>>,
 ) -> anyhow::Result<Vec<(usize, Vec<EpisodeScore>)>> {
     let mut scores: Vec<Vec<EpisodeScore>> = vec![Vec::new(); n];
@@ -278,7 +281,10 @@ pub fn race(
                 scores[c].extend(s);
             }
         }
-        let standing = ranked(alive.iter().map(|&c| (c, scores[c].clone())).collect());
+        let standing = ranked(
+            alive.iter().map(|&c| (c, scores[c].clone())).collect(),
+            weights,
+        );
         if alive.len() == 1 || depth == worlds {
             out.push(standing);
             break;
@@ -299,10 +305,13 @@ fn race_depth(worlds: usize, alive: usize) -> usize {
     worlds.div_ceil(share).max(1).min(worlds)
 }
 
-/// `entries` by mean fitness, best first (the earlier candidate on a tie).
-fn ranked(mut entries: Vec<(usize, Vec<EpisodeScore>)>) -> Vec<(usize, Vec<EpisodeScore>)> {
-    entries
-        .sort_by(|(a, sa), (b, sb)| mean_fitness(sb).total_cmp(&mean_fitness(sa)).then(a.cmp(b)));
+/// `entries` by mean objective, best first (the earlier candidate on a tie).
+fn ranked(
+    mut entries: Vec<(usize, Vec<EpisodeScore>)>,
+    weights: &FitnessWeights,
+) -> Vec<(usize, Vec<EpisodeScore>)> {
+    let mean = |s: &[EpisodeScore]| mean_objective(s, weights);
+    entries.sort_by(|(a, sa), (b, sb)| mean(sb).total_cmp(&mean(sa)).then(a.cmp(b)));
     entries
 }
 
@@ -361,6 +370,47 @@ pub fn validate_params<B: Backend>(
 mod tests {
     use super::*;
 
+    /// The paper's objective: `F` alone.
+    const PLAIN: FitnessWeights = FitnessWeights {
+        beta_pitch: 0.0,
+        beta_roll: 0.0,
+        angle_unit: crate::fitness::AngleUnit::Rad,
+        finish_bonus_m: 0.0,
+    };
+
+    #[test]
+    fn a_finish_bonus_makes_the_race_prefer_the_candidate_that_crosses_more_often() {
+        // Candidate 0 always stops at 4.8 m of 5; candidate 1 crosses every other world and
+        // falls at 4.4 m on the others: a lower mean F (4.7), a higher success (50 %).
+        let episode = |c: usize, w: usize| {
+            let crossed = c == 1 && w.is_multiple_of(2);
+            EpisodeScore {
+                finished: crossed,
+                ..score(match (c, crossed) {
+                    (0, _) => 4.8,
+                    (_, true) => 5.0,
+                    _ => 4.4,
+                })
+            }
+        };
+        let winner = |weights: &FitnessWeights| {
+            let order = race(2, 8, weights, |alive, from, to| {
+                Ok(alive
+                    .iter()
+                    .map(|&c| (from..to).map(|w| episode(c, w)).collect())
+                    .collect())
+            })
+            .unwrap();
+            order[0].0
+        };
+        assert_eq!(winner(&PLAIN), 0);
+        let bonus = FitnessWeights {
+            finish_bonus_m: 1.0,
+            ..PLAIN
+        };
+        assert_eq!(winner(&bonus), 1);
+    }
+
     /// An episode of fitness `f`.
     fn score(f: f64) -> EpisodeScore {
         EpisodeScore {
@@ -379,7 +429,7 @@ mod tests {
     /// the episodes played.
     fn run_race(quality: &[f64], worlds: usize, noise: f64) -> (Vec<(usize, usize)>, usize) {
         let mut played = 0;
-        let order = race(quality.len(), worlds, |alive, from, to| {
+        let order = race(quality.len(), worlds, &PLAIN, |alive, from, to| {
             played += alive.len() * (to - from);
             Ok(alive
                 .iter()

@@ -127,8 +127,15 @@ impl RunConfig {
         Ok(())
     }
 
-    /// `fitness.*`: the exponents of Eq. (20)-(21).
+    /// `fitness.*`: the exponents of Eq. (20)-(21) and the finish bonus.
     fn check_fitness(&self) -> Result<(), ConfigError> {
+        let bonus = self.fitness.finish_bonus_m;
+        if !non_negative(bonus) {
+            return invalid(
+                "fitness.finish_bonus_m",
+                format!("is {bonus}; it must be >= 0 (0 is the paper's objective)"),
+            );
+        }
         for (key, v) in [
             ("fitness.beta_pitch", self.fitness.beta_pitch),
             ("fitness.beta_roll", self.fitness.beta_roll),
