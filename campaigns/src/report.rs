@@ -177,10 +177,9 @@ fn header(
     };
     let _ = writeln!(
         s,
-        "Scale **{}**: {} particles x {} iterations per run, {repetitions} (seeds {}..{}), {} held-out worlds per test (test seed stream {}, disjoint from training and validation).",
+        "Scale **{}**: {} per run, {repetitions} (seeds {}..{}), {} held-out worlds per test (test seed stream {}, disjoint from training and validation).",
         spec.scale,
-        spec.particles,
-        spec.iterations,
+        searches(spec),
         spec.seed,
         spec.seed + most as u64 - 1,
         spec.test_worlds,
@@ -518,6 +517,32 @@ fn config_as_run(
     }
 }
 
+/// Each experiment's search ([`RunConfig::search_description`] of its lead run), once when
+/// every experiment searches alike.
+fn searches(spec: &CampaignSpec) -> String {
+    let each: Vec<(Experiment, String)> = spec
+        .experiment_sensors()
+        .into_iter()
+        .filter_map(|(e, sensors)| {
+            let key = RunKey {
+                experiment: e,
+                sensor: sensors[0],
+                repetition: 0,
+            };
+            Some((e, spec.run_config(&key, None).ok()?.search_description()))
+        })
+        .collect();
+    if each.windows(2).all(|w| w[0].1 == w[1].1) {
+        return each
+            .first()
+            .map_or(String::from("no search"), |e| e.1.clone());
+    }
+    each.iter()
+        .map(|(e, d)| format!("{} {d}", serde_name(e)))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
 /// How the experiment was posed: its training, validation and test worlds (none if the
 /// campaign cannot build its configuration).
 fn protocol_line(
@@ -538,8 +563,13 @@ fn protocol_line(
             d.per_evaluation, d.distribution
         )
     });
+    let bonus = match cfg.fitness.finish_bonus_m {
+        b if b > 0.0 => format!(", finish bonus {b}"),
+        _ => String::new(),
+    };
     Some(format!(
-        "Training: fixed worlds {}, drawn worlds {draw}; start offset ±{} m; {} s episodes; fitness beta {} ({:?}). Validation: best of {} candidates on {} worlds. Test: {}{}.",
+        "Search: {}. Training: fixed worlds {}, drawn worlds {draw}; start offset ±{} m; {} s episodes; fitness beta {} ({:?}){bonus}. Validation: best of {} candidates on {} worlds. Test: {}{}.",
+        cfg.search_description(),
         cfg.worlds.len(),
         cfg.episode.start_offset_m,
         cfg.episode.duration_s,
@@ -1039,16 +1069,12 @@ fn learning_curve_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Res
     if spec.learning_curve_points == 0 {
         return Ok(String::new());
     }
-    let mut s = String::from("## The result as the search grows\n\nHeld-out figures (paper's test set) of the PSO's best-so-far vector after these iterations of repetition 0, before validation (flat ground: the change of the mean |pitch| and |roll| instead of success):\n\n| run | iteration | success closed (flat: pitch change) | success open (flat: roll change) | closed >= open |\n|---|---|---|---|---|\n");
+    let mut s = String::from("## The result as the search grows\n\nHeld-out figures (paper's test set) of each experiment's lead run (its first sensor, repetition 0) after these iterations, before validation: the PSO's best-so-far vector, ARS's and sep-CMA-ES's recommendation (flat ground: the change of the mean |pitch| and |roll| instead of success):\n\n| run | iteration | success closed (flat: pitch change) | success open (flat: roll change) | closed >= open |\n|---|---|---|---|---|\n");
     let mut series = Vec::new();
-    for key in spec
-        .runs()
-        .into_iter()
-        .filter(|k| k.repetition == 0 && k.sensor == Sensor::Gyro)
-    {
+    for key in spec.runs().into_iter().filter(|k| spec.is_lead(k)) {
         let cfg = config_as_run(spec, dir, &key)?;
         let mut pts = Vec::new();
-        for it in learning_curve_iterations(spec) {
+        for it in learning_curve_iterations(spec, key.experiment) {
             let Some(g) =
                 load_json::<Generalization>(&dir.result(&format!("curve-{}-i{it}", key.name())))?
             else {
@@ -1095,7 +1121,7 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
     if !spec.transfer {
         return Ok(String::new());
     }
-    let mut s = String::from("## Across terrains\n\nEach terrain's gyro controller (repetition 0) on the other terrains' held-out worlds (paper's test sets):\n\n| trained on | tested on | success closed / open | closed >= open | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|\n");
+    let mut s = String::from("## Across terrains\n\nEach terrain's lead controller (its first sensor, repetition 0) on the other terrains' held-out worlds (paper's test sets):\n\n| trained on | tested on | success closed / open | closed >= open | distance | mean abs pitch | mean abs roll |\n|---|---|---|---|---|---|---|\n");
     let experiments: Vec<Experiment> = spec
         .experiment_sensors()
         .into_iter()
@@ -1112,7 +1138,7 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
                 dir,
                 &RunKey {
                     experiment: to,
-                    sensor: Sensor::Gyro,
+                    sensor: spec.lead_sensor(from).unwrap_or(Sensor::Gyro),
                     repetition: 0,
                 },
             )?;

@@ -138,11 +138,8 @@ impl<'a> CampaignRunner<'a> {
             }
         }
         if self.spec.learning_curve_points > 0 {
-            for run in runs
-                .iter()
-                .filter(|r| r.repetition == 0 && r.sensor == Sensor::Gyro)
-            {
-                for it in learning_curve_iterations(self.spec) {
+            for run in runs.iter().filter(|r| self.spec.is_lead(r)) {
+                for it in learning_curve_iterations(self.spec, run.experiment) {
                     if self.stopped() {
                         return self.finish(CampaignStatus::Stopped);
                     }
@@ -216,11 +213,10 @@ impl<'a> CampaignRunner<'a> {
             (RunDir::create(&path)?, Start::Fresh)
         };
         self.announce(&format!(
-            "training {} ({}/{total}: {} particles x {} iterations)",
+            "training {} ({}/{total}: {})",
             run.name(),
             index + 1,
-            cfg.pso.particles,
-            cfg.pso.iterations
+            cfg.search_description()
         ));
         // Bars of runs side by side would draw over each other.
         let progress = if self.runs_at_once > 1 {
@@ -326,7 +322,8 @@ impl<'a> CampaignRunner<'a> {
         save_json(&self.dir.result(&name), &g)
     }
 
-    /// Each experiment's gyro controller (repetition 0) on every other experiment's paper test.
+    /// Each experiment's lead controller (its first sensor, repetition 0) on every other
+    /// experiment's paper test.
     fn transfer(&mut self) -> anyhow::Result<()> {
         let experiments: Vec<Experiment> = self
             .spec
@@ -335,9 +332,12 @@ impl<'a> CampaignRunner<'a> {
             .map(|(e, _)| e)
             .collect();
         for &from in &experiments {
+            let Some(sensor) = self.spec.lead_sensor(from) else {
+                continue;
+            };
             let key = RunKey {
                 experiment: from,
-                sensor: Sensor::Gyro,
+                sensor,
                 repetition: 0,
             };
             if !self.spec.runs().contains(&key) {

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use serde::{Deserialize, Serialize};
 
-use experiments::config::{ConfigLayers, Experiment, RunConfig, Sensor};
+use experiments::config::{ConfigLayers, Experiment, OptimizerName, RunConfig, Sensor};
 use experiments::rundir::{create_dir, save_file, serde_name};
 /// A campaign: what to train and test, at which scale.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -23,19 +23,26 @@ use experiments::rundir::{create_dir, save_file, serde_name};
 pub struct CampaignSpec {
     /// The scale's name, shown in the report (e.g. `small`, `reference`, `paper`).
     pub scale: String,
-    /// Swarm size of every run (paper: 100).
-    pub particles: usize,
-    /// Iterations of every run (paper: 300).
+    /// The optimizer of every experiment that names none of its own. Neither named: the PSO
+    /// when `particles` is given (campaigns were sized in particles before there were other
+    /// optimizers), else each experiment's preset optimizer (`orchestrate config`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimizer: Option<OptimizerName>,
+    /// Swarm size of every PSO run (paper: 100); required when a run trains with the PSO.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub particles: Option<usize>,
+    /// Iterations of every run whose experiment gives none (paper: 300).
     pub iterations: usize,
     /// Repetitions with different seeds (paper: 3).
     pub repetitions: usize,
     /// Worlds per held-out test (paper: 100).
     pub test_worlds: usize,
-    /// Held-out tests of the best-so-far at this many iterations of each gyro run's repetition 0
-    /// (the learning curve that shows the result holds as the search grows); 0 = none.
+    /// Held-out tests of the archived vector at this many iterations of each experiment's lead
+    /// run ([`CampaignSpec::lead_sensor`]; the learning curve that shows the result holds as
+    /// the search grows); 0 = none.
     #[serde(default)]
     pub learning_curve_points: usize,
-    /// Test each terrain's gyro controller on the other terrains (the paper's question).
+    /// Test each terrain's lead controller on the other terrains (the paper's question).
     #[serde(default)]
     pub transfer: bool,
     /// Run the in-air probe of Fig. 8 on the slope's gyro controller.
@@ -56,6 +63,13 @@ pub struct ExperimentSpec {
     pub experiment: Experiment,
     /// Sensors to train with.
     pub sensors: Vec<Sensor>,
+    /// The optimizer of these runs [default: the campaign's `optimizer`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimizer: Option<OptimizerName>,
+    /// Iterations of these runs [default: the campaign's `iterations`] (optimizers differ in
+    /// evaluations per iteration, so equal budgets need different counts).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<usize>,
     /// Repetitions of these runs [default: the campaign's `repetitions`] (e.g. fewer for the
     /// slower camera runs).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -89,7 +103,7 @@ impl CampaignSpec {
     /// Checks the numbers; the message names the key.
     pub fn validate(&self) -> anyhow::Result<()> {
         for (key, v) in [
-            ("particles", self.particles),
+            ("particles", self.particles.unwrap_or(1)),
             ("iterations", self.iterations),
             ("repetitions", self.repetitions),
             ("test_worlds", self.test_worlds),
@@ -106,20 +120,22 @@ impl CampaignSpec {
                 "experiment {} has no sensors",
                 serde_name(&e.experiment)
             );
-            anyhow::ensure!(
-                e.repetitions != Some(0),
-                "experiment {}: `repetitions` is 0; it must be at least 1",
-                serde_name(&e.experiment)
-            );
-            let configs: Vec<_> = self
+            for (key, v) in [("repetitions", e.repetitions), ("iterations", e.iterations)] {
+                anyhow::ensure!(
+                    v != Some(0),
+                    "experiment {}: `{key}` is 0; it must be at least 1",
+                    serde_name(&e.experiment)
+                );
+            }
+            let settings: Vec<_> = self
                 .experiments
                 .iter()
                 .filter(|x| x.experiment == e.experiment)
-                .map(|x| &x.config)
+                .map(|x| (&x.config, x.optimizer, x.iterations))
                 .collect();
             anyhow::ensure!(
-                configs.windows(2).all(|w| w[0] == w[1]),
-                "experiment {} is listed with different `config` files; an experiment has one configuration",
+                settings.windows(2).all(|w| w[0] == w[1]),
+                "experiment {} is listed with different `config`, `optimizer` or `iterations`; an experiment has one configuration",
                 serde_name(&e.experiment)
             );
         }
@@ -144,6 +160,18 @@ impl CampaignSpec {
         out
     }
 
+    /// The sensor of `experiment`'s lead runs: its first listed (gyro in the campaigns of the
+    /// paper's sensors; gyro+phase on the winners' height maps). Repetition 0 of the lead
+    /// gets the learning curve and carries the terrain in the transfer.
+    pub fn lead_sensor(&self, experiment: Experiment) -> Option<Sensor> {
+        self.experiment(experiment).map(|e| e.sensors[0])
+    }
+
+    /// Whether `run` is its experiment's lead run (see [`CampaignSpec::lead_sensor`]).
+    pub fn is_lead(&self, run: &RunKey) -> bool {
+        run.repetition == 0 && self.lead_sensor(run.experiment) == Some(run.sensor)
+    }
+
     /// Every training run of the campaign, in the order they are run.
     pub fn runs(&self) -> Vec<RunKey> {
         let mut out = Vec::new();
@@ -161,21 +189,40 @@ impl CampaignSpec {
         out
     }
 
-    /// The run configuration of `run`: preset, the experiment's file over it, the scale.
+    /// The experiment's entry (the first; [`CampaignSpec::validate`] makes them agree).
+    fn experiment(&self, experiment: Experiment) -> Option<&ExperimentSpec> {
+        self.experiments.iter().find(|e| e.experiment == experiment)
+    }
+
+    /// The iterations of `experiment`'s runs.
+    pub fn iterations_of(&self, experiment: Experiment) -> usize {
+        self.experiment(experiment)
+            .and_then(|e| e.iterations)
+            .unwrap_or(self.iterations)
+    }
+
+    /// The run configuration of `run`: preset, the experiment's file over it, the scale (the
+    /// optimizer as [`CampaignSpec::optimizer`] says). A PSO run without `particles` is
+    /// refused: the preset's 100 would make it the paper's size unasked.
     pub fn run_config(&self, run: &RunKey, workers: Option<usize>) -> anyhow::Result<RunConfig> {
-        let file = self
-            .experiments
-            .iter()
-            .find(|e| e.experiment == run.experiment)
-            .and_then(|e| e.config.as_deref());
+        let entry = self.experiment(run.experiment);
+        let file = entry.and_then(|e| e.config.as_deref());
+        let optimizer = entry.and_then(|e| e.optimizer).or(self.optimizer);
         let cfg = ConfigLayers::preset(Some(run.experiment), Some(run.sensor))
             .file(file)
-            .set("pso.particles", Some(self.particles))
-            .set("pso.iterations", Some(self.iterations))
+            .set("optimizer", optimizer)
+            .set("pso.particles", self.particles)
+            .set("pso.iterations", Some(self.iterations_of(run.experiment)))
             .set("pso.seed", Some(self.seed + run.repetition as u64))
             .set("pso.workers", workers)
             .set("test.worlds", Some(self.test_worlds))
             .resolve()?;
+        anyhow::ensure!(
+            cfg.optimizer != OptimizerName::Pso || self.particles.is_some(),
+            "run {} trains with the PSO, but the campaign gives no `particles`; give `particles` (the swarm size), or an `optimizer` for experiment {}",
+            run.name(),
+            serde_name(&run.experiment)
+        );
         Ok(cfg)
     }
 }
@@ -314,7 +361,7 @@ pub struct FlatTraces {
     pub open: Vec<(f64, f64, f64)>,
 }
 
-/// The iterations of the learning curve: evenly spread from 0 to the last.
-pub fn learning_curve_iterations(spec: &CampaignSpec) -> Vec<usize> {
-    experiments::curves::spread(spec.iterations, spec.learning_curve_points)
+/// The iterations of `experiment`'s learning curve: evenly spread from 0 to the last.
+pub fn learning_curve_iterations(spec: &CampaignSpec, experiment: Experiment) -> Vec<usize> {
+    experiments::curves::spread(spec.iterations_of(experiment), spec.learning_curve_points)
 }

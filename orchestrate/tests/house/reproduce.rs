@@ -11,7 +11,7 @@ use campaigns::runner::chosen_params;
 use campaigns::spec::{test_seed, RunKey};
 use campaigns::{CampaignDir, CampaignRunner, CampaignSpec, CampaignStatus};
 use cosim::CosimBackend;
-use experiments::config::{Experiment, Sensor, TestSet};
+use experiments::config::{Experiment, RunConfig, Sensor, TestSet};
 use experiments::generalization::{self, Generalization};
 use experiments::progress::ProgressDisplay;
 use experiments::rundir::{load_json, RunDir};
@@ -225,6 +225,81 @@ fn malformed_campaigns_are_refused_with_the_key() {
     tmp.write("d.toml", "scale = \"x\"\nparticles = 2\niterations = 1\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"hill\"\nsensors = [\"gyro\"]\n");
     let e = format!("{:#}", CampaignSpec::load(&tmp.join("d.toml")).unwrap_err());
     assert_mentions(&e, &["hill", "slope"]);
+}
+
+/// A campaign names its optimizer per experiment (or once for all) and sizes each
+/// experiment's runs in iterations of its own: equal budgets in episodes take different counts.
+/// Without `particles` the PSO is refused (the preset's 100 would be the paper's size unasked),
+/// and the report says which search each experiment ran.
+#[test]
+fn a_campaign_gives_each_experiment_its_optimizer_and_iterations() {
+    use experiments::config::OptimizerName;
+    let tmp = TempDir::new("optimizer-campaign");
+    let body = "iterations = 4\nrepetitions = 1\ntest_worlds = 1\n[[experiments]]\nexperiment = \"slope\"\nsensors = [\"gyro\"]\n";
+    let spec = campaign_in(
+        &tmp,
+        "mixed.toml",
+        &format!("scale = \"x\"\n{body}optimizer = \"sep-cma-es\"\niterations = 7\n[[experiments]]\nexperiment = \"flat\"\nsensors = [\"gyro\"]\n"),
+    );
+    let config = |spec: &CampaignSpec, experiment| {
+        let key = RunKey {
+            experiment,
+            sensor: Sensor::Gyro,
+            repetition: 0,
+        };
+        spec.run_config(&key, None)
+    };
+    let slope = config(&spec, Experiment::Slope).unwrap();
+    assert_eq!(
+        (slope.optimizer, slope.pso.iterations),
+        (OptimizerName::SepCmaEs, 7)
+    );
+    let flat = config(&spec, Experiment::Flat).unwrap();
+    assert_eq!(
+        (flat.optimizer, flat.pso.iterations),
+        (RunConfig::preset(Experiment::Flat, Sensor::Gyro).optimizer, 4),
+        "an experiment without an optimizer of its own takes its preset's, and the campaign's iterations"
+    );
+    let everyone = campaign_in(
+        &tmp,
+        "all.toml",
+        &format!("scale = \"x\"\noptimizer = \"ars\"\n{body}"),
+    );
+    assert_eq!(
+        config(&everyone, Experiment::Slope).unwrap().optimizer,
+        OptimizerName::Ars
+    );
+    let pso = campaign_in(
+        &tmp,
+        "pso.toml",
+        &format!("scale = \"x\"\noptimizer = \"pso\"\n{body}"),
+    );
+    let e = format!("{:#}", config(&pso, Experiment::Slope).unwrap_err());
+    assert_mentions(&e, &["PSO", "`particles`", "`optimizer`"]);
+    let sized = campaign_in(
+        &tmp,
+        "sized.toml",
+        &format!("scale = \"x\"\noptimizer = \"pso\"\nparticles = 5\n{body}"),
+    );
+    assert_eq!(config(&sized, Experiment::Slope).unwrap().pso.particles, 5);
+    tmp.write(
+        "zero.toml",
+        format!("scale = \"x\"\n{body}iterations = 0\n"),
+    );
+    let e = format!(
+        "{:#}",
+        CampaignSpec::load(&tmp.join("zero.toml")).unwrap_err()
+    );
+    assert_mentions(&e, &["experiment slope", "`iterations` is 0"]);
+    tmp.write("split.toml", format!("scale = \"x\"\n{body}[[experiments]]\nexperiment = \"slope\"\nsensors = [\"camera\"]\noptimizer = \"ars\"\n"));
+    let e = format!(
+        "{:#}",
+        CampaignSpec::load(&tmp.join("split.toml")).unwrap_err()
+    );
+    assert_mentions(
+        &e,
+        &["experiment slope", "`optimizer`", "one configuration"],
+    );
 }
 
 /// A campaign comparing the network's input sets with the reflexes gets the comparison
