@@ -6,7 +6,11 @@
 # (5 points per run).
 #   slope      slope / gyro, seeds 1-3, about 1,200 evaluations of 4 episodes (~60 min on 2 cores):
 #              ARS with and without normalized inputs, sep-CMA-ES, the 16-particle PSO
-#   heightmap  height map / gyro+phase, seeds 1-3, about 600 evaluations of 6 episodes (~45 min)
+#   heightmap  height map / gyro+phase, seeds 1-3, about 600 evaluations of 6 episodes (~45 min),
+#              on the 2 m training course the preset had then (campaigns/heightmap-2m.toml)
+#   heightmap-course  the same with sep-CMA-ES on the preset's 2.9 m course (~25 min)
+#   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
+#              ~20 min)
 #   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
 #   camera     slope / camera, about 1,200 evaluations of 4 episodes: ARS seeds 1-3, sep-CMA-ES
 #              and the PSO seed 1 (~60 min)
@@ -18,7 +22,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|slope-bonus|flat|camera|make-run [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -32,6 +36,7 @@ train() { # NAME ARGS...
   fi
 }
 
+here=$(dirname "$0")
 sets="calibrated paper"; curves=yes
 case $experiment in
   slope)
@@ -47,9 +52,21 @@ case $experiment in
     sets=paper; curves=no
     for s in 1 2 3; do
       set -- --experiment $experiment --sensor $sensor --seed $s
+      [ $experiment = heightmap ] && set -- "$@" --config campaigns/heightmap-2m.toml
       train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608 evaluations
       train cma-s$s "$@" --optimizer sep-cma-es --iterations 27           # 27 x 23 = 621
       train pso-s$s "$@" --optimizer pso --particles 16 --iterations 19   # 16 + 18 x 32 = 592
+    done ;;
+  heightmap-course)  # sep-CMA-ES, as in heightmap, on the preset's course (the test's 2.9 m)
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 27
+    done ;;
+  slope-bonus)  # ARS as in slope, its objective F + 2.5 m for every episode that finishes
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train ars-bonus-s$s --experiment slope --sensor gyro --seed $s --optimizer ars --iterations 37 \
+        --config "$here/finish-bonus.toml"
     done ;;
   camera)
     sets=paper; curves=no
@@ -66,11 +83,11 @@ case $experiment in
       train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608
       train pso-s$s "$@" --optimizer pso --particles 20 --iterations 16   # 20 + 15 x 40 = 620
     done ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, flat, camera or make-run" >&2; exit 2 ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, slope-bonus, flat, camera or make-run" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
-runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/cma-s? "$out"/pso-s?)
+runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/cma-s? "$out"/pso-s?)
 for set in $sets; do
   if [ $curves = yes ]; then
     "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
@@ -85,7 +102,8 @@ for set in $sets; do
 done
 
 # chosen.csv: those figures, one row per run and test set (read from what generalize printed)
-learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;; ars-*) echo ars ;;
+learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;;
+  ars-bonus-*) echo "ars + finish bonus" ;; ars-*) echo ars ;;
   cma-*) echo sep-cma-es ;; pso-*) echo pso ;; esac; }
 {
   echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct,pitch_change_pct,roll_change_pct"

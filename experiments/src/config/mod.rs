@@ -39,6 +39,10 @@ pub const CALIBRATED_SLOPE_RAD: [f64; 2] = [0.25, 0.45];
 /// The height maps on which this plant's open loop reaches 2 m about as often as the paper's
 /// did (25 %), measured likewise.
 pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
+/// The course of the held-out height maps (success is also counted at 2 and 2.6 m) and of the
+/// training ones: trained on the paper's 2 m, the controllers had no reason to walk on and fell
+/// back to the open loop's level by 2.9 m (docs/results/sample-efficiency, "Height map course").
+pub const TEST_MAP_COURSE_M: f64 = 2.9;
 
 /// PSO settings (the anchor's defaults; see the `optim` crate).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -258,6 +262,7 @@ fn same_betas(beta: f64, angle_unit: AngleUnit) -> FitnessWeights {
         beta_pitch: beta,
         beta_roll: beta,
         angle_unit,
+        finish_bonus_m: 0.0,
     }
 }
 
@@ -322,16 +327,16 @@ impl Protocol {
             fitness: same_betas(1.0, AngleUnit::Rad),
             duration_s: 12.0,
             draw: WorldDraw {
-                distribution: maps([0.04, 0.07], 2.0),
+                distribution: maps([0.04, 0.07], TEST_MAP_COURSE_M),
                 per_evaluation: 6,
             },
             validation_worlds: 40,
             test: TestSettings {
-                distribution: maps([0.04, 0.06], 2.9),
-                calibrated: Some(maps(CALIBRATED_MAP_M, 2.9)),
+                distribution: maps([0.04, 0.06], TEST_MAP_COURSE_M),
+                calibrated: Some(maps(CALIBRATED_MAP_M, TEST_MAP_COURSE_M)),
                 worlds: 100,
                 start_offset_m: 0.1,
-                success_m: vec![2.0, 2.6, 2.9],
+                success_m: vec![2.0, 2.6, TEST_MAP_COURSE_M],
             },
         }
     }
@@ -386,7 +391,8 @@ impl RunConfig {
     /// - slope: slopes of 0.3-0.5 rad and 1.5-3 m (courses 3.9-5.4 m) drawn anew for every
     ///   iteration, 4 per evaluation, start within +-0.1 m, the solver's randomness drawn per
     ///   episode; distance only (beta = 0, as in the paper); 25 s episodes;
-    /// - height map: maps of 4-7 cm drawn anew for every iteration, 6 per evaluation (the
+    /// - height map: maps of 4-7 cm on the test's 2.9 m course ([`TEST_MAP_COURSE_M`]; the
+    ///   paper's 2 m rewarded nothing past 2 m) drawn anew for every iteration, 6 per evaluation (the
     ///   paper's 4-6 cm maps are crossed by this plant's open loop more often than by the
     ///   paper's, so harder maps are mixed in; a map's outcome is much more a matter of chance
     ///   than a slope's, so more of them), Eq. 19 with beta = 1 in radians; 12 s;
@@ -1042,5 +1048,9 @@ course_m = 1.5
             e.contains("test.distribution") && e.contains("low <= high"),
             "{e}"
         );
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.fitness.finish_bonus_m = f64::NAN;
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("fitness.finish_bonus_m"), "{e}");
     }
 }
