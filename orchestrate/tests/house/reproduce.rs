@@ -392,7 +392,7 @@ fn copy_tree(src: &std::path::Path, dst: &std::path::Path) {
 #[test]
 fn the_checked_in_reports_regenerate_byte_for_byte() {
     let results = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/results");
-    for name in ["reference", "inputs"] {
+    for name in ["reference", "inputs", "winners"] {
         let tmp = TempDir::new(&format!("regenerate-{name}"));
         let copy = tmp.join(name);
         copy_tree(&results.join(name), &copy);
