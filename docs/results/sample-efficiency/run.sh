@@ -14,6 +14,7 @@
 #   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
 #   camera     slope / camera, about 1,200 evaluations of 4 episodes: ARS seeds 1-3, sep-CMA-ES
 #              and the PSO seed 1 (~60 min)
+#   make-run-bonus  make-run's PSO with slope-bonus's finish bonus (~12 min)
 #   make-run   slope / gyro at make run's budget, about 610 evaluations: ARS and make run's
 #              20-particle PSO, seeds 1-3 (~25 min)
 # Resumable: run it again and it goes on where it stopped (training runs resume from their
@@ -22,7 +23,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|slope-bonus|flat|camera|make-run [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|slope-bonus|flat|camera|make-run|make-run-bonus [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -68,6 +69,12 @@ case $experiment in
       train ars-bonus-s$s --experiment slope --sensor gyro --seed $s --optimizer ars --iterations 37 \
         --config "$here/finish-bonus.toml"
     done ;;
+  make-run-bonus)  # make run's PSO as in make-run, with the finish bonus of slope-bonus
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train pso-bonus-s$s --experiment slope --sensor gyro --seed $s --optimizer pso --particles 20 \
+        --iterations 16 --config "$here/finish-bonus.toml"
+    done ;;
   camera)
     sets=paper; curves=no
     for s in 1 2 3; do
@@ -83,11 +90,11 @@ case $experiment in
       train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608
       train pso-s$s "$@" --optimizer pso --particles 20 --iterations 16   # 20 + 15 x 40 = 620
     done ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, slope-bonus, flat, camera or make-run" >&2; exit 2 ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, slope-bonus, flat, camera, make-run or make-run-bonus" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
-runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/cma-s? "$out"/pso-s?)
+runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/cma-s? "$out"/pso-s? "$out"/pso-bonus-s?)
 for set in $sets; do
   if [ $curves = yes ]; then
     "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
@@ -104,7 +111,7 @@ done
 # chosen.csv: those figures, one row per run and test set (read from what generalize printed)
 learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;;
   ars-bonus-*) echo "ars + finish bonus" ;; ars-*) echo ars ;;
-  cma-*) echo sep-cma-es ;; pso-*) echo pso ;; esac; }
+  cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-*) echo pso ;; esac; }
 {
   echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct,pitch_change_pct,roll_change_pct"
   for r in "${runs[@]}"; do
