@@ -523,10 +523,10 @@ fn searches(spec: &CampaignSpec) -> String {
     let each: Vec<(Experiment, String)> = spec
         .experiment_sensors()
         .into_iter()
-        .filter_map(|(e, sensors)| {
+        .filter_map(|(e, _)| {
             let key = RunKey {
                 experiment: e,
-                sensor: sensors[0],
+                sensor: spec.lead_sensor(e)?,
                 repetition: 0,
             };
             Some((e, spec.run_config(&key, None).ok()?.search_description()))
@@ -1128,6 +1128,9 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
         .map(|(e, _)| e)
         .collect();
     for &from in &experiments {
+        let Some(sensor) = spec.lead_sensor(from) else {
+            continue;
+        };
         for &to in experiments.iter().filter(|&&t| t != from) {
             let name = format!("transfer-{}-to-{}", serde_name(&from), serde_name(&to));
             let Some(g) = load_json::<Generalization>(&dir.result(&name))? else {
@@ -1138,7 +1141,7 @@ fn transfer_section(spec: &CampaignSpec, dir: &CampaignDir) -> anyhow::Result<St
                 dir,
                 &RunKey {
                     experiment: to,
-                    sensor: spec.lead_sensor(from).unwrap_or(Sensor::Gyro),
+                    sensor,
                     repetition: 0,
                 },
             )?;

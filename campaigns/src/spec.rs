@@ -103,12 +103,14 @@ impl CampaignSpec {
     /// Checks the numbers; the message names the key.
     pub fn validate(&self) -> anyhow::Result<()> {
         for (key, v) in [
-            ("particles", self.particles.unwrap_or(1)),
-            ("iterations", self.iterations),
-            ("repetitions", self.repetitions),
-            ("test_worlds", self.test_worlds),
+            ("particles", self.particles),
+            ("iterations", Some(self.iterations)),
+            ("repetitions", Some(self.repetitions)),
+            ("test_worlds", Some(self.test_worlds)),
         ] {
-            anyhow::ensure!(v >= 1, "`{key}` is {v}; it must be at least 1");
+            if let Some(v) = v {
+                anyhow::ensure!(v >= 1, "`{key}` is {v}; it must be at least 1");
+            }
         }
         anyhow::ensure!(
             !self.experiments.is_empty(),

@@ -41,7 +41,7 @@ pub const CALIBRATED_SLOPE_RAD: [f64; 2] = [0.25, 0.45];
 pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
 /// The course of the held-out height maps (success is also counted at 2 and 2.6 m) and of the
 /// training ones: trained on the paper's 2 m, the controllers had no reason to walk on and fell
-/// back to the open loop's level by 2.9 m (docs/results/sample-efficiency, "Height map course").
+/// back to the open loop's level by 2.9 m (docs/results/sample-efficiency, "Height map: the training course").
 pub const TEST_MAP_COURSE_M: f64 = 2.9;
 
 /// PSO settings (the anchor's defaults; see the `optim` crate).
