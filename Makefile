@@ -118,20 +118,23 @@ bench-mpi: web fmu
 	$(CARGO) build --release -p orchestrate --features mpi
 	$(MPI_ENV) bash docs/cluster/bench-mpi.sh ./target/release/orchestrate runs/bench-mpi.json
 
-## The main job: a small training of the paper's slope experiment (noise-resistant PSO over the
-## controller FMU in the ODE plant: 20 particles x 16 iterations, 4 new random slopes per
-## iteration, about 2.5 minutes on 2 cores), then its held-out test on 100 new 5 m slopes against
-## the open loop; prints where the results are. The PSO, not the slope preset's ARS: at this
-## budget (about 610 evaluations) it is the winner (docs/results/sample-efficiency, make-run).
-## Bigger: make run RUN_PARTICLES=100 RUN_ITERATIONS=300 (the paper's scale); RUN_ARGS adds
-## other training flags, e.g. RUN_ARGS="--controller native".
+## The main job: a small training of the paper's slope experiment (ARS over the controller FMU
+## in the ODE plant: 19 iterations of 16 antithetic pairs = 608 evaluations, 4 new random slopes
+## per iteration, the slope preset's network of 4 hidden neurons; about 5 minutes on 2 cores),
+## then its held-out test on 100 new 5 m slopes against the open loop; prints where the results
+## are. At this budget ARS with the small network is the winner (docs/results/sample-efficiency,
+## make-run-network: 79 % of the held-out slopes over 3 seeds, the PSO 65 %).
+## Other searches: make run RUN_OPTIMIZER=pso RUN_PARTICLES=100 RUN_ITERATIONS=300 (the paper's
+## scale); RUN_ARGS adds other training flags, e.g. RUN_ARGS="--controller native".
+RUN_OPTIMIZER ?= ars
+RUN_ITERATIONS ?= 19
 RUN_PARTICLES ?= 20
-RUN_ITERATIONS ?= 16
 RUN_ARGS ?=
+RUN_SEARCH = --optimizer $(RUN_OPTIMIZER) --iterations $(RUN_ITERATIONS) $(if $(filter pso,$(RUN_OPTIMIZER)),--particles $(RUN_PARTICLES))
 run: system-deps web fmu
 	$(CARGO) build --release -p orchestrate
 	@dir=runs/make-run-$$(date -u +%Y%m%d-%H%M%S); \
-	./target/release/orchestrate --pso --experiment slope --sensor gyro --particles $(RUN_PARTICLES) --iterations $(RUN_ITERATIONS) --seed 1 --fmu $(FMU) --out $$dir $(RUN_ARGS) && \
+	./target/release/orchestrate --pso --experiment slope --sensor gyro $(RUN_SEARCH) --seed 1 --fmu $(FMU) --out $$dir $(RUN_ARGS) && \
 	./target/release/orchestrate generalize $$dir/best_params.json --experiment slope --fmu $(FMU) --out $$dir/generalize && \
 	echo && echo "results in $$dir: summary.txt, history.csv, fitness.svg, best_params.json (package it: ./target/release/package --params $$dir/best_params.json --out X.fmu), generalize/"
 

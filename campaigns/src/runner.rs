@@ -16,6 +16,7 @@ use anyhow::Context;
 use cosim::CosimBackend;
 use experiments::config::{Experiment, RunConfig, Sensor, TestSet};
 
+use experiments::params_file::load_params_for;
 use experiments::{Backend, Pool, WorldResult};
 
 use crate::spec::{
@@ -352,8 +353,13 @@ impl<'a> CampaignRunner<'a> {
                     experiment: to,
                     ..key
                 };
-                let cfg = self.spec.run_config(&target, self.workers)?;
-                let params = chosen_params(&self.dir.run_dir(&key))?;
+                // The other experiment's worlds, test and episodes, with the network the
+                // controller was trained with (the presets' networks differ).
+                let mut cfg = self.spec.run_config(&target, self.workers)?;
+                let run_dir = self.dir.run_dir(&key);
+                let trained = RunConfig::from_resolved_file(&run_dir.join(RunDir::CONFIG))?;
+                cfg.network = trained.network;
+                let params = load_params_for(&run_dir.join(RunDir::BEST_PARAMS), &mut cfg)?;
                 self.announce(&format!(
                     "transfer: the {} controller on {} worlds",
                     serde_name(&from),

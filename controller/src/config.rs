@@ -168,6 +168,16 @@ impl ControllerConfig {
         }
     }
 
+    /// Number of input-to-hidden weights `W1`, the first entries of [`Self::param_vector`] (0
+    /// for the reflexes).
+    pub fn input_weight_count(&self) -> usize {
+        if self.reflex.is_some() {
+            0
+        } else {
+            self.network.inputs.len() * self.network.hidden
+        }
+    }
+
     /// Number of feedback parameters before the gains: the weights, or the reflex gains.
     fn feedback_param_count(&self) -> usize {
         match self.reflex {

@@ -328,4 +328,23 @@ mod tests {
         assert!((out[5] - activation(2.0 * h, 1.0)).abs() < 1e-15);
         assert_eq!(out[4], 0.0);
     }
+
+    #[test]
+    fn the_feedback_is_even_in_the_weights() {
+        // The odd sigmoid makes (W1, W2) and (-W1, -W2) the same controller: at W = 0 an
+        // antithetic pair +-delta plays one controller twice (why `[start]` exists in the
+        // orchestrator's configuration).
+        let n = FeedbackNetwork::weight_count(3, 4);
+        let w: Vec<f64> = (0..n)
+            .map(|k| ((k * 7919) % 13) as f64 / 6.0 - 1.0)
+            .collect();
+        let minus: Vec<f64> = w.iter().map(|x| -x).collect();
+        let (mut plus_out, mut minus_out) = ([0.0; FEEDBACK_LEN], [0.0; FEEDBACK_LEN]);
+        FeedbackNetwork::new(3, 4, w).evaluate(&[0.3, -1.2, 0.7], 1.3, &mut plus_out);
+        FeedbackNetwork::new(3, 4, minus).evaluate(&[0.3, -1.2, 0.7], 1.3, &mut minus_out);
+        assert!(plus_out.iter().any(|v| v.abs() > 0.1), "{plus_out:?}");
+        for (a, b) in plus_out.iter().zip(&minus_out) {
+            assert!((a - b).abs() < 1e-14, "{a} against {b}");
+        }
+    }
 }

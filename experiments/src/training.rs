@@ -181,7 +181,7 @@ pub fn train<B: Backend>(
         resume: resume_from.as_deref(),
     };
     let (iterations, workers) = (config.pso.iterations, config.pso.workers);
-    let open_loop = || backend.open_loop_params(config);
+    let start = || start_point(backend.open_loop_params(config), config, &space);
     let (result, recommendation) = match config.optimizer {
         OptimizerName::Pso => {
             let result = run.search(Solver::new(config.pso_config(), space)?)?;
@@ -189,11 +189,11 @@ pub fn train<B: Backend>(
             (result, best)
         }
         OptimizerName::Ars => {
-            let ars = Ars::new(config.ars_config(), space, open_loop(), None)?;
+            let ars = Ars::new(config.ars_config(), space.clone(), start(), None)?;
             run.driver(Driver::new(ars, iterations).with_workers(workers))?
         }
         OptimizerName::SepCmaEs => {
-            let cma = SepCma::new(config.sep_cma_config(), space, open_loop(), None)?;
+            let cma = SepCma::new(config.sep_cma_config(), space.clone(), start(), None)?;
             run.driver(Driver::new(cma, iterations).with_workers(workers))?
         }
     };
@@ -230,6 +230,28 @@ pub fn train<B: Backend>(
         summary,
         dir: dir.path().to_path_buf(),
     })
+}
+
+/// Purpose tag of the start's random weights (ASCII "start.w1").
+const START_WEIGHTS: u64 = u64::from_be_bytes(*b"start.w1");
+
+/// Where ARS and sep-CMA-ES start: the open loop, its input-to-hidden weights `W1` drawn with
+/// `[start] input_weights_sd` from the run's seed and clamped into the bounds (see
+/// [`crate::config::StartSettings`] for why).
+fn start_point(open_loop: Vec<f64>, config: &RunConfig, space: &optim::SearchSpace) -> Vec<f64> {
+    let mut start = open_loop;
+    let sd = config.start.input_weights_sd;
+    if sd > 0.0 {
+        let w1 = config
+            .base_controller()
+            .input_weight_count()
+            .min(start.len());
+        let mut rng = seeds::rng(&[config.pso.seed, START_WEIGHTS]);
+        for (d, w) in start[..w1].iter_mut().enumerate() {
+            *w = (sd * seeds::normal(&mut rng)).clamp(space.lower()[d], space.upper()[d]);
+        }
+    }
+    start
 }
 
 /// One training session's surroundings: the problem, where it runs, the run directory and
@@ -433,4 +455,60 @@ fn training_world_lines(config: &RunConfig) -> Vec<String> {
         ));
     }
     lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::{Experiment, Sensor};
+    use controller::{Controller, FeedbackSwitch};
+
+    fn slope_start(sd: f64, seed: u64) -> (RunConfig, Vec<f64>) {
+        let mut config = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        config.start.input_weights_sd = sd;
+        config.pso.seed = seed;
+        let specs = config.base_controller().param_specs();
+        let space = optim::SearchSpace::new(
+            specs.iter().map(|s| s.lower).collect(),
+            specs.iter().map(|s| s.upper).collect(),
+        )
+        .unwrap();
+        let open_loop = config.base_controller().param_vector();
+        let start = start_point(open_loop, &config, &space);
+        (config, start)
+    }
+
+    #[test]
+    fn the_random_start_draws_the_input_weights_only_and_still_walks_the_open_loop() {
+        let (config, start) = slope_start(0.5, 7);
+        let base = config.base_controller();
+        let w1 = base.input_weight_count();
+        assert_eq!(w1, 3 * config.network.hidden);
+        let drawn = &start[..w1];
+        let sd = (drawn.iter().map(|w| w * w).sum::<f64>() / w1 as f64).sqrt();
+        assert!((0.25..0.75).contains(&sd), "spread {sd} of {drawn:?}");
+        assert_eq!(start[w1..], base.param_vector()[w1..], "W2 and the gains");
+        assert_eq!(
+            slope_start(0.5, 7).1,
+            start,
+            "the same seed, the same start"
+        );
+        assert_ne!(slope_start(0.5, 8).1, start, "another seed, another start");
+        assert_eq!(
+            slope_start(0.0, 7).1,
+            base.param_vector(),
+            "0: the all-zero start"
+        );
+
+        // W2 = 0: the feedback is exactly 0 whatever the gyro reads.
+        let mut open = Controller::new(&base).unwrap();
+        let mut started = Controller::new(&base.with_param_vector(&start).unwrap()).unwrap();
+        for k in 0..300 {
+            let t = k as f64 * 0.006;
+            let gyro = [(3.0 * t).sin(), 1.5 * (7.0 * t).cos(), -0.4];
+            let a = open.step(0.006, &gyro, FeedbackSwitch::On).unwrap();
+            let b = started.step(0.006, &gyro, FeedbackSwitch::On).unwrap();
+            assert_eq!(a, b, "step {k}");
+        }
+    }
 }

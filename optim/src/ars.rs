@@ -13,7 +13,7 @@
 //! `sigma_R` the standard deviation of the `2b` rewards used (rewards are the fitness when
 //! maximizing, its negative when minimizing). Scaling by `s` both the perturbation and the step
 //! is plain ARS in coordinates `theta / s`: a gain bounded in `[0, 2]` and a weight bounded in
-//! `[-10, 10]` are explored in proportion to their ranges.
+//! `[-5, 5]` (the network weights) are explored in proportion to their ranges.
 //!
 //! Bounds: the evaluated members and `theta` are clamped into the box; the step uses the drawn
 //! `delta_k` (the estimate is of the smoothed objective's gradient; the clamp projects it).

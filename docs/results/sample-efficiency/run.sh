@@ -17,13 +17,23 @@
 #   make-run-bonus  make-run's PSO with slope-bonus's finish bonus (~12 min)
 #   make-run   slope / gyro at make run's budget, about 610 evaluations: ARS and make run's
 #              20-particle PSO, seeds 1-3 (~25 min)
+#   slope, slope-bonus, camera, make-run and make-run-bonus train the paper's network of 12
+#   hidden neurons (campaigns/paper-network.toml), the slope preset's when they were made; the
+#   preset's 4 (experiments::config::SLOPE_HIDDEN) are measured by:
+#   slope-network  ARS as in slope with 4 hidden neurons (~35 min)
+#   make-run-network  ARS and the PSO as in make-run with 4 hidden neurons (~30 min)
+#   slope-course  ARS as in slope-network, trained on the test's 5 m courses only (~35 min)
+#   slope-start  ARS as in slope, seed 1, its input-to-hidden weights starting at random
+#              ([start] input_weights_sd = 0.5; ~12 min)
+#   slope-average  slope's ARS runs (trained as in slope where OUT lacks them), each also as
+#              the mean of its recommendations from iteration 18 and from 28 (average.py)
 # Resumable: run it again and it goes on where it stopped (training runs resume from their
 # checkpoints, curve points and tests already measured are kept).
 #
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|slope-bonus|flat|camera|make-run|make-run-bonus [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-course|slope-start|slope-average [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -38,11 +48,12 @@ train() { # NAME ARGS...
 }
 
 here=$(dirname "$0")
+paper_network=campaigns/paper-network.toml
 sets="calibrated paper"; curves=yes
 case $experiment in
   slope)
     for s in 1 2 3; do
-      set -- --experiment slope --sensor gyro --seed $s
+      set -- --experiment slope --sensor gyro --seed $s --config $paper_network
       train ars-s$s "$@" --optimizer ars --iterations 37                  # 37 x 32 = 1,184 evaluations
       train ars-norm-s$s "$@" --optimizer ars --iterations 37 --normalize-inputs
       train cma-s$s "$@" --optimizer sep-cma-es --iterations 52           # 52 x 23 = 1,196 (+4 racing)
@@ -78,23 +89,59 @@ case $experiment in
   camera)
     sets=paper; curves=no
     for s in 1 2 3; do
-      train ars-s$s --experiment slope --sensor camera --seed $s --optimizer ars --iterations 37
+      train ars-s$s --experiment slope --sensor camera --seed $s --optimizer ars --iterations 37 \
+        --config $paper_network
     done
-    set -- --experiment slope --sensor camera --seed 1
+    set -- --experiment slope --sensor camera --seed 1 --config $paper_network
     train cma-s1 "$@" --optimizer sep-cma-es --iterations 52
     train pso-s1 "$@" --optimizer pso --particles 16 --iterations 39 ;;
   make-run)  # make run's budget (about 610 evaluations of slope / gyro): ARS against its PSO
     sets=paper; curves=no
     for s in 1 2 3; do
-      set -- --experiment slope --sensor gyro --seed $s
+      set -- --experiment slope --sensor gyro --seed $s --config $paper_network
       train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608
       train pso-s$s "$@" --optimizer pso --particles 20 --iterations 16   # 20 + 15 x 40 = 620
     done ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, slope-bonus, flat, camera, make-run or make-run-bonus" >&2; exit 2 ;;
+  slope-network)  # ARS as in slope, with the preset's 4 hidden neurons (130 parameters)
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train ars-h4-s$s --experiment slope --sensor gyro --seed $s --optimizer ars --iterations 37
+    done ;;
+  make-run-network)  # make-run with the preset's 4 hidden neurons
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      set -- --experiment slope --sensor gyro --seed $s
+      train ars-h4-s$s "$@" --optimizer ars --iterations 19
+      train pso-h4-s$s "$@" --optimizer pso --particles 20 --iterations 16
+    done ;;
+  slope-course)  # slope-network trained on the test's 5 m courses only
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train ars-h4-course-s$s --experiment slope --sensor gyro --seed $s --optimizer ars \
+        --iterations 37 --config "$here/slope-course.toml"
+    done ;;
+  slope-average)  # slope's ARS runs, and the mean of their recommendations over the last iterations
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train ars-s$s --experiment slope --sensor gyro --seed $s --optimizer ars --iterations 37 \
+        --config $paper_network
+      for first in 18 28; do
+        avg=$out/ars-avg$first-s$s
+        [ -f "$avg/best_params.json" ] && continue
+        mkdir -p "$avg"
+        python3 "$here/average.py" "$out/ars-s$s" $first "$avg/best_params.json"
+      done
+    done ;;
+  slope-start)  # slope's ARS, seed 1, from random input-to-hidden weights
+    sets=paper; curves=no
+    train ars-start-s1 --experiment slope --sensor gyro --seed 1 --optimizer ars --iterations 37 \
+      --config "$here/random-start.toml" ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-course, slope-start or slope-average" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
-runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/cma-s? "$out"/pso-s? "$out"/pso-bonus-s?)
+runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/ars-h4-s? "$out"/ars-h4-course-s?
+  "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
 for set in $sets; do
   if [ $curves = yes ]; then
     "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
@@ -110,8 +157,11 @@ done
 
 # chosen.csv: those figures, one row per run and test set (read from what generalize printed)
 learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;;
-  ars-bonus-*) echo "ars + finish bonus" ;; ars-*) echo ars ;;
-  cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-*) echo pso ;; esac; }
+  ars-bonus-*) echo "ars + finish bonus" ;; ars-h4-course-*) echo "ars + 4 hidden + 5 m course" ;;
+  ars-h4-*) echo "ars + 4 hidden" ;; ars-start-*) echo "ars + random start" ;;
+  ars-avg*) echo "ars + mean from iteration $(basename "$1" | sed "s/ars-avg\([0-9]*\)-.*/\1/")" ;; ars-*) echo ars ;;
+  cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
+  pso-*) echo pso ;; esac; }
 {
   echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct,pitch_change_pct,roll_change_pct"
   for r in "${runs[@]}"; do

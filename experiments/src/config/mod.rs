@@ -44,6 +44,11 @@ pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
 /// back to the open loop's level by 2.9 m (docs/results/sample-efficiency, "Height map: the training course").
 pub const TEST_MAP_COURSE_M: f64 = 2.9;
 
+/// Hidden neurons of the slope preset's network: 4 (130 parameters with the gyro) rather than
+/// the paper's 12 (378), which learned less from the same episodes
+/// (docs/results/sample-efficiency, "Slope: a smaller network").
+pub const SLOPE_HIDDEN: usize = 4;
+
 /// PSO settings (the anchor's defaults; see the `optim` crate).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -143,7 +148,7 @@ pub struct SepCmaSettings {
 }
 
 impl Default for SepCmaSettings {
-    /// sigma_0 = ARS's noise (a weight of bound width 20 starts with a spread of 1), the
+    /// sigma_0 = ARS's noise (a weight bounded in [-5, 5] starts with a spread of 0.5), the
     /// default population, uncertainty handling on (episodes are noisy).
     fn default() -> Self {
         SepCmaSettings {
@@ -151,6 +156,30 @@ impl Default for SepCmaSettings {
             sigma: optim::ArsConfig::default().noise,
             noise_handling: true,
         }
+    }
+}
+
+/// Where the ask-tell optimizers (ARS, sep-CMA-ES) start (`[start]`); the PSO draws its swarm
+/// from the weights' initial range instead.
+///
+/// Both start at the open loop: zero feedback, the CPG gains at their defaults. With every
+/// weight 0 that point is a saddle of the network: the odd sigmoid makes the feedback of
+/// `(W1, W2)` equal to that of `(-W1, -W2)`, so ARS's antithetic pair `0 +- nu delta` plays
+/// one controller twice and no weight gets a first-order signal. Input-to-hidden weights
+/// `W1` drawn at random with `W2 = 0` keep the open loop's gait (the feedback is still 0) and
+/// give every `W2` weight a first-order signal from the first iteration.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StartSettings {
+    /// Standard deviation of the start's input-to-hidden weights `W1`, drawn from the run's
+    /// seed (0: all weights 0).
+    pub input_weights_sd: f64,
+}
+
+impl StartSettings {
+    /// The start of runs made before `[start]` existed: every weight 0.
+    pub fn is_all_zero(&self) -> bool {
+        self.input_weights_sd == 0.0
     }
 }
 
@@ -249,6 +278,8 @@ struct Protocol {
     /// The optimizer that learned the most per episode in this experiment
     /// (docs/results/sample-efficiency).
     optimizer: OptimizerName,
+    /// Hidden neurons of the feedback network.
+    hidden: usize,
     fitness: FitnessWeights,
     duration_s: f64,
     draw: WorldDraw,
@@ -279,6 +310,7 @@ impl Protocol {
         let flat = WorldDistribution::Flat { course_m: None };
         Protocol {
             optimizer: OptimizerName::SepCmaEs,
+            hidden: NetworkSettings::default().hidden,
             fitness: same_betas(1.0, AngleUnit::Deg),
             duration_s: 10.0,
             draw: WorldDraw {
@@ -303,6 +335,7 @@ impl Protocol {
         };
         Protocol {
             optimizer: OptimizerName::Ars,
+            hidden: SLOPE_HIDDEN,
             fitness: same_betas(0.0, AngleUnit::Rad),
             duration_s: 25.0,
             draw: WorldDraw {
@@ -324,6 +357,7 @@ impl Protocol {
         let maps = |h_max_m, course_m| WorldDistribution::HeightMap { h_max_m, course_m };
         Protocol {
             optimizer: OptimizerName::SepCmaEs,
+            hidden: NetworkSettings::default().hidden,
             fitness: same_betas(1.0, AngleUnit::Rad),
             duration_s: 12.0,
             draw: WorldDraw {
@@ -363,6 +397,10 @@ pub struct RunConfig {
     /// sep-CMA-ES settings (used with `optimizer = "sep-cma-es"`).
     #[serde(default)]
     pub sep_cma: SepCmaSettings,
+    /// Where ARS and sep-CMA-ES start (left out of a written configuration when it is the
+    /// all-zero open loop, as in runs made before the key existed).
+    #[serde(default, skip_serializing_if = "StartSettings::is_all_zero")]
+    pub start: StartSettings,
     /// Network shape.
     pub network: NetworkSettings,
     /// Episode timing.
@@ -390,7 +428,8 @@ impl RunConfig {
     /// Choices the paper leaves open, stated here:
     /// - slope: slopes of 0.3-0.5 rad and 1.5-3 m (courses 3.9-5.4 m) drawn anew for every
     ///   iteration, 4 per evaluation, start within +-0.1 m, the solver's randomness drawn per
-    ///   episode; distance only (beta = 0, as in the paper); 25 s episodes;
+    ///   episode; distance only (beta = 0, as in the paper); 25 s episodes; a network of
+    ///   [`SLOPE_HIDDEN`] hidden neurons (the paper's 12 elsewhere);
     /// - height map: maps of 4-7 cm on the test's 2.9 m course ([`TEST_MAP_COURSE_M`]; the
     ///   paper's 2 m rewarded nothing past 2 m) drawn anew for every iteration, 6 per evaluation (the
     ///   paper's 4-6 cm maps are crossed by this plant's open loop more often than by the
@@ -416,6 +455,7 @@ impl RunConfig {
             optimizer: protocol.optimizer,
             ars: ArsSettings::default(),
             sep_cma: SepCmaSettings::default(),
+            start: StartSettings::default(),
             pso: PsoSettings {
                 particles: 100,
                 iterations: 300,
@@ -429,7 +469,10 @@ impl RunConfig {
                 boundary: optim::Boundary::Reflect,
                 reevaluate_bests: true,
             },
-            network: NetworkSettings::default(),
+            network: NetworkSettings {
+                hidden: protocol.hidden,
+                ..NetworkSettings::default()
+            },
             episode: EpisodeSettings {
                 duration_s: protocol.duration_s,
                 start_offset_m: 0.1,
@@ -732,9 +775,16 @@ mod tests {
     }
 
     #[test]
-    fn the_gyro_preset_has_the_papers_378_parameters() {
+    fn the_gyro_presets_have_the_papers_378_parameters_but_on_slopes() {
+        for experiment in [Experiment::Flat, Experiment::HeightMap] {
+            assert_eq!(
+                RunConfig::preset(experiment, Sensor::Gyro).parameter_count(),
+                378
+            );
+        }
         let c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
-        assert_eq!(c.parameter_count(), 378);
+        // 3 x 4 + 28 x 4 + 6 (SLOPE_HIDDEN = 4).
+        assert_eq!(c.parameter_count(), 130);
         assert_eq!((c.pso.particles, c.pso.iterations), (100, 300));
         assert_eq!(c.fitness.beta_pitch, 0.0);
         // Four slopes of the paper's range per evaluation, different at every iteration.
@@ -1024,6 +1074,13 @@ course_m = 1.5
         };
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains("`worlds[1]`") && e.contains("radians"), "{e}");
+        let mut c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        c.start.input_weights_sd = -0.5;
+        let e = c.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("`start.input_weights_sd`") && e.contains(">= 0"),
+            "{e}"
+        );
         let mut c = RunConfig::preset(Experiment::Flat, Sensor::Gyro);
         c.episode.duration_s = -1.0;
         assert!(c

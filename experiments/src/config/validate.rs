@@ -48,6 +48,13 @@ impl RunConfig {
         if let Err(e) = self.sep_cma_config().validate() {
             return named("sep_cma", e);
         }
+        let sd = self.start.input_weights_sd;
+        if !non_negative(sd) {
+            return invalid(
+                "start.input_weights_sd",
+                format!("is {sd}; it must be a finite number >= 0 (0 starts from all weights 0)"),
+            );
+        }
         Ok(())
     }
 
