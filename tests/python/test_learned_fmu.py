@@ -24,14 +24,14 @@ def test_best_params_package_into_a_valid_fmu_with_the_learned_weights(tmp):
     )
     best = json.loads((run / "best_params.json").read_text())
     weights = best["weights"]
-    assert len(weights) == 3 * 12 + 28 * 12 and any(w != 0.0 for w in weights)
+    hidden = best["network"]["hidden"]  # the slope preset's (4; the FMU's own table has 12)
+    assert len(weights) == 3 * hidden + 28 * hidden and any(w != 0.0 for w in weights)
 
     fmu = tmp / "Learned.fmu"
     subprocess.run([str(package), "--params", str(run / "best_params.json"), "--out", str(fmu)], check=True)
     assert validate_fmu(str(fmu)) == []
     md = read_model_description(str(fmu))
     start = {v.name: v.start for v in md.modelVariables}
-    hidden = best["network"]["hidden"]
     # the learned gyro weights are the FMU's start values (W1 for inputs 1..3, then W2)
     for h in range(hidden):
         for i in range(3):
