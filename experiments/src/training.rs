@@ -467,14 +467,9 @@ mod tests {
         let mut config = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
         config.start.input_weights_sd = sd;
         config.pso.seed = seed;
-        let specs = config.base_controller().param_specs();
-        let space = optim::SearchSpace::new(
-            specs.iter().map(|s| s.lower).collect(),
-            specs.iter().map(|s| s.upper).collect(),
-        )
-        .unwrap();
-        let open_loop = config.base_controller().param_vector();
-        let start = start_point(open_loop, &config, &space);
+        let backend = cosim::CosimBackend::native();
+        let space = backend.search_space(&config).unwrap();
+        let start = start_point(backend.open_loop_params(&config), &config, &space);
         (config, start)
     }
 

@@ -12,7 +12,7 @@ if not chosen:
     sys.exit(f"{run}: no recommendation from iteration {first} on")
 mean = [sum(column) / len(chosen) for column in zip(*chosen)]
 params = json.load(open(f"{run}/best_params.json"))
-# The parameter vector is [W1, W2, then the six gains in the controller's order].
+# The parameter vector is [W1, W2, then the six gains in the order of controller::Gains::NAMES].
 gains = ["gamma", "coupling", "kappa_r", "kappa_phi", "kappa_o", "lambda"]
 params["weights"] = mean[: -len(gains)]
 params["gains"] = dict(zip(gains, mean[-len(gains):]))

@@ -33,8 +33,8 @@ impl RunConfig {
         Ok(())
     }
 
-    /// `[ars]` and `[sep_cma]` (checked whichever optimizer is chosen, so that a file is either
-    /// valid or not, whatever `--optimizer` says).
+    /// `[ars]`, `[sep_cma]` and `[start]` (checked whichever optimizer is chosen, so that a file
+    /// is either valid or not, whatever `--optimizer` says).
     fn check_optimizer(&self) -> Result<(), ConfigError> {
         let named = |section: &str, e: optim::OptimError| match e {
             optim::OptimError::InvalidConfig { field, reason } => {
