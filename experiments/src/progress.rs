@@ -1,6 +1,7 @@
 //! Progress of a training run: an indicatif bar on a terminal (iteration, evaluations/s, best
 //! and mean fitness, ETA), plain log lines otherwise (CI, `nohup`, a pipe).
 
+use std::collections::VecDeque;
 use std::io::IsTerminal;
 use std::sync::Mutex;
 use std::time::Duration;
@@ -51,7 +52,22 @@ pub struct ProgressReporter {
     per_iteration: u64,
     /// Evaluations done before this session.
     evaluations_before: u64,
+    /// (seconds into the session, evaluations) at the ends of the latest iterations, the
+    /// session's start first: the log line's ETA comes from this window.
+    recent: VecDeque<(f64, u64)>,
     bar: Option<ProgressBar>,
+}
+
+/// Iterations the log line's ETA is measured over. Episodes grow longer as a gait learns to
+/// stay up (a learned slope gait walks its whole course), so the session's average rate
+/// promises too early an end; the rate of the last few iterations follows the change.
+const ETA_WINDOW: usize = 3;
+
+/// Seconds left for `left` evaluations at the rate between the window's first and last
+/// (seconds, evaluations) points; `None` before the window spans any time or evaluations.
+fn eta_seconds(window: &VecDeque<(f64, u64)>, left: u64) -> Option<f64> {
+    let (&(t0, e0), &(t1, e1)) = (window.front()?, window.back()?);
+    (t1 > t0 && e1 > e0).then(|| (t1 - t0) / (e1 - e0) as f64 * left as f64)
 }
 
 impl ProgressReporter {
@@ -73,6 +89,7 @@ impl ProgressReporter {
             particles: 0,
             per_iteration: 0,
             evaluations_before: 0,
+            recent: VecDeque::new(),
             bar,
         }
     }
@@ -101,6 +118,7 @@ impl Observer for ProgressReporter {
         self.per_iteration =
             self.particles as u64 * if start.config.reevaluate_bests { 2 } else { 1 };
         self.evaluations_before = start.history.last().map_or(0, |s| s.evaluations);
+        self.recent = VecDeque::from([(0.0, self.evaluations_before)]);
         if let Some(bar) = &self.bar {
             bar.set_length(self.total_evaluations(start.config.iterations));
             bar.set_position(self.evaluations_before);
@@ -111,9 +129,12 @@ impl Observer for ProgressReporter {
                 *active = Some(bar.clone());
             }
         } else {
+            let first = match start.start_iteration {
+                0 => format!("{} evaluations in iteration 0", start.config.particles),
+                _ => format!("{} evaluations per iteration", self.per_iteration),
+            };
             log::info!(
-                "{} evaluations in iteration 0, iterations {}..{} of {}",
-                start.config.particles,
+                "{first}, iterations {}..{} of {}",
                 start.start_iteration,
                 start.config.iterations,
                 start.config.iterations
@@ -129,17 +150,21 @@ impl Observer for ProgressReporter {
                 bar.set_message(self.message(p));
             }
             None => {
-                let done = p.stats.evaluations - self.evaluations_before;
+                self.recent
+                    .push_back((p.elapsed.as_secs_f64(), p.stats.evaluations));
+                if self.recent.len() > ETA_WINDOW + 1 {
+                    self.recent.pop_front();
+                }
                 let left = self
                     .total_evaluations(p.total_iterations)
                     .saturating_sub(p.stats.evaluations);
-                let eta = p.elapsed.as_secs_f64() / done.max(1) as f64 * left as f64;
+                let eta = eta_seconds(&self.recent, left)
+                    .map_or_else(|| "unknown".to_string(), |s| format!("{s:.0} s"));
                 log::info!(
-                    "{} (max {:.4}, min {:.4}), ETA {:.0} s",
+                    "{} (max {:.4}, min {:.4}), ETA {eta}",
                     self.message(p),
                     p.stats.max,
                     p.stats.min,
-                    eta
                 );
             }
         }
@@ -180,4 +205,24 @@ impl Drop for ProgressReporter {
 pub fn eprint_line(line: &str) {
     use std::io::Write;
     let _ = std::io::stderr().write_all(format!("{line}\n").as_bytes());
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_eta_follows_the_latest_iterations_rate_not_the_sessions_average() {
+        // Iterations of 32 evaluations that took 5 s, then 10 s, 10 s and 10 s: the session
+        // averaged 32 / 8.75 s, the last three iterations 32 / 10 s.
+        let window = VecDeque::from([(5.0, 32), (15.0, 64), (25.0, 96), (35.0, 128)]);
+        let eta = eta_seconds(&window, 64).expect("the window spans time");
+        assert!((eta - 20.0).abs() < 1e-9, "{eta}");
+    }
+
+    #[test]
+    fn no_eta_before_an_iteration_is_timed() {
+        assert_eq!(eta_seconds(&VecDeque::from([(0.0, 0)]), 10), None);
+        assert_eq!(eta_seconds(&VecDeque::new(), 10), None);
+    }
 }

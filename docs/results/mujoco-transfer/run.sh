@@ -28,10 +28,12 @@ done
 
 # 2. A controller trained in MuJoCo: ARS on slope / gyro, the sample-efficiency runs' settings.
 mj=$out/train-mujoco-ars-s1
-if [ ! -f "$mj/best_params.json" ]; then
+#    The paper's 12 hidden neurons, as the ODE runs it is compared with (the slope preset's 4 came later).
+#    A stopped run writes best_params.json too: only a finished run's summary says "finished".
+if ! grep -qs '^status: *finished' "$mj/summary.txt"; then
   if [ -d "$mj" ]; then "$bin" --pso --resume "$mj" --controller native --plant mujoco
   else "$bin" --pso --experiment slope --sensor gyro --seed 1 --optimizer ars --iterations 37 \
-         --controller native --plant mujoco --out "$mj"; fi
+         --config campaigns/paper-network.toml --controller native --plant mujoco --out "$mj"; fi
 fi
 
 # 3. Held-out tests (100 worlds of the paper's test set, seed 0) in both engines.

@@ -39,7 +39,8 @@ mkdir -p "$out"
 
 train() { # NAME ARGS...
   local dir=$out/$1; shift
-  if [ -f "$dir/best_params.json" ]; then return; fi
+  # A stopped run (Ctrl-C) writes best_params.json too; only a finished one's summary says so.
+  if grep -qs '^status: *finished' "$dir/summary.txt"; then return; fi
   if [ -d "$dir" ]; then
     "$bin" --pso --resume "$dir" --controller native
   else
