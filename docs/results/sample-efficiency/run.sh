@@ -9,6 +9,7 @@
 #   heightmap  height map / gyro+phase, seeds 1-3, about 600 evaluations of 6 episodes (~45 min),
 #              on the 2 m training course the preset had then (campaigns/heightmap-2m.toml)
 #   heightmap-course  the same with sep-CMA-ES on the preset's 2.9 m course (~25 min)
+#   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations (~45 min)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
 #   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
@@ -33,7 +34,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-course|slope-start|slope-average [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-course|slope-start|slope-average [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -74,6 +75,12 @@ case $experiment in
     sets=paper; curves=no
     for s in 1 2 3; do
       train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 27
+    done ;;
+  heightmap-long)  # heightmap-course at about 1,200 evaluations (made by resuming its runs with
+    # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 52
     done ;;
   slope-bonus)  # ARS as in slope, its objective F + 2.5 m for every episode that finishes
     sets=paper; curves=no
@@ -137,7 +144,7 @@ case $experiment in
     sets=paper; curves=no
     train ars-start-s1 --experiment slope --sensor gyro --seed 1 --optimizer ars --iterations 37 \
       --config "$here/random-start.toml" ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-course, slope-start or slope-average" >&2; exit 2 ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-course, slope-start or slope-average" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
