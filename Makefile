@@ -120,10 +120,10 @@ bench-mpi: web fmu
 
 ## The main job: a small training of the paper's slope experiment (ARS over the controller FMU
 ## in the ODE plant: 19 iterations of 16 antithetic pairs = 608 evaluations, 4 new random slopes
-## per iteration, the slope preset's network of 4 hidden neurons; 5 to 7 minutes on 2 cores),
+## per iteration, the slope preset's network of 2 hidden neurons; 3.5 minutes on 2 cores),
 ## then its held-out test on 100 new 5 m slopes against the open loop; prints where the results
 ## are. At this budget ARS with the small network is the winner (docs/results/sample-efficiency,
-## make-run-network: 79 % of the held-out slopes over 3 seeds, the PSO 65 %).
+## slope-hidden: 87 % of the held-out slopes over 3 seeds; 4 neurons 79 %, the PSO 65 %).
 ## Other searches: make run RUN_OPTIMIZER=pso RUN_PARTICLES=100 RUN_ITERATIONS=300 (the paper's
 ## scale); RUN_ARGS adds other training flags, e.g. RUN_ARGS="--controller native".
 RUN_OPTIMIZER ?= ars

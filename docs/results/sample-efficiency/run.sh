@@ -19,10 +19,11 @@
 #   make-run   slope / gyro at make run's budget, about 610 evaluations: ARS and make run's
 #              20-particle PSO, seeds 1-3 (~25 min)
 #   slope, slope-bonus, camera, make-run and make-run-bonus train the paper's network of 12
-#   hidden neurons (campaigns/paper-network.toml), the slope preset's when they were made; the
-#   preset's 4 (experiments::config::SLOPE_HIDDEN) are measured by:
+#   hidden neurons (campaigns/paper-network.toml), the slope preset's when they were made;
+#   smaller networks (hidden4.toml, hidden2.toml; the preset's is experiments::config::SLOPE_HIDDEN):
 #   slope-network  ARS as in slope with 4 hidden neurons (~35 min)
 #   make-run-network  ARS and the PSO as in make-run with 4 hidden neurons (~30 min)
+#   slope-hidden  ARS with 2 hidden neurons at 13, 16, 19 and 37 iterations, with 4 at 13 (~70 min)
 #   slope-course  ARS as in slope-network, trained on the test's 5 m courses only (~35 min)
 #   slope-start  ARS as in slope, seed 1, its input-to-hidden weights starting at random
 #              ([start] input_weights_sd = 0.5; ~12 min)
@@ -34,7 +35,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-course|slope-start|slope-average [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-course|slope-start|slope-average [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -110,17 +111,31 @@ case $experiment in
       train ars-s$s "$@" --optimizer ars --iterations 19                  # 19 x 32 = 608
       train pso-s$s "$@" --optimizer pso --particles 20 --iterations 16   # 20 + 15 x 40 = 620
     done ;;
-  slope-network)  # ARS as in slope, with the preset's 4 hidden neurons (130 parameters)
+  slope-network)  # ARS as in slope, with 4 hidden neurons (130 parameters)
     sets=paper; curves=no
     for s in 1 2 3; do
-      train ars-h4-s$s --experiment slope --sensor gyro --seed $s --optimizer ars --iterations 37
+      train ars-h4-s$s --experiment slope --sensor gyro --seed $s --optimizer ars --iterations 37 \
+        --config "$here/hidden4.toml"
     done ;;
-  make-run-network)  # make-run with the preset's 4 hidden neurons
+  make-run-network)  # make-run with 4 hidden neurons
     sets=paper; curves=no
     for s in 1 2 3; do
-      set -- --experiment slope --sensor gyro --seed $s
+      set -- --experiment slope --sensor gyro --seed $s --config "$here/hidden4.toml"
       train ars-h4-s$s "$@" --optimizer ars --iterations 19
       train pso-h4-s$s "$@" --optimizer pso --particles 20 --iterations 16
+    done ;;
+  slope-hidden)  # ARS with 2 hidden neurons (68 parameters) at 13, 16, 19 and 37 iterations, and
+    # with 4 at 13 (4 at 19 and 37: make-run-network, slope-network). The 37-iteration runs were
+    # made by resuming the 19-iteration ones with --iterations 37 (ARS has no schedule and the
+    # validation archive does not depend on the total: a fresh 37-iteration run is the same run).
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      set -- --experiment slope --sensor gyro --seed $s --optimizer ars
+      train ars-h4-13-s$s "$@" --iterations 13 --config "$here/hidden4.toml"
+      train ars-h2-13-s$s "$@" --iterations 13 --config "$here/hidden2.toml"
+      train ars-h2-16-s$s "$@" --iterations 16 --config "$here/hidden2.toml"
+      train ars-h2-19-s$s "$@" --iterations 19 --config "$here/hidden2.toml"
+      train ars-h2-s$s "$@" --iterations 37 --config "$here/hidden2.toml"
     done ;;
   slope-course)  # slope-network trained on the test's 5 m courses only
     sets=paper; curves=no
@@ -144,11 +159,12 @@ case $experiment in
     sets=paper; curves=no
     train ars-start-s1 --experiment slope --sensor gyro --seed 1 --optimizer ars --iterations 37 \
       --config "$here/random-start.toml" ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-course, slope-start or slope-average" >&2; exit 2 ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-hidden, slope-course, slope-start or slope-average" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
 runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/ars-h4-s? "$out"/ars-h4-course-s?
+  "$out"/ars-h4-??-s? "$out"/ars-h2-??-s? "$out"/ars-h2-s?
   "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
 for set in $sets; do
   if [ $curves = yes ]; then
@@ -166,7 +182,7 @@ done
 # chosen.csv: those figures, one row per run and test set (read from what generalize printed)
 learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;;
   ars-bonus-*) echo "ars + finish bonus" ;; ars-h4-course-*) echo "ars + 4 hidden + 5 m course" ;;
-  ars-h4-*) echo "ars + 4 hidden" ;; ars-start-*) echo "ars + random start" ;;
+  ars-h4-*) echo "ars + 4 hidden" ;; ars-h2-*) echo "ars + 2 hidden" ;; ars-start-*) echo "ars + random start" ;;
   ars-avg*) echo "ars + mean from iteration $(basename "$1" | sed "s/ars-avg\([0-9]*\)-.*/\1/")" ;; ars-*) echo ars ;;
   cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
   pso-*) echo pso ;; esac; }

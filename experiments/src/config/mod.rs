@@ -44,10 +44,10 @@ pub const CALIBRATED_MAP_M: [f64; 2] = [0.045, 0.065];
 /// back to the open loop's level by 2.9 m (docs/results/sample-efficiency, "Height map: the training course").
 pub const TEST_MAP_COURSE_M: f64 = 2.9;
 
-/// Hidden neurons of the slope preset's network: 4 (130 parameters with the gyro) rather than
-/// the paper's 12 (378), which learned less from the same episodes
-/// (docs/results/sample-efficiency, "Slope: a smaller network").
-pub const SLOPE_HIDDEN: usize = 4;
+/// Hidden neurons of the slope preset's network: 2 (68 parameters with the gyro) rather than
+/// the paper's 12 (378) or 4 (130): ARS learned more from the same episodes with fewer
+/// (docs/results/sample-efficiency, "Slope: a smaller network" and "Slope: two hidden neurons").
+pub const SLOPE_HIDDEN: usize = 2;
 
 /// PSO settings (the anchor's defaults; see the `optim` crate).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -783,8 +783,8 @@ mod tests {
             );
         }
         let c = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
-        // 3 x 4 + 28 x 4 + 6 (SLOPE_HIDDEN = 4).
-        assert_eq!(c.parameter_count(), 130);
+        // 3 x 2 + 28 x 2 + 6 (SLOPE_HIDDEN = 2).
+        assert_eq!(c.parameter_count(), 68);
         assert_eq!((c.pso.particles, c.pso.iterations), (100, 300));
         assert_eq!(c.fitness.beta_pitch, 0.0);
         // Four slopes of the paper's range per evaluation, different at every iteration.
