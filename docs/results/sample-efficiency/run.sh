@@ -77,7 +77,7 @@ case $experiment in
     for s in 1 2 3; do
       train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 27
     done ;;
-  heightmap-long)  # heightmap-course at about 1,200 evaluations (made by resuming its runs with
+  heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
     sets=paper; curves=no
     for s in 1 2 3; do
