@@ -24,7 +24,7 @@ def test_best_params_package_into_a_valid_fmu_with_the_learned_weights(tmp):
     )
     best = json.loads((run / "best_params.json").read_text())
     weights = best["weights"]
-    hidden = best["network"]["hidden"]  # the slope preset's (4; the FMU's own table has 12)
+    hidden = best["network"]["hidden"]  # the slope preset's (experiments::config::SLOPE_HIDDEN; the FMU's own table has 12)
     assert len(weights) == 3 * hidden + 28 * hidden and any(w != 0.0 for w in weights)
 
     fmu = tmp / "Learned.fmu"

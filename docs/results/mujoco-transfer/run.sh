@@ -28,7 +28,7 @@ done
 
 # 2. A controller trained in MuJoCo: ARS on slope / gyro, the sample-efficiency runs' settings.
 mj=$out/train-mujoco-ars-s1
-#    The paper's 12 hidden neurons, as the ODE runs it is compared with (the slope preset's 4 came later).
+#    The paper's 12 hidden neurons, as the ODE runs it is compared with (the slope preset's smaller network came later).
 #    A stopped run writes best_params.json too: only a finished run's summary says "finished".
 if ! grep -qs '^status: *finished' "$mj/summary.txt"; then
   if [ -d "$mj" ]; then "$bin" --pso --resume "$mj" --controller native --plant mujoco
