@@ -24,6 +24,8 @@
 #   slope-network  ARS as in slope with 4 hidden neurons (~35 min)
 #   make-run-network  ARS and the PSO as in make-run with 4 hidden neurons (~30 min)
 #   slope-hidden  ARS with 2 hidden neurons at 13, 16, 19 and 37 iterations, with 4 at 13 (~70 min)
+#   slope-ars  ARS with 2 hidden neurons at 16 iterations with other step, noise and top settings,
+#              8 directions at 32 iterations, 3 slopes per evaluation at 19 (~65 min)
 #   slope-course  ARS as in slope-network, trained on the test's 5 m courses only (~35 min)
 #   slope-start  ARS as in slope, seed 1, its input-to-hidden weights starting at random
 #              ([start] input_weights_sd = 0.5; ~12 min)
@@ -35,7 +37,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-course|slope-start|slope-average [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -137,6 +139,18 @@ case $experiment in
       train ars-h2-19-s$s "$@" --iterations 19 --config "$here/hidden2.toml"
       train ars-h2-s$s "$@" --iterations 37 --config "$here/hidden2.toml"
     done ;;
+  slope-ars)  # ARS's settings for the 2-neuron network at about make run's budget: each changes one
+    # setting of slope-hidden's ars-h2-16 (512 evaluations, 2,048 episodes); 8 directions run 32
+    # iterations for the same 512; 3 slopes per evaluation run 19 (608 evaluations, 1,824 episodes)
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      set -- --experiment slope --sensor gyro --seed $s --optimizer ars
+      for setting in step10 step03 noise10 noise03 top4; do
+        train ars-set-$setting-s$s "$@" --iterations 16 --config "$here/slope-ars/configs/$setting.toml"
+      done
+      train ars-set-dir8-s$s "$@" --iterations 32 --config "$here/slope-ars/configs/dir8.toml"
+      train ars-set-draw3-s$s "$@" --iterations 19 --config "$here/slope-ars/configs/draw3.toml"
+    done ;;
   slope-course)  # slope-network trained on the test's 5 m courses only
     sets=paper; curves=no
     for s in 1 2 3; do
@@ -159,12 +173,12 @@ case $experiment in
     sets=paper; curves=no
     train ars-start-s1 --experiment slope --sensor gyro --seed 1 --optimizer ars --iterations 37 \
       --config "$here/random-start.toml" ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-hidden, slope-course, slope-start or slope-average" >&2; exit 2 ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-hidden, slope-ars, slope-course, slope-start or slope-average" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
 runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/ars-h4-s? "$out"/ars-h4-course-s?
-  "$out"/ars-h4-??-s? "$out"/ars-h2-??-s? "$out"/ars-h2-s?
+  "$out"/ars-h4-??-s? "$out"/ars-h2-??-s? "$out"/ars-h2-s? "$out"/ars-set-*-s?
   "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
 for set in $sets; do
   if [ $curves = yes ]; then
@@ -183,6 +197,7 @@ done
 learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;;
   ars-bonus-*) echo "ars + finish bonus" ;; ars-h4-course-*) echo "ars + 4 hidden + 5 m course" ;;
   ars-h4-*) echo "ars + 4 hidden" ;; ars-h2-*) echo "ars + 2 hidden" ;; ars-start-*) echo "ars + random start" ;;
+  ars-set-*) echo "ars + 2 hidden + $(basename "$1" | sed 's/ars-set-\(.*\)-s[0-9]*/\1/')" ;;
   ars-avg*) echo "ars + mean from iteration $(basename "$1" | sed "s/ars-avg\([0-9]*\)-.*/\1/")" ;; ars-*) echo ars ;;
   cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
   pso-*) echo pso ;; esac; }
