@@ -123,7 +123,7 @@ bench-mpi: web fmu
 ## per iteration, the slope preset's network of 2 hidden neurons; 3.5 minutes on 2 cores),
 ## then its held-out test on 100 new 5 m slopes against the open loop; prints where the results
 ## are. At this budget ARS with the small network is the winner (docs/results/sample-efficiency,
-## slope-hidden: 87 % of the held-out slopes over 3 seeds; 4 neurons 79 %, the PSO 65 %).
+## slope-hidden: 87 % of the held-out slopes over 3 seeds, 88 % over 5; 4 neurons 79 %, the PSO 65 %).
 ## Other searches: make run RUN_OPTIMIZER=pso RUN_PARTICLES=100 RUN_ITERATIONS=300 (the paper's
 ## scale); RUN_ARGS adds other training flags, e.g. RUN_ARGS="--controller native".
 RUN_OPTIMIZER ?= ars

@@ -23,7 +23,8 @@
 #   smaller networks (hidden4.toml, hidden2.toml; the preset's is experiments::config::SLOPE_HIDDEN):
 #   slope-network  ARS as in slope with 4 hidden neurons (~35 min)
 #   make-run-network  ARS and the PSO as in make-run with 4 hidden neurons (~30 min)
-#   slope-hidden  ARS with 2 hidden neurons at 13, 16, 19 and 37 iterations, with 4 at 13 (~70 min)
+#   slope-hidden  ARS with 2 hidden neurons at 13, 16, 19 and 37 iterations, with 4 at 13, and seeds 4-5
+#              at 19 and 37 (~100 min)
 #   slope-ars  ARS with 2 hidden neurons at 16 iterations with other step, noise and top settings,
 #              8 directions at 32 iterations, 3 slopes per evaluation at 19 (~65 min)
 #   slope-course  ARS as in slope-network, trained on the test's 5 m courses only (~35 min)
@@ -138,6 +139,11 @@ case $experiment in
       train ars-h2-16-s$s "$@" --iterations 16 --config "$here/hidden2.toml"
       train ars-h2-19-s$s "$@" --iterations 19 --config "$here/hidden2.toml"
       train ars-h2-s$s "$@" --iterations 37 --config "$here/hidden2.toml"
+    done
+    for s in 4 5; do  # two more seeds of make run's configuration and of the 37-iteration one
+      set -- --experiment slope --sensor gyro --seed $s --optimizer ars --config "$here/hidden2.toml"
+      train ars-h2-19-s$s "$@" --iterations 19
+      train ars-h2-s$s "$@" --iterations 37
     done ;;
   slope-ars)  # ARS's settings for the 2-neuron network at about make run's budget: each changes one
     # setting of slope-hidden's ars-h2-16 (512 evaluations, 2,048 episodes); 8 directions run 32
