@@ -9,6 +9,7 @@
 #   heightmap  height map / gyro+phase, seeds 1-3, about 600 evaluations of 6 episodes (~45 min),
 #              on the 2 m training course the preset had then (campaigns/heightmap-2m.toml)
 #   heightmap-course  the same with sep-CMA-ES on the preset's 2.9 m course (~25 min)
+#   heightmap-heights  heightmap-course trained on the test's heights, 4-6 cm, not 4-7 (~25 min)
 #   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations (~45 min)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
@@ -38,7 +39,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-heights|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -79,6 +80,12 @@ case $experiment in
     sets=paper; curves=no
     for s in 1 2 3; do
       train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 27
+    done ;;
+  heightmap-heights)  # heightmap-course trained (and validated) on the test's heights, 4-6 cm
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train cma-h46-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
+        --iterations 27 --config "$here/heightmap-heights.toml"
     done ;;
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
@@ -179,13 +186,13 @@ case $experiment in
     sets=paper; curves=no
     train ars-start-s1 --experiment slope --sensor gyro --seed 1 --optimizer ars --iterations 37 \
       --config "$here/random-start.toml" ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-hidden, slope-ars, slope-course, slope-start or slope-average" >&2; exit 2 ;;
+  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-heights, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-hidden, slope-ars, slope-course, slope-start or slope-average" >&2; exit 2 ;;
 esac
 
 shopt -s nullglob
 runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/ars-h4-s? "$out"/ars-h4-course-s?
   "$out"/ars-h4-??-s? "$out"/ars-h2-??-s? "$out"/ars-h2-s? "$out"/ars-set-*-s?
-  "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
+  "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/cma-h46-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
 for set in $sets; do
   if [ $curves = yes ]; then
     "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
@@ -205,7 +212,7 @@ learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" 
   ars-h4-*) echo "ars + 4 hidden" ;; ars-h2-*) echo "ars + 2 hidden" ;; ars-start-*) echo "ars + random start" ;;
   ars-set-*) echo "ars + 2 hidden + $(basename "$1" | sed 's/ars-set-\(.*\)-s[0-9]*/\1/')" ;;
   ars-avg*) echo "ars + mean from iteration $(basename "$1" | sed "s/ars-avg\([0-9]*\)-.*/\1/")" ;; ars-*) echo ars ;;
-  cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
+  cma-h46-*) echo "sep-cma-es + 4-6 cm training" ;; cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
   pso-*) echo pso ;; esac; }
 {
   echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct,pitch_change_pct,roll_change_pct"
