@@ -139,18 +139,15 @@ case $experiment in
     # made by resuming the 19-iteration ones with --iterations 37 (ARS has no schedule and the
     # validation archive does not depend on the total: a fresh 37-iteration run is the same run).
     sets=paper; curves=no
-    for s in 1 2 3; do
+    for s in 1 2 3 4 5; do  # seeds 4 and 5: make run's configuration and the 37-iteration one only
       set -- --experiment slope --sensor gyro --seed $s --optimizer ars
-      train ars-h4-13-s$s "$@" --iterations 13 --config "$here/hidden4.toml"
-      train ars-h2-13-s$s "$@" --iterations 13 --config "$here/hidden2.toml"
-      train ars-h2-16-s$s "$@" --iterations 16 --config "$here/hidden2.toml"
+      if [ $s -le 3 ]; then
+        train ars-h4-13-s$s "$@" --iterations 13 --config "$here/hidden4.toml"
+        train ars-h2-13-s$s "$@" --iterations 13 --config "$here/hidden2.toml"
+        train ars-h2-16-s$s "$@" --iterations 16 --config "$here/hidden2.toml"
+      fi
       train ars-h2-19-s$s "$@" --iterations 19 --config "$here/hidden2.toml"
       train ars-h2-s$s "$@" --iterations 37 --config "$here/hidden2.toml"
-    done
-    for s in 4 5; do  # two more seeds of make run's configuration and of the 37-iteration one
-      set -- --experiment slope --sensor gyro --seed $s --optimizer ars --config "$here/hidden2.toml"
-      train ars-h2-19-s$s "$@" --iterations 19
-      train ars-h2-s$s "$@" --iterations 37
     done ;;
   slope-ars)  # ARS's settings for the 2-neuron network at about make run's budget: each changes one
     # setting of slope-hidden's ars-h2-16 (512 evaluations, 2,048 episodes); 8 directions run 32
