@@ -139,9 +139,10 @@ struct TrainArgs {
     /// Run directory to create [default: runs/EXPERIMENT-SENSOR-sSEED-TIMESTAMP].
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
-    /// TOML file with any other setting, over the experiment's preset (see `orchestrate config`).
+    /// TOML file with any other setting, over the experiment's preset (see `orchestrate config`);
+    /// repeat it to lay files over each other (the last one wins).
     #[arg(long, value_name = "FILE")]
-    config: Option<PathBuf>,
+    config: Vec<PathBuf>,
     /// Continue the run in RUN_DIR from its checkpoint (only --iterations and --workers may change).
     #[arg(long, value_name = "RUN_DIR")]
     resume: Option<PathBuf>,
@@ -391,15 +392,15 @@ struct PresetArgs {
     /// Network input [default: gyro].
     #[arg(long, value_enum)]
     sensor: Option<Sensor>,
-    /// TOML file over the preset.
+    /// TOML file over the preset; repeat it to lay files over each other (the last one wins).
     #[arg(long, value_name = "FILE")]
-    config: Option<PathBuf>,
+    config: Vec<PathBuf>,
 }
 
 impl PresetArgs {
-    /// The preset and the file over it.
+    /// The preset and the files over it.
     fn layers(&self) -> ConfigLayers {
-        ConfigLayers::preset(self.experiment, self.sensor).file(self.config.as_deref())
+        ConfigLayers::preset(self.experiment, self.sensor).files(&self.config)
     }
 
     /// The layers for testing the controller in `params`: the experiment and sensor it was
@@ -421,17 +422,17 @@ impl PresetArgs {
             }
         }
         Ok(ConfigLayers::preset(experiment, sensor)
-            .file(self.config.as_deref())
+            .files(&self.config)
             .set("network.hidden", described.hidden)
             .set("network.flow_regions", described.flow_regions))
     }
 }
 
 impl TrainArgs {
-    /// The configuration of a new run: the preset, the file, the flags.
+    /// The configuration of a new run: the preset, the files, the flags.
     fn fresh_config(&self) -> anyhow::Result<RunConfig> {
         let cfg = ConfigLayers::preset(self.experiment, self.sensor)
-            .file(self.config.as_deref())
+            .files(&self.config)
             .set("optimizer", self.optimizer)
             .set("pso.particles", self.particles)
             .set("pso.iterations", self.iterations)
@@ -456,7 +457,7 @@ impl TrainArgs {
             ("--seed", self.seed.is_some()),
             ("--normalize-inputs", self.normalize_inputs),
             ("--out", self.out.is_some()),
-            ("--config", self.config.is_some()),
+            ("--config", !self.config.is_empty()),
         ];
         if let Some((flag, _)) = fixed.iter().find(|(_, given)| *given) {
             bail!(

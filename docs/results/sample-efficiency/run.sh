@@ -10,6 +10,8 @@
 #              on the 2 m training course the preset had then (campaigns/heightmap-2m.toml)
 #   heightmap-course  the same with sep-CMA-ES on the preset's 2.9 m course (~25 min)
 #   heightmap-heights  heightmap-course trained on the test's heights, 4-6 cm, not 4-7 (~25 min)
+#   heightmap-angles  heightmap-course trained with beta_P = beta_R = 3 and 6 in Eq. (20)-(21), not 1
+#              (heightmap-angles3.toml, heightmap-angles6.toml; ~50 min)
 #   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations (~45 min)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
@@ -39,7 +41,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-heights|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average [OUT]}
+experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -86,6 +88,14 @@ case $experiment in
     for s in 1 2 3; do
       train cma-h46-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
         --iterations 27 --config "$here/heightmap-heights.toml"
+    done ;;
+  heightmap-angles)  # heightmap-course with the angles weighing more in training (beta 3, then 6)
+    sets=paper; curves=no
+    for b in 3 6; do
+      for s in 1 2 3; do
+        train cma-b$b-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
+          --iterations 27 --config "$here/heightmap-angles$b.toml"
+      done
     done ;;
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
@@ -154,7 +164,7 @@ case $experiment in
     # iterations for the same 512; 3 slopes per evaluation run 19 (608 evaluations, 1,824 episodes)
     sets=paper; curves=no
     for s in 1 2 3; do
-      set -- --experiment slope --sensor gyro --seed $s --optimizer ars
+      set -- --experiment slope --sensor gyro --seed $s --optimizer ars --config "$here/hidden2.toml"
       for setting in step10 step03 noise10 noise03 top4; do
         train ars-set-$setting-s$s "$@" --iterations 16 --config "$here/slope-ars/configs/$setting.toml"
       done
@@ -189,7 +199,7 @@ esac
 shopt -s nullglob
 runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/ars-h4-s? "$out"/ars-h4-course-s?
   "$out"/ars-h4-??-s? "$out"/ars-h2-??-s? "$out"/ars-h2-s? "$out"/ars-set-*-s?
-  "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/cma-h46-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
+  "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/cma-h46-s? "$out"/cma-b?-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
 for set in $sets; do
   if [ $curves = yes ]; then
     "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
@@ -209,7 +219,8 @@ learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" 
   ars-h4-*) echo "ars + 4 hidden" ;; ars-h2-*) echo "ars + 2 hidden" ;; ars-start-*) echo "ars + random start" ;;
   ars-set-*) echo "ars + 2 hidden + $(basename "$1" | sed 's/ars-set-\(.*\)-s[0-9]*/\1/')" ;;
   ars-avg*) echo "ars + mean from iteration $(basename "$1" | sed "s/ars-avg\([0-9]*\)-.*/\1/")" ;; ars-*) echo ars ;;
-  cma-h46-*) echo "sep-cma-es + 4-6 cm training" ;; cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
+  cma-h46-*) echo "sep-cma-es + 4-6 cm training" ;;
+  cma-b*) echo "sep-cma-es + beta $(basename "$1" | sed 's/cma-b\([0-9]*\)-.*/\1/')" ;; cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
   pso-*) echo pso ;; esac; }
 {
   echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct,pitch_change_pct,roll_change_pct"

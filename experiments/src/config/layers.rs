@@ -1,11 +1,12 @@
-//! A run configuration from layers: an experiment's preset (or a resolved configuration), a TOML
-//! file over it, single settings (the command line's flags) over both.
+//! A run configuration from layers: an experiment's preset (or a resolved configuration), TOML
+//! files over it (each over the ones before), single settings (the command line's flags) over
+//! all of them.
 //!
 //! The layers are merged as TOML values, table by table, and the result is deserialized once
 //! into [`RunConfig`], so every key is spelled in one place (the struct), and a typo, a key
 //! misplaced or a wrong type in the file is refused with the line it is on
 //! (`#[serde(deny_unknown_fields)]` on every table). The merge rules:
-//! - a key the file leaves out keeps the preset's value;
+//! - a key the file leaves out keeps the preset's value (or the earlier files');
 //! - a table in both is merged key by key, unless the file's table names its `kind` (a world
 //!   or a world distribution): that is a variant of its own and replaces the preset's whole;
 //! - anything else the file gives (a number, a list such as `worlds`) replaces the preset's;
@@ -51,7 +52,7 @@ enum Base {
 #[derive(Debug, Clone)]
 pub struct ConfigLayers {
     base: Base,
-    file: Option<PathBuf>,
+    files: Vec<PathBuf>,
     /// Dotted key and value (or why the value cannot be TOML), in the order given.
     settings: Vec<(&'static str, Result<toml_edit::Value, String>)>,
 }
@@ -85,15 +86,22 @@ impl ConfigLayers {
     fn from_base(base: Base) -> Self {
         ConfigLayers {
             base,
-            file: None,
+            files: Vec::new(),
             settings: Vec::new(),
         }
     }
 
-    /// Lays the TOML file at `path` (if any) over the start.
+    /// Lays the TOML file at `path` (if any) over the start and the files laid before it.
     pub fn file(mut self, path: Option<&Path>) -> Self {
-        self.file = path.map(Path::to_path_buf);
+        self.files.extend(path.map(Path::to_path_buf));
         self
+    }
+
+    /// Lays the TOML files at `paths` over the start, in their order (the last one wins).
+    pub fn files<P: AsRef<Path>>(self, paths: &[P]) -> Self {
+        paths
+            .iter()
+            .fold(self, |layers, p| layers.file(Some(p.as_ref())))
     }
 
     /// Sets the dotted `key` (e.g. `pso.particles`) to `value` over the start and the file, as
@@ -110,20 +118,27 @@ impl ConfigLayers {
 
     /// Merges the layers, deserializes the result and validates it.
     pub fn resolve(self) -> Result<RunConfig, ConfigError> {
-        let file = self.file.as_deref().map(FileLayer::read).transpose()?;
+        let files = self
+            .files
+            .iter()
+            .map(|p| FileLayer::read(p))
+            .collect::<Result<Vec<_>, _>>()?;
         let swarm_without_optimizer = matches!(self.base, Base::Preset(..))
-            && self.names("pso.particles", file.as_ref())
-            && !self.names("optimizer", file.as_ref());
-        let mut merged = match (self.base, file.as_ref()) {
-            (Base::Resolved(config), _) => to_table(&config),
-            (Base::Preset(experiment, sensor), file) => {
-                let choice = match file {
-                    Some(f) => f.preset_choice()?,
-                    None => PresetChoice {
-                        experiment: None,
-                        sensor: None,
-                    },
+            && self.names("pso.particles", &files)
+            && !self.names("optimizer", &files);
+        let base = match self.base {
+            Base::Resolved(config) => to_table(&config),
+            Base::Preset(experiment, sensor) => {
+                // The last file naming the experiment (the sensor) chooses it, as over any key.
+                let mut choice = PresetChoice {
+                    experiment: None,
+                    sensor: None,
                 };
+                for f in &files {
+                    let c = f.preset_choice()?;
+                    choice.experiment = c.experiment.or(choice.experiment);
+                    choice.sensor = c.sensor.or(choice.sensor);
+                }
                 to_table(&RunConfig::preset(
                     experiment
                         .or(choice.experiment)
@@ -132,14 +147,9 @@ impl ConfigLayers {
                 ))
             }
         };
-        if let Some(f) = &file {
-            let mut over = f.table.clone();
-            // The preset chosen above is the experiment and sensor.
-            over.remove("experiment");
-            over.remove("sensor");
-            expand_beta(&mut over);
-            fill(&mut over, merged);
-            merged = over;
+        let mut merged = base.clone();
+        for f in &files {
+            merged = f.over(merged);
         }
         if swarm_without_optimizer {
             // A swarm size chooses the optimizer it sizes: the presets' default is not the PSO
@@ -158,23 +168,59 @@ impl ConfigLayers {
             set_dotted(&mut merged, key, value);
         }
         let config: RunConfig =
-            toml_edit::de::from_document(DocumentMut::from(merged)).map_err(|e| match &file {
-                Some(f) => f.error(&e),
-                None => ConfigError::Merged {
-                    message: e.to_string(),
-                },
+            toml_edit::de::from_document(DocumentMut::from(merged)).map_err(|e| {
+                match &files[..] {
+                    [] => ConfigError::Merged {
+                        message: e.to_string(),
+                    },
+                    [f] => f.error(&e),
+                    // The error's span points into one of the files' texts, which one it does not
+                    // say: the file that is refused on its own over the start is the one to blame.
+                    several => several
+                        .iter()
+                        .find_map(|f| f.refusal(&base))
+                        .unwrap_or_else(|| ConfigError::Merged {
+                            message: format!(
+                                "{} (the files {} laid over each other)",
+                                e.to_string().trim_end(),
+                                several
+                                    .iter()
+                                    .map(|f| f.path.display().to_string())
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            ),
+                        }),
+                }
             })?;
         config.validate()?;
         Ok(config)
     }
 
-    /// Whether the file or a setting gives the dotted `key`.
-    fn names(&self, key: &str, file: Option<&FileLayer>) -> bool {
-        self.settings.iter().any(|(k, _)| *k == key) || file.is_some_and(|f| f.gives(key))
+    /// Whether a file or a setting gives the dotted `key`.
+    fn names(&self, key: &str, files: &[FileLayer]) -> bool {
+        self.settings.iter().any(|(k, _)| *k == key) || files.iter().any(|f| f.gives(key))
     }
 }
 
 impl FileLayer {
+    /// This file's table laid over `below` (see the module documentation for the rules).
+    fn over(&self, below: Table) -> Table {
+        let mut over = self.table.clone();
+        // The preset chosen from the layers is the experiment and sensor.
+        over.remove("experiment");
+        over.remove("sensor");
+        expand_beta(&mut over);
+        fill(&mut over, below);
+        over
+    }
+
+    /// Why this file alone over `base` makes no configuration, if it does not.
+    fn refusal(&self, base: &Table) -> Option<ConfigError> {
+        toml_edit::de::from_document::<RunConfig>(DocumentMut::from(self.over(base.clone())))
+            .err()
+            .map(|e| self.error(&e))
+    }
+
     /// Whether the file gives the dotted `key`.
     fn gives(&self, key: &str) -> bool {
         let mut parts = key.split('.');

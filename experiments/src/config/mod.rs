@@ -738,8 +738,8 @@ pub enum ConfigError {
         /// TOML's message.
         message: String,
     },
-    /// The layers merged without a file do not make a configuration (a command-line setting
-    /// the configuration does not have).
+    /// The merged layers do not make a configuration and no file alone is to blame: a
+    /// command-line setting the configuration does not have, or files that clash only together.
     #[error("the configuration is invalid: {message}")]
     Merged {
         /// The deserializer's message, with the key.
@@ -987,6 +987,53 @@ course_m = 1.5
         assert_eq!(
             Some(d.per_evaluation),
             preset.draw.as_ref().map(|d| d.per_evaluation)
+        );
+    }
+
+    #[test]
+    fn files_lay_over_each_other_in_their_order() {
+        let network = write(
+            "layer-network.toml",
+            "experiment = \"heightmap\"\n[network]\nhidden = 2\n[ars]\nstep = 0.02\nnoise = 0.04\n",
+        );
+        let step = write(
+            "layer-step.toml",
+            "experiment = \"slope\"\n[ars]\nstep = 0.1\n",
+        );
+        let c = ConfigLayers::preset(None, None)
+            .files(&[&network, &step])
+            .set("ars.noise", Some(0.03))
+            .resolve()
+            .unwrap();
+        let preset = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        // The last file names the experiment; a key the later file leaves out keeps the
+        // earlier file's value, one it gives wins, and a flag wins over both.
+        assert_eq!(c.experiment, Experiment::Slope);
+        assert_eq!(c.network.hidden, 2);
+        assert_eq!((c.ars.step, c.ars.noise), (0.1, 0.03));
+        assert_eq!(c.ars.directions, preset.ars.directions);
+        // One file laid twice is that file.
+        assert_eq!(
+            ConfigLayers::preset(None, None)
+                .files(&[&step, &step])
+                .resolve()
+                .unwrap(),
+            ConfigLayers::preset(None, None)
+                .file(Some(&step))
+                .resolve()
+                .unwrap()
+        );
+        // A wrong value is named with its own file and line, not another layer's, wherever
+        // that file lies.
+        let typo = write("layer-typo.toml", "# a comment\n\n[ars]\ntop = \"many\"\n");
+        let e = ConfigLayers::preset(None, None)
+            .files(&[&typo, &network])
+            .resolve()
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("layer-typo.toml") && e.contains("line 4") && !e.contains("layer-network"),
+            "{e}"
         );
     }
 

@@ -24,6 +24,26 @@ fn config_prints_a_preset_that_reads_back() {
 }
 
 #[test]
+fn config_files_lay_over_each_other() {
+    let tmp = TempDir::new("cli-config-layers");
+    let dir = tmp.path();
+    tmp.write(
+        "network.toml",
+        "[network]\nhidden = 3\n[ars]\nstep = 0.02\n",
+    );
+    tmp.write("step.toml", "[ars]\nstep = 0.07\n");
+    let (code, out, err) = orchestrate(
+        "config --experiment slope --config network.toml --config step.toml",
+        dir,
+    );
+    assert_eq!(code, 0, "{err}");
+    let path = dir.join("c.toml");
+    std::fs::write(&path, &out).unwrap();
+    let cfg = experiments::config::RunConfig::from_resolved_file(&path).unwrap();
+    assert_eq!((cfg.network.hidden, cfg.ars.step), (3, 0.07));
+}
+
+#[test]
 fn bad_input_gets_a_clear_error() {
     let tmp = TempDir::new("cli-errors");
     let dir = tmp.path();
