@@ -196,10 +196,33 @@ case $experiment in
   *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-heights, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-hidden, slope-ars, slope-course, slope-start or slope-average" >&2; exit 2 ;;
 esac
 
+# Every run's name pattern and its learner in chosen.csv, in the order chosen.csv lists them; {}
+# in a learner is what the pattern's wildcard matched (a setting, an iteration, a beta).
+learners='ars-s?            ars
+ars-norm-s?       ars + normalized inputs
+ars-bonus-s?      ars + finish bonus
+ars-h4-s?         ars + 4 hidden
+ars-h4-course-s?  ars + 4 hidden + 5 m course
+ars-h4-??-s?      ars + 4 hidden
+ars-h2-??-s?      ars + 2 hidden
+ars-h2-s?         ars + 2 hidden
+ars-set-*-s?      ars + 2 hidden + {}
+ars-start-s?      ars + random start
+ars-avg??-s?      ars + mean from iteration {}
+cma-s?            sep-cma-es
+cma-h46-s?        sep-cma-es + 4-6 cm training
+cma-b?-s?         sep-cma-es + beta {}
+pso-s?            pso
+pso-bonus-s?      pso + finish bonus
+pso-h4-s?         pso + 4 hidden'
 shopt -s nullglob
-runs=("$out"/ars-s? "$out"/ars-norm-s? "$out"/ars-bonus-s? "$out"/ars-h4-s? "$out"/ars-h4-course-s?
-  "$out"/ars-h4-??-s? "$out"/ars-h2-??-s? "$out"/ars-h2-s? "$out"/ars-set-*-s?
-  "$out"/ars-start-s? "$out"/ars-avg??-s? "$out"/cma-s? "$out"/cma-h46-s? "$out"/cma-b?-s? "$out"/pso-s? "$out"/pso-bonus-s? "$out"/pso-h4-s?)
+runs=(); learner=()
+while read -r pattern label; do
+  for r in "$out"/$pattern; do
+    wildcard=$(basename "$r"); wildcard=${wildcard#"${pattern%%[?*]*}"}
+    runs+=("$r"); learner+=("${label//\{\}/${wildcard%-s?}}")
+  done
+done <<< "$learners"
 for set in $sets; do
   if [ $curves = yes ]; then
     "$bin" curve "${runs[@]}" --points 5 --worlds 100 --seed 0 --set $set --controller native \
@@ -214,19 +237,12 @@ for set in $sets; do
 done
 
 # chosen.csv: those figures, one row per run and test set (read from what generalize printed)
-learner() { case $(basename "$1") in ars-norm-*) echo "ars + normalized inputs" ;;
-  ars-bonus-*) echo "ars + finish bonus" ;; ars-h4-course-*) echo "ars + 4 hidden + 5 m course" ;;
-  ars-h4-*) echo "ars + 4 hidden" ;; ars-h2-*) echo "ars + 2 hidden" ;; ars-start-*) echo "ars + random start" ;;
-  ars-set-*) echo "ars + 2 hidden + $(basename "$1" | sed 's/ars-set-\(.*\)-s[0-9]*/\1/')" ;;
-  ars-avg*) echo "ars + mean from iteration $(basename "$1" | sed "s/ars-avg\([0-9]*\)-.*/\1/")" ;; ars-*) echo ars ;;
-  cma-h46-*) echo "sep-cma-es + 4-6 cm training" ;;
-  cma-b*) echo "sep-cma-es + beta $(basename "$1" | sed 's/cma-b\([0-9]*\)-.*/\1/')" ;; cma-*) echo sep-cma-es ;; pso-bonus-*) echo "pso + finish bonus" ;; pso-h4-*) echo "pso + 4 hidden" ;;
-  pso-*) echo pso ;; esac; }
 {
   echo "run,optimizer,set,worlds,success_closed_pct,success_open_pct,closed_at_least_open_pct,closed_better_pct,distance_change_pct,speed_change_pct,pitch_change_pct,roll_change_pct"
-  for r in "${runs[@]}"; do
+  for i in "${!runs[@]}"; do
+    r=${runs[$i]}
     for set in $sets; do
-      awk -v run="$(basename "$r")" -v opt="$(learner "$r")" -v set=$set '
+      awk -v run="$(basename "$r")" -v opt="${learner[$i]}" -v set=$set '
         /^success at/ && !s { s = 1; split($0, a, /closed loop | %, open loop | % \(| worlds/); c = a[2]; o = a[3]; n = a[4] }
         /^closed loop >= open loop/ { split($0, b, /in | % of| better in | %$/); ge = b[2]; bt = b[4] }
         /^distance:/ { match($0, /\([-+0-9.]+ %\)/); d = substr($0, RSTART + 1, RLENGTH - 4) }
