@@ -10,8 +10,10 @@
 #              on the 2 m training course the preset had then (campaigns/heightmap-2m.toml)
 #   heightmap-course  the same with sep-CMA-ES on the preset's 2.9 m course (~25 min)
 #   heightmap-heights  heightmap-course trained on the test's heights, 4-6 cm, not 4-7 (~25 min)
-#   heightmap-angles  heightmap-course trained with beta_P = beta_R = 3 and 6 in Eq. (20)-(21), not 1
-#              (heightmap-angles3.toml, heightmap-angles6.toml; ~50 min)
+#   heightmap-angles  heightmap-course trained with beta_P = beta_R = 3 in Eq. (20)-(21), not 1
+#              (heightmap-angles3.toml; ~25 min)
+#   heightmap-draws  heightmap-course on 9 maps per evaluation, not 6, for 18 iterations, not 27:
+#              the same 3,900 episodes (heightmap-draws.toml; ~25 min)
 #   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations (~45 min)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
@@ -41,7 +43,8 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiment=${1:?usage: run.sh slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average [OUT]}
+experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average"
+experiment=${1:?usage: run.sh $experiments [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
 
@@ -89,13 +92,17 @@ case $experiment in
       train cma-h46-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
         --iterations 27 --config "$here/heightmap-heights.toml"
     done ;;
-  heightmap-angles)  # heightmap-course with the angles weighing more in training (beta 3, then 6)
+  heightmap-angles)  # heightmap-course with the angles weighing more in training (beta 3)
     sets=paper; curves=no
-    for b in 3 6; do
-      for s in 1 2 3; do
-        train cma-b$b-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
-          --iterations 27 --config "$here/heightmap-angles$b.toml"
-      done
+    for s in 1 2 3; do
+      train cma-b3-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
+        --iterations 27 --config "$here/heightmap-angles3.toml"
+    done ;;
+  heightmap-draws)  # heightmap-course's episodes on 9 maps per evaluation (18 x 24 x 9 = 3,888)
+    sets=paper; curves=no
+    for s in 1 2 3; do
+      train cma-d9-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
+        --iterations 18 --config "$here/heightmap-draws.toml"
     done ;;
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
@@ -193,7 +200,7 @@ case $experiment in
     sets=paper; curves=no
     train ars-start-s1 --experiment slope --sensor gyro --seed 1 --optimizer ars --iterations 37 \
       --config "$here/random-start.toml" ;;
-  *) echo "unknown experiment $experiment: slope, heightmap, heightmap-course, heightmap-heights, heightmap-long, slope-bonus, flat, camera, make-run, make-run-bonus, slope-network, make-run-network, slope-hidden, slope-ars, slope-course, slope-start or slope-average" >&2; exit 2 ;;
+  *) echo "unknown experiment $experiment: run.sh $experiments [OUT]" >&2; exit 2 ;;
 esac
 
 # Every run's name pattern and its learner in chosen.csv, in the order chosen.csv lists them; {}
@@ -212,6 +219,7 @@ ars-avg??-s?      ars + mean from iteration {}
 cma-s?            sep-cma-es
 cma-h46-s?        sep-cma-es + 4-6 cm training
 cma-b?-s?         sep-cma-es + beta {}
+cma-d9-s?         sep-cma-es + 9 maps per evaluation
 pso-s?            pso
 pso-bonus-s?      pso + finish bonus
 pso-h4-s?         pso + 4 hidden'
