@@ -20,6 +20,7 @@
 #   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
 #   camera     slope / camera, about 1,200 evaluations of 4 episodes: ARS seeds 1-3, sep-CMA-ES
 #              and the PSO seed 1 (~60 min)
+#   camera-hidden  camera's ARS with the slope preset's 2 hidden neurons, seeds 1-2 (~50 min)
 #   make-run-bonus  make-run's PSO with slope-bonus's finish bonus (~12 min)
 #   make-run   slope / gyro at make run's budget, about 610 evaluations: ARS and make run's
 #              20-particle PSO, seeds 1-3 (~25 min)
@@ -43,7 +44,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-long|slope-bonus|flat|camera|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average"
+experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-long|slope-bonus|flat|camera|camera-hidden|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average"
 experiment=${1:?usage: run.sh $experiments [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
@@ -131,6 +132,11 @@ case $experiment in
     set -- --experiment slope --sensor camera --seed 1 --config $paper_network
     train cma-s1 "$@" --optimizer sep-cma-es --iterations 52
     train pso-s1 "$@" --optimizer pso --particles 16 --iterations 39 ;;
+  camera-hidden)  # camera's ARS with the preset's network (2 hidden neurons, not the paper's 12)
+    sets=paper; curves=no
+    for s in 1 2; do
+      train ars-h2-s$s --experiment slope --sensor camera --seed $s --optimizer ars --iterations 37
+    done ;;
   make-run)  # make run's budget (about 610 evaluations of slope / gyro): ARS against its PSO
     sets=paper; curves=no
     for s in 1 2 3; do
