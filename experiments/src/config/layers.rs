@@ -104,7 +104,7 @@ impl ConfigLayers {
             .fold(self, |layers, p| layers.file(Some(p.as_ref())))
     }
 
-    /// Sets the dotted `key` (e.g. `pso.particles`) to `value` over the start and the file, as
+    /// Sets the dotted `key` (e.g. `pso.particles`) to `value` over the start and the files, as
     /// a command-line flag does; `None` leaves the key as it is.
     pub fn set<T: Serialize + Display>(mut self, key: &'static str, value: Option<T>) -> Self {
         if let Some(v) = value {
