@@ -8,7 +8,7 @@
 #              ARS with and without normalized inputs, sep-CMA-ES, the 16-particle PSO
 #   heightmap  height map / gyro+phase, seeds 1-3, about 600 evaluations of 6 episodes (~45 min),
 #              on the 2 m training course the preset had then (campaigns/heightmap-2m.toml)
-#   heightmap-course  the same with sep-CMA-ES on the preset's 2.9 m course (~25 min)
+#   heightmap-course  the same with sep-CMA-ES on the preset's 2.9 m course, seeds 1-5 (~40 min)
 #   heightmap-heights  heightmap-course trained on the test's heights, 4-6 cm, not 4-7 (~25 min)
 #   heightmap-angles  heightmap-course trained with beta_P = beta_R = 3 in Eq. (20)-(21), not 1
 #              (heightmap-angles3.toml; ~25 min)
@@ -82,9 +82,10 @@ case $experiment in
       train cma-s$s "$@" --optimizer sep-cma-es --iterations 27           # 27 x 23 = 621
       train pso-s$s "$@" --optimizer pso --particles 16 --iterations 19   # 16 + 18 x 32 = 592
     done ;;
-  heightmap-course)  # sep-CMA-ES, as in heightmap, on the preset's course (the test's 2.9 m)
+  heightmap-course)  # sep-CMA-ES, as in heightmap, on the preset's course (the test's 2.9 m);
+    # seeds 4-5 were trained after the preset was chosen on seeds 1-3
     sets=paper; curves=no
-    for s in 1 2 3; do
+    for s in 1 2 3 4 5; do
       train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 27
     done ;;
   heightmap-heights)  # heightmap-course trained (and validated) on the test's heights, 4-6 cm
