@@ -14,7 +14,7 @@
 #              (heightmap-angles3.toml; ~25 min)
 #   heightmap-draws  heightmap-course on 9 maps per evaluation, not 6, for 18 iterations, not 27:
 #              the same 3,900 episodes (heightmap-draws.toml; ~25 min)
-#   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations (~45 min)
+#   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations, seeds 1-5 (~75 min)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
 #   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
@@ -109,7 +109,7 @@ case $experiment in
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
     sets=paper; curves=no
-    for s in 1 2 3; do
+    for s in 1 2 3 4 5; do
       train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 52
     done ;;
   slope-bonus)  # ARS as in slope, its objective F + 2.5 m for every episode that finishes
