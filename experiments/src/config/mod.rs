@@ -226,6 +226,12 @@ pub struct ValidationSettings {
     /// not say, so older runs keep their meaning).
     #[serde(default)]
     pub racing: bool,
+    /// Where the validation worlds are drawn from [default: the training distribution, else
+    /// the test's]; e.g. the test's distribution when training draws harder worlds than the
+    /// controller will meet. The worlds stay on the validation seed stream, so they are never
+    /// the test's own worlds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub distribution: Option<WorldDistribution>,
 }
 
 /// The held-out test of a trained controller (`generalize`, the report): worlds from the test
@@ -486,6 +492,7 @@ impl RunConfig {
                 worlds: protocol.validation_worlds,
                 candidates: 8,
                 racing: true,
+                distribution: None,
             },
             test: protocol.test,
         }
@@ -527,14 +534,21 @@ impl RunConfig {
         worlds
     }
 
-    /// The validation worlds: drawn from the training distribution (else the test's) on the
-    /// validation stream.
+    /// The validation worlds: drawn on the validation stream from `validation.distribution`,
+    /// else the training distribution, else the test's.
     pub fn validation_worlds(&self) -> Vec<World> {
+        let training = || {
+            self.draw
+                .as_ref()
+                .filter(|d| d.per_evaluation > 0)
+                .map(|d| &d.distribution)
+        };
         let distribution = self
-            .draw
+            .validation
+            .distribution
             .as_ref()
-            .filter(|d| d.per_evaluation > 0)
-            .map_or(&self.test.distribution, |d| &d.distribution);
+            .or_else(training)
+            .unwrap_or(&self.test.distribution);
         distribution.draw(
             crate::worlds::WorldStream::Validation,
             self.pso.seed,
@@ -988,6 +1002,43 @@ course_m = 1.5
             Some(d.per_evaluation),
             preset.draw.as_ref().map(|d| d.per_evaluation)
         );
+    }
+
+    #[test]
+    fn validation_worlds_come_from_their_own_distribution_when_one_is_given() {
+        let heights = |c: &RunConfig| -> Vec<f64> {
+            c.validation_worlds()
+                .iter()
+                .map(|w| match *w {
+                    World::HeightMap { h_max_m, .. } => h_max_m,
+                    _ => panic!("{w}"),
+                })
+                .collect()
+        };
+        let preset = RunConfig::preset(Experiment::HeightMap, Sensor::Gyro);
+        // The preset validates on its training maps, taller than the test's.
+        assert!(heights(&preset).iter().any(|&h| h > 0.06));
+        let file = write(
+            "validation-distribution.toml",
+            "[validation.distribution]\nkind = \"heightmap\"\nh_max_m = [0.04, 0.06]\ncourse_m = 2.9\n",
+        );
+        let c = RunConfig::from_file_over_preset(&file, Some(Experiment::HeightMap), None).unwrap();
+        assert_eq!(
+            c.validation.distribution.as_ref(),
+            Some(&c.test.distribution)
+        );
+        let h = heights(&c);
+        assert_eq!(h.len(), 40);
+        assert!(h.iter().all(|h| (0.04..=0.06).contains(h)), "{h:?}");
+        // The test's distribution, not its worlds: the streams differ.
+        let test = crate::generalization::test_worlds(&c, 100, 0);
+        assert!(c.validation_worlds().iter().all(|w| !test.contains(w)));
+        // A broken one is refused with its key.
+        let e = file_error(
+            "validation-bad.toml",
+            "experiment = \"heightmap\"\n[validation.distribution]\nkind = \"heightmap\"\nh_max_m = [0.06, 0.04]\ncourse_m = 2.9\n",
+        );
+        assert!(e.contains("validation.distribution"), "{e}");
     }
 
     #[test]

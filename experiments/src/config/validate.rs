@@ -182,6 +182,9 @@ impl RunConfig {
         if let Some(Err(m)) = self.test.calibrated.as_ref().map(|d| d.validate()) {
             return invalid("test.calibrated", m);
         }
+        if let Some(Err(m)) = self.validation.distribution.as_ref().map(|d| d.validate()) {
+            return invalid("validation.distribution", m);
+        }
         if self.test.worlds == 0 {
             return invalid("test.worlds", "is 0; give at least 1 (paper: 100)".into());
         }
