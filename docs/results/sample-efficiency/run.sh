@@ -14,6 +14,8 @@
 #              (heightmap-angles3.toml; ~25 min)
 #   heightmap-draws  heightmap-course on 9 maps per evaluation, not 6, for 18 iterations, not 27:
 #              the same 3,900 episodes (heightmap-draws.toml; ~25 min)
+#   heightmap-validation  heightmap-course, its validation race on the test's heights (4-6 cm),
+#              seeds 1-5 (heightmap-validation.toml; ~40 min)
 #   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations, seeds 1-5 (~75 min)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
@@ -44,7 +46,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-long|slope-bonus|flat|camera|camera-hidden|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average"
+experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-validation|heightmap-long|slope-bonus|flat|camera|camera-hidden|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average"
 experiment=${1:?usage: run.sh $experiments [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
@@ -105,6 +107,13 @@ case $experiment in
     for s in 1 2 3; do
       train cma-d9-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
         --iterations 18 --config "$here/heightmap-draws.toml"
+    done ;;
+  heightmap-validation)  # heightmap-course with validation worlds of the test's heights (the
+    # training is heightmap-course's, step for step: only the race at the end differs)
+    sets=paper; curves=no
+    for s in 1 2 3 4 5; do
+      train cma-v46-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
+        --iterations 27 --config "$here/heightmap-validation.toml"
     done ;;
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
@@ -227,6 +236,7 @@ cma-s?            sep-cma-es
 cma-h46-s?        sep-cma-es + 4-6 cm training
 cma-b?-s?         sep-cma-es + beta {}
 cma-d9-s?         sep-cma-es + 9 maps per evaluation
+cma-v46-s?        sep-cma-es + 4-6 cm validation
 pso-s?            pso
 pso-bonus-s?      pso + finish bonus
 pso-h4-s?         pso + 4 hidden'
