@@ -13,10 +13,16 @@
 //!   fitness.svg       min/mean/max fitness per iteration (paper Fig. 7 / 11)
 //!   summary.txt       a short human-readable summary
 //! ```
+//!
+//! A [`RunDir`] holds an exclusive lock on the directory (`flock` on the directory itself, no
+//! file of its own) while it lives, so a second process cannot write into a running run, e.g.
+//! a `--resume` started while the first process is still finishing its iteration after Ctrl-C.
+//! The lock goes with the process, however it ends (kill -9 included).
 
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::{SystemTime, UNIX_EPOCH};
 
 use serde::Serialize;
@@ -52,6 +58,12 @@ pub enum RunDirError {
         /// The missing file.
         missing: &'static str,
     },
+    /// Another process holds the directory (a run, or a resume of it, is still going).
+    #[error("{} is in use by another process (a run or a resume of it is still going, or still stopping after its iteration's checkpoint); wait until it has ended, then run the command again", path.display())]
+    InUse {
+        /// The directory.
+        path: PathBuf,
+    },
     /// The resolved configuration of a run directory is unreadable.
     #[error(transparent)]
     Config(#[from] ConfigError),
@@ -65,10 +77,13 @@ pub enum RunDirError {
     },
 }
 
-/// A run directory.
+/// A run directory, locked against other processes while this value or a clone of it lives
+/// (module documentation).
 #[derive(Clone, Debug)]
 pub struct RunDir {
     root: PathBuf,
+    /// The directory opened and locked; the lock is released when the last clone drops.
+    _lock: Option<Arc<fs::File>>,
 }
 
 impl RunDir {
@@ -112,9 +127,7 @@ impl RunDir {
             path: path.to_path_buf(),
             source,
         })?;
-        Ok(RunDir {
-            root: path.to_path_buf(),
-        })
+        Self::locked(path)
     }
 
     /// Opens the directory of a run to resume, and reads its resolved configuration.
@@ -127,11 +140,37 @@ impl RunDir {
                 });
             }
         }
-        let dir = RunDir {
-            root: path.to_path_buf(),
-        };
+        let dir = Self::locked(path)?;
         let config = RunConfig::from_resolved_file(&dir.file(Self::CONFIG))?;
         Ok((dir, config))
+    }
+
+    /// The directory at `path`, locked (refused if another process holds it). Where the file
+    /// system cannot lock, the run goes on unlocked, with a warning.
+    fn locked(path: &Path) -> Result<Self, RunDirError> {
+        let handle = fs::File::open(path).map_err(|source| RunDirError::Write {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let lock = match handle.try_lock() {
+            Ok(()) => Some(Arc::new(handle)),
+            Err(fs::TryLockError::WouldBlock) => {
+                return Err(RunDirError::InUse {
+                    path: path.to_path_buf(),
+                })
+            }
+            Err(fs::TryLockError::Error(e)) => {
+                log::warn!(
+                    "{}: cannot lock the run directory ({e}); make sure no other process writes into it",
+                    path.display()
+                );
+                None
+            }
+        };
+        Ok(RunDir {
+            root: path.to_path_buf(),
+            _lock: lock,
+        })
     }
 
     /// A default directory name under `parent`: `EXPERIMENT-SENSOR-sSEED-YYYYMMDD-HHMMSS` (UTC).

@@ -298,6 +298,36 @@ fn a_broken_runner_stops_the_run_with_its_message_and_a_fall_does_not() {
     );
 }
 
+/// Two processes on one run directory would append to one history (seen here: a `--resume`
+/// started while the first process was still finishing its iteration after SIGTERM): the
+/// directory is locked while a run holds it, across processes.
+#[test]
+fn a_run_directory_in_use_is_refused_until_its_holder_ends() {
+    let tmp = TempDir::new("in-use");
+    let dir = tmp.join("run");
+    run(&small_config(1), &dir, Start::Fresh, true);
+    let held = RunDir::open_for_resume(&dir).unwrap().0;
+    let err = RunDir::open_for_resume(&dir).unwrap_err().to_string();
+    assert_mentions(&err, &["in use by another process", "wait"]);
+    let (code, _, err) = support::orchestrate_args(
+        [
+            "--pso",
+            "--resume",
+            dir.to_str().unwrap(),
+            "--controller",
+            "native",
+        ],
+        tmp.path(),
+    );
+    assert_eq!(code, 1, "{err}");
+    assert_mentions(&err, &["in use by another process"]);
+    let history = read(&dir, RunDir::HISTORY);
+    drop(held);
+    let report = run(&small_config(1), &dir, Start::Resume, false);
+    assert_eq!(report.status, RunStatus::Finished);
+    assert!(read(&dir, RunDir::HISTORY).starts_with(&history));
+}
+
 #[test]
 fn a_directory_with_a_run_is_not_overwritten() {
     let tmp = TempDir::new("exists");
