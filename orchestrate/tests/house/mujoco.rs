@@ -101,6 +101,8 @@ fn a_mujoco_run_resumes_in_mujoco_only() {
     )
     .unwrap_err();
     assert_mentions(&format!("{err:#}"), &["different run", "in MuJoCo"]);
+    // The directory is locked while `rd` holds it.
+    drop(rd);
     let done = train_in(&mujoco, &resumed, &dir, Start::Resume, false);
     assert_eq!(done.status, optim::RunStatus::Finished);
 }
