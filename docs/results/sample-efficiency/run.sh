@@ -62,6 +62,18 @@ train() { # NAME ARGS...
   fi
 }
 
+# heightmap_runs NAME "SEEDS" ITERATIONS [ARGS...]: heightmap-course's runs NAME-sSEED (sep-CMA-ES
+# on height map / gyro+phase, the preset's 2.9 m course), each with ARGS; tested on the paper's
+# set only, without learning curves
+heightmap_runs() {
+  local name=$1 seeds=$2 iterations=$3 s; shift 3
+  sets=paper; curves=no
+  for s in $seeds; do
+    train "$name-s$s" --experiment heightmap --sensor gyro+phase --seed "$s" --optimizer sep-cma-es \
+      --iterations "$iterations" "$@"
+  done
+}
+
 here=$(dirname "$0")
 paper_network=campaigns/paper-network.toml
 sets="calibrated paper"; curves=yes
@@ -86,41 +98,19 @@ case $experiment in
     done ;;
   heightmap-course)  # sep-CMA-ES, as in heightmap, on the preset's course (the test's 2.9 m);
     # seeds 4-5 were trained after the preset was chosen on seeds 1-3
-    sets=paper; curves=no
-    for s in 1 2 3 4 5; do
-      train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 27
-    done ;;
+    heightmap_runs cma "1 2 3 4 5" 27 ;;
   heightmap-heights)  # heightmap-course trained (and validated) on the test's heights, 4-6 cm
-    sets=paper; curves=no
-    for s in 1 2 3; do
-      train cma-h46-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
-        --iterations 27 --config "$here/heightmap-heights.toml"
-    done ;;
+    heightmap_runs cma-h46 "1 2 3" 27 --config "$here/heightmap-heights.toml" ;;
   heightmap-angles)  # heightmap-course with the angles weighing more in training (beta 3)
-    sets=paper; curves=no
-    for s in 1 2 3; do
-      train cma-b3-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
-        --iterations 27 --config "$here/heightmap-angles3.toml"
-    done ;;
+    heightmap_runs cma-b3 "1 2 3" 27 --config "$here/heightmap-angles3.toml" ;;
   heightmap-draws)  # heightmap-course's episodes on 9 maps per evaluation (18 x 24 x 9 = 3,888)
-    sets=paper; curves=no
-    for s in 1 2 3; do
-      train cma-d9-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
-        --iterations 18 --config "$here/heightmap-draws.toml"
-    done ;;
+    heightmap_runs cma-d9 "1 2 3" 18 --config "$here/heightmap-draws.toml" ;;
   heightmap-validation)  # heightmap-course with validation worlds of the test's heights (the
     # training is heightmap-course's, step for step: only the race at the end differs)
-    sets=paper; curves=no
-    for s in 1 2 3 4 5; do
-      train cma-v46-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es \
-        --iterations 27 --config "$here/heightmap-validation.toml"
-    done ;;
+    heightmap_runs cma-v46 "1 2 3 4 5" 27 --config "$here/heightmap-validation.toml" ;;
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
-    sets=paper; curves=no
-    for s in 1 2 3 4 5; do
-      train cma-s$s --experiment heightmap --sensor gyro+phase --seed $s --optimizer sep-cma-es --iterations 52
-    done ;;
+    heightmap_runs cma "1 2 3 4 5" 52 ;;
   slope-bonus)  # ARS as in slope, its objective F + 2.5 m for every episode that finishes
     sets=paper; curves=no
     for s in 1 2 3; do
