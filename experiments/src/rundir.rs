@@ -64,6 +64,14 @@ pub enum RunDirError {
         /// The directory.
         path: PathBuf,
     },
+    /// The run directory could not be opened to lock it.
+    #[error("cannot open the run directory {} to lock it: {source}; check that it exists and that this user may read it", path.display())]
+    Open {
+        /// The directory.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
     /// The resolved configuration of a run directory is unreadable.
     #[error(transparent)]
     Config(#[from] ConfigError),
@@ -148,7 +156,7 @@ impl RunDir {
     /// The directory at `path`, locked (refused if another process holds it). Where the file
     /// system cannot lock, the run goes on unlocked, with a warning.
     fn locked(path: &Path) -> Result<Self, RunDirError> {
-        let handle = fs::File::open(path).map_err(|source| RunDirError::Write {
+        let handle = fs::File::open(path).map_err(|source| RunDirError::Open {
             path: path.to_path_buf(),
             source,
         })?;
