@@ -143,7 +143,9 @@ struct TrainArgs {
     /// repeat it to lay files over each other (the last one wins).
     #[arg(long, value_name = "FILE")]
     config: Vec<PathBuf>,
-    /// Continue the run in RUN_DIR from its checkpoint (only --iterations and --workers may change).
+    /// Continue the run in RUN_DIR from its checkpoint (only --iterations, --workers and, by
+    /// --config files, the [validation] table may change; a finished run with a new
+    /// [validation] chooses its controller again among its candidates).
     #[arg(long, value_name = "RUN_DIR")]
     resume: Option<PathBuf>,
     #[command(flatten)]
@@ -457,19 +459,46 @@ impl TrainArgs {
             ("--seed", self.seed.is_some()),
             ("--normalize-inputs", self.normalize_inputs),
             ("--out", self.out.is_some()),
-            ("--config", !self.config.is_empty()),
         ];
         if let Some((flag, _)) = fixed.iter().find(|(_, given)| *given) {
             bail!(
-                "{flag} cannot be changed when resuming: the run's settings are in {}; only --iterations and --workers may be given with --resume",
+                "{flag} cannot be changed when resuming: the run's settings are in {}; only --iterations, --workers and --config files that change [validation] may be given with --resume",
                 run_dir.join(RunDir::CONFIG).display()
             );
         }
-        let (dir, config) = RunDir::open_for_resume(run_dir)?;
-        let config = ConfigLayers::over(&config)
+        let (dir, stored) = RunDir::open_for_resume(run_dir)?;
+        let config = ConfigLayers::over(&stored)
+            .files(&self.config)
             .set("pso.iterations", self.iterations)
             .set("pso.workers", self.workers)
             .resolve()?;
+        let changed = stored.changed_keys(&config);
+        // The validation race runs after training on the run's archive, which does not depend
+        // on it: a new [validation] re-chooses among the same candidates. Anything else would
+        // make the checkpoint's search another problem's.
+        let resumable = |key: &String| {
+            ["pso.iterations", "pso.workers", "validation"]
+                .iter()
+                .any(|k| key == k || key.starts_with(&format!("{k}.")))
+        };
+        if let Some(key) = changed.iter().find(|k| !resumable(k)) {
+            bail!(
+                "`{key}` cannot be changed when resuming (a --config given with --resume may change the [validation] table only; the run's settings are in {}); train a new run for another `{key}`",
+                run_dir.join(RunDir::CONFIG).display()
+            );
+        }
+        let validation: Vec<&str> = changed
+            .iter()
+            .map(String::as_str)
+            .filter(|k| k.starts_with("validation"))
+            .collect();
+        if !validation.is_empty() {
+            log::info!(
+                "{}: new validation settings ({}); a finished run chooses its controller again",
+                run_dir.display(),
+                validation.join(", ")
+            );
+        }
         Ok((dir, config))
     }
 }

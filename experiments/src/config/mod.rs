@@ -694,6 +694,16 @@ impl RunConfig {
         .expect("plain data serializes")
     }
 
+    /// The dotted keys (e.g. `validation.worlds`) whose values differ between `self` and
+    /// `other`, sorted: a table is compared key by key, anything else (a list included) whole.
+    /// What a layer laid over a run's configuration changed.
+    pub fn changed_keys(&self, other: &RunConfig) -> Vec<String> {
+        let as_value = |c: &RunConfig| toml::Value::try_from(c).expect("a config serializes");
+        let mut keys = Vec::new();
+        collect_changed_keys(&as_value(self), &as_value(other), "", &mut keys);
+        keys
+    }
+
     /// The configuration as TOML.
     pub fn to_toml(&self) -> String {
         toml::to_string_pretty(self).expect("a validated config serializes")
@@ -722,6 +732,27 @@ impl RunConfig {
         ConfigLayers::preset(experiment, sensor)
             .file(Some(path))
             .resolve()
+    }
+}
+
+fn collect_changed_keys(a: &toml::Value, b: &toml::Value, at: &str, keys: &mut Vec<String>) {
+    match (a, b) {
+        (toml::Value::Table(x), toml::Value::Table(y)) => {
+            let names: std::collections::BTreeSet<&String> = x.keys().chain(y.keys()).collect();
+            for name in names {
+                let key = if at.is_empty() {
+                    name.clone()
+                } else {
+                    format!("{at}.{name}")
+                };
+                match (x.get(name), y.get(name)) {
+                    (Some(p), Some(q)) => collect_changed_keys(p, q, &key, keys),
+                    _ => keys.push(key),
+                }
+            }
+        }
+        _ if a != b => keys.push(at.to_string()),
+        _ => {}
     }
 }
 
@@ -786,6 +817,40 @@ mod tests {
         RunConfig::from_file_over_preset(&write(name, text), None, None)
             .unwrap_err()
             .to_string()
+    }
+
+    #[test]
+    fn changed_keys_name_what_a_layer_changed() {
+        let run = RunConfig::preset(Experiment::Slope, Sensor::Gyro);
+        assert!(run.changed_keys(&run.clone()).is_empty());
+        let mut other = run.clone();
+        other.validation.worlds += 40;
+        other.fitness.beta_roll = 1.0;
+        other.test.distribution = WorldDistribution::Slope {
+            angle_rad: [0.3, 0.4],
+            course_m: [5.0, 5.0],
+        };
+        other.validation.distribution = Some(other.test.distribution.clone());
+        let keys = run.changed_keys(&other);
+        assert!(keys.contains(&"fitness.beta_roll".to_string()), "{keys:?}");
+        assert!(keys.contains(&"validation.worlds".to_string()), "{keys:?}");
+        // A key only one side has is named as a whole; so is a list.
+        assert!(
+            keys.contains(&"validation.distribution".to_string()),
+            "{keys:?}"
+        );
+        assert!(
+            keys.contains(&"test.distribution.angle_rad".to_string()),
+            "{keys:?}"
+        );
+        assert!(
+            !keys.contains(&"test.distribution.course_m".to_string()),
+            "{keys:?}"
+        );
+        assert!(!keys
+            .iter()
+            .any(|k| k.starts_with("pso") || k.starts_with("episode")));
+        assert_eq!(keys, other.changed_keys(&run), "symmetric");
     }
 
     #[test]

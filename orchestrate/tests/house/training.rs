@@ -328,6 +328,70 @@ fn a_run_directory_in_use_is_refused_until_its_holder_ends() {
     assert!(read(&dir, RunDir::HISTORY).starts_with(&history));
 }
 
+/// A finished run chooses its controller again when resumed with other validation settings
+/// (`--resume DIR --config FILE` with a `[validation]` table); anything else is refused by name.
+#[test]
+fn a_resume_may_change_the_validation_and_nothing_else() {
+    let tmp = TempDir::new("revalidate");
+    let dir = tmp.join("run");
+    tmp.write(
+        "small.toml",
+        "optimizer = \"pso\"\n[pso]\nparticles = 4\niterations = 2\n[network]\nhidden = 2\n\
+         [episode]\nduration_s = 0.6\n[draw]\nper_evaluation = 1\n\
+         [validation]\nworlds = 3\ncandidates = 3\n",
+    );
+    let (code, _, err) = support::orchestrate(
+        "--pso --experiment slope --config small.toml --controller native --out run",
+        tmp.path(),
+    );
+    assert_eq!(code, 0, "{err}");
+    let history = read(&dir, RunDir::HISTORY);
+    let resume_with = |file: &str| {
+        support::orchestrate_args(
+            [
+                "--pso",
+                "--resume",
+                dir.to_str().unwrap(),
+                "--config",
+                file,
+                "--controller",
+                "native",
+            ],
+            tmp.path(),
+        )
+    };
+    tmp.write("fitness.toml", "[fitness]\nbeta_roll = 0.5\n");
+    let (code, _, err) = resume_with("fitness.toml");
+    assert_eq!(code, 1, "{err}");
+    assert_mentions(
+        &err,
+        &[
+            "`fitness.beta_roll` cannot be changed when resuming",
+            "[validation]",
+        ],
+    );
+    tmp.write(
+        "validation.toml",
+        "[validation]\nworlds = 4\ncandidates = 2\n",
+    );
+    let (code, _, err) = resume_with("validation.toml");
+    assert_eq!(code, 0, "{err}");
+    let cfg = RunConfig::from_resolved_file(&dir.join(RunDir::CONFIG)).unwrap();
+    assert_eq!((cfg.validation.worlds, cfg.validation.candidates), (4, 2));
+    let csv = read(&dir, RunDir::VALIDATION);
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2, "{csv}");
+    assert!(
+        rows[0].ends_with(",4"),
+        "the chosen one is scored on all 4 worlds: {csv}"
+    );
+    assert_eq!(
+        read(&dir, RunDir::HISTORY),
+        history,
+        "no training on a finished run"
+    );
+}
+
 #[test]
 fn a_directory_with_a_run_is_not_overwritten() {
     let tmp = TempDir::new("exists");
