@@ -17,12 +17,15 @@
 #   heightmap-validation  heightmap-course, its validation race on the test's heights (4-6 cm),
 #              seeds 1-5 (heightmap-validation.toml; ~40 min)
 #   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations, seeds 1-5 (~75 min)
+#   heightmap-race  heightmap-long with the validation race on 80 worlds (validation80.toml), and
+#              on 80 worlds of 16 candidates (validation80c16.toml), seeds 1-5 (~150 min fresh;
+#              5 min per run when heightmap-long's are resumed with the file)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
 #   flat       flat / gyro, seeds 1-3, about 600 evaluations of 2 episodes (~25 min)
 #   camera     slope / camera, about 1,200 evaluations of 4 episodes: ARS seeds 1-3, sep-CMA-ES
 #              and the PSO seed 1 (~60 min)
-#   camera-hidden  camera's ARS with the slope preset's 2 hidden neurons, seeds 1-2 (~50 min)
+#   camera-hidden  camera's ARS with the slope preset's 2 hidden neurons, seeds 1-3 (~80 min)
 #   make-run-bonus  make-run's PSO with slope-bonus's finish bonus (~12 min)
 #   make-run   slope / gyro at make run's budget, about 610 evaluations: ARS and make run's
 #              20-particle PSO, seeds 1-3 (~25 min)
@@ -33,6 +36,8 @@
 #   make-run-network  ARS and the PSO as in make-run with 4 hidden neurons (~30 min)
 #   slope-hidden  ARS with 2 hidden neurons at 13, 16, 19 and 37 iterations, with 4 at 13, and seeds 4-5
 #              at 19 and 37 (~100 min)
+#   slope-race  slope-hidden's 37-iteration runs with the validation race on 80 worlds
+#              (validation80.toml), seeds 1-5 (~70 min fresh; 2 min per run resumed with the file)
 #   slope-ars  ARS with 2 hidden neurons at 16 iterations with other step, noise and top settings,
 #              8 directions at 32 iterations, 3 slopes per evaluation at 19 (~65 min)
 #   slope-course  ARS as in slope-network, trained on the test's 5 m courses only (~35 min)
@@ -46,7 +51,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-validation|heightmap-long|slope-bonus|flat|camera|camera-hidden|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-ars|slope-course|slope-start|slope-average"
+experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-validation|heightmap-long|heightmap-race|slope-bonus|flat|camera|camera-hidden|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-race|slope-ars|slope-course|slope-start|slope-average"
 experiment=${1:?usage: run.sh $experiments [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
@@ -111,6 +116,11 @@ case $experiment in
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
     heightmap_runs cma "1 2 3 4 5" 52 ;;
+  heightmap-race)  # heightmap-long with the validation race on 80 worlds, of 8 and of 16 candidates
+    # (made by resuming heightmap-long's finished runs with the file as --config: the race runs
+    # after training, on the run's archive, so a fresh run with the file is the same run)
+    heightmap_runs cma-w80 "1 2 3 4 5" 52 --config "$here/validation80.toml"
+    heightmap_runs cma-w80c16 "1 2 3 4 5" 52 --config "$here/validation80c16.toml" ;;
   slope-bonus)  # ARS as in slope, its objective F + 2.5 m for every episode that finishes
     sets=paper; curves=no
     for s in 1 2 3; do
@@ -134,7 +144,7 @@ case $experiment in
     train pso-s1 "$@" --optimizer pso --particles 16 --iterations 39 ;;
   camera-hidden)  # camera's ARS with the preset's network (2 hidden neurons, not the paper's 12)
     sets=paper; curves=no
-    for s in 1 2; do
+    for s in 1 2 3; do
       train ars-h2-s$s --experiment slope --sensor camera --seed $s --optimizer ars --iterations 37
     done ;;
   make-run)  # make run's budget (about 610 evaluations of slope / gyro): ARS against its PSO
@@ -171,6 +181,13 @@ case $experiment in
       fi
       train ars-h2-19-s$s "$@" --iterations 19 --config "$here/hidden2.toml"
       train ars-h2-s$s "$@" --iterations 37 --config "$here/hidden2.toml"
+    done ;;
+  slope-race)  # slope-hidden's 37-iteration runs with the validation race on 80 worlds (made as
+    # heightmap-race's, by resuming slope-hidden's finished runs with the file as --config)
+    sets=paper; curves=no
+    for s in 1 2 3 4 5; do
+      train ars-h2-w80-s$s --experiment slope --sensor gyro --seed $s --optimizer ars --iterations 37 \
+        --config "$here/hidden2.toml" --config "$here/validation80.toml"
     done ;;
   slope-ars)  # ARS's settings for the 2-neuron network at about make run's budget: each changes one
     # setting of slope-hidden's ars-h2-16 (512 evaluations, 2,048 episodes); 8 directions run 32
@@ -219,6 +236,7 @@ ars-h4-course-s?  ars + 4 hidden + 5 m course
 ars-h4-??-s?      ars + 4 hidden
 ars-h2-??-s?      ars + 2 hidden
 ars-h2-s?         ars + 2 hidden
+ars-h2-w80-s?     ars + 2 hidden + 80 validation worlds
 ars-set-*-s?      ars + 2 hidden + {}
 ars-start-s?      ars + random start
 ars-avg??-s?      ars + mean from iteration {}
@@ -227,6 +245,8 @@ cma-h46-s?        sep-cma-es + 4-6 cm training
 cma-b?-s?         sep-cma-es + beta {}
 cma-d9-s?         sep-cma-es + 9 maps per evaluation
 cma-v46-s?        sep-cma-es + 4-6 cm validation
+cma-w80-s?        sep-cma-es + 80 validation worlds
+cma-w80c16-s?     sep-cma-es + 80 validation worlds + 16 candidates
 pso-s?            pso
 pso-bonus-s?      pso + finish bonus
 pso-h4-s?         pso + 4 hidden'
