@@ -17,6 +17,8 @@
 #   heightmap-validation  heightmap-course, its validation race on the test's heights (4-6 cm),
 #              seeds 1-5 (heightmap-validation.toml; ~40 min)
 #   heightmap-long  heightmap-course at 52 iterations, about 1,260 evaluations, seeds 1-5 (~75 min)
+#   heightmap-population  heightmap-long's budget with a sep-CMA-ES population of 44, not 22, for
+#              26 iterations, not 52 (heightmap-pop44.toml), seeds 1-3 (~45 min)
 #   heightmap-race  heightmap-long with the validation race on 80 worlds (validation80.toml), and
 #              on 80 worlds of 16 candidates (validation80c16.toml), seeds 1-5 (~150 min fresh;
 #              5 min per run when heightmap-long's are resumed with the file)
@@ -51,7 +53,7 @@
 #   cargo build --release -p orchestrate && docs/results/sample-efficiency/run.sh slope [OUT]
 set -euo pipefail
 bin=${ORCHESTRATE:-./target/release/orchestrate}
-experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-validation|heightmap-long|heightmap-race|slope-bonus|flat|camera|camera-hidden|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-race|slope-ars|slope-course|slope-start|slope-average"
+experiments="slope|heightmap|heightmap-course|heightmap-heights|heightmap-angles|heightmap-draws|heightmap-validation|heightmap-long|heightmap-population|heightmap-race|slope-bonus|flat|camera|camera-hidden|make-run|make-run-bonus|slope-network|make-run-network|slope-hidden|slope-race|slope-ars|slope-course|slope-start|slope-average"
 experiment=${1:?usage: run.sh $experiments [OUT]}
 out=${2:-runs/sample-efficiency/$experiment}
 mkdir -p "$out"
@@ -116,6 +118,8 @@ case $experiment in
   heightmap-long)  # heightmap-course at about 1,260 evaluations (made by resuming its runs with
     # --iterations 52: nothing in sep-CMA-ES or the validation archive depends on the total)
     heightmap_runs cma "1 2 3 4 5" 52 ;;
+  heightmap-population)  # heightmap-long's budget with twice sep-CMA-ES's population, half the iterations
+    heightmap_runs cma-p44 "1 2 3" 26 --config "$here/heightmap-pop44.toml" ;;
   heightmap-race)  # heightmap-long with the validation race on 80 worlds, of 8 and of 16 candidates
     # (made by resuming heightmap-long's finished runs with the file as --config: the race runs
     # after training, on the run's archive, so a fresh run with the file is the same run)
@@ -245,6 +249,7 @@ cma-h46-s?        sep-cma-es + 4-6 cm training
 cma-b?-s?         sep-cma-es + beta {}
 cma-d9-s?         sep-cma-es + 9 maps per evaluation
 cma-v46-s?        sep-cma-es + 4-6 cm validation
+cma-p44-s?        sep-cma-es + population 44
 cma-w80-s?        sep-cma-es + 80 validation worlds
 cma-w80c16-s?     sep-cma-es + 80 validation worlds + 16 candidates
 pso-s?            pso
