@@ -473,13 +473,19 @@ impl TrainArgs {
             .set("pso.workers", self.workers)
             .resolve()?;
         let changed = stored.changed_keys(&config);
+        let within = |key: &str, table: &str| {
+            key == table
+                || key
+                    .strip_prefix(table)
+                    .is_some_and(|rest| rest.starts_with('.'))
+        };
         // The validation race runs after training on the run's archive, which does not depend
         // on it: a new [validation] re-chooses among the same candidates. Anything else would
         // make the checkpoint's search another problem's.
-        let resumable = |key: &String| {
+        let resumable = |key: &str| {
             ["pso.iterations", "pso.workers", "validation"]
                 .iter()
-                .any(|k| key == k || key.starts_with(&format!("{k}.")))
+                .any(|table| within(key, table))
         };
         if let Some(key) = changed.iter().find(|k| !resumable(k)) {
             bail!(
@@ -490,7 +496,7 @@ impl TrainArgs {
         let validation: Vec<&str> = changed
             .iter()
             .map(String::as_str)
-            .filter(|k| k.starts_with("validation"))
+            .filter(|k| within(k, "validation"))
             .collect();
         if !validation.is_empty() {
             log::info!(
