@@ -20,7 +20,7 @@
 #   heightmap-population  heightmap-long's budget with a sep-CMA-ES population of 44, not 22, for
 #              26 iterations, not 52 (heightmap-pop44.toml), seeds 1-3 (~45 min)
 #   heightmap-race  heightmap-long with the validation race on 80 worlds (validation80.toml), and
-#              on 80 worlds of 16 candidates (validation80c16.toml), seeds 1-5 (~150 min fresh;
+#              on 80 worlds of 16 candidates (candidates16.toml over it), seeds 1-5 (~150 min fresh;
 #              5 min per run when heightmap-long's are resumed with the file)
 #   slope-bonus  slope / gyro, ARS as in `slope` with a finish bonus of 2.5 m (finish-bonus.toml;
 #              ~20 min)
@@ -124,7 +124,8 @@ case $experiment in
     # (made by resuming heightmap-long's finished runs with the file as --config: the race runs
     # after training, on the run's archive, so a fresh run with the file is the same run)
     heightmap_runs cma-w80 "1 2 3 4 5" 52 --config "$here/validation80.toml"
-    heightmap_runs cma-w80c16 "1 2 3 4 5" 52 --config "$here/validation80c16.toml" ;;
+    heightmap_runs cma-w80c16 "1 2 3 4 5" 52 --config "$here/validation80.toml" \
+      --config "$here/candidates16.toml" ;;
   slope-bonus)  # ARS as in slope, its objective F + 2.5 m for every episode that finishes
     sets=paper; curves=no
     for s in 1 2 3; do
